@@ -1,0 +1,6 @@
+add_subdirectory(view)
+add_subdirectory(scene)
+add_subdirectory(metrics)
+add_subdirectory(graph)
+add_subdirectory(gpu)
+add_subdirectory(render)

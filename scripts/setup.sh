@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package shadowlab needs. Idempotent; run as root (or with sudo).
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config
+  # Vulkan: loader, headers, Mesa lavapipe (CPU) driver, validation layers, GLSL compiler
+  libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools glslang-tools spirv-tools
+  # scenes
+  libtinygltf-dev nlohmann-json3-dev libstb-dev libtinyobjloader-dev libmeshoptimizer-dev
+  # maths, images, reference ray tracer, tests
+  libglm-dev libopenexr-dev libembree-dev libtbb-dev libgtest-dev
+  # viewer
+  libglfw3-dev libimgui-dev xvfb xauth
+  # malformed-glTF corpus used by the loader tests
+  assimp-testmodels
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} packages present"
+  exit 0
+fi
+SUDO=""
+[ "$(id -u)" -ne 0 ] && SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -q
+$SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"

@@ -1,0 +1,1 @@
+# Techniques are added one folder each (see docs/ARCHITECTURE.md).
