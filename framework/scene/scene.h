@@ -1,0 +1,87 @@
+#pragma once
+// The scene model every pass and technique consumes: world-space triangle lists grouped by
+// material, plus the cameras and lights of a scene description. Only what shadows need is kept.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "framework/view/camera.h"
+#include "framework/view/light.h"
+
+namespace shadowlab::scene {
+
+enum class AlphaMode { Opaque, Mask, Blend };
+
+struct AlphaTexture {  // base-colour alpha only, for MASK materials
+    uint32_t width = 0;
+    uint32_t height = 0;
+    std::vector<uint8_t> alpha;  // width * height, row-major
+};
+
+struct Material {
+    std::string name;
+    AlphaMode alphaMode = AlphaMode::Opaque;
+    float alphaCutoff = 0.5f;
+    float baseAlpha = 1.0f;    // base-colour factor alpha
+    int alphaTexture = -1;     // index into Scene::alphaTextures, MASK only
+    glm::vec3 baseColor{0.8f};  // for the simple shading pass
+};
+
+// World-space triangles. Positions are double-free fp32 world coordinates; scenes far from the
+// origin keep precision through Scene::origin (positions are stored relative to it).
+struct Mesh {
+    std::string name;
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> normals;   // per vertex, same size as positions (generated if absent)
+    std::vector<glm::vec2> uvs;       // per vertex, only for MASK materials with a texture
+    std::vector<uint32_t> indices;    // triangle list, every index < positions.size()
+    uint32_t material = 0;
+};
+
+struct Bounds {
+    glm::vec3 min{1e30f};
+    glm::vec3 max{-1e30f};
+    bool empty() const { return min.x > max.x; }
+    void extend(const glm::vec3& p) { min = glm::min(min, p); max = glm::max(max, p); }
+    void extend(const Bounds& b) { if (!b.empty()) { extend(b.min); extend(b.max); } }
+    glm::vec3 center() const { return 0.5f * (min + max); }
+    glm::vec3 extent() const { return max - min; }
+};
+
+// Optional animation from a scene description file. Time t is in seconds.
+struct Animation {
+    std::vector<view::Camera> cameraPath;  // key frames, one per second, looped
+    float lightRotationSpeed = 0.0f;        // radians per second about world +Y
+    int movingMesh = -1;                    // mesh index translated along movingAxis
+    glm::vec3 movingAxis{0.0f};             // world units per second (sin-modulated, period 4 s)
+};
+
+struct LoadStats {
+    size_t degenerateDropped = 0;  // zero-area triangles
+    size_t nonFiniteDropped = 0;   // triangles with a NaN/Inf vertex
+    size_t meshesLoaded = 0;
+    size_t materialsLoaded = 0;
+};
+
+struct Scene {
+    std::string name;
+    glm::dvec3 origin{0.0};  // world position of the local (0,0,0) that positions are relative to
+    std::vector<Mesh> meshes;
+    std::vector<Material> materials;  // never empty once loaded: index 0 is a default
+    std::vector<AlphaTexture> alphaTextures;
+    std::optional<view::Camera> camera;  // none: frame the scene (see frameCamera)
+    std::vector<view::Light> lights;      // empty: a default sun is used
+    std::optional<Animation> animation;
+    LoadStats stats;
+
+    size_t triangleCount() const;
+    size_t vertexCount() const;
+    Bounds bounds() const;  // in local (origin-relative) coordinates
+    bool hasAlphaMasked() const;
+};
+
+}  // namespace shadowlab::scene
