@@ -12,7 +12,9 @@ endif()
 option(SHADOWLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SHADOWLAB_TESTS "Build the test suite" ON)
 
-add_compile_options(-Wall -Wextra)
+# -Wextra minus missing-field-initializers: `VkFooInfo x{VK_STRUCTURE_TYPE_FOO}` (zero the
+# rest) is the idiomatic Vulkan initialisation and would warn on every struct.
+add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
 if(SHADOWLAB_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
     add_link_options(-fsanitize=address,undefined)

@@ -4,3 +4,8 @@ add_subdirectory(metrics)
 add_subdirectory(graph)
 add_subdirectory(gpu)
 add_subdirectory(render)
+
+# The Vulkan executor of the render graph: kept out of shadowlab_graph so the graph's logic
+# builds and is tested without a device.
+add_library(shadowlab_graph_vk STATIC graph/executor.cpp)
+target_link_libraries(shadowlab_graph_vk PUBLIC shadowlab_graph shadowlab_gpu)

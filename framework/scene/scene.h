@@ -26,19 +26,26 @@ struct Material {
     std::string name;
     AlphaMode alphaMode = AlphaMode::Opaque;
     float alphaCutoff = 0.5f;
-    float baseAlpha = 1.0f;    // base-colour factor alpha
-    int alphaTexture = -1;     // index into Scene::alphaTextures, MASK only
+    float baseAlpha = 1.0f;     // base-colour factor alpha
+    int alphaTexture = -1;      // index into Scene::alphaTextures, MASK only
     glm::vec3 baseColor{0.8f};  // for the simple shading pass
 };
+
+// Scene::materials[0]: what meshes without a material use.
+inline Material defaultMaterial() {
+    Material m;
+    m.name = "default";
+    return m;
+}
 
 // World-space triangles. Positions are double-free fp32 world coordinates; scenes far from the
 // origin keep precision through Scene::origin (positions are stored relative to it).
 struct Mesh {
     std::string name;
     std::vector<glm::vec3> positions;
-    std::vector<glm::vec3> normals;   // per vertex, same size as positions (generated if absent)
-    std::vector<glm::vec2> uvs;       // per vertex, only for MASK materials with a texture
-    std::vector<uint32_t> indices;    // triangle list, every index < positions.size()
+    std::vector<glm::vec3> normals;  // per vertex, same size as positions (generated if absent)
+    std::vector<glm::vec2> uvs;      // per vertex, only for MASK materials with a texture
+    std::vector<uint32_t> indices;   // triangle list, every index < positions.size()
     uint32_t material = 0;
 };
 
@@ -46,8 +53,16 @@ struct Bounds {
     glm::vec3 min{1e30f};
     glm::vec3 max{-1e30f};
     bool empty() const { return min.x > max.x; }
-    void extend(const glm::vec3& p) { min = glm::min(min, p); max = glm::max(max, p); }
-    void extend(const Bounds& b) { if (!b.empty()) { extend(b.min); extend(b.max); } }
+    void extend(const glm::vec3& p) {
+        min = glm::min(min, p);
+        max = glm::max(max, p);
+    }
+    void extend(const Bounds& b) {
+        if (!b.empty()) {
+            extend(b.min);
+            extend(b.max);
+        }
+    }
     glm::vec3 center() const { return 0.5f * (min + max); }
     glm::vec3 extent() const { return max - min; }
 };
@@ -55,9 +70,10 @@ struct Bounds {
 // Optional animation from a scene description file. Time t is in seconds.
 struct Animation {
     std::vector<view::Camera> cameraPath;  // key frames, one per second, looped
-    float lightRotationSpeed = 0.0f;        // radians per second about world +Y
-    int movingMesh = -1;                    // mesh index translated along movingAxis
-    glm::vec3 movingAxis{0.0f};             // world units per second (sin-modulated, period 4 s)
+    float lightRotationSpeed = 0.0f;       // radians per second about world +Y
+    int movingMesh = -1;                   // mesh index translated along movingAxis
+    glm::vec3 movingAxis{0.0f};            // world units per second (sin-modulated, period 4 s)
+    int movingMeshCount = 0;  // meshes [movingMesh, movingMesh + count) move together (>= 1 if set)
 };
 
 struct LoadStats {
@@ -65,6 +81,8 @@ struct LoadStats {
     size_t nonFiniteDropped = 0;   // triangles with a NaN/Inf vertex
     size_t meshesLoaded = 0;
     size_t materialsLoaded = 0;
+    size_t primitivesSkipped = 0;  // glTF points/lines primitives, or primitives without POSITION
+    size_t texturesMissing = 0;    // MASK alpha textures that could not be read or decoded
 };
 
 struct Scene {
@@ -74,7 +92,7 @@ struct Scene {
     std::vector<Material> materials;  // never empty once loaded: index 0 is a default
     std::vector<AlphaTexture> alphaTextures;
     std::optional<view::Camera> camera;  // none: frame the scene (see frameCamera)
-    std::vector<view::Light> lights;      // empty: a default sun is used
+    std::vector<view::Light> lights;     // empty: a default sun is used
     std::optional<Animation> animation;
     LoadStats stats;
 

@@ -1,0 +1,41 @@
+#pragma once
+// `shadowlab render`: one scene, G-buffer + shading, per-pass GPU times, images to a folder.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+namespace shadowlab::app {
+
+struct RenderOptions {
+    std::filesystem::path scenePath;  // empty: the built-in default scene
+    std::filesystem::path outDir = "out";
+    uint32_t width = 1280;
+    uint32_t height = 720;
+    std::string deviceName;
+    bool validation = false;
+    int warmup = 1;  // frames rendered before timing starts
+    int frames = 3;  // timed frames; per-pass medians over these
+};
+
+struct PassTime {
+    std::string name;
+    double gpuMs = 0.0;
+};
+
+struct RenderResult {
+    std::string device;
+    std::string driver;
+    std::vector<PassTime> passes;
+    double totalGpuMs = 0.0;
+    VkDeviceSize transientBytes = 0;
+    VkDeviceSize aliasingSavedBytes = 0;
+    VkDeviceSize sceneBytes = 0;
+};
+
+// Throws on any failure (bad input, device errors); writes nothing unless everything succeeded.
+RenderResult runRender(const RenderOptions& options);
+
+}  // namespace shadowlab::app

@@ -1,0 +1,98 @@
+#pragma once
+// Shader modules and pipelines. Resources are bound with push descriptors (one set, set 0):
+// no descriptor pools, and a pass states its bindings where it records.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+namespace shadowlab::gpu {
+
+class Device;
+
+struct Binding {
+    uint32_t binding = 0;
+    VkDescriptorType type = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    VkShaderStageFlags stages = VK_SHADER_STAGE_ALL;
+};
+
+// Owns a pipeline, its layout and its push-descriptor set layout.
+class Pipeline {
+  public:
+    Pipeline() = default;
+    ~Pipeline();
+    Pipeline(Pipeline&& other) noexcept { *this = std::move(other); }
+    Pipeline& operator=(Pipeline&& other) noexcept;
+
+    VkPipeline handle() const { return m_pipeline; }
+    VkPipelineLayout layout() const { return m_layout; }
+    VkPipelineBindPoint bindPoint() const { return m_bindPoint; }
+
+    void bind(VkCommandBuffer cmd) const { vkCmdBindPipeline(cmd, m_bindPoint, m_pipeline); }
+    void pushConstants(VkCommandBuffer cmd, const void* data, uint32_t size) const;
+    void pushBuffer(VkCommandBuffer cmd, uint32_t binding, VkDescriptorType type, VkBuffer buffer,
+                    VkDeviceSize offset = 0, VkDeviceSize range = VK_WHOLE_SIZE) const;
+    void pushImage(VkCommandBuffer cmd, uint32_t binding, VkDescriptorType type, VkImageView view,
+                   VkImageLayout layout, VkSampler sampler = VK_NULL_HANDLE) const;
+
+  private:
+    friend Pipeline createComputePipeline(Device&, std::span<const uint32_t>,
+                                          std::span<const Binding>, uint32_t);
+    friend class GraphicsPipelineBuilder;
+    void createLayout(Device& device, std::span<const Binding> bindings,
+                      uint32_t pushConstantBytes);
+    void destroy();
+    Device* m_device = nullptr;
+    VkDescriptorSetLayout m_setLayout = VK_NULL_HANDLE;
+    VkPipelineLayout m_layout = VK_NULL_HANDLE;
+    VkPipeline m_pipeline = VK_NULL_HANDLE;
+    VkPipelineBindPoint m_bindPoint = VK_PIPELINE_BIND_POINT_COMPUTE;
+};
+
+VkShaderModule createShaderModule(Device& device, std::span<const uint32_t> spirv);
+
+Pipeline createComputePipeline(Device& device, std::span<const uint32_t> spirv,
+                               std::span<const Binding> bindings, uint32_t pushConstantBytes);
+
+// Graphics pipelines for dynamic rendering. Defaults: triangle list, back faces not culled,
+// depth test LESS with writes, no blending.
+class GraphicsPipelineBuilder {
+  public:
+    explicit GraphicsPipelineBuilder(Device& device) : m_device(device) {}
+    GraphicsPipelineBuilder& vertex(std::span<const uint32_t> spirv);
+    GraphicsPipelineBuilder& geometry(std::span<const uint32_t> spirv);
+    GraphicsPipelineBuilder& fragment(std::span<const uint32_t> spirv);
+    // One interleaved vertex buffer at binding 0; attributes by (location, format, offset).
+    GraphicsPipelineBuilder& vertexInput(uint32_t stride,
+                                         std::vector<VkVertexInputAttributeDescription> attributes);
+    GraphicsPipelineBuilder& colorFormats(std::vector<VkFormat> formats);
+    GraphicsPipelineBuilder& depthFormat(VkFormat format);
+    GraphicsPipelineBuilder& depthTest(bool test, bool write, VkCompareOp op = VK_COMPARE_OP_LESS);
+    GraphicsPipelineBuilder& cullMode(VkCullModeFlags mode);
+    GraphicsPipelineBuilder& bindings(std::vector<Binding> bindings);
+    GraphicsPipelineBuilder& pushConstantBytes(uint32_t bytes);
+    Pipeline build();
+
+  private:
+    Device& m_device;
+    std::vector<std::pair<VkShaderStageFlagBits, std::span<const uint32_t>>> m_stages;
+    uint32_t m_stride = 0;
+    std::vector<VkVertexInputAttributeDescription> m_attributes;
+    std::vector<VkFormat> m_colorFormats;
+    VkFormat m_depthFormat = VK_FORMAT_UNDEFINED;
+    bool m_depthTest = true;
+    bool m_depthWrite = true;
+    VkCompareOp m_depthOp = VK_COMPARE_OP_LESS;
+    VkCullModeFlags m_cull = VK_CULL_MODE_NONE;
+    std::vector<Binding> m_bindings;
+    uint32_t m_pushBytes = 0;
+};
+
+// Dispatch helper: ceil(count / local) groups per dimension.
+inline uint32_t groupCount(uint32_t count, uint32_t local) {
+    return (count + local - 1) / local;
+}
+
+}  // namespace shadowlab::gpu

@@ -1,0 +1,135 @@
+#include "framework/render/gbuffer_pass.h"
+
+#include <array>
+
+#include "framework/gpu/device.h"
+#include "framework/graph/typed_pass.h"
+#include "shaders/gbuffer_frag.h"
+#include "shaders/gbuffer_vert.h"
+
+namespace shadowlab::render {
+
+namespace {
+
+struct GBufferPush {  // mirrors gbuffer_common.glsl
+    glm::mat4 viewProj;
+    glm::vec4 sceneOffset;
+    glm::vec4 forward;
+    glm::vec4 baseColor;
+    uint32_t firstIndex;
+    int32_t vertexOffset;
+};
+static_assert(sizeof(GBufferPush) <= 128, "push constants are limited to 128 bytes");
+
+VkRenderingAttachmentInfo colorAttachment(VkImageView view) {
+    VkRenderingAttachmentInfo a{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    a.imageView = view;
+    a.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    a.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    a.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    a.clearValue.color = {{0.0f, 0.0f, 0.0f, 0.0f}};
+    return a;
+}
+
+}  // namespace
+
+SceneBuffers importScene(graph::RenderGraph& graph, const GpuScene& scene) {
+    SceneBuffers b;
+    b.vertices = graph.importBuffer("scene.vertices", {scene.vertices().size()},
+                                    {scene.vertices().handle(), scene.vertices().usage()});
+    b.indices = graph.importBuffer("scene.indices", {scene.indices().size()},
+                                   {scene.indices().handle(), scene.indices().usage()});
+    return b;
+}
+
+GBufferPass::GBufferPass(gpu::Device& device) {
+    m_pipeline =
+        gpu::GraphicsPipelineBuilder(device)
+            .vertex(kGbufferVertSpv)
+            .fragment(kGbufferFragSpv)
+            .vertexInput(sizeof(Vertex), {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0},
+                                          {1, 0, VK_FORMAT_R32G32B32_SFLOAT, 12}})
+            .colorFormats({kPositionFormat, kNormalFormat, kNormalFormat, kAlbedoFormat})
+            .depthFormat(kDepthFormat)
+            .depthTest(true, true, VK_COMPARE_OP_LESS)
+            .bindings({{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT},
+                       {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT}})
+            .pushConstantBytes(sizeof(GBufferPush))
+            .build();
+}
+
+GBuffer GBufferPass::add(graph::RenderGraph& graph, const GpuScene& scene,
+                         const SceneBuffers& buffers, const FrameView& view) const {
+    using graph::Usage;
+    GBuffer g;
+    uint32_t w = view.width, h = view.height;
+    g.depth = graph.createImage("gbuffer.depth", {w, h, 1, kDepthFormat});
+    g.position = graph.createImage("gbuffer.position", {w, h, 1, kPositionFormat});
+    g.normal = graph.createImage("gbuffer.normal", {w, h, 1, kNormalFormat});
+    g.geoNormal = graph.createImage("gbuffer.geoNormal", {w, h, 1, kNormalFormat});
+    g.albedo = graph.createImage("gbuffer.albedo", {w, h, 1, kAlbedoFormat});
+    return graph::addTypedPass<GBuffer>(
+        graph, "gbuffer", graph::PassKind::Graphics,
+        [&](graph::PassBuilder& b, GBuffer& out) {
+            b.read(buffers.vertices, Usage::Vertex);
+            b.read(buffers.indices, Usage::Index);
+            b.read(buffers.vertices, Usage::Storage);
+            b.read(buffers.indices, Usage::Storage);
+            out.depth = b.write(g.depth, Usage::DepthAttachment, true);
+            out.position = b.write(g.position, Usage::ColorAttachment, true);
+            out.normal = b.write(g.normal, Usage::ColorAttachment, true);
+            out.geoNormal = b.write(g.geoNormal, Usage::ColorAttachment, true);
+            out.albedo = b.write(g.albedo, Usage::ColorAttachment, true);
+        },
+        [this, &scene, view, buffers](const GBuffer& out, graph::PassContext& ctx) {
+            VkCommandBuffer cmd = ctx.commandBuffer();
+            std::array<VkRenderingAttachmentInfo, 4> colors = {
+                colorAttachment(ctx.imageView(out.position)),
+                colorAttachment(ctx.imageView(out.normal)),
+                colorAttachment(ctx.imageView(out.geoNormal)),
+                colorAttachment(ctx.imageView(out.albedo))};
+            VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+            depth.imageView = ctx.imageView(out.depth);
+            depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+            depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+            depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+            depth.clearValue.depthStencil = {1.0f, 0};
+            VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+            ri.renderArea = {{0, 0}, {view.width, view.height}};
+            ri.layerCount = 1;
+            ri.colorAttachmentCount = static_cast<uint32_t>(colors.size());
+            ri.pColorAttachments = colors.data();
+            ri.pDepthAttachment = &depth;
+            vkCmdBeginRendering(cmd, &ri);
+            VkViewport vp{0.0f, 0.0f, float(view.width), float(view.height), 0.0f, 1.0f};
+            VkRect2D scissor{{0, 0}, {view.width, view.height}};
+            vkCmdSetViewport(cmd, 0, 1, &vp);
+            vkCmdSetScissor(cmd, 0, 1, &scissor);
+            m_pipeline.bind(cmd);
+            m_pipeline.pushBuffer(cmd, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                                  ctx.buffer(buffers.vertices));
+            m_pipeline.pushBuffer(cmd, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                                  ctx.buffer(buffers.indices));
+            VkDeviceSize zero = 0;
+            VkBuffer vb = ctx.buffer(buffers.vertices);
+            vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &zero);
+            vkCmdBindIndexBuffer(cmd, ctx.buffer(buffers.indices), 0, VK_INDEX_TYPE_UINT32);
+            const auto& materials = scene.scene().materials;
+            for (const DrawRange& d : scene.draws()) {
+                GBufferPush pc{};
+                pc.viewProj = view.viewProj;
+                pc.sceneOffset = glm::vec4(view.sceneOffset, 0.0f);
+                pc.forward = glm::vec4(glm::normalize(view.camera.forward), 0.0f);
+                glm::vec3 color = d.material < materials.size() ? materials[d.material].baseColor
+                                                                : glm::vec3(0.8f);
+                pc.baseColor = glm::vec4(color, 1.0f);
+                pc.firstIndex = d.firstIndex;
+                pc.vertexOffset = d.vertexOffset;
+                m_pipeline.pushConstants(cmd, &pc, sizeof pc);
+                vkCmdDrawIndexed(cmd, d.indexCount, 1, d.firstIndex, d.vertexOffset, 0);
+            }
+            vkCmdEndRendering(cmd);
+        });
+}
+
+}  // namespace shadowlab::render

@@ -1,0 +1,43 @@
+#pragma once
+// The G-buffer: one raster pass over the whole scene from the camera.
+
+#include "framework/gpu/pipeline.h"
+#include "framework/graph/render_graph.h"
+#include "framework/render/frame_view.h"
+#include "framework/render/gpu_scene.h"
+
+namespace shadowlab::render {
+
+// Formats are part of the contract with every technique that reads the G-buffer.
+constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+constexpr VkFormat kPositionFormat =
+    VK_FORMAT_R32G32B32A32_SFLOAT;  // camera-relative xyz, view depth
+constexpr VkFormat kNormalFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+constexpr VkFormat kAlbedoFormat = VK_FORMAT_R8G8B8A8_UNORM;
+
+struct GBuffer {
+    graph::Handle depth;      // D32, 0 = near, 1 = far/empty
+    graph::Handle position;   // camera-relative position; w = linear view depth, 0 where empty
+    graph::Handle normal;     // shading normal, facing the viewer
+    graph::Handle geoNormal;  // exact geometric normal of the visible triangle, facing the viewer
+    graph::Handle albedo;
+};
+
+// The scene's device buffers imported into one frame's graph.
+struct SceneBuffers {
+    graph::Handle vertices;
+    graph::Handle indices;
+};
+SceneBuffers importScene(graph::RenderGraph& graph, const GpuScene& scene);
+
+class GBufferPass {
+  public:
+    explicit GBufferPass(gpu::Device& device);
+    GBuffer add(graph::RenderGraph& graph, const GpuScene& scene, const SceneBuffers& buffers,
+                const FrameView& view) const;
+
+  private:
+    gpu::Pipeline m_pipeline;
+};
+
+}  // namespace shadowlab::render

@@ -1,0 +1,20 @@
+#pragma once
+// Readback as a graph pass: copies a graph image or buffer into a host-visible buffer that the
+// caller owns. The pass has a side effect, so it is never culled, and it makes its source a
+// contributing output.
+
+#include "framework/gpu/resources.h"
+#include "framework/graph/render_graph.h"
+
+namespace shadowlab::render {
+
+// dst must be host-visible and at least width*height*texel bytes (one layer). Returns nothing:
+// dst holds the data once the frame's submission completed.
+void addImageReadback(graph::RenderGraph& graph, graph::Handle image, const gpu::Buffer& dst,
+                      uint32_t layer = 0);
+void addBufferReadback(graph::RenderGraph& graph, graph::Handle buffer, const gpu::Buffer& dst);
+
+// Host buffer sized for one layer of an image of this description.
+gpu::Buffer makeReadbackBuffer(gpu::Device& device, const graph::ImageDesc& desc);
+
+}  // namespace shadowlab::render

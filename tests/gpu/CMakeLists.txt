@@ -1,0 +1,7 @@
+add_library(shadowlab_gpu_test_env STATIC gpu_test_env.cpp)
+target_include_directories(shadowlab_gpu_test_env PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(shadowlab_gpu_test_env PUBLIC shadowlab_gpu GTest::gtest)
+
+add_executable(gpu_tests device_test.cpp)
+target_link_libraries(gpu_tests PRIVATE shadowlab_gpu_test_env GTest::gtest_main)
+gtest_discover_tests(gpu_tests PROPERTIES ENVIRONMENT "XDG_RUNTIME_DIR=/tmp" LABELS gpu DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,128 @@
+#include <cstring>
+#include <numeric>
+
+#include "framework/gpu/frame_submitter.h"
+#include "framework/gpu/queries.h"
+#include "framework/gpu/resources.h"
+#include "framework/gpu/vk_check.h"
+#include "tests/gpu/gpu_test_env.h"
+
+namespace shadowlab::test {
+
+using DeviceTest = GpuTest;
+
+TEST_F(DeviceTest, ReportsNameDriverAndFeatures) {
+    const auto& info = device().info();
+    EXPECT_FALSE(info.name.empty());
+    EXPECT_FALSE(info.driver.empty());
+    EXPECT_GE(info.apiVersion, VK_API_VERSION_1_3);
+    const auto& f = device().features();
+    EXPECT_GE(f.maxImageDimension2D, 4096u);
+    EXPECT_GT(f.maxStorageBufferRange, 0u);
+    if (info.type == "cpu") {
+        // lavapipe: what the probes measured (research/lavapipe-probes.md).
+        EXPECT_TRUE(f.geometryShader);
+        EXPECT_TRUE(f.fragmentStoresAndAtomics);
+        EXPECT_TRUE(f.bufferInt64Atomics);
+        EXPECT_FALSE(f.conservativeRasterization);
+        EXPECT_TRUE(f.timestamps);
+    }
+}
+
+TEST_F(DeviceTest, UnknownDeviceNameIsRefusedWithTheAvailableNames) {
+    try {
+        gpu::Device d({false, "no-such-gpu-xyz"});
+        FAIL() << "expected an error";
+    } catch (const gpu::GpuError& e) {
+        EXPECT_NE(std::string(e.what()).find("no-such-gpu-xyz"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("available"), std::string::npos) << e.what();
+    }
+}
+
+TEST_F(DeviceTest, BufferRoundTripThroughDeviceCopy) {
+    std::vector<uint32_t> data(1000);
+    std::iota(data.begin(), data.end(), 7u);
+    gpu::Buffer a(device(), data.size() * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    gpu::Buffer b(device(), data.size() * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    a.upload(data.data(), data.size() * 4);
+    device().oneShot([&](VkCommandBuffer cmd) {
+        VkBufferCopy copy{0, 0, data.size() * 4};
+        vkCmdCopyBuffer(cmd, a.handle(), b.handle(), 1, &copy);
+    });
+    EXPECT_EQ(b.read<uint32_t>(), data);
+}
+
+TEST_F(DeviceTest, ZeroSizedResourcesAreRefused) {
+    EXPECT_THROW(gpu::Buffer(device(), 0, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT), gpu::GpuError);
+    EXPECT_THROW(
+        gpu::Image(device(), {0, 4, 1, VK_FORMAT_R8G8B8A8_UNORM, VK_IMAGE_USAGE_SAMPLED_BIT}),
+        gpu::GpuError);
+    uint32_t tooBig = device().features().maxImageDimension2D + 1;
+    EXPECT_THROW(
+        gpu::Image(device(), {tooBig, 4, 1, VK_FORMAT_R8_UNORM, VK_IMAGE_USAGE_SAMPLED_BIT}),
+        gpu::GpuError);
+}
+
+TEST_F(DeviceTest, ImageClearAndReadback) {
+    gpu::Image img(device(), {16, 8, 1, VK_FORMAT_R32_SFLOAT,
+                              VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
+    device().oneShot([&](VkCommandBuffer cmd) {
+        VkImageMemoryBarrier b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
+        b.dstAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+        b.oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+        b.newLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+        b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+        b.image = img.handle();
+        b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+        vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                             0, 0, nullptr, 0, nullptr, 1, &b);
+        VkClearColorValue c{};
+        c.float32[0] = 0.25f;
+        vkCmdClearColorImage(cmd, img.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &c, 1,
+                             &b.subresourceRange);
+    });
+    std::vector<uint8_t> bytes =
+        gpu::readImage(device(), img, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
+    ASSERT_EQ(bytes.size(), 16u * 8u * 4u);
+    for (size_t i = 0; i < 16 * 8; ++i) {
+        float v;
+        std::memcpy(&v, &bytes[i * 4], 4);
+        ASSERT_EQ(v, 0.25f);
+    }
+}
+
+TEST_F(DeviceTest, TimestampsMeasureRecordedWork) {
+    if (!device().features().timestamps) GTEST_SKIP() << "device has no timestamps";
+    gpu::TimestampPool pool(device(), 4);
+    gpu::Buffer big(device(), 64u << 20, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    device().oneShot([&](VkCommandBuffer cmd) {
+        pool.reset(cmd);
+        uint32_t r = pool.begin(cmd, "fill");
+        for (int i = 0; i < 8; ++i)
+            vkCmdFillBuffer(cmd, big.handle(), 0, VK_WHOLE_SIZE, 0x12345678u);
+        pool.end(cmd, r);
+        uint32_t e = pool.begin(cmd, "empty");
+        pool.end(cmd, e);
+    });
+    auto results = pool.results();
+    ASSERT_EQ(results.size(), 2u);
+    EXPECT_EQ(results[0].label, "fill");
+    EXPECT_GT(results[0].ms, 0.0);  // 512 MiB of fills cannot take zero time
+    EXPECT_GE(results[1].ms, 0.0);
+}
+
+TEST_F(DeviceTest, FrameSubmitterRunsFramesInFlight) {
+    gpu::FrameSubmitter frames(device(), 2);
+    gpu::Buffer buf(device(), 256, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    for (uint32_t i = 0; i < 5; ++i) {
+        VkCommandBuffer cmd = frames.begin();
+        vkCmdFillBuffer(cmd, buf.handle(), 0, VK_WHOLE_SIZE, i);
+        frames.submit();
+    }
+    frames.waitIdle();
+    EXPECT_EQ(frames.frameIndex(), 5u);
+    EXPECT_EQ(buf.read<uint32_t>()[0], 4u);
+    EXPECT_THROW(frames.submit(), gpu::GpuError);  // submit without begin
+}
+
+}  // namespace shadowlab::test

@@ -1,0 +1,141 @@
+// The G-buffer against a CPU ray caster: a plane and a box at known positions, the same
+// camera matrices, one ray through each pixel centre.
+
+#include <cmath>
+#include <cstring>
+#include <optional>
+
+#include <glm/gtc/packing.hpp>
+
+#include "framework/gpu/frame_submitter.h"
+#include "framework/graph/executor.h"
+#include "framework/render/gbuffer_pass.h"
+#include "framework/render/readback.h"
+#include "tests/gpu/gpu_test_env.h"
+#include "tests/render/test_scenes.h"
+
+namespace shadowlab::test {
+
+namespace {
+
+struct Hit {
+    float t;
+    glm::vec3 normal;  // geometric, facing the ray origin
+};
+
+// Moller-Trumbore in double so the CPU side is the more precise one.
+std::optional<Hit> castRay(const scene::Scene& s, const glm::dvec3& origin, const glm::dvec3& dir) {
+    std::optional<Hit> best;
+    for (const auto& m : s.meshes) {
+        for (size_t i = 0; i + 2 < m.indices.size(); i += 3) {
+            glm::dvec3 a = m.positions[m.indices[i]], b = m.positions[m.indices[i + 1]],
+                       c = m.positions[m.indices[i + 2]];
+            glm::dvec3 e1 = b - a, e2 = c - a, p = glm::cross(dir, e2);
+            double det = glm::dot(e1, p);
+            if (std::abs(det) < 1e-12) continue;
+            glm::dvec3 tv = origin - a;
+            double u = glm::dot(tv, p) / det;
+            if (u < 0 || u > 1) continue;
+            glm::dvec3 q = glm::cross(tv, e1);
+            double v = glm::dot(dir, q) / det;
+            if (v < 0 || u + v > 1) continue;
+            double t = glm::dot(e2, q) / det;
+            if (t <= 0 || (best && t >= best->t)) continue;
+            glm::dvec3 n = glm::normalize(glm::cross(e1, e2));
+            if (glm::dot(n, dir) > 0) n = -n;
+            best = Hit{float(t), glm::vec3(n)};
+        }
+    }
+    return best;
+}
+
+}  // namespace
+
+using GBufferTest = GpuTest;
+
+TEST_F(GBufferTest, MatchesCpuRayCastOfPlaneAndBox) {
+    scene::Scene s = planeAndBox();
+    const uint32_t w = 96, h = 64;
+    view::Camera cam;
+    cam.position = {1.5, 3.0, 6.0};
+    cam.forward = glm::normalize(glm::vec3(-1.5f, -2.5f, -6.0f));
+    cam.up = {0.0f, 1.0f, 0.0f};
+    cam.fovY = 0.9f;
+    cam.nearPlane = 0.1f;
+    cam.farPlane = 100.0f;
+    render::FrameView view = render::FrameView::make(cam, view::Light{}, s.origin, w, h);
+
+    render::GpuScene gpuScene(device(), s);
+    render::GBufferPass pass(device());
+    graph::GraphExecutor exec(device());
+    gpu::Buffer pos = render::makeReadbackBuffer(device(), {w, h, 1, render::kPositionFormat});
+    gpu::Buffer nrm = render::makeReadbackBuffer(device(), {w, h, 1, render::kNormalFormat});
+    gpu::Buffer geo = render::makeReadbackBuffer(device(), {w, h, 1, render::kNormalFormat});
+    gpu::Buffer dep = render::makeReadbackBuffer(device(), {w, h, 1, render::kDepthFormat});
+    {
+        graph::RenderGraph g;
+        auto buffers = render::importScene(g, gpuScene);
+        render::GBuffer gb = pass.add(g, gpuScene, buffers, view);
+        render::addImageReadback(g, gb.position, pos);
+        render::addImageReadback(g, gb.normal, nrm);
+        render::addImageReadback(g, gb.geoNormal, geo);
+        render::addImageReadback(g, gb.depth, dep);
+        gpu::FrameSubmitter frames(device(), 1);
+        exec.record(g, frames.begin());
+        frames.submit();
+        frames.waitIdle();
+    }
+    const auto* P = static_cast<const float*>(pos.mapped());
+    const auto* N = static_cast<const uint16_t*>(nrm.mapped());
+    const auto* G = static_cast<const uint16_t*>(geo.mapped());
+    const auto* D = static_cast<const float*>(dep.mapped());
+
+    glm::mat4 inv = glm::inverse(view.viewProj);
+    size_t compared = 0, coverageMismatch = 0;
+    for (uint32_t y = 0; y < h; ++y) {
+        for (uint32_t x = 0; x < w; ++x) {
+            size_t i = size_t(y) * w + x;
+            glm::vec2 ndc((x + 0.5f) / w * 2.0f - 1.0f, (y + 0.5f) / h * 2.0f - 1.0f);
+            glm::vec4 farPt = inv * glm::vec4(ndc, 1.0f, 1.0f);
+            glm::dvec3 dir = glm::normalize(glm::dvec3(farPt) / double(farPt.w));
+            // Camera-relative: the ray starts at the camera, the scene is offset by sceneOffset.
+            glm::dvec3 origin = -glm::dvec3(view.sceneOffset);
+            auto hit = castRay(s, origin, dir);
+            bool gpuCovered = P[i * 4 + 3] > 0.0f;
+            if (bool(hit) != gpuCovered) {
+                ++coverageMismatch;  // only on silhouettes, where the pixel centre grazes an edge
+                continue;
+            }
+            if (!hit) {
+                EXPECT_EQ(D[i], 1.0f) << "cleared depth at " << x << "," << y;
+                continue;
+            }
+            ++compared;
+            glm::vec3 expected = glm::vec3(dir * double(hit->t));
+            glm::vec3 got(P[i * 4], P[i * 4 + 1], P[i * 4 + 2]);
+            // Tolerance: fp32 interpolation, relative to the distance from the camera.
+            float tol = 2e-4f * hit->t + 1e-5f;
+            if (glm::length(got - expected) > tol) {
+                // A ray near a triangle edge may hit the neighbour: same plane, same position.
+                ADD_FAILURE() << "position at " << x << "," << y << " off by "
+                              << glm::length(got - expected);
+            }
+            EXPECT_NEAR(P[i * 4 + 3], glm::dot(expected, glm::normalize(cam.forward)), tol);
+            glm::vec4 clip = view.viewProj * glm::vec4(expected, 1.0f);
+            EXPECT_NEAR(D[i], clip.z / clip.w, 1e-5f) << x << "," << y;
+            glm::vec3 ng(glm::unpackHalf1x16(G[i * 4]), glm::unpackHalf1x16(G[i * 4 + 1]),
+                         glm::unpackHalf1x16(G[i * 4 + 2]));
+            glm::vec3 ns(glm::unpackHalf1x16(N[i * 4]), glm::unpackHalf1x16(N[i * 4 + 1]),
+                         glm::unpackHalf1x16(N[i * 4 + 2]));
+            // fp16 normals: 11-bit mantissa, so components are within ~1e-3.
+            EXPECT_LT(glm::length(ng - hit->normal), 2e-3f) << x << "," << y;
+            EXPECT_LT(glm::length(ns - hit->normal), 2e-3f)
+                << x << "," << y;  // flat-shaded test scene
+        }
+    }
+    EXPECT_GT(compared, size_t(w * h) / 2) << "the scene should cover most of the image";
+    EXPECT_LT(coverageMismatch, size_t(w * h) / 100)
+        << "more than 1% of pixels disagree on coverage";
+}
+
+}  // namespace shadowlab::test
