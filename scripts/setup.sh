@@ -9,7 +9,7 @@ packages=(
   # scenes
   libtinygltf-dev nlohmann-json3-dev libstb-dev libtinyobjloader-dev libmeshoptimizer-dev
   # maths, images, reference ray tracer, tests
-  libglm-dev libopenexr-dev libembree-dev libtbb-dev libgtest-dev
+  libglm-dev libopenexr-dev libpng-dev libembree-dev libtbb-dev libgtest-dev
   # viewer
   libglfw3-dev libimgui-dev xvfb xauth
   # malformed-glTF corpus used by the loader tests

@@ -211,6 +211,11 @@ void GraphExecutor::record(RenderGraph& graph, VkCommandBuffer cmd) {
     // which would not wait for the previous tenant of the same bytes. Make every first use of a
     // transient wait for all earlier work instead.
     std::vector<bool> seen(graph.resourceCount(), false);
+    // The graph names the geometry stage for every graphics-pass shader access; a device
+    // without geometry shaders must not see that bit.
+    VkPipelineStageFlags stageMask = ~VkPipelineStageFlags(0);
+    if (!m_device.features().geometryShader)
+        stageMask &= ~VkPipelineStageFlags(VK_PIPELINE_STAGE_GEOMETRY_SHADER_BIT);
     auto recordBarriers = [&](const std::vector<Barrier>& barriers) {
         std::vector<VkImageMemoryBarrier> images;
         std::vector<VkBufferMemoryBarrier> buffers;
@@ -249,6 +254,10 @@ void GraphExecutor::record(RenderGraph& graph, VkCommandBuffer cmd) {
             }
         }
         if (images.empty() && buffers.empty()) return;
+        src &= stageMask;
+        dst &= stageMask;
+        if (!src) src = VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT;
+        if (!dst) dst = VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT;
         vkCmdPipelineBarrier(cmd, src, dst, 0, 0, nullptr, static_cast<uint32_t>(buffers.size()),
                              buffers.data(), static_cast<uint32_t>(images.size()), images.data());
     };

@@ -1,0 +1,240 @@
+#pragma once
+// The render graph: passes declare what they read and write, the graph orders them, culls what
+// does not contribute to a requested output, derives barriers and layouts, and plans transient
+// memory with aliasing. This header is the whole logical graph; it needs no device (the Vulkan
+// types are plain enums here) so its logic is unit-tested without a GPU. executor.h runs a
+// compiled graph on a gpu::Device.
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+namespace shadowlab::graph {
+
+// What a pass does with a resource. Image-only: Sampled, ColorAttachment, DepthAttachment.
+// Buffer-only: Uniform, Vertex, Index, Indirect. Both: Storage, TransferSrc, TransferDst.
+enum class Usage {
+    Sampled,
+    Storage,
+    ColorAttachment,
+    DepthAttachment,  // read = depth test only (read-only attachment), write = depth writes
+    TransferSrc,
+    TransferDst,
+    Uniform,
+    Vertex,
+    Index,
+    Indirect,
+};
+const char* toString(Usage usage);
+
+enum class PassKind { Graphics, Compute, Transfer };
+
+enum class ResourceType { Image, Buffer };
+
+struct ImageDesc {
+    uint32_t width = 1;
+    uint32_t height = 1;
+    uint32_t layers = 1;
+    VkFormat format = VK_FORMAT_R8G8B8A8_UNORM;
+};
+
+struct BufferDesc {
+    VkDeviceSize size = 0;
+};
+
+// A resource at one version. Every write produces a new version; a read names the version it
+// depends on. Default-constructed handles are invalid.
+struct Handle {
+    static constexpr uint32_t kInvalid = ~0u;
+    uint32_t resource = kInvalid;
+    uint32_t version = 0;
+    bool valid() const { return resource != kInvalid; }
+    bool operator==(const Handle&) const = default;
+};
+
+// Imported resources live outside the graph. The graph transitions an imported image from
+// initialLayout and leaves it in finalLayout (VK_IMAGE_LAYOUT_UNDEFINED: the last use's layout).
+struct ImportedImage {
+    VkImage image = VK_NULL_HANDLE;
+    VkImageView view = VK_NULL_HANDLE;
+    VkImageLayout initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    VkImageLayout finalLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    VkImageUsageFlags allowedUsage = 0;  // a declared use outside these is a usage mismatch
+};
+
+struct ImportedBuffer {
+    VkBuffer buffer = VK_NULL_HANDLE;
+    VkBufferUsageFlags allowedUsage = 0;
+};
+
+// Every error names the pass and the resource involved.
+class GraphError : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
+};
+
+// Gives a pass's execute callback the physical objects behind handles. Implemented by the
+// executor (and by fakes in tests).
+class PassContext {
+  public:
+    virtual ~PassContext() = default;
+    virtual VkCommandBuffer commandBuffer() const = 0;
+    virtual VkImage image(Handle h) const = 0;
+    virtual VkImageView imageView(Handle h) const = 0;
+    virtual VkBuffer buffer(Handle h) const = 0;
+    virtual const ImageDesc& imageDesc(Handle h) const = 0;
+    virtual const BufferDesc& bufferDesc(Handle h) const = 0;
+};
+
+using PassId = uint32_t;
+using ExecuteFn = std::function<void(PassContext&)>;
+
+// One use a pass declared. handle is the version read, or for a write the version consumed (the
+// pass produces handle.version + 1).
+struct PassUse {
+    Handle handle;
+    Usage usage = Usage::Sampled;
+    bool write = false;
+    bool discard = false;
+};
+
+class RenderGraph;
+
+class PassBuilder {
+  public:
+    // Declares a read of exactly this version. Returns h.
+    Handle read(Handle h, Usage usage);
+    // Declares a write: the pass consumes version h (its contents are kept unless discard is
+    // true) and produces version h.version + 1, which it returns.
+    Handle write(Handle h, Usage usage, bool discard = false);
+    // The pass is never culled (readback, presentation, counters read by the host).
+    void sideEffect();
+
+  private:
+    friend class RenderGraph;
+    PassBuilder(RenderGraph& graph, PassId pass) : m_graph(graph), m_pass(pass) {}
+    RenderGraph& m_graph;
+    PassId m_pass;
+};
+
+// One pipeline barrier the executor records before a pass.
+struct Barrier {
+    uint32_t resource = 0;
+    ResourceType type = ResourceType::Image;
+    VkPipelineStageFlags srcStage = 0;
+    VkAccessFlags srcAccess = 0;
+    VkPipelineStageFlags dstStage = 0;
+    VkAccessFlags dstAccess = 0;
+    VkImageLayout oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;  // images only
+    VkImageLayout newLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+};
+
+// Memory needs of one transient resource, as the device reports them.
+struct MemoryRequirement {
+    VkDeviceSize size = 0;
+    VkDeviceSize alignment = 1;
+};
+using MemoryQuery = std::function<MemoryRequirement(uint32_t resource)>;
+
+// The layout an image is in while a pass runs (for attachment infos and descriptors).
+struct ImageLayoutInPass {
+    uint32_t resource = 0;
+    VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;
+};
+
+struct CompiledPass {
+    PassId pass = 0;
+    std::vector<Barrier> barriers;           // recorded before the pass
+    std::vector<ImageLayoutInPass> layouts;  // every image the pass uses, by resource
+};
+
+struct Allocation {
+    uint32_t resource = 0;
+    VkDeviceSize offset = 0;  // into the one transient heap
+    VkDeviceSize size = 0;
+    // Lifetime as indices into CompiledGraph::passes; allocations whose lifetimes are disjoint
+    // may share memory.
+    uint32_t firstPass = 0;
+    uint32_t lastPass = 0;
+};
+
+struct CompiledGraph {
+    std::vector<CompiledPass> passes;     // execution order, culled passes left out
+    std::vector<PassId> culled;           // passes that do not contribute
+    std::vector<Barrier> finalBarriers;   // after the last pass: imported finalLayout
+    std::vector<Allocation> allocations;  // transient resources that are used
+    VkDeviceSize heapSize = 0;            // with aliasing
+    VkDeviceSize unaliasedSize = 0;       // sum of all transient sizes
+    // Alignment padding can make the heap larger than the sum when little aliases; that saves 0.
+    VkDeviceSize savedBytes() const {
+        return unaliasedSize > heapSize ? unaliasedSize - heapSize : 0;
+    }
+    // Usage flags each used resource needs, from all its declared uses (for creating it).
+    std::vector<VkImageUsageFlags> imageUsage;    // indexed by resource, 0 for buffers/unused
+    std::vector<VkBufferUsageFlags> bufferUsage;  // indexed by resource, 0 for images/unused
+};
+
+class RenderGraph {
+  public:
+    RenderGraph();
+    ~RenderGraph();
+    RenderGraph(const RenderGraph&) = delete;
+    RenderGraph& operator=(const RenderGraph&) = delete;
+
+    Handle createImage(std::string name, const ImageDesc& desc);
+    Handle createBuffer(std::string name, const BufferDesc& desc);
+    Handle importImage(std::string name, const ImageDesc& desc, const ImportedImage& image);
+    Handle importBuffer(std::string name, const BufferDesc& desc, const ImportedBuffer& buffer);
+
+    // setup runs immediately and declares the pass's resources; execute runs at execution time.
+    // A declaration error (invalid or stale handle, second writer of a version, usage mismatch)
+    // throws GraphError from addPass, and the pass is not added.
+    PassId addPass(std::string name, PassKind kind, const std::function<void(PassBuilder&)>& setup,
+                   ExecuteFn execute);
+    // Orders `before` ahead of `after` without a resource between them.
+    void addDependency(PassId before, PassId after);
+    // A resource version the caller wants; passes that do not contribute to one are culled.
+    void requestOutput(Handle h);
+
+    // Throws GraphError. memory gives transient sizes; without it they are estimated from the
+    // descriptions (texel size * extent, buffer size), which is what GPU-free tests use.
+    const CompiledGraph& compile(const MemoryQuery& memory = {});
+    const CompiledGraph& compiled() const;
+    bool isCompiled() const;
+
+    // Calls each surviving pass's execute in order (the executor wraps this with barriers,
+    // timestamps and physical resources).
+    void executePass(PassId pass, PassContext& context) const;
+
+    // Graphviz of the compiled graph: passes as boxes, resources as ellipses, culled passes grey.
+    std::string dumpDot() const;
+
+    // Introspection for the executor, the statistics and tests.
+    size_t passCount() const;
+    size_t resourceCount() const;
+    const std::string& passName(PassId pass) const;
+    PassKind passKind(PassId pass) const;
+    const std::string& resourceName(uint32_t resource) const;
+    ResourceType resourceType(uint32_t resource) const;
+    bool isImported(uint32_t resource) const;
+    const ImageDesc& imageDesc(uint32_t resource) const;
+    const BufferDesc& bufferDesc(uint32_t resource) const;
+    const ImportedImage& importedImage(uint32_t resource) const;
+    const ImportedBuffer& importedBuffer(uint32_t resource) const;
+    const std::vector<PassUse>& passUses(PassId pass) const;
+    bool isSideEffect(PassId pass) const;
+    // The latest version of a resource: what the next write must consume.
+    Handle latest(uint32_t resource) const;
+
+  private:
+    friend class PassBuilder;
+    struct Impl;
+    std::unique_ptr<Impl> m_impl;
+};
+
+}  // namespace shadowlab::graph

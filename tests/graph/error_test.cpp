@@ -1,0 +1,327 @@
+#include "tests/graph/graph_test_util.h"
+
+namespace shadowlab::graph::test {
+namespace {
+
+using ::testing::HasSubstr;
+
+TEST(Errors, ReadOfATransientNoPassWrites) {
+    RenderGraph graph;
+    Handle visibility = graph.createImage("visibility", colorDesc());
+    Handle out = graph.createImage("out", colorDesc());
+    graph.addPass("shade", PassKind::Graphics,
+                  [&](PassBuilder& b) {
+                      b.read(visibility, Usage::Sampled);
+                      out = b.write(out, Usage::ColorAttachment, true);
+                  },
+                  {});
+    graph.requestOutput(out);
+    const std::string message = errorOf([&] { graph.compile(); });
+    EXPECT_THAT(message, HasSubstr("pass 'shade' reads 'visibility' which no pass writes"));
+    EXPECT_FALSE(graph.isCompiled());
+    EXPECT_THROW(graph.compiled(), GraphError);
+}
+
+TEST(Errors, KeepingContentsOfAFreshTransient) {
+    RenderGraph graph;
+    Handle accum = graph.createImage("accum", colorDesc());
+    graph.addPass("accumulate", PassKind::Graphics,
+                  [&](PassBuilder& b) { accum = b.write(accum, Usage::ColorAttachment); }, {});
+    graph.requestOutput(accum);
+    const std::string message = errorOf([&] { graph.compile(); });
+    EXPECT_THAT(message, HasSubstr("'accumulate'"));
+    EXPECT_THAT(message, HasSubstr("'accum'"));
+    EXPECT_THAT(message, HasSubstr("which no pass writes"));
+
+    // Imported version 0 has contents, so the same write is fine there.
+    RenderGraph imported;
+    Handle history =
+        imported.importImage("history", colorDesc(),
+                             ImportedImage{VK_NULL_HANDLE, VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL,
+                                           VK_IMAGE_LAYOUT_UNDEFINED, kAllImageUsage});
+    imported.addPass("accumulate", PassKind::Graphics,
+                     [&](PassBuilder& b) { history = b.write(history, Usage::ColorAttachment); },
+                     {});
+    imported.requestOutput(history);
+    EXPECT_NO_THROW(imported.compile());
+}
+
+TEST(Errors, TwoWritersOfTheSameVersion) {
+    RenderGraph graph;
+    const Handle shadow = graph.createImage("shadow", depthDesc());
+    Handle afterFirst;
+    graph.addPass(
+        "cascade0", PassKind::Graphics,
+        [&](PassBuilder& b) { afterFirst = b.write(shadow, Usage::DepthAttachment, true); }, {});
+    const std::string message = errorOf([&] {
+        graph.addPass("cascade1", PassKind::Graphics,
+                      [&](PassBuilder& b) { b.write(shadow, Usage::DepthAttachment, true); }, {});
+    });
+    EXPECT_THAT(message, HasSubstr("'cascade0'"));
+    EXPECT_THAT(message, HasSubstr("'cascade1'"));
+    EXPECT_THAT(message, HasSubstr("'shadow'"));
+    EXPECT_THAT(message, HasSubstr("two writers without ordering"));
+
+    // The failed pass left nothing behind: writing the latest version still works.
+    EXPECT_EQ(graph.passCount(), 1u);
+    EXPECT_EQ(graph.latest(shadow.resource), afterFirst);
+    Handle afterSecond;
+    graph.addPass(
+        "cascade1", PassKind::Graphics,
+        [&](PassBuilder& b) { afterSecond = b.write(afterFirst, Usage::DepthAttachment); }, {});
+    EXPECT_EQ(afterSecond.version, 2u);
+    graph.requestOutput(afterSecond);
+    EXPECT_EQ(graph.compile().passes.size(), 2u);
+}
+
+TEST(Errors, FailedSetupRollsBackEveryWrite) {
+    RenderGraph graph;
+    Handle a = graph.createImage("a", colorDesc());
+    Handle b = graph.createBuffer("b", BufferDesc{64});
+    EXPECT_THROW(graph.addPass("broken", PassKind::Graphics,
+                               [&](PassBuilder& builder) {
+                                   builder.write(a, Usage::ColorAttachment, true);
+                                   builder.write(b, Usage::Storage, true);
+                                   builder.read(a, Usage::Uniform);  // mismatch: image as Uniform
+                               },
+                               {}),
+                 GraphError);
+    EXPECT_EQ(graph.passCount(), 0u);
+    EXPECT_EQ(graph.latest(a.resource).version, 0u);
+    EXPECT_EQ(graph.latest(b.resource).version, 0u);
+}
+
+TEST(Errors, StaleRead) {
+    RenderGraph graph;
+    Handle depth = graph.createImage("depth", depthDesc());
+    const Handle v1 = [&] {
+        Handle h;
+        graph.addPass("prepass", PassKind::Graphics,
+                      [&](PassBuilder& b) { h = b.write(depth, Usage::DepthAttachment, true); },
+                      {});
+        return h;
+    }();
+    graph.addPass("opaque", PassKind::Graphics,
+                  [&](PassBuilder& b) { b.write(v1, Usage::DepthAttachment); }, {});
+    const std::string message = errorOf([&] {
+        graph.addPass("ssao", PassKind::Compute,
+                      [&](PassBuilder& b) { b.read(v1, Usage::Sampled); }, {});
+    });
+    EXPECT_THAT(message, HasSubstr("'ssao'"));
+    EXPECT_THAT(message, HasSubstr("'depth'"));
+    EXPECT_THAT(message, HasSubstr("'opaque'"));
+    EXPECT_THAT(message, HasSubstr("stale"));
+}
+
+TEST(Errors, CycleThroughAddDependency) {
+    RenderGraph graph;
+    Handle a = graph.createImage("a", colorDesc());
+    const PassId producer =
+        graph.addPass("producer", PassKind::Graphics,
+                      [&](PassBuilder& b) { a = b.write(a, Usage::ColorAttachment, true); }, {});
+    const PassId consumer = graph.addPass("consumer", PassKind::Graphics,
+                                          [&](PassBuilder& b) {
+                                              b.read(a, Usage::Sampled);
+                                              b.sideEffect();
+                                          },
+                                          {});
+    graph.addPass("bystander", PassKind::Transfer, [](PassBuilder& b) { b.sideEffect(); }, {});
+    graph.addDependency(consumer, producer);
+    const std::string message = errorOf([&] { graph.compile(); });
+    EXPECT_THAT(message, HasSubstr("cycle"));
+    EXPECT_THAT(message, HasSubstr("'producer' -> 'consumer' -> 'producer'"));
+    EXPECT_THAT(message, ::testing::Not(HasSubstr("bystander")));
+}
+
+TEST(Errors, SelfDependencyIsACycle) {
+    RenderGraph graph;
+    const PassId p =
+        graph.addPass("loop", PassKind::Compute, [](PassBuilder& b) { b.sideEffect(); }, {});
+    graph.addDependency(p, p);
+    EXPECT_THAT(errorOf([&] { graph.compile(); }), HasSubstr("'loop' -> 'loop'"));
+}
+
+struct MismatchCase {
+    const char* label;
+    bool image;       // else a buffer
+    VkFormat format;  // images only
+    bool imported;
+    uint32_t allowed;  // imported only
+    PassKind kind;
+    Usage usage;
+    bool write;
+};
+
+class UsageMismatch : public ::testing::TestWithParam<MismatchCase> {};
+
+TEST_P(UsageMismatch, IsRejectedNamingPassResourceAndUsage) {
+    const MismatchCase& c = GetParam();
+    RenderGraph graph;
+    Handle h;
+    const ImageDesc desc{16, 16, 1, c.format};
+    if (c.image && c.imported) {
+        h = graph.importImage("thing", desc,
+                              ImportedImage{VK_NULL_HANDLE, VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL,
+                                            VK_IMAGE_LAYOUT_UNDEFINED, c.allowed});
+    } else if (c.image) {
+        h = graph.createImage("thing", desc);
+    } else if (c.imported) {
+        h = graph.importBuffer("thing", BufferDesc{64}, ImportedBuffer{VK_NULL_HANDLE, c.allowed});
+    } else {
+        h = graph.createBuffer("thing", BufferDesc{64});
+    }
+    const std::string message = errorOf([&] {
+        graph.addPass("user", c.kind,
+                      [&](PassBuilder& b) {
+                          if (c.write) {
+                              b.write(h, c.usage, true);
+                          } else {
+                              b.read(h, c.usage);
+                          }
+                      },
+                      {});
+    });
+    EXPECT_THAT(message, HasSubstr("'user'"));
+    EXPECT_THAT(message, HasSubstr("'thing'"));
+    EXPECT_THAT(message, HasSubstr(toString(c.usage)));
+    EXPECT_EQ(graph.passCount(), 0u);
+}
+
+constexpr VkFormat kColor = VK_FORMAT_R8G8B8A8_UNORM;
+constexpr VkFormat kDepth = VK_FORMAT_D32_SFLOAT;
+constexpr PassKind kGfx = PassKind::Graphics;
+constexpr PassKind kCs = PassKind::Compute;
+constexpr PassKind kXfer = PassKind::Transfer;
+
+INSTANTIATE_TEST_SUITE_P(
+    Errors, UsageMismatch,
+    ::testing::Values(
+        // Image-only usages on buffers.
+        MismatchCase{"SampledBuffer", false, kColor, false, 0, kGfx, Usage::Sampled, false},
+        MismatchCase{"ColorBuffer", false, kColor, false, 0, kGfx, Usage::ColorAttachment, true},
+        MismatchCase{"DepthBuffer", false, kColor, false, 0, kGfx, Usage::DepthAttachment, true},
+        // Buffer-only usages on images.
+        MismatchCase{"UniformImage", true, kColor, false, 0, kGfx, Usage::Uniform, false},
+        MismatchCase{"VertexImage", true, kColor, false, 0, kGfx, Usage::Vertex, false},
+        MismatchCase{"IndexImage", true, kColor, false, 0, kGfx, Usage::Index, false},
+        MismatchCase{"IndirectImage", true, kColor, false, 0, kCs, Usage::Indirect, false},
+        // Attachments against the format.
+        MismatchCase{"DepthOnColor", true, kColor, false, 0, kGfx, Usage::DepthAttachment, true},
+        MismatchCase{"ColorOnDepth", true, kDepth, false, 0, kGfx, Usage::ColorAttachment, true},
+        // Writes with read-only usages.
+        MismatchCase{"WriteSampled", true, kColor, false, 0, kGfx, Usage::Sampled, true},
+        MismatchCase{"WriteTransferSrc", true, kColor, false, 0, kXfer, Usage::TransferSrc, true},
+        MismatchCase{"WriteUniform", false, kColor, false, 0, kCs, Usage::Uniform, true},
+        MismatchCase{"WriteVertex", false, kColor, false, 0, kGfx, Usage::Vertex, true},
+        MismatchCase{"WriteIndex", false, kColor, false, 0, kGfx, Usage::Index, true},
+        MismatchCase{"WriteIndirect", false, kColor, false, 0, kCs, Usage::Indirect, true},
+        MismatchCase{"ReadTransferDst", false, kColor, false, 0, kXfer, Usage::TransferDst, false},
+        // Imported resources outside their allowed usage.
+        MismatchCase{"ImportedImageStorage", true, kColor, true, VK_IMAGE_USAGE_SAMPLED_BIT, kCs,
+                     Usage::Storage, true},
+        MismatchCase{"ImportedImageSampled", true, kColor, true,
+                     VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, kGfx, Usage::Sampled, false},
+        MismatchCase{"ImportedBufferIndirect", false, kColor, true,
+                     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, kCs, Usage::Indirect, false},
+        MismatchCase{"ImportedBufferTransfer", false, kColor, true,
+                     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, kXfer, Usage::TransferDst, true},
+        // Usages the kind of pass cannot perform.
+        MismatchCase{"ColorInCompute", true, kColor, false, 0, kCs, Usage::ColorAttachment, true},
+        MismatchCase{"SampledInTransfer", true, kColor, false, 0, kXfer, Usage::Sampled, false},
+        MismatchCase{"VertexInCompute", false, kColor, false, 0, kCs, Usage::Vertex, false}),
+    [](const ::testing::TestParamInfo<MismatchCase>& info) { return info.param.label; });
+
+TEST(Errors, ImportedResourceWithinItsAllowedUsageIsAccepted) {
+    // The control for the imported mismatch cases above: the same uses, allowed.
+    RenderGraph graph;
+    Handle image =
+        graph.importImage("image", colorDesc(),
+                          ImportedImage{VK_NULL_HANDLE, VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL,
+                                        VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_USAGE_STORAGE_BIT});
+    Handle buffer =
+        graph.importBuffer("buffer", BufferDesc{64},
+                           ImportedBuffer{VK_NULL_HANDLE, VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT});
+    EXPECT_NO_THROW(graph.addPass("user", PassKind::Compute,
+                                  [&](PassBuilder& b) {
+                                      b.read(buffer, Usage::Indirect);
+                                      b.write(image, Usage::Storage);
+                                  },
+                                  {}));
+}
+
+TEST(Errors, InvalidHandles) {
+    RenderGraph graph;
+    Handle a = graph.createImage("a", colorDesc());
+    auto declare = [&](Handle h) {
+        return errorOf([&] {
+            graph.addPass("user", PassKind::Graphics,
+                          [&](PassBuilder& b) { b.read(h, Usage::Sampled); }, {});
+        });
+    };
+    EXPECT_THAT(declare(Handle{}), HasSubstr("invalid"));
+    EXPECT_THAT(declare(Handle{7, 0}), HasSubstr("resource 7"));
+    const std::string future = declare(Handle{a.resource, 3});
+    EXPECT_THAT(future, HasSubstr("'a' v3"));
+    EXPECT_THAT(future, HasSubstr("'user'"));
+    EXPECT_THAT(errorOf([&] {
+                    graph.addPass("writer", PassKind::Graphics,
+                                  [&](PassBuilder& b) {
+                                      b.write(Handle{a.resource, 1}, Usage::ColorAttachment, true);
+                                  },
+                                  {});
+                }),
+                HasSubstr("'writer'"));
+    EXPECT_EQ(graph.passCount(), 0u);
+
+    EXPECT_THROW(graph.requestOutput(Handle{}), GraphError);
+    EXPECT_THROW(graph.requestOutput(Handle{9, 0}), GraphError);
+    EXPECT_THROW(graph.requestOutput(Handle{a.resource, 1}), GraphError);
+    EXPECT_THROW(graph.addDependency(0, 1), GraphError);
+    EXPECT_THROW(graph.passName(0), GraphError);
+    EXPECT_THROW(graph.resourceName(5), GraphError);
+    EXPECT_THROW(graph.bufferDesc(a.resource), GraphError);
+    EXPECT_THROW(graph.importedImage(a.resource), GraphError);
+}
+
+TEST(Errors, ExecutingBeforeCompileOrAfterAChange) {
+    RenderGraph graph;
+    int runs = 0;
+    const PassId p = graph.addPass(
+        "p", PassKind::Compute, [](PassBuilder& b) { b.sideEffect(); },
+        [&](PassContext&) { ++runs; });
+    FakeContext context;
+    EXPECT_THROW(graph.executePass(p, context), GraphError);
+    graph.compile();
+    graph.executePass(p, context);
+    EXPECT_EQ(runs, 1);
+    graph.addPass("q", PassKind::Compute, {}, {});
+    EXPECT_FALSE(graph.isCompiled());
+    EXPECT_THROW(graph.executePass(p, context), GraphError);
+    EXPECT_THROW(graph.executePass(99, context), GraphError);
+    EXPECT_EQ(runs, 1);
+}
+
+TEST(Errors, BuilderUsedOutsideItsSetup) {
+    RenderGraph graph;
+    Handle a = graph.createImage("a", colorDesc());
+    std::optional<PassBuilder> kept;
+    graph.addPass("p", PassKind::Graphics, [&](PassBuilder& b) { kept.emplace(b); }, {});
+    EXPECT_THROW(kept->write(a, Usage::ColorAttachment, true), GraphError);
+    EXPECT_THROW(kept->sideEffect(), GraphError);
+    EXPECT_EQ(graph.latest(a.resource).version, 0u);
+}
+
+TEST(Errors, NestedAddPassIsRejected) {
+    RenderGraph graph;
+    const std::string message = errorOf([&] {
+        graph.addPass("outer", PassKind::Graphics,
+                      [&](PassBuilder&) { graph.addPass("inner", PassKind::Graphics, {}, {}); },
+                      {});
+    });
+    EXPECT_THAT(message, HasSubstr("'inner'"));
+    EXPECT_THAT(message, HasSubstr("'outer'"));
+    EXPECT_EQ(graph.passCount(), 0u);
+}
+
+}  // namespace
+}  // namespace shadowlab::graph::test

@@ -1,0 +1,7 @@
+# owned by framework/metrics: image I/O and atomic-write tests.
+add_executable(metrics_tests
+    atomic_file_test.cpp
+    image_io_test.cpp
+)
+target_link_libraries(metrics_tests PRIVATE shadowlab_metrics GTest::gtest_main)
+gtest_discover_tests(metrics_tests)
