@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Every test: installs what is missing, builds, runs the loader and graph suites under
+# AddressSanitizer/UndefinedBehaviorSanitizer, then the whole suite (GPU tests on lavapipe
+# with validation layers). Exits non-zero when any test fails.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-/tmp}
+jobs=$(nproc)
+
+# Sanitizers: the malformed-input corpus must load or be refused without crashes or leaks.
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHADOWLAB_SANITIZE=ON \
+      -DSHADOWLAB_TEST_DIRS="scene;graph" >/dev/null
+cmake --build build-asan -j"$jobs" --target scene_tests graph_tests
+ctest --test-dir build-asan --output-on-failure -j"$jobs"
+
+bash scripts/build.sh build
+ctest --test-dir build --output-on-failure -j"$jobs"

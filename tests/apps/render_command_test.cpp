@@ -1,0 +1,109 @@
+// `shadowlab render` end to end: outputs and their contract, and bad input that must fail
+// cleanly (one sentence, non-zero exit, nothing written).
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "apps/shadowlab/render_command.h"
+#include "framework/metrics/image_io.h"
+
+namespace fs = std::filesystem;
+
+namespace shadowlab::test {
+
+namespace {
+
+fs::path freshDir(const std::string& name) {
+    fs::path p = fs::temp_directory_path() / ("shadowlab_test_" + name);
+    fs::remove_all(p);
+    return p;
+}
+
+std::string readFile(const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+struct CommandResult {
+    int exitCode;
+    std::string err;
+};
+
+CommandResult runCli(const std::string& args) {
+    fs::path err = fs::temp_directory_path() / "shadowlab_test_stderr.txt";
+    std::string cmd = std::string(SHADOWLAB_BINARY) + " " + args + " >/dev/null 2>" + err.string();
+    int status = std::system(cmd.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readFile(err)};
+}
+
+}  // namespace
+
+TEST(RenderCommand, WritesLitImageGBufferAndStats) {
+    app::RenderOptions opt;
+    opt.outDir = freshDir("render");
+    opt.width = 160;
+    opt.height = 90;
+    opt.validation = true;
+    opt.warmup = 1;
+    opt.frames = 2;
+    app::RenderResult r = app::runRender(opt);
+
+    metrics::ImageF lit = metrics::readPng(opt.outDir / "lit.png");
+    EXPECT_EQ(lit.width, 160u);
+    EXPECT_EQ(lit.height, 90u);
+    std::vector<std::string> channels;
+    metrics::ImageF gb = metrics::readExr(opt.outDir / "gbuffer.exr", &channels);
+    EXPECT_EQ(gb.channels, 8u);
+    EXPECT_EQ(channels.front(), "P.X");
+    // The default scene fills part of the frame: some pixels covered, some background.
+    size_t covered = 0;
+    for (size_t i = 0; i < gb.pixelCount(); ++i) covered += gb.data[i * 8 + 3] > 0.0f;
+    EXPECT_GT(covered, gb.pixelCount() / 10);
+    EXPECT_LT(covered, gb.pixelCount());
+
+    auto stats = nlohmann::json::parse(readFile(opt.outDir / "stats.json"));
+    EXPECT_EQ(stats["device"], r.device);
+    EXPECT_FALSE(stats["device"].get<std::string>().empty());
+    std::vector<std::string> names;
+    for (const auto& p : stats["passes"]) {
+        names.push_back(p["name"]);
+        EXPECT_GE(p["gpu_ms"].get<double>(), 0.0);
+    }
+    EXPECT_NE(std::find(names.begin(), names.end(), "gbuffer"), names.end());
+    EXPECT_NE(std::find(names.begin(), names.end(), "shade"), names.end());
+    EXPECT_GT(stats["total_gpu_ms"].get<double>(), 0.0);
+    EXPECT_TRUE(fs::exists(opt.outDir / "graph.dot"));
+    for (const auto& e : fs::directory_iterator(opt.outDir))
+        EXPECT_NE(e.path().extension(), ".tmp") << e.path();
+}
+
+TEST(RenderCommand, MissingSceneFileFailsWithOneSentenceAndWritesNothing) {
+    fs::path out = freshDir("missing");
+    CommandResult r = runCli("render --scene /nonexistent/dir/scene.gltf --out " + out.string());
+    EXPECT_NE(r.exitCode, 0);
+    EXPECT_NE(r.err.find("scene.gltf"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(RenderCommand, BadArgumentsFailCleanly) {
+    fs::path out = freshDir("badargs");
+    for (const char* args :
+         {"render --width 0", "render --height -3", "render --width abc", "render --frobnicate",
+          "render --device no-such-device-xyz", "nosuchcommand"}) {
+        CommandResult r = runCli(std::string(args) + " --out " + out.string());
+        EXPECT_NE(r.exitCode, 0) << args;
+        EXPECT_FALSE(r.err.empty()) << args;
+        EXPECT_FALSE(fs::exists(out)) << args;
+    }
+}
+
+}  // namespace shadowlab::test
