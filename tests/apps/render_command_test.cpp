@@ -85,6 +85,28 @@ TEST(RenderCommand, WritesLitImageGBufferAndStats) {
         EXPECT_NE(e.path().extension(), ".tmp") << e.path();
 }
 
+// The foundation's scale target: 4M triangles at 1280x720 on lavapipe (a few seconds a frame).
+TEST(RenderCommand, FourMillionTriangleHairballRenders) {
+    fs::path dir = freshDir("hairball4m");
+    fs::create_directories(dir);
+    std::ofstream(dir / "hairball.json") << R"({
+        "procedural": [ { "type": "hairball", "seed": 3, "triangles": 4000000 } ],
+        "camera": { "position": [12, 10, 12], "target": [0, 6, 0], "fovY": 45 } })";
+    app::RenderOptions opt;
+    opt.scenePath = dir / "hairball.json";
+    opt.outDir = dir / "out";
+    opt.warmup = 0;
+    opt.frames = 1;
+    app::RenderResult r = app::runRender(opt);
+    ASSERT_FALSE(r.passes.empty());
+    EXPECT_EQ(r.passes.front().name, "gbuffer");
+    EXPECT_GT(r.passes.front().gpuMs, 0.0);
+    EXPECT_GT(r.sceneBytes, 3'600'000u * 3 * 4) << "about 4M triangles must have been uploaded";
+    metrics::ImageF lit = metrics::readPng(opt.outDir / "lit.png");
+    EXPECT_EQ(lit.width, 1280u);
+    EXPECT_EQ(lit.height, 720u);
+}
+
 TEST(RenderCommand, MissingSceneFileFailsWithOneSentenceAndWritesNothing) {
     fs::path out = freshDir("missing");
     CommandResult r = runCli("render --scene /nonexistent/dir/scene.gltf --out " + out.string());

@@ -2,9 +2,11 @@
 #include <numeric>
 
 #include "framework/gpu/frame_submitter.h"
+#include "framework/gpu/pipeline.h"
 #include "framework/gpu/queries.h"
 #include "framework/gpu/resources.h"
 #include "framework/gpu/vk_check.h"
+#include "shaders/fill_comp.h"
 #include "tests/gpu/gpu_test_env.h"
 
 namespace shadowlab::test {
@@ -123,6 +125,32 @@ TEST_F(DeviceTest, FrameSubmitterRunsFramesInFlight) {
     EXPECT_EQ(frames.frameIndex(), 5u);
     EXPECT_EQ(buf.read<uint32_t>()[0], 4u);
     EXPECT_THROW(frames.submit(), gpu::GpuError);  // submit without begin
+}
+
+}  // namespace shadowlab::test
+
+TEST_F(DeviceTest, ComputePipelineWithPushDescriptorsAndStatistics) {
+    constexpr uint32_t kCount = 1000;
+    gpu::Binding bindings[] = {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}};
+    gpu::Pipeline p = gpu::createComputePipeline(device(), kFillCompSpv, bindings, 8);
+    gpu::Buffer buf(device(), kCount * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    gpu::PipelineStatsQuery stats(device());
+    device().oneShot([&](VkCommandBuffer cmd) {
+        stats.reset(cmd);
+        stats.begin(cmd);
+        p.bind(cmd);
+        p.pushBuffer(cmd, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, buf.handle());
+        uint32_t pc[2] = {kCount, 5};
+        p.pushConstants(cmd, pc, sizeof pc);
+        vkCmdDispatch(cmd, gpu::groupCount(kCount, 64), 1, 1);
+        stats.end(cmd);
+    });
+    auto data = buf.read<uint32_t>();
+    for (uint32_t i = 0; i < kCount; ++i) ASSERT_EQ(data[i], i * 3 + 5) << i;
+    if (stats.supported()) {
+        // Whole groups run: 16 groups of 64 for 1000 items.
+        EXPECT_EQ(stats.results().computeInvocations, 16u * 64u);
+    }
 }
 
 }  // namespace shadowlab::test
