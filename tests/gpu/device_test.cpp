@@ -127,7 +127,6 @@ TEST_F(DeviceTest, FrameSubmitterRunsFramesInFlight) {
     EXPECT_THROW(frames.submit(), gpu::GpuError);  // submit without begin
 }
 
-}  // namespace shadowlab::test
 
 TEST_F(DeviceTest, ComputePipelineWithPushDescriptorsAndStatistics) {
     constexpr uint32_t kCount = 1000;
