@@ -1,0 +1,72 @@
+#include "framework/scene/load.h"
+
+#include <algorithm>
+#include <cctype>
+
+#include "framework/scene/gltf_loader.h"
+#include "framework/scene/obj_loader.h"
+#include "framework/scene/scene_error.h"
+#include "framework/scene/scene_file.h"
+#include "framework/scene/spatial_sort.h"
+
+namespace shadowlab::scene {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string lowerExtension(const fs::path& file) {
+    std::string ext = file.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
+    return ext;
+}
+
+}  // namespace
+
+Scene loadModel(const fs::path& file, const ModelPlacement& placement) {
+    const std::string ext = lowerExtension(file);
+    Scene scene;
+    if (ext == ".gltf" || ext == ".glb") {
+        scene = loadGltf(file, placement);
+    } else if (ext == ".obj") {
+        scene = loadObj(file, placement);
+    } else {
+        refuse(file, "the extension '" + ext + "' is not a model format (.gltf, .glb, .obj)");
+    }
+    for (Mesh& m : scene.meshes) spatialSort(m);
+    return scene;
+}
+
+Scene loadScene(const fs::path& file) {
+    if (lowerExtension(file) == ".json") return loadSceneFile(file);
+    if (lowerExtension(file) != ".gltf" && lowerExtension(file) != ".glb" &&
+        lowerExtension(file) != ".obj")
+        refuse(file, "the extension '" + file.extension().string() +
+                         "' is not supported (.gltf, .glb, .obj, .json)");
+    return loadModel(file);
+}
+
+void appendScene(Scene& scene, Scene&& part) {
+    if (scene.materials.empty()) scene.materials.assign(1, defaultMaterial());
+    const uint32_t materialBase = uint32_t(scene.materials.size());
+    const int textureBase = int(scene.alphaTextures.size());
+    for (Material& m : part.materials) {
+        if (m.alphaTexture >= 0) m.alphaTexture += textureBase;
+        scene.materials.push_back(std::move(m));
+    }
+    for (AlphaTexture& t : part.alphaTextures) scene.alphaTextures.push_back(std::move(t));
+    for (Mesh& m : part.meshes) {
+        // An empty part material list means every mesh uses the default (index 0).
+        m.material = part.materials.empty() ? 0 : m.material + materialBase;
+        scene.meshes.push_back(std::move(m));
+    }
+    scene.stats.degenerateDropped += part.stats.degenerateDropped;
+    scene.stats.nonFiniteDropped += part.stats.nonFiniteDropped;
+    scene.stats.meshesLoaded += part.stats.meshesLoaded;
+    scene.stats.materialsLoaded += part.stats.materialsLoaded;
+    scene.stats.primitivesSkipped += part.stats.primitivesSkipped;
+    scene.stats.texturesMissing += part.stats.texturesMissing;
+}
+
+}  // namespace shadowlab::scene

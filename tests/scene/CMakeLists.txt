@@ -1,0 +1,14 @@
+# scene_tests: loaders, validation (malformed corpus and hand-written files), scene files,
+# procedural generators, spatial sort. Folders of external data are skipped when absent.
+add_executable(scene_tests
+    test_corpus.cpp
+    test_procedural.cpp
+    test_real_scenes.cpp
+    test_robustness.cpp
+    test_scene_file.cpp
+    test_validation.cpp
+)
+target_link_libraries(scene_tests PRIVATE shadowlab_scene GTest::gtest_main)
+target_compile_definitions(scene_tests PRIVATE
+    SHADOWLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(scene_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
