@@ -1,3 +1,8 @@
+# Format facts only (no device): shared with the logical render graph.
+add_library(shadowlab_formats STATIC formats.cpp)
+target_include_directories(shadowlab_formats PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(shadowlab_formats PUBLIC Vulkan::Headers)
+
 add_library(shadowlab_gpu STATIC
     device.cpp
     resources.cpp
@@ -5,4 +10,4 @@ add_library(shadowlab_gpu STATIC
     queries.cpp
     frame_submitter.cpp)
 target_include_directories(shadowlab_gpu PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(shadowlab_gpu PUBLIC Vulkan::Vulkan)
+target_link_libraries(shadowlab_gpu PUBLIC Vulkan::Vulkan shadowlab_formats)

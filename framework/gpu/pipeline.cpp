@@ -16,6 +16,15 @@ VkShaderModule createShaderModule(Device& device, std::span<const uint32_t> spir
     return module;
 }
 
+VkSampler createNearestSampler(Device& device) {
+    VkSamplerCreateInfo si{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    si.magFilter = si.minFilter = VK_FILTER_NEAREST;
+    si.addressModeU = si.addressModeV = si.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    VkSampler sampler = VK_NULL_HANDLE;
+    SL_VK_CHECK(vkCreateSampler(device.handle(), &si, nullptr, &sampler));
+    return sampler;
+}
+
 Pipeline::~Pipeline() {
     destroy();
 }

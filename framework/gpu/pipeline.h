@@ -53,6 +53,10 @@ class Pipeline {
 
 VkShaderModule createShaderModule(Device& device, std::span<const uint32_t> spirv);
 
+// Nearest filtering, clamp to edge: for passes that read images texel by texel with texelFetch.
+// The caller destroys it (vkDestroySampler).
+VkSampler createNearestSampler(Device& device);
+
 Pipeline createComputePipeline(Device& device, std::span<const uint32_t> spirv,
                                std::span<const Binding> bindings, uint32_t pushConstantBytes);
 

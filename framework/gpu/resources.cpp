@@ -147,58 +147,6 @@ void Buffer::download(void* data, VkDeviceSize bytes, VkDeviceSize offset) const
 
 // ---- Image ------------------------------------------------------------------------------------
 
-bool isDepthFormat(VkFormat format) {
-    switch (format) {
-        case VK_FORMAT_D16_UNORM:
-        case VK_FORMAT_D32_SFLOAT:
-        case VK_FORMAT_D24_UNORM_S8_UINT:
-        case VK_FORMAT_D32_SFLOAT_S8_UINT:
-        case VK_FORMAT_X8_D24_UNORM_PACK32:
-            return true;
-        default:
-            return false;
-    }
-}
-
-uint32_t bytesPerTexel(VkFormat format) {
-    switch (format) {
-        case VK_FORMAT_R8_UNORM:
-        case VK_FORMAT_R8_UINT:
-            return 1;
-        case VK_FORMAT_R8G8_UNORM:
-        case VK_FORMAT_R16_UNORM:
-        case VK_FORMAT_R16_SFLOAT:
-        case VK_FORMAT_R16_UINT:
-        case VK_FORMAT_D16_UNORM:
-            return 2;
-        case VK_FORMAT_R8G8B8A8_UNORM:
-        case VK_FORMAT_R8G8B8A8_SRGB:
-        case VK_FORMAT_B8G8R8A8_UNORM:
-        case VK_FORMAT_B8G8R8A8_SRGB:
-        case VK_FORMAT_R16G16_SFLOAT:
-        case VK_FORMAT_R32_SFLOAT:
-        case VK_FORMAT_R32_UINT:
-        case VK_FORMAT_R32_SINT:
-        case VK_FORMAT_D32_SFLOAT:
-        case VK_FORMAT_D24_UNORM_S8_UINT:
-        case VK_FORMAT_X8_D24_UNORM_PACK32:
-        case VK_FORMAT_A2B10G10R10_UNORM_PACK32:
-            return 4;
-        case VK_FORMAT_R16G16B16A16_SFLOAT:
-        case VK_FORMAT_R32G32_SFLOAT:
-        case VK_FORMAT_R32G32_UINT:
-        case VK_FORMAT_D32_SFLOAT_S8_UINT:
-            return 8;
-        case VK_FORMAT_R32G32B32_SFLOAT:
-            return 12;
-        case VK_FORMAT_R32G32B32A32_SFLOAT:
-        case VK_FORMAT_R32G32B32A32_UINT:
-            return 16;
-        default:
-            throw GpuError("unsupported image format " + std::to_string(format));
-    }
-}
-
 static VkImageCreateInfo imageInfo(const ImageCreate& desc) {
     VkImageCreateInfo ci{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
     ci.imageType = VK_IMAGE_TYPE_2D;
@@ -303,7 +251,10 @@ Image& Image::operator=(Image&& other) noexcept {
 std::vector<uint8_t> readImage(Device& device, const Image& image, VkImageLayout layout,
                                uint32_t layer) {
     const ImageCreate& d = image.desc();
-    VkDeviceSize bytes = VkDeviceSize(d.width) * d.height * bytesPerTexel(d.format);
+    uint32_t texel = bytesPerTexel(d.format);
+    if (texel == 0)
+        throw GpuError("cannot read back an image of format " + std::to_string(d.format));
+    VkDeviceSize bytes = VkDeviceSize(d.width) * d.height * texel;
     Buffer staging(device, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
     device.oneShot([&](VkCommandBuffer cmd) {
         VkImageMemoryBarrier toSrc{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};

@@ -9,6 +9,8 @@
 
 #include <vulkan/vulkan.h>
 
+#include "framework/gpu/formats.h"
+
 namespace shadowlab::gpu {
 
 class Device;
@@ -77,9 +79,6 @@ struct ImageCreate {
     VkFormat format = VK_FORMAT_R8G8B8A8_UNORM;
     VkImageUsageFlags usage = 0;
 };
-
-bool isDepthFormat(VkFormat format);
-uint32_t bytesPerTexel(VkFormat format);
 
 class Image {
   public:

@@ -1,4 +1,3 @@
-# owned by framework/graph; defines shadowlab_graph
 # The logical render graph needs no device: only the Vulkan headers for its enums and structs.
 add_library(shadowlab_graph STATIC
     render_graph.cpp
@@ -9,4 +8,4 @@ add_library(shadowlab_graph STATIC
     usage.cpp
 )
 target_include_directories(shadowlab_graph PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(shadowlab_graph PUBLIC Vulkan::Headers)
+target_link_libraries(shadowlab_graph PUBLIC Vulkan::Headers shadowlab_formats)

@@ -53,9 +53,6 @@ VkImageUsageFlags imageUsageFlag(Usage usage);
 VkBufferUsageFlags bufferUsageFlag(Usage usage);
 // The one layout that serves every use of an image within a pass (distinct layouts given).
 VkImageLayout mergeLayouts(const std::vector<VkImageLayout>& layouts);
-bool isDepthFormat(VkFormat format);
-// 0 for formats outside the estimate table.
-uint32_t bytesPerTexel(VkFormat format);
 const char* toString(PassKind kind);
 
 // Predecessor lists per pass, sorted and without duplicates. Resource edges never point at the

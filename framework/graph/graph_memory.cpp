@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "framework/gpu/formats.h"
 #include "framework/graph/graph_internal.h"
 
 namespace shadowlab::graph {
@@ -35,7 +36,7 @@ bool rangesOverlap(VkDeviceSize offset, VkDeviceSize size, const Placement& p) {
 
 MemoryRequirement estimate(const detail::ResourceNode& r) {
     if (r.type == ResourceType::Buffer) return {r.buffer.size, kDefaultAlignment};
-    VkDeviceSize texel = detail::bytesPerTexel(r.image.format);
+    VkDeviceSize texel = gpu::bytesPerTexel(r.image.format);
     if (texel == 0) texel = kUnknownTexelBytes;
     return {VkDeviceSize{r.image.width} * r.image.height * r.image.layers * texel,
             kDefaultAlignment};

@@ -2,6 +2,7 @@
 
 #include <utility>
 
+#include "framework/gpu/formats.h"
 #include "framework/graph/graph_internal.h"
 
 namespace shadowlab::graph {
@@ -88,7 +89,7 @@ void RenderGraph::Impl::checkUsage(PassId passId, Handle h, Usage usage, bool wr
                          " pass, but " + why);
     }
     if (r.type == ResourceType::Image) {
-        const bool depth = detail::isDepthFormat(r.image.format);
+        const bool depth = gpu::isDepthFormat(r.image.format);
         if (usage == Usage::DepthAttachment && !depth) {
             throw GraphError(who + " uses " + what + ", but its format is not a depth format");
         }

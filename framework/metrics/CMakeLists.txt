@@ -1,4 +1,3 @@
-# owned by framework/metrics; defines shadowlab_metrics
 # Image I/O (EXR via OpenEXR, PNG via libpng) and atomic file writes; error metrics come later.
 find_package(PNG REQUIRED)
 

@@ -39,10 +39,7 @@ graph::Handle addConstantVisibility(graph::RenderGraph& graph, uint32_t width, u
 }
 
 ShadePass::ShadePass(gpu::Device& device) : m_device(device) {
-    VkSamplerCreateInfo si{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-    si.magFilter = si.minFilter = VK_FILTER_NEAREST;
-    si.addressModeU = si.addressModeV = si.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-    SL_VK_CHECK(vkCreateSampler(device.handle(), &si, nullptr, &m_sampler));
+    m_sampler = gpu::createNearestSampler(device);
     gpu::Binding bindings[] = {
         {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
         {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},

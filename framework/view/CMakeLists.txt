@@ -1,4 +1,3 @@
-# owned by framework/view; defines shadowlab_view
 # Camera, light and light-space fitting maths. Pure CPU maths: no GPU, no windowing.
 add_library(shadowlab_view STATIC
     camera.cpp

@@ -9,7 +9,7 @@ struct Camera {
     glm::dvec3 position{0.0, 2.0, 6.0};  // world units, double: scenes may sit far from the origin
     glm::vec3 forward{0.0f, 0.0f, -1.0f};  // unit
     glm::vec3 up{0.0f, 1.0f, 0.0f};        // approximately orthogonal to forward
-    float fovY = 0.8f;                      // radians, vertical
+    float fovY = 0.8f;                     // radians, vertical
     float nearPlane = 0.05f;
     float farPlane = 500.0f;
 

@@ -127,7 +127,6 @@ TEST_F(DeviceTest, FrameSubmitterRunsFramesInFlight) {
     EXPECT_THROW(frames.submit(), gpu::GpuError);  // submit without begin
 }
 
-
 TEST_F(DeviceTest, ComputePipelineWithPushDescriptorsAndStatistics) {
     constexpr uint32_t kCount = 1000;
     gpu::Binding bindings[] = {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}};

@@ -25,7 +25,8 @@ void loadOrRefuse(const fs::path& file) {
 }
 
 TEST(Robustness, TruncatedGlb) {
-    const fs::path source = "/usr/share/assimp/models/glTF2/BoxTextured-glTF-Binary/BoxTextured.glb";
+    const fs::path source =
+        "/usr/share/assimp/models/glTF2/BoxTextured-glTF-Binary/BoxTextured.glb";
     if (!fs::exists(source)) GTEST_SKIP() << source << " is absent";
     std::ifstream in(source, std::ios::binary);
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -54,7 +55,8 @@ TEST(Robustness, HostileNumbers) {
                 for (const json& h : hostile) {
                     json doc = base;
                     doc[array][i][key] = h;
-                    SCOPED_TRACE(std::string(array) + "[" + std::to_string(i) + "]." + key + " = " + h.dump());
+                    SCOPED_TRACE(std::string(array) + "[" + std::to_string(i) + "]." + key + " = " +
+                                 h.dump());
                     loadOrRefuse(dir.write("hostile.gltf", doc.dump()));
                     ++cases;
                 }
