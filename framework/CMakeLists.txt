@@ -4,6 +4,7 @@ add_subdirectory(metrics)
 add_subdirectory(graph)
 add_subdirectory(gpu)
 add_subdirectory(render)
+add_subdirectory(shadow)
 
 # The Vulkan executor of the render graph: kept out of shadowlab_graph so the graph's logic
 # builds and is tested without a device.

@@ -1,6 +1,6 @@
-add_library(shadowlab_app STATIC render_command.cpp default_scene.cpp)
+add_library(shadowlab_app STATIC cli.cpp render_command.cpp default_scene.cpp)
 target_include_directories(shadowlab_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(shadowlab_app PUBLIC shadowlab_render shadowlab_metrics nlohmann_json::nlohmann_json)
+target_link_libraries(shadowlab_app PUBLIC shadowlab_shadow shadowlab_techniques nlohmann_json::nlohmann_json)
 
 add_executable(shadowlab main.cpp)
 target_link_libraries(shadowlab PRIVATE shadowlab_app)

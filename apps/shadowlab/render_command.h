@@ -1,5 +1,5 @@
 #pragma once
-// `shadowlab render`: one scene, G-buffer + shading, per-pass GPU times, images to a folder.
+// `shadowlab render`: one scene, one technique, per-pass GPU times, images and stats to a folder.
 
 #include <filesystem>
 #include <string>
@@ -16,23 +16,28 @@ struct RenderOptions {
     uint32_t height = 720;
     std::string deviceName;
     bool validation = false;
-    int warmup = 1;  // frames rendered before timing starts
-    int frames = 3;  // timed frames; per-pass medians over these
+    int warmup = 1;                       // frames rendered before timing starts
+    int frames = 3;                       // timed frames; per-pass medians over these
+    std::string technique = "reference";  // a registered technique, or "none" (unshadowed)
+    std::vector<std::string> sets;        // "technique.param=value"
 };
 
 struct PassTime {
     std::string name;
     double gpuMs = 0.0;
+    bool technique = false;
 };
 
 struct RenderResult {
     std::string device;
     std::string driver;
     std::vector<PassTime> passes;
-    double totalGpuMs = 0.0;
+    double totalGpuMs = 0.0;      // the whole frame
+    double techniqueGpuMs = 0.0;  // the technique's passes
     VkDeviceSize transientBytes = 0;
     VkDeviceSize aliasingSavedBytes = 0;
     VkDeviceSize sceneBytes = 0;
+    VkDeviceSize techniqueBytes = 0;
 };
 
 // Throws on any failure (bad input, device errors); writes nothing unless everything succeeded.

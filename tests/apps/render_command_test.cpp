@@ -94,6 +94,7 @@ TEST(RenderCommand, FourMillionTriangleHairballRenders) {
         "camera": { "position": [12, 10, 12], "target": [0, 6, 0], "fovY": 45 } })";
     app::RenderOptions opt;
     opt.scenePath = dir / "hairball.json";
+    opt.technique = "none";  // the G-buffer at scale is what this checks
     opt.outDir = dir / "out";
     opt.warmup = 0;
     opt.frames = 1;

@@ -2,6 +2,9 @@
 add_executable(metrics_tests
     atomic_file_test.cpp
     image_io_test.cpp
+    visibility_error_test.cpp
+    difference_image_test.cpp
+    temporal_test.cpp
 )
 target_link_libraries(metrics_tests PRIVATE shadowlab_metrics GTest::gtest_main)
 gtest_discover_tests(metrics_tests)

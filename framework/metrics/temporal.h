@@ -1,0 +1,36 @@
+#pragma once
+// Temporal stability of visibility along a camera path: how much the visibility changes from
+// one frame to the next. A moving camera or light changes visibility legitimately, so a
+// technique's change is judged against the reference's change over the same frames.
+
+#include <vector>
+
+#include "framework/metrics/image.h"
+#include "framework/metrics/visibility_error.h"
+
+namespace shadowlab::metrics {
+
+// Mean over the consecutive pairs (t-1, t), t = 1..n-1, of the mean over included pixels of
+// |v_t - v_{t-1}|, in visibility units (0 = static; 1 = every pixel flips 0 <-> 1 every frame).
+// Every pair weighs the same. A pair where either value is not finite counts |.| = 1 (maximal,
+// like compareVisibility). Fewer than 2 frames, or no included pixel, gives 0. Frames must be
+// 1-channel, consistent, non-empty and all of one size; valid (optional, see PixelMask) must
+// hold width * height entries; else std::invalid_argument.
+double meanFrameChange(const std::vector<ImageF>& frames, const PixelMask* valid = nullptr);
+
+// Flicker of a technique against the reference along the same path (frame i of both is the
+// same camera and light): technique = meanFrameChange(techniqueFrames), reference =
+// meanFrameChange(referenceFrames), excess = max(0, technique - reference): the frame-to-frame
+// change the truth does not have (shimmering edges, swimming acne). It compares means, so it is
+// a lower bound: a technique that is static where the truth changes can hide flicker elsewhere.
+// Frame counts must match and every frame of both must have one size (else
+// std::invalid_argument); fewer than 2 frames gives all zero.
+struct FlickerStats {
+    double technique = 0.0;
+    double reference = 0.0;
+    double excess = 0.0;
+};
+FlickerStats flicker(const std::vector<ImageF>& techniqueFrames,
+                     const std::vector<ImageF>& referenceFrames, const PixelMask* valid = nullptr);
+
+}  // namespace shadowlab::metrics

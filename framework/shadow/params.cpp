@@ -1,0 +1,318 @@
+#include "framework/shadow/params.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace shadowlab::shadow {
+
+namespace {
+
+std::string formatNumber(double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+}
+
+bool parseInt(const std::string& text, int64_t& out) {
+    if (text.empty()) return false;
+    size_t used = 0;
+    try {
+        long long v = std::stoll(text, &used, 10);
+        out = v;
+    } catch (const std::exception&) {
+        return false;
+    }
+    return used == text.size();
+}
+
+bool parseFloat(const std::string& text, double& out) {
+    if (text.empty()) return false;
+    size_t used = 0;
+    try {
+        out = std::stod(text, &used);
+    } catch (const std::exception&) {
+        return false;
+    }
+    return used == text.size();
+}
+
+}  // namespace
+
+const char* toString(ParamType type) {
+    switch (type) {
+        case ParamType::Bool:
+            return "bool";
+        case ParamType::Int:
+            return "int";
+        case ParamType::Float:
+            return "float";
+        case ParamType::Enum:
+            return "enum";
+        case ParamType::Resolution:
+            return "resolution";
+    }
+    return "?";
+}
+
+ParamDecl ParamDecl::boolean(std::string name, bool def, std::string help, bool reallocates) {
+    ParamDecl d;
+    d.name = std::move(name);
+    d.type = ParamType::Bool;
+    d.defaultValue = def;
+    d.help = std::move(help);
+    d.reallocates = reallocates;
+    return d;
+}
+
+ParamDecl ParamDecl::integer(std::string name, int64_t def, int64_t min, int64_t max,
+                             std::string help, bool reallocates) {
+    ParamDecl d;
+    d.name = std::move(name);
+    d.type = ParamType::Int;
+    d.defaultValue = def;
+    d.min = double(min);
+    d.max = double(max);
+    d.help = std::move(help);
+    d.reallocates = reallocates;
+    return d;
+}
+
+ParamDecl ParamDecl::real(std::string name, double def, double min, double max, std::string help,
+                          bool reallocates) {
+    ParamDecl d;
+    d.name = std::move(name);
+    d.type = ParamType::Float;
+    d.defaultValue = def;
+    d.min = min;
+    d.max = max;
+    d.help = std::move(help);
+    d.reallocates = reallocates;
+    return d;
+}
+
+ParamDecl ParamDecl::choice(std::string name, std::string def, std::vector<std::string> choices,
+                            std::string help, bool reallocates) {
+    ParamDecl d;
+    d.name = std::move(name);
+    d.type = ParamType::Enum;
+    d.defaultValue = std::move(def);
+    d.choices = std::move(choices);
+    d.help = std::move(help);
+    d.reallocates = reallocates;
+    return d;
+}
+
+ParamDecl ParamDecl::resolution(std::string name, int64_t def, int64_t min, int64_t max,
+                                std::string help, bool reallocates) {
+    ParamDecl d = integer(std::move(name), def, min, max, std::move(help), reallocates);
+    d.type = ParamType::Resolution;
+    return d;
+}
+
+std::string ParamDecl::rangeText() const {
+    switch (type) {
+        case ParamType::Bool:
+            return "true or false";
+        case ParamType::Int:
+            return formatNumber(min) + ".." + formatNumber(max);
+        case ParamType::Float:
+            return formatNumber(min) + ".." + formatNumber(max);
+        case ParamType::Resolution:
+            return formatNumber(min) + ".." + formatNumber(max) + " or auto";
+        case ParamType::Enum: {
+            std::string s = "one of: ";
+            for (size_t i = 0; i < choices.size(); ++i) s += (i ? ", " : "") + choices[i];
+            return s;
+        }
+    }
+    return "";
+}
+
+std::string ParamDecl::valueText(const ParamValue& v) const {
+    if (auto* b = std::get_if<bool>(&v)) return *b ? "true" : "false";
+    if (auto* i = std::get_if<int64_t>(&v)) {
+        if (type == ParamType::Resolution && *i == 0) return "auto";
+        return std::to_string(*i);
+    }
+    if (auto* f = std::get_if<double>(&v)) return formatNumber(*f);
+    return std::get<std::string>(v);
+}
+
+void ParamDecl::validate(const ParamValue& v, const std::string& qualified) const {
+    auto refuse = [&](const std::string& got) {
+        throw ParamError("parameter '" + qualified + "' must be " + rangeText() + ", got " + got);
+    };
+    switch (type) {
+        case ParamType::Bool:
+            if (!std::holds_alternative<bool>(v)) refuse("a non-boolean value");
+            return;
+        case ParamType::Int:
+        case ParamType::Resolution: {
+            if (!std::holds_alternative<int64_t>(v)) refuse("a non-integer value");
+            int64_t i = std::get<int64_t>(v);
+            if (type == ParamType::Resolution && i == 0) return;
+            if (double(i) < min || double(i) > max) refuse(std::to_string(i));
+            return;
+        }
+        case ParamType::Float: {
+            if (!std::holds_alternative<double>(v)) refuse("a non-number value");
+            double f = std::get<double>(v);
+            if (!std::isfinite(f) || f < min || f > max) refuse(formatNumber(f));
+            return;
+        }
+        case ParamType::Enum: {
+            if (!std::holds_alternative<std::string>(v)) refuse("a non-string value");
+            const std::string& s = std::get<std::string>(v);
+            if (std::find(choices.begin(), choices.end(), s) == choices.end())
+                refuse("'" + s + "'");
+            return;
+        }
+    }
+}
+
+ParamValue ParamDecl::parse(const std::string& text, const std::string& qualified) const {
+    ParamValue v;
+    auto bad = [&]() -> ParamValue {
+        throw ParamError("parameter '" + qualified + "' must be " + rangeText() + ", got '" + text +
+                         "'");
+    };
+    switch (type) {
+        case ParamType::Bool:
+            if (text == "true" || text == "1" || text == "on")
+                v = true;
+            else if (text == "false" || text == "0" || text == "off")
+                v = false;
+            else
+                return bad();
+            break;
+        case ParamType::Int:
+        case ParamType::Resolution: {
+            int64_t i = 0;
+            if (type == ParamType::Resolution && text == "auto")
+                i = 0;
+            else if (!parseInt(text, i))
+                return bad();
+            v = i;
+            break;
+        }
+        case ParamType::Float: {
+            double f = 0;
+            if (!parseFloat(text, f)) return bad();
+            v = f;
+            break;
+        }
+        case ParamType::Enum:
+            v = text;
+            break;
+    }
+    validate(v, qualified);
+    return v;
+}
+
+ParamValue ParamDecl::fromJson(const nlohmann::json& j, const std::string& qualified) const {
+    if (j.is_string()) return parse(j.get<std::string>(), qualified);
+    ParamValue v;
+    if (type == ParamType::Bool && j.is_boolean())
+        v = j.get<bool>();
+    else if ((type == ParamType::Int || type == ParamType::Resolution) && j.is_number_integer())
+        v = j.get<int64_t>();
+    else if (type == ParamType::Float && j.is_number())
+        v = j.get<double>();
+    else
+        throw ParamError("parameter '" + qualified + "' must be " + rangeText() + ", got " +
+                         j.dump());
+    validate(v, qualified);
+    return v;
+}
+
+ParamSet::ParamSet(std::string technique, const std::vector<ParamDecl>& decls)
+    : m_technique(std::move(technique)), m_decls(decls) {
+    for (const ParamDecl& d : m_decls) {
+        d.validate(d.defaultValue,
+                   m_technique + "." + d.name);  // a bad default is a programming error
+        m_values[d.name] = d.defaultValue;
+    }
+}
+
+std::string ParamSet::localName(const std::string& name) const {
+    std::string local = name;
+    std::string prefix = m_technique + ".";
+    if (name.rfind(prefix, 0) == 0) {
+        local = name.substr(prefix.size());
+    } else if (name.find('.') != std::string::npos) {
+        throw ParamError("parameter '" + name + "' does not belong to technique '" + m_technique +
+                         "'");
+    }
+    if (!m_values.count(local)) {
+        std::string known;
+        for (const ParamDecl& d : m_decls)
+            known += (known.empty() ? "" : ", ") + m_technique + "." + d.name;
+        throw ParamError("technique '" + m_technique + "' has no parameter '" + name + "'" +
+                         (known.empty() ? " (it has none)" : " (known: " + known + ")"));
+    }
+    return local;
+}
+
+const ParamDecl& ParamSet::decl(const std::string& name) const {
+    std::string local = localName(name);
+    return *std::find_if(m_decls.begin(), m_decls.end(),
+                         [&](const ParamDecl& d) { return d.name == local; });
+}
+
+void ParamSet::set(const std::string& name, const std::string& text) {
+    const ParamDecl& d = decl(name);
+    m_values[d.name] = d.parse(text, m_technique + "." + d.name);
+}
+
+void ParamSet::set(const std::string& name, const ParamValue& value) {
+    const ParamDecl& d = decl(name);
+    d.validate(value, m_technique + "." + d.name);
+    m_values[d.name] = value;
+}
+
+void ParamSet::assign(const std::string& assignment) {
+    size_t eq = assignment.find('=');
+    if (eq == std::string::npos || eq == 0) {
+        throw ParamError("'" + assignment + "' is not of the form NAME=VALUE");
+    }
+    set(assignment.substr(0, eq), assignment.substr(eq + 1));
+}
+
+const ParamValue& ParamSet::value(const std::string& name) const {
+    return m_values.at(localName(name));
+}
+
+bool ParamSet::getBool(const std::string& name) const {
+    return std::get<bool>(value(name));
+}
+int64_t ParamSet::getInt(const std::string& name) const {
+    return std::get<int64_t>(value(name));
+}
+double ParamSet::getFloat(const std::string& name) const {
+    return std::get<double>(value(name));
+}
+const std::string& ParamSet::getEnum(const std::string& name) const {
+    return std::get<std::string>(value(name));
+}
+
+nlohmann::json ParamSet::toJson() const {
+    nlohmann::json j = nlohmann::json::object();
+    for (const ParamDecl& d : m_decls) {
+        const ParamValue& v = m_values.at(d.name);
+        if (auto* b = std::get_if<bool>(&v))
+            j[d.name] = *b;
+        else if (auto* i = std::get_if<int64_t>(&v)) {
+            if (d.type == ParamType::Resolution && *i == 0)
+                j[d.name] = "auto";
+            else
+                j[d.name] = *i;
+        } else if (auto* f = std::get_if<double>(&v))
+            j[d.name] = *f;
+        else
+            j[d.name] = std::get<std::string>(v);
+    }
+    return j;
+}
+
+}  // namespace shadowlab::shadow

@@ -1,0 +1,66 @@
+#include "framework/shadow/registry.h"
+
+#include <algorithm>
+#include <sstream>
+#include <stdexcept>
+
+namespace shadowlab::shadow {
+
+Registry& Registry::instance() {
+    static Registry registry;  // function-local: safe from static-initialisation order
+    return registry;
+}
+
+bool Registry::add(TechniqueInfo info) {
+    if (info.name.empty() || info.name.find_first_of(". =") != std::string::npos) {
+        throw std::logic_error("technique name '" + info.name +
+                               "' must be non-empty without '.', '=' or spaces");
+    }
+    if (find(info.name))
+        throw std::logic_error("technique '" + info.name + "' is registered twice");
+    if (!info.create) throw std::logic_error("technique '" + info.name + "' has no factory");
+    ParamSet check(info.name, info.params);  // validates every default
+    m_techniques.push_back(std::move(info));
+    return true;
+}
+
+const TechniqueInfo* Registry::find(const std::string& name) const {
+    for (const TechniqueInfo& t : m_techniques)
+        if (t.name == name) return &t;
+    return nullptr;
+}
+
+const TechniqueInfo& Registry::get(const std::string& name) const {
+    if (const TechniqueInfo* t = find(name)) return *t;
+    std::string known;
+    for (const TechniqueInfo* t : all()) known += (known.empty() ? "" : ", ") + t->name;
+    throw std::invalid_argument("unknown technique '" + name + "' (known: " + known + ")");
+}
+
+std::vector<const TechniqueInfo*> Registry::all() const {
+    std::vector<const TechniqueInfo*> out;
+    for (const TechniqueInfo& t : m_techniques) out.push_back(&t);
+    std::sort(out.begin(), out.end(), [](auto* a, auto* b) { return a->name < b->name; });
+    return out;
+}
+
+void Registry::remove(const std::string& name) {
+    m_techniques.erase(std::remove_if(m_techniques.begin(), m_techniques.end(),
+                                      [&](const TechniqueInfo& t) { return t.name == name; }),
+                       m_techniques.end());
+}
+
+std::string describeTechniques() {
+    std::ostringstream s;
+    for (const TechniqueInfo* t : Registry::instance().all()) {
+        s << t->name << ": " << t->description << "\n";
+        for (const ParamDecl& p : t->params) {
+            s << "  --set " << t->name << "." << p.name << "=<" << toString(p.type) << ">  default "
+              << p.valueText(p.defaultValue) << ", " << p.rangeText()
+              << (p.reallocates ? ", reallocates" : "") << "\n      " << p.help << "\n";
+        }
+    }
+    return s.str();
+}
+
+}  // namespace shadowlab::shadow

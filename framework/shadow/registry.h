@@ -1,0 +1,52 @@
+#pragma once
+// Techniques register by name with one line in their own .cpp:
+//   SHADOWLAB_REGISTER_TECHNIQUE(kInfo);
+// where kInfo is a TechniqueInfo. The command line, the viewer and the reports enumerate the
+// registry, so adding a technique needs no edit anywhere else. Techniques are linked whole
+// (see techniques/CMakeLists.txt) so their registration objects are never dropped.
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "framework/shadow/params.h"
+#include "framework/shadow/technique.h"
+
+namespace shadowlab::shadow {
+
+struct TechniqueInfo {
+    std::string name;  // lower-case, no dots: the prefix of its qualified parameter names
+    std::string description;
+    std::vector<ParamDecl> params;
+    std::function<std::unique_ptr<ShadowTechnique>(gpu::Device&, const ParamSet&)> create;
+};
+
+class Registry {
+  public:
+    static Registry& instance();
+    // Throws std::logic_error for a duplicate or malformed name: registration bugs surface at
+    // start-up.
+    bool add(TechniqueInfo info);
+    const TechniqueInfo* find(const std::string& name) const;
+    // Throws std::invalid_argument naming the unknown technique and the known ones.
+    const TechniqueInfo& get(const std::string& name) const;
+    std::vector<const TechniqueInfo*> all() const;  // sorted by name
+    void remove(const std::string& name);           // tests only
+
+    ParamSet defaults(const std::string& name) const { return ParamSet(name, get(name).params); }
+
+  private:
+    std::vector<TechniqueInfo> m_techniques;
+};
+
+// Human-readable listing of every technique with its parameters, defaults and ranges.
+std::string describeTechniques();
+
+}  // namespace shadowlab::shadow
+
+#define SHADOWLAB_REGISTER_TECHNIQUE_CAT2(a, b) a##b
+#define SHADOWLAB_REGISTER_TECHNIQUE_CAT(a, b) SHADOWLAB_REGISTER_TECHNIQUE_CAT2(a, b)
+#define SHADOWLAB_REGISTER_TECHNIQUE(info)                                                        \
+    [[maybe_unused]] static const bool SHADOWLAB_REGISTER_TECHNIQUE_CAT(kRegistered_, __LINE__) = \
+        ::shadowlab::shadow::Registry::instance().add(info)

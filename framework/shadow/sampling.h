@@ -1,0 +1,174 @@
+// Shadow sampling rules shared by GLSL (#include "framework/shadow/sampling.h" with
+// GL_GOOGLE_include_directive, GLSL 450) and C++ (GLM mirrors the GLSL types), so that the GPU
+// techniques and the Embree reference (techniques/reference) shade exactly the same samples:
+//   1. the self-shadowing epsilon and the shadow-ray origin,
+//   2. the facing / spot-cone rules that shadow a sample by definition,
+//   3. the pixel footprint on the sample's tangent plane (the paper's uQuad),
+//   4. the 32-sample pattern on that footprint.
+// Everything is camera-relative (see framework/render/frame_view.h): the camera is at the origin.
+//
+// Writing rules for this file (both languages must accept every line): float literals carry an
+// `f` suffix (GLSL 4.50 accepts it, and C++ then never mixes double into glm), functions are
+// SL_INLINE, out-parameters are SL_OUT(type), constants SL_CONST, no C++-only or GLSL-only
+// built-ins outside the #ifdef blocks. An include guard instead of #pragma once: glslang's
+// preprocessor does not know the pragma.
+#ifndef SHADOWLAB_SHADOW_SAMPLING_H
+#define SHADOWLAB_SHADOW_SAMPLING_H
+
+#ifdef __cplusplus
+#include <glm/glm.hpp>
+#define SL_INLINE inline
+#define SL_CONST inline constexpr
+#define SL_OUT(T) T&
+namespace shadowlab::shadow {
+// GLSL spellings of the GLM types and functions used below.
+using vec2 = glm::vec2;
+using vec3 = glm::vec3;
+using vec4 = glm::vec4;
+using mat4 = glm::mat4;
+using glm::abs;
+using glm::cos;
+using glm::dot;
+using glm::length;
+using glm::max;
+using glm::min;
+using glm::normalize;
+#else
+#define SL_INLINE
+#define SL_CONST const
+#define SL_OUT(T) out T
+#endif
+
+// Bump whenever a constant or a construction below changes: it is part of the reference cache
+// key (techniques/reference/reference_cache.h), so stale reference images are never reused.
+SL_CONST int kSamplingVersion = 1;
+
+// ---- 1. Self-shadowing epsilon -------------------------------------------------------------
+// A receiver sample lies on its own triangle; its shadow ray starts at p + ng * eps (ng the unit
+// geometric normal, which faces the light whenever a ray is traced) with tmin = 0. The error eps
+// must exceed scales with the magnitude of the coordinates, never a fixed constant:
+//  - G-buffer positions are fp32, interpolated from camera-relative vertices: ~1e-6 relative
+//    error of |p| (a few ulps of 2^-24 each for the offset, the interpolation and the store);
+//  - the reference converts them to the scene's local coordinates (p - sceneOffset, fp32) and
+//    Embree intersects there: ~1e-7 of the local magnitude, bounded by the scene radius R
+//    (EmbreeScene::radius(): the farthest bounds corner from the local origin).
+// kRelativeEpsilon = 1e-4 is 100x the first error and, with kMinScale = 1e-2, eps >= 1e-6 R is
+// 10x the second (1e-7 R). It stays far below a pixel: at 1080p a pixel spans ~7e-4 rad, so eps
+// is ~1/7 of the pixel's width at the sample's distance. What it costs: light leaks into
+// concave corners over a distance ~eps / tan(light elevation), i.e. sub-pixel.
+SL_CONST float kRelativeEpsilon = 1e-4f;
+SL_CONST float kMinScale = 1e-2f;
+
+SL_INLINE float selfShadowEpsilon(vec3 cameraRelativePos, float sceneRadius) {
+    return kRelativeEpsilon * max(length(cameraRelativePos), kMinScale * sceneRadius);
+}
+
+// Origin of the shadow ray of a sample at p with unit geometric normal ng (tmin = 0).
+SL_INLINE vec3 shadowRayOrigin(vec3 p, vec3 ng, float eps) {
+    return p + ng * eps;
+}
+
+// ---- 2. Facing rule and spot cone ----------------------------------------------------------
+// A sample whose geometric normal does not face the light is shadowed by definition (no ray is
+// traced); IZB's N.L culling uses exactly this rule. N.L = 0 exactly counts as shadowed.
+// toLight: -light.direction for a directional light, normalize(lightPos - p) for a spot.
+SL_INLINE bool facesLight(vec3 ng, vec3 toLight) {
+    return dot(ng, toLight) > 0.0f;
+}
+
+// Spot cone: a sample is outside (hence shadowed) when the angle between the light's axis and
+// the direction from the light to the sample exceeds coneAngle (half-angle, radians).
+SL_INLINE bool insideSpotCone(vec3 toLight, vec3 axis, float coneAngle) {
+    return dot(-toLight, axis) >= cos(coneAngle);
+}
+
+// Both rules: false means shadowed without tracing. axis/coneAngle are ignored unless isSpot.
+SL_INLINE bool mayBeLit(vec3 ng, vec3 toLight, bool isSpot, vec3 axis, float coneAngle) {
+    return facesLight(ng, toLight) && (!isSpot || insideSpotCone(toLight, axis, coneAngle));
+}
+
+// ---- 3. Pixel footprint on the tangent plane (uQuad) ----------------------------------------
+// Unit camera-relative direction through the pixel-space point `pixel` (corners of pixel (x, y)
+// are (x, y), (x + 1, y), (x, y + 1), ...) of an image of `size` pixels: NDC = pixel / size * 2 - 1
+// at depth 1 (the far plane), Vulkan clip conventions (y down, depth 0..1) as in FrameView.
+SL_INLINE vec3 pixelCornerDirection(mat4 invViewProj, vec2 pixel, vec2 size) {
+    vec2 ndc = pixel / size * 2.0f - 1.0f;
+    vec4 h = invViewProj * vec4(ndc.x, ndc.y, 1.0f, 1.0f);
+    return normalize(vec3(h.x, h.y, h.z) / h.w);
+}
+
+// Grazing-angle clamp: each footprint axis is at most this many times the pixel's width at the
+// sample's distance, i.e. the footprint is exact down to N.V = 1/8 (83 degrees) and stops
+// growing beyond, so it stays finite at N.V = 0 (the paper elongates it along the view
+// direction as N.V -> 0; the clamp bounds that).
+SL_CONST float kMaxFootprintStretch = 8.0f;
+
+// One footprint axis: the un-projected pixel edge `a` (perpendicular-ish to the view ray, length
+// = the pixel's width at distance |p|) slid along the unit view ray v into the plane of unit
+// normal ng: axis = a - v * dot(a, ng) / vn with vn = dot(v, ng). Written as w / vn with
+// w = a * vn - v * dot(a, ng), which is finite for every vn and lies in the plane (dot(w, ng) = 0),
+// so the clamp keeps the in-plane direction even at vn = 0.
+SL_INLINE vec3 footprintAxis(vec3 a, vec3 v, vec3 ng, float vn) {
+    vec3 w = a * vn - v * dot(a, ng);
+    float wl = length(w);
+    if (!(wl > 0.0f)) return vec3(0.0f);
+    float len = min(wl / max(abs(vn), 1e-20f), kMaxFootprintStretch * length(a));
+    return w * ((vn < 0.0f ? -1.0f : 1.0f) * len / wl);
+}
+
+// Footprint of the pixel whose G-buffer sample is p (camera-relative) with geometric normal ng
+// (need not be exactly unit: fp16 G-buffer normals are normalised here). d00, d10, d01: unit
+// corner directions (x, y), (x + 1, y), (x, y + 1) from pixelCornerDirection. Result: the
+// parallelogram origin + u * axisU + v * axisV, u, v in [0, 1].
+// Construction: the corner rays intersected with the plane (p, ng), linearised about p (the
+// differential footprint: exact to first order in the pixel's angular size, ~1e-3 relative at
+// 1080p, and continuous between pixels, where exact corner intersections break down once a
+// corner ray runs parallel to the plane), clamped by kMaxFootprintStretch, and centred on p:
+// the footprint's centre (u, v) = (0.5, 0.5) is exactly the G-buffer sample.
+SL_INLINE void pixelFootprint(vec3 p, vec3 ng, vec3 d00, vec3 d10, vec3 d01, SL_OUT(vec3) origin,
+                              SL_OUT(vec3) axisU, SL_OUT(vec3) axisV) {
+    float dist = length(p);
+    vec3 v = p / max(dist, 1e-30f);
+    vec3 n = normalize(ng);
+    float vn = dot(v, n);
+    axisU = footprintAxis((d10 - d00) * dist, v, n, vn);
+    axisV = footprintAxis((d01 - d00) * dist, v, n, vn);
+    origin = p - 0.5f * axisU - 0.5f * axisV;
+}
+
+// ---- 4. The 32-sample pattern ---------------------------------------------------------------
+// Halton points (base 2, base 3), indices 1..32 (index 0 would be the corner (0, 0)), all in
+// (0, 1)^2, as x0, y0, x1, y1, ... Bit k of a 32-bit visibility mask is sample k; 1 = shadowed.
+SL_CONST int kSampleCount = 32;
+#define SL_HALTON_2_3_32                                                                           \
+    0.5f, 0.333333333f, 0.25f, 0.666666667f, 0.75f, 0.111111111f, 0.125f, 0.444444444f, 0.625f,    \
+        0.777777778f, 0.375f, 0.222222222f, 0.875f, 0.555555556f, 0.0625f, 0.888888889f, 0.5625f,  \
+        0.037037037f, 0.3125f, 0.37037037f, 0.8125f, 0.703703704f, 0.1875f, 0.148148148f, 0.6875f, \
+        0.481481481f, 0.4375f, 0.814814815f, 0.9375f, 0.259259259f, 0.03125f, 0.592592593f,        \
+        0.53125f, 0.925925926f, 0.28125f, 0.0740740741f, 0.78125f, 0.407407407f, 0.15625f,         \
+        0.740740741f, 0.65625f, 0.185185185f, 0.40625f, 0.518518519f, 0.90625f, 0.851851852f,      \
+        0.09375f, 0.296296296f, 0.59375f, 0.62962963f, 0.34375f, 0.962962963f, 0.84375f,           \
+        0.012345679f, 0.21875f, 0.345679012f, 0.71875f, 0.679012346f, 0.46875f, 0.12345679f,       \
+        0.96875f, 0.456790123f, 0.015625f, 0.790123457f
+#ifdef __cplusplus
+inline constexpr float kSamplePoints[64] = {SL_HALTON_2_3_32};
+#else
+const float kSamplePoints[64] = float[](SL_HALTON_2_3_32);
+#endif
+
+// Sample k in [0, 32) in footprint coordinates (u, v).
+SL_INLINE vec2 samplePoint(int k) {
+    return vec2(kSamplePoints[2 * k], kSamplePoints[2 * k + 1]);
+}
+
+// Sample k's camera-relative position on the footprint.
+SL_INLINE vec3 footprintSample(vec3 origin, vec3 axisU, vec3 axisV, int k) {
+    vec2 s = samplePoint(k);
+    return origin + s.x * axisU + s.y * axisV;
+}
+
+#ifdef __cplusplus
+}  // namespace shadowlab::shadow
+#endif
+
+#endif  // SHADOWLAB_SHADOW_SAMPLING_H

@@ -1,0 +1,64 @@
+#pragma once
+// The one interface every shadow technique implements. A technique adds its passes to the
+// frame's render graph and returns its visibility image (fraction of the pixel's samples that
+// see the light, 1 = lit, format render::kVisibilityFormat). Name its passes "<technique>.<pass>"
+// so timings and reports group them.
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "framework/graph/render_graph.h"
+#include "framework/metrics/image.h"
+#include "framework/render/frame_view.h"
+#include "framework/render/gbuffer_pass.h"
+#include "framework/render/gpu_scene.h"
+#include "framework/shadow/params.h"
+
+namespace shadowlab::gpu {
+class Device;
+}
+
+namespace shadowlab::shadow {
+
+// Everything a technique may read while adding passes for one frame.
+struct FrameContext {
+    gpu::Device& device;
+    graph::RenderGraph& graph;
+    const render::GpuScene& scene;
+    render::SceneBuffers sceneBuffers;
+    render::GBuffer gbuffer;
+    const render::FrameView& view;
+};
+
+// The G-buffer on the host, for techniques that compute on the CPU (the Embree reference).
+struct HostGBuffer {
+    metrics::ImageF position;   // 4 channels: camera-relative xyz, view depth (0 = empty pixel)
+    metrics::ImageF geoNormal;  // 3 channels, facing the viewer
+};
+
+struct TechniqueOutput {
+    graph::Handle visibility;
+    // Technique-specific images (list lengths, cascade index, ...), by name.
+    std::vector<std::pair<std::string, graph::Handle>> debugImages;
+};
+
+class ShadowTechnique {
+  public:
+    virtual ~ShadowTechnique() = default;
+
+    // Host techniques get the frame's G-buffer before addPasses (the runner renders and reads
+    // it back first). GPU techniques leave this false and never pay for a readback.
+    virtual bool needsHostGBuffer() const { return false; }
+    virtual void runOnHost(const HostGBuffer& /*gbuffer*/, const render::FrameView& /*view*/) {}
+
+    virtual TechniqueOutput addPasses(FrameContext& ctx) = 0;
+
+    // After the frame's submission completed: the technique's counters (list lengths,
+    // fragments, rays, ...) and the bytes it holds outside the graph's transient heap.
+    virtual std::map<std::string, double> counters() const { return {}; }
+    virtual uint64_t persistentBytes() const { return 0; }
+};
+
+}  // namespace shadowlab::shadow

@@ -1,0 +1,86 @@
+#include "framework/metrics/temporal.h"
+
+#include <limits>
+#include <stdexcept>
+
+#include <gtest/gtest.h>
+
+namespace shadowlab::metrics {
+namespace {
+
+// n frames of w x h, frame t filled with values[t % values.size()].
+std::vector<ImageF> cycle(size_t n, const std::vector<float>& values, uint32_t w = 4,
+                          uint32_t h = 3) {
+    std::vector<ImageF> frames;
+    for (size_t t = 0; t < n; ++t) frames.emplace_back(w, h, 1, values[t % values.size()]);
+    return frames;
+}
+
+TEST(Temporal, StaticFramesDoNotChange) {
+    EXPECT_EQ(meanFrameChange(cycle(5, {0.3f})), 0.0);
+}
+
+TEST(Temporal, AlternatingFramesChangeFully) {
+    EXPECT_EQ(meanFrameChange(cycle(6, {0.0f, 1.0f})), 1.0);
+    EXPECT_EQ(meanFrameChange(cycle(2, {1.0f, 0.0f})), 1.0);
+}
+
+TEST(Temporal, MeanIsPerPairThenOverPairs) {
+    // Pair 1: one pixel of 4 changes by 1 (0.25); pair 2: every pixel by 0.5 (0.5).
+    std::vector<ImageF> frames = cycle(3, {0.0f}, 2, 2);
+    frames[1].at(1, 1) = 1.0f;
+    frames[2] = ImageF(2, 2, 1, 0.5f);
+    frames[2].at(1, 1) = 0.5f;
+    // Pair 2: |0.5-0|*3 + |0.5-1| = 2.0 over 4 = 0.5.
+    EXPECT_DOUBLE_EQ(meanFrameChange(frames), (0.25 + 0.5) / 2);
+    // The valid mask keeps only pixel (1,1): changes 1 then 0.5.
+    const PixelMask valid = {0, 0, 0, 1};
+    EXPECT_DOUBLE_EQ(meanFrameChange(frames, &valid), 0.75);
+    const PixelMask none(4, 0);
+    EXPECT_EQ(meanFrameChange(frames, &none), 0.0);
+}
+
+TEST(Temporal, NonFiniteCountsAsFullChange) {
+    std::vector<ImageF> frames = cycle(2, {0.5f}, 2, 1);
+    frames[1].at(0, 0) = std::numeric_limits<float>::quiet_NaN();
+    EXPECT_DOUBLE_EQ(meanFrameChange(frames), 0.5);
+}
+
+TEST(Temporal, FewerThanTwoFramesIsZero) {
+    EXPECT_EQ(meanFrameChange({}), 0.0);
+    EXPECT_EQ(meanFrameChange(cycle(1, {1.0f})), 0.0);
+    const FlickerStats s = flicker(cycle(1, {1.0f}), cycle(1, {0.0f}));
+    EXPECT_EQ(s.technique, 0.0);
+    EXPECT_EQ(s.reference, 0.0);
+    EXPECT_EQ(s.excess, 0.0);
+}
+
+TEST(Temporal, FlickerExcessIsWhatTheTruthDoesNotHave) {
+    // Technique flips every frame; the truth changes by 0.25 per frame.
+    const FlickerStats s = flicker(cycle(4, {0.0f, 1.0f}), cycle(4, {0.25f, 0.5f}));
+    EXPECT_EQ(s.technique, 1.0);
+    EXPECT_EQ(s.reference, 0.25);
+    EXPECT_EQ(s.excess, 0.75);
+    // A technique steadier than the truth has no excess (never negative).
+    const FlickerStats steady = flicker(cycle(4, {0.5f}), cycle(4, {0.0f, 1.0f}));
+    EXPECT_EQ(steady.technique, 0.0);
+    EXPECT_EQ(steady.reference, 1.0);
+    EXPECT_EQ(steady.excess, 0.0);
+}
+
+TEST(Temporal, MismatchesThrow) {
+    EXPECT_THROW(flicker(cycle(3, {0.0f}), cycle(4, {0.0f})), std::invalid_argument);
+    EXPECT_THROW(flicker(cycle(3, {0.0f}, 4, 3), cycle(3, {0.0f}, 3, 4)), std::invalid_argument);
+    std::vector<ImageF> frames = cycle(3, {0.0f});
+    frames[2] = ImageF(4, 2, 1);
+    EXPECT_THROW(meanFrameChange(frames), std::invalid_argument);
+    frames[2] = ImageF(4, 3, 2);
+    EXPECT_THROW(meanFrameChange(frames), std::invalid_argument);
+    const PixelMask shortMask(11, 1);
+    EXPECT_THROW(meanFrameChange(cycle(3, {0.0f}), &shortMask), std::invalid_argument);
+    // Counts mismatch is checked even below two frames.
+    EXPECT_THROW(flicker(cycle(1, {0.0f}), {}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace shadowlab::metrics

@@ -1,0 +1,78 @@
+#include <gtest/gtest.h>
+
+#include "framework/shadow/params.h"
+
+namespace shadowlab::shadow {
+
+namespace {
+ParamSet sample() {
+    return ParamSet("izb", {ParamDecl::resolution("grid", 0, 64, 8192, "light-space grid"),
+                            ParamDecl::boolean("cull", true, "culling prepass"),
+                            ParamDecl::real("epsilon", 1e-5, 0.0, 1e-2, "self-shadow epsilon"),
+                            ParamDecl::integer("spp", 1, 1, 32, "samples per pixel"),
+                            ParamDecl::choice("fit", "samples", {"scene", "samples"}, "fitting")});
+}
+
+std::string errorOf(ParamSet& p, const std::string& assignment) {
+    try {
+        p.assign(assignment);
+    } catch (const ParamError& e) {
+        return e.what();
+    }
+    return "";
+}
+}  // namespace
+
+TEST(Params, DefaultsAndTypedAccess) {
+    ParamSet p = sample();
+    EXPECT_EQ(p.getInt("grid"), 0);  // auto
+    EXPECT_TRUE(p.getBool("cull"));
+    EXPECT_DOUBLE_EQ(p.getFloat("epsilon"), 1e-5);
+    EXPECT_EQ(p.getEnum("fit"), "samples");
+    EXPECT_EQ(p.toJson()["grid"], "auto");
+}
+
+TEST(Params, QualifiedAndLocalAssignments) {
+    ParamSet p = sample();
+    p.assign("izb.grid=2048");
+    p.assign("cull=false");
+    p.assign("izb.fit=scene");
+    p.assign("epsilon=0.001");
+    p.assign("grid=auto");
+    EXPECT_EQ(p.getInt("izb.grid"), 0);
+    EXPECT_FALSE(p.getBool("cull"));
+    EXPECT_EQ(p.getEnum("fit"), "scene");
+    EXPECT_DOUBLE_EQ(p.getFloat("epsilon"), 0.001);
+    p.assign("grid=4096");
+    EXPECT_EQ(p.toJson()["grid"], 4096);
+}
+
+TEST(Params, InvalidValuesAreRefusedWithTheRange) {
+    ParamSet p = sample();
+    EXPECT_NE(errorOf(p, "grid=0x10").find("64..8192 or auto"), std::string::npos);
+    EXPECT_NE(errorOf(p, "grid=16").find("64..8192 or auto"), std::string::npos);
+    EXPECT_NE(errorOf(p, "grid=9000").find("izb.grid"), std::string::npos);
+    EXPECT_NE(errorOf(p, "cull=maybe").find("true or false"), std::string::npos);
+    EXPECT_NE(errorOf(p, "epsilon=nan").find("0..0.01"), std::string::npos);
+    EXPECT_NE(errorOf(p, "epsilon=1").find("0..0.01"), std::string::npos);
+    EXPECT_NE(errorOf(p, "spp=33").find("1..32"), std::string::npos);
+    EXPECT_NE(errorOf(p, "fit=cascades").find("one of: scene, samples"), std::string::npos);
+    EXPECT_NE(errorOf(p, "nosuch=1").find("known: izb.grid"), std::string::npos);
+    EXPECT_NE(errorOf(p, "shadowmap.size=1").find("does not belong"), std::string::npos);
+    EXPECT_NE(errorOf(p, "grid").find("NAME=VALUE"), std::string::npos);
+    EXPECT_EQ(p.getInt("grid"), 0) << "a refused value must not change the set";
+}
+
+TEST(Params, JsonValuesAreValidatedToo) {
+    const ParamDecl& grid = sample().decl("grid");
+    EXPECT_EQ(std::get<int64_t>(grid.fromJson(nlohmann::json(1024), "izb.grid")), 1024);
+    EXPECT_EQ(std::get<int64_t>(grid.fromJson(nlohmann::json("auto"), "izb.grid")), 0);
+    EXPECT_THROW(grid.fromJson(nlohmann::json(1.5), "izb.grid"), ParamError);
+    EXPECT_THROW(grid.fromJson(nlohmann::json(true), "izb.grid"), ParamError);
+}
+
+TEST(Params, BadDefaultIsAProgrammingError) {
+    EXPECT_THROW(ParamSet("t", {ParamDecl::integer("n", 100, 0, 10, "")}), ParamError);
+}
+
+}  // namespace shadowlab::shadow
