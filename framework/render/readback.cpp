@@ -50,6 +50,30 @@ void addImageReadback(graph::RenderGraph& graph, graph::Handle image, const gpu:
         });
 }
 
+graph::Handle addImageUpload(graph::RenderGraph& graph, const std::string& name,
+                             const graph::ImageDesc& desc, const gpu::Buffer& src) {
+    using graph::Usage;
+    graph::Handle source =
+        graph.importBuffer("upload." + name, {src.size()},
+                           {src.handle(), src.usage() | VK_BUFFER_USAGE_TRANSFER_SRC_BIT});
+    graph::Handle image = graph.createImage(name, desc);
+    return graph::addTypedPass<Data>(
+               graph, "upload." + name, graph::PassKind::Transfer,
+               [&](graph::PassBuilder& b, Data& d) {
+                   b.read(source, Usage::TransferSrc);
+                   d.out = b.write(image, Usage::TransferDst, true);
+               },
+               [source](const Data& d, graph::PassContext& ctx) {
+                   const graph::ImageDesc& id = ctx.imageDesc(d.out);
+                   VkBufferImageCopy copy{};
+                   copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+                   copy.imageExtent = {id.width, id.height, 1};
+                   vkCmdCopyBufferToImage(ctx.commandBuffer(), ctx.buffer(source), ctx.image(d.out),
+                                          VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &copy);
+               })
+        .out;
+}
+
 void addBufferReadback(graph::RenderGraph& graph, graph::Handle buffer, const gpu::Buffer& dst) {
     using graph::Usage;
     std::string name = "readback." + graph.resourceName(buffer.resource);

@@ -14,6 +14,11 @@ void addImageReadback(graph::RenderGraph& graph, graph::Handle image, const gpu:
                       uint32_t layer = 0);
 void addBufferReadback(graph::RenderGraph& graph, graph::Handle buffer, const gpu::Buffer& dst);
 
+// The reverse, for host-computed images (the CPU reference): creates image `name` of `desc`
+// and fills it from `src` (tightly packed texels, host-visible, written before submission).
+graph::Handle addImageUpload(graph::RenderGraph& graph, const std::string& name,
+                             const graph::ImageDesc& desc, const gpu::Buffer& src);
+
 // Host buffer sized for one layer of an image of this description.
 gpu::Buffer makeReadbackBuffer(gpu::Device& device, const graph::ImageDesc& desc);
 

@@ -42,7 +42,7 @@ void main() {
             inCone = dot(-toLight, normalize(pc.spotAxis.xyz)) >= pc.spotAxis.w ? 1.0 : 0.0;
         }
         float lambert = max(dot(n, toLight), 0.0) * inCone;
-        color = albedo * (0.12 + pc.radiance.rgb * lambert * v * (1.0 / 3.14159265));
+        color = albedo * (0.08 + pc.radiance.rgb * lambert * v * (1.0 / 3.14159265));
         color = color / (1.0 + color);  // Reinhard: keeps bright sun from clipping
     }
     imageStore(lit, px, vec4(srgb(color.r), srgb(color.g), srgb(color.b), 1.0));

@@ -30,7 +30,8 @@ view::Camera frameCamera(const Scene& scene, float aspect) {
 view::Light defaultSun(const Scene& /*scene*/) {
     view::Light sun;
     sun.type = view::LightType::Directional;
-    sun.direction = glm::normalize(glm::vec3(-0.4f, -1.0f, -0.3f));
+    // About 40 degrees above the horizon: long enough shadows to judge a technique by.
+    sun.direction = glm::normalize(glm::vec3(-0.6f, -0.65f, -0.45f));
     sun.color = glm::vec3(1.0f, 0.96f, 0.9f);
     sun.intensity = 3.0f;
     return sun;

@@ -80,8 +80,12 @@ FrameResult FrameRunner::run(const render::FrameView& view, ShadowTechnique* tec
     }
     // Host techniques trace the same G-buffer the GPU frame below renders (rendering is
     // deterministic), before their passes upload the result.
-    if (technique && technique->needsHostGBuffer())
-        technique->runOnHost(readHostGBuffer(view), view);
+    if (technique && technique->hostNeeds() != HostNeeds::None) {
+        HostGBuffer host;
+        bool withGBuffer = technique->hostNeeds() == HostNeeds::SceneAndGBuffer;
+        if (withGBuffer) host = readHostGBuffer(view);
+        technique->runOnHost(HostFrame{m_scene.scene(), view, withGBuffer ? &host : nullptr});
+    }
 
     graph::RenderGraph graph;
     render::SceneBuffers buffers = render::importScene(graph, m_scene);

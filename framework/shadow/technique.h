@@ -38,6 +38,15 @@ struct HostGBuffer {
     metrics::ImageF geoNormal;  // 3 channels, facing the viewer
 };
 
+// What a host (CPU) stage of a technique needs before its GPU passes are added.
+enum class HostNeeds { None, Scene, SceneAndGBuffer };
+
+struct HostFrame {
+    const scene::Scene& scene;
+    const render::FrameView& view;
+    const HostGBuffer* gbuffer = nullptr;  // set for HostNeeds::SceneAndGBuffer
+};
+
 struct TechniqueOutput {
     graph::Handle visibility;
     // Technique-specific images (list lengths, cascade index, ...), by name.
@@ -48,10 +57,10 @@ class ShadowTechnique {
   public:
     virtual ~ShadowTechnique() = default;
 
-    // Host techniques get the frame's G-buffer before addPasses (the runner renders and reads
-    // it back first). GPU techniques leave this false and never pay for a readback.
-    virtual bool needsHostGBuffer() const { return false; }
-    virtual void runOnHost(const HostGBuffer& /*gbuffer*/, const render::FrameView& /*view*/) {}
+    // Host stages run before addPasses; with SceneAndGBuffer the runner renders the frame's
+    // G-buffer and reads it back first. GPU techniques keep None and never pay for a readback.
+    virtual HostNeeds hostNeeds() const { return HostNeeds::None; }
+    virtual void runOnHost(const HostFrame& /*frame*/) {}
 
     virtual TechniqueOutput addPasses(FrameContext& ctx) = 0;
 
