@@ -25,9 +25,11 @@ function(shadowlab_add_shaders target)
         add_custom_command(
             OUTPUT ${out}
             COMMAND ${GLSLANG_VALIDATOR} --target-env vulkan1.2 -I${CMAKE_CURRENT_SOURCE_DIR}
-                    -I${PROJECT_SOURCE_DIR} --quiet --vn ${var} -o ${out} ${abs}
+                    -I${PROJECT_SOURCE_DIR} --quiet --vn ${var} --depfile ${out}.d -o ${out} ${abs}
             DEPENDS ${abs}
-            IMPLICIT_DEPENDS CXX ${abs}
+            # glslang's depfile lists every #included file, so editing a shared header
+            # (framework/shadow/sampling.h) rebuilds every shader that includes it.
+            DEPFILE ${out}.d
             COMMENT "GLSL ${name}"
             VERBATIM)
         list(APPEND headers ${out})

@@ -1,0 +1,165 @@
+// The Embree reference as a shadow technique: its visibility is traced on the CPU (same samples
+// as the G-buffer, or the independent antialiased truth), cached on disk, and uploaded into the
+// frame's graph so it is shaded and compared like any GPU technique.
+
+#include <chrono>
+#include <cstring>
+
+#include <glm/gtc/packing.hpp>
+
+#include "framework/gpu/device.h"
+#include "framework/gpu/resources.h"
+#include "framework/render/readback.h"
+#include "framework/render/shade_pass.h"
+#include "framework/shadow/registry.h"
+#include "techniques/reference/reference_cache.h"
+#include "techniques/reference/reference_tracer.h"
+
+namespace shadowlab::reference {
+
+namespace {
+
+using shadow::ParamDecl;
+
+class ReferenceTechnique final : public shadow::ShadowTechnique {
+  public:
+    ReferenceTechnique(gpu::Device& device, const shadow::ParamSet& params)
+        : m_device(device),
+          m_mode(params.getEnum("mode")),
+          m_spp(std::stoi(params.getEnum("spp"))),
+          m_rays(int(params.getInt("rays"))),
+          m_useCache(params.getBool("cache")) {
+        m_options.threads = unsigned(params.getInt("threads"));
+        m_options.stats = &m_stats;
+        m_deviceName = device.info().name;
+        m_options.progress = true;
+    }
+
+    shadow::HostNeeds hostNeeds() const override {
+        return m_mode == "truth" ? shadow::HostNeeds::Scene : shadow::HostNeeds::SceneAndGBuffer;
+    }
+
+    void runOnHost(const shadow::HostFrame& frame) override {
+        auto start = std::chrono::steady_clock::now();
+        // The BVH depends only on the scene; rebuilt when another scene (or an edited one)
+        // comes in.
+        if (!m_embree || m_scenePtr != &frame.scene) {
+            m_embree = std::make_unique<EmbreeScene>(frame.scene);
+            m_scenePtr = &frame.scene;
+            m_buildMs = msSince(start);
+        }
+        int samples = m_mode == "truth" ? m_rays : m_spp;
+        // Mode names in the key are [a-z0-9_] only.
+        std::string key = ReferenceCache::key(m_embree->contentHash(), frame.view,
+                                              m_mode == "truth" ? "truth" : "same", samples);
+        m_cacheHit = false;
+        m_stats = {};
+        if (m_useCache) {
+            if (auto cached = m_cache.load(key)) {
+                m_visibility = std::move(*cached);
+                m_cacheHit = true;
+            }
+        }
+        if (!m_cacheHit) {
+            if (m_mode == "truth") {
+                m_visibility = traceTruth(*m_embree, frame.view, m_rays, m_options);
+            } else {
+                m_visibility = traceSameSamples(*m_embree, toTracer(*frame.gbuffer), frame.view,
+                                                m_spp, m_options)
+                                   .visibility;
+            }
+            if (m_useCache) m_cache.store(key, m_visibility);
+        }
+        m_traceMs = msSince(start);
+        m_primaryRays = double(m_stats.primaryRays);
+        m_shadowRays = double(m_stats.shadowRays);
+    }
+
+    shadow::TechniqueOutput addPasses(shadow::FrameContext& ctx) override {
+        const uint32_t w = ctx.view.width, h = ctx.view.height;
+        if (m_visibility.width != w || m_visibility.height != h) {
+            throw std::logic_error("reference: runOnHost did not run for this frame size");
+        }
+        VkDeviceSize bytes = VkDeviceSize(w) * h * sizeof(uint16_t);
+        if (!m_staging.handle() || m_staging.size() != bytes) {
+            m_staging = gpu::Buffer(m_device, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                                    gpu::MemoryUse::Upload);
+        }
+        std::vector<uint16_t> half(size_t(w) * h);
+        for (size_t i = 0; i < half.size(); ++i)
+            half[i] = uint16_t(glm::packHalf1x16(m_visibility.data[i]));
+        m_staging.upload(half.data(), bytes);
+        graph::Handle vis = render::addImageUpload(ctx.graph, "visibility/reference",
+                                                   {w, h, 1, render::kVisibilityFormat}, m_staging);
+        return {vis, {}};
+    }
+
+    std::map<std::string, double> counters() const override {
+        return {{"host_ms", m_traceMs},
+                {"bvh_build_ms", m_buildMs},
+                {"primary_rays", m_primaryRays},
+                {"shadow_rays", m_shadowRays},
+                {"cache_hit", m_cacheHit ? 1.0 : 0.0}};
+    }
+    uint64_t persistentBytes() const override { return m_staging.handle() ? m_staging.size() : 0; }
+
+  private:
+    static double msSince(std::chrono::steady_clock::time_point t) {
+        return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t)
+            .count();
+    }
+
+    static HostGBuffer toTracer(const shadow::HostGBuffer& g) {
+        HostGBuffer out;
+        out.width = g.position.width;
+        out.height = g.position.height;
+        size_t n = g.position.pixelCount();
+        out.position.resize(n);
+        out.geoNormal.resize(n);
+        std::memcpy(out.position.data(), g.position.data.data(), n * sizeof(glm::vec4));
+        std::memcpy(out.geoNormal.data(), g.geoNormal.data.data(), n * sizeof(glm::vec3));
+        return out;
+    }
+
+    gpu::Device& m_device;
+    std::string m_mode;
+    int m_spp;
+    int m_rays;
+    bool m_useCache;
+    TraceOptions m_options;
+    ReferenceCache m_cache;
+    std::unique_ptr<EmbreeScene> m_embree;
+    const scene::Scene* m_scenePtr = nullptr;
+    metrics::ImageF m_visibility;
+    gpu::Buffer m_staging;
+    std::string m_deviceName;
+    TraceStats m_stats;
+    double m_traceMs = 0.0, m_buildMs = 0.0, m_primaryRays = 0.0, m_shadowRays = 0.0;
+    bool m_cacheHit = false;
+};
+
+const shadow::TechniqueInfo kReference{
+    "reference",
+    "exact visibility by Embree ray tracing on the CPU (the ground truth every technique is judged "
+    "against)",
+    {
+        ParamDecl::choice(
+            "mode", "same-samples", {"same-samples", "truth"},
+            "same-samples: the G-buffer's own samples; truth: N primary rays per pixel, each "
+            "with its shadow ray (antialiased ground truth)"),
+        ParamDecl::choice(
+            "spp", "1", {"1", "32"},
+            "same-samples: 1 ray per pixel, or the 32 footprint samples the 32-spp IZB tests"),
+        ParamDecl::integer("rays", 32, 1, 256, "truth: primary rays per pixel"),
+        ParamDecl::boolean("cache", true,
+                           "reuse traced results from the disk cache ($SHADOWLAB_CACHE)"),
+        ParamDecl::integer("threads", 0, 0, 256, "worker threads, 0 = all cores"),
+    },
+    [](gpu::Device& device, const shadow::ParamSet& p) {
+        return std::make_unique<ReferenceTechnique>(device, p);
+    }};
+SHADOWLAB_REGISTER_TECHNIQUE(kReference);
+
+}  // namespace
+
+}  // namespace shadowlab::reference

@@ -1,0 +1,139 @@
+#include "tests/reference/reference_scenes.h"
+
+#include <cmath>
+#include <limits>
+
+#include "framework/shadow/sampling.h"
+
+namespace shadowlab::test {
+
+void addQuad(scene::Mesh& m, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d) {
+    glm::vec3 n = glm::normalize(glm::cross(b - a, c - a));
+    uint32_t base = static_cast<uint32_t>(m.positions.size());
+    for (glm::vec3 p : {a, b, c, d}) {
+        m.positions.push_back(p);
+        m.normals.push_back(n);
+    }
+    for (uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) m.indices.push_back(base + i);
+}
+
+void addBox(scene::Mesh& m, glm::vec3 lo, glm::vec3 hi) {
+    glm::vec3 p[8];
+    for (int i = 0; i < 8; ++i)
+        p[i] = {i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z};
+    addQuad(m, p[0], p[4], p[6], p[2]);  // -x
+    addQuad(m, p[1], p[3], p[7], p[5]);  // +x
+    addQuad(m, p[0], p[1], p[5], p[4]);  // -y
+    addQuad(m, p[2], p[6], p[7], p[3]);  // +y
+    addQuad(m, p[0], p[2], p[3], p[1]);  // -z
+    addQuad(m, p[4], p[5], p[7], p[6]);  // +z
+}
+
+void addSphere(scene::Mesh& m, glm::vec3 c, float r, int segments, int rings) {
+    const double pi = 3.14159265358979323846;
+    uint32_t base = static_cast<uint32_t>(m.positions.size());
+    for (int j = 0; j <= rings; ++j) {
+        double theta = pi * j / rings;
+        for (int i = 0; i <= segments; ++i) {
+            double phi = 2.0 * pi * i / segments;
+            glm::dvec3 n(std::sin(theta) * std::cos(phi), std::cos(theta),
+                         std::sin(theta) * std::sin(phi));
+            m.positions.push_back(c + r * glm::vec3(n));
+            m.normals.push_back(glm::vec3(n));
+        }
+    }
+    auto at = [&](int i, int j) { return base + uint32_t(j * (segments + 1) + i); };
+    for (int j = 0; j < rings; ++j) {
+        for (int i = 0; i < segments; ++i) {
+            // Pole rows give one degenerate triangle per quad; Embree skips those.
+            for (uint32_t k : {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j), at(i + 1, j + 1),
+                               at(i, j + 1)})
+                m.indices.push_back(k);
+        }
+    }
+}
+
+scene::Scene emptyScene(const char* name) {
+    scene::Scene s;
+    s.name = name;
+    s.materials.push_back(scene::defaultMaterial());
+    return s;
+}
+
+void addMesh(scene::Scene& s, scene::Mesh mesh) {
+    s.meshes.push_back(std::move(mesh));
+}
+
+scene::Mesh groundMesh(float half) {
+    scene::Mesh m;
+    m.name = "ground";
+    addQuad(m, {-half, 0, -half}, {-half, 0, half}, {half, 0, half}, {half, 0, -half});
+    return m;
+}
+
+view::Light sunFrom(float theta, float phi) {
+    view::Light l;
+    l.type = view::LightType::Directional;
+    l.direction = -glm::vec3(std::sin(theta) * std::cos(phi), std::cos(theta),
+                             std::sin(theta) * std::sin(phi));
+    return l;
+}
+
+reference::HostGBuffer planeGrid(const glm::dvec3& camera, double x0, double z0, double planeY,
+                                 uint32_t cellsX, uint32_t cellsZ, double cell) {
+    reference::HostGBuffer g;
+    g.width = cellsX;
+    g.height = cellsZ;
+    g.position.resize(size_t(cellsX) * cellsZ);
+    g.geoNormal.assign(g.position.size(), glm::vec3(0, 1, 0));
+    for (uint32_t j = 0; j < cellsZ; ++j) {
+        for (uint32_t i = 0; i < cellsX; ++i) {
+            glm::dvec3 world(x0 + (i + 0.5) * cell, planeY, z0 + (j + 0.5) * cell);
+            glm::vec3 rel(world - camera);
+            g.position[size_t(j) * cellsX + i] = glm::vec4(rel, std::max(glm::length(rel), 1e-3f));
+        }
+    }
+    return g;
+}
+
+render::FrameView lookAtView(const scene::Scene& s, const glm::dvec3& eye, const glm::dvec3& target,
+                             const view::Light& light, uint32_t w, uint32_t h) {
+    view::Camera cam;
+    cam.position = eye;
+    cam.forward = glm::normalize(glm::vec3(target - eye));
+    cam.up = std::abs(cam.forward.y) > 0.99f ? glm::vec3(0, 0, -1) : glm::vec3(0, 1, 0);
+    cam.fovY = 0.9f;
+    cam.nearPlane = 0.1f;
+    cam.farPlane = 200.0f;
+    return render::FrameView::make(cam, light, s.origin, w, h);
+}
+
+std::optional<PrimaryHit> primaryHit(const reference::EmbreeScene& scene,
+                                     const render::FrameView& view, glm::vec2 pixel) {
+    glm::mat4 inv = glm::inverse(view.viewProj);
+    glm::vec3 d = shadow::pixelCornerDirection(inv, pixel, glm::vec2(view.width, view.height));
+    float cosF = glm::dot(d, glm::normalize(view.camera.forward));
+    RTCRayHit rh{};
+    glm::vec3 eye = -view.sceneOffset;
+    rh.ray.org_x = eye.x;
+    rh.ray.org_y = eye.y;
+    rh.ray.org_z = eye.z;
+    rh.ray.dir_x = d.x;
+    rh.ray.dir_y = d.y;
+    rh.ray.dir_z = d.z;
+    rh.ray.tnear = view.camera.nearPlane / cosF;
+    rh.ray.tfar = view.camera.farPlane / cosF;
+    rh.ray.mask = 0xFFFFFFFFu;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    rtcIntersect1(scene.handle(), &ctx, &rh);
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
+    PrimaryHit h;
+    h.position = d * rh.ray.tfar;
+    h.normal = glm::normalize(glm::vec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z));
+    if (glm::dot(h.normal, h.position) > 0.0f) h.normal = -h.normal;
+    return h;
+}
+
+}  // namespace shadowlab::test

@@ -1,0 +1,53 @@
+#pragma once
+// Small hand-built scenes and helpers for the reference tests: analytic occluders over a ground
+// plane, receiver grids as hand-built G-buffers, and Embree primary hits.
+
+#include <optional>
+
+#include <glm/glm.hpp>
+
+#include "framework/render/frame_view.h"
+#include "framework/scene/scene.h"
+#include "techniques/reference/embree_scene.h"
+#include "techniques/reference/reference_tracer.h"
+
+namespace shadowlab::test {
+
+// Appends the quad a, b, c, d (counter-clockwise seen from its front) as two triangles.
+void addQuad(scene::Mesh& mesh, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d);
+// Appends an axis-aligned box with outward normals.
+void addBox(scene::Mesh& mesh, glm::vec3 lo, glm::vec3 hi);
+// Appends a UV sphere: `segments` around the axis, `rings` from pole to pole, vertices on the
+// sphere (so the tessellation lies inside it).
+void addSphere(scene::Mesh& mesh, glm::vec3 centre, float radius, int segments, int rings);
+
+// A scene with one mesh per call of `add` on an empty scene with a default material.
+scene::Scene emptyScene(const char* name);
+void addMesh(scene::Scene& s, scene::Mesh mesh);
+// Ground quad y = 0 over [-half, half]^2.
+scene::Mesh groundMesh(float half);
+
+// Light travelling along the direction with the given angle from straight down (theta) and
+// azimuth phi (radians, about +Y from +X): toLight = (sin t cos p, cos t, sin t sin p).
+view::Light sunFrom(float theta, float phi);
+
+// A receiver grid on the plane y = planeY (world): cellsX x cellsZ cells of size `cell`
+// starting at (x0, z0), one sample at each cell centre, normal +Y, camera-relative to
+// `camera`. Row = z index, column = x index.
+reference::HostGBuffer planeGrid(const glm::dvec3& camera, double x0, double z0, double planeY,
+                                 uint32_t cellsX, uint32_t cellsZ, double cell);
+
+// A FrameView of the given size with the camera at `eye` looking at `target`.
+render::FrameView lookAtView(const scene::Scene& s, const glm::dvec3& eye, const glm::dvec3& target,
+                             const view::Light& light, uint32_t w, uint32_t h);
+
+// Embree's primary hit through the pixel-space point `pixel` (the tracer's own convention),
+// as a camera-relative position and a geometric normal facing the camera.
+struct PrimaryHit {
+    glm::vec3 position;
+    glm::vec3 normal;
+};
+std::optional<PrimaryHit> primaryHit(const reference::EmbreeScene& scene,
+                                     const render::FrameView& view, glm::vec2 pixel);
+
+}  // namespace shadowlab::test
