@@ -54,6 +54,7 @@ TEST(RenderCommand, WritesLitImageGBufferAndStats) {
     opt.validation = true;
     opt.warmup = 1;
     opt.frames = 2;
+    opt.sets = {"reference.cache=false"};  // a stale cache entry must not hide a tracer change
     app::RenderResult r = app::runRender(opt);
 
     metrics::ImageF lit = metrics::readPng(opt.outDir / "lit.png");
