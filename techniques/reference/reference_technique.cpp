@@ -54,6 +54,7 @@ class ReferenceTechnique final : public shadow::ShadowTechnique {
                                               m_mode == "truth" ? "truth" : "same", samples);
         m_cacheHit = false;
         m_stats = {};
+        m_pureTraceMs = 0.0;
         if (m_useCache) {
             if (auto cached = m_cache.load(key)) {
                 m_visibility = std::move(*cached);
@@ -61,12 +62,19 @@ class ReferenceTechnique final : public shadow::ShadowTechnique {
             }
         }
         if (!m_cacheHit) {
+            // trace_ms covers Embree alone; host_ms adds the G-buffer conversion (large
+            // first-touch allocations) and the cache.
             if (m_mode == "truth") {
+                auto traceStart = std::chrono::steady_clock::now();
                 m_visibility = traceTruth(*m_embree, frame.view, m_rays, m_options);
+                m_pureTraceMs = msSince(traceStart);
             } else {
-                m_visibility = traceSameSamples(*m_embree, toTracer(*frame.gbuffer), frame.view,
-                                                m_spp, m_options)
-                                   .visibility;
+                toTracer(*frame.gbuffer, m_tracerGBuffer);
+                auto traceStart = std::chrono::steady_clock::now();
+                m_visibility =
+                    traceSameSamples(*m_embree, m_tracerGBuffer, frame.view, m_spp, m_options)
+                        .visibility;
+                m_pureTraceMs = msSince(traceStart);
             }
             if (m_useCache) m_cache.store(key, m_visibility);
         }
@@ -95,11 +103,9 @@ class ReferenceTechnique final : public shadow::ShadowTechnique {
     }
 
     std::map<std::string, double> counters() const override {
-        return {{"host_ms", m_traceMs},
-                {"bvh_build_ms", m_buildMs},
-                {"primary_rays", m_primaryRays},
-                {"shadow_rays", m_shadowRays},
-                {"cache_hit", m_cacheHit ? 1.0 : 0.0}};
+        return {{"host_ms", m_traceMs},        {"trace_ms", m_pureTraceMs},
+                {"bvh_build_ms", m_buildMs},   {"primary_rays", m_primaryRays},
+                {"shadow_rays", m_shadowRays}, {"cache_hit", m_cacheHit ? 1.0 : 0.0}};
     }
     uint64_t persistentBytes() const override { return m_staging.handle() ? m_staging.size() : 0; }
 
@@ -109,8 +115,9 @@ class ReferenceTechnique final : public shadow::ShadowTechnique {
             .count();
     }
 
-    static HostGBuffer toTracer(const shadow::HostGBuffer& g) {
-        HostGBuffer out;
+    // Into a buffer kept between frames: fresh multi-MiB vectors cost more in first-touch page
+    // faults than the 1-spp trace itself (measured: ~140 ms vs 38 ms at 1080p).
+    static void toTracer(const shadow::HostGBuffer& g, HostGBuffer& out) {
         out.width = g.position.width;
         out.height = g.position.height;
         size_t n = g.position.pixelCount();
@@ -118,7 +125,6 @@ class ReferenceTechnique final : public shadow::ShadowTechnique {
         out.geoNormal.resize(n);
         std::memcpy(out.position.data(), g.position.data.data(), n * sizeof(glm::vec4));
         std::memcpy(out.geoNormal.data(), g.geoNormal.data.data(), n * sizeof(glm::vec3));
-        return out;
     }
 
     gpu::Device& m_device;
@@ -131,10 +137,12 @@ class ReferenceTechnique final : public shadow::ShadowTechnique {
     std::unique_ptr<EmbreeScene> m_embree;
     const scene::Scene* m_scenePtr = nullptr;
     metrics::ImageF m_visibility;
+    HostGBuffer m_tracerGBuffer;
     gpu::Buffer m_staging;
     std::string m_deviceName;
     TraceStats m_stats;
-    double m_traceMs = 0.0, m_buildMs = 0.0, m_primaryRays = 0.0, m_shadowRays = 0.0;
+    double m_traceMs = 0.0, m_pureTraceMs = 0.0, m_buildMs = 0.0, m_primaryRays = 0.0,
+           m_shadowRays = 0.0;
     bool m_cacheHit = false;
 };
 
