@@ -273,6 +273,8 @@ void Device::createDevice(bool presentation) {
     want2.features.depthClamp = f2.features.depthClamp;
     want2.features.depthBiasClamp = f2.features.depthBiasClamp;
     want2.features.samplerAnisotropy = f2.features.samplerAnisotropy;
+    want2.features.shaderStorageImageExtendedFormats =
+        f2.features.shaderStorageImageExtendedFormats;
     want2.features.shaderStorageImageWriteWithoutFormat =
         f2.features.shaderStorageImageWriteWithoutFormat;
     want12.shaderBufferInt64Atomics = f12.shaderBufferInt64Atomics;
@@ -332,6 +334,8 @@ void Device::createDevice(bool presentation) {
     m_features.maxExtraPrimitiveOverestimation =
         hasConservative ? conservative.maxExtraPrimitiveOverestimationSize : 0.0f;
     m_features.geometryShader = f2.features.geometryShader;
+    m_features.depthClamp = f2.features.depthClamp;
+    m_features.storageImageExtendedFormats = f2.features.shaderStorageImageExtendedFormats;
     m_features.fragmentStoresAndAtomics = f2.features.fragmentStoresAndAtomics;
     m_features.shaderInt64 = f2.features.shaderInt64;
     m_features.bufferInt64Atomics = f12.shaderBufferInt64Atomics;

@@ -26,6 +26,8 @@ struct Features {
     bool conservativeRasterization = false;  // VK_EXT_conservative_rasterization enabled
     float maxExtraPrimitiveOverestimation = 0.0f;
     bool geometryShader = false;
+    bool depthClamp = false;
+    bool storageImageExtendedFormats = false;  // r16f storage images (visibility writes)
     bool fragmentStoresAndAtomics = false;
     bool shaderInt64 = false;
     bool bufferInt64Atomics = false;

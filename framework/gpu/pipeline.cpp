@@ -152,6 +152,10 @@ GraphicsPipelineBuilder& GraphicsPipelineBuilder::cullMode(VkCullModeFlags mode)
     m_cull = mode;
     return *this;
 }
+GraphicsPipelineBuilder& GraphicsPipelineBuilder::depthClamp(bool enable) {
+    m_depthClamp = enable;
+    return *this;
+}
 GraphicsPipelineBuilder& GraphicsPipelineBuilder::bindings(std::vector<Binding> bindings) {
     m_bindings = std::move(bindings);
     return *this;
@@ -195,6 +199,7 @@ Pipeline GraphicsPipelineBuilder::build() {
     VkPipelineRasterizationStateCreateInfo rs{
         VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
     rs.polygonMode = VK_POLYGON_MODE_FILL;
+    rs.depthClampEnable = m_depthClamp ? VK_TRUE : VK_FALSE;
     rs.cullMode = m_cull;
     rs.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
     rs.lineWidth = 1.0f;

@@ -75,6 +75,9 @@ class GraphicsPipelineBuilder {
     GraphicsPipelineBuilder& depthFormat(VkFormat format);
     GraphicsPipelineBuilder& depthTest(bool test, bool write, VkCompareOp op = VK_COMPARE_OP_LESS);
     GraphicsPipelineBuilder& cullMode(VkCullModeFlags mode);
+    // Clamp instead of clipping at the near/far planes (light-space passes: occluders nearer
+    // than a fitted near plane still count, at depth 0). Needs the depthClamp feature.
+    GraphicsPipelineBuilder& depthClamp(bool enable);
     GraphicsPipelineBuilder& bindings(std::vector<Binding> bindings);
     GraphicsPipelineBuilder& pushConstantBytes(uint32_t bytes);
     Pipeline build();
@@ -90,6 +93,7 @@ class GraphicsPipelineBuilder {
     bool m_depthWrite = true;
     VkCompareOp m_depthOp = VK_COMPARE_OP_LESS;
     VkCullModeFlags m_cull = VK_CULL_MODE_NONE;
+    bool m_depthClamp = false;
     std::vector<Binding> m_bindings;
     uint32_t m_pushBytes = 0;
 };

@@ -1,0 +1,29 @@
+// Shared by the IZB passes (GLSL only). The light transform lives in a small storage buffer so
+// that fitting can write it on the GPU (fit = samples) or the host can upload it (fit = scene).
+#include "framework/shadow/sampling.h"
+
+// Lists hold node ids = pixel index + 1, so that 0 ends a list. Not ~0: llvmpipe runs a loop for
+// every SIMD lane until all lanes exit (up to 65535 iterations), and masked-off lanes read 0
+// from storage buffers; with 0 as the terminator they exit at once. (Measured: a 160x90 frame's
+// traversal took 7 s with ~0 as the terminator, for lists at most 5 long.)
+#define IZB_EMPTY 0u
+
+struct LightXform {
+    mat4 viewProj;  // camera-relative world -> light clip (Vulkan depth 0..1)
+    vec4 light;     // xyz: direction of travel (directional) or camera-relative position (spot); w: 0 / 1
+    vec4 spot;      // xyz: spot axis; w: cone half-angle (radians)
+};
+
+// Flags in IzbPush.flags
+#define IZB_FLAG_NL_CULL 1u
+#define IZB_FLAG_EARLY_OUT 2u
+
+layout(push_constant) uniform IzbPush {
+    vec4 sceneOffset;  // xyz: scene origin - camera position (vertices are local)
+    uvec4 size;        // x: grid resolution, y: width, z: height, w: flags
+    vec4 misc;         // x: scene radius (epsilon scale)
+} pc;
+
+vec3 toLightFrom(LightXform x, vec3 p) {
+    return x.light.w < 0.5 ? -normalize(x.light.xyz) : normalize(x.light.xyz - p);
+}

@@ -1,0 +1,14 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+// Resolve: per-pixel shadowed flag -> visibility image (1 = lit).
+#include "izb_common.glsl"
+
+layout(local_size_x = 8, local_size_y = 8) in;
+layout(std430, set = 0, binding = 0) readonly buffer Shadowed { uint shadowed[]; };
+layout(set = 0, binding = 1, r16f) uniform writeonly image2D visibility;
+
+void main() {
+    uvec2 px = gl_GlobalInvocationID.xy;
+    if (px.x >= pc.size.y || px.y >= pc.size.z) return;
+    imageStore(visibility, ivec2(px), vec4(shadowed[px.y * pc.size.y + px.x] != 0u ? 0.0 : 1.0));
+}

@@ -1,0 +1,83 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+// Traversal: the fragment walks its light texel's list and tests each sample against the
+// triangle's shadow volume (3 planes through the light and an edge, and the triangle's own
+// plane). Early fragment tests are declared so the culling prepass really culls (without them
+// lavapipe runs the depth test late and every fragment would walk its list).
+#include "izb_common.glsl"
+
+layout(early_fragment_tests) in;
+
+layout(std430, set = 0, binding = 0) readonly buffer Xform { LightXform xform; };
+layout(set = 0, binding = 1) uniform sampler2D gPosition;
+layout(std430, set = 0, binding = 2) buffer Heads { uint head[]; };
+layout(std430, set = 0, binding = 3) buffer Nodes { uint next[]; };
+layout(std430, set = 0, binding = 4) buffer Shadowed { uint shadowed[]; };
+
+layout(location = 0) flat in vec3 inV0;
+layout(location = 1) flat in vec3 inV1;
+layout(location = 2) flat in vec3 inV2;
+
+void main() {
+    bool isSpot = xform.light.w > 0.5;
+    vec3 lp = xform.light.xyz;
+    vec3 d = normalize(xform.light.xyz);
+    vec3 n = cross(inV1 - inV0, inV2 - inV0);
+    float nLen = length(n);
+    if (!(nLen > 0.0)) return;
+    n /= nLen;
+    // Which side of the triangle's plane the light is on, and the edge orientation that makes
+    // "inside" positive for this winding.
+    float lightSide = isSpot ? dot(n, lp - inV0) : -dot(n, d);
+    if (abs(lightSide) < 1e-7 * (isSpot ? length(lp - inV0) : 1.0)) return;  // edge-on: no area
+    float orient = lightSide > 0.0 ? 1.0 : -1.0;
+    vec3 e0, e1, e2;
+    if (isSpot) {
+        e0 = cross(inV0 - lp, inV1 - lp);
+        e1 = cross(inV1 - lp, inV2 - lp);
+        e2 = cross(inV2 - lp, inV0 - lp);
+    } else {
+        e0 = cross(inV1 - inV0, d);
+        e1 = cross(inV2 - inV1, d);
+        e2 = cross(inV0 - inV2, d);
+    }
+    uint grid = pc.size.x, width = pc.size.y;
+    uvec2 t = uvec2(gl_FragCoord.xy);
+    uint texel = t.y * grid + t.x;
+    bool earlyOut = (pc.size.w & IZB_FLAG_EARLY_OUT) != 0u;
+
+    uint prev = IZB_EMPTY;
+    uint cur = head[texel];
+    while (cur != IZB_EMPTY) {
+        uint pixel = cur - 1u;
+        uint nxt = next[pixel];
+        vec3 p = texelFetch(gPosition, ivec2(pixel % width, pixel / width), 0).xyz;
+        float eps = selfShadowEpsilon(p, pc.misc.x);
+        // Inside the three edge planes (ties count as inside, so two triangles sharing an edge
+        // leave no gap) and beyond the triangle's plane, seen from the light.
+        vec3 a = isSpot ? p - lp : p;
+        bool inside;
+        if (isSpot) {
+            // [v0-l, v1-l, v2-l] = -lightSide * |n|: interior points are on the negative side.
+            inside = orient * dot(e0, a) <= 0.0 && orient * dot(e1, a) <= 0.0 && orient * dot(e2, a) <= 0.0;
+        } else {
+            // dot(cross(v1-v0, d), v2-v0) = -dot(n, d) = lightSide: interior is positive.
+            inside = orient * dot(e0, p - inV0) >= 0.0 && orient * dot(e1, p - inV1) >= 0.0 &&
+                     orient * dot(e2, p - inV2) >= 0.0;
+        }
+        bool behind = orient * dot(n, p - inV0) < -eps;
+        if (inside && behind) {
+            if (shadowed[pixel] == 0u) shadowed[pixel] = 1u;  // write once
+            if (earlyOut) {
+                // Unlink: later fragments skip this sample. Races only ever skip shadowed
+                // nodes (a node's next pointer is never redirected past a lit node).
+                if (prev == IZB_EMPTY) head[texel] = nxt;
+                else next[prev - 1u] = nxt;
+                cur = nxt;
+                continue;
+            }
+        }
+        prev = cur;
+        cur = nxt;
+    }
+}

@@ -1,0 +1,51 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+// Conservative coverage without hardware support (the `bbox` path): each triangle becomes the
+// quad of light texels its projected bounding box touches, at the triangle's nearest light
+// depth, so early depth testing against the culling prepass never drops a fragment that can
+// shadow a sample (the cull keeps a fragment when nearest depth < farthest sample depth).
+// Every texel the triangle overlaps is covered; the extra ones only cost list walks, since the
+// per-sample test in the fragment stage is exact.
+#include "izb_common.glsl"
+
+layout(triangles) in;
+layout(triangle_strip, max_vertices = 4) out;
+layout(std430, set = 0, binding = 0) readonly buffer Xform { LightXform xform; };
+
+layout(location = 0) in vec3 inRelative[];
+layout(location = 0) flat out vec3 outV0;
+layout(location = 1) flat out vec3 outV1;
+layout(location = 2) flat out vec3 outV2;
+
+void main() {
+    vec3 v[3] = vec3[](inRelative[0], inRelative[1], inRelative[2]);
+    vec2 lo = vec2(1e30), hi = vec2(-1e30);
+    float zMin = 1e30;
+    for (int i = 0; i < 3; ++i) {
+        vec4 c = xform.viewProj * vec4(v[i], 1.0);
+        // A vertex behind a spot light: the triangle is skipped (documented limitation: such
+        // triangles straddle the light's plane and are rare in practice).
+        if (c.w <= 1e-20) return;
+        vec3 ndc = c.xyz / c.w;
+        lo = min(lo, ndc.xy);
+        hi = max(hi, ndc.xy);
+        zMin = min(zMin, ndc.z);
+    }
+    float grid = float(pc.size.x);
+    // Texel-space bounds snapped outwards to whole texels; quad edges on texel boundaries cover
+    // exactly the texels whose centres lie inside.
+    vec2 tLo = clamp(floor((lo * 0.5 + 0.5) * grid), vec2(0.0), vec2(grid));
+    vec2 tHi = clamp(ceil((hi * 0.5 + 0.5) * grid), vec2(0.0), vec2(grid));
+    if (any(greaterThanEqual(tLo, tHi))) return;  // entirely outside the grid
+    vec2 nLo = tLo / grid * 2.0 - 1.0, nHi = tHi / grid * 2.0 - 1.0;
+    float z = clamp(zMin, 0.0, 1.0);  // occluders nearer than the fitted near plane clamp to 0
+    vec2 corners[4] = vec2[](vec2(nLo.x, nLo.y), vec2(nHi.x, nLo.y), vec2(nLo.x, nHi.y), vec2(nHi.x, nHi.y));
+    for (int i = 0; i < 4; ++i) {
+        outV0 = v[0];
+        outV1 = v[1];
+        outV2 = v[2];
+        gl_Position = vec4(corners[i], z, 1.0);
+        EmitVertex();
+    }
+    EndPrimitive();
+}

@@ -1,0 +1,105 @@
+// IZB 1 spp against the Embree reference on the same samples: no mismatch away from shadow
+// edges, and switching an optimisation off changes only the time, never the visibility.
+
+#include <gtest/gtest.h>
+
+#include "apps/shadowlab/default_scene.h"
+#include "framework/metrics/visibility_error.h"
+#include "framework/render/gpu_scene.h"
+#include "framework/scene/framing.h"
+#include "framework/shadow/frame_runner.h"
+#include "framework/shadow/registry.h"
+#include "tests/gpu/gpu_test_env.h"
+
+namespace shadowlab::test {
+
+namespace {
+
+struct Fixture {
+    scene::Scene scene = app::makeDefaultScene();
+    uint32_t width = 320, height = 180;
+};
+
+metrics::ImageF visibilityOf(gpu::Device& device, shadow::FrameRunner& runner,
+                             const render::FrameView& view, const std::string& technique,
+                             const std::vector<std::string>& sets) {
+    shadow::ParamSet p = shadow::Registry::instance().defaults(technique);
+    for (const auto& s : sets) p.assign(s);
+    auto t = shadow::Registry::instance().get(technique).create(device, p);
+    shadow::FrameOutputs out;
+    out.visibility = true;
+    return runner.run(view, t.get(), out).visibility;
+}
+
+view::Light sun(glm::vec3 dir) {
+    view::Light l;
+    l.direction = glm::normalize(dir);
+    return l;
+}
+
+}  // namespace
+
+class IzbTest : public GpuTest {};
+
+TEST_F(IzbTest, MatchesReferenceAwayFromEdgesForSeveralLights) {
+    Fixture f;
+    render::GpuScene gpuScene(device(), f.scene);
+    shadow::FrameRunner runner(device(), gpuScene, f.width, f.height);
+    view::Camera cam = scene::frameCamera(f.scene, float(f.width) / f.height);
+    std::vector<view::Light> lights = {sun({-0.6f, -0.65f, -0.45f}), sun({0.3f, -1.0f, 0.1f}),
+                                       sun({0.9f, -0.25f, 0.2f}), sun({0.0f, -1.0f, 0.0f})};
+    view::Light spot;
+    spot.type = view::LightType::Spot;
+    spot.position = {6.0, 14.0, 5.0};
+    spot.direction = glm::normalize(glm::vec3(-6.0f, -14.0f, -5.0f));
+    spot.coneAngle = 0.7f;
+    lights.push_back(spot);
+    for (size_t i = 0; i < lights.size(); ++i) {
+        render::FrameView view =
+            render::FrameView::make(cam, lights[i], f.scene.origin, f.width, f.height);
+        metrics::ImageF ref =
+            visibilityOf(device(), runner, view, "reference", {"reference.cache=false"});
+        metrics::ImageF izb = visibilityOf(device(), runner, view, "izb", {});
+        metrics::VisibilityError e = metrics::compareVisibility(izb, ref);
+        size_t shadowedPixels = 0;
+        for (float v : ref.data) shadowedPixels += v < 0.5f;
+        EXPECT_GT(shadowedPixels, 50u) << "light " << i << ": the view should contain shadows";
+        EXPECT_EQ(e.interior.wrongPixels, 0u) << "light " << i;
+        EXPECT_LE(double(e.edge.wrongPixels), 0.001 * f.width * f.height) << "light " << i;
+    }
+}
+
+TEST_F(IzbTest, OptimisationsChangeTimeNotVisibility) {
+    Fixture f;
+    render::GpuScene gpuScene(device(), f.scene);
+    shadow::FrameRunner runner(device(), gpuScene, f.width, f.height);
+    view::Camera cam = scene::frameCamera(f.scene, float(f.width) / f.height);
+    render::FrameView view =
+        render::FrameView::make(cam, scene::defaultSun(f.scene), f.scene.origin, f.width, f.height);
+    metrics::ImageF base = visibilityOf(device(), runner, view, "izb", {});
+    for (const char* s : {"izb.cull=false", "izb.nlcull=false", "izb.earlyout=false",
+                          "izb.fit=scene", "izb.grid=64", "izb.grid=1024"}) {
+        metrics::ImageF other = visibilityOf(device(), runner, view, "izb", {s});
+        EXPECT_EQ(other.data, base.data) << s;
+    }
+}
+
+TEST_F(IzbTest, OversizedGridIsRefusedWithTheLimit) {
+    Fixture f;
+    render::GpuScene gpuScene(device(), f.scene);
+    shadow::FrameRunner runner(device(), gpuScene, 64, 36);
+    view::Camera cam = scene::frameCamera(f.scene, 64.0f / 36.0f);
+    render::FrameView view =
+        render::FrameView::make(cam, scene::defaultSun(f.scene), f.scene.origin, 64, 36);
+    uint64_t limit = device().features().maxStorageBufferRange;
+    if (uint64_t(8192) * 8192 * 4 <= limit) GTEST_SKIP() << "this device takes the largest grid";
+    try {
+        visibilityOf(device(), runner, view, "izb", {"izb.grid=8192"});
+        FAIL() << "expected a refusal";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("storage-buffer limit"), std::string::npos)
+            << e.what();
+    }
+}
+
+}  // namespace shadowlab::test
