@@ -9,6 +9,7 @@
 #include "framework/gpu/resources.h"
 #include "framework/graph/typed_pass.h"
 #include "framework/render/bounds_pass.h"
+#include "framework/render/readback.h"
 #include "framework/render/shade_pass.h"
 #include "framework/shadow/registry.h"
 #include "framework/view/light_space.h"
@@ -17,6 +18,7 @@
 #include "shaders/izb_cull_vert.h"
 #include "shaders/izb_fit_comp.h"
 #include "shaders/izb_resolve_comp.h"
+#include "shaders/izb_stats_comp.h"
 #include "shaders/izb_traverse_frag.h"
 #include "shaders/izb_traverse_geom.h"
 #include "shaders/izb_traverse_vert.h"
@@ -36,6 +38,11 @@ struct LightXform {  // mirrors izb_common.glsl (std430)
     glm::mat4 viewProj;
     glm::vec4 light;
     glm::vec4 spot;
+};
+
+struct ListStats {  // mirrors izb_stats.comp
+    uint32_t samples, nonEmpty, maxLength, pad;
+    uint32_t histogram[16];
 };
 
 struct IzbPush {  // mirrors izb_common.glsl
@@ -59,6 +66,7 @@ class IzbTechnique final : public shadow::ShadowTechnique {
           m_cull(p.getBool("cull")),
           m_nlCull(p.getBool("nlcull")),
           m_earlyOut(p.getBool("earlyout")),
+          m_stats(p.getBool("stats")),
           m_bounds(device) {
         if (!device.features().geometryShader || !device.features().fragmentStoresAndAtomics ||
             !device.features().storageImageExtendedFormats || !device.features().depthClamp) {
@@ -77,6 +85,10 @@ class IzbTechnique final : public shadow::ShadowTechnique {
         m_build = gpu::createComputePipeline(device, kIzbBuildCompSpv, build, sizeof(IzbPush));
         B fit[] = {{0, kSsbo, kAll}, {1, kSsbo, kAll}, {2, kSsbo, kAll}};
         m_fit = gpu::createComputePipeline(device, kIzbFitCompSpv, fit, sizeof(IzbPush));
+        B statsB[] = {{0, kSsbo, kAll}, {1, kSsbo, kAll}, {2, kSsbo, kAll}};
+        m_statsPipe = gpu::createComputePipeline(device, kIzbStatsCompSpv, statsB, sizeof(IzbPush));
+        m_statsHost = gpu::Buffer(device, sizeof(ListStats), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                  gpu::MemoryUse::Readback);
         B resolve[] = {{0, kSsbo, kAll}, {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, kAll}};
         m_resolve =
             gpu::createComputePipeline(device, kIzbResolveCompSpv, resolve, sizeof(IzbPush));
@@ -114,21 +126,37 @@ class IzbTechnique final : public shadow::ShadowTechnique {
 
     shadow::TechniqueOutput addPasses(shadow::FrameContext& ctx) override;
 
-    uint64_t persistentBytes() const override { return m_base.size(); }
-    std::map<std::string, double> counters() const override { return {{"grid", double(m_grid)}}; }
+    uint64_t persistentBytes() const override { return m_base.size() + m_statsHost.size(); }
+    std::map<std::string, double> counters() const override;
 
   private:
     LightXform hostXform(const shadow::FrameContext& ctx, bool viewOnly) const;
 
     gpu::Device& m_device;
     uint32_t m_gridParam;
-    bool m_fitSamples, m_cull, m_nlCull, m_earlyOut;
+    bool m_fitSamples, m_cull, m_nlCull, m_earlyOut, m_stats;
     uint32_t m_grid = 0;
     render::BoundsPass m_bounds;
     VkSampler m_sampler = VK_NULL_HANDLE;
-    gpu::Pipeline m_build, m_fit, m_resolve, m_cullPipe, m_traverse;
+    gpu::Pipeline m_build, m_fit, m_resolve, m_cullPipe, m_traverse, m_statsPipe;
+    gpu::Buffer m_statsHost;  // read back each frame when izb.stats is on
     gpu::Buffer m_base;  // host-written light transform (fit = scene) or light view (fit = samples)
 };
+
+std::map<std::string, double> IzbTechnique::counters() const {
+    std::map<std::string, double> c{{"grid", double(m_grid)}};
+    if (!m_stats) return c;
+    ListStats s;
+    m_statsHost.download(&s, sizeof s);
+    c["samples_inserted"] = s.samples;
+    c["nonempty_texels"] = s.nonEmpty;
+    c["max_list_length"] = s.maxLength;
+    c["mean_list_length"] =
+        s.nonEmpty ? double(s.samples) / s.nonEmpty : 0.0;  // over non-empty texels
+    for (int b = 0; b < 16; ++b)
+        if (s.histogram[b]) c["lists_len_" + std::to_string(1u << b) + "+"] = s.histogram[b];
+    return c;
+}
 
 LightXform IzbTechnique::hostXform(const shadow::FrameContext& ctx, bool viewOnly) const {
     const view::Light& light = ctx.view.light;
@@ -251,6 +279,44 @@ shadow::TechniqueOutput IzbTechnique::addPasses(shadow::FrameContext& ctx) {
             vkCmdDispatch(cmd, gpu::groupCount(pc.size.y, 8), gpu::groupCount(pc.size.z, 8), 1);
         });
     lists = built;
+
+    if (m_stats) {
+        // Before the traversal, which unlinks shadowed samples from the lists.
+        struct StatsData {
+            graph::Handle stats;
+        };
+        graph::Handle statsBuf = g.createBuffer("izb.stats", {sizeof(ListStats)});
+        const StatsData& zero = graph::addTypedPass<StatsData>(
+            g, "izb.stats.clear", graph::PassKind::Transfer,
+            [&](graph::PassBuilder& b, StatsData& d) {
+                d.stats = b.write(statsBuf, Usage::TransferDst, true);
+            },
+            [](const StatsData& d, graph::PassContext& c) {
+                vkCmdFillBuffer(c.commandBuffer(), c.buffer(d.stats), 0, VK_WHOLE_SIZE, 0u);
+            });
+        graph::Handle zeroed = zero.stats;
+        graph::Handle counted =
+            graph::addTypedPass<StatsData>(
+                g, "izb.stats", graph::PassKind::Compute,
+                [&](graph::PassBuilder& b, StatsData& d) {
+                    b.read(lists.head, Usage::Storage);
+                    b.read(lists.next, Usage::Storage);
+                    d.stats = b.write(zeroed, Usage::Storage);
+                },
+                [this, head = lists.head, next = lists.next, pc](const StatsData& d,
+                                                                 graph::PassContext& c) {
+                    VkCommandBuffer cmd = c.commandBuffer();
+                    constexpr auto kSsbo = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+                    m_statsPipe.bind(cmd);
+                    m_statsPipe.pushBuffer(cmd, 0, kSsbo, c.buffer(head));
+                    m_statsPipe.pushBuffer(cmd, 1, kSsbo, c.buffer(next));
+                    m_statsPipe.pushBuffer(cmd, 2, kSsbo, c.buffer(d.stats));
+                    m_statsPipe.pushConstants(cmd, &pc, sizeof pc);
+                    vkCmdDispatch(cmd, gpu::groupCount(pc.size.x * pc.size.x, 64), 1, 1);
+                })
+                .stats;
+        render::addBufferReadback(g, counted, m_statsHost);
+    }
 
     // Culling prepass: farthest sample depth per texel; switched off, the depth buffer is
     // cleared to 1 so every traversal fragment passes (same visibility, more work).
@@ -383,6 +449,10 @@ const shadow::TechniqueInfo kIzb{
                            "light-space culling prepass (farthest sample depth per texel)"),
         ParamDecl::boolean("nlcull", true, "skip inserting samples that face away from the light"),
         ParamDecl::boolean("earlyout", true, "unlink a sample from its list once it is shadowed"),
+        ParamDecl::boolean(
+            "stats", false,
+            "list-length statistics (samples inserted, mean/max length, histogram): an extra "
+            "pass that walks every list, costly on lavapipe"),
     },
     [](gpu::Device& device, const shadow::ParamSet& p) {
         return std::make_unique<IzbTechnique>(device, p);

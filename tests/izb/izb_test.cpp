@@ -84,6 +84,36 @@ TEST_F(IzbTest, OptimisationsChangeTimeNotVisibility) {
     }
 }
 
+TEST_F(IzbTest, ListStatisticsAreConsistent) {
+    Fixture f;
+    render::GpuScene gpuScene(device(), f.scene);
+    shadow::FrameRunner runner(device(), gpuScene, f.width, f.height);
+    view::Camera cam = scene::frameCamera(f.scene, float(f.width) / f.height);
+    render::FrameView view =
+        render::FrameView::make(cam, scene::defaultSun(f.scene), f.scene.origin, f.width, f.height);
+    shadow::ParamSet p = shadow::Registry::instance().defaults("izb");
+    p.assign("izb.stats=true");
+    p.assign("izb.grid=128");
+    auto izb = shadow::Registry::instance().get("izb").create(device(), p);
+    shadow::FrameOutputs out;
+    out.gbuffer = true;
+    shadow::FrameResult r = runner.run(view, izb.get(), out);
+    // Every covered pixel that faces the sun is inserted exactly once.
+    size_t covered = 0;
+    for (size_t i = 0; i < r.gbuffer.pixelCount(); ++i) covered += r.gbuffer.data[i * 8 + 3] > 0.0f;
+    double inserted = r.counters.at("samples_inserted");
+    EXPECT_GT(inserted, 0.1 * covered);
+    EXPECT_LE(inserted, double(covered));
+    double lists = 0, nonEmpty = r.counters.at("nonempty_texels");
+    for (const auto& [name, value] : r.counters)
+        if (name.rfind("lists_len_", 0) == 0) lists += value;
+    EXPECT_EQ(lists, nonEmpty) << "every non-empty list falls in one histogram bin";
+    EXPECT_GE(r.counters.at("max_list_length"), r.counters.at("mean_list_length"));
+    EXPECT_NEAR(r.counters.at("mean_list_length"), inserted / nonEmpty, 1e-9);
+    // 128^2 texels for ~covered samples: lists must be longer than one on average somewhere.
+    EXPECT_GT(r.counters.at("max_list_length"), 1.0);
+}
+
 TEST_F(IzbTest, OversizedGridIsRefusedWithTheLimit) {
     Fixture f;
     render::GpuScene gpuScene(device(), f.scene);
