@@ -156,6 +156,10 @@ GraphicsPipelineBuilder& GraphicsPipelineBuilder::depthClamp(bool enable) {
     m_depthClamp = enable;
     return *this;
 }
+GraphicsPipelineBuilder& GraphicsPipelineBuilder::conservative(bool enable) {
+    m_conservative = enable;
+    return *this;
+}
 GraphicsPipelineBuilder& GraphicsPipelineBuilder::bindings(std::vector<Binding> bindings) {
     m_bindings = std::move(bindings);
     return *this;
@@ -200,6 +204,17 @@ Pipeline GraphicsPipelineBuilder::build() {
         VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
     rs.polygonMode = VK_POLYGON_MODE_FILL;
     rs.depthClampEnable = m_depthClamp ? VK_TRUE : VK_FALSE;
+    VkPipelineRasterizationConservativeStateCreateInfoEXT cons{
+        VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_CONSERVATIVE_STATE_CREATE_INFO_EXT};
+    cons.conservativeRasterizationMode = VK_CONSERVATIVE_RASTERIZATION_MODE_OVERESTIMATE_EXT;
+    if (m_conservative) {
+        if (!m_device.features().conservativeRasterization) {
+            throw GpuError(
+                "conservative rasterisation was requested but the device lacks "
+                "VK_EXT_conservative_rasterization");
+        }
+        rs.pNext = &cons;
+    }
     rs.cullMode = m_cull;
     rs.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
     rs.lineWidth = 1.0f;

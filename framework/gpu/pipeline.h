@@ -78,6 +78,9 @@ class GraphicsPipelineBuilder {
     // Clamp instead of clipping at the near/far planes (light-space passes: occluders nearer
     // than a fitted near plane still count, at depth 0). Needs the depthClamp feature.
     GraphicsPipelineBuilder& depthClamp(bool enable);
+    // Over-estimating conservative rasterisation (VK_EXT_conservative_rasterization; the
+    // device must have it: Features::conservativeRasterization).
+    GraphicsPipelineBuilder& conservative(bool enable);
     GraphicsPipelineBuilder& bindings(std::vector<Binding> bindings);
     GraphicsPipelineBuilder& pushConstantBytes(uint32_t bytes);
     Pipeline build();
@@ -94,6 +97,7 @@ class GraphicsPipelineBuilder {
     VkCompareOp m_depthOp = VK_COMPARE_OP_LESS;
     VkCullModeFlags m_cull = VK_CULL_MODE_NONE;
     bool m_depthClamp = false;
+    bool m_conservative = false;
     std::vector<Binding> m_bindings;
     uint32_t m_pushBytes = 0;
 };

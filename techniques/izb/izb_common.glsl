@@ -17,6 +17,8 @@ struct LightXform {
 // Flags in IzbPush.flags
 #define IZB_FLAG_NL_CULL 1u
 #define IZB_FLAG_EARLY_OUT 2u
+#define IZB_FLAG_EXPAND 4u        // geometry path: expand triangles in the geometry stage
+#define IZB_FLAG_EXACT_TEXEL 8u   // discard fragments whose texel the triangle does not touch
 
 layout(push_constant) uniform IzbPush {
     vec4 sceneOffset;  // xyz: scene origin - camera position (vertices are local)

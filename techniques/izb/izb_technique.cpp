@@ -21,6 +21,7 @@
 #include "shaders/izb_stats_comp.h"
 #include "shaders/izb_traverse_frag.h"
 #include "shaders/izb_traverse_geom.h"
+#include "shaders/izb_traverse_tri_geom.h"
 #include "shaders/izb_traverse_vert.h"
 
 namespace shadowlab::izb {
@@ -32,6 +33,8 @@ using shadow::ParamDecl;
 
 constexpr uint32_t kFlagNlCull = 1u;  // mirrors izb_common.glsl
 constexpr uint32_t kFlagEarlyOut = 2u;
+constexpr uint32_t kFlagExpand = 4u;
+constexpr uint32_t kFlagExactTexel = 8u;
 constexpr VkFormat kLightDepthFormat = VK_FORMAT_D32_SFLOAT;
 
 struct LightXform {  // mirrors izb_common.glsl (std430)
@@ -67,6 +70,7 @@ class IzbTechnique final : public shadow::ShadowTechnique {
           m_nlCull(p.getBool("nlcull")),
           m_earlyOut(p.getBool("earlyout")),
           m_stats(p.getBool("stats")),
+          m_path(p.getEnum("conservative")),
           m_bounds(device) {
         if (!device.features().geometryShader || !device.features().fragmentStoresAndAtomics ||
             !device.features().storageImageExtendedFormats || !device.features().depthClamp) {
@@ -74,6 +78,15 @@ class IzbTechnique final : public shadow::ShadowTechnique {
                 "izb needs geometry shaders, fragment stores and atomics, r16f storage "
                 "images and depth clamp; device '" +
                 device.info().name + "' lacks one");
+        }
+        // Checked before anything is created: a throwing constructor runs no destructor.
+        if (m_path == "auto")
+            m_path = device.features().conservativeRasterization ? "hardware" : "geometry";
+        if (m_path == "hardware" && !device.features().conservativeRasterization) {
+            throw std::runtime_error(
+                "izb.conservative=hardware needs VK_EXT_conservative_rasterization, which device "
+                "'" +
+                device.info().name + "' lacks (use auto, geometry or bbox)");
         }
         m_sampler = gpu::createNearestSampler(device);
         using B = gpu::Binding;
@@ -105,12 +118,14 @@ class IzbTechnique final : public shadow::ShadowTechnique {
         m_traverse =
             gpu::GraphicsPipelineBuilder(device)
                 .vertex(kIzbTraverseVertSpv)
-                .geometry(kIzbTraverseGeomSpv)
+                .geometry(m_path == "bbox" ? std::span<const uint32_t>(kIzbTraverseGeomSpv)
+                                           : std::span<const uint32_t>(kIzbTraverseTriGeomSpv))
                 .fragment(kIzbTraverseFragSpv)
                 .vertexInput(sizeof(render::Vertex), {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}})
                 .depthFormat(kLightDepthFormat)
                 .depthTest(true, false, VK_COMPARE_OP_LESS)
                 .depthClamp(true)
+                .conservative(m_path == "hardware")
                 .bindings({{0, kSsbo, kAll},
                            {1, kTex, kAll},
                            {2, kSsbo, kAll},
@@ -135,6 +150,7 @@ class IzbTechnique final : public shadow::ShadowTechnique {
     gpu::Device& m_device;
     uint32_t m_gridParam;
     bool m_fitSamples, m_cull, m_nlCull, m_earlyOut, m_stats;
+    std::string m_path;  // conservative path actually used: hardware, geometry or bbox
     uint32_t m_grid = 0;
     render::BoundsPass m_bounds;
     VkSampler m_sampler = VK_NULL_HANDLE;
@@ -144,7 +160,9 @@ class IzbTechnique final : public shadow::ShadowTechnique {
 };
 
 std::map<std::string, double> IzbTechnique::counters() const {
-    std::map<std::string, double> c{{"grid", double(m_grid)}};
+    std::map<std::string, double> c{{"grid", double(m_grid)},
+                                    {"conservative_hardware", m_path == "hardware" ? 1.0 : 0.0},
+                                    {"conservative_geometry", m_path == "geometry" ? 1.0 : 0.0}};
     if (!m_stats) return c;
     ListStats s;
     m_statsHost.download(&s, sizeof s);
@@ -196,8 +214,9 @@ shadow::TechniqueOutput IzbTechnique::addPasses(shadow::FrameContext& ctx) {
 
     IzbPush pc{};
     pc.sceneOffset = glm::vec4(ctx.view.sceneOffset, 0.0f);
-    pc.size =
-        glm::uvec4(grid, w, h, (m_nlCull ? kFlagNlCull : 0u) | (m_earlyOut ? kFlagEarlyOut : 0u));
+    pc.size = glm::uvec4(grid, w, h,
+                         (m_nlCull ? kFlagNlCull : 0u) | (m_earlyOut ? kFlagEarlyOut : 0u) |
+                             (m_path == "geometry" ? kFlagExpand : 0u) | kFlagExactTexel);
     scene::Bounds local = ctx.scene.scene().bounds();
     pc.misc = glm::vec4(glm::length(glm::max(glm::abs(local.min), glm::abs(local.max))), 0, 0, 0);
 
@@ -449,6 +468,12 @@ const shadow::TechniqueInfo kIzb{
                            "light-space culling prepass (farthest sample depth per texel)"),
         ParamDecl::boolean("nlcull", true, "skip inserting samples that face away from the light"),
         ParamDecl::boolean("earlyout", true, "unlink a sample from its list once it is shadowed"),
+        ParamDecl::choice(
+            "conservative", "auto", {"auto", "hardware", "geometry", "bbox"},
+            "conservative light-space raster: hardware (VK_EXT_conservative_rasterization), "
+            "geometry (triangles expanded in a geometry shader), bbox (texel bounding box); all "
+            "with an exact texel-overlap test; auto = hardware when the device has it",
+            true),
         ParamDecl::boolean(
             "stats", false,
             "list-length statistics (samples inserted, mean/max length, histogram): an extra "

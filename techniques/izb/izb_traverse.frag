@@ -18,6 +18,34 @@ layout(location = 0) flat in vec3 inV0;
 layout(location = 1) flat in vec3 inV1;
 layout(location = 2) flat in vec3 inV2;
 
+float cross2(vec2 a, vec2 b) { return a.x * b.y - a.y * b.x; }
+
+// Exact texel-overlap test: does the triangle's light-space projection touch the texel square
+// [t, t + 1]^2? Separating axes: the square's, then each edge normal. Touching counts.
+bool touchesTexel(vec2 texel) {
+    float grid = float(pc.size.x);
+    vec2 q[3];
+    vec3 v[3] = vec3[](inV0, inV1, inV2);
+    for (int i = 0; i < 3; ++i) {
+        vec4 c = xform.viewProj * vec4(v[i], 1.0);
+        q[i] = (c.xy / c.w * 0.5 + 0.5) * grid;
+    }
+    vec2 lo = min(min(q[0], q[1]), q[2]), hi = max(max(q[0], q[1]), q[2]);
+    // A margin of 1/256 texel: rounding must never reject a texel the triangle touches (an
+    // extra texel only costs a list walk; a missing one loses shadow).
+    const float m = 1.0 / 256.0;
+    if (any(greaterThan(lo, texel + 1.0 + m)) || any(lessThan(hi, texel - m))) return false;
+    float s = cross2(q[1] - q[0], q[2] - q[0]) > 0.0 ? 1.0 : -1.0;
+    for (int i = 0; i < 3; ++i) {
+        vec2 e = q[(i + 1) % 3] - q[i];
+        vec2 inward = s * vec2(-e.y, e.x);
+        // The square corner furthest along the inward normal.
+        vec2 corner = texel + vec2(inward.x > 0.0 ? 1.0 + m : -m, inward.y > 0.0 ? 1.0 + m : -m);
+        if (dot(inward, corner - q[i]) < 0.0) return false;
+    }
+    return true;
+}
+
 void main() {
     bool isSpot = xform.light.w > 0.5;
     vec3 lp = xform.light.xyz;
@@ -43,6 +71,7 @@ void main() {
     }
     uint grid = pc.size.x, width = pc.size.y;
     uvec2 t = uvec2(gl_FragCoord.xy);
+    if ((pc.size.w & IZB_FLAG_EXACT_TEXEL) != 0u && !touchesTexel(vec2(t))) return;
     uint texel = t.y * grid + t.x;
     bool earlyOut = (pc.size.w & IZB_FLAG_EARLY_OUT) != 0u;
 

@@ -78,9 +78,40 @@ TEST_F(IzbTest, OptimisationsChangeTimeNotVisibility) {
         render::FrameView::make(cam, scene::defaultSun(f.scene), f.scene.origin, f.width, f.height);
     metrics::ImageF base = visibilityOf(device(), runner, view, "izb", {});
     for (const char* s : {"izb.cull=false", "izb.nlcull=false", "izb.earlyout=false",
-                          "izb.fit=scene", "izb.grid=64", "izb.grid=1024"}) {
+                          "izb.fit=scene", "izb.grid=64", "izb.grid=1024", "izb.stats=true",
+                          "izb.conservative=bbox", "izb.conservative=geometry"}) {
         metrics::ImageF other = visibilityOf(device(), runner, view, "izb", {s});
         EXPECT_EQ(other.data, base.data) << s;
+    }
+}
+
+TEST_F(IzbTest, EveryConservativePathMatchesTheReference) {
+    Fixture f;
+    render::GpuScene gpuScene(device(), f.scene);
+    shadow::FrameRunner runner(device(), gpuScene, f.width, f.height);
+    view::Camera cam = scene::frameCamera(f.scene, float(f.width) / f.height);
+    render::FrameView view =
+        render::FrameView::make(cam, sun({0.8f, -0.4f, 0.3f}), f.scene.origin, f.width, f.height);
+    metrics::ImageF ref =
+        visibilityOf(device(), runner, view, "reference", {"reference.cache=false"});
+    std::vector<std::string> paths = {"bbox", "geometry"};
+    if (device().features().conservativeRasterization)
+        paths.push_back("hardware");
+    else
+        std::printf(
+            "[ SKIPPED  ] izb.conservative=hardware: the device lacks "
+            "VK_EXT_conservative_rasterization\n");
+    metrics::ImageF first;
+    for (const std::string& path : paths) {
+        metrics::ImageF v =
+            visibilityOf(device(), runner, view, "izb", {"izb.conservative=" + path});
+        EXPECT_EQ(metrics::compareVisibility(v, ref).interior.wrongPixels, 0u) << path;
+        if (first.empty()) first = v;
+        EXPECT_EQ(v.data, first.data) << path << " differs from " << paths.front();
+    }
+    if (!device().features().conservativeRasterization) {
+        EXPECT_THROW(visibilityOf(device(), runner, view, "izb", {"izb.conservative=hardware"}),
+                     std::runtime_error);
     }
 }
 
