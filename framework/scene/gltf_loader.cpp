@@ -279,11 +279,7 @@ Scene loadGltf(const fs::path& file, const ModelPlacement& placement) {
     flattener.loadMaterials();
     flattener.flatten();
     scene.stats.meshesLoaded = scene.meshes.size();
-    if (scene.triangleCount() == 0)
-        refuse(file, "it contains no triangles (" + std::to_string(scene.stats.nonFiniteDropped) +
-                         " dropped as non-finite, " +
-                         std::to_string(scene.stats.degenerateDropped) + " as degenerate, " +
-                         std::to_string(scene.stats.primitivesSkipped) + " primitives skipped)");
+    refuseIfNoTriangles(scene, file);
     return scene;
 }
 

@@ -1,5 +1,7 @@
 #include "framework/scene/mesh_validation.h"
 
+#include "framework/scene/scene_error.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -80,6 +82,14 @@ void ensureNormals(Mesh& mesh) {
         return;
     }
     for (glm::vec3& v : mesh.normals) v = glm::normalize(v);
+}
+
+void refuseIfNoTriangles(const Scene& scene, const std::filesystem::path& file) {
+    if (scene.triangleCount() > 0) return;
+    refuse(file, "it contains no triangles (" + std::to_string(scene.stats.nonFiniteDropped) +
+                     " dropped as non-finite, " + std::to_string(scene.stats.degenerateDropped) +
+                     " as degenerate, " + std::to_string(scene.stats.primitivesSkipped) +
+                     " primitives skipped)");
 }
 
 }  // namespace shadowlab::scene

@@ -1,4 +1,6 @@
 #pragma once
+
+#include <filesystem>
 // Geometry clean-up applied to every loaded mesh: drop triangles that no rasteriser or ray
 // tracer can use consistently, and make sure every vertex has a usable normal.
 
@@ -26,5 +28,9 @@ bool normalsUsable(const Mesh& mesh);
 
 // Normalises the normals; generates them all if they are missing or unusable.
 void ensureNormals(Mesh& mesh);
+
+// Throws SceneError naming `file` when nothing drawable is left after validation, with the
+// counts of what was dropped (so a user sees why an apparently valid file is empty).
+void refuseIfNoTriangles(const Scene& scene, const std::filesystem::path& file);
 
 }  // namespace shadowlab::scene

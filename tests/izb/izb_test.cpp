@@ -15,9 +15,22 @@ namespace shadowlab::test {
 
 namespace {
 
+// The default scene, its GPU copy and a frame runner at a test-sized resolution.
 struct Fixture {
+    explicit Fixture(gpu::Device& device, uint32_t w = 320, uint32_t h = 180)
+        : width(w),
+          height(h),
+          gpuScene(device, scene),
+          runner(device, gpuScene, w, h),
+          camera(scene::frameCamera(scene, float(w) / float(h))) {}
+    render::FrameView view(const view::Light& light) const {
+        return render::FrameView::make(camera, light, scene.origin, width, height);
+    }
     scene::Scene scene = app::makeDefaultScene();
-    uint32_t width = 320, height = 180;
+    uint32_t width, height;
+    render::GpuScene gpuScene;
+    shadow::FrameRunner runner;
+    view::Camera camera;
 };
 
 metrics::ImageF visibilityOf(gpu::Device& device, shadow::FrameRunner& runner,
@@ -42,10 +55,7 @@ view::Light sun(glm::vec3 dir) {
 class IzbTest : public GpuTest {};
 
 TEST_F(IzbTest, MatchesReferenceAwayFromEdgesForSeveralLights) {
-    Fixture f;
-    render::GpuScene gpuScene(device(), f.scene);
-    shadow::FrameRunner runner(device(), gpuScene, f.width, f.height);
-    view::Camera cam = scene::frameCamera(f.scene, float(f.width) / f.height);
+    Fixture f(device());
     std::vector<view::Light> lights = {sun({-0.6f, -0.65f, -0.45f}), sun({0.3f, -1.0f, 0.1f}),
                                        sun({0.9f, -0.25f, 0.2f}), sun({0.0f, -1.0f, 0.0f})};
     view::Light spot;
@@ -55,11 +65,10 @@ TEST_F(IzbTest, MatchesReferenceAwayFromEdgesForSeveralLights) {
     spot.coneAngle = 0.7f;
     lights.push_back(spot);
     for (size_t i = 0; i < lights.size(); ++i) {
-        render::FrameView view =
-            render::FrameView::make(cam, lights[i], f.scene.origin, f.width, f.height);
+        render::FrameView view = f.view(lights[i]);
         metrics::ImageF ref =
-            visibilityOf(device(), runner, view, "reference", {"reference.cache=false"});
-        metrics::ImageF izb = visibilityOf(device(), runner, view, "izb", {});
+            visibilityOf(device(), f.runner, view, "reference", {"reference.cache=false"});
+        metrics::ImageF izb = visibilityOf(device(), f.runner, view, "izb", {});
         metrics::VisibilityError e = metrics::compareVisibility(izb, ref);
         size_t shadowedPixels = 0;
         for (float v : ref.data) shadowedPixels += v < 0.5f;
@@ -70,30 +79,22 @@ TEST_F(IzbTest, MatchesReferenceAwayFromEdgesForSeveralLights) {
 }
 
 TEST_F(IzbTest, OptimisationsChangeTimeNotVisibility) {
-    Fixture f;
-    render::GpuScene gpuScene(device(), f.scene);
-    shadow::FrameRunner runner(device(), gpuScene, f.width, f.height);
-    view::Camera cam = scene::frameCamera(f.scene, float(f.width) / f.height);
-    render::FrameView view =
-        render::FrameView::make(cam, scene::defaultSun(f.scene), f.scene.origin, f.width, f.height);
-    metrics::ImageF base = visibilityOf(device(), runner, view, "izb", {});
+    Fixture f(device());
+    render::FrameView view = f.view(scene::defaultSun(f.scene));
+    metrics::ImageF base = visibilityOf(device(), f.runner, view, "izb", {});
     for (const char* s : {"izb.cull=false", "izb.nlcull=false", "izb.earlyout=false",
                           "izb.fit=scene", "izb.grid=64", "izb.grid=1024", "izb.stats=true",
                           "izb.conservative=bbox", "izb.conservative=geometry"}) {
-        metrics::ImageF other = visibilityOf(device(), runner, view, "izb", {s});
+        metrics::ImageF other = visibilityOf(device(), f.runner, view, "izb", {s});
         EXPECT_EQ(other.data, base.data) << s;
     }
 }
 
 TEST_F(IzbTest, EveryConservativePathMatchesTheReference) {
-    Fixture f;
-    render::GpuScene gpuScene(device(), f.scene);
-    shadow::FrameRunner runner(device(), gpuScene, f.width, f.height);
-    view::Camera cam = scene::frameCamera(f.scene, float(f.width) / f.height);
-    render::FrameView view =
-        render::FrameView::make(cam, sun({0.8f, -0.4f, 0.3f}), f.scene.origin, f.width, f.height);
+    Fixture f(device());
+    render::FrameView view = f.view(sun({0.8f, -0.4f, 0.3f}));
     metrics::ImageF ref =
-        visibilityOf(device(), runner, view, "reference", {"reference.cache=false"});
+        visibilityOf(device(), f.runner, view, "reference", {"reference.cache=false"});
     std::vector<std::string> paths = {"bbox", "geometry"};
     if (device().features().conservativeRasterization)
         paths.push_back("hardware");
@@ -104,31 +105,27 @@ TEST_F(IzbTest, EveryConservativePathMatchesTheReference) {
     metrics::ImageF first;
     for (const std::string& path : paths) {
         metrics::ImageF v =
-            visibilityOf(device(), runner, view, "izb", {"izb.conservative=" + path});
+            visibilityOf(device(), f.runner, view, "izb", {"izb.conservative=" + path});
         EXPECT_EQ(metrics::compareVisibility(v, ref).interior.wrongPixels, 0u) << path;
         if (first.empty()) first = v;
         EXPECT_EQ(v.data, first.data) << path << " differs from " << paths.front();
     }
     if (!device().features().conservativeRasterization) {
-        EXPECT_THROW(visibilityOf(device(), runner, view, "izb", {"izb.conservative=hardware"}),
+        EXPECT_THROW(visibilityOf(device(), f.runner, view, "izb", {"izb.conservative=hardware"}),
                      std::runtime_error);
     }
 }
 
 TEST_F(IzbTest, ListStatisticsAreConsistent) {
-    Fixture f;
-    render::GpuScene gpuScene(device(), f.scene);
-    shadow::FrameRunner runner(device(), gpuScene, f.width, f.height);
-    view::Camera cam = scene::frameCamera(f.scene, float(f.width) / f.height);
-    render::FrameView view =
-        render::FrameView::make(cam, scene::defaultSun(f.scene), f.scene.origin, f.width, f.height);
+    Fixture f(device());
+    render::FrameView view = f.view(scene::defaultSun(f.scene));
     shadow::ParamSet p = shadow::Registry::instance().defaults("izb");
     p.assign("izb.stats=true");
     p.assign("izb.grid=128");
     auto izb = shadow::Registry::instance().get("izb").create(device(), p);
     shadow::FrameOutputs out;
     out.gbuffer = true;
-    shadow::FrameResult r = runner.run(view, izb.get(), out);
+    shadow::FrameResult r = f.runner.run(view, izb.get(), out);
     // Every covered pixel that faces the sun is inserted exactly once.
     size_t covered = 0;
     for (size_t i = 0; i < r.gbuffer.pixelCount(); ++i) covered += r.gbuffer.data[i * 8 + 3] > 0.0f;
@@ -146,16 +143,12 @@ TEST_F(IzbTest, ListStatisticsAreConsistent) {
 }
 
 TEST_F(IzbTest, OversizedGridIsRefusedWithTheLimit) {
-    Fixture f;
-    render::GpuScene gpuScene(device(), f.scene);
-    shadow::FrameRunner runner(device(), gpuScene, 64, 36);
-    view::Camera cam = scene::frameCamera(f.scene, 64.0f / 36.0f);
-    render::FrameView view =
-        render::FrameView::make(cam, scene::defaultSun(f.scene), f.scene.origin, 64, 36);
+    Fixture f(device(), 64, 36);
+    render::FrameView view = f.view(scene::defaultSun(f.scene));
     uint64_t limit = device().features().maxStorageBufferRange;
     if (uint64_t(8192) * 8192 * 4 <= limit) GTEST_SKIP() << "this device takes the largest grid";
     try {
-        visibilityOf(device(), runner, view, "izb", {"izb.grid=8192"});
+        visibilityOf(device(), f.runner, view, "izb", {"izb.grid=8192"});
         FAIL() << "expected a refusal";
     } catch (const std::runtime_error& e) {
         EXPECT_NE(std::string(e.what()).find("storage-buffer limit"), std::string::npos)
