@@ -130,7 +130,8 @@ class IzbTechnique final : public shadow::ShadowTechnique {
                            {1, kTex, kAll},
                            {2, kSsbo, kAll},
                            {3, kSsbo, kAll},
-                           {4, kSsbo, kAll}})
+                           {4, kSsbo, kAll},
+                           {5, kTex, kAll}})
                 .pushConstantBytes(sizeof(IzbPush))
                 .build();
         m_base = gpu::Buffer(device, sizeof(LightXform), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
@@ -385,6 +386,7 @@ shadow::TechniqueOutput IzbTechnique::addPasses(shadow::FrameContext& ctx) {
         [&](graph::PassBuilder& b, Lists& d) {
             b.read(xform, Usage::Storage);
             b.read(ctx.gbuffer.position, Usage::Sampled);
+            b.read(ctx.gbuffer.geoNormal, Usage::Sampled);
             b.read(ctx.sceneBuffers.vertices, Usage::Vertex);
             b.read(ctx.sceneBuffers.indices, Usage::Index);
             b.read(lightDepth, Usage::DepthAttachment);
@@ -418,6 +420,9 @@ shadow::TechniqueOutput IzbTechnique::addPasses(shadow::FrameContext& ctx) {
             m_traverse.pushBuffer(cmd, 2, kSsbo, c.buffer(d.head));
             m_traverse.pushBuffer(cmd, 3, kSsbo, c.buffer(d.next));
             m_traverse.pushBuffer(cmd, 4, kSsbo, c.buffer(d.shadowed));
+            m_traverse.pushImage(cmd, 5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                                 c.imageView(gb.geoNormal),
+                                 VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, m_sampler);
             m_traverse.pushConstants(cmd, &pc, sizeof pc);
             VkDeviceSize zero = 0;
             VkBuffer vb = c.buffer(sb.vertices);

@@ -13,6 +13,7 @@ layout(set = 0, binding = 1) uniform sampler2D gPosition;
 layout(std430, set = 0, binding = 2) buffer Heads { uint head[]; };
 layout(std430, set = 0, binding = 3) buffer Nodes { uint next[]; };
 layout(std430, set = 0, binding = 4) buffer Shadowed { uint shadowed[]; };
+layout(set = 0, binding = 5) uniform sampler2D gGeoNormal;
 
 layout(location = 0) flat in vec3 inV0;
 layout(location = 1) flat in vec3 inV1;
@@ -80,8 +81,12 @@ void main() {
     while (cur != IZB_EMPTY) {
         uint pixel = cur - 1u;
         uint nxt = next[pixel];
-        vec3 p = texelFetch(gPosition, ivec2(pixel % width, pixel / width), 0).xyz;
-        float eps = selfShadowEpsilon(p, pc.misc.x);
+        ivec2 px = ivec2(pixel % width, pixel / width);
+        vec3 g = texelFetch(gPosition, px, 0).xyz;
+        // The same shadow-ray origin the reference traces from (sampling.h): the sample lifted
+        // off its surface along its geometric normal, so creases and shared edges next to the
+        // receiver are judged exactly as Embree judges them.
+        vec3 p = shadowRayOrigin(g, normalize(texelFetch(gGeoNormal, px, 0).xyz), selfShadowEpsilon(g, pc.misc.x));
         // Inside the three edge planes (ties count as inside, so two triangles sharing an edge
         // leave no gap) and beyond the triangle's plane, seen from the light.
         vec3 a = isSpot ? p - lp : p;
@@ -94,7 +99,7 @@ void main() {
             inside = orient * dot(e0, p - inV0) >= 0.0 && orient * dot(e1, p - inV1) >= 0.0 &&
                      orient * dot(e2, p - inV2) >= 0.0;
         }
-        bool behind = orient * dot(n, p - inV0) < -eps;
+        bool behind = orient * dot(n, p - inV0) < 0.0;
         if (inside && behind) {
             if (shadowed[pixel] == 0u) shadowed[pixel] = 1u;  // write once
             if (earlyOut) {

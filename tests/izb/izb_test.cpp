@@ -1,12 +1,15 @@
 // IZB 1 spp against the Embree reference on the same samples: no mismatch away from shadow
 // edges, and switching an optimisation off changes only the time, never the visibility.
 
+#include <filesystem>
+
 #include <gtest/gtest.h>
 
 #include "apps/shadowlab/default_scene.h"
 #include "framework/metrics/visibility_error.h"
 #include "framework/render/gpu_scene.h"
 #include "framework/scene/framing.h"
+#include "framework/scene/load.h"
 #include "framework/shadow/frame_runner.h"
 #include "framework/shadow/registry.h"
 #include "tests/gpu/gpu_test_env.h"
@@ -76,6 +79,37 @@ TEST_F(IzbTest, MatchesReferenceAwayFromEdgesForSeveralLights) {
         EXPECT_EQ(e.interior.wrongPixels, 0u) << "light " << i;
         EXPECT_LE(double(e.edge.wrongPixels), 0.001 * f.width * f.height) << "light " << i;
     }
+}
+
+// Real third-party scenes by path (skipped without ../shared/assets-external).
+TEST_F(IzbTest, MatchesReferenceAwayFromEdgesOnRealScenes) {
+    const std::filesystem::path root =
+        std::filesystem::path(SHADOWLAB_SOURCE_DIR) / "../shared/assets-external";
+    const char* files[] = {"stanford-bunny/stanford-bunny.obj",
+                           "sponza-intel-lod4/sponza_s_lod4.glb",
+                           "sd-macross-city-diorama/scene.gltf", "vino-scooter/scene.gltf"};
+    int tested = 0;
+    for (const char* file : files) {
+        if (!std::filesystem::exists(root / file)) continue;
+        scene::Scene s = scene::loadScene(root / file);
+        const uint32_t w = 320, h = 180;
+        render::GpuScene gpuScene(device(), s);
+        shadow::FrameRunner runner(device(), gpuScene, w, h);
+        view::Camera cam = scene::frameCamera(s, float(w) / h);
+        for (glm::vec3 dir : {glm::vec3(-0.6f, -0.65f, -0.45f), glm::vec3(0.5f, -0.5f, 0.7f)}) {
+            render::FrameView view = render::FrameView::make(cam, sun(dir), s.origin, w, h);
+            metrics::ImageF ref =
+                visibilityOf(device(), runner, view, "reference", {"reference.cache=false"});
+            metrics::ImageF izb = visibilityOf(device(), runner, view, "izb", {});
+            metrics::VisibilityError e = metrics::compareVisibility(izb, ref);
+            EXPECT_EQ(e.interior.wrongPixels, 0u)
+                << file << " false-lit " << e.interior.falseLitFraction * e.interior.pixels
+                << " false-shadowed " << e.interior.falseShadowedFraction * e.interior.pixels;
+            EXPECT_LE(double(e.edge.wrongPixels), 0.001 * w * h) << file;
+        }
+        ++tested;
+    }
+    if (tested == 0) GTEST_SKIP() << "no scenes under " << root;
 }
 
 TEST_F(IzbTest, OptimisationsChangeTimeNotVisibility) {
