@@ -10,6 +10,7 @@
 #include "framework/render/gpu_scene.h"
 #include "framework/scene/framing.h"
 #include "framework/scene/load.h"
+#include "framework/scene/procedural.h"
 #include "framework/shadow/frame_runner.h"
 #include "framework/shadow/registry.h"
 #include "tests/gpu/gpu_test_env.h"
@@ -110,6 +111,33 @@ TEST_F(IzbTest, MatchesReferenceAwayFromEdgesOnRealScenes) {
         ++tested;
     }
     if (tested == 0) GTEST_SKIP() << "no scenes under " << root;
+}
+
+// The paper's hard cases from the generators: long, thin, scattered occluders.
+TEST_F(IzbTest, MatchesReferenceAwayFromEdgesOnHairballAndGrass) {
+    for (const char* type : {"hairball", "grassField", "wires"}) {
+        scene::ProceduralParams params;
+        params.seed = 7;
+        params.triangleBudget = 60000;
+        scene::Scene s = scene::makeProcedural(type, params);
+        const uint32_t w = 320, h = 180;
+        render::GpuScene gpuScene(device(), s);
+        shadow::FrameRunner runner(device(), gpuScene, w, h);
+        view::Camera cam = scene::frameCamera(s, float(w) / h);
+        render::FrameView view =
+            render::FrameView::make(cam, sun({-0.5f, -0.7f, -0.4f}), s.origin, w, h);
+        metrics::ImageF ref =
+            visibilityOf(device(), runner, view, "reference", {"reference.cache=false"});
+        metrics::ImageF izb = visibilityOf(device(), runner, view, "izb", {});
+        metrics::VisibilityError e = metrics::compareVisibility(izb, ref);
+        size_t shadowed = 0;
+        for (float v : ref.data) shadowed += v < 0.5f;
+        EXPECT_GT(shadowed, 100u) << type << ": the view should contain shadows";
+        EXPECT_EQ(e.interior.wrongPixels, 0u)
+            << type << " false-shadowed " << e.interior.falseShadowedFraction * e.interior.pixels;
+        // Sub-pixel occluders put most shadowed pixels on edges; bound the edge error too.
+        EXPECT_LE(double(e.edge.wrongPixels), 0.001 * w * h) << type;
+    }
 }
 
 TEST_F(IzbTest, OptimisationsChangeTimeNotVisibility) {
