@@ -10,13 +10,10 @@
 #include "framework/scene/scene.h"
 #include "techniques/reference/embree_scene.h"
 #include "techniques/reference/reference_tracer.h"
+#include "tests/render/test_scenes.h"  // addQuad, addBox
 
 namespace shadowlab::test {
 
-// Appends the quad a, b, c, d (counter-clockwise seen from its front) as two triangles.
-void addQuad(scene::Mesh& mesh, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d);
-// Appends an axis-aligned box with outward normals.
-void addBox(scene::Mesh& mesh, glm::vec3 lo, glm::vec3 hi);
 // Appends a UV sphere: `segments` around the axis, `rings` from pole to pole, vertices on the
 // sphere (so the tessellation lies inside it).
 void addSphere(scene::Mesh& mesh, glm::vec3 centre, float radius, int segments, int rings);

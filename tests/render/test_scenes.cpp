@@ -2,7 +2,6 @@
 
 namespace shadowlab::test {
 
-namespace {
 void addQuad(scene::Mesh& m, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d) {
     glm::vec3 n = glm::normalize(glm::cross(b - a, c - a));
     uint32_t base = static_cast<uint32_t>(m.positions.size());
@@ -12,9 +11,8 @@ void addQuad(scene::Mesh& m, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d)
     }
     for (uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) m.indices.push_back(base + i);
 }
-}  // namespace
 
-void addTestBox(scene::Mesh& m, const glm::vec3& lo, const glm::vec3& hi) {
+void addBox(scene::Mesh& m, glm::vec3 lo, glm::vec3 hi) {
     glm::vec3 p[8];
     for (int i = 0; i < 8; ++i)
         p[i] = {i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z};
@@ -35,7 +33,7 @@ scene::Scene planeAndBox() {
     addQuad(plane, {-10, 0, -10}, {-10, 0, 10}, {10, 0, 10}, {10, 0, -10});
     scene::Mesh box;
     box.name = "box";
-    addTestBox(box, {-0.5f, 0.0f, -0.5f}, {0.5f, 1.0f, 0.5f});
+    addBox(box, {-0.5f, 0.0f, -0.5f}, {0.5f, 1.0f, 0.5f});
     s.meshes.push_back(std::move(plane));
     s.meshes.push_back(std::move(box));
     return s;

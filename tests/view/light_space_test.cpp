@@ -7,21 +7,13 @@
 #include <gtest/gtest.h>
 
 #include "framework/view/view_math.h"
+#include "tests/view/view_test_util.h"
 
 namespace shadowlab::view {
 namespace {
 
-glm::vec3 toNdc(const glm::mat4& m, const glm::vec3& p) {
-    const glm::vec4 c = m * glm::vec4(p, 1.0f);
-    return glm::vec3(c) / c.w;
-}
-
-bool finiteMatrix(const glm::mat4& m) {
-    for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r)
-            if (!std::isfinite(m[c][r])) return false;
-    return true;
-}
+using test::finiteMatrix;
+using test::toNdc;
 
 Light directional(const glm::vec3& dir) {
     Light l;
