@@ -10,7 +10,7 @@ TimestampPool::TimestampPool(Device& device, uint32_t maxRegions)
     if (!device.features().timestamps) return;
     VkQueryPoolCreateInfo ci{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
     ci.queryType = VK_QUERY_TYPE_TIMESTAMP;
-    ci.queryCount = 2 * maxRegions;
+    ci.queryCount = 3 * maxRegions;  // begin, end, and begin's flush (see begin())
     SL_VK_CHECK(vkCreateQueryPool(device.handle(), &ci, nullptr, &m_pool));
 }
 
@@ -20,26 +20,35 @@ TimestampPool::~TimestampPool() {
 
 void TimestampPool::reset(VkCommandBuffer cmd) {
     m_labels.clear();
-    if (m_pool) vkCmdResetQueryPool(cmd, m_pool, 0, 2 * m_max);
+    if (m_pool) vkCmdResetQueryPool(cmd, m_pool, 0, 3 * m_max);
 }
 
 uint32_t TimestampPool::begin(VkCommandBuffer cmd, std::string label) {
     if (m_labels.size() >= m_max) throw GpuError("too many timestamp regions in one frame");
     uint32_t region = static_cast<uint32_t>(m_labels.size());
     m_labels.push_back(std::move(label));
-    if (m_pool) vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, m_pool, 2 * region);
+    // ALL_COMMANDS: the pass's time starts once the work before it finished (passes are
+    // serialised by barriers anyway). The second stamp is for lavapipe, where a timestamp is
+    // binned into the rasteriser's scene and taken only at the next flush, which every
+    // non-TOP_OF_PIPE stamp causes: without it the begin stamp of a compute or transfer pass
+    // was taken after the work (which does not go through the scene), and a 16M-element scan
+    // measured 0.02 ms. Elsewhere it costs one timestamp.
+    if (m_pool) {
+        vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, m_pool, 3 * region);
+        vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, m_pool, 3 * region + 2);
+    }
     return region;
 }
 
 void TimestampPool::end(VkCommandBuffer cmd, uint32_t region) {
     if (m_pool)
-        vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, m_pool, 2 * region + 1);
+        vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, m_pool, 3 * region + 1);
 }
 
 std::vector<TimestampPool::Region> TimestampPool::results() const {
     std::vector<Region> out;
     if (!m_pool || m_labels.empty()) return out;
-    std::vector<uint64_t> ticks(2 * m_labels.size());
+    std::vector<uint64_t> ticks(3 * m_labels.size());
     SL_VK_CHECK(
         vkGetQueryPoolResults(m_device.handle(), m_pool, 0, static_cast<uint32_t>(ticks.size()),
                               ticks.size() * sizeof(uint64_t), ticks.data(), sizeof(uint64_t),
@@ -48,7 +57,7 @@ std::vector<TimestampPool::Region> TimestampPool::results() const {
     uint64_t mask = bits >= 64 ? ~0ull : ((1ull << bits) - 1);
     double period = m_device.features().timestampPeriodNs;
     for (size_t i = 0; i < m_labels.size(); ++i) {
-        uint64_t delta = (ticks[2 * i + 1] - ticks[2 * i]) & mask;  // wraps within valid bits
+        uint64_t delta = (ticks[3 * i + 1] - ticks[3 * i]) & mask;  // wraps within valid bits
         out.push_back({m_labels[i], double(delta) * period * 1e-6});
     }
     return out;

@@ -21,8 +21,8 @@ class TimestampPool {
     TimestampPool& operator=(const TimestampPool&) = delete;
 
     void reset(VkCommandBuffer cmd);  // call once before the first region
-    // Returns the region index. TOP_OF_PIPE before and BOTTOM_OF_PIPE after: the interval
-    // covers all work recorded in between.
+    // Returns the region index. The interval covers all work recorded between begin and end,
+    // from the moment the work before it finished.
     uint32_t begin(VkCommandBuffer cmd, std::string label);
     void end(VkCommandBuffer cmd, uint32_t region);
 

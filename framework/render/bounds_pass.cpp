@@ -79,7 +79,7 @@ graph::Handle BoundsPass::add(graph::RenderGraph& graph, graph::Handle position,
                    m_pipeline.pushBuffer(cmd, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                                          ctx.buffer(out));
                    m_pipeline.pushConstants(cmd, &pc, sizeof pc);
-                   vkCmdDispatch(cmd, gpu::groupCount(d.width, 16), gpu::groupCount(d.height, 16),
+                   vkCmdDispatch(cmd, gpu::groupCount(d.width, 32), gpu::groupCount(d.height, 32),
                                  1);
                })
         .out;
