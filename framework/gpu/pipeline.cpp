@@ -156,6 +156,10 @@ GraphicsPipelineBuilder& GraphicsPipelineBuilder::depthClamp(bool enable) {
     m_depthClamp = enable;
     return *this;
 }
+GraphicsPipelineBuilder& GraphicsPipelineBuilder::dynamicDepthBias(bool enable) {
+    m_dynamicDepthBias = enable;
+    return *this;
+}
 GraphicsPipelineBuilder& GraphicsPipelineBuilder::conservative(bool enable) {
     m_conservative = enable;
     return *this;
@@ -232,10 +236,14 @@ Pipeline GraphicsPipelineBuilder::build() {
         VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
     cb.attachmentCount = static_cast<uint32_t>(blends.size());
     cb.pAttachments = blends.data();
-    VkDynamicState dyn[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+    std::vector<VkDynamicState> dyn = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+    if (m_dynamicDepthBias) {
+        dyn.push_back(VK_DYNAMIC_STATE_DEPTH_BIAS_ENABLE);
+        dyn.push_back(VK_DYNAMIC_STATE_DEPTH_BIAS);
+    }
     VkPipelineDynamicStateCreateInfo dy{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
-    dy.dynamicStateCount = 2;
-    dy.pDynamicStates = dyn;
+    dy.dynamicStateCount = static_cast<uint32_t>(dyn.size());
+    dy.pDynamicStates = dyn.data();
     VkPipelineRenderingCreateInfo ri{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
     ri.colorAttachmentCount = static_cast<uint32_t>(m_colorFormats.size());
     ri.pColorAttachmentFormats = m_colorFormats.data();

@@ -78,6 +78,10 @@ class GraphicsPipelineBuilder {
     // Clamp instead of clipping at the near/far planes (light-space passes: occluders nearer
     // than a fitted near plane still count, at depth 0). Needs the depthClamp feature.
     GraphicsPipelineBuilder& depthClamp(bool enable);
+    // Depth bias enable and values as dynamic state (vkCmdSetDepthBiasEnable, vkCmdSetDepthBias;
+    // both core in Vulkan 1.3), so one pipeline serves biased and unbiased shadow passes. A pass
+    // using such a pipeline must set both before drawing.
+    GraphicsPipelineBuilder& dynamicDepthBias(bool enable);
     // Over-estimating conservative rasterisation (VK_EXT_conservative_rasterization; the
     // device must have it: Features::conservativeRasterization).
     GraphicsPipelineBuilder& conservative(bool enable);
@@ -97,6 +101,7 @@ class GraphicsPipelineBuilder {
     VkCompareOp m_depthOp = VK_COMPARE_OP_LESS;
     VkCullModeFlags m_cull = VK_CULL_MODE_NONE;
     bool m_depthClamp = false;
+    bool m_dynamicDepthBias = false;
     bool m_conservative = false;
     std::vector<Binding> m_bindings;
     uint32_t m_pushBytes = 0;

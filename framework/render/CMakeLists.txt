@@ -1,9 +1,11 @@
 add_library(shadowlab_render STATIC
     gpu_scene.cpp
     gbuffer_pass.cpp
+    light_depth_pass.cpp
     shade_pass.cpp
     bounds_pass.cpp
-    readback.cpp)
-shadowlab_add_shaders(shadowlab_render gbuffer.vert gbuffer.frag shade.comp bounds.comp)
+    readback.cpp
+    prefix_sum.cpp)
+shadowlab_add_shaders(shadowlab_render gbuffer.vert gbuffer.frag shade.comp bounds.comp light_depth.vert prefix_sum_block.comp prefix_sum_add.comp)
 target_include_directories(shadowlab_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(shadowlab_render PUBLIC shadowlab_gpu shadowlab_graph_vk shadowlab_scene shadowlab_view glm::glm)

@@ -1,0 +1,142 @@
+#include "framework/render/light_depth_pass.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "framework/gpu/device.h"
+#include "framework/graph/typed_pass.h"
+#include "shaders/light_depth_vert.h"
+
+namespace shadowlab::render {
+
+namespace {
+
+struct LightDepthPush {  // mirrors light_depth.vert
+    glm::mat4 viewProj;
+    glm::vec4 sceneOffset;
+};
+static_assert(sizeof(LightDepthPush) <= 128, "push constants are limited to 128 bytes");
+
+bool isDepthOnlyFormat(VkFormat format) {
+    // Stencil formats would need a stencil attachment and aspect handling nobody here wants.
+    return format == VK_FORMAT_D16_UNORM || format == VK_FORMAT_X8_D24_UNORM_PACK32 ||
+           format == VK_FORMAT_D32_SFLOAT;
+}
+
+struct LightDepthData {
+    graph::Handle depth;
+};
+
+}  // namespace
+
+LightDepthPass::LightDepthPass(gpu::Device& device) : m_device(device) {
+    // The default format's pipelines up front, so the common case builds nothing mid-frame.
+    pipeline(VK_FORMAT_D32_SFLOAT, false);
+    if (device.features().depthClamp) pipeline(VK_FORMAT_D32_SFLOAT, true);
+}
+
+void LightDepthPass::checkOptions(const gpu::Features& features, const LightDepthOptions& options) {
+    if (options.resolution == 0 ||
+        (features.maxImageDimension2D && options.resolution > features.maxImageDimension2D)) {
+        throw std::runtime_error("light depth: resolution " + std::to_string(options.resolution) +
+                                 " is outside [1, " + std::to_string(features.maxImageDimension2D) +
+                                 "]");
+    }
+    if (!isDepthOnlyFormat(options.format)) {
+        throw std::runtime_error("light depth: format " + std::to_string(int(options.format)) +
+                                 " is not a depth-only format (D16, X8_D24 or D32_SFLOAT)");
+    }
+    if (!std::isfinite(options.depthBiasConstant) || !std::isfinite(options.depthBiasSlope)) {
+        throw std::runtime_error("light depth: depth bias must be finite");
+    }
+    if (options.depthClamp && !features.depthClamp) {
+        throw std::runtime_error(
+            "light depth: depth clamp was requested but the device lacks the depthClamp "
+            "feature; set LightDepthOptions::depthClamp = false (occluders in front of the near "
+            "plane are then clipped away)");
+    }
+}
+
+const gpu::Pipeline& LightDepthPass::pipeline(VkFormat format, bool clamp) const {
+    std::lock_guard lock(m_mutex);
+    auto it = m_pipelines.find({format, clamp});
+    if (it != m_pipelines.end()) return it->second;
+    // Positions only (location 0 of the 24-byte Vertex); no fragment stage and no colour
+    // attachment. Bias is dynamic so biased and unbiased maps share one pipeline; clamp cannot
+    // be dynamic without VK_EXT_extended_dynamic_state3, hence one pipeline per setting.
+    gpu::Pipeline p = gpu::GraphicsPipelineBuilder(m_device)
+                          .vertex(kLightDepthVertSpv)
+                          .vertexInput(sizeof(Vertex), {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}})
+                          .depthFormat(format)
+                          .depthTest(true, true, VK_COMPARE_OP_LESS)
+                          .depthClamp(clamp)
+                          .dynamicDepthBias(true)
+                          .pushConstantBytes(sizeof(LightDepthPush))
+                          .build();
+    return m_pipelines.emplace(std::make_pair(format, clamp), std::move(p)).first->second;
+}
+
+graph::Handle LightDepthPass::add(graph::RenderGraph& graph, const GpuScene& scene,
+                                  const SceneBuffers& buffers, const glm::mat4& viewProj,
+                                  const glm::vec3& sceneOffset, const LightDepthOptions& options,
+                                  const std::string& name) const {
+    using graph::Usage;
+    checkOptions(m_device.features(), options);
+    VkFormatProperties fp{};
+    vkGetPhysicalDeviceFormatProperties(m_device.physical(), options.format, &fp);
+    if (!(fp.optimalTilingFeatures & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT)) {
+        throw std::runtime_error("light depth: device '" + m_device.info().name +
+                                 "' cannot render to depth format " +
+                                 std::to_string(int(options.format)));
+    }
+    // Resolved here, at graph-building time: the exec callback must not build pipelines.
+    const gpu::Pipeline* pipe = &pipeline(options.format, options.depthClamp);
+    const uint32_t res = options.resolution;
+    graph::Handle image = graph.createImage(name + ".depth", {res, res, 1, options.format});
+    LightDepthPush pc{viewProj, glm::vec4(sceneOffset, 0.0f)};
+    const bool bias = options.depthBiasConstant != 0.0f || options.depthBiasSlope != 0.0f;
+    return graph::addTypedPass<LightDepthData>(
+               graph, name, graph::PassKind::Graphics,
+               [&](graph::PassBuilder& b, LightDepthData& d) {
+                   b.read(buffers.vertices, Usage::Vertex);
+                   b.read(buffers.indices, Usage::Index);
+                   d.depth = b.write(image, Usage::DepthAttachment, true);
+               },
+               [pipe, &scene, buffers, pc, res, bias, options](const LightDepthData& d,
+                                                               graph::PassContext& ctx) {
+                   VkCommandBuffer cmd = ctx.commandBuffer();
+                   VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+                   depth.imageView = ctx.imageView(d.depth);
+                   depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+                   depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+                   depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+                   depth.clearValue.depthStencil = {1.0f, 0};
+                   VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+                   ri.renderArea = {{0, 0}, {res, res}};
+                   ri.layerCount = 1;
+                   ri.pDepthAttachment = &depth;
+                   vkCmdBeginRendering(cmd, &ri);
+                   VkViewport vp{0.0f, 0.0f, float(res), float(res), 0.0f, 1.0f};
+                   VkRect2D scissor{{0, 0}, {res, res}};
+                   vkCmdSetViewport(cmd, 0, 1, &vp);
+                   vkCmdSetScissor(cmd, 0, 1, &scissor);
+                   pipe->bind(cmd);
+                   // Bias off is a disabled stage, not a zero bias, so unbiased depths are exact.
+                   vkCmdSetDepthBiasEnable(cmd, bias ? VK_TRUE : VK_FALSE);
+                   // Clamp 0 = no bias clamp (the depthBiasClamp feature is not needed for it).
+                   vkCmdSetDepthBias(cmd, options.depthBiasConstant, 0.0f, options.depthBiasSlope);
+                   pipe->pushConstants(cmd, &pc, sizeof pc);
+                   VkDeviceSize zero = 0;
+                   VkBuffer vb = ctx.buffer(buffers.vertices);
+                   vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &zero);
+                   vkCmdBindIndexBuffer(cmd, ctx.buffer(buffers.indices), 0, VK_INDEX_TYPE_UINT32);
+                   for (const DrawRange& r : scene.draws()) {
+                       if (r.indexCount == 0) continue;
+                       vkCmdDrawIndexed(cmd, r.indexCount, 1, r.firstIndex, r.vertexOffset, 0);
+                   }
+                   vkCmdEndRendering(cmd);
+               })
+        .depth;
+}
+
+}  // namespace shadowlab::render
