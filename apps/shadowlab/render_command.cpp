@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "apps/shadowlab/default_scene.h"
+#include "apps/shadowlab/scene_setup.h"
 #include "framework/gpu/device.h"
 #include "framework/metrics/atomic_file.h"
 #include "framework/metrics/image_io.h"
@@ -16,19 +16,13 @@
 #include "framework/scene/framing.h"
 #include "framework/scene/load.h"
 #include "framework/shadow/frame_runner.h"
+#include "framework/shadow/measure.h"
 #include "framework/shadow/registry.h"
 #include "framework/view/light_space.h"
 
 namespace shadowlab::app {
 
 namespace {
-
-double median(std::vector<double> v) {
-    if (v.empty()) return 0.0;
-    std::sort(v.begin(), v.end());
-    size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 // Parameters are validated before anything expensive (scene load, device) happens.
 shadow::ParamSet resolveParams(const RenderOptions& opt) {
@@ -52,12 +46,8 @@ RenderResult runRender(const RenderOptions& opt) {
     if (opt.frames < 1) throw std::invalid_argument("--frames must be at least 1");
     shadow::ParamSet params = resolveParams(opt);
 
-    scene::Scene scene =
-        opt.scenePath.empty() ? makeDefaultScene() : scene::loadScene(opt.scenePath);
-    float aspect = float(opt.width) / float(opt.height);
-    view::Camera camera = scene.camera ? *scene.camera : scene::frameCamera(scene, aspect);
-    view::Light light = scene.lights.empty() ? scene::defaultSun(scene) : scene.lights.front();
-    view::validateLight(light);
+    SceneSetup setup = loadSceneSetup(opt.scenePath, float(opt.width) / float(opt.height));
+    const scene::Scene& scene = setup.scene;
 
     gpu::Device device({opt.validation, opt.deviceName});
     std::printf("device: %s (%s, driver %s)\n", device.info().name.c_str(),
@@ -69,39 +59,25 @@ RenderResult runRender(const RenderOptions& opt) {
 
     render::GpuScene gpuScene(device, scene);
     render::FrameView view =
-        render::FrameView::make(camera, light, scene.origin, opt.width, opt.height);
+        render::FrameView::make(setup.camera, setup.light, scene.origin, opt.width, opt.height);
     std::unique_ptr<shadow::ShadowTechnique> technique;
     if (opt.technique != "none")
         technique = shadow::Registry::instance().get(opt.technique).create(device, params);
     shadow::FrameRunner runner(device, gpuScene, opt.width, opt.height);
 
-    // Warm-up frames run like the others; only the timed frames enter the medians, and only
-    // the last one reads images back.
-    std::map<std::string, std::vector<double>> times;
-    std::vector<shadow::PassStat> order;
-    shadow::FrameResult last;
-    int total = opt.warmup + opt.frames;
-    for (int frame = 0; frame < total; ++frame) {
-        bool isLast = frame == total - 1;
-        shadow::FrameOutputs outputs;
-        outputs.lit = outputs.visibility = outputs.gbuffer = isLast;
-        shadow::FrameResult r = runner.run(view, technique.get(), outputs);
-        if (frame < opt.warmup) continue;
-        for (const shadow::PassStat& p : r.passes) {
-            if (!times.count(p.name)) order.push_back(p);
-            times[p.name].push_back(p.gpuMs);
-        }
-        if (isLast) last = std::move(r);
-    }
+    shadow::FrameOutputs outputs;
+    outputs.lit = outputs.visibility = outputs.gbuffer = outputs.debug = true;
+    shadow::Measurement m =
+        shadow::measureFrames(runner, view, technique.get(), opt.warmup, opt.frames, outputs);
+    const shadow::FrameResult& last = m.last;
 
     RenderResult result;
     result.device = device.info().name;
     result.driver = device.info().driver;
-    for (const shadow::PassStat& p : order) {
-        result.passes.push_back({p.name, median(times[p.name]), p.technique});
-        result.totalGpuMs += result.passes.back().gpuMs;
-        if (p.technique) result.techniqueGpuMs += result.passes.back().gpuMs;
-    }
+    for (const shadow::MeasuredPass& p : m.passes)
+        result.passes.push_back({p.name, p.medianMs, p.technique});
+    result.totalGpuMs = m.totalMs;
+    result.techniqueGpuMs = m.techniqueMs;
     result.transientBytes = last.transientBytes;
     result.aliasingSavedBytes = last.aliasingSavedBytes;
     result.sceneBytes = gpuScene.bytes();
@@ -140,6 +116,15 @@ RenderResult runRender(const RenderOptions& opt) {
     metrics::writeExr(opt.outDir / "visibility.exr", last.visibility, {"visibility"});
     metrics::writeExr(opt.outDir / "gbuffer.exr", last.gbuffer,
                       {"P.X", "P.Y", "P.Z", "viewDepth", "N.X", "N.Y", "N.Z", "depth"});
+    for (const auto& [name, image] : last.debugImages) {
+        // Raw values in the EXR; the PNG scaled by the image's maximum, for a quick look.
+        metrics::writeExr(opt.outDir / ("debug_" + name + ".exr"), image, {name});
+        float peak = *std::max_element(image.data.begin(), image.data.end());
+        metrics::ImageF scaled = image;
+        if (peak > 0.0f)
+            for (float& v : scaled.data) v /= peak;
+        metrics::writePng16Grey(opt.outDir / ("debug_" + name + ".png"), scaled);
+    }
     metrics::writeTextFileAtomic(opt.outDir / "graph.dot", last.dot);
     metrics::writeTextFileAtomic(opt.outDir / "stats.json", stats.dump(2) + "\n");
 

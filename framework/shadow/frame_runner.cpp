@@ -92,10 +92,23 @@ FrameResult FrameRunner::run(const render::FrameView& view, ShadowTechnique* tec
     render::GBuffer gb = m_gbuffer.add(graph, m_scene, buffers, view);
     size_t firstPass = graph.passCount(), firstResource = graph.resourceCount();
     graph::Handle vis;
+    // Host buffers for the debug images live until the submission below completed.
+    std::vector<std::pair<std::string, gpu::Buffer>> debugHost;
+    std::vector<graph::ImageDesc> debugDescs;
     if (technique) {
         FrameContext ctx{m_device, graph, m_scene, buffers, gb, view};
-        vis = technique->addPasses(ctx).visibility;
+        TechniqueOutput out = technique->addPasses(ctx);
+        vis = out.visibility;
         if (!vis.valid()) throw std::logic_error("a technique returned no visibility image");
+        for (const auto& [name, handle] :
+             outputs.debug ? out.debugImages : decltype(out.debugImages){}) {
+            const graph::ImageDesc& desc = graph.imageDesc(handle.resource);
+            if (desc.format != VK_FORMAT_R32_SFLOAT)
+                throw std::logic_error("debug image '" + name + "' is not R32_SFLOAT");
+            debugHost.emplace_back(name, render::makeReadbackBuffer(m_device, desc));
+            debugDescs.push_back(desc);
+            render::addImageReadback(graph, handle, debugHost.back().second);
+        }
     } else {
         vis = render::addConstantVisibility(graph, m_width, m_height, 1.0f);
     }
@@ -138,6 +151,11 @@ FrameResult FrameRunner::run(const render::FrameView& view, ShadowTechnique* tec
             for (int c = 0; c < 3; ++c) r.lit.data[i * 3 + c] = px[i * 4 + c] / 255.0f;
     }
     if (outputs.visibility) r.visibility = halfImage(m_visHost, m_width, m_height, 1, 1);
+    for (size_t i = 0; i < debugHost.size(); ++i) {
+        r.debugImages.emplace_back(
+            debugHost[i].first,
+            floatImage(debugHost[i].second, debugDescs[i].width, debugDescs[i].height, 1));
+    }
     if (outputs.gbuffer) {
         metrics::ImageF pos = floatImage(m_posHost, m_width, m_height, 4);
         metrics::ImageF nrm = halfImage(m_normalHost, m_width, m_height, 4, 3);

@@ -22,6 +22,7 @@ struct FrameOutputs {
     bool lit = false;         // RGB, sRGB-encoded 0..1
     bool visibility = false;  // 1 channel, 1 = lit
     bool gbuffer = false;     // 8 channels: P.XYZ, viewDepth, N.XYZ (shading), depth
+    bool debug = false;       // the technique's debug images (1-channel R32_SFLOAT each)
 };
 
 struct PassStat {
@@ -33,6 +34,7 @@ struct PassStat {
 struct FrameResult {
     std::vector<PassStat> passes;
     metrics::ImageF lit, visibility, gbuffer;
+    std::vector<std::pair<std::string, metrics::ImageF>> debugImages;  // name -> image
     std::map<std::string, double> counters;
     uint64_t techniqueBytes = 0;  // technique's transients (unaliased) + its persistent memory
     uint64_t transientBytes = 0;  // the whole graph's heap

@@ -59,8 +59,14 @@ SL_CONST int kSamplingVersion = 1;
 SL_CONST float kRelativeEpsilon = 1e-4f;
 SL_CONST float kMinScale = 1e-2f;
 
+// With another relative epsilon (izb.epsilon): a technique run that way no longer judges
+// samples exactly as the reference does, which is the point of exposing it.
+SL_INLINE float selfShadowEpsilonWith(vec3 cameraRelativePos, float sceneRadius, float relative) {
+    return relative * max(length(cameraRelativePos), kMinScale * sceneRadius);
+}
+
 SL_INLINE float selfShadowEpsilon(vec3 cameraRelativePos, float sceneRadius) {
-    return kRelativeEpsilon * max(length(cameraRelativePos), kMinScale * sceneRadius);
+    return selfShadowEpsilonWith(cameraRelativePos, sceneRadius, kRelativeEpsilon);
 }
 
 // Origin of the shadow ray of a sample at p with unit geometric normal ng (tmin = 0).

@@ -1,6 +1,15 @@
 # Frustum-traced irregular z-buffer.
-add_library(shadowlab_technique_izb STATIC izb_technique.cpp)
-shadowlab_add_shaders(shadowlab_technique_izb izb_build.comp izb_cull.vert izb_cull.frag izb_traverse.vert
-    izb_traverse.geom izb_traverse_tri.geom izb_traverse.frag izb_resolve.comp izb_fit.comp izb_stats.comp)
-target_link_libraries(shadowlab_technique_izb PUBLIC shadowlab_shadow)
+add_library(shadowlab_technique_izb STATIC
+    izb_technique.cpp
+    izb_pipelines.cpp
+    izb_lists.cpp
+    izb_traverse_passes.cpp
+    izb_stats_passes.cpp)
+shadowlab_add_shaders(shadowlab_technique_izb
+    izb_build.comp izb_count.comp izb_scatter.comp izb_fit.comp
+    izb_cull.vert izb_cull.frag
+    izb_traverse.vert izb_traverse.geom izb_traverse_tri.geom izb_traverse.frag
+    izb_traverse_compact.frag
+    izb_resolve.comp izb_stats.comp izb_duality.comp)
+target_link_libraries(shadowlab_technique_izb PUBLIC shadowlab_shadow shadowlab_render)
 shadowlab_technique(shadowlab_technique_izb)

@@ -14,18 +14,47 @@ struct LightXform {
     vec4 spot;      // xyz: spot axis; w: cone half-angle (radians)
 };
 
+// A node of the compact layout: the sample's shadow-ray origin inline (camera-relative world,
+// what the plane tests use) and its pixel; the top bit marks a sample already shadowed
+// (early-out: contiguous lists cannot be unlinked, so later fragments skip marked nodes).
+struct IzbNode {
+    vec3 origin;
+    uint pixel;
+};
+#define IZB_NODE_SHADOWED 0x80000000u
+#define IZB_NOT_INSERTED 0xffffffffu  // compact build: slot of a sample in no list
+
 // Flags in IzbPush.flags
 #define IZB_FLAG_NL_CULL 1u
 #define IZB_FLAG_EARLY_OUT 2u
 #define IZB_FLAG_EXPAND 4u        // geometry path: expand triangles in the geometry stage
 #define IZB_FLAG_EXACT_TEXEL 8u   // discard fragments whose texel the triangle does not touch
+#define IZB_FLAG_COUNT 16u        // heavy counters (izb.stats): node tests, fragments, unlinks
+#define IZB_FLAG_COMPACT 32u      // list layout compact (else linked)
+
+// Per-frame counters (cleared by izb.clear, read back every frame). samplesInserted is cheap
+// (one atomic per build workgroup); the others only count with IZB_FLAG_COUNT.
+struct IzbCounters {
+    uint samplesInserted;
+    uint fragments;      // traversal fragments that passed the early depth test
+    uint texelRejects;   // ... and were discarded by the exact texel-overlap test
+    uint nodeTests;      // samples tested against a triangle
+    uint unlinked;       // samples unlinked (early-out) after being shadowed
+    uint pad0, pad1, pad2;
+};
 
 layout(push_constant) uniform IzbPush {
     vec4 sceneOffset;  // xyz: scene origin - camera position (vertices are local)
     uvec4 size;        // x: grid resolution, y: width, z: height, w: flags
-    vec4 misc;         // x: scene radius (epsilon scale)
+    vec4 misc;         // x: scene radius (epsilon scale), y: relative self-shadow epsilon
 } pc;
 
 vec3 toLightFrom(LightXform x, vec3 p) {
     return x.light.w < 0.5 ? -normalize(x.light.xyz) : normalize(x.light.xyz - p);
+}
+
+// The shadow-ray origin the reference traces from (sampling.h), with izb.epsilon.
+vec3 izbRayOrigin(vec3 position, vec3 geoNormal) {
+    return shadowRayOrigin(position, geoNormal,
+                           selfShadowEpsilonWith(position, pc.misc.x, pc.misc.y));
 }

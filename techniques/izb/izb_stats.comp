@@ -1,11 +1,13 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-// Statistics (param izb.stats): list length per light texel, walked after the build and
-// before the traversal unlinks anything. One invocation per texel; the group reduces in shared
-// memory first, because per-texel atomics are expensive on lavapipe.
+// Statistics (izb.stats): the list length of every light texel, taken after the build and
+// before the traversal unlinks anything: summed, histogrammed and written to the
+// `list_length` debug image. One invocation per texel; the group reduces in shared memory
+// first, because per-texel global atomics are expensive on lavapipe.
 #include "izb_common.glsl"
 
 layout(local_size_x = 64) in;
+// linked: head + next; compact: offsets (grid^2 + 1) bound at 0 and 1.
 layout(std430, set = 0, binding = 0) readonly buffer Heads { uint head[]; };
 layout(std430, set = 0, binding = 1) readonly buffer Nodes { uint next[]; };
 layout(std430, set = 0, binding = 2) buffer Stats {
@@ -15,26 +17,41 @@ layout(std430, set = 0, binding = 2) buffer Stats {
     uint pad;
     uint histogram[16];  // bin b: lengths in [2^b, 2^(b+1)), bin 15 open-ended
 } stats;
+layout(set = 0, binding = 3, r32f) uniform writeonly image2D listLength;
 
 shared uint sSum[64];
 shared uint sMax[64];
 shared uint sNonEmpty[64];
+shared uint sHistogram[16];
+
+uint listLengthOf(uint texel) {
+    if ((pc.size.w & IZB_FLAG_COMPACT) != 0u) return head[texel + 1u] - head[texel];
+    // Bounded by the pixel count: a list cannot hold a node twice.
+    uint length = 0u;
+    uint cur = head[texel];
+    uint limit = pc.size.y * pc.size.z;
+    while (cur != IZB_EMPTY && length < limit) {
+        ++length;
+        cur = next[cur - 1u];
+    }
+    return length;
+}
 
 void main() {
-    uint texel = gl_GlobalInvocationID.x;
+    // One dispatch row per texel row: grid^2 / 64 groups in one dimension would exceed the
+    // 65535 limit from grid 2048 up.
     uint grid = pc.size.x;
-    uint length = 0u;
-    if (texel < grid * grid) {
-        // Bounded by the pixel count: a list cannot hold a node twice.
-        uint cur = head[texel];
-        uint limit = pc.size.y * pc.size.z;
-        while (cur != IZB_EMPTY && length < limit) {
-            ++length;
-            cur = next[cur - 1u];
-        }
-        if (length > 0u) atomicAdd(stats.histogram[min(findMSB(length), 15)], 1u);
-    }
+    uint x = gl_GlobalInvocationID.x;
+    uint texel = gl_WorkGroupID.y * grid + x;
     uint lid = gl_LocalInvocationIndex;
+    if (lid < 16u) sHistogram[lid] = 0u;
+    barrier();
+    uint length = 0u;
+    if (x < grid) {
+        length = listLengthOf(texel);
+        if (length > 0u) atomicAdd(sHistogram[min(findMSB(length), 15)], 1u);
+        imageStore(listLength, ivec2(texel % grid, texel / grid), vec4(float(length)));
+    }
     sSum[lid] = length;
     sMax[lid] = length;
     sNonEmpty[lid] = length > 0u ? 1u : 0u;
@@ -47,6 +64,7 @@ void main() {
         }
         barrier();
     }
+    if (lid < 16u && sHistogram[lid] > 0u) atomicAdd(stats.histogram[lid], sHistogram[lid]);
     if (lid == 0u && sSum[0] > 0u) {
         atomicAdd(stats.samples, sSum[0]);
         atomicAdd(stats.nonEmpty, sNonEmpty[0]);

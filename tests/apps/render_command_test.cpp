@@ -12,39 +12,11 @@
 
 #include "apps/shadowlab/render_command.h"
 #include "framework/metrics/image_io.h"
+#include "tests/apps/cli_test_util.h"
 
 namespace fs = std::filesystem;
 
 namespace shadowlab::test {
-
-namespace {
-
-fs::path freshDir(const std::string& name) {
-    fs::path p = fs::temp_directory_path() / ("shadowlab_test_" + name);
-    fs::remove_all(p);
-    return p;
-}
-
-std::string readFile(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-struct CommandResult {
-    int exitCode;
-    std::string err;
-};
-
-CommandResult runCli(const std::string& args) {
-    fs::path err = fs::temp_directory_path() / "shadowlab_test_stderr.txt";
-    std::string cmd = std::string(SHADOWLAB_BINARY) + " " + args + " >/dev/null 2>" + err.string();
-    int status = std::system(cmd.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readFile(err)};
-}
-
-}  // namespace
 
 TEST(RenderCommand, WritesLitImageGBufferAndStats) {
     app::RenderOptions opt;

@@ -97,7 +97,8 @@ TEST_F(IzbTest, MatchesReferenceAwayFromEdgesOnRealScenes) {
         render::GpuScene gpuScene(device(), s);
         shadow::FrameRunner runner(device(), gpuScene, w, h);
         view::Camera cam = scene::frameCamera(s, float(w) / h);
-        for (glm::vec3 dir : {glm::vec3(-0.6f, -0.65f, -0.45f), glm::vec3(0.5f, -0.5f, 0.7f)}) {
+        for (glm::vec3 dir : {glm::vec3(-0.6f, -0.65f, -0.45f), glm::vec3(0.5f, -0.5f, 0.7f),
+                              glm::vec3(-0.2f, -0.95f, 0.25f)}) {
             render::FrameView view = render::FrameView::make(cam, sun(dir), s.origin, w, h);
             metrics::ImageF ref =
                 visibilityOf(device(), runner, view, "reference", {"reference.cache=false"});
@@ -107,6 +108,9 @@ TEST_F(IzbTest, MatchesReferenceAwayFromEdgesOnRealScenes) {
                 << file << " false-lit " << e.interior.falseLitFraction * e.interior.pixels
                 << " false-shadowed " << e.interior.falseShadowedFraction * e.interior.pixels;
             EXPECT_LE(double(e.edge.wrongPixels), 0.001 * w * h) << file;
+            metrics::ImageF compact =
+                visibilityOf(device(), runner, view, "izb", {"izb.layout=compact"});
+            EXPECT_EQ(compact.data, izb.data) << file << ": compact layout differs from linked";
         }
         ++tested;
     }
@@ -130,6 +134,9 @@ TEST_F(IzbTest, MatchesReferenceAwayFromEdgesOnHairballAndGrass) {
             visibilityOf(device(), runner, view, "reference", {"reference.cache=false"});
         metrics::ImageF izb = visibilityOf(device(), runner, view, "izb", {});
         metrics::VisibilityError e = metrics::compareVisibility(izb, ref);
+        EXPECT_EQ(visibilityOf(device(), runner, view, "izb", {"izb.layout=compact"}).data,
+                  izb.data)
+            << type << ": compact layout differs from linked";
         size_t shadowed = 0;
         for (float v : ref.data) shadowed += v < 0.5f;
         EXPECT_GT(shadowed, 100u) << type << ": the view should contain shadows";
@@ -144,12 +151,32 @@ TEST_F(IzbTest, OptimisationsChangeTimeNotVisibility) {
     Fixture f(device());
     render::FrameView view = f.view(scene::defaultSun(f.scene));
     metrics::ImageF base = visibilityOf(device(), f.runner, view, "izb", {});
-    for (const char* s : {"izb.cull=false", "izb.nlcull=false", "izb.earlyout=false",
-                          "izb.fit=scene", "izb.grid=64", "izb.grid=1024", "izb.stats=true",
-                          "izb.conservative=bbox", "izb.conservative=geometry"}) {
+    for (const char* s :
+         {"izb.cull=false", "izb.nlcull=false", "izb.earlyout=false", "izb.fit=scene",
+          "izb.grid=64", "izb.grid=1024", "izb.stats=true", "izb.conservative=bbox",
+          "izb.conservative=geometry", "izb.epsilon=1e-4"}) {
         metrics::ImageF other = visibilityOf(device(), f.runner, view, "izb", {s});
         EXPECT_EQ(other.data, base.data) << s;
     }
+    // The compact layout, with and without its own early-out (marking instead of unlinking).
+    for (const char* s : {"izb.earlyout=true", "izb.earlyout=false", "izb.cull=false"}) {
+        metrics::ImageF other =
+            visibilityOf(device(), f.runner, view, "izb", {"izb.layout=compact", s});
+        EXPECT_EQ(other.data, base.data) << "compact, " << s;
+    }
+}
+
+// A much larger self-shadow offset lifts samples off their surfaces: visibility changes (the
+// parameter reaches the shaders), and only in the lit direction near contacts.
+TEST_F(IzbTest, EpsilonParameterReachesTheTraversal) {
+    Fixture f(device());
+    render::FrameView view = f.view(scene::defaultSun(f.scene));
+    metrics::ImageF base = visibilityOf(device(), f.runner, view, "izb", {});
+    metrics::ImageF lifted = visibilityOf(device(), f.runner, view, "izb", {"izb.epsilon=0.05"});
+    size_t changed = 0;
+    for (size_t i = 0; i < base.data.size(); ++i) changed += base.data[i] != lifted.data[i];
+    EXPECT_GT(changed, 0u);
+    EXPECT_LT(double(changed), 0.2 * base.data.size());
 }
 
 TEST_F(IzbTest, EveryConservativePathMatchesTheReference) {
@@ -166,11 +193,15 @@ TEST_F(IzbTest, EveryConservativePathMatchesTheReference) {
             "VK_EXT_conservative_rasterization\n");
     metrics::ImageF first;
     for (const std::string& path : paths) {
-        metrics::ImageF v =
-            visibilityOf(device(), f.runner, view, "izb", {"izb.conservative=" + path});
-        EXPECT_EQ(metrics::compareVisibility(v, ref).interior.wrongPixels, 0u) << path;
-        if (first.empty()) first = v;
-        EXPECT_EQ(v.data, first.data) << path << " differs from " << paths.front();
+        for (const char* layout : {"linked", "compact"}) {
+            metrics::ImageF v =
+                visibilityOf(device(), f.runner, view, "izb",
+                             {"izb.conservative=" + path, std::string("izb.layout=") + layout});
+            EXPECT_EQ(metrics::compareVisibility(v, ref).interior.wrongPixels, 0u)
+                << path << " " << layout;
+            if (first.empty()) first = v;
+            EXPECT_EQ(v.data, first.data) << path << " " << layout << " differs";
+        }
     }
     if (!device().features().conservativeRasterization) {
         EXPECT_THROW(visibilityOf(device(), f.runner, view, "izb", {"izb.conservative=hardware"}),
@@ -178,30 +209,67 @@ TEST_F(IzbTest, EveryConservativePathMatchesTheReference) {
     }
 }
 
-TEST_F(IzbTest, ListStatisticsAreConsistent) {
+// Two independent counts must agree: samples inserted (counted by the build) and the sum of
+// the list lengths (walked by the statistics pass); the debug images carry the same numbers.
+TEST_F(IzbTest, ListStatisticsAndDebugImagesAreConsistent) {
     Fixture f(device());
     render::FrameView view = f.view(scene::defaultSun(f.scene));
-    shadow::ParamSet p = shadow::Registry::instance().defaults("izb");
-    p.assign("izb.stats=true");
-    p.assign("izb.grid=128");
-    auto izb = shadow::Registry::instance().get("izb").create(device(), p);
-    shadow::FrameOutputs out;
-    out.gbuffer = true;
-    shadow::FrameResult r = f.runner.run(view, izb.get(), out);
-    // Every covered pixel that faces the sun is inserted exactly once.
-    size_t covered = 0;
-    for (size_t i = 0; i < r.gbuffer.pixelCount(); ++i) covered += r.gbuffer.data[i * 8 + 3] > 0.0f;
-    double inserted = r.counters.at("samples_inserted");
-    EXPECT_GT(inserted, 0.1 * covered);
-    EXPECT_LE(inserted, double(covered));
-    double lists = 0, nonEmpty = r.counters.at("nonempty_texels");
-    for (const auto& [name, value] : r.counters)
-        if (name.rfind("lists_len_", 0) == 0) lists += value;
-    EXPECT_EQ(lists, nonEmpty) << "every non-empty list falls in one histogram bin";
-    EXPECT_GE(r.counters.at("max_list_length"), r.counters.at("mean_list_length"));
-    EXPECT_NEAR(r.counters.at("mean_list_length"), inserted / nonEmpty, 1e-9);
-    // 128^2 texels for ~covered samples: lists must be longer than one on average somewhere.
-    EXPECT_GT(r.counters.at("max_list_length"), 1.0);
+    for (const char* layout : {"linked", "compact"}) {
+        SCOPED_TRACE(layout);
+        shadow::ParamSet p = shadow::Registry::instance().defaults("izb");
+        p.assign("izb.stats=true");
+        p.assign("izb.grid=128");
+        p.assign(std::string("izb.layout=") + layout);
+        auto izb = shadow::Registry::instance().get("izb").create(device(), p);
+        shadow::FrameOutputs out;
+        out.gbuffer = out.debug = true;
+        shadow::FrameResult r = f.runner.run(view, izb.get(), out);
+        // Every covered pixel that faces the sun is inserted exactly once.
+        size_t covered = 0;
+        for (size_t i = 0; i < r.gbuffer.pixelCount(); ++i)
+            covered += r.gbuffer.data[i * 8 + 3] > 0.0f;
+        const auto& c = r.counters;
+        double inserted = c.at("samples_inserted");
+        EXPECT_GT(inserted, 0.1 * covered);
+        EXPECT_LE(inserted, double(covered));
+        double lists = 0, nonEmpty = c.at("nonempty_texels");
+        for (const auto& [name, value] : c)
+            if (name.rfind("lists_len_", 0) == 0) lists += value;
+        EXPECT_EQ(lists, nonEmpty) << "every non-empty list falls in one histogram bin";
+        EXPECT_GE(c.at("max_list_length"), c.at("mean_list_length"));
+        EXPECT_NEAR(c.at("mean_list_length") * nonEmpty, inserted, 1e-6);
+        // 128^2 texels for ~covered samples: lists must be longer than one somewhere.
+        EXPECT_GT(c.at("max_list_length"), 1.0);
+        // Traversal counters: every unlinked node was tested, rejects are fragments.
+        EXPECT_GT(c.at("node_tests"), 0.0);
+        EXPECT_GT(c.at("unlinked_nodes"), 0.0);
+        EXPECT_LE(c.at("unlinked_nodes"), inserted);
+        EXPECT_LE(c.at("unlinked_nodes"), c.at("node_tests"));
+        EXPECT_LE(c.at("traverse_texel_rejects"), c.at("traverse_fragments"));
+        EXPECT_GT(c.at("bytes_shadowed"), 0.0);
+
+        ASSERT_EQ(r.debugImages.size(), 2u);
+        const metrics::ImageF& texels = r.debugImages[0].second;
+        const metrics::ImageF& pixels = r.debugImages[1].second;
+        EXPECT_EQ(r.debugImages[0].first, "list_length");
+        EXPECT_EQ(r.debugImages[1].first, "pixel_list_length");
+        ASSERT_EQ(texels.width, 128u);
+        ASSERT_EQ(pixels.width, f.width);
+        // Duality: summing the per-pixel list length over pixels counts each list's length
+        // once per member, i.e. the sum of squared lengths over texels.
+        double sum = 0, squares = 0, perPixel = 0, members = 0;
+        for (float v : texels.data) {
+            sum += v;
+            squares += double(v) * v;
+        }
+        for (float v : pixels.data) {
+            perPixel += v;
+            members += v > 0.0f;
+        }
+        EXPECT_EQ(sum, inserted);
+        EXPECT_EQ(members, inserted);
+        EXPECT_EQ(perPixel, squares);
+    }
 }
 
 TEST_F(IzbTest, OversizedGridIsRefusedWithTheLimit) {

@@ -1,0 +1,207 @@
+#include "apps/shadowlab/bench_command.h"
+
+#include <cstdio>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "apps/shadowlab/scene_setup.h"
+#include "framework/gpu/device.h"
+#include "framework/metrics/atomic_file.h"
+#include "framework/render/light_depth_pass.h"
+#include "framework/render/shade_pass.h"
+#include "framework/shadow/measure.h"
+#include "framework/shadow/registry.h"
+#include "framework/view/light_space.h"
+
+namespace shadowlab::app {
+
+namespace {
+
+// The floor a light-space technique cannot go below: every triangle rasterised once,
+// depth only, at the same grid, with the light fitted to the scene bounds.
+class DepthFloor final : public shadow::ShadowTechnique {
+  public:
+    DepthFloor(gpu::Device& device, uint32_t resolution) : m_pass(device) {
+        m_options.resolution = resolution;
+    }
+    shadow::TechniqueOutput addPasses(shadow::FrameContext& ctx) override {
+        scene::Bounds local = ctx.scene.scene().bounds();
+        view::Box box;
+        box.extend(local.min + ctx.view.sceneOffset);
+        box.extend(local.max + ctx.view.sceneOffset);
+        view::LightSpace ls = view::fitLight(ctx.view.light, ctx.view.camera.position, box);
+        graph::Handle depth = m_pass.add(ctx.graph, ctx.scene, ctx.sceneBuffers, ls.viewProj,
+                                         ctx.view.sceneOffset, m_options, "floor.lightdepth");
+        ctx.graph.requestOutput(depth);  // nothing reads it; keep the pass from being culled
+        return {render::addConstantVisibility(ctx.graph, ctx.view.width, ctx.view.height, 1.0f),
+                {}};
+    }
+
+  private:
+    render::LightDepthPass m_pass;
+    render::LightDepthOptions m_options;
+};
+
+struct Config {
+    std::string label;  // "base", "izb.cull=false", "floor"
+    std::vector<std::string> sets;
+    std::string sweepValue;
+    bool floor = false;
+};
+
+std::string joinPasses(const shadow::Measurement& m) {
+    std::ostringstream s;
+    bool first = true;
+    for (const shadow::MeasuredPass& p : m.passes) {
+        if (!p.technique) continue;
+        s << (first ? "" : ", ") << p.name << " " << std::fixed;
+        s.precision(1);
+        s << p.medianMs;
+        first = false;
+    }
+    return s.str();
+}
+
+nlohmann::json toJson(const shadow::Measurement& m) {
+    nlohmann::json passes = nlohmann::json::array();
+    for (const shadow::MeasuredPass& p : m.passes) {
+        passes.push_back({{"name", p.name},
+                          {"median_ms", p.medianMs},
+                          {"min_ms", p.minMs},
+                          {"max_ms", p.maxMs},
+                          {"technique", p.technique}});
+    }
+    nlohmann::json counters = nlohmann::json::object();
+    for (const auto& [k, v] : m.last.counters) counters[k] = v;
+    return {{"technique_ms", m.techniqueMs},
+            {"total_ms", m.totalMs},
+            {"passes", passes},
+            {"counters", counters},
+            {"memory_bytes", m.last.techniqueBytes}};
+}
+
+// Validates every configuration's parameters before anything runs.
+std::vector<Config> makeConfigs(const BenchOptions& opt) {
+    std::vector<std::string> values = opt.sweepValues;
+    if (opt.sweepParam.empty()) values = {""};
+    if (values.empty()) throw std::invalid_argument("--sweep " + opt.sweepParam + " has no values");
+    const std::string ablateAt = opt.ablateAt.empty() ? values.front() : opt.ablateAt;
+    if (!opt.ablations.empty() && std::find(values.begin(), values.end(), ablateAt) == values.end())
+        throw std::invalid_argument("--ablate-at " + ablateAt + " is not one of the sweep values");
+    std::vector<Config> configs;
+    for (const std::string& v : values) {
+        std::vector<std::string> base = opt.sets;
+        if (!opt.sweepParam.empty()) base.push_back(opt.sweepParam + "=" + v);
+        configs.push_back({"base", base, v});
+        if (v == ablateAt) {
+            for (const std::string& a : opt.ablations) {
+                std::vector<std::string> sets = base;
+                sets.push_back(a);
+                configs.push_back({a, sets, v});
+            }
+        }
+        if (opt.floor) configs.push_back({"floor", {}, v, true});
+    }
+    for (const Config& c : configs) {
+        shadow::ParamSet p = shadow::Registry::instance().defaults(opt.technique);
+        for (const std::string& s : c.sets) p.assign(s);
+    }
+    return configs;
+}
+
+}  // namespace
+
+void runBench(const BenchOptions& opt) {
+    if (opt.frames < 1) throw std::invalid_argument("--frames must be at least 1");
+    const std::vector<Config> configs = makeConfigs(opt);
+    std::vector<std::filesystem::path> scenes = opt.scenes;
+    if (scenes.empty()) scenes.push_back("default");
+    auto sizes = opt.sizes;
+    if (sizes.empty()) sizes.push_back({1280, 720});
+    for (auto [w, h] : sizes)
+        if (w == 0 || h == 0 || w > 16384 || h > 16384)
+            throw std::invalid_argument("image size " + std::to_string(w) + "x" +
+                                        std::to_string(h) + " is outside 1..16384");
+
+    gpu::Device device({opt.validation, opt.deviceName});
+    nlohmann::json doc = {{"device", device.info().name},   {"driver", device.info().driver},
+                          {"technique", opt.technique},     {"frames", opt.frames},
+                          {"warmup", opt.warmup},           {"complete", false},
+                          {"runs", nlohmann::json::array()}};
+    std::printf("device: %s (%s)\n", device.info().name.c_str(), device.info().driver.c_str());
+    std::string markdown;
+    for (const std::filesystem::path& path : scenes) {
+        for (auto [w, h] : sizes) {
+            SceneSetup setup = loadSceneSetup(path, float(w) / float(h));
+            render::GpuScene gpuScene(device, setup.scene);
+            shadow::FrameRunner runner(device, gpuScene, w, h);
+            render::FrameView view =
+                render::FrameView::make(setup.camera, setup.light, setup.scene.origin, w, h);
+            std::ostringstream md;
+            md << "\n#### " << setup.scene.name << " (" << setup.scene.triangleCount()
+               << " triangles), " << w << "x" << h << "\n\n"
+               << "| " << (opt.sweepParam.empty() ? "-" : opt.sweepParam)
+               << " | configuration | technique ms | ratio to base | passes (median ms) |\n"
+               << "|---|---|---|---|---|\n";
+            double baseMs = 0.0, lastGrid = 0.0;
+            for (const Config& c : configs) {
+                std::unique_ptr<shadow::ShadowTechnique> technique;
+                if (c.floor) {
+                    technique = std::make_unique<DepthFloor>(device, uint32_t(lastGrid));
+                } else {
+                    shadow::ParamSet p = shadow::Registry::instance().defaults(opt.technique);
+                    for (const std::string& s : c.sets) p.assign(s);
+                    technique = shadow::Registry::instance().get(opt.technique).create(device, p);
+                }
+                std::printf("%s %ux%u %s %s ...\n", setup.scene.name.c_str(), w, h,
+                            c.sweepValue.c_str(), c.label.c_str());
+                std::fflush(stdout);
+                shadow::Measurement m = shadow::measureFrames(runner, view, technique.get(),
+                                                              opt.warmup, opt.frames, {});
+                if (c.floor) {  // the raster alone, not the constant visibility it returns
+                    m.techniqueMs = 0.0;
+                    for (const shadow::MeasuredPass& p : m.passes)
+                        if (p.name.rfind("floor.", 0) == 0) m.techniqueMs += p.medianMs;
+                }
+                if (c.label == "base") {
+                    baseMs = m.techniqueMs;
+                    auto grid = m.last.counters.find("grid");
+                    lastGrid = grid == m.last.counters.end() ? 0.0 : grid->second;
+                    if (opt.floor && lastGrid <= 0.0)
+                        throw std::runtime_error("--floor needs a technique with a 'grid' counter");
+                }
+                nlohmann::json run = toJson(m);
+                run["scene"] = setup.scene.name;
+                run["scene_path"] = path.string();
+                run["triangles"] = setup.scene.triangleCount();
+                run["width"] = w;
+                run["height"] = h;
+                run["sweep_value"] = c.sweepValue;
+                run["configuration"] = c.label;
+                run["sets"] = c.sets;
+                doc["runs"].push_back(run);
+                metrics::writeTextFileAtomic(opt.out, doc.dump(2) + "\n");
+                // Ablations: time with the change / time without (> 1: the optimisation it
+                // switches off saves time). Floor: how many floors the base configuration costs.
+                char ratio[64];
+                if (c.floor)
+                    std::snprintf(ratio, sizeof ratio, "base = %.2fx floor",
+                                  baseMs / m.techniqueMs);
+                else
+                    std::snprintf(ratio, sizeof ratio, "%.2f", m.techniqueMs / baseMs);
+                char line[1024];
+                std::snprintf(line, sizeof line, "| %s | %s | %.1f | %s | %s |\n",
+                              c.sweepValue.c_str(), c.label.c_str(), m.techniqueMs, ratio,
+                              joinPasses(m).c_str());
+                md << line;
+            }
+            markdown += md.str();
+        }
+    }
+    doc["complete"] = true;
+    metrics::writeTextFileAtomic(opt.out, doc.dump(2) + "\n");
+    std::printf("%s\nwrote %s\n", markdown.c_str(), opt.out.c_str());
+}
+
+}  // namespace shadowlab::app

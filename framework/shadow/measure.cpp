@@ -1,0 +1,45 @@
+#include "framework/shadow/measure.h"
+
+#include <algorithm>
+#include <map>
+#include <stdexcept>
+
+namespace shadowlab::shadow {
+
+double median(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+Measurement measureFrames(FrameRunner& runner, const render::FrameView& view,
+                          ShadowTechnique* technique, int warmup, int frames,
+                          const FrameOutputs& lastFrameOutputs) {
+    if (frames < 1 || warmup < 0) throw std::invalid_argument("frames must be >= 1, warmup >= 0");
+    std::map<std::string, std::vector<double>> times;
+    std::vector<PassStat> order;  // first-seen order (a pass may appear in later frames only)
+    Measurement m;
+    const int total = warmup + frames;
+    for (int frame = 0; frame < total; ++frame) {
+        const bool isLast = frame == total - 1;
+        FrameResult r = runner.run(view, technique, isLast ? lastFrameOutputs : FrameOutputs{});
+        if (frame < warmup) continue;
+        for (const PassStat& p : r.passes) {
+            if (!times.count(p.name)) order.push_back(p);
+            times[p.name].push_back(p.gpuMs);
+        }
+        if (isLast) m.last = std::move(r);
+    }
+    for (const PassStat& p : order) {
+        const std::vector<double>& t = times[p.name];
+        MeasuredPass mp{p.name, median(t), *std::min_element(t.begin(), t.end()),
+                        *std::max_element(t.begin(), t.end()), p.technique};
+        m.totalMs += mp.medianMs;
+        if (mp.technique) m.techniqueMs += mp.medianMs;
+        m.passes.push_back(std::move(mp));
+    }
+    return m;
+}
+
+}  // namespace shadowlab::shadow

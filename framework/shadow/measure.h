@@ -1,0 +1,31 @@
+#pragma once
+// Timing protocol shared by `shadowlab render`, `shadowlab bench` and the comparison reports:
+// warm-up frames first (pipelines, caches, first-touch allocations), then N timed frames;
+// every pass's GPU time is the median over the timed frames, and only the last frame reads
+// images back (readbacks are not frame cost and are left out of the times).
+
+#include "framework/shadow/frame_runner.h"
+
+namespace shadowlab::shadow {
+
+struct MeasuredPass {
+    std::string name;
+    double medianMs = 0.0, minMs = 0.0, maxMs = 0.0;
+    bool technique = false;
+};
+
+struct Measurement {
+    std::vector<MeasuredPass> passes;  // in execution order
+    double totalMs = 0.0;              // sum of the pass medians
+    double techniqueMs = 0.0;          // ... of the technique's passes
+    FrameResult last;                  // the last timed frame (counters, images asked for)
+};
+
+double median(std::vector<double> values);
+
+// frames >= 1, warmup >= 0.
+Measurement measureFrames(FrameRunner& runner, const render::FrameView& view,
+                          ShadowTechnique* technique, int warmup, int frames,
+                          const FrameOutputs& lastFrameOutputs);
+
+}  // namespace shadowlab::shadow

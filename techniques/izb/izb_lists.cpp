@@ -1,0 +1,166 @@
+#include "techniques/izb/izb_lists.h"
+
+#include <algorithm>
+
+#include "framework/graph/typed_pass.h"
+
+namespace shadowlab::izb {
+
+namespace {
+using graph::Usage;
+constexpr auto kSsbo = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+constexpr auto kTex = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+constexpr auto kRead = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+
+// Binds the light transform and the G-buffer samplers at bindings 0-2 (every build shader).
+void bindSamples(const gpu::Pipeline& p, VkCommandBuffer cmd, graph::PassContext& c,
+                 const IzbFrame& f, const IzbPipelines& pipes) {
+    p.pushBuffer(cmd, 0, kSsbo, c.buffer(f.xform));
+    p.pushImage(cmd, 1, kTex, c.imageView(f.gbuffer.position), kRead, pipes.sampler);
+    p.pushImage(cmd, 2, kTex, c.imageView(f.gbuffer.geoNormal), kRead, pipes.sampler);
+}
+
+void readSamples(graph::PassBuilder& b, const IzbFrame& f) {
+    b.read(f.xform, Usage::Storage);
+    b.read(f.gbuffer.position, Usage::Sampled);
+    b.read(f.gbuffer.geoNormal, Usage::Sampled);
+}
+
+struct Cleared {
+    graph::Handle perTexel, maxDepth, counters;
+};
+
+// Zeroes the per-texel buffer (linked heads or compact counts), the farthest depths and the
+// counters: 0 is both the empty list and "no sample" for the culling prepass.
+Cleared addClear(IzbFrame& f, const char* perTexelName, VkDeviceSize texelBytes) {
+    graph::RenderGraph& g = f.graph;
+    return graph::addTypedPass<Cleared>(
+        g, "izb.clear", graph::PassKind::Transfer,
+        [&](graph::PassBuilder& b, Cleared& d) {
+            d.perTexel =
+                b.write(g.createBuffer(perTexelName, {texelBytes}), Usage::TransferDst, true);
+            d.maxDepth =
+                b.write(g.createBuffer("izb.maxDepth", {texelBytes}), Usage::TransferDst, true);
+            d.counters = b.write(g.createBuffer("izb.counters", {sizeof(IzbCounters)}),
+                                 Usage::TransferDst, true);
+        },
+        [](const Cleared& d, graph::PassContext& c) {
+            for (graph::Handle h : {d.perTexel, d.maxDepth, d.counters})
+                vkCmdFillBuffer(c.commandBuffer(), c.buffer(h), 0, VK_WHOLE_SIZE, 0u);
+        });
+}
+}  // namespace
+
+VkDeviceSize ListBytes::largest() const {
+    return std::max({head, nodes, maxDepth, shadowed, slots, counts});
+}
+
+ListBytes listBytes(Layout layout, uint32_t grid, uint32_t width, uint32_t height) {
+    const VkDeviceSize texels = VkDeviceSize(grid) * grid, pixels = VkDeviceSize(width) * height;
+    ListBytes b;
+    b.maxDepth = texels * 4;
+    b.shadowed = pixels * 4;
+    if (layout == Layout::Linked) {
+        b.head = texels * 4;
+        b.nodes = pixels * 4;  // next pointer only: the node index is the pixel
+    } else {
+        b.counts = texels * 4;
+        b.head = (texels + 1) * 4;  // offsets, with the total at the end
+        b.slots = pixels * 8;       // texel and rank per sample
+        b.nodes = pixels * 16;      // shadow-ray origin + pixel
+    }
+    return b;
+}
+
+Lists addLinkedBuild(IzbFrame& f, const IzbPipelines& pipes) {
+    graph::RenderGraph& g = f.graph;
+    const ListBytes bytes = listBytes(Layout::Linked, f.grid(), f.width(), f.height());
+    Cleared cleared = addClear(f, "izb.head", bytes.head);
+    return graph::addTypedPass<Lists>(
+        g, "izb.build", graph::PassKind::Compute,
+        [&](graph::PassBuilder& b, Lists& d) {
+            readSamples(b, f);
+            d.head = b.write(cleared.perTexel, Usage::Storage);
+            d.maxDepth = b.write(cleared.maxDepth, Usage::Storage);
+            d.counters = b.write(cleared.counters, Usage::Storage);
+            d.nodes = b.write(g.createBuffer("izb.next", {bytes.nodes}), Usage::Storage, true);
+            d.shadowed =
+                b.write(g.createBuffer("izb.shadowed", {bytes.shadowed}), Usage::Storage, true);
+        },
+        [f, &pipes](const Lists& d, graph::PassContext& c) {
+            VkCommandBuffer cmd = c.commandBuffer();
+            const gpu::Pipeline& p = pipes.build;
+            p.bind(cmd);
+            bindSamples(p, cmd, c, f, pipes);
+            p.pushBuffer(cmd, 3, kSsbo, c.buffer(d.head));
+            p.pushBuffer(cmd, 4, kSsbo, c.buffer(d.nodes));
+            p.pushBuffer(cmd, 5, kSsbo, c.buffer(d.maxDepth));
+            p.pushBuffer(cmd, 6, kSsbo, c.buffer(d.shadowed));
+            p.pushBuffer(cmd, 7, kSsbo, c.buffer(d.counters));
+            p.pushConstants(cmd, &f.pc, sizeof f.pc);
+            vkCmdDispatch(cmd, gpu::groupCount(f.width(), 8), gpu::groupCount(f.height(), 8), 1);
+        });
+}
+
+Lists addCompactBuild(IzbFrame& f, const IzbPipelines& pipes, const render::PrefixSum& scan) {
+    graph::RenderGraph& g = f.graph;
+    const ListBytes bytes = listBytes(Layout::Compact, f.grid(), f.width(), f.height());
+    Cleared cleared = addClear(f, "izb.count", bytes.counts);
+    struct Counted {
+        graph::Handle counts, slots, maxDepth, shadowed, counters;
+    };
+    const Counted counted = graph::addTypedPass<Counted>(
+        g, "izb.build.count", graph::PassKind::Compute,
+        [&](graph::PassBuilder& b, Counted& d) {
+            readSamples(b, f);
+            d.counts = b.write(cleared.perTexel, Usage::Storage);
+            d.maxDepth = b.write(cleared.maxDepth, Usage::Storage);
+            d.counters = b.write(cleared.counters, Usage::Storage);
+            d.slots = b.write(g.createBuffer("izb.slots", {bytes.slots}), Usage::Storage, true);
+            d.shadowed =
+                b.write(g.createBuffer("izb.shadowed", {bytes.shadowed}), Usage::Storage, true);
+        },
+        [f, &pipes](const Counted& d, graph::PassContext& c) {
+            VkCommandBuffer cmd = c.commandBuffer();
+            const gpu::Pipeline& p = pipes.count;
+            p.bind(cmd);
+            bindSamples(p, cmd, c, f, pipes);
+            p.pushBuffer(cmd, 3, kSsbo, c.buffer(d.counts));
+            p.pushBuffer(cmd, 4, kSsbo, c.buffer(d.slots));
+            p.pushBuffer(cmd, 5, kSsbo, c.buffer(d.maxDepth));
+            p.pushBuffer(cmd, 6, kSsbo, c.buffer(d.shadowed));
+            p.pushBuffer(cmd, 7, kSsbo, c.buffer(d.counters));
+            p.pushConstants(cmd, &f.pc, sizeof f.pc);
+            vkCmdDispatch(cmd, gpu::groupCount(f.width(), 8), gpu::groupCount(f.height(), 8), 1);
+        });
+    graph::Handle offsets = scan.add(g, counted.counts, f.grid() * f.grid(), "izb.build.scan");
+    struct Scattered {
+        graph::Handle nodes;
+    };
+    graph::Handle slots = counted.slots;
+    graph::Handle nodes =
+        graph::addTypedPass<Scattered>(
+            g, "izb.build.scatter", graph::PassKind::Compute,
+            [&](graph::PassBuilder& b, Scattered& d) {
+                readSamples(b, f);
+                b.read(offsets, Usage::Storage);
+                b.read(slots, Usage::Storage);
+                d.nodes = b.write(g.createBuffer("izb.nodes", {bytes.nodes}), Usage::Storage, true);
+            },
+            [f, &pipes, offsets, slots](const Scattered& d, graph::PassContext& c) {
+                VkCommandBuffer cmd = c.commandBuffer();
+                const gpu::Pipeline& p = pipes.scatter;
+                p.bind(cmd);
+                bindSamples(p, cmd, c, f, pipes);
+                p.pushBuffer(cmd, 3, kSsbo, c.buffer(offsets));
+                p.pushBuffer(cmd, 4, kSsbo, c.buffer(slots));
+                p.pushBuffer(cmd, 5, kSsbo, c.buffer(d.nodes));
+                p.pushConstants(cmd, &f.pc, sizeof f.pc);
+                vkCmdDispatch(cmd, gpu::groupCount(f.width(), 8), gpu::groupCount(f.height(), 8),
+                              1);
+            })
+            .nodes;
+    return {offsets, nodes, counted.maxDepth, counted.shadowed, counted.counters};
+}
+
+}  // namespace shadowlab::izb

@@ -1,0 +1,95 @@
+#include "techniques/izb/izb_pipelines.h"
+
+#include "framework/gpu/device.h"
+#include "framework/render/gpu_scene.h"
+#include "shaders/izb_build_comp.h"
+#include "shaders/izb_count_comp.h"
+#include "shaders/izb_cull_frag.h"
+#include "shaders/izb_cull_vert.h"
+#include "shaders/izb_duality_comp.h"
+#include "shaders/izb_fit_comp.h"
+#include "shaders/izb_resolve_comp.h"
+#include "shaders/izb_scatter_comp.h"
+#include "shaders/izb_stats_comp.h"
+#include "shaders/izb_traverse_compact_frag.h"
+#include "shaders/izb_traverse_frag.h"
+#include "shaders/izb_traverse_geom.h"
+#include "shaders/izb_traverse_tri_geom.h"
+#include "shaders/izb_traverse_vert.h"
+
+namespace shadowlab::izb {
+
+namespace {
+constexpr auto kSsbo = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+constexpr auto kTex = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+constexpr auto kImage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+constexpr auto kAll = VK_SHADER_STAGE_ALL;
+
+gpu::Pipeline compute(gpu::Device& device, std::span<const uint32_t> spirv,
+                      std::initializer_list<VkDescriptorType> types) {
+    std::vector<gpu::Binding> bindings;
+    for (VkDescriptorType t : types) bindings.push_back({uint32_t(bindings.size()), t, kAll});
+    return gpu::createComputePipeline(device, spirv, bindings, sizeof(IzbPush));
+}
+}  // namespace
+
+IzbPipelines::IzbPipelines(gpu::Device& dev, Layout layout, Path path, bool withFit, bool withStats)
+    : device(dev) {
+    sampler = gpu::createNearestSampler(device);
+    if (withFit) fit = compute(device, kIzbFitCompSpv, {kSsbo, kSsbo, kSsbo});
+    if (layout == Layout::Linked) {
+        build = compute(device, kIzbBuildCompSpv,
+                        {kSsbo, kTex, kTex, kSsbo, kSsbo, kSsbo, kSsbo, kSsbo});
+    } else {
+        count = compute(device, kIzbCountCompSpv,
+                        {kSsbo, kTex, kTex, kSsbo, kSsbo, kSsbo, kSsbo, kSsbo});
+        scatter = compute(device, kIzbScatterCompSpv, {kSsbo, kTex, kTex, kSsbo, kSsbo, kSsbo});
+    }
+    resolve = compute(device, kIzbResolveCompSpv, {kSsbo, kImage});
+    if (withStats) {
+        stats = compute(device, kIzbStatsCompSpv, {kSsbo, kSsbo, kSsbo, kImage});
+        duality = compute(device, kIzbDualityCompSpv, {kSsbo, kTex, kTex, kImage, kImage});
+    }
+    cull = gpu::GraphicsPipelineBuilder(device)
+               .vertex(kIzbCullVertSpv)
+               .fragment(kIzbCullFragSpv)
+               .depthFormat(kLightDepthFormat)
+               .depthTest(true, true, VK_COMPARE_OP_ALWAYS)
+               .bindings({{0, kSsbo, kAll}})
+               .pushConstantBytes(sizeof(IzbPush))
+               .build();
+    std::vector<gpu::Binding> traverseBindings;
+    if (layout == Layout::Linked) {
+        traverseBindings = {{0, kSsbo, kAll}, {1, kTex, kAll}, {2, kSsbo, kAll}, {3, kSsbo, kAll},
+                            {4, kSsbo, kAll}, {5, kTex, kAll}, {6, kSsbo, kAll}};
+    } else {
+        traverseBindings = {{0, kSsbo, kAll},
+                            {1, kSsbo, kAll},
+                            {2, kSsbo, kAll},
+                            {3, kSsbo, kAll},
+                            {4, kSsbo, kAll}};
+    }
+    // Test only (no writes): a fragment survives when the triangle's nearest depth is less
+    // than the texel's farthest sample depth (empty texels hold 0: never).
+    traverse = gpu::GraphicsPipelineBuilder(device)
+                   .vertex(kIzbTraverseVertSpv)
+                   .geometry(path == Path::Bbox ? std::span<const uint32_t>(kIzbTraverseGeomSpv)
+                                                : std::span<const uint32_t>(kIzbTraverseTriGeomSpv))
+                   .fragment(layout == Layout::Linked
+                                 ? std::span<const uint32_t>(kIzbTraverseFragSpv)
+                                 : std::span<const uint32_t>(kIzbTraverseCompactFragSpv))
+                   .vertexInput(sizeof(render::Vertex), {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}})
+                   .depthFormat(kLightDepthFormat)
+                   .depthTest(true, false, VK_COMPARE_OP_LESS)
+                   .depthClamp(true)
+                   .conservative(path == Path::Hardware)
+                   .bindings(traverseBindings)
+                   .pushConstantBytes(sizeof(IzbPush))
+                   .build();
+}
+
+IzbPipelines::~IzbPipelines() {
+    vkDestroySampler(device.handle(), sampler, nullptr);
+}
+
+}  // namespace shadowlab::izb

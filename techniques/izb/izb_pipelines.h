@@ -1,0 +1,25 @@
+#pragma once
+// The IZB technique's pipelines, created once per technique instance for its layout and
+// conservative path (and the statistics passes only when izb.stats is on).
+
+#include "framework/gpu/pipeline.h"
+#include "techniques/izb/izb_types.h"
+
+namespace shadowlab::izb {
+
+struct IzbPipelines {
+    IzbPipelines(gpu::Device& device, Layout layout, Path path, bool fit, bool stats);
+    ~IzbPipelines();
+    IzbPipelines(const IzbPipelines&) = delete;
+    IzbPipelines& operator=(const IzbPipelines&) = delete;
+
+    gpu::Device& device;
+    VkSampler sampler = VK_NULL_HANDLE;  // nearest: the passes read the G-buffer texel by texel
+    gpu::Pipeline fit;                   // fit = samples
+    gpu::Pipeline build;                 // linked
+    gpu::Pipeline count, scatter;        // compact (with render::PrefixSum between them)
+    gpu::Pipeline cull, traverse, resolve;
+    gpu::Pipeline stats, duality;  // izb.stats
+};
+
+}  // namespace shadowlab::izb

@@ -1,0 +1,94 @@
+#include "techniques/izb/izb_stats_passes.h"
+
+#include "framework/graph/typed_pass.h"
+#include "framework/render/readback.h"
+
+namespace shadowlab::izb {
+
+namespace {
+using graph::Usage;
+constexpr auto kSsbo = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+constexpr auto kTex = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+constexpr auto kImage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+constexpr auto kRead = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+}  // namespace
+
+std::vector<std::pair<std::string, graph::Handle>> addStatistics(IzbFrame& f,
+                                                                 const IzbPipelines& pipes,
+                                                                 const Lists& lists,
+                                                                 const gpu::Buffer& statsHost) {
+    graph::RenderGraph& g = f.graph;
+    struct StatsData {
+        graph::Handle stats, lengths;
+    };
+    graph::Handle statsBuf = g.createBuffer("izb.stats", {sizeof(ListStats)});
+    graph::Handle zeroed =
+        graph::addTypedPass<StatsData>(
+            g, "izb.stats.clear", graph::PassKind::Transfer,
+            [&](graph::PassBuilder& b, StatsData& d) {
+                d.stats = b.write(statsBuf, Usage::TransferDst, true);
+            },
+            [](const StatsData& d, graph::PassContext& c) {
+                vkCmdFillBuffer(c.commandBuffer(), c.buffer(d.stats), 0, VK_WHOLE_SIZE, 0u);
+            })
+            .stats;
+    const bool compact = (f.pc.size.w & kFlagCompact) != 0;
+    const StatsData counted = graph::addTypedPass<StatsData>(
+        g, "izb.stats", graph::PassKind::Compute,
+        [&](graph::PassBuilder& b, StatsData& d) {
+            b.read(lists.head, Usage::Storage);
+            if (!compact) b.read(lists.nodes, Usage::Storage);
+            d.stats = b.write(zeroed, Usage::Storage);
+            d.lengths =
+                b.write(g.createImage("izb.listLength", {f.grid(), f.grid(), 1, kDebugFormat}),
+                        Usage::Storage, true);
+        },
+        [&pipes, compact, lists, pc = f.pc](const StatsData& d, graph::PassContext& c) {
+            VkCommandBuffer cmd = c.commandBuffer();
+            const gpu::Pipeline& p = pipes.stats;
+            p.bind(cmd);
+            p.pushBuffer(cmd, 0, kSsbo, c.buffer(lists.head));
+            // The compact layout's lengths come from the offsets alone.
+            p.pushBuffer(cmd, 1, kSsbo, c.buffer(compact ? lists.head : lists.nodes));
+            p.pushBuffer(cmd, 2, kSsbo, c.buffer(d.stats));
+            p.pushImage(cmd, 3, kImage, c.imageView(d.lengths), VK_IMAGE_LAYOUT_GENERAL);
+            p.pushConstants(cmd, &pc, sizeof pc);
+            vkCmdDispatch(cmd, gpu::groupCount(pc.size.x, 64), pc.size.x,
+                          1);  // a row per texel row
+        });
+    render::addBufferReadback(g, counted.stats, statsHost);
+
+    struct DualityData {
+        graph::Handle image;
+    };
+    graph::Handle lengths = counted.lengths;
+    graph::Handle perPixel =
+        graph::addTypedPass<DualityData>(
+            g, "izb.stats.duality", graph::PassKind::Compute,
+            [&](graph::PassBuilder& b, DualityData& d) {
+                b.read(f.xform, Usage::Storage);
+                b.read(f.gbuffer.position, Usage::Sampled);
+                b.read(f.gbuffer.geoNormal, Usage::Sampled);
+                b.read(lengths, Usage::Storage);
+                d.image = b.write(
+                    g.createImage("izb.pixelListLength", {f.width(), f.height(), 1, kDebugFormat}),
+                    Usage::Storage, true);
+            },
+            [&pipes, f, lengths](const DualityData& d, graph::PassContext& c) {
+                VkCommandBuffer cmd = c.commandBuffer();
+                const gpu::Pipeline& p = pipes.duality;
+                p.bind(cmd);
+                p.pushBuffer(cmd, 0, kSsbo, c.buffer(f.xform));
+                p.pushImage(cmd, 1, kTex, c.imageView(f.gbuffer.position), kRead, pipes.sampler);
+                p.pushImage(cmd, 2, kTex, c.imageView(f.gbuffer.geoNormal), kRead, pipes.sampler);
+                p.pushImage(cmd, 3, kImage, c.imageView(lengths), VK_IMAGE_LAYOUT_GENERAL);
+                p.pushImage(cmd, 4, kImage, c.imageView(d.image), VK_IMAGE_LAYOUT_GENERAL);
+                p.pushConstants(cmd, &f.pc, sizeof f.pc);
+                vkCmdDispatch(cmd, gpu::groupCount(f.width(), 8), gpu::groupCount(f.height(), 8),
+                              1);
+            })
+            .image;
+    return {{"list_length", lengths}, {"pixel_list_length", perPixel}};
+}
+
+}  // namespace shadowlab::izb

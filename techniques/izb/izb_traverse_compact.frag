@@ -1,0 +1,43 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+// Traversal, layout `compact`: the texel's samples are contiguous with their shadow-ray
+// origins inline, so the walk is a linear read that never touches the G-buffer. Early-out
+// marks a shadowed node instead of unlinking it; later fragments skip it after one read.
+#include "izb_common.glsl"
+
+layout(early_fragment_tests) in;
+
+layout(std430, set = 0, binding = 0) readonly buffer Xform { LightXform xform; };
+layout(std430, set = 0, binding = 1) readonly buffer Offsets { uint offset[]; };  // grid^2 + 1
+layout(std430, set = 0, binding = 2) buffer Nodes { IzbNode nodes[]; };
+layout(std430, set = 0, binding = 3) buffer Shadowed { uint shadowed[]; };
+layout(std430, set = 0, binding = 4) buffer Counters { IzbCounters counters; };
+
+layout(location = 0) flat in vec3 inV0;
+layout(location = 1) flat in vec3 inV1;
+layout(location = 2) flat in vec3 inV2;
+
+#include "izb_traverse_common.glsl"
+
+void main() {
+    ShadowVolume sv;
+    if (!makeShadowVolume(sv)) return;
+    uint texel;
+    if (!traversalTexel(texel)) return;
+    bool earlyOut = (pc.size.w & IZB_FLAG_EARLY_OUT) != 0u;
+    uint tests = 0u, unlinked = 0u;
+    uint end = offset[texel + 1u];
+    for (uint i = offset[texel]; i < end; ++i) {
+        uint pixel = nodes[i].pixel;
+        if ((pixel & IZB_NODE_SHADOWED) != 0u) continue;
+        ++tests;
+        if (inShadowVolume(sv, nodes[i].origin)) {
+            if (shadowed[pixel] == 0u) shadowed[pixel] = 1u;  // write once
+            if (earlyOut) {
+                nodes[i].pixel = pixel | IZB_NODE_SHADOWED;
+                ++unlinked;
+            }
+        }
+    }
+    countWalk(tests, unlinked);
+}

@@ -1,0 +1,155 @@
+#include "techniques/izb/izb_traverse_passes.h"
+
+#include "framework/graph/typed_pass.h"
+#include "framework/render/shade_pass.h"
+
+namespace shadowlab::izb {
+
+namespace {
+using graph::Usage;
+constexpr auto kSsbo = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+constexpr auto kTex = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+constexpr auto kRead = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+
+void beginLightPass(VkCommandBuffer cmd, VkImageView depthView, bool clear, uint32_t grid) {
+    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    depth.imageView = depthView;
+    if (clear) {
+        depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+        depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+        depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+        depth.clearValue.depthStencil = {1.0f, 0};
+    } else {
+        depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL;
+        depth.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+        depth.storeOp = VK_ATTACHMENT_STORE_OP_NONE;
+    }
+    VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    ri.renderArea = {{0, 0}, {grid, grid}};
+    ri.layerCount = 1;
+    ri.pDepthAttachment = &depth;
+    vkCmdBeginRendering(cmd, &ri);
+    VkViewport vp{0, 0, float(grid), float(grid), 0, 1};
+    VkRect2D sc{{0, 0}, {grid, grid}};
+    vkCmdSetViewport(cmd, 0, 1, &vp);
+    vkCmdSetScissor(cmd, 0, 1, &sc);
+}
+}  // namespace
+
+graph::Handle addCullPrepass(IzbFrame& f, const IzbPipelines& pipes, const Lists& lists,
+                             bool cull) {
+    graph::RenderGraph& g = f.graph;
+    struct DepthData {
+        graph::Handle depth;
+    };
+    const uint32_t grid = f.grid();
+    return graph::addTypedPass<DepthData>(
+               g, "izb.cull", graph::PassKind::Graphics,
+               [&](graph::PassBuilder& b, DepthData& d) {
+                   if (cull) b.read(lists.maxDepth, Usage::Storage);
+                   d.depth =
+                       b.write(g.createImage("izb.lightDepth", {grid, grid, 1, kLightDepthFormat}),
+                               Usage::DepthAttachment, true);
+               },
+               [&pipes, cull, maxDepth = lists.maxDepth, pc = f.pc](const DepthData& d,
+                                                                    graph::PassContext& c) {
+                   VkCommandBuffer cmd = c.commandBuffer();
+                   beginLightPass(cmd, c.imageView(d.depth), true, pc.size.x);
+                   if (cull) {
+                       pipes.cull.bind(cmd);
+                       pipes.cull.pushBuffer(cmd, 0, kSsbo, c.buffer(maxDepth));
+                       pipes.cull.pushConstants(cmd, &pc, sizeof pc);
+                       vkCmdDraw(cmd, 3, 1, 0, 0);
+                   }
+                   vkCmdEndRendering(cmd);
+               })
+        .depth;
+}
+
+Lists addTraversal(IzbFrame& f, const IzbPipelines& pipes, Layout layout, const Lists& lists,
+                   graph::Handle lightDepth, const render::GpuScene& scene,
+                   const render::SceneBuffers& sb, gpu::PipelineStatsQuery* fragments) {
+    graph::RenderGraph& g = f.graph;
+    const bool linked = layout == Layout::Linked;
+    return graph::addTypedPass<Lists>(
+        g, "izb.traverse", graph::PassKind::Graphics,
+        [&](graph::PassBuilder& b, Lists& d) {
+            b.read(f.xform, Usage::Storage);
+            if (linked) {
+                b.read(f.gbuffer.position, Usage::Sampled);
+                b.read(f.gbuffer.geoNormal, Usage::Sampled);
+                d.head = b.write(lists.head, Usage::Storage);  // unlinking rewrites heads
+            } else {
+                b.read(lists.head, Usage::Storage);  // offsets never change
+                d.head = lists.head;
+            }
+            b.read(sb.vertices, Usage::Vertex);
+            b.read(sb.indices, Usage::Index);
+            b.read(lightDepth, Usage::DepthAttachment);
+            d.nodes = b.write(lists.nodes, Usage::Storage);
+            d.shadowed = b.write(lists.shadowed, Usage::Storage);
+            d.counters = b.write(lists.counters, Usage::Storage);
+            d.maxDepth = lists.maxDepth;
+        },
+        [f, &pipes, linked, lightDepth, sb, &scene, fragments](const Lists& d,
+                                                               graph::PassContext& c) {
+            VkCommandBuffer cmd = c.commandBuffer();
+            // Query resets are not allowed inside a rendering instance.
+            if (fragments) fragments->reset(cmd);
+            beginLightPass(cmd, c.imageView(lightDepth), false, f.grid());
+            const gpu::Pipeline& p = pipes.traverse;
+            p.bind(cmd);
+            p.pushBuffer(cmd, 0, kSsbo, c.buffer(f.xform));
+            if (linked) {
+                p.pushImage(cmd, 1, kTex, c.imageView(f.gbuffer.position), kRead, pipes.sampler);
+                p.pushBuffer(cmd, 2, kSsbo, c.buffer(d.head));
+                p.pushBuffer(cmd, 3, kSsbo, c.buffer(d.nodes));
+                p.pushBuffer(cmd, 4, kSsbo, c.buffer(d.shadowed));
+                p.pushImage(cmd, 5, kTex, c.imageView(f.gbuffer.geoNormal), kRead, pipes.sampler);
+                p.pushBuffer(cmd, 6, kSsbo, c.buffer(d.counters));
+            } else {
+                p.pushBuffer(cmd, 1, kSsbo, c.buffer(d.head));
+                p.pushBuffer(cmd, 2, kSsbo, c.buffer(d.nodes));
+                p.pushBuffer(cmd, 3, kSsbo, c.buffer(d.shadowed));
+                p.pushBuffer(cmd, 4, kSsbo, c.buffer(d.counters));
+            }
+            p.pushConstants(cmd, &f.pc, sizeof f.pc);
+            VkDeviceSize zero = 0;
+            VkBuffer vb = c.buffer(sb.vertices);
+            vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &zero);
+            vkCmdBindIndexBuffer(cmd, c.buffer(sb.indices), 0, VK_INDEX_TYPE_UINT32);
+            if (fragments) fragments->begin(cmd);
+            for (const render::DrawRange& r : scene.draws())
+                vkCmdDrawIndexed(cmd, r.indexCount, 1, r.firstIndex, r.vertexOffset, 0);
+            if (fragments) fragments->end(cmd);
+            vkCmdEndRendering(cmd);
+        });
+}
+
+graph::Handle addResolve(IzbFrame& f, const IzbPipelines& pipes, graph::Handle shadowed) {
+    graph::RenderGraph& g = f.graph;
+    struct VisData {
+        graph::Handle vis;
+    };
+    return graph::addTypedPass<VisData>(
+               g, "izb.resolve", graph::PassKind::Compute,
+               [&](graph::PassBuilder& b, VisData& d) {
+                   b.read(shadowed, Usage::Storage);
+                   d.vis = b.write(g.createImage("visibility/izb", {f.width(), f.height(), 1,
+                                                                    render::kVisibilityFormat}),
+                                   Usage::Storage, true);
+               },
+               [&pipes, shadowed, pc = f.pc](const VisData& d, graph::PassContext& c) {
+                   VkCommandBuffer cmd = c.commandBuffer();
+                   pipes.resolve.bind(cmd);
+                   pipes.resolve.pushBuffer(cmd, 0, kSsbo, c.buffer(shadowed));
+                   pipes.resolve.pushImage(cmd, 1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
+                                           c.imageView(d.vis), VK_IMAGE_LAYOUT_GENERAL);
+                   pipes.resolve.pushConstants(cmd, &pc, sizeof pc);
+                   vkCmdDispatch(cmd, gpu::groupCount(pc.size.y, 8), gpu::groupCount(pc.size.z, 8),
+                                 1);
+               })
+        .vis;
+}
+
+}  // namespace shadowlab::izb

@@ -1,0 +1,25 @@
+#pragma once
+// After the build: the culling prepass (light-space depth = farthest sample depth per texel),
+// the conservative light-space traversal of every occluder, and the resolve to visibility.
+
+#include "framework/gpu/queries.h"
+#include "framework/render/gpu_scene.h"
+#include "techniques/izb/izb_pipelines.h"
+
+namespace shadowlab::izb {
+
+// Switched off (cull = false) the depth buffer is cleared to 1, so every traversal fragment
+// passes: same visibility, more work.
+graph::Handle addCullPrepass(IzbFrame& frame, const IzbPipelines& pipes, const Lists& lists,
+                             bool cull);
+
+// Returns the lists after the traversal (shadowed flags set, shadowed samples unlinked or
+// marked). `fragments`, when supported, counts the traversal's fragment-shader invocations.
+Lists addTraversal(IzbFrame& frame, const IzbPipelines& pipes, Layout layout, const Lists& lists,
+                   graph::Handle lightDepth, const render::GpuScene& scene,
+                   const render::SceneBuffers& sceneBuffers, gpu::PipelineStatsQuery* fragments);
+
+// The visibility image (render::kVisibilityFormat, 1 = lit).
+graph::Handle addResolve(IzbFrame& frame, const IzbPipelines& pipes, graph::Handle shadowed);
+
+}  // namespace shadowlab::izb

@@ -1,0 +1,68 @@
+#pragma once
+// Host mirrors of the IZB shader interface (izb_common.glsl, std430) and the technique's
+// configuration, shared by the files that add the technique's passes.
+
+#include <cstdint>
+#include <string>
+
+#include <vulkan/vulkan.h>
+#include <glm/glm.hpp>
+
+#include "framework/graph/render_graph.h"
+#include "framework/render/gbuffer_pass.h"
+
+namespace shadowlab::izb {
+
+// Flags in IzbPush::size.w, mirroring izb_common.glsl.
+constexpr uint32_t kFlagNlCull = 1u;
+constexpr uint32_t kFlagEarlyOut = 2u;
+constexpr uint32_t kFlagExpand = 4u;
+constexpr uint32_t kFlagExactTexel = 8u;
+constexpr uint32_t kFlagCount = 16u;
+constexpr uint32_t kFlagCompact = 32u;
+
+constexpr VkFormat kLightDepthFormat = VK_FORMAT_D32_SFLOAT;
+constexpr VkFormat kDebugFormat = VK_FORMAT_R32_SFLOAT;
+
+struct LightXform {
+    glm::mat4 viewProj;
+    glm::vec4 light;
+    glm::vec4 spot;
+};
+
+struct IzbPush {
+    glm::vec4 sceneOffset;
+    glm::uvec4 size;  // grid, width, height, flags
+    glm::vec4 misc;   // scene radius, relative epsilon
+};
+
+struct IzbCounters {
+    uint32_t samplesInserted, fragments, texelRejects, nodeTests, unlinked, pad[3];
+};
+
+struct ListStats {  // mirrors izb_stats.comp
+    uint32_t samples, nonEmpty, maxLength, pad;
+    uint32_t histogram[16];
+};
+
+enum class Layout { Linked, Compact };
+enum class Path { Hardware, Geometry, Bbox };
+
+// One frame's shared inputs to the pass builders.
+struct IzbFrame {
+    graph::RenderGraph& graph;
+    IzbPush pc;
+    graph::Handle xform;  // LightXform buffer (host-written or fitted on the GPU)
+    render::GBuffer gbuffer;
+    uint32_t grid() const { return pc.size.x; }
+    uint32_t width() const { return pc.size.y; }
+    uint32_t height() const { return pc.size.z; }
+};
+
+// The lists after the build. linked: head = list heads, nodes = next pointers;
+// compact: head = offsets (grid^2 + 1, exclusive prefix sum), nodes = IzbNode array.
+struct Lists {
+    graph::Handle head, nodes, maxDepth, shadowed, counters;
+};
+
+}  // namespace shadowlab::izb

@@ -1,0 +1,66 @@
+// `shadowlab bench` end to end on a tiny frame: one JSON run per configuration (sweep values,
+// ablations at one of them, the floor), and bad input refused before anything is written.
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/apps/cli_test_util.h"
+
+namespace shadowlab::test {
+
+TEST(BenchCommand, SweepAblationsAndFloorEachGetARun) {
+    std::filesystem::path dir = freshDir("bench");
+    std::filesystem::create_directories(dir);
+    std::filesystem::path out = dir / "bench.json";
+    CommandResult r = runCli(
+        "bench --size 96x54 --sweep izb.grid=64,128 --ablate-at 128 "
+        "--ablate izb.cull=false --ablate izb.layout=compact --floor "
+        "--frames 1 --warmup 0 --out " +
+        out.string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    nlohmann::json doc = nlohmann::json::parse(readFile(out));
+    EXPECT_TRUE(doc["complete"].get<bool>());
+    EXPECT_FALSE(doc["device"].get<std::string>().empty());
+    // 64: base, floor; 128: base, 2 ablations, floor.
+    const auto& runs = doc["runs"];
+    ASSERT_EQ(runs.size(), 6u);
+    std::vector<std::string> labels;
+    for (const auto& run : runs)
+        labels.push_back(run["sweep_value"].get<std::string>() + " " +
+                         run["configuration"].get<std::string>());
+    EXPECT_EQ(labels,
+              (std::vector<std::string>{"64 base", "64 floor", "128 base", "128 izb.cull=false",
+                                        "128 izb.layout=compact", "128 floor"}));
+    for (const auto& run : runs) {
+        EXPECT_GT(run["technique_ms"].get<double>(), 0.0) << run["configuration"];
+        EXPECT_EQ(run["width"].get<int>(), 96);
+        bool sawTechniquePass = false;
+        for (const auto& p : run["passes"]) sawTechniquePass |= p["technique"].get<bool>();
+        EXPECT_TRUE(sawTechniquePass) << run["configuration"];
+    }
+    EXPECT_EQ(runs[2]["counters"]["grid"].get<double>(), 128.0);
+    // The floor rasterises at the grid of the base run before it.
+    bool floorPass = false;
+    for (const auto& p : runs[5]["passes"])
+        floorPass |= p["name"].get<std::string>() == "floor.lightdepth";
+    EXPECT_TRUE(floorPass);
+}
+
+TEST(BenchCommand, BadInputIsRefusedBeforeAnythingIsWritten) {
+    std::filesystem::path dir = freshDir("bench_bad");
+    std::filesystem::create_directories(dir);
+    std::filesystem::path out = dir / "bench.json";
+    for (const char* args :
+         {"bench --sweep izb.grid=64,0x", "bench --sweep izb.nosuch=1", "bench --sweep izb.grid=",
+          "bench --sweep izb.grid=64 --ablate-at 128 --ablate izb.cull=false",
+          "bench --ablate izb.cull=maybe", "bench --size 0x10", "bench --size 64",
+          "bench --technique nosuch", "bench --scene /nonexistent/scene.gltf"}) {
+        CommandResult r =
+            runCli(std::string(args) + " --frames 1 --warmup 0 --out " + out.string());
+        EXPECT_NE(r.exitCode, 0) << args;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
+        EXPECT_FALSE(std::filesystem::exists(out)) << args;
+    }
+}
+
+}  // namespace shadowlab::test

@@ -1,0 +1,43 @@
+#pragma once
+// Running the shadowlab binary from tests: fresh output folders, file contents, exit codes and
+// stderr.
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace shadowlab::test {
+
+inline std::filesystem::path freshDir(const std::string& name) {
+    std::filesystem::path p = std::filesystem::temp_directory_path() / ("shadowlab_test_" + name);
+    std::filesystem::remove_all(p);
+    return p;
+}
+
+inline std::string readFile(const std::filesystem::path& p) {
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+struct CommandResult {
+    int exitCode;
+    std::string err;
+};
+
+inline CommandResult runCli(const std::string& args) {
+    // One file per process: ctest runs test cases in parallel processes.
+    std::filesystem::path err = std::filesystem::temp_directory_path() /
+                                ("shadowlab_test_stderr_" + std::to_string(getpid()) + ".txt");
+    std::string cmd = std::string(SHADOWLAB_BINARY) + " " + args + " >/dev/null 2>" + err.string();
+    int status = std::system(cmd.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readFile(err)};
+}
+
+}  // namespace shadowlab::test
