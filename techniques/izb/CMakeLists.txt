@@ -7,7 +7,6 @@ add_library(shadowlab_technique_izb STATIC
     izb_stats_passes.cpp)
 shadowlab_add_shaders(shadowlab_technique_izb
     izb_build.comp izb_count.comp izb_scatter.comp izb_fit.comp
-    izb_cull.vert izb_cull.frag
     izb_traverse.vert izb_traverse.geom izb_traverse_tri.geom izb_traverse.frag
     izb_traverse_compact.frag
     izb_resolve.comp izb_stats.comp izb_duality.comp)

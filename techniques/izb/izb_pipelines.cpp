@@ -4,8 +4,6 @@
 #include "framework/render/gpu_scene.h"
 #include "shaders/izb_build_comp.h"
 #include "shaders/izb_count_comp.h"
-#include "shaders/izb_cull_frag.h"
-#include "shaders/izb_cull_vert.h"
 #include "shaders/izb_duality_comp.h"
 #include "shaders/izb_fit_comp.h"
 #include "shaders/izb_resolve_comp.h"
@@ -50,14 +48,6 @@ IzbPipelines::IzbPipelines(gpu::Device& dev, Layout layout, Path path, bool with
         stats = compute(device, kIzbStatsCompSpv, {kSsbo, kSsbo, kSsbo, kImage});
         duality = compute(device, kIzbDualityCompSpv, {kSsbo, kTex, kTex, kImage, kImage});
     }
-    cull = gpu::GraphicsPipelineBuilder(device)
-               .vertex(kIzbCullVertSpv)
-               .fragment(kIzbCullFragSpv)
-               .depthFormat(kLightDepthFormat)
-               .depthTest(true, true, VK_COMPARE_OP_ALWAYS)
-               .bindings({{0, kSsbo, kAll}})
-               .pushConstantBytes(sizeof(IzbPush))
-               .build();
     std::vector<gpu::Binding> traverseBindings;
     if (layout == Layout::Linked) {
         traverseBindings = {{0, kSsbo, kAll}, {1, kTex, kAll}, {2, kSsbo, kAll}, {3, kSsbo, kAll},

@@ -18,7 +18,7 @@ struct IzbPipelines {
     gpu::Pipeline fit;                   // fit = samples
     gpu::Pipeline build;                 // linked
     gpu::Pipeline count, scatter;        // compact (with render::PrefixSum between them)
-    gpu::Pipeline cull, traverse, resolve;
+    gpu::Pipeline traverse, resolve;
     gpu::Pipeline stats, duality;  // izb.stats
 };
 

@@ -241,7 +241,7 @@ shadow::TechniqueOutput IzbTechnique::addPasses(shadow::FrameContext& ctx) {
     shadow::TechniqueOutput out;
     // Before the traversal, which unlinks (or marks) shadowed samples.
     if (m_stats) out.debugImages = addStatistics(f, m_pipes, lists, m_statsHost);
-    graph::Handle lightDepth = addCullPrepass(f, m_pipes, lists, m_cull);
+    graph::Handle lightDepth = addCullPrepass(f, lists, m_cull);
     lists = addTraversal(f, m_pipes, m_layout, lists, lightDepth, ctx.scene, ctx.sceneBuffers,
                          m_fragments.supported() ? &m_fragments : nullptr);
     render::addBufferReadback(g, lists.counters, m_countersHost);

@@ -1,12 +1,13 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
 // Conservative coverage without hardware support (the `bbox` path): each triangle becomes the
-// quad of light texels its projected bounding box touches, at the triangle's nearest light
-// depth, so early depth testing against the culling prepass never drops a fragment that can
-// shadow a sample (the cull keeps a fragment when nearest depth < farthest sample depth).
+// quad of light texels its projected bounding box touches, at a conservative light depth
+// (izb_depth_plane.glsl), so early depth testing against the culling prepass never drops a
+// fragment that can shadow a sample.
 // Every texel the triangle overlaps is covered; the extra ones only cost list walks, since the
 // per-sample test in the fragment stage is exact.
 #include "izb_common.glsl"
+#include "izb_depth_plane.glsl"
 
 layout(triangles) in;
 layout(triangle_strip, max_vertices = 4) out;
@@ -20,7 +21,9 @@ layout(location = 2) flat out vec3 outV2;
 void main() {
     vec3 v[3] = vec3[](inRelative[0], inRelative[1], inRelative[2]);
     vec2 lo = vec2(1e30), hi = vec2(-1e30);
-    float zMin = 1e30;
+    vec2 t[3];
+    float zs[3];
+    float grid = float(pc.size.x);
     for (int i = 0; i < 3; ++i) {
         vec4 c = xform.viewProj * vec4(v[i], 1.0);
         // A vertex behind a spot light: the triangle is skipped (documented limitation: such
@@ -29,22 +32,23 @@ void main() {
         vec3 ndc = c.xyz / c.w;
         lo = min(lo, ndc.xy);
         hi = max(hi, ndc.xy);
-        zMin = min(zMin, ndc.z);
+        t[i] = (ndc.xy * 0.5 + 0.5) * grid;
+        zs[i] = ndc.z;
     }
-    float grid = float(pc.size.x);
     // Texel-space bounds snapped outwards to whole texels; quad edges on texel boundaries cover
     // exactly the texels whose centres lie inside.
     vec2 tLo = clamp(floor((lo * 0.5 + 0.5) * grid), vec2(0.0), vec2(grid));
     vec2 tHi = clamp(ceil((hi * 0.5 + 0.5) * grid), vec2(0.0), vec2(grid));
     if (any(greaterThanEqual(tLo, tHi))) return;  // entirely outside the grid
-    vec2 nLo = tLo / grid * 2.0 - 1.0, nHi = tHi / grid * 2.0 - 1.0;
-    float z = clamp(zMin, 0.0, 1.0);  // occluders nearer than the fitted near plane clamp to 0
-    vec2 corners[4] = vec2[](vec2(nLo.x, nLo.y), vec2(nHi.x, nLo.y), vec2(nLo.x, nHi.y), vec2(nHi.x, nHi.y));
+    // Depth clamp keeps the interpolated depth in [0, 1] per fragment (occluders nearer than
+    // the fitted near plane at 0).
+    DepthPlane z = makeDepthPlane(t, zs);
+    vec2 corners[4] = vec2[](tLo, vec2(tHi.x, tLo.y), vec2(tLo.x, tHi.y), tHi);
     for (int i = 0; i < 4; ++i) {
         outV0 = v[0];
         outV1 = v[1];
         outV2 = v[2];
-        gl_Position = vec4(corners[i], z, 1.0);
+        gl_Position = vec4(corners[i] / grid * 2.0 - 1.0, depthAt(z, corners[i]), 1.0);
         EmitVertex();
     }
     EndPrimitive();

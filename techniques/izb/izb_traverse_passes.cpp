@@ -36,32 +36,37 @@ void beginLightPass(VkCommandBuffer cmd, VkImageView depthView, bool clear, uint
 }
 }  // namespace
 
-graph::Handle addCullPrepass(IzbFrame& f, const IzbPipelines& pipes, const Lists& lists,
-                             bool cull) {
+graph::Handle addCullPrepass(IzbFrame& f, const Lists& lists, bool cull) {
     graph::RenderGraph& g = f.graph;
     struct DepthData {
         graph::Handle depth;
     };
     const uint32_t grid = f.grid();
     return graph::addTypedPass<DepthData>(
-               g, "izb.cull", graph::PassKind::Graphics,
+               g, "izb.cull", graph::PassKind::Transfer,
                [&](graph::PassBuilder& b, DepthData& d) {
-                   if (cull) b.read(lists.maxDepth, Usage::Storage);
+                   if (cull) b.read(lists.maxDepth, Usage::TransferSrc);
                    d.depth =
                        b.write(g.createImage("izb.lightDepth", {grid, grid, 1, kLightDepthFormat}),
-                               Usage::DepthAttachment, true);
+                               Usage::TransferDst, true);
                },
-               [&pipes, cull, maxDepth = lists.maxDepth, pc = f.pc](const DepthData& d,
-                                                                    graph::PassContext& c) {
+               [cull, maxDepth = lists.maxDepth, grid](const DepthData& d, graph::PassContext& c) {
                    VkCommandBuffer cmd = c.commandBuffer();
-                   beginLightPass(cmd, c.imageView(d.depth), true, pc.size.x);
+                   constexpr auto kLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
                    if (cull) {
-                       pipes.cull.bind(cmd);
-                       pipes.cull.pushBuffer(cmd, 0, kSsbo, c.buffer(maxDepth));
-                       pipes.cull.pushConstants(cmd, &pc, sizeof pc);
-                       vkCmdDraw(cmd, 3, 1, 0, 0);
+                       // The farthest depths are D32 values already (in [0, 1]: copyable
+                       // into a depth aspect): a copy, not a full-grid draw writing
+                       // gl_FragDepth (53 ms at 4096^2 on lavapipe).
+                       VkBufferImageCopy region{};
+                       region.imageSubresource = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 0, 1};
+                       region.imageExtent = {grid, grid, 1};
+                       vkCmdCopyBufferToImage(cmd, c.buffer(maxDepth), c.image(d.depth), kLayout, 1,
+                                              &region);
+                   } else {
+                       VkClearDepthStencilValue one{1.0f, 0};
+                       VkImageSubresourceRange range{VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
+                       vkCmdClearDepthStencilImage(cmd, c.image(d.depth), kLayout, &one, 1, &range);
                    }
-                   vkCmdEndRendering(cmd);
                })
         .depth;
 }

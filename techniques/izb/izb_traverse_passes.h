@@ -8,10 +8,10 @@
 
 namespace shadowlab::izb {
 
-// Switched off (cull = false) the depth buffer is cleared to 1, so every traversal fragment
-// passes: same visibility, more work.
-graph::Handle addCullPrepass(IzbFrame& frame, const IzbPipelines& pipes, const Lists& lists,
-                             bool cull);
+// The light depth buffer the traversal tests against: each texel's farthest sample depth, 0
+// where the list is empty. Switched off (cull = false) it is cleared to 1, so every traversal
+// fragment passes: same visibility, more work.
+graph::Handle addCullPrepass(IzbFrame& frame, const Lists& lists, bool cull);
 
 // Returns the lists after the traversal (shadowed flags set, shadowed samples unlinked or
 // marked). `fragments`, when supported, counts the traversal's fragment-shader invocations.

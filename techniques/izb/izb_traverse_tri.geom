@@ -3,10 +3,13 @@
 // Conservative coverage from the triangle itself. `geometry` path (IZB_FLAG_EXPAND): every edge
 // is pushed outwards by half a texel diagonal's projection onto its normal (the bounding
 // triangle of Hasselgren et al.), so every texel the triangle touches has its centre inside;
-// when the expanded corners shoot far (slivers), the texel bounding box is emitted instead.
+// when a rectangle along the longest edge or the texel bounding box is smaller (slivers), that
+// is emitted instead.
 // `hardware` path: the triangle as it is, and the rasteriser over-estimates. Either way all
-// vertices get the triangle's nearest light depth, so the culling prepass stays conservative.
+// vertices get a conservative depth (izb_depth_plane.glsl), so the culling prepass never drops a
+// fragment that can shadow a sample.
 #include "izb_common.glsl"
+#include "izb_depth_plane.glsl"
 
 layout(triangles) in;
 layout(triangle_strip, max_vertices = 4) out;
@@ -19,26 +22,27 @@ layout(location = 2) flat out vec3 outV2;
 
 float cross2(vec2 a, vec2 b) { return a.x * b.y - a.y * b.x; }
 
-void emit(vec2 texel, float z) {
+void emit(vec2 texel, DepthPlane z) {
     outV0 = inRelative[0];
     outV1 = inRelative[1];
     outV2 = inRelative[2];
-    gl_Position = vec4(texel / float(pc.size.x) * 2.0 - 1.0, z, 1.0);
+    gl_Position = vec4(texel / float(pc.size.x) * 2.0 - 1.0, depthAt(z, texel), 1.0);
     EmitVertex();
 }
 
 void main() {
     float grid = float(pc.size.x);
     vec2 t[3];
-    float zMin = 1e30;
+    float zs[3];
     for (int i = 0; i < 3; ++i) {
         vec4 c = xform.viewProj * vec4(inRelative[i], 1.0);
         if (c.w <= 1e-20) return;  // behind a spot light (see izb_traverse.geom)
         vec3 ndc = c.xyz / c.w;
         t[i] = (ndc.xy * 0.5 + 0.5) * grid;
-        zMin = min(zMin, ndc.z);
+        zs[i] = ndc.z;
     }
-    float z = clamp(zMin, 0.0, 1.0);
+    // Depth clamp keeps the interpolated depth in [0, 1] per fragment.
+    DepthPlane z = makeDepthPlane(t, zs);
     float area = cross2(t[1] - t[0], t[2] - t[0]);
     if (!(abs(area) > 0.0)) return;  // edge-on to the light: no shadow volume
     if ((pc.size.w & IZB_FLAG_EXPAND) == 0u) {
@@ -65,18 +69,52 @@ void main() {
         q[i] = vec2(d[j] * n[i].y - d[i] * n[j].y, n[j].x * d[i] - n[i].x * d[j]) / det;
         far = far || !(all(greaterThan(q[i], lo - 2.0)) && all(lessThan(q[i], hi + 2.0)));
     }
-    if (far) {
-        lo = clamp(lo, vec2(0.0), vec2(grid));
-        hi = clamp(hi, vec2(0.0), vec2(grid));
-        if (any(greaterThanEqual(lo, hi))) return;
-        emit(lo, z);
-        emit(vec2(hi.x, lo.y), z);
-        emit(vec2(lo.x, hi.y), z);
-        emit(hi, z);
-    } else {
+    // Three conservative covers; the smallest one costs the fewest fragments. For the long,
+    // thin triangles of hair and grass the bounding triangle's corners shoot far and the
+    // texel box is mostly empty: the rectangle along the longest edge is several times smaller.
+    float triangleArea = far ? 1e30 : 0.5 * abs(cross2(q[1] - q[0], q[2] - q[0]));
+    vec2 boxLo = clamp(lo, vec2(0.0), vec2(grid)), boxHi = clamp(hi, vec2(0.0), vec2(grid));
+    if (any(greaterThanEqual(boxLo, boxHi))) return;  // entirely outside the grid
+    vec2 boxSize = boxHi - boxLo;
+    float boxArea = boxSize.x * boxSize.y;
+    // Oriented rectangle: the triangle's extent along its longest edge u and across it v,
+    // grown by a texel square's support in each direction (plus 1/256 texel, so a centre on
+    // the boundary is never lost to the rasteriser's tie rule).
+    int k = 0;
+    float longest = 0.0;
+    for (int i = 0; i < 3; ++i) {
+        float l = dot(t[(i + 1) % 3] - t[i], t[(i + 1) % 3] - t[i]);
+        if (l > longest) {
+            longest = l;
+            k = i;
+        }
+    }
+    vec2 u = normalize(t[(k + 1) % 3] - t[k]), v = vec2(-u.y, u.x);
+    vec2 uRange = vec2(1e30, -1e30), vRange = vec2(1e30, -1e30);
+    for (int i = 0; i < 3; ++i) {
+        float a = dot(t[i], u), b = dot(t[i], v);
+        uRange = vec2(min(uRange.x, a), max(uRange.y, a));
+        vRange = vec2(min(vRange.x, b), max(vRange.y, b));
+    }
+    const float m = 1.0 / 256.0;
+    float hu = 0.5 * (abs(u.x) + abs(u.y)) + m, hv = 0.5 * (abs(v.x) + abs(v.y)) + m;
+    uRange += vec2(-hu, hu);
+    vRange += vec2(-hv, hv);
+    float rectArea = (uRange.y - uRange.x) * (vRange.y - vRange.x);
+    if (triangleArea <= rectArea && triangleArea <= boxArea) {
         emit(q[0], z);
         emit(q[1], z);
         emit(q[2], z);
+    } else if (rectArea < boxArea) {
+        emit(u * uRange.x + v * vRange.x, z);
+        emit(u * uRange.y + v * vRange.x, z);
+        emit(u * uRange.x + v * vRange.y, z);
+        emit(u * uRange.y + v * vRange.y, z);
+    } else {
+        emit(boxLo, z);
+        emit(vec2(boxHi.x, boxLo.y), z);
+        emit(vec2(boxLo.x, boxHi.y), z);
+        emit(boxHi, z);
     }
     EndPrimitive();
 }

@@ -89,6 +89,7 @@ TEST_F(IzbTest, MatchesReferenceAwayFromEdgesOnRealScenes) {
     const char* files[] = {"stanford-bunny/stanford-bunny.obj",
                            "sponza-intel-lod4/sponza_s_lod4.glb",
                            "sd-macross-city-diorama/scene.gltf", "vino-scooter/scene.gltf"};
+    const bool hardwarePath = device().features().conservativeRasterization;
     int tested = 0;
     for (const char* file : files) {
         if (!std::filesystem::exists(root / file)) continue;
@@ -108,9 +109,13 @@ TEST_F(IzbTest, MatchesReferenceAwayFromEdgesOnRealScenes) {
                 << file << " false-lit " << e.interior.falseLitFraction * e.interior.pixels
                 << " false-shadowed " << e.interior.falseShadowedFraction * e.interior.pixels;
             EXPECT_LE(double(e.edge.wrongPixels), 0.001 * w * h) << file;
-            metrics::ImageF compact =
-                visibilityOf(device(), runner, view, "izb", {"izb.layout=compact"});
-            EXPECT_EQ(compact.data, izb.data) << file << ": compact layout differs from linked";
+            // The other layout and the other conservative path give the same pixels.
+            EXPECT_EQ(visibilityOf(device(), runner, view, "izb", {"izb.layout=compact"}).data,
+                      izb.data)
+                << file << ": compact layout differs from linked";
+            EXPECT_EQ(visibilityOf(device(), runner, view, "izb", {"izb.conservative=bbox"}).data,
+                      izb.data)
+                << file << ": bbox path differs from " << (hardwarePath ? "hardware" : "geometry");
         }
         ++tested;
     }
@@ -128,22 +133,24 @@ TEST_F(IzbTest, MatchesReferenceAwayFromEdgesOnHairballAndGrass) {
         render::GpuScene gpuScene(device(), s);
         shadow::FrameRunner runner(device(), gpuScene, w, h);
         view::Camera cam = scene::frameCamera(s, float(w) / h);
-        render::FrameView view =
-            render::FrameView::make(cam, sun({-0.5f, -0.7f, -0.4f}), s.origin, w, h);
-        metrics::ImageF ref =
-            visibilityOf(device(), runner, view, "reference", {"reference.cache=false"});
-        metrics::ImageF izb = visibilityOf(device(), runner, view, "izb", {});
-        metrics::VisibilityError e = metrics::compareVisibility(izb, ref);
-        EXPECT_EQ(visibilityOf(device(), runner, view, "izb", {"izb.layout=compact"}).data,
-                  izb.data)
-            << type << ": compact layout differs from linked";
-        size_t shadowed = 0;
-        for (float v : ref.data) shadowed += v < 0.5f;
-        EXPECT_GT(shadowed, 100u) << type << ": the view should contain shadows";
-        EXPECT_EQ(e.interior.wrongPixels, 0u)
-            << type << " false-shadowed " << e.interior.falseShadowedFraction * e.interior.pixels;
-        // Sub-pixel occluders put most shadowed pixels on edges; bound the edge error too.
-        EXPECT_LE(double(e.edge.wrongPixels), 0.001 * w * h) << type;
+        for (glm::vec3 dir : {glm::vec3(-0.5f, -0.7f, -0.4f), glm::vec3(0.6f, -0.45f, 0.3f)}) {
+            SCOPED_TRACE(std::string(type) + " sun " + std::to_string(dir.x));
+            render::FrameView view = render::FrameView::make(cam, sun(dir), s.origin, w, h);
+            metrics::ImageF ref =
+                visibilityOf(device(), runner, view, "reference", {"reference.cache=false"});
+            metrics::ImageF izb = visibilityOf(device(), runner, view, "izb", {});
+            metrics::VisibilityError e = metrics::compareVisibility(izb, ref);
+            for (const char* other : {"izb.layout=compact", "izb.conservative=bbox"})
+                EXPECT_EQ(visibilityOf(device(), runner, view, "izb", {other}).data, izb.data)
+                    << other;
+            size_t shadowed = 0;
+            for (float v : ref.data) shadowed += v < 0.5f;
+            EXPECT_GT(shadowed, 100u) << "the view should contain shadows";
+            EXPECT_EQ(e.interior.wrongPixels, 0u)
+                << "false-shadowed " << e.interior.falseShadowedFraction * e.interior.pixels;
+            // Sub-pixel occluders put most shadowed pixels on edges; bound the edge error too.
+            EXPECT_LE(double(e.edge.wrongPixels), 0.001 * w * h);
+        }
     }
 }
 
