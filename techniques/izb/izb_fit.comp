@@ -29,6 +29,11 @@ void main() {
     vec3 c = 0.5 * (lo + hi);
     lo = c - 0.5 * ext;
     hi = c + 0.5 * ext;
+    // One texel of margin in x and y: the traversal tests shadow-ray origins, lifted off the
+    // samples by up to a fraction of a texel, and they must stay inside the grid.
+    vec2 margin = (hi.xy - lo.xy) / float(pc.size.x);
+    lo.xy -= margin;
+    hi.xy += margin;
     float n = -hi.z, f = -lo.z;
     mat4 proj = mat4(1.0);
     proj[0][0] = 2.0 / (hi.x - lo.x);

@@ -30,7 +30,10 @@ IzbSample izbClassify(ivec2 px) {
     // With N.L culling off the samples are inserted and tested anyway (cost only): the facing
     // rule already fixed their result.
     if (outsideCone || (!s.mayBeLit && (pc.size.w & IZB_FLAG_NL_CULL) != 0u)) return s;
-    vec4 c = xform.viewProj * vec4(s.position, 1.0);
+    // The texel and depth of the point the traversal tests (the shadow-ray origin), not of the
+    // G-buffer sample: the origin is lifted by up to a tenth of a texel, which can cross into
+    // the neighbouring texel, whose triangles the sample's texel never sees.
+    vec4 c = xform.viewProj * vec4(izbRayOrigin(s.position, s.geoNormal), 1.0);
     if (c.w <= 0.0) return s;  // behind a spot light: cannot be lit through the cone
     vec3 ndc = c.xyz / c.w;
     uint grid = pc.size.x;
