@@ -36,5 +36,5 @@ void main() {
             inserted = true;
         }
     }
-    countInserted(inserted);
+    countInserted(inserted ? 1u : 0u);
 }

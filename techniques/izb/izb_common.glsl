@@ -31,22 +31,32 @@ struct IzbNode {
 #define IZB_FLAG_EXACT_TEXEL 8u   // discard fragments whose texel the triangle does not touch
 #define IZB_FLAG_COUNT 16u        // heavy counters (izb.stats): node tests, fragments, unlinks
 #define IZB_FLAG_COMPACT 32u      // list layout compact (else linked)
+#define IZB_FLAG_SPP32 64u        // 32 samples per pixel: 32-bit masks, 8 list nodes per pixel
 
-// Per-frame counters (cleared by izb.clear, read back every frame). samplesInserted is cheap
-// (one atomic per build workgroup); the others only count with IZB_FLAG_COUNT.
+// 32 spp: a pixel joins the list of every distinct light texel its samples' shadow-ray origins
+// fall in (1 to 32); nodes {pixel, next} come from a pool of IZB_POOL_PER_PIXEL nodes per pixel
+// on average (node id = pool index + 1). Measured: 1.0-1.5 nodes per covered pixel.
+#define IZB_POOL_PER_PIXEL 4u
+#define IZB_FULL_MASK 0xffffffffu
+
+// Per-frame counters (cleared by izb.clear, read back every frame). samplesInserted (list nodes)
+// and overflows are always counted (one atomic per build workgroup; overflows are rare); the
+// others only with IZB_FLAG_COUNT.
 struct IzbCounters {
     uint samplesInserted;
     uint fragments;      // traversal fragments that passed the early depth test
     uint texelRejects;   // ... and were discarded by the exact texel-overlap test
     uint nodeTests;      // samples tested against a triangle
     uint unlinked;       // samples unlinked (early-out) after being shadowed
-    uint pad0, pad1, pad2;
+    uint overflows;      // 32 spp: pixels left out because the node pool was full
+    uint pad0, pad1;
 };
 
 layout(push_constant) uniform IzbPush {
     vec4 sceneOffset;  // xyz: scene origin - camera position (vertices are local)
     uvec4 size;        // x: grid resolution, y: width, z: height, w: flags
     vec4 misc;         // x: scene radius (epsilon scale), y: relative self-shadow epsilon
+    mat4 invViewProj;  // camera: clip -> camera-relative world (32 spp pixel footprints)
 } pc;
 
 vec3 toLightFrom(LightXform x, vec3 p) {

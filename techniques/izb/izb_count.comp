@@ -35,5 +35,5 @@ void main() {
         }
         slot[idx] = slotValue;
     }
-    countInserted(inserted);
+    countInserted(inserted ? 1u : 0u);
 }

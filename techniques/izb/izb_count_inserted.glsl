@@ -3,10 +3,10 @@
 // Every invocation of the group must call it (it contains a barrier).
 shared uint sInserted;
 
-void countInserted(bool inserted) {
+void countInserted(uint nodes) {
     if (gl_LocalInvocationIndex == 0u) sInserted = 0u;
     barrier();
-    if (inserted) atomicAdd(sInserted, 1u);
+    if (nodes > 0u) atomicAdd(sInserted, nodes);
     barrier();
     if (gl_LocalInvocationIndex == 0u && sInserted > 0u)
         atomicAdd(counters.samplesInserted, sInserted);

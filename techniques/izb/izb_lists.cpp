@@ -55,14 +55,15 @@ VkDeviceSize ListBytes::largest() const {
     return std::max({head, nodes, maxDepth, shadowed, slots, counts});
 }
 
-ListBytes listBytes(Layout layout, uint32_t grid, uint32_t width, uint32_t height) {
+ListBytes listBytes(Layout layout, uint32_t grid, uint32_t width, uint32_t height, bool spp32) {
     const VkDeviceSize texels = VkDeviceSize(grid) * grid, pixels = VkDeviceSize(width) * height;
     ListBytes b;
     b.maxDepth = texels * 4;
     b.shadowed = pixels * 4;
     if (layout == Layout::Linked) {
         b.head = texels * 4;
-        b.nodes = pixels * 4;  // next pointer only: the node index is the pixel
+        // 1 spp: next pointers only (index = pixel); 32 spp: a pool of {pixel, next}.
+        b.nodes = spp32 ? pixels * kPoolPerPixel * 8 : pixels * 4;
     } else {
         b.counts = texels * 4;
         b.head = (texels + 1) * 4;  // offsets, with the total at the end
@@ -74,7 +75,8 @@ ListBytes listBytes(Layout layout, uint32_t grid, uint32_t width, uint32_t heigh
 
 Lists addLinkedBuild(IzbFrame& f, const IzbPipelines& pipes) {
     graph::RenderGraph& g = f.graph;
-    const ListBytes bytes = listBytes(Layout::Linked, f.grid(), f.width(), f.height());
+    const ListBytes bytes =
+        listBytes(Layout::Linked, f.grid(), f.width(), f.height(), (f.pc.size.w & kFlagSpp32) != 0);
     Cleared cleared = addClear(f, "izb.head", bytes.head);
     return graph::addTypedPass<Lists>(
         g, "izb.build", graph::PassKind::Compute,
@@ -104,7 +106,7 @@ Lists addLinkedBuild(IzbFrame& f, const IzbPipelines& pipes) {
 
 Lists addCompactBuild(IzbFrame& f, const IzbPipelines& pipes, const render::PrefixSum& scan) {
     graph::RenderGraph& g = f.graph;
-    const ListBytes bytes = listBytes(Layout::Compact, f.grid(), f.width(), f.height());
+    const ListBytes bytes = listBytes(Layout::Compact, f.grid(), f.width(), f.height(), false);
     Cleared cleared = addClear(f, "izb.count", bytes.counts);
     struct Counted {
         graph::Handle counts, slots, maxDepth, shadowed, counters;

@@ -17,7 +17,9 @@ struct ListBytes {
     VkDeviceSize largest() const;
     VkDeviceSize total() const { return head + nodes + maxDepth + shadowed + slots + counts; }
 };
-ListBytes listBytes(Layout layout, uint32_t grid, uint32_t width, uint32_t height);
+// spp32: 32 samples per pixel (linked only): a pool of kPoolPerPixel {pixel, next} nodes per
+// pixel, a 32-bit mask per pixel.
+ListBytes listBytes(Layout layout, uint32_t grid, uint32_t width, uint32_t height, bool spp32);
 
 Lists addLinkedBuild(IzbFrame& frame, const IzbPipelines& pipes);
 Lists addCompactBuild(IzbFrame& frame, const IzbPipelines& pipes, const render::PrefixSum& scan);

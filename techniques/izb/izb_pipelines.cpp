@@ -2,13 +2,16 @@
 
 #include "framework/gpu/device.h"
 #include "framework/render/gpu_scene.h"
+#include "shaders/izb_build32_comp.h"
 #include "shaders/izb_build_comp.h"
 #include "shaders/izb_count_comp.h"
 #include "shaders/izb_duality_comp.h"
 #include "shaders/izb_fit_comp.h"
+#include "shaders/izb_mask_image_comp.h"
 #include "shaders/izb_resolve_comp.h"
 #include "shaders/izb_scatter_comp.h"
 #include "shaders/izb_stats_comp.h"
+#include "shaders/izb_traverse32_frag.h"
 #include "shaders/izb_traverse_compact_frag.h"
 #include "shaders/izb_traverse_frag.h"
 #include "shaders/izb_traverse_geom.h"
@@ -31,12 +34,16 @@ gpu::Pipeline compute(gpu::Device& device, std::span<const uint32_t> spirv,
 }
 }  // namespace
 
-IzbPipelines::IzbPipelines(gpu::Device& dev, Layout layout, Path path, bool withFit, bool withStats)
+IzbPipelines::IzbPipelines(gpu::Device& dev, Layout layout, Path path, bool withFit, bool withStats,
+                           bool spp32)
     : device(dev) {
     sampler = gpu::createNearestSampler(device);
     if (withFit) fit = compute(device, kIzbFitCompSpv, {kSsbo, kSsbo, kSsbo});
     if (layout == Layout::Linked) {
-        build = compute(device, kIzbBuildCompSpv,
+        // Same bindings at 1 and 32 spp (binding 6: shadowed flags or masks).
+        build = compute(device,
+                        spp32 ? std::span<const uint32_t>(kIzbBuild32CompSpv)
+                              : std::span<const uint32_t>(kIzbBuildCompSpv),
                         {kSsbo, kTex, kTex, kSsbo, kSsbo, kSsbo, kSsbo, kSsbo});
     } else {
         count = compute(device, kIzbCountCompSpv,
@@ -46,8 +53,10 @@ IzbPipelines::IzbPipelines(gpu::Device& dev, Layout layout, Path path, bool with
     resolve = compute(device, kIzbResolveCompSpv, {kSsbo, kImage});
     if (withStats) {
         stats = compute(device, kIzbStatsCompSpv, {kSsbo, kSsbo, kSsbo, kImage});
-        duality = compute(device, kIzbDualityCompSpv, {kSsbo, kTex, kTex, kImage, kImage});
+        if (!spp32)
+            duality = compute(device, kIzbDualityCompSpv, {kSsbo, kTex, kTex, kImage, kImage});
     }
+    if (spp32) maskImage = compute(device, kIzbMaskImageCompSpv, {kSsbo, kImage, kImage});
     std::vector<gpu::Binding> traverseBindings;
     if (layout == Layout::Linked) {
         traverseBindings = {{0, kSsbo, kAll}, {1, kTex, kAll}, {2, kSsbo, kAll}, {3, kSsbo, kAll},
@@ -65,9 +74,10 @@ IzbPipelines::IzbPipelines(gpu::Device& dev, Layout layout, Path path, bool with
                    .vertex(kIzbTraverseVertSpv)
                    .geometry(path == Path::Bbox ? std::span<const uint32_t>(kIzbTraverseGeomSpv)
                                                 : std::span<const uint32_t>(kIzbTraverseTriGeomSpv))
-                   .fragment(layout == Layout::Linked
-                                 ? std::span<const uint32_t>(kIzbTraverseFragSpv)
-                                 : std::span<const uint32_t>(kIzbTraverseCompactFragSpv))
+                   .fragment(layout == Layout::Compact
+                                 ? std::span<const uint32_t>(kIzbTraverseCompactFragSpv)
+                             : spp32 ? std::span<const uint32_t>(kIzbTraverse32FragSpv)
+                                     : std::span<const uint32_t>(kIzbTraverseFragSpv))
                    .vertexInput(sizeof(render::Vertex), {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}})
                    .depthFormat(kLightDepthFormat)
                    .depthTest(true, false, VK_COMPARE_OP_LESS)

@@ -8,7 +8,7 @@
 namespace shadowlab::izb {
 
 struct IzbPipelines {
-    IzbPipelines(gpu::Device& device, Layout layout, Path path, bool fit, bool stats);
+    IzbPipelines(gpu::Device& device, Layout layout, Path path, bool fit, bool stats, bool spp32);
     ~IzbPipelines();
     IzbPipelines(const IzbPipelines&) = delete;
     IzbPipelines& operator=(const IzbPipelines&) = delete;
@@ -16,10 +16,11 @@ struct IzbPipelines {
     gpu::Device& device;
     VkSampler sampler = VK_NULL_HANDLE;  // nearest: the passes read the G-buffer texel by texel
     gpu::Pipeline fit;                   // fit = samples
-    gpu::Pipeline build;                 // linked
+    gpu::Pipeline build;                 // linked (1 or 32 spp)
     gpu::Pipeline count, scatter;        // compact (with render::PrefixSum between them)
     gpu::Pipeline traverse, resolve;
-    gpu::Pipeline stats, duality;  // izb.stats
+    gpu::Pipeline stats, duality;  // izb.stats (duality: 1 spp)
+    gpu::Pipeline maskImage;       // 32 spp: the masks as debug images
 };
 
 }  // namespace shadowlab::izb

@@ -1,6 +1,6 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-// Resolve: per-pixel shadowed flag -> visibility image (1 = lit).
+// Resolve: per-pixel shadowed flag (1 spp) or 32-sample mask -> visibility image (1 = lit).
 #include "izb_common.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
@@ -10,5 +10,8 @@ layout(set = 0, binding = 1, r16f) uniform writeonly image2D visibility;
 void main() {
     uvec2 px = gl_GlobalInvocationID.xy;
     if (px.x >= pc.size.y || px.y >= pc.size.z) return;
-    imageStore(visibility, ivec2(px), vec4(shadowed[px.y * pc.size.y + px.x] != 0u ? 0.0 : 1.0));
+    uint word = shadowed[px.y * pc.size.y + px.x];
+    float lit = (pc.size.w & IZB_FLAG_SPP32) != 0u ? 1.0 - float(bitCount(word)) / 32.0
+                                                 : (word != 0u ? 0.0 : 1.0);
+    imageStore(visibility, ivec2(px), vec4(lit));
 }

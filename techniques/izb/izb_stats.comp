@@ -29,10 +29,11 @@ uint listLengthOf(uint texel) {
     // Bounded by the pixel count: a list cannot hold a node twice.
     uint length = 0u;
     uint cur = head[texel];
-    uint limit = pc.size.y * pc.size.z;
+    uint limit = pc.size.y * pc.size.z * ((pc.size.w & IZB_FLAG_SPP32) != 0u ? IZB_POOL_PER_PIXEL : 1u);
     while (cur != IZB_EMPTY && length < limit) {
         ++length;
-        cur = next[cur - 1u];
+        // 32 spp nodes are {pixel, next} pairs.
+        cur = (pc.size.w & IZB_FLAG_SPP32) != 0u ? next[2u * (cur - 1u) + 1u] : next[cur - 1u];
     }
     return length;
 }

@@ -58,6 +58,7 @@ std::vector<std::pair<std::string, graph::Handle>> addStatistics(IzbFrame& f,
         });
     render::addBufferReadback(g, counted.stats, statsHost);
 
+    if ((f.pc.size.w & kFlagSpp32) != 0) return {{"list_length", counted.lengths}};
     struct DualityData {
         graph::Handle image;
     };
@@ -89,6 +90,34 @@ std::vector<std::pair<std::string, graph::Handle>> addStatistics(IzbFrame& f,
             })
             .image;
     return {{"list_length", lengths}, {"pixel_list_length", perPixel}};
+}
+
+std::vector<std::pair<std::string, graph::Handle>> addMaskImages(IzbFrame& f,
+                                                                 const IzbPipelines& pipes,
+                                                                 graph::Handle masks) {
+    graph::RenderGraph& g = f.graph;
+    struct MaskData {
+        graph::Handle low, high;
+    };
+    const MaskData out = graph::addTypedPass<MaskData>(
+        g, "izb.mask", graph::PassKind::Compute,
+        [&](graph::PassBuilder& b, MaskData& d) {
+            b.read(masks, Usage::Storage);
+            graph::ImageDesc desc{f.width(), f.height(), 1, kDebugFormat};
+            d.low = b.write(g.createImage("izb.maskLow", desc), Usage::Storage, true);
+            d.high = b.write(g.createImage("izb.maskHigh", desc), Usage::Storage, true);
+        },
+        [&pipes, masks, pc = f.pc](const MaskData& d, graph::PassContext& c) {
+            VkCommandBuffer cmd = c.commandBuffer();
+            const gpu::Pipeline& p = pipes.maskImage;
+            p.bind(cmd);
+            p.pushBuffer(cmd, 0, kSsbo, c.buffer(masks));
+            p.pushImage(cmd, 1, kImage, c.imageView(d.low), VK_IMAGE_LAYOUT_GENERAL);
+            p.pushImage(cmd, 2, kImage, c.imageView(d.high), VK_IMAGE_LAYOUT_GENERAL);
+            p.pushConstants(cmd, &pc, sizeof pc);
+            vkCmdDispatch(cmd, gpu::groupCount(pc.size.y, 8), gpu::groupCount(pc.size.z, 8), 1);
+        });
+    return {{"mask_low", out.low}, {"mask_high", out.high}};
 }
 
 }  // namespace shadowlab::izb

@@ -43,6 +43,13 @@ Path choosePath(const gpu::Device& device, const std::string& name) {
     return name == "hardware" ? Path::Hardware : name == "geometry" ? Path::Geometry : Path::Bbox;
 }
 
+bool requireLinkedFor32(const shadow::ParamSet& p) {
+    const bool spp32 = p.getEnum("spp") == "32";
+    if (spp32 && p.getEnum("layout") == "compact")
+        throw std::invalid_argument("izb.spp=32 supports izb.layout=linked only");
+    return spp32;
+}
+
 const gpu::Device& requireFeatures(const gpu::Device& device) {
     const gpu::Features& f = device.features();
     if (!f.geometryShader || !f.fragmentStoresAndAtomics || !f.storageImageExtendedFormats ||
@@ -67,9 +74,10 @@ class IzbTechnique final : public shadow::ShadowTechnique {
           m_earlyOut(p.getBool("earlyout")),
           m_stats(p.getBool("stats")),
           m_epsilon(float(p.getFloat("epsilon"))),
+          m_spp32(requireLinkedFor32(p)),
           // Checked before any Vulkan object exists: a throwing constructor runs no destructor.
           m_path(choosePath(requireFeatures(device), p.getEnum("conservative"))),
-          m_pipes(device, m_layout, m_path, m_fitSamples, m_stats),
+          m_pipes(device, m_layout, m_path, m_fitSamples, m_stats, m_spp32),
           m_fragments(device),
           m_base(device, sizeof(LightXform), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                  gpu::MemoryUse::Upload),
@@ -99,7 +107,8 @@ class IzbTechnique final : public shadow::ShadowTechnique {
     Layout m_layout;
     bool m_fitSamples, m_cull, m_nlCull, m_earlyOut, m_stats;
     float m_epsilon;
-    Path m_path;  // conservative path actually used
+    bool m_spp32;  // 32 samples per pixel (masks) instead of 1
+    Path m_path;   // conservative path actually used
     IzbPipelines m_pipes;
     std::optional<render::BoundsPass> m_bounds;  // fit = samples
     std::optional<render::PrefixSum> m_scan;     // layout = compact
@@ -112,7 +121,7 @@ class IzbTechnique final : public shadow::ShadowTechnique {
 
 void IzbTechnique::checkMemory(uint32_t grid, uint32_t width, uint32_t height) {
     // Everything is sized before anything is allocated, so a refusal loses nothing.
-    const ListBytes b = listBytes(m_layout, grid, width, height);
+    const ListBytes b = listBytes(m_layout, grid, width, height, m_spp32);
     const VkDeviceSize limit = m_device.features().maxStorageBufferRange;
     const VkDeviceSize texelBytes = VkDeviceSize(grid) * grid * 4;
     if (b.largest() > limit || texelBytes > limit) {
@@ -147,7 +156,8 @@ std::map<std::string, double> IzbTechnique::counters() const {
     c["conservative_geometry"] = m_path == Path::Geometry ? 1.0 : 0.0;
     IzbCounters k;
     m_countersHost.download(&k, sizeof k);
-    c["samples_inserted"] = k.samplesInserted;
+    c["samples_inserted"] = k.samplesInserted;  // list nodes (32 spp: pixel-texel pairs)
+    if (m_spp32) c["insertion_overflows"] = k.overflows;
     if (m_fragments.supported()) {
         // lavapipe counts 4x4 blocks before the depth test (framework/gpu/queries.h).
         c["traverse_fragment_invocations"] = double(m_fragments.results().fragmentInvocations);
@@ -202,10 +212,12 @@ shadow::TechniqueOutput IzbTechnique::addPasses(shadow::FrameContext& ctx) {
                            (m_nlCull ? kFlagNlCull : 0u) | (m_earlyOut ? kFlagEarlyOut : 0u) |
                                (m_path == Path::Geometry ? kFlagExpand : 0u) | kFlagExactTexel |
                                (m_stats ? kFlagCount : 0u) |
-                               (m_layout == Layout::Compact ? kFlagCompact : 0u));
+                               (m_layout == Layout::Compact ? kFlagCompact : 0u) |
+                               (m_spp32 ? kFlagSpp32 : 0u));
     scene::Bounds local = ctx.scene.scene().bounds();
     f.pc.misc =
         glm::vec4(glm::length(glm::max(glm::abs(local.min), glm::abs(local.max))), m_epsilon, 0, 0);
+    f.pc.invViewProj = glm::inverse(ctx.view.viewProj);
 
     graph::Handle baseH =
         g.importBuffer("izb.base", {m_base.size()}, {m_base.handle(), m_base.usage()});
@@ -246,13 +258,21 @@ shadow::TechniqueOutput IzbTechnique::addPasses(shadow::FrameContext& ctx) {
                          m_fragments.supported() ? &m_fragments : nullptr);
     render::addBufferReadback(g, lists.counters, m_countersHost);
     out.visibility = addResolve(f, m_pipes, lists.shadowed);
+    if (m_spp32) {
+        auto masks = addMaskImages(f, m_pipes, lists.shadowed);
+        out.debugImages.insert(out.debugImages.end(), masks.begin(), masks.end());
+    }
     return out;
 }
 
 const shadow::TechniqueInfo kIzb{
     "izb",
-    "frustum-traced irregular z-buffer, 1 sample per pixel (Wyman et al. 2015/2016)",
+    "frustum-traced irregular z-buffer, 1 or 32 samples per pixel (Wyman et al. 2015/2016)",
     {
+        ParamDecl::choice("spp", "1", {"1", "32"},
+                          "samples per pixel: 1 (the G-buffer sample) or 32 (the pixel's "
+                          "footprint, antialiased: visibility = lit samples / 32; linked layout)",
+                          true),
         ParamDecl::resolution("grid", 0, 64, 8192,
                               "light-space grid resolution; auto = about one texel per eye pixel"),
         ParamDecl::choice(

@@ -20,6 +20,8 @@ constexpr uint32_t kFlagExpand = 4u;
 constexpr uint32_t kFlagExactTexel = 8u;
 constexpr uint32_t kFlagCount = 16u;
 constexpr uint32_t kFlagCompact = 32u;
+constexpr uint32_t kFlagSpp32 = 64u;
+constexpr uint32_t kPoolPerPixel = 4u;  // 32 spp: node pool size per pixel (IZB_POOL_PER_PIXEL)
 
 constexpr VkFormat kLightDepthFormat = VK_FORMAT_D32_SFLOAT;
 constexpr VkFormat kDebugFormat = VK_FORMAT_R32_SFLOAT;
@@ -32,12 +34,13 @@ struct LightXform {
 
 struct IzbPush {
     glm::vec4 sceneOffset;
-    glm::uvec4 size;  // grid, width, height, flags
-    glm::vec4 misc;   // scene radius, relative epsilon
+    glm::uvec4 size;        // grid, width, height, flags
+    glm::vec4 misc;         // scene radius, relative epsilon
+    glm::mat4 invViewProj;  // camera clip -> camera-relative world (32 spp footprints)
 };
 
 struct IzbCounters {
-    uint32_t samplesInserted, fragments, texelRejects, nodeTests, unlinked, pad[3];
+    uint32_t samplesInserted, fragments, texelRejects, nodeTests, unlinked, overflows, pad[2];
 };
 
 struct ListStats {  // mirrors izb_stats.comp

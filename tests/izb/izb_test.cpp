@@ -14,47 +14,9 @@
 #include "framework/shadow/frame_runner.h"
 #include "framework/shadow/registry.h"
 #include "tests/gpu/gpu_test_env.h"
+#include "tests/izb/izb_test_util.h"
 
 namespace shadowlab::test {
-
-namespace {
-
-// The default scene, its GPU copy and a frame runner at a test-sized resolution.
-struct Fixture {
-    explicit Fixture(gpu::Device& device, uint32_t w = 320, uint32_t h = 180)
-        : width(w),
-          height(h),
-          gpuScene(device, scene),
-          runner(device, gpuScene, w, h),
-          camera(scene::frameCamera(scene, float(w) / float(h))) {}
-    render::FrameView view(const view::Light& light) const {
-        return render::FrameView::make(camera, light, scene.origin, width, height);
-    }
-    scene::Scene scene = app::makeDefaultScene();
-    uint32_t width, height;
-    render::GpuScene gpuScene;
-    shadow::FrameRunner runner;
-    view::Camera camera;
-};
-
-metrics::ImageF visibilityOf(gpu::Device& device, shadow::FrameRunner& runner,
-                             const render::FrameView& view, const std::string& technique,
-                             const std::vector<std::string>& sets) {
-    shadow::ParamSet p = shadow::Registry::instance().defaults(technique);
-    for (const auto& s : sets) p.assign(s);
-    auto t = shadow::Registry::instance().get(technique).create(device, p);
-    shadow::FrameOutputs out;
-    out.visibility = true;
-    return runner.run(view, t.get(), out).visibility;
-}
-
-view::Light sun(glm::vec3 dir) {
-    view::Light l;
-    l.direction = glm::normalize(dir);
-    return l;
-}
-
-}  // namespace
 
 class IzbTest : public GpuTest {};
 

@@ -1,0 +1,203 @@
+// IZB at 32 samples per pixel against Embree tracing the same 32 footprint samples: every bit
+// equal away from shadow edges, few bits differing at edges, no light leaking under a closed
+// box, and less error than 1 spp against the supersampled truth.
+
+#include <bit>
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "framework/metrics/visibility_error.h"
+#include "framework/scene/load.h"
+#include "framework/scene/procedural.h"
+#include "techniques/reference/embree_scene.h"
+#include "techniques/reference/reference_tracer.h"
+#include "tests/gpu/gpu_test_env.h"
+#include "tests/izb/izb_test_util.h"
+#include "tests/render/test_scenes.h"
+
+namespace shadowlab::test {
+
+namespace {
+
+struct Masks {
+    std::vector<uint32_t> bits;
+    metrics::ImageF visibility;
+};
+
+Masks izbMasks(gpu::Device& device, shadow::FrameRunner& runner, const render::FrameView& view,
+               std::vector<std::string> sets = {}) {
+    shadow::ParamSet p = shadow::Registry::instance().defaults("izb");
+    p.assign("izb.spp=32");
+    for (const std::string& s : sets) p.assign(s);
+    auto izb = shadow::Registry::instance().get("izb").create(device, p);
+    shadow::FrameOutputs out;
+    out.visibility = out.debug = true;
+    shadow::FrameResult r = runner.run(view, izb.get(), out);
+    EXPECT_EQ(r.counters.at("insertion_overflows"), 0.0);
+    const metrics::ImageF* low = nullptr;
+    const metrics::ImageF* high = nullptr;
+    for (const auto& [name, image] : r.debugImages) {
+        if (name == "mask_low") low = &image;
+        if (name == "mask_high") high = &image;
+    }
+    Masks m;
+    if (!low || !high) {
+        ADD_FAILURE() << "no mask images";
+        return m;
+    }
+    m.bits.resize(low->data.size());
+    for (size_t i = 0; i < m.bits.size(); ++i)
+        m.bits[i] = uint32_t(low->data[i]) | (uint32_t(high->data[i]) << 16);
+    m.visibility = std::move(r.visibility);
+    return m;
+}
+
+Masks referenceMasks(shadow::FrameRunner& runner, const scene::Scene& s,
+                     const render::FrameView& view) {
+    shadow::HostGBuffer host = runner.readHostGBuffer(view);
+    reference::HostGBuffer g;
+    g.width = view.width;
+    g.height = view.height;
+    for (size_t i = 0; i < host.position.pixelCount(); ++i) {
+        const float* p = &host.position.data[i * 4];
+        const float* n = &host.geoNormal.data[i * 3];
+        g.position.emplace_back(p[0], p[1], p[2], p[3]);
+        g.geoNormal.emplace_back(n[0], n[1], n[2]);
+    }
+    reference::EmbreeScene es(s);
+    reference::SameSamplesResult r = reference::traceSameSamples(es, g, view, 32);
+    return {r.masks, std::move(r.visibility)};
+}
+
+// Interior pixels (away from the reference's shadow edges) must agree on every bit; at edges at
+// most 0.1 % of all bits may differ.
+void expectSameBits(const Masks& izb, const Masks& ref, const std::string& what) {
+    ASSERT_EQ(izb.bits.size(), ref.bits.size());
+    metrics::PixelMask edges = metrics::edgeMask(ref.visibility);
+    size_t interiorWrong = 0, edgeBits = 0, shadowedBits = 0;
+    for (size_t i = 0; i < ref.bits.size(); ++i) {
+        uint32_t diff = izb.bits[i] ^ ref.bits[i];
+        shadowedBits += std::popcount(ref.bits[i]);
+        if (edges[i])
+            edgeBits += std::popcount(diff);
+        else
+            interiorWrong += diff != 0;
+    }
+    EXPECT_GT(shadowedBits, 1000u) << what << ": the view should contain shadows";
+    EXPECT_EQ(interiorWrong, 0u) << what;
+    EXPECT_LE(double(edgeBits), 0.001 * 32.0 * ref.bits.size()) << what;
+}
+
+}  // namespace
+
+class IzbSpp32Test : public GpuTest {};
+
+TEST_F(IzbSpp32Test, EveryBitMatchesTheReferenceOnTheDefaultScene) {
+    Fixture f(device());
+    std::vector<view::Light> lights = {sun({-0.6f, -0.65f, -0.45f}), sun({0.9f, -0.25f, 0.2f}),
+                                       sun({0.0f, -1.0f, 0.0f})};
+    view::Light spot;
+    spot.type = view::LightType::Spot;
+    spot.position = {6.0, 14.0, 5.0};
+    spot.direction = glm::normalize(glm::vec3(-6.0f, -14.0f, -5.0f));
+    spot.coneAngle = 0.7f;
+    lights.push_back(spot);
+    for (size_t i = 0; i < lights.size(); ++i) {
+        render::FrameView view = f.view(lights[i]);
+        expectSameBits(izbMasks(device(), f.runner, view), referenceMasks(f.runner, f.scene, view),
+                       "light " + std::to_string(i));
+    }
+}
+
+TEST_F(IzbSpp32Test, EveryBitMatchesTheReferenceOnGeneratorsAndRealScenes) {
+    std::vector<std::pair<std::string, scene::Scene>> scenes;
+    for (const char* type : {"wires", "grassField", "hairball"}) {
+        scene::ProceduralParams params;
+        params.seed = 7;
+        params.triangleBudget = 40000;
+        scenes.emplace_back(type, scene::makeProcedural(type, params));
+    }
+    const std::filesystem::path root =
+        std::filesystem::path(SHADOWLAB_SOURCE_DIR) / "../shared/assets-external";
+    for (const char* file :
+         {"stanford-bunny/stanford-bunny.obj", "sponza-intel-lod4/sponza_s_lod4.glb",
+          "sd-macross-city-diorama/scene.gltf"}) {
+        if (std::filesystem::exists(root / file))
+            scenes.emplace_back(file, scene::loadScene(root / file));
+    }
+    for (const auto& [name, s] : scenes) {
+        const uint32_t w = 240, h = 135;
+        render::GpuScene gpuScene(device(), s);
+        shadow::FrameRunner runner(device(), gpuScene, w, h);
+        view::Camera cam = scene::frameCamera(s, float(w) / h);
+        for (glm::vec3 dir : {glm::vec3(-0.5f, -0.7f, -0.4f), glm::vec3(0.6f, -0.45f, 0.3f)}) {
+            render::FrameView view = render::FrameView::make(cam, sun(dir), s.origin, w, h);
+            expectSameBits(izbMasks(device(), runner, view), referenceMasks(runner, s, view),
+                           name + " sun " + std::to_string(dir.x));
+        }
+    }
+}
+
+// A closed box over a plane: under it, no sample may see the light, from any direction.
+TEST_F(IzbSpp32Test, ClosedBoxLeaksNoLight) {
+    scene::Scene s = planeAndBox();
+    const uint32_t w = 320, h = 180;
+    render::GpuScene gpuScene(device(), s);
+    shadow::FrameRunner runner(device(), gpuScene, w, h);
+    view::Camera cam;  // close to the unit box, so its shadows fill much of the view
+    cam.position = {2.5, 2.5, 2.5};
+    cam.forward = glm::normalize(glm::vec3(-2.5f, -2.2f, -2.5f));
+    size_t fullTotal = 0;
+    for (int i = 0; i < 8; ++i) {
+        float a = 0.785f * float(i), elevation = 0.35f + 0.08f * float(i);
+        glm::vec3 dir(std::cos(a) * std::cos(elevation), -std::sin(elevation),
+                      std::sin(a) * std::cos(elevation));
+        render::FrameView view = render::FrameView::make(cam, sun(dir), s.origin, w, h);
+        Masks ref = referenceMasks(runner, s, view);
+        Masks izb = izbMasks(device(), runner, view);
+        size_t full = 0, leaks = 0;
+        for (size_t p = 0; p < ref.bits.size(); ++p) {
+            if (ref.bits[p] != 0xffffffffu) continue;
+            ++full;
+            leaks += std::popcount(~izb.bits[p]);
+        }
+        fullTotal += full;
+        EXPECT_EQ(leaks, 0u) << "direction " << i << " (" << full << " fully shadowed pixels)";
+    }
+    // Some directions cast the shadow behind the box, out of view; together there must be many.
+    EXPECT_GT(fullTotal, 3000u);
+}
+
+// Sub-pixel occluders: 32 samples see what one sample per pixel cannot.
+TEST_F(IzbSpp32Test, LessErrorThanOneSampleAgainstTheTruth) {
+    for (const char* type : {"wires", "grassField"}) {
+        scene::ProceduralParams params;
+        params.seed = 3;
+        params.triangleBudget = 40000;
+        scene::Scene s = scene::makeProcedural(type, params);
+        const uint32_t w = 240, h = 135;
+        render::GpuScene gpuScene(device(), s);
+        shadow::FrameRunner runner(device(), gpuScene, w, h);
+        view::Camera cam = scene::frameCamera(s, float(w) / h);
+        render::FrameView view =
+            render::FrameView::make(cam, sun({-0.5f, -0.7f, -0.4f}), s.origin, w, h);
+        reference::EmbreeScene es(s);
+        metrics::ImageF truth = reference::traceTruth(es, view, 32);
+        metrics::ImageF one = visibilityOf(device(), runner, view, "izb", {});
+        metrics::ImageF many = izbMasks(device(), runner, view).visibility;
+        double e1 = metrics::compareVisibility(one, truth).all.mae;
+        double e32 = metrics::compareVisibility(many, truth).all.mae;
+        EXPECT_LT(e32, 0.8 * e1) << type << ": 1 spp MAE " << e1 << ", 32 spp MAE " << e32;
+    }
+}
+
+TEST_F(IzbSpp32Test, CompactLayoutIsRefused) {
+    shadow::ParamSet p = shadow::Registry::instance().defaults("izb");
+    p.assign("izb.spp=32");
+    p.assign("izb.layout=compact");
+    EXPECT_THROW(shadow::Registry::instance().get("izb").create(device(), p),
+                 std::invalid_argument);
+}
+
+}  // namespace shadowlab::test

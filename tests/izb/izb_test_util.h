@@ -1,0 +1,47 @@
+#pragma once
+// Shared by the IZB tests: the default scene at a test resolution, and one frame of a technique.
+
+#include "apps/shadowlab/default_scene.h"
+#include "framework/render/gpu_scene.h"
+#include "framework/scene/framing.h"
+#include "framework/shadow/frame_runner.h"
+#include "framework/shadow/registry.h"
+
+namespace shadowlab::test {
+
+// The default scene, its GPU copy and a frame runner at a test-sized resolution.
+struct Fixture {
+    explicit Fixture(gpu::Device& device, uint32_t w = 320, uint32_t h = 180)
+        : width(w),
+          height(h),
+          gpuScene(device, scene),
+          runner(device, gpuScene, w, h),
+          camera(scene::frameCamera(scene, float(w) / float(h))) {}
+    render::FrameView view(const view::Light& light) const {
+        return render::FrameView::make(camera, light, scene.origin, width, height);
+    }
+    scene::Scene scene = app::makeDefaultScene();
+    uint32_t width, height;
+    render::GpuScene gpuScene;
+    shadow::FrameRunner runner;
+    view::Camera camera;
+};
+
+inline metrics::ImageF visibilityOf(gpu::Device& device, shadow::FrameRunner& runner,
+                                    const render::FrameView& view, const std::string& technique,
+                                    const std::vector<std::string>& sets) {
+    shadow::ParamSet p = shadow::Registry::instance().defaults(technique);
+    for (const auto& s : sets) p.assign(s);
+    auto t = shadow::Registry::instance().get(technique).create(device, p);
+    shadow::FrameOutputs out;
+    out.visibility = true;
+    return runner.run(view, t.get(), out).visibility;
+}
+
+inline view::Light sun(glm::vec3 dir) {
+    view::Light l;
+    l.direction = glm::normalize(dir);
+    return l;
+}
+
+}  // namespace shadowlab::test
