@@ -23,6 +23,42 @@ layout(location = 2) flat in vec3 inV2;
 #include "izb_footprint.glsl"
 #include "izb_traverse_common.glsl"
 
+// The shadow volume's four planes restricted to the footprint: each an affine function of the
+// sample coordinates (u, v), as (value at (0, 0), d/du, d/dv). Inside the three edge planes:
+// all >= 0; behind the triangle: plane < 0 (inShadowVolume's rules, evaluated per sample with
+// two multiply-adds instead of a 3D point and four dot products).
+struct FootprintLines {
+    vec3 e0, e1, e2, plane;
+};
+
+vec3 line(vec3 normal, float offset, vec3 base, IzbFootprint f) {
+    return vec3(dot(normal, base) - offset, dot(normal, f.axisU), dot(normal, f.axisV));
+}
+
+FootprintLines footprintLines(ShadowVolume sv, IzbFootprint f) {
+    vec3 base = f.origin + f.geoNormal * f.epsilon;  // shadowRayOrigin of (u, v) = (0, 0)
+    float o = sv.orient;
+    FootprintLines l;
+    if (sv.isSpot) {
+        vec3 lp = xform.light.xyz;
+        l.e0 = -o * line(sv.e0, dot(sv.e0, lp), base, f);
+        l.e1 = -o * line(sv.e1, dot(sv.e1, lp), base, f);
+        l.e2 = -o * line(sv.e2, dot(sv.e2, lp), base, f);
+    } else {
+        l.e0 = o * line(sv.e0, dot(sv.e0, inV0), base, f);
+        l.e1 = o * line(sv.e1, dot(sv.e1, inV1), base, f);
+        l.e2 = o * line(sv.e2, dot(sv.e2, inV2), base, f);
+    }
+    l.plane = o * line(sv.n, dot(sv.n, inV0), base, f);
+    return l;
+}
+
+bool inside(FootprintLines l, vec2 s) {
+    vec3 us = vec3(1.0, s);
+    return dot(l.e0, us) >= 0.0 && dot(l.e1, us) >= 0.0 && dot(l.e2, us) >= 0.0 &&
+           dot(l.plane, us) < 0.0;
+}
+
 void main() {
     ShadowVolume sv;
     if (!makeShadowVolume(sv)) return;
@@ -41,12 +77,12 @@ void main() {
             uvec2 px = uvec2(pixel % width, pixel / width);
             vec3 p = texelFetch(gPosition, ivec2(px), 0).xyz;
             vec3 ng = normalize(texelFetch(gGeoNormal, ivec2(px), 0).xyz);
-            IzbFootprint f = izbFootprint(px, p, ng);
+            FootprintLines lines = footprintLines(sv, izbFootprint(px, p, ng));
             uint hit = 0u;
             for (int k = 0; k < 32; ++k) {
                 if ((word & (1u << uint(k))) != 0u) continue;
                 ++tests;
-                if (inShadowVolume(sv, izbSampleOrigin(f, k))) hit |= 1u << uint(k);
+                if (inside(lines, samplePoint(k))) hit |= 1u << uint(k);
             }
             if (hit != 0u) word = atomicOr(masks[pixel], hit) | hit;
         }
