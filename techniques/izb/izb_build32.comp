@@ -1,8 +1,10 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_control_flow_attributes : require
 // Build at 32 spp (linked layout): the pixel's 32 footprint samples; those that face the light
 // (and lie in a spot cone) are projected to the light grid at their shadow-ray origins, and
-// the pixel joins the list of each distinct texel they fall in, with nodes {pixel, next} from
+// the pixel joins the list of each distinct texel they fall in (or, for a footprint spread over
+// more than 32 texels of bounding box, every texel of the box), with nodes {pixel, next} from
 // a pool (one global atomic per workgroup allocates the group's nodes). Inserting at the
 // samples' own texels is exact: a triangle that covers a sample's origin touches that texel.
 // Samples shadowed by the facing rule start set in the mask. A full pool is counted
@@ -27,10 +29,14 @@ shared uint sBase;
 void main() {
     uvec2 px = gl_GlobalInvocationID.xy;
     uint width = pc.size.y, height = pc.size.z, grid = pc.size.x;
-    uint texels[32];
-    float depths[32];
-    uint count = 0u;
+    // Every loop over the 32 samples is unrolled: with a variable index, sampling.h's sample
+    // table and per-sample arrays become per-lane gathers on lavapipe (36x slower traversal).
+    ivec2 texelOf[32];
+    bool inserted[32];
+    float farthest = 0.0;  // one farthest depth for all the pixel's texels: conservative
+    ivec2 lo = ivec2(1 << 30), hi = ivec2(-1);
     uint idx = px.y * width + px.x;
+    bool any = false;
     if (px.x < width && px.y < height) {
         vec4 p = texelFetch(gPosition, ivec2(px), 0);
         uint mask = 0u;
@@ -38,36 +44,55 @@ void main() {
             vec3 ng = normalize(texelFetch(gGeoNormal, ivec2(px), 0).xyz);
             IzbFootprint f = izbFootprint(px, p.xyz, ng);
             bool isSpot = xform.light.w > 0.5;
-            for (int k = 0; k < 32; ++k) {
-                vec3 q = izbSamplePosition(f, k);
-                vec3 toLight = toLightFrom(xform, q);
-                bool lit = mayBeLit(ng, toLight, isSpot, xform.spot.xyz, xform.spot.w);
+            // The clip position is affine in the sample's footprint coordinates: three
+            // transformed vectors per pixel, two multiply-adds per sample.
+            vec4 cBase = xform.viewProj * vec4(f.origin + ng * f.epsilon, 1.0);
+            vec4 cU = xform.viewProj * vec4(f.axisU, 0.0), cV = xform.viewProj * vec4(f.axisV, 0.0);
+            // Directional light: one facing test for the whole pixel (same normal, same light).
+            bool pixelLit = mayBeLit(ng, toLightFrom(xform, p.xyz), false, vec3(0.0), 0.0);
+            bool nlCull = (pc.size.w & IZB_FLAG_NL_CULL) != 0u;
+            [[unroll]] for (int k = 0; k < 32; ++k) {
+                inserted[k] = false;
+                texelOf[k] = ivec2(0);
+                vec2 uv = samplePoint(k);
+                bool lit = pixelLit;
+                bool outsideCone = false;
+                if (isSpot) {
+                    vec3 toLight = toLightFrom(xform, izbSamplePosition(f, k));
+                    lit = mayBeLit(ng, toLight, true, xform.spot.xyz, xform.spot.w);
+                    outsideCone = !insideSpotCone(toLight, xform.spot.xyz, xform.spot.w);
+                }
                 if (!lit) mask |= 1u << uint(k);
-                bool outsideCone = isSpot && !insideSpotCone(toLight, xform.spot.xyz, xform.spot.w);
-                if (outsideCone || (!lit && (pc.size.w & IZB_FLAG_NL_CULL) != 0u)) continue;
-                vec4 c = xform.viewProj * vec4(shadowRayOrigin(q, ng, f.epsilon), 1.0);
+                if (outsideCone || (!lit && nlCull)) continue;
+                vec4 c = cBase + uv.x * cU + uv.y * cV;
                 if (c.w <= 0.0) continue;  // behind a spot light
                 vec3 ndc = c.xyz / c.w;
                 ivec2 t = clamp(ivec2(floor((ndc.xy * 0.5 + 0.5) * float(grid))), ivec2(0),
                                 ivec2(grid - 1u));
-                uint texel = uint(t.y) * grid + uint(t.x);
-                float depth = clamp(ndc.z, 1e-7, 1.0);
-                bool found = false;
-                for (uint j = 0u; j < count; ++j) {
-                    if (texels[j] == texel) {
-                        depths[j] = max(depths[j], depth);
-                        found = true;
-                    }
-                }
-                if (!found) {
-                    texels[count] = texel;
-                    depths[count] = depth;
-                    ++count;
-                }
+                texelOf[k] = t;
+                inserted[k] = true;
+                lo = min(lo, t);
+                hi = max(hi, t);
+                farthest = max(farthest, clamp(ndc.z, 1e-7, 1.0));
+                any = true;
             }
         }
         masks[idx] = mask;
     }
+    // The distinct texels as bits of a window over their bounding box. A pixel whose samples
+    // spread over more than 32 texels of box (seen at grazing light) joins every texel of
+    // its box instead: a superset, so still exact, only more nodes.
+    ivec2 size = hi - lo + 1;
+    bool windowed = any && size.x * size.y <= 32;
+    uint window = 0u;
+    if (windowed) {
+        [[unroll]] for (int k = 0; k < 32; ++k) {
+            if (!inserted[k]) continue;
+            ivec2 r = texelOf[k] - lo;
+            window |= 1u << uint(r.y * size.x + r.x);
+        }
+    }
+    uint count = !any ? 0u : windowed ? uint(bitCount(window)) : uint(size.x * size.y);
     // Allocate the group's nodes with one global atomic.
     if (gl_LocalInvocationIndex == 0u) sNodes = 0u;
     barrier();
@@ -83,9 +108,19 @@ void main() {
         atomicAdd(counters.overflows, 1u);
         return;
     }
+    uint depthBits = floatBitsToUint(farthest);
     for (uint j = 0u; j < count; ++j) {
-        atomicMax(maxDepth[texels[j]], floatBitsToUint(depths[j]));
+        ivec2 t;
+        if (windowed) {
+            int bit = findLSB(window);
+            window &= window - 1u;
+            t = lo + ivec2(bit % size.x, bit / size.x);
+        } else {
+            t = lo + ivec2(int(j) % size.x, int(j) / size.x);
+        }
+        uint texel = uint(t.y) * grid + uint(t.x);
+        atomicMax(maxDepth[texel], depthBits);
         uint node = first + j;
-        nodes[node] = uvec2(idx, atomicExchange(head[texels[j]], node + 1u));
+        nodes[node] = uvec2(idx, atomicExchange(head[texel], node + 1u));
     }
 }

@@ -1,5 +1,6 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_control_flow_attributes : require
 // Traversal at 32 spp (exact coverage): each node is a pixel with samples in this texel; every sample of
 // its footprint not yet shadowed is tested against the triangle's shadow volume at its
 // shadow-ray origin, and the new bits are OR-ed into the pixel's mask (an atomic only when the
@@ -79,7 +80,9 @@ void main() {
             vec3 ng = normalize(texelFetch(gGeoNormal, ivec2(px), 0).xyz);
             FootprintLines lines = footprintLines(sv, izbFootprint(px, p, ng));
             uint hit = 0u;
-            for (int k = 0; k < 32; ++k) {
+            // Unrolled: the sample positions become constants (indexing sampling.h's table
+            // with a variable costs a gather per lane on lavapipe).
+            [[unroll]] for (int k = 0; k < 32; ++k) {
                 if ((word & (1u << uint(k))) != 0u) continue;
                 ++tests;
                 if (inside(lines, samplePoint(k))) hit |= 1u << uint(k);
