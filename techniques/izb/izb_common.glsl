@@ -31,7 +31,8 @@ struct IzbNode {
 #define IZB_FLAG_EXACT_TEXEL 8u   // discard fragments whose texel the triangle does not touch
 #define IZB_FLAG_COUNT 16u        // heavy counters (izb.stats): node tests, fragments, unlinks
 #define IZB_FLAG_COMPACT 32u      // list layout compact (else linked)
-#define IZB_FLAG_SPP32 64u        // 32 samples per pixel: 32-bit masks, 8 list nodes per pixel
+#define IZB_FLAG_SPP32 64u        // 32 samples per pixel: 32-bit masks
+#define IZB_FLAG_LUT 128u         // 32 spp coverage from the paper's table (else every sample)
 
 // 32 spp: a pixel joins the list of every distinct light texel its samples' shadow-ray origins
 // fall in (1 to 32); nodes {pixel, next} come from a pool of IZB_POOL_PER_PIXEL nodes per pixel

@@ -61,6 +61,7 @@ IzbPipelines::IzbPipelines(gpu::Device& dev, Layout layout, Path path, bool with
     if (layout == Layout::Linked) {
         traverseBindings = {{0, kSsbo, kAll}, {1, kTex, kAll}, {2, kSsbo, kAll}, {3, kSsbo, kAll},
                             {4, kSsbo, kAll}, {5, kTex, kAll}, {6, kSsbo, kAll}};
+        if (spp32) traverseBindings.push_back({7, kSsbo, kAll});  // coverage table
     } else {
         traverseBindings = {{0, kSsbo, kAll},
                             {1, kSsbo, kAll},

@@ -15,6 +15,7 @@
 #include "framework/shadow/registry.h"
 #include "framework/shadow/sampling.h"
 #include "framework/view/light_space.h"
+#include "techniques/izb/izb_coverage_lut.h"
 #include "techniques/izb/izb_lists.h"
 #include "techniques/izb/izb_stats_passes.h"
 #include "techniques/izb/izb_traverse_passes.h"
@@ -75,6 +76,7 @@ class IzbTechnique final : public shadow::ShadowTechnique {
           m_stats(p.getBool("stats")),
           m_epsilon(float(p.getFloat("epsilon"))),
           m_spp32(requireLinkedFor32(p)),
+          m_lutCoverage(p.getEnum("coverage") == "lut"),
           // Checked before any Vulkan object exists: a throwing constructor runs no destructor.
           m_path(choosePath(requireFeatures(device), p.getEnum("conservative"))),
           m_pipes(device, m_layout, m_path, m_fitSamples, m_stats, m_spp32),
@@ -85,6 +87,12 @@ class IzbTechnique final : public shadow::ShadowTechnique {
                          gpu::MemoryUse::Readback) {
         if (m_fitSamples) m_bounds.emplace(device);
         if (m_layout == Layout::Compact) m_scan.emplace(device);
+        if (m_spp32) {
+            auto table = makeCoverageLut();
+            m_lut = gpu::Buffer(device, sizeof table, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                gpu::MemoryUse::Upload);
+            m_lut.upload(table.data(), sizeof table);
+        }
         if (m_stats) {
             m_statsHost = gpu::Buffer(device, sizeof(ListStats), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                       gpu::MemoryUse::Readback);
@@ -94,7 +102,8 @@ class IzbTechnique final : public shadow::ShadowTechnique {
     shadow::TechniqueOutput addPasses(shadow::FrameContext& ctx) override;
 
     uint64_t persistentBytes() const override {
-        return m_base.size() + m_countersHost.size() + (m_stats ? m_statsHost.size() : 0);
+        return m_base.size() + m_countersHost.size() + (m_stats ? m_statsHost.size() : 0) +
+               (m_spp32 ? m_lut.size() : 0);
     }
     std::map<std::string, double> counters() const override;
 
@@ -107,14 +116,16 @@ class IzbTechnique final : public shadow::ShadowTechnique {
     Layout m_layout;
     bool m_fitSamples, m_cull, m_nlCull, m_earlyOut, m_stats;
     float m_epsilon;
-    bool m_spp32;  // 32 samples per pixel (masks) instead of 1
-    Path m_path;   // conservative path actually used
+    bool m_spp32;        // 32 samples per pixel (masks) instead of 1
+    bool m_lutCoverage;  // 32 spp: coverage from the table
+    Path m_path;         // conservative path actually used
     IzbPipelines m_pipes;
     std::optional<render::BoundsPass> m_bounds;  // fit = samples
     std::optional<render::PrefixSum> m_scan;     // layout = compact
     gpu::PipelineStatsQuery m_fragments;         // traversal fragment invocations
     gpu::Buffer m_base;  // host-written light transform (fit = scene) or light view (samples)
     gpu::Buffer m_countersHost, m_statsHost;  // read back every frame
+    gpu::Buffer m_lut;                        // 32 spp: the coverage table (4 KiB)
     uint32_t m_grid = 0;
     std::map<std::string, double> m_bufferBytes;  // memory per buffer, for the counters
 };
@@ -208,17 +219,18 @@ shadow::TechniqueOutput IzbTechnique::addPasses(shadow::FrameContext& ctx) {
     graph::RenderGraph& g = ctx.graph;
     IzbFrame f{g, {}, {}, ctx.gbuffer};
     f.pc.sceneOffset = glm::vec4(ctx.view.sceneOffset, 0.0f);
-    f.pc.size = glm::uvec4(m_grid, w, h,
-                           (m_nlCull ? kFlagNlCull : 0u) | (m_earlyOut ? kFlagEarlyOut : 0u) |
-                               (m_path == Path::Geometry ? kFlagExpand : 0u) | kFlagExactTexel |
-                               (m_stats ? kFlagCount : 0u) |
-                               (m_layout == Layout::Compact ? kFlagCompact : 0u) |
-                               (m_spp32 ? kFlagSpp32 : 0u));
+    f.pc.size = glm::uvec4(
+        m_grid, w, h,
+        (m_nlCull ? kFlagNlCull : 0u) | (m_earlyOut ? kFlagEarlyOut : 0u) |
+            (m_path == Path::Geometry ? kFlagExpand : 0u) | kFlagExactTexel |
+            (m_stats ? kFlagCount : 0u) | (m_layout == Layout::Compact ? kFlagCompact : 0u) |
+            (m_spp32 ? kFlagSpp32 : 0u) | (m_spp32 && m_lutCoverage ? kFlagLut : 0u));
     scene::Bounds local = ctx.scene.scene().bounds();
     f.pc.misc =
         glm::vec4(glm::length(glm::max(glm::abs(local.min), glm::abs(local.max))), m_epsilon, 0, 0);
     f.pc.invViewProj = glm::inverse(ctx.view.viewProj);
 
+    if (m_spp32) f.lut = g.importBuffer("izb.lut", {m_lut.size()}, {m_lut.handle(), m_lut.usage()});
     graph::Handle baseH =
         g.importBuffer("izb.base", {m_base.size()}, {m_base.handle(), m_base.usage()});
     f.xform = baseH;
@@ -275,6 +287,9 @@ const shadow::TechniqueInfo kIzb{
                           true),
         ParamDecl::resolution("grid", 0, 64, 8192,
                               "light-space grid resolution; auto = about one texel per eye pixel"),
+        ParamDecl::choice("coverage", "exact", {"exact", "lut"},
+                          "32 spp coverage: exact (every sample tested against the triangle) or "
+                          "lut (the paper's 32x32 table of line masks: approximate, faster)"),
         ParamDecl::choice(
             "layout", "linked", {"linked", "compact"},
             "list layout: linked (the paper: atomic head exchange, node index = pixel) or "

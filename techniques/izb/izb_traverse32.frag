@@ -16,6 +16,7 @@ layout(std430, set = 0, binding = 3) buffer Nodes { uvec2 nodes[]; };  // pixel,
 layout(std430, set = 0, binding = 4) buffer Masks { uint masks[]; };
 layout(set = 0, binding = 5) uniform sampler2D gGeoNormal;
 layout(std430, set = 0, binding = 6) buffer Counters { IzbCounters counters; };
+layout(std430, set = 0, binding = 7) readonly buffer Lut { uint lut[]; };  // izb_coverage_lut.h
 
 layout(location = 0) flat in vec3 inV0;
 layout(location = 1) flat in vec3 inV1;
@@ -54,6 +55,23 @@ FootprintLines footprintLines(ShadowVolume sv, IzbFootprint f) {
     return l;
 }
 
+// izb_coverage_lut.cpp's lutCoverage: the samples with a + b u + c v >= 0, from the table.
+const float kLutMaxDistance = 0.70710678;
+const float kTwoPi = 6.28318531;
+
+uint lutCoverage(vec3 l) {
+    float len = length(l.yz);
+    if (!(len > 0.0)) return l.x >= 0.0 ? IZB_FULL_MASK : 0u;
+    float dist = (l.x + 0.5 * l.y + 0.5 * l.z) / len;
+    if (dist >= kLutMaxDistance) return IZB_FULL_MASK;
+    if (dist < -kLutMaxDistance) return 0u;
+    float theta = atan(l.z, l.y);
+    if (theta < 0.0) theta += kTwoPi;
+    int ai = min(int(theta / kTwoPi * 32.0), 31);
+    int di = clamp(int((dist / kLutMaxDistance * 0.5 + 0.5) * 32.0), 0, 31);
+    return lut[ai * 32 + di];
+}
+
 bool inside(FootprintLines l, vec2 s) {
     vec3 us = vec3(1.0, s);
     return dot(l.e0, us) >= 0.0 && dot(l.e1, us) >= 0.0 && dot(l.e2, us) >= 0.0 &&
@@ -80,12 +98,19 @@ void main() {
             vec3 ng = normalize(texelFetch(gGeoNormal, ivec2(px), 0).xyz);
             FootprintLines lines = footprintLines(sv, izbFootprint(px, p, ng));
             uint hit = 0u;
+            if ((pc.size.w & IZB_FLAG_LUT) != 0u) {
+                // "Behind the triangle" is plane < 0: the table takes the negated line.
+                hit = lutCoverage(lines.e0) & lutCoverage(lines.e1) & lutCoverage(lines.e2) &
+                      lutCoverage(-lines.plane) & ~word;
+                tests += 4u;
+            } else {
             // Unrolled: the sample positions become constants (indexing sampling.h's table
             // with a variable costs a gather per lane on lavapipe).
             [[unroll]] for (int k = 0; k < 32; ++k) {
                 if ((word & (1u << uint(k))) != 0u) continue;
                 ++tests;
                 if (inside(lines, samplePoint(k))) hit |= 1u << uint(k);
+            }
             }
             if (hit != 0u) word = atomicOr(masks[pixel], hit) | hit;
         }

@@ -91,6 +91,7 @@ Lists addTraversal(IzbFrame& f, const IzbPipelines& pipes, Layout layout, const 
             b.read(sb.vertices, Usage::Vertex);
             b.read(sb.indices, Usage::Index);
             b.read(lightDepth, Usage::DepthAttachment);
+            if (f.lut.valid()) b.read(f.lut, Usage::Storage);
             d.nodes = b.write(lists.nodes, Usage::Storage);
             d.shadowed = b.write(lists.shadowed, Usage::Storage);
             d.counters = b.write(lists.counters, Usage::Storage);
@@ -112,6 +113,7 @@ Lists addTraversal(IzbFrame& f, const IzbPipelines& pipes, Layout layout, const 
                 p.pushBuffer(cmd, 4, kSsbo, c.buffer(d.shadowed));
                 p.pushImage(cmd, 5, kTex, c.imageView(f.gbuffer.geoNormal), kRead, pipes.sampler);
                 p.pushBuffer(cmd, 6, kSsbo, c.buffer(d.counters));
+                if (f.lut.valid()) p.pushBuffer(cmd, 7, kSsbo, c.buffer(f.lut));
             } else {
                 p.pushBuffer(cmd, 1, kSsbo, c.buffer(d.head));
                 p.pushBuffer(cmd, 2, kSsbo, c.buffer(d.nodes));

@@ -21,6 +21,7 @@ constexpr uint32_t kFlagExactTexel = 8u;
 constexpr uint32_t kFlagCount = 16u;
 constexpr uint32_t kFlagCompact = 32u;
 constexpr uint32_t kFlagSpp32 = 64u;
+constexpr uint32_t kFlagLut = 128u;
 constexpr uint32_t kPoolPerPixel = 4u;  // 32 spp: node pool size per pixel (IZB_POOL_PER_PIXEL)
 
 constexpr VkFormat kLightDepthFormat = VK_FORMAT_D32_SFLOAT;
@@ -57,6 +58,7 @@ struct IzbFrame {
     IzbPush pc;
     graph::Handle xform;  // LightXform buffer (host-written or fitted on the GPU)
     render::GBuffer gbuffer;
+    graph::Handle lut;  // 32 spp: the coverage table (izb_coverage_lut.h); invalid at 1 spp
     uint32_t grid() const { return pc.size.x; }
     uint32_t width() const { return pc.size.y; }
     uint32_t height() const { return pc.size.z; }

@@ -192,6 +192,51 @@ TEST_F(IzbSpp32Test, LessErrorThanOneSampleAgainstTheTruth) {
     }
 }
 
+// The table-driven coverage is approximate: its extra error against the same samples is
+// measured and printed, and bounded.
+TEST_F(IzbSpp32Test, LutCoverageErrorIsMeasured) {
+    for (const char* type : {"groundWithBoxes", "wires"}) {
+        scene::ProceduralParams params;
+        params.seed = 3;
+        params.triangleBudget = 40000;
+        scene::Scene s = scene::makeProcedural(type, params);
+        const uint32_t w = 240, h = 135;
+        render::GpuScene gpuScene(device(), s);
+        shadow::FrameRunner runner(device(), gpuScene, w, h);
+        view::Camera cam = scene::frameCamera(s, float(w) / h);
+        render::FrameView view =
+            render::FrameView::make(cam, sun({-0.5f, -0.7f, -0.4f}), s.origin, w, h);
+        Masks ref = referenceMasks(runner, s, view);
+        Masks exact = izbMasks(device(), runner, view);
+        Masks lut = izbMasks(device(), runner, view, {"izb.coverage=lut"});
+        metrics::PixelMask edges = metrics::edgeMask(ref.visibility);
+        size_t exactBits = 0, lutBits = 0, lutInteriorPixels = 0, shadowedBits = 0;
+        for (size_t i = 0; i < ref.bits.size(); ++i) {
+            exactBits += std::popcount(exact.bits[i] ^ ref.bits[i]);
+            lutBits += std::popcount(lut.bits[i] ^ ref.bits[i]);
+            shadowedBits += std::popcount(ref.bits[i]);
+            lutInteriorPixels += !edges[i] && lut.bits[i] != ref.bits[i];
+        }
+        reference::EmbreeScene es(s);
+        metrics::ImageF truth = reference::traceTruth(es, view, 32);
+        double eOne =
+            metrics::compareVisibility(visibilityOf(device(), runner, view, "izb", {}), truth)
+                .all.mae;
+        double eExact = metrics::compareVisibility(exact.visibility, truth).all.mae;
+        double eLut = metrics::compareVisibility(lut.visibility, truth).all.mae;
+        std::printf(
+            "[ INFO     ] %s: bits differing from Embree: exact %zu, lut %zu (of %zu "
+            "shadowed); lut interior pixels differing %zu; MAE vs truth: 1 spp %.5f, "
+            "exact %.5f, lut %.5f\n",
+            type, exactBits, lutBits, shadowedBits, lutInteriorPixels, eOne, eExact, eLut);
+        // Each line is quantised to 1/32 of the footprint's diagonal: thin occluders (wires)
+        // lose or gain several bits per pixel, but whole-pixel errors stay at edges and the
+        // error against the truth stays close to the exact mode's.
+        EXPECT_LE(double(lutInteriorPixels), 0.001 * w * h) << type;
+        EXPECT_LE(eLut, 1.5 * eExact + 1e-4) << type;
+    }
+}
+
 TEST_F(IzbSpp32Test, CompactLayoutIsRefused) {
     shadow::ParamSet p = shadow::Registry::instance().defaults("izb");
     p.assign("izb.spp=32");
