@@ -51,30 +51,69 @@ void main() {
             // Directional light: one facing test for the whole pixel (same normal, same light).
             bool pixelLit = mayBeLit(ng, toLightFrom(xform, p.xyz), false, vec3(0.0), 0.0);
             bool nlCull = (pc.size.w & IZB_FLAG_NL_CULL) != 0u;
-            [[unroll]] for (int k = 0; k < 32; ++k) {
-                inserted[k] = false;
-                texelOf[k] = ivec2(0);
-                vec2 uv = samplePoint(k);
-                bool lit = pixelLit;
-                bool outsideCone = false;
-                if (isSpot) {
-                    vec3 toLight = toLightFrom(xform, izbSamplePosition(f, k));
-                    lit = mayBeLit(ng, toLight, true, xform.spot.xyz, xform.spot.w);
-                    outsideCone = !insideSpotCone(toLight, xform.spot.xyz, xform.spot.w);
+            // The paper's approximate insertion (directional lights): 1-8 points along the
+            // footprint's longer light-space axis; with the traversal's raster dilated by one
+            // texel, a triangle over any sample reaches one of their texels. Valid when every
+            // sample lies within one texel (per axis) of a point; else exact insertion.
+            uint points = 0u;
+            vec2 center = vec2(0.0), longAxis = vec2(0.0);
+            if ((pc.size.w & IZB_FLAG_APPROX) != 0u && !isSpot) {
+                vec4 cc = cBase + 0.5 * cU + 0.5 * cV;
+                center = (cc.xy * 0.5 + 0.5) * float(grid);
+                vec2 tu = cU.xy * 0.5 * float(grid), tv = cV.xy * 0.5 * float(grid);
+                bool uLonger = dot(tu, tu) >= dot(tv, tv);
+                longAxis = uLonger ? tu : tv;
+                vec2 shortAxis = uLonger ? tv : tu;
+                float reach = 0.5 * max(abs(shortAxis.x), abs(shortAxis.y));
+                float along = 0.5 * max(abs(longAxis.x), abs(longAxis.y));
+                for (uint m = 1u; m <= 8u && points == 0u; ++m)
+                    if (along / float(m) + reach < 1.0) points = m;
+                if (points == 0u) atomicAdd(counters.approxFallbacks, 1u);
+            }
+            if (points > 0u) {
+                if (!pixelLit) mask = IZB_FULL_MASK;
+                bool insert = pixelLit || !nlCull;
+                // Farthest depth over the footprint: at one of its corners (affine).
+                float zc = cBase.z + max(cU.z, 0.0) + max(cV.z, 0.0);
+                farthest = clamp(zc, 1e-7, 1.0);
+                [[unroll]] for (int k = 0; k < 32; ++k) {
+                    inserted[k] = false;
+                    texelOf[k] = ivec2(0);
+                    if (k >= 8 || uint(k) >= points || !insert) continue;
+                    vec2 q = center + ((float(k) + 0.5) / float(points) - 0.5) * longAxis;
+                    ivec2 t = clamp(ivec2(floor(q)), ivec2(0), ivec2(grid - 1u));
+                    texelOf[k] = t;
+                    inserted[k] = true;
+                    lo = min(lo, t);
+                    hi = max(hi, t);
+                    any = true;
                 }
-                if (!lit) mask |= 1u << uint(k);
-                if (outsideCone || (!lit && nlCull)) continue;
-                vec4 c = cBase + uv.x * cU + uv.y * cV;
-                if (c.w <= 0.0) continue;  // behind a spot light
-                vec3 ndc = c.xyz / c.w;
-                ivec2 t = clamp(ivec2(floor((ndc.xy * 0.5 + 0.5) * float(grid))), ivec2(0),
-                                ivec2(grid - 1u));
-                texelOf[k] = t;
-                inserted[k] = true;
-                lo = min(lo, t);
-                hi = max(hi, t);
-                farthest = max(farthest, clamp(ndc.z, 1e-7, 1.0));
-                any = true;
+            } else {
+                [[unroll]] for (int k = 0; k < 32; ++k) {
+                    inserted[k] = false;
+                    texelOf[k] = ivec2(0);
+                    vec2 uv = samplePoint(k);
+                    bool lit = pixelLit;
+                    bool outsideCone = false;
+                    if (isSpot) {
+                        vec3 toLight = toLightFrom(xform, izbSamplePosition(f, k));
+                        lit = mayBeLit(ng, toLight, true, xform.spot.xyz, xform.spot.w);
+                        outsideCone = !insideSpotCone(toLight, xform.spot.xyz, xform.spot.w);
+                    }
+                    if (!lit) mask |= 1u << uint(k);
+                    if (outsideCone || (!lit && nlCull)) continue;
+                    vec4 c = cBase + uv.x * cU + uv.y * cV;
+                    if (c.w <= 0.0) continue;  // behind a spot light
+                    vec3 ndc = c.xyz / c.w;
+                    ivec2 t = clamp(ivec2(floor((ndc.xy * 0.5 + 0.5) * float(grid))), ivec2(0),
+                                    ivec2(grid - 1u));
+                    texelOf[k] = t;
+                    inserted[k] = true;
+                    lo = min(lo, t);
+                    hi = max(hi, t);
+                    farthest = max(farthest, clamp(ndc.z, 1e-7, 1.0));
+                    any = true;
+                }
             }
         }
         masks[idx] = mask;

@@ -33,6 +33,7 @@ struct IzbNode {
 #define IZB_FLAG_COMPACT 32u      // list layout compact (else linked)
 #define IZB_FLAG_SPP32 64u        // 32 samples per pixel: 32-bit masks
 #define IZB_FLAG_LUT 128u         // 32 spp coverage from the paper's table (else every sample)
+#define IZB_FLAG_APPROX 256u      // 32 spp: the paper's approximate insertion (1-8 points)
 
 // 32 spp: a pixel joins the list of every distinct light texel its samples' shadow-ray origins
 // fall in (1 to 32); nodes {pixel, next} come from a pool of IZB_POOL_PER_PIXEL nodes per pixel
@@ -50,13 +51,15 @@ struct IzbCounters {
     uint nodeTests;      // samples tested against a triangle
     uint unlinked;       // samples unlinked (early-out) after being shadowed
     uint overflows;      // 32 spp: pixels left out because the node pool was full
-    uint pad0, pad1;
+    uint approxFallbacks;  // 32 spp approximate insertion: pixels inserted exactly instead
+    uint pad0;
 };
 
 layout(push_constant) uniform IzbPush {
     vec4 sceneOffset;  // xyz: scene origin - camera position (vertices are local)
     uvec4 size;        // x: grid resolution, y: width, z: height, w: flags
-    vec4 misc;         // x: scene radius (epsilon scale), y: relative self-shadow epsilon
+    vec4 misc;         // x: scene radius (epsilon scale), y: relative self-shadow epsilon,
+                       // z: extra dilation of the conservative raster, texels (0 or 1)
     mat4 invViewProj;  // camera: clip -> camera-relative world (32 spp pixel footprints)
 } pc;
 

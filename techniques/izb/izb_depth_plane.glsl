@@ -24,7 +24,7 @@ DepthPlane makeDepthPlane(vec2 t[3], float z[3]) {
     float a = (dz1 * e2.y - dz2 * e1.y) / det;
     float b = (dz2 * e1.x - dz1 * e2.x) / det;
     p.coefficients = vec3(a, b, z[0] - a * t[0].x - b * t[0].y);
-    p.margin = 0.5 * (abs(a) + abs(b));
+    p.margin = (0.5 + pc.misc.z) * (abs(a) + abs(b));  // over the dilated texel
     // A plane that drops below the nearest depth within a texel gains nothing, and guards the
     // division: slivers give huge gradients.
     p.usePlane = abs(det) > 1e-6 && p.margin < (max(max(z[0], z[1]), z[2]) - p.nearest) &&

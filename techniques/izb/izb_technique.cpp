@@ -33,9 +33,14 @@ uint32_t autoGrid(uint32_t width, uint32_t height) {
     return uint32_t(std::clamp(std::ceil(side / 64.0) * 64.0, 64.0, 8192.0));
 }
 
-Path choosePath(const gpu::Device& device, const std::string& name) {
-    const bool hw = device.features().conservativeRasterization;
+// approx: the 32 spp approximate insertion, whose one-texel dilation the hardware
+// rasteriser cannot give (its overestimation is at most a fraction of a texel).
+Path choosePath(const gpu::Device& device, const std::string& name, bool approx) {
+    const bool hw = device.features().conservativeRasterization && !approx;
     if (name == "auto") return hw ? Path::Hardware : Path::Geometry;
+    if (name == "hardware" && approx)
+        throw std::invalid_argument(
+            "izb.insert=approx needs a one-texel dilation: use izb.conservative=geometry or bbox");
     if (name == "hardware" && !hw) {
         throw std::runtime_error(
             "izb.conservative=hardware needs VK_EXT_conservative_rasterization, which device '" +
@@ -77,8 +82,9 @@ class IzbTechnique final : public shadow::ShadowTechnique {
           m_epsilon(float(p.getFloat("epsilon"))),
           m_spp32(requireLinkedFor32(p)),
           m_lutCoverage(p.getEnum("coverage") == "lut"),
+          m_approxInsert(m_spp32 && p.getEnum("insert") == "approx"),
           // Checked before any Vulkan object exists: a throwing constructor runs no destructor.
-          m_path(choosePath(requireFeatures(device), p.getEnum("conservative"))),
+          m_path(choosePath(requireFeatures(device), p.getEnum("conservative"), m_approxInsert)),
           m_pipes(device, m_layout, m_path, m_fitSamples, m_stats, m_spp32),
           m_fragments(device),
           m_base(device, sizeof(LightXform), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
@@ -116,9 +122,10 @@ class IzbTechnique final : public shadow::ShadowTechnique {
     Layout m_layout;
     bool m_fitSamples, m_cull, m_nlCull, m_earlyOut, m_stats;
     float m_epsilon;
-    bool m_spp32;        // 32 samples per pixel (masks) instead of 1
-    bool m_lutCoverage;  // 32 spp: coverage from the table
-    Path m_path;         // conservative path actually used
+    bool m_spp32;         // 32 samples per pixel (masks) instead of 1
+    bool m_lutCoverage;   // 32 spp: coverage from the table
+    bool m_approxInsert;  // 32 spp: the paper's approximate insertion
+    Path m_path;          // conservative path actually used
     IzbPipelines m_pipes;
     std::optional<render::BoundsPass> m_bounds;  // fit = samples
     std::optional<render::PrefixSum> m_scan;     // layout = compact
@@ -169,6 +176,7 @@ std::map<std::string, double> IzbTechnique::counters() const {
     m_countersHost.download(&k, sizeof k);
     c["samples_inserted"] = k.samplesInserted;  // list nodes (32 spp: pixel-texel pairs)
     if (m_spp32) c["insertion_overflows"] = k.overflows;
+    if (m_approxInsert) c["approx_insertion_fallbacks"] = k.approxFallbacks;
     if (m_fragments.supported()) {
         // lavapipe counts 4x4 blocks before the depth test (framework/gpu/queries.h).
         c["traverse_fragment_invocations"] = double(m_fragments.results().fragmentInvocations);
@@ -224,10 +232,12 @@ shadow::TechniqueOutput IzbTechnique::addPasses(shadow::FrameContext& ctx) {
         (m_nlCull ? kFlagNlCull : 0u) | (m_earlyOut ? kFlagEarlyOut : 0u) |
             (m_path == Path::Geometry ? kFlagExpand : 0u) | kFlagExactTexel |
             (m_stats ? kFlagCount : 0u) | (m_layout == Layout::Compact ? kFlagCompact : 0u) |
-            (m_spp32 ? kFlagSpp32 : 0u) | (m_spp32 && m_lutCoverage ? kFlagLut : 0u));
+            (m_spp32 ? kFlagSpp32 : 0u) | (m_spp32 && m_lutCoverage ? kFlagLut : 0u) |
+            (m_approxInsert ? kFlagApprox : 0u));
     scene::Bounds local = ctx.scene.scene().bounds();
     f.pc.misc =
         glm::vec4(glm::length(glm::max(glm::abs(local.min), glm::abs(local.max))), m_epsilon, 0, 0);
+    f.pc.misc.z = m_approxInsert ? 1.0f : 0.0f;  // the traversal's extra dilation, texels
     f.pc.invViewProj = glm::inverse(ctx.view.viewProj);
 
     if (m_spp32) f.lut = g.importBuffer("izb.lut", {m_lut.size()}, {m_lut.handle(), m_lut.usage()});
@@ -287,6 +297,10 @@ const shadow::TechniqueInfo kIzb{
                           true),
         ParamDecl::resolution("grid", 0, 64, 8192,
                               "light-space grid resolution; auto = about one texel per eye pixel"),
+        ParamDecl::choice("insert", "exact", {"exact", "approx"},
+                          "32 spp insertion: exact (every texel a sample falls in) or approx (the "
+                          "paper's 1-8 points along the footprint, traversal dilated by a texel; "
+                          "directional lights, exact where a footprint is too wide)"),
         ParamDecl::choice("coverage", "exact", {"exact", "lut"},
                           "32 spp coverage: exact (every sample tested against the triangle) or "
                           "lut (the paper's 32x32 table of line masks: approximate, faster)"),

@@ -37,8 +37,8 @@ void main() {
     }
     // Texel-space bounds snapped outwards to whole texels; quad edges on texel boundaries cover
     // exactly the texels whose centres lie inside.
-    vec2 tLo = clamp(floor((lo * 0.5 + 0.5) * grid), vec2(0.0), vec2(grid));
-    vec2 tHi = clamp(ceil((hi * 0.5 + 0.5) * grid), vec2(0.0), vec2(grid));
+    vec2 tLo = clamp(floor((lo * 0.5 + 0.5) * grid) - pc.misc.z, vec2(0.0), vec2(grid));
+    vec2 tHi = clamp(ceil((hi * 0.5 + 0.5) * grid) + pc.misc.z, vec2(0.0), vec2(grid));
     if (any(greaterThanEqual(tLo, tHi))) return;  // entirely outside the grid
     // Depth clamp keeps the interpolated depth in [0, 1] per fragment (occluders nearer than
     // the fitted near plane at 0).

@@ -5,7 +5,8 @@
 float cross2(vec2 a, vec2 b) { return a.x * b.y - a.y * b.x; }
 
 // Exact texel-overlap test: does the triangle's light-space projection touch the texel square
-// [t, t + 1]^2? Separating axes: the square's, then each edge normal. Touching counts.
+// [t, t + 1]^2 (grown by the dilation)? Separating axes: the square's, then each edge normal.
+// Touching counts.
 bool touchesTexel(vec2 texel) {
     float grid = float(pc.size.x);
     vec2 q[3];
@@ -17,7 +18,8 @@ bool touchesTexel(vec2 texel) {
     vec2 lo = min(min(q[0], q[1]), q[2]), hi = max(max(q[0], q[1]), q[2]);
     // A margin of 1/256 texel: rounding must never reject a texel the triangle touches (an
     // extra texel only costs a list walk; a missing one loses shadow).
-    const float m = 1.0 / 256.0;
+    // The square grows by the dilation (pc.misc.z texels) on every side.
+    float m = 1.0 / 256.0 + pc.misc.z;
     if (any(greaterThan(lo, texel + 1.0 + m)) || any(lessThan(hi, texel - m))) return false;
     float s = cross2(q[1] - q[0], q[2] - q[0]) > 0.0 ? 1.0 : -1.0;
     for (int i = 0; i < 3; ++i) {

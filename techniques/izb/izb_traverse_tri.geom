@@ -5,7 +5,9 @@
 // triangle of Hasselgren et al.), so every texel the triangle touches has its centre inside;
 // when a rectangle along the longest edge or the texel bounding box is smaller (slivers), that
 // is emitted instead.
-// `hardware` path: the triangle as it is, and the rasteriser over-estimates. Either way all
+// With a dilation D (pc.misc.z, the approximate 32 spp insertion) every cover grows by D
+// texels more. `hardware` path (D = 0 only): the triangle as it is, and the rasteriser
+// over-estimates. Either way all
 // vertices get a conservative depth (izb_depth_plane.glsl), so the culling prepass never drops a
 // fragment that can shadow a sample.
 #include "izb_common.glsl"
@@ -58,9 +60,10 @@ void main() {
     for (int i = 0; i < 3; ++i) {
         vec2 e = t[(i + 1) % 3] - t[i];
         n[i] = normalize(s * vec2(e.y, -e.x));  // outward
-        d[i] = dot(n[i], t[i]) + 0.5 * (abs(n[i].x) + abs(n[i].y));
+        d[i] = dot(n[i], t[i]) + (0.5 + pc.misc.z) * (abs(n[i].x) + abs(n[i].y));
     }
-    vec2 lo = floor(min(min(t[0], t[1]), t[2])), hi = ceil(max(max(t[0], t[1]), t[2]));
+    vec2 lo = floor(min(min(t[0], t[1]), t[2])) - pc.misc.z;
+    vec2 hi = ceil(max(max(t[0], t[1]), t[2])) + pc.misc.z;
     vec2 q[3];
     bool far = false;
     for (int i = 0; i < 3; ++i) {
@@ -97,7 +100,8 @@ void main() {
         vRange = vec2(min(vRange.x, b), max(vRange.y, b));
     }
     const float m = 1.0 / 256.0;
-    float hu = 0.5 * (abs(u.x) + abs(u.y)) + m, hv = 0.5 * (abs(v.x) + abs(v.y)) + m;
+    float h = 0.5 + pc.misc.z;  // the (dilated) texel square's half size
+    float hu = h * (abs(u.x) + abs(u.y)) + m, hv = h * (abs(v.x) + abs(v.y)) + m;
     uRange += vec2(-hu, hu);
     vRange += vec2(-hv, hv);
     float rectArea = (uRange.y - uRange.x) * (vRange.y - vRange.x);

@@ -22,6 +22,7 @@ constexpr uint32_t kFlagCount = 16u;
 constexpr uint32_t kFlagCompact = 32u;
 constexpr uint32_t kFlagSpp32 = 64u;
 constexpr uint32_t kFlagLut = 128u;
+constexpr uint32_t kFlagApprox = 256u;
 constexpr uint32_t kPoolPerPixel = 4u;  // 32 spp: node pool size per pixel (IZB_POOL_PER_PIXEL)
 
 constexpr VkFormat kLightDepthFormat = VK_FORMAT_D32_SFLOAT;
@@ -41,7 +42,8 @@ struct IzbPush {
 };
 
 struct IzbCounters {
-    uint32_t samplesInserted, fragments, texelRejects, nodeTests, unlinked, overflows, pad[2];
+    uint32_t samplesInserted, fragments, texelRejects, nodeTests, unlinked, overflows,
+        approxFallbacks, pad;
 };
 
 struct ListStats {  // mirrors izb_stats.comp

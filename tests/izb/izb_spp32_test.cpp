@@ -105,8 +105,13 @@ TEST_F(IzbSpp32Test, EveryBitMatchesTheReferenceOnTheDefaultScene) {
     lights.push_back(spot);
     for (size_t i = 0; i < lights.size(); ++i) {
         render::FrameView view = f.view(lights[i]);
-        expectSameBits(izbMasks(device(), f.runner, view), referenceMasks(f.runner, f.scene, view),
+        Masks exact = izbMasks(device(), f.runner, view);
+        expectSameBits(exact, referenceMasks(f.runner, f.scene, view),
                        "light " + std::to_string(i));
+        // The approximate insertion (with its one-texel dilation) meets every triangle the
+        // exact insertion meets: the same bits.
+        EXPECT_EQ(izbMasks(device(), f.runner, view, {"izb.insert=approx"}).bits, exact.bits)
+            << "light " << i;
     }
 }
 
@@ -133,8 +138,11 @@ TEST_F(IzbSpp32Test, EveryBitMatchesTheReferenceOnGeneratorsAndRealScenes) {
         view::Camera cam = scene::frameCamera(s, float(w) / h);
         for (glm::vec3 dir : {glm::vec3(-0.5f, -0.7f, -0.4f), glm::vec3(0.6f, -0.45f, 0.3f)}) {
             render::FrameView view = render::FrameView::make(cam, sun(dir), s.origin, w, h);
-            expectSameBits(izbMasks(device(), runner, view), referenceMasks(runner, s, view),
+            Masks exact = izbMasks(device(), runner, view);
+            expectSameBits(exact, referenceMasks(runner, s, view),
                            name + " sun " + std::to_string(dir.x));
+            EXPECT_EQ(izbMasks(device(), runner, view, {"izb.insert=approx"}).bits, exact.bits)
+                << name << " sun " << dir.x << ": approximate insertion";
         }
     }
 }
