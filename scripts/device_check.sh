@@ -36,5 +36,8 @@ for scene in default "$work/assets/scenes/hairball.json"; do
         --ablate izb.layout=compact --ablate izb.conservative=geometry \
         --ablate izb.conservative=bbox --floor --frames 9 --warmup 3 \
         --out "$out/bench-$name.json" 2>&1 | tee "$out/bench-$name.md" || status=1
+    timeout 60 "$bin/shadowlab" bench --device "$gpu" --scene "$scene" --size 1920x1080 \
+        --sweep izb.spp=1,32 --ablate-at 32 --ablate izb.coverage=lut --ablate izb.insert=approx \
+        --frames 9 --warmup 3 --out "$out/bench32-$name.json" 2>&1 | tee "$out/bench32-$name.md" || status=1
 done
 exit $status

@@ -72,6 +72,11 @@ uint lutCoverage(vec3 l) {
     return lut[ai * 32 + di];
 }
 
+// (min, max) of the line's value over the unit square.
+vec2 lineRange(vec3 l) {
+    return vec2(l.x + min(l.y, 0.0) + min(l.z, 0.0), l.x + max(l.y, 0.0) + max(l.z, 0.0));
+}
+
 bool inside(FootprintLines l, vec2 s) {
     vec3 us = vec3(1.0, s);
     return dot(l.e0, us) >= 0.0 && dot(l.e1, us) >= 0.0 && dot(l.e2, us) >= 0.0 &&
@@ -98,7 +103,19 @@ void main() {
             vec3 ng = normalize(texelFetch(gGeoNormal, ivec2(px), 0).xyz);
             FootprintLines lines = footprintLines(sv, izbFootprint(px, p, ng));
             uint hit = 0u;
-            if ((pc.size.w & IZB_FLAG_LUT) != 0u) {
+            // Affine over the footprint's unit square, so each line's extremes are at corners:
+            // a line negative at every corner (or the plane non-negative) rejects every
+            // sample, the opposite accepts every sample, with no per-sample test.
+            vec2 r0 = lineRange(lines.e0), r1 = lineRange(lines.e1), r2 = lineRange(lines.e2);
+            vec2 rp = lineRange(lines.plane);
+            bool none = r0.y < 0.0 || r1.y < 0.0 || r2.y < 0.0 || rp.x >= 0.0;
+            bool every = r0.x >= 0.0 && r1.x >= 0.0 && r2.x >= 0.0 && rp.y < 0.0;
+            if (none) {
+                ++tests;
+            } else if (every) {
+                hit = ~word;
+                ++tests;
+            } else if ((pc.size.w & IZB_FLAG_LUT) != 0u) {
                 // "Behind the triangle" is plane < 0: the table takes the negated line.
                 hit = lutCoverage(lines.e0) & lutCoverage(lines.e1) & lutCoverage(lines.e2) &
                       lutCoverage(-lines.plane) & ~word;
