@@ -301,9 +301,10 @@ const shadow::TechniqueInfo kIzb{
                           "32 spp insertion: exact (every texel a sample falls in) or approx (the "
                           "paper's 1-8 points along the footprint, traversal dilated by a texel; "
                           "directional lights, exact where a footprint is too wide)"),
-        ParamDecl::choice("coverage", "exact", {"exact", "lut"},
-                          "32 spp coverage: exact (every sample tested against the triangle) or "
-                          "lut (the paper's 32x32 table of line masks: approximate, faster)"),
+        ParamDecl::choice(
+            "coverage", "exact", {"exact", "lut"},
+            "32 spp coverage: exact (every sample tested against the triangle) or "
+            "lut (the paper's 32x32 table of line masks: approximate; no faster on lavapipe)"),
         ParamDecl::choice(
             "layout", "linked", {"linked", "compact"},
             "list layout: linked (the paper: atomic head exchange, node index = pixel) or "
@@ -324,7 +325,8 @@ const shadow::TechniqueInfo kIzb{
             "conservative", "auto", {"auto", "hardware", "geometry", "bbox"},
             "conservative light-space raster: hardware (VK_EXT_conservative_rasterization), "
             "geometry (triangles expanded in a geometry shader), bbox (texel bounding box); all "
-            "with an exact texel-overlap test; auto = hardware when the device has it",
+            "with an exact texel-overlap test; auto = hardware when the device has it (geometry "
+            "with izb.insert=approx)",
             true),
         ParamDecl::real("epsilon", shadow::kRelativeEpsilon, 1e-7, 1e-1,
                         "self-shadow offset along the geometric normal, relative to the sample's "
