@@ -9,6 +9,31 @@
 
 namespace shadowlab::render {
 
+void beginSquareDepthRendering(VkCommandBuffer cmd, VkImageView view, uint32_t resolution,
+                               bool write) {
+    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    depth.imageView = view;
+    if (write) {
+        depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+        depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+        depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+        depth.clearValue.depthStencil = {1.0f, 0};
+    } else {
+        depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL;
+        depth.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+        depth.storeOp = VK_ATTACHMENT_STORE_OP_NONE;
+    }
+    VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    ri.renderArea = {{0, 0}, {resolution, resolution}};
+    ri.layerCount = 1;
+    ri.pDepthAttachment = &depth;
+    vkCmdBeginRendering(cmd, &ri);
+    VkViewport vp{0.0f, 0.0f, float(resolution), float(resolution), 0.0f, 1.0f};
+    VkRect2D scissor{{0, 0}, {resolution, resolution}};
+    vkCmdSetViewport(cmd, 0, 1, &vp);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+}
+
 namespace {
 
 struct LightDepthPush {  // mirrors light_depth.vert
@@ -105,21 +130,7 @@ graph::Handle LightDepthPass::add(graph::RenderGraph& graph, const GpuScene& sce
                [pipe, &scene, buffers, pc, res, bias, options](const LightDepthData& d,
                                                                graph::PassContext& ctx) {
                    VkCommandBuffer cmd = ctx.commandBuffer();
-                   VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-                   depth.imageView = ctx.imageView(d.depth);
-                   depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
-                   depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-                   depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-                   depth.clearValue.depthStencil = {1.0f, 0};
-                   VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
-                   ri.renderArea = {{0, 0}, {res, res}};
-                   ri.layerCount = 1;
-                   ri.pDepthAttachment = &depth;
-                   vkCmdBeginRendering(cmd, &ri);
-                   VkViewport vp{0.0f, 0.0f, float(res), float(res), 0.0f, 1.0f};
-                   VkRect2D scissor{{0, 0}, {res, res}};
-                   vkCmdSetViewport(cmd, 0, 1, &vp);
-                   vkCmdSetScissor(cmd, 0, 1, &scissor);
+                   beginSquareDepthRendering(cmd, ctx.imageView(d.depth), res, true);
                    pipe->bind(cmd);
                    // Bias off is a disabled stage, not a zero bias, so unbiased depths are exact.
                    vkCmdSetDepthBiasEnable(cmd, bias ? VK_TRUE : VK_FALSE);

@@ -37,6 +37,12 @@ struct LightDepthOptions {
     float depthBiasSlope = 0.0f;
 };
 
+// Begins dynamic rendering into a square depth-only target of `resolution` texels with the
+// viewport and scissor set to it. write: cleared to 1 and stored (a depth pass); otherwise
+// loaded read-only (a pass tested against an earlier depth, e.g. the IZB traversal).
+void beginSquareDepthRendering(VkCommandBuffer cmd, VkImageView depth, uint32_t resolution,
+                               bool write);
+
 class LightDepthPass {
   public:
     // Builds the D32 pipelines (with clamp where the device has it); other formats lazily.

@@ -12,12 +12,20 @@ constexpr auto kSsbo = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 constexpr auto kTex = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
 constexpr auto kRead = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
 
-// Binds the light transform and the G-buffer samplers at bindings 0-2 (every build shader).
-void bindSamples(const gpu::Pipeline& p, VkCommandBuffer cmd, graph::PassContext& c,
-                 const IzbFrame& f, const IzbPipelines& pipes) {
+// Records one of the per-pixel build shaders (they share a binding layout): the light
+// transform and the G-buffer samplers at bindings 0-2, `buffers` from binding 3 on, one
+// invocation per pixel.
+void dispatchPerPixel(const gpu::Pipeline& p, graph::PassContext& c, const IzbFrame& f,
+                      const IzbPipelines& pipes, std::initializer_list<graph::Handle> buffers) {
+    VkCommandBuffer cmd = c.commandBuffer();
+    p.bind(cmd);
     p.pushBuffer(cmd, 0, kSsbo, c.buffer(f.xform));
     p.pushImage(cmd, 1, kTex, c.imageView(f.gbuffer.position), kRead, pipes.sampler);
     p.pushImage(cmd, 2, kTex, c.imageView(f.gbuffer.geoNormal), kRead, pipes.sampler);
+    uint32_t binding = 3;
+    for (graph::Handle h : buffers) p.pushBuffer(cmd, binding++, kSsbo, c.buffer(h));
+    p.pushConstants(cmd, &f.pc, sizeof f.pc);
+    vkCmdDispatch(cmd, gpu::groupCount(f.width(), 8), gpu::groupCount(f.height(), 8), 1);
 }
 
 void readSamples(graph::PassBuilder& b, const IzbFrame& f) {
@@ -90,17 +98,8 @@ Lists addLinkedBuild(IzbFrame& f, const IzbPipelines& pipes) {
                 b.write(g.createBuffer("izb.shadowed", {bytes.shadowed}), Usage::Storage, true);
         },
         [f, &pipes](const Lists& d, graph::PassContext& c) {
-            VkCommandBuffer cmd = c.commandBuffer();
-            const gpu::Pipeline& p = pipes.build;
-            p.bind(cmd);
-            bindSamples(p, cmd, c, f, pipes);
-            p.pushBuffer(cmd, 3, kSsbo, c.buffer(d.head));
-            p.pushBuffer(cmd, 4, kSsbo, c.buffer(d.nodes));
-            p.pushBuffer(cmd, 5, kSsbo, c.buffer(d.maxDepth));
-            p.pushBuffer(cmd, 6, kSsbo, c.buffer(d.shadowed));
-            p.pushBuffer(cmd, 7, kSsbo, c.buffer(d.counters));
-            p.pushConstants(cmd, &f.pc, sizeof f.pc);
-            vkCmdDispatch(cmd, gpu::groupCount(f.width(), 8), gpu::groupCount(f.height(), 8), 1);
+            dispatchPerPixel(pipes.build, c, f, pipes,
+                             {d.head, d.nodes, d.maxDepth, d.shadowed, d.counters});
         });
 }
 
@@ -123,17 +122,8 @@ Lists addCompactBuild(IzbFrame& f, const IzbPipelines& pipes, const render::Pref
                 b.write(g.createBuffer("izb.shadowed", {bytes.shadowed}), Usage::Storage, true);
         },
         [f, &pipes](const Counted& d, graph::PassContext& c) {
-            VkCommandBuffer cmd = c.commandBuffer();
-            const gpu::Pipeline& p = pipes.count;
-            p.bind(cmd);
-            bindSamples(p, cmd, c, f, pipes);
-            p.pushBuffer(cmd, 3, kSsbo, c.buffer(d.counts));
-            p.pushBuffer(cmd, 4, kSsbo, c.buffer(d.slots));
-            p.pushBuffer(cmd, 5, kSsbo, c.buffer(d.maxDepth));
-            p.pushBuffer(cmd, 6, kSsbo, c.buffer(d.shadowed));
-            p.pushBuffer(cmd, 7, kSsbo, c.buffer(d.counters));
-            p.pushConstants(cmd, &f.pc, sizeof f.pc);
-            vkCmdDispatch(cmd, gpu::groupCount(f.width(), 8), gpu::groupCount(f.height(), 8), 1);
+            dispatchPerPixel(pipes.count, c, f, pipes,
+                             {d.counts, d.slots, d.maxDepth, d.shadowed, d.counters});
         });
     graph::Handle offsets = scan.add(g, counted.counts, f.grid() * f.grid(), "izb.build.scan");
     struct Scattered {
@@ -150,16 +140,7 @@ Lists addCompactBuild(IzbFrame& f, const IzbPipelines& pipes, const render::Pref
                 d.nodes = b.write(g.createBuffer("izb.nodes", {bytes.nodes}), Usage::Storage, true);
             },
             [f, &pipes, offsets, slots](const Scattered& d, graph::PassContext& c) {
-                VkCommandBuffer cmd = c.commandBuffer();
-                const gpu::Pipeline& p = pipes.scatter;
-                p.bind(cmd);
-                bindSamples(p, cmd, c, f, pipes);
-                p.pushBuffer(cmd, 3, kSsbo, c.buffer(offsets));
-                p.pushBuffer(cmd, 4, kSsbo, c.buffer(slots));
-                p.pushBuffer(cmd, 5, kSsbo, c.buffer(d.nodes));
-                p.pushConstants(cmd, &f.pc, sizeof f.pc);
-                vkCmdDispatch(cmd, gpu::groupCount(f.width(), 8), gpu::groupCount(f.height(), 8),
-                              1);
+                dispatchPerPixel(pipes.scatter, c, f, pipes, {offsets, slots, d.nodes});
             })
             .nodes;
     return {offsets, nodes, counted.maxDepth, counted.shadowed, counted.counters};

@@ -1,6 +1,7 @@
 #include "techniques/izb/izb_traverse_passes.h"
 
 #include "framework/graph/typed_pass.h"
+#include "framework/render/light_depth_pass.h"
 #include "framework/render/shade_pass.h"
 
 namespace shadowlab::izb {
@@ -10,30 +11,6 @@ using graph::Usage;
 constexpr auto kSsbo = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 constexpr auto kTex = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
 constexpr auto kRead = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
-
-void beginLightPass(VkCommandBuffer cmd, VkImageView depthView, bool clear, uint32_t grid) {
-    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    depth.imageView = depthView;
-    if (clear) {
-        depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
-        depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-        depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-        depth.clearValue.depthStencil = {1.0f, 0};
-    } else {
-        depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL;
-        depth.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
-        depth.storeOp = VK_ATTACHMENT_STORE_OP_NONE;
-    }
-    VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    ri.renderArea = {{0, 0}, {grid, grid}};
-    ri.layerCount = 1;
-    ri.pDepthAttachment = &depth;
-    vkCmdBeginRendering(cmd, &ri);
-    VkViewport vp{0, 0, float(grid), float(grid), 0, 1};
-    VkRect2D sc{{0, 0}, {grid, grid}};
-    vkCmdSetViewport(cmd, 0, 1, &vp);
-    vkCmdSetScissor(cmd, 0, 1, &sc);
-}
 }  // namespace
 
 graph::Handle addCullPrepass(IzbFrame& f, const Lists& lists, bool cull) {
@@ -102,7 +79,7 @@ Lists addTraversal(IzbFrame& f, const IzbPipelines& pipes, Layout layout, const 
             VkCommandBuffer cmd = c.commandBuffer();
             // Query resets are not allowed inside a rendering instance.
             if (fragments) fragments->reset(cmd);
-            beginLightPass(cmd, c.imageView(lightDepth), false, f.grid());
+            render::beginSquareDepthRendering(cmd, c.imageView(lightDepth), f.grid(), false);
             const gpu::Pipeline& p = pipes.traverse;
             p.bind(cmd);
             p.pushBuffer(cmd, 0, kSsbo, c.buffer(f.xform));

@@ -97,12 +97,7 @@ TEST_F(IzbSpp32Test, EveryBitMatchesTheReferenceOnTheDefaultScene) {
     Fixture f(device());
     std::vector<view::Light> lights = {sun({-0.6f, -0.65f, -0.45f}), sun({0.9f, -0.25f, 0.2f}),
                                        sun({0.0f, -1.0f, 0.0f})};
-    view::Light spot;
-    spot.type = view::LightType::Spot;
-    spot.position = {6.0, 14.0, 5.0};
-    spot.direction = glm::normalize(glm::vec3(-6.0f, -14.0f, -5.0f));
-    spot.coneAngle = 0.7f;
-    lights.push_back(spot);
+    lights.push_back(defaultSceneSpot());
     for (size_t i = 0; i < lights.size(); ++i) {
         render::FrameView view = f.view(lights[i]);
         Masks exact = izbMasks(device(), f.runner, view);
@@ -180,16 +175,10 @@ TEST_F(IzbSpp32Test, ClosedBoxLeaksNoLight) {
 // Sub-pixel occluders: 32 samples see what one sample per pixel cannot.
 TEST_F(IzbSpp32Test, LessErrorThanOneSampleAgainstTheTruth) {
     for (const char* type : {"wires", "grassField"}) {
-        scene::ProceduralParams params;
-        params.seed = 3;
-        params.triangleBudget = 40000;
-        scene::Scene s = scene::makeProcedural(type, params);
-        const uint32_t w = 240, h = 135;
-        render::GpuScene gpuScene(device(), s);
-        shadow::FrameRunner runner(device(), gpuScene, w, h);
-        view::Camera cam = scene::frameCamera(s, float(w) / h);
-        render::FrameView view =
-            render::FrameView::make(cam, sun({-0.5f, -0.7f, -0.4f}), s.origin, w, h);
+        GeneratedView g(device(), type, 3, 40000, {-0.5f, -0.7f, -0.4f}, 240, 135);
+        const scene::Scene& s = g.scene;
+        shadow::FrameRunner& runner = g.runner;
+        const render::FrameView& view = g.view;
         reference::EmbreeScene es(s);
         metrics::ImageF truth = reference::traceTruth(es, view, 32);
         metrics::ImageF one = visibilityOf(device(), runner, view, "izb", {});
@@ -204,16 +193,11 @@ TEST_F(IzbSpp32Test, LessErrorThanOneSampleAgainstTheTruth) {
 // measured and printed, and bounded.
 TEST_F(IzbSpp32Test, LutCoverageErrorIsMeasured) {
     for (const char* type : {"groundWithBoxes", "wires"}) {
-        scene::ProceduralParams params;
-        params.seed = 3;
-        params.triangleBudget = 40000;
-        scene::Scene s = scene::makeProcedural(type, params);
-        const uint32_t w = 240, h = 135;
-        render::GpuScene gpuScene(device(), s);
-        shadow::FrameRunner runner(device(), gpuScene, w, h);
-        view::Camera cam = scene::frameCamera(s, float(w) / h);
-        render::FrameView view =
-            render::FrameView::make(cam, sun({-0.5f, -0.7f, -0.4f}), s.origin, w, h);
+        GeneratedView g(device(), type, 3, 40000, {-0.5f, -0.7f, -0.4f}, 240, 135);
+        const scene::Scene& s = g.scene;
+        shadow::FrameRunner& runner = g.runner;
+        const render::FrameView& view = g.view;
+        const uint32_t w = view.width, h = view.height;
         Masks ref = referenceMasks(runner, s, view);
         Masks exact = izbMasks(device(), runner, view);
         Masks lut = izbMasks(device(), runner, view, {"izb.coverage=lut"});

@@ -24,12 +24,7 @@ TEST_F(IzbTest, MatchesReferenceAwayFromEdgesForSeveralLights) {
     Fixture f(device());
     std::vector<view::Light> lights = {sun({-0.6f, -0.65f, -0.45f}), sun({0.3f, -1.0f, 0.1f}),
                                        sun({0.9f, -0.25f, 0.2f}), sun({0.0f, -1.0f, 0.0f})};
-    view::Light spot;
-    spot.type = view::LightType::Spot;
-    spot.position = {6.0, 14.0, 5.0};
-    spot.direction = glm::normalize(glm::vec3(-6.0f, -14.0f, -5.0f));
-    spot.coneAngle = 0.7f;
-    lights.push_back(spot);
+    lights.push_back(defaultSceneSpot());
     for (size_t i = 0; i < lights.size(); ++i) {
         render::FrameView view = f.view(lights[i]);
         metrics::ImageF ref =

@@ -4,6 +4,7 @@
 #include "apps/shadowlab/default_scene.h"
 #include "framework/render/gpu_scene.h"
 #include "framework/scene/framing.h"
+#include "framework/scene/procedural.h"
 #include "framework/shadow/frame_runner.h"
 #include "framework/shadow/registry.h"
 
@@ -43,5 +44,36 @@ inline view::Light sun(glm::vec3 dir) {
     l.direction = glm::normalize(dir);
     return l;
 }
+
+// A spot light over the default scene, its cone covering the boxes.
+inline view::Light defaultSceneSpot() {
+    view::Light spot;
+    spot.type = view::LightType::Spot;
+    spot.position = {6.0, 14.0, 5.0};
+    spot.direction = glm::normalize(glm::vec3(-6.0f, -14.0f, -5.0f));
+    spot.coneAngle = 0.7f;
+    return spot;
+}
+
+// A generated scene (procedural.h) framed at a test resolution, lit by one sun.
+struct GeneratedView {
+    GeneratedView(gpu::Device& device, const char* type, uint32_t seed, size_t triangles,
+                  glm::vec3 sunDirection, uint32_t w, uint32_t h)
+        : scene(generate(type, seed, triangles)),
+          gpuScene(device, scene),
+          runner(device, gpuScene, w, h),
+          view(render::FrameView::make(scene::frameCamera(scene, float(w) / float(h)),
+                                       sun(sunDirection), scene.origin, w, h)) {}
+    static scene::Scene generate(const char* type, uint32_t seed, size_t triangles) {
+        scene::ProceduralParams params;
+        params.seed = seed;
+        params.triangleBudget = triangles;
+        return scene::makeProcedural(type, params);
+    }
+    scene::Scene scene;
+    render::GpuScene gpuScene;
+    shadow::FrameRunner runner;
+    render::FrameView view;
+};
 
 }  // namespace shadowlab::test
