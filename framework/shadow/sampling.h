@@ -3,15 +3,16 @@
 // techniques and the Embree reference (techniques/reference) shade exactly the same samples:
 //   1. the self-shadowing epsilon and the shadow-ray origin,
 //   2. the facing / spot-cone rules that shadow a sample by definition,
-//   3. the pixel footprint on the sample's tangent plane (the paper's uQuad),
+//   3. the pixel footprint on the sample's tangent plane (the paper's uQuad), clipped at creases,
+//      and where its samples' shadow rays start,
 //   4. the 32-sample pattern on that footprint.
 // Everything is camera-relative (see framework/render/frame_view.h): the camera is at the origin.
 //
 // Writing rules for this file (both languages must accept every line): float literals carry an
 // `f` suffix (GLSL 4.50 accepts it, and C++ then never mixes double into glm), functions are
-// SL_INLINE, out-parameters are SL_OUT(type), constants SL_CONST, no C++-only or GLSL-only
-// built-ins outside the #ifdef blocks. An include guard instead of #pragma once: glslang's
-// preprocessor does not know the pragma.
+// SL_INLINE, out-parameters are SL_OUT(type) (SL_INOUT when read: a GLSL `out` starts undefined),
+// constants SL_CONST, no C++-only or GLSL-only built-ins outside the #ifdef blocks. An include
+// guard instead of #pragma once: glslang's preprocessor does not know the pragma.
 #ifndef SHADOWLAB_SHADOW_SAMPLING_H
 #define SHADOWLAB_SHADOW_SAMPLING_H
 
@@ -20,15 +21,19 @@
 #define SL_INLINE inline
 #define SL_CONST inline constexpr
 #define SL_OUT(T) T&
+#define SL_INOUT(T) T&
 namespace shadowlab::shadow {
 // GLSL spellings of the GLM types and functions used below.
 using vec2 = glm::vec2;
 using vec3 = glm::vec3;
 using vec4 = glm::vec4;
+using ivec4 = glm::ivec4;
 using mat4 = glm::mat4;
 using glm::abs;
+using glm::clamp;
 using glm::cos;
 using glm::dot;
+using glm::floor;
 using glm::length;
 using glm::max;
 using glm::min;
@@ -37,11 +42,12 @@ using glm::normalize;
 #define SL_INLINE
 #define SL_CONST const
 #define SL_OUT(T) out T
+#define SL_INOUT(T) inout T
 #endif
 
 // Bump whenever a constant or a construction below changes: it is part of the reference cache
 // key (techniques/reference/reference_cache.h), so stale reference images are never reused.
-SL_CONST int kSamplingVersion = 1;
+SL_CONST int kSamplingVersion = 2;
 
 // ---- 1. Self-shadowing epsilon -------------------------------------------------------------
 // A receiver sample lies on its own triangle; its shadow ray starts at p + ng * eps (ng the unit
@@ -140,6 +146,87 @@ SL_INLINE void pixelFootprint(vec3 p, vec3 ng, vec3 d00, vec3 d10, vec3 d01, SL_
     axisU = footprintAxis((d10 - d00) * dist, v, n, vn);
     axisV = footprintAxis((d01 - d00) * dist, v, n, vn);
     origin = p - 0.5f * axisU - 0.5f * axisV;
+}
+
+// ---- 3b. Clipping the footprint at creases --------------------------------------------------
+// Where two visible surfaces meet inside a pixel (a box standing on the ground, seen from the
+// camera), the tangent plane of the pixel's sample continues behind the other surface: the
+// unclipped footprint puts samples under the box, which are shadowed, while the primary rays
+// through that part of the pixel see the box's lit side. So each half of the footprint (from
+// its centre p towards the -u, +u, -v, +v pixel edge) is cut where the plane meets the plane of
+// the neighbouring pixel's sample across that edge, when the part beyond lies behind it as
+// seen from the camera (a concave crease). Convex edges and silhouettes (the neighbour's plane
+// passes behind p) and coplanar neighbours keep the whole half. The cut is quantised to
+// kCreaseSteps levels so that the GPU can store it in one byte per half (4 per pixel) and the
+// reference, computing it from the same G-buffer values, lands on the same level; a level
+// differs only where rounding puts the cut on a step boundary, which moves samples by 1/64 of
+// a half-pixel and so changes bits only where a shadow edge passes there.
+SL_CONST int kCreaseSteps = 64;
+
+// A neighbour whose sample lies this close to p's plane (in half-axis lengths) continues it:
+// nothing is cut, whatever its normal. Deciding this from the positions alone lets the GPU
+// skip the neighbour's normal for most pixels.
+SL_CONST float kCoplanarTolerance = 1e-2f;
+
+SL_INLINE bool neighbourOnPlane(vec3 p, vec3 n, vec3 halfAxis, vec3 q) {
+    return abs(dot(q - p, n)) <= kCoplanarTolerance * length(halfAxis);
+}
+
+// The kept fraction of the half-axis `halfAxis` (from p to the footprint's edge), as a level in
+// [1, kCreaseSteps] (kCreaseSteps = all kept). n: p's unit geometric normal; q, nq: the
+// neighbour's camera-relative sample and geometric normal (the camera is at the origin).
+// hasNeighbour false: the image border or an empty pixel, nothing to clip against.
+SL_INLINE int creaseLevel(vec3 p, vec3 n, vec3 halfAxis, bool hasNeighbour, vec3 q, vec3 nq) {
+    if (!hasNeighbour || neighbourOnPlane(p, n, halfAxis, q)) return kCreaseSteps;
+    vec3 m = normalize(nq);
+    float camSide = -dot(q, m);      // the camera's side of the neighbour's plane
+    float atP = dot(p - q, m);       // p's side: the same as the camera's at a concave crease
+    float slope = dot(halfAxis, m);  // change along the half-axis, per unit of it
+    // Nearly parallel planes cross far away or not at all, and the ratio below is ill-defined.
+    if (!(abs(slope) > 1e-3f * length(halfAxis))) return kCreaseSteps;
+    if (!(camSide * atP > 0.0f)) return kCreaseSteps;  // p behind it: a convex edge
+    float t = -atP / slope;                            // the crossing, in units of the half-axis
+    if (!(t > 0.0f && t < 1.0f)) return kCreaseSteps;
+    return int(clamp(floor(t * float(kCreaseSteps)), 1.0f, float(kCreaseSteps)));
+}
+
+// Shrinks the footprint (origin, axisU, axisV from pixelFootprint, centred on p) to the kept
+// part of each half: levels = (-u, +u, -v, +v) from creaseLevel. The 32 samples then cover the
+// clipped parallelogram. All levels at kCreaseSteps leave the footprint bit-for-bit unchanged.
+SL_INLINE void clipFootprint(vec3 p, ivec4 levels, SL_OUT(vec3) origin, SL_INOUT(vec3) axisU,
+                             SL_INOUT(vec3) axisV) {
+    float s = 0.5f / float(kCreaseSteps);
+    float uLo = s * float(levels.x), uHi = s * float(levels.y);
+    float vLo = s * float(levels.z), vHi = s * float(levels.w);
+    vec3 u = axisU, v = axisV;
+    origin = p - uLo * u - vLo * v;
+    axisU = (uLo + uHi) * u;
+    axisV = (vLo + vHi) * v;
+}
+
+// ---- 3c. Where a footprint sample's shadow ray starts ------------------------------------------
+// The footprint is a first-order model of the surface over the pixel. On surfaces with relief
+// below the pixel's size (roof tiles, a scanned bunny, bark) the tangent plane dips under the
+// neighbouring relief, and its samples would be shadowed by the very surface they stand for:
+// measured against 32 primary rays, that made 32 spp worse than 1 spp on the bunny (16x) and
+// Sponza's roofs (1.9x). So the shadow rays of footprint samples ignore occluders closer than
+// kFootprintRayStart pixel diagonals (at the sample's distance, unstretched): occlusion at a
+// smaller scale is below what the footprint resolves. What it costs: a thin occluder touching
+// the receiver (a sheet, a leaf; not a closed mesh, whose far side still blocks) leaks light
+// within that distance of the contact. The 1-spp sample keeps tmin = 0.
+SL_CONST float kFootprintRayStart = 1.0f;
+
+// The distance along a footprint sample's shadow ray at which it starts (the ray's tmin), for
+// the pixel of sample p with corner directions d00, d10, d01 (pixelFootprint's).
+SL_INLINE float footprintRayStart(vec3 p, vec3 d00, vec3 d10, vec3 d01) {
+    return kFootprintRayStart * length(p) * length((d10 - d00) + (d01 - d00));
+}
+
+// Spot light at lightPos: the rays start this fraction of the way from their origin to the
+// light (one fraction per pixel, from its centre sample, so that the start point stays affine
+// in the footprint coordinates), at most half the way.
+SL_INLINE float spotRayStartFraction(vec3 p, vec3 lightPos, float start) {
+    return min(start / max(length(lightPos - p), 1e-30f), 0.5f);
 }
 
 // ---- 4. The 32-sample pattern ---------------------------------------------------------------

@@ -23,6 +23,16 @@ layout(std430, set = 0, binding = 7) buffer Counters { IzbCounters counters; };
 
 #include "izb_footprint.glsl"
 
+// sampling.h's creaseLevel against the neighbour at px + d (reference_tracer.cpp's twin). The
+// neighbour's normal is fetched only when its sample is off p's plane (most pixels: none).
+int creaseToward(uvec2 px, ivec2 d, vec3 p, vec3 ng, vec3 halfAxis) {
+    ivec2 n = ivec2(px) + d;
+    bool inside = all(greaterThanEqual(n, ivec2(0))) && all(lessThan(n, ivec2(pc.size.yz)));
+    vec4 q = inside ? texelFetch(gPosition, n, 0) : vec4(0.0);
+    if (!(inside && q.w > 0.0) || neighbourOnPlane(p, ng, halfAxis, q.xyz)) return kCreaseSteps;
+    return creaseLevel(p, ng, halfAxis, true, q.xyz, texelFetch(gGeoNormal, n, 0).xyz);
+}
+
 shared uint sNodes;
 shared uint sBase;
 
@@ -40,9 +50,16 @@ void main() {
     if (px.x < width && px.y < height) {
         vec4 p = texelFetch(gPosition, ivec2(px), 0);
         uint mask = 0u;
+        uint crease = 0u;  // never read for empty pixels: they have no nodes
         if (p.w > 0.0) {
             vec3 ng = normalize(texelFetch(gGeoNormal, ivec2(px), 0).xyz);
-            IzbFootprint f = izbFootprint(px, p.xyz, ng);
+            IzbFootprint f = izbFullFootprint(px, p.xyz, ng);
+            ivec4 levels = ivec4(creaseToward(px, ivec2(-1, 0), p.xyz, ng, -0.5 * f.axisU),
+                                 creaseToward(px, ivec2(1, 0), p.xyz, ng, 0.5 * f.axisU),
+                                 creaseToward(px, ivec2(0, -1), p.xyz, ng, -0.5 * f.axisV),
+                                 creaseToward(px, ivec2(0, 1), p.xyz, ng, 0.5 * f.axisV));
+            crease = izbPackCrease(levels);
+            f = izbClippedFootprint(f, p.xyz, crease);
             bool isSpot = xform.light.w > 0.5;
             // The clip position is affine in the sample's footprint coordinates: three
             // transformed vectors per pixel, two multiply-adds per sample.
@@ -116,7 +133,8 @@ void main() {
                 }
             }
         }
-        masks[idx] = mask;
+        masks[2u * idx] = mask;
+        masks[2u * idx + 1u] = crease;
     }
     // The distinct texels as bits of a window over their bounding box. A pixel whose samples
     // spread over more than 32 texels of box (seen at grazing light) joins every texel of

@@ -67,7 +67,8 @@ ListBytes listBytes(Layout layout, uint32_t grid, uint32_t width, uint32_t heigh
     const VkDeviceSize texels = VkDeviceSize(grid) * grid, pixels = VkDeviceSize(width) * height;
     ListBytes b;
     b.maxDepth = texels * 4;
-    b.shadowed = pixels * 4;
+    // 32 spp: per pixel its mask and its footprint's crease levels (izb_footprint.glsl).
+    b.shadowed = pixels * (spp32 ? 8 : 4);
     if (layout == Layout::Linked) {
         b.head = texels * 4;
         // 1 spp: next pointers only (index = pixel); 32 spp: a pool of {pixel, next}.

@@ -12,7 +12,7 @@ layout(set = 0, binding = 2, r32f) uniform writeonly image2D maskHigh;
 void main() {
     uvec2 px = gl_GlobalInvocationID.xy;
     if (px.x >= pc.size.y || px.y >= pc.size.z) return;
-    uint word = masks[px.y * pc.size.y + px.x];
+    uint word = masks[2u * (px.y * pc.size.y + px.x)];  // {mask, crease levels} per pixel
     imageStore(maskLow, ivec2(px), vec4(float(word & 0xffffu)));
     imageStore(maskHigh, ivec2(px), vec4(float(word >> 16)));
 }

@@ -10,8 +10,9 @@ layout(set = 0, binding = 1, r16f) uniform writeonly image2D visibility;
 void main() {
     uvec2 px = gl_GlobalInvocationID.xy;
     if (px.x >= pc.size.y || px.y >= pc.size.z) return;
-    uint word = shadowed[px.y * pc.size.y + px.x];
-    float lit = (pc.size.w & IZB_FLAG_SPP32) != 0u ? 1.0 - float(bitCount(word)) / 32.0
-                                                 : (word != 0u ? 0.0 : 1.0);
+    bool spp32 = (pc.size.w & IZB_FLAG_SPP32) != 0u;
+    uint idx = px.y * pc.size.y + px.x;
+    uint word = shadowed[spp32 ? 2u * idx : idx];  // 32 spp: {mask, crease levels} per pixel
+    float lit = spp32 ? 1.0 - float(bitCount(word)) / 32.0 : (word != 0u ? 0.0 : 1.0);
     imageStore(visibility, ivec2(px), vec4(lit));
 }

@@ -51,7 +51,19 @@ FootprintLines footprintLines(ShadowVolume sv, IzbFootprint f) {
         l.e1 = o * line(sv.e1, dot(sv.e1, inV1), base, f);
         l.e2 = o * line(sv.e2, dot(sv.e2, inV2), base, f);
     }
-    l.plane = o * line(sv.n, dot(sv.n, inV0), base, f);
+    // The triangle's plane is tested where the rays start (sampling.h's footprintRayStart):
+    // the edge planes contain the rays, so only this line moves. Directional: every origin
+    // moves by rayStart towards the light; spot: a fixed fraction of the way to it, which keeps
+    // the start points affine in (u, v) (their axes shrink by 1 - s).
+    if (sv.isSpot) {
+        vec3 lp = xform.light.xyz;
+        float s = f.rayStart;
+        vec3 n = sv.n;
+        l.plane = o * vec3(dot(n, mix(base, lp, s)) - dot(n, inV0), (1.0 - s) * dot(n, f.axisU),
+                           (1.0 - s) * dot(n, f.axisV));
+    } else {
+        l.plane = o * line(sv.n, dot(sv.n, inV0), base + f.rayStart * toLightFrom(xform, base), f);
+    }
     return l;
 }
 
@@ -96,12 +108,13 @@ void main() {
     while (cur != IZB_EMPTY) {
         uvec2 node = nodes[cur - 1u];
         uint pixel = node.x, nxt = node.y;
-        uint word = masks[pixel];
+        uint word = masks[2u * pixel];  // the crease levels beside it: the same cache line
         if (word != IZB_FULL_MASK) {
             uvec2 px = uvec2(pixel % width, pixel / width);
             vec3 p = texelFetch(gPosition, ivec2(px), 0).xyz;
             vec3 ng = normalize(texelFetch(gGeoNormal, ivec2(px), 0).xyz);
-            FootprintLines lines = footprintLines(sv, izbFootprint(px, p, ng));
+            IzbFootprint f = izbFootprint(px, p, ng, masks[2u * pixel + 1u]);
+            FootprintLines lines = footprintLines(sv, f);
             uint hit = 0u;
             // Affine over the footprint's unit square, so each line's extremes are at corners:
             // a line negative at every corner (or the plane non-negative) rejects every
@@ -129,7 +142,7 @@ void main() {
                 if (inside(lines, samplePoint(k))) hit |= 1u << uint(k);
             }
             }
-            if (hit != 0u) word = atomicOr(masks[pixel], hit) | hit;
+            if (hit != 0u) word = atomicOr(masks[2u * pixel], hit) | hit;
         }
         if (word == IZB_FULL_MASK && earlyOut) {
             // Unlink: races only ever skip nodes of full pixels (see izb_traverse.frag).

@@ -62,20 +62,22 @@ void fillRay(RTCRay& r, const glm::vec3& o, const glm::vec3& d, float tnear, flo
 }
 
 // sampling.h's rules for the sample at camera-relative p with unit geometric normal ng, and the
-// shadow ray when one must be traced. eps: the pixel's selfShadowEpsilon.
+// shadow ray when one must be traced. eps: the pixel's selfShadowEpsilon. start: 0 for the 1-spp
+// sample; a footprint sample's ray starts at footprintRayStart (directional light) or at
+// spotRayStartFraction of the way to a spot light.
 RayState shadowRay(const LightSetup& L, const glm::vec3& p, const glm::vec3& ng, float eps,
-                   RTCRay& ray) {
+                   RTCRay& ray, float start = 0.0f) {
     glm::vec3 toLight = L.spot ? glm::normalize(L.lightRel - p) : L.toLight;
     if (!shadow::mayBeLit(ng, toLight, L.spot, L.axis, L.cone)) return RayState::Shadowed;
     glm::vec3 o = shadow::shadowRayOrigin(p, ng, eps) - L.sceneOffset;
     if (!L.spot) {
-        fillRay(ray, o, L.toLight, 0.0f, kInf);
+        fillRay(ray, o, L.toLight, start, kInf);
         return RayState::Trace;
     }
     glm::vec3 to = L.lightLocal - o;
     float dist = glm::length(to);
     if (!(dist > eps)) return RayState::Lit;  // the sample touches the light
-    fillRay(ray, o, to / dist, 0.0f, dist - eps);
+    fillRay(ray, o, to / dist, start * dist, dist - eps);
     return RayState::Trace;
 }
 
@@ -88,6 +90,21 @@ RTCIntersectContext coherentContext() {
     rtcInitIntersectContext(&ctx);
     ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     return ctx;
+}
+
+// sampling.h's crease levels (-u, +u, -v, +v) of pixel (x, y) from its four neighbours.
+glm::ivec4 creaseLevels(const HostGBuffer& g, uint32_t x, uint32_t y, const glm::vec3& p,
+                        const glm::vec3& n, const glm::vec3& axisU, const glm::vec3& axisV) {
+    auto level = [&](int dx, int dy, const glm::vec3& halfAxis) {
+        const int nx = int(x) + dx, ny = int(y) + dy;
+        const bool inside = nx >= 0 && ny >= 0 && nx < int(g.width) && ny < int(g.height);
+        const size_t i = inside ? size_t(ny) * g.width + size_t(nx) : 0;
+        const bool has = inside && g.position[i].w > 0.0f;
+        return shadow::creaseLevel(p, n, halfAxis, has, has ? glm::vec3(g.position[i]) : p,
+                                   has ? g.geoNormal[i] : glm::vec3(0, 0, 1));
+    };
+    return {level(-1, 0, -0.5f * axisU), level(1, 0, 0.5f * axisU), level(0, -1, -0.5f * axisV),
+            level(0, 1, 0.5f * axisV)};
 }
 
 struct SameScratch {
@@ -159,13 +176,17 @@ SameSamplesResult traceSameSamples(const EmbreeScene& scene, const HostGBuffer& 
             }
             const glm::vec2 px{float(x), float(y)};
             glm::vec3 origin, axisU, axisV;
-            shadow::pixelFootprint(p, ng, shadow::pixelCornerDirection(inv, px, size),
-                                   shadow::pixelCornerDirection(inv, px + glm::vec2(1, 0), size),
-                                   shadow::pixelCornerDirection(inv, px + glm::vec2(0, 1), size),
-                                   origin, axisU, axisV);
+            const glm::vec3 d00 = shadow::pixelCornerDirection(inv, px, size);
+            const glm::vec3 d10 = shadow::pixelCornerDirection(inv, px + glm::vec2(1, 0), size);
+            const glm::vec3 d01 = shadow::pixelCornerDirection(inv, px + glm::vec2(0, 1), size);
+            shadow::pixelFootprint(p, ng, d00, d10, d01, origin, axisU, axisV);
+            float start = shadow::footprintRayStart(p, d00, d10, d01);
+            if (light.spot) start = shadow::spotRayStartFraction(p, light.lightRel, start);
+            shadow::clipFootprint(p, creaseLevels(gbuffer, x, y, p, ng, axisU, axisV), origin,
+                                  axisU, axisV);
             for (int k = 0; k < shadow::kSampleCount; ++k) {
                 glm::vec3 q = shadow::footprintSample(origin, axisU, axisV, k);
-                RayState st = shadowRay(light, q, ng, eps, ray);
+                RayState st = shadowRay(light, q, ng, eps, ray, start);
                 if (st == RayState::Shadowed) masks[x] |= 1u << k;
                 if (st != RayState::Trace) continue;
                 s.rays.push_back(ray);

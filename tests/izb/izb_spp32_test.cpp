@@ -84,7 +84,8 @@ void expectSameBits(const Masks& izb, const Masks& ref, const std::string& what)
         else
             interiorWrong += diff != 0;
     }
-    EXPECT_GT(shadowedBits, 1000u) << what << ": the view should contain shadows";
+    // At least 16 pixels' worth: the bunny's self-shadows alone give ~900 bits at 240x135.
+    EXPECT_GT(shadowedBits, 512u) << what << ": the view should contain shadows";
     EXPECT_EQ(interiorWrong, 0u) << what;
     EXPECT_LE(double(edgeBits), 0.001 * 32.0 * ref.bits.size()) << what;
 }
@@ -122,7 +123,7 @@ TEST_F(IzbSpp32Test, EveryBitMatchesTheReferenceOnGeneratorsAndRealScenes) {
         std::filesystem::path(SHADOWLAB_SOURCE_DIR) / "../shared/assets-external";
     for (const char* file :
          {"stanford-bunny/stanford-bunny.obj", "sponza-intel-lod4/sponza_s_lod4.glb",
-          "sd-macross-city-diorama/scene.gltf"}) {
+          "sd-macross-city-diorama/scene.gltf", "vino-scooter/scene.gltf"}) {
         if (std::filesystem::exists(root / file))
             scenes.emplace_back(file, scene::loadScene(root / file));
     }
@@ -172,20 +173,45 @@ TEST_F(IzbSpp32Test, ClosedBoxLeaksNoLight) {
     EXPECT_GT(fullTotal, 3000u);
 }
 
-// Sub-pixel occluders: 32 samples see what one sample per pixel cannot.
+// Against the 32-ray truth, 32 footprint samples beat one sample per pixel on every test scene
+// (with footprints clipped at creases: unclipped, the ground's tangent plane ran under the
+// boxes' lit sides and lost to 1 spp on the default scene), and by far on sub-pixel occluders.
 TEST_F(IzbSpp32Test, LessErrorThanOneSampleAgainstTheTruth) {
-    for (const char* type : {"wires", "grassField"}) {
-        GeneratedView g(device(), type, 3, 40000, {-0.5f, -0.7f, -0.4f}, 240, 135);
-        const scene::Scene& s = g.scene;
-        shadow::FrameRunner& runner = g.runner;
-        const render::FrameView& view = g.view;
-        reference::EmbreeScene es(s);
+    struct Case {
+        std::string name;
+        scene::Scene scene;
+        double factor;  // 32 spp error must be below factor x the 1 spp error
+    };
+    std::vector<Case> cases;
+    for (const char* type : {"groundWithBoxes", "hairball", "wires", "grassField"}) {
+        bool subPixel = std::string(type) == "wires" || std::string(type) == "grassField";
+        cases.push_back({type, GeneratedView::generate(type, 3, 40000), subPixel ? 0.6 : 1.0});
+    }
+    const std::filesystem::path root =
+        std::filesystem::path(SHADOWLAB_SOURCE_DIR) / "../shared/assets-external";
+    for (const char* file :
+         {"stanford-bunny/stanford-bunny.obj", "sponza-intel-lod4/sponza_s_lod4.glb",
+          "sd-macross-city-diorama/scene.gltf", "vino-scooter/scene.gltf"}) {
+        if (std::filesystem::exists(root / file))
+            cases.push_back({file, scene::loadScene(root / file), 1.0});
+    }
+    for (const Case& c : cases) {
+        const uint32_t w = 240, h = 135;
+        render::GpuScene gpuScene(device(), c.scene);
+        shadow::FrameRunner runner(device(), gpuScene, w, h);
+        view::Camera cam = scene::frameCamera(c.scene, float(w) / h);
+        render::FrameView view =
+            render::FrameView::make(cam, sun({-0.5f, -0.7f, -0.4f}), c.scene.origin, w, h);
+        reference::EmbreeScene es(c.scene);
         metrics::ImageF truth = reference::traceTruth(es, view, 32);
-        metrics::ImageF one = visibilityOf(device(), runner, view, "izb", {});
-        metrics::ImageF many = izbMasks(device(), runner, view).visibility;
-        double e1 = metrics::compareVisibility(one, truth).all.mae;
-        double e32 = metrics::compareVisibility(many, truth).all.mae;
-        EXPECT_LT(e32, 0.8 * e1) << type << ": 1 spp MAE " << e1 << ", 32 spp MAE " << e32;
+        double e1 =
+            metrics::compareVisibility(visibilityOf(device(), runner, view, "izb", {}), truth)
+                .all.mae;
+        double e32 =
+            metrics::compareVisibility(izbMasks(device(), runner, view).visibility, truth).all.mae;
+        std::printf("[ INFO     ] %s: MAE vs truth: 1 spp %.5f, 32 spp %.5f (%.2fx)\n",
+                    c.name.c_str(), e1, e32, e32 / e1);
+        EXPECT_LT(e32, c.factor * e1) << c.name << ": 1 spp MAE " << e1 << ", 32 spp " << e32;
     }
 }
 

@@ -136,13 +136,84 @@ TEST(Sampling, EpsilonScalesWithTheCoordinates) {
     EXPECT_FALSE(shadow::facesLight({0, 1, 0}, {1, 0, 0}));
 }
 
+// A ground pixel beside a wall standing on the ground (the plane x = wallX): the crease cuts the
+// footprint's half towards the wall where the ground meets it; the wall's own pixel is cut where
+// its plane meets the ground; coplanar neighbours and a convex edge cut nothing.
+TEST(Sampling, FootprintIsClippedAtConcaveCreasesOnly) {
+    render::FrameView view = testView();
+    glm::mat4 inv = glm::inverse(view.viewProj);
+    glm::vec2 size(view.width, view.height);
+    const glm::vec2 px(70, 40);
+    glm::vec3 c = shadow::pixelCornerDirection(inv, px + glm::vec2(0.5f), size);
+    glm::vec3 p = c * (-3.0f / c.y);
+    const glm::vec3 up(0, 1, 0);
+    Footprint f = footprintAt(view, px, p, up);
+    const glm::vec3 half = -0.5f * f.u;  // towards the pixel's left edge: the camera's side
+    const int all = shadow::kCreaseSteps;
+    // Same plane, one pixel over: nothing to cut.
+    EXPECT_EQ(shadow::creaseLevel(p, up, half, true, p + f.u, up), all);
+    EXPECT_EQ(shadow::creaseLevel(p, up, half, false, p, up), all);
+    // A wall across the -u half, 0.3 of the way from p to the footprint's edge, facing the
+    // camera, p on its camera side.
+    const glm::vec3 across = glm::normalize(glm::vec3(half.x, 0, half.z));
+    const glm::vec3 wallPoint = p + 0.3f * half;
+    const glm::vec3 wallNormal = glm::dot(-wallPoint, across) > 0 ? across : -across;
+    const glm::vec3 q = wallPoint + glm::vec3(0, 0.2f * glm::length(half), 0);
+    const float t = glm::dot(wallPoint - p, across) / glm::dot(half, across);
+    if (glm::dot(wallNormal, -wallPoint) > 0 && glm::dot(p - wallPoint, wallNormal) > 0) {
+        const int level = shadow::creaseLevel(p, up, half, true, q, wallNormal);
+        EXPECT_NEAR(level, int(t * all), 1) << "cut where the ground meets the wall";
+        // The clipped footprint keeps the other half and ends at the wall.
+        glm::vec3 o = f.origin, u = f.u, v = f.v;
+        shadow::clipFootprint(p, glm::ivec4(level, all, all, all), o, u, v);
+        EXPECT_LT(glm::length(o + 0.5f * v - (p + float(level) / all * half)),
+                  1e-5f * glm::length(p));
+        EXPECT_NEAR(glm::length(u), (0.5f + 0.5f * float(level) / all) * glm::length(f.u),
+                    1e-5f * glm::length(f.u));
+    } else {
+        ADD_FAILURE() << "the test's wall does not face the camera across p";
+    }
+    // Mirrored across the wall, the ground sample lies on its far side from the camera (a
+    // convex edge, as a box's top seen beside its front face): no cut, although the planes
+    // cross at the same 0.3 of the half-axis. The normal's sign never matters.
+    const glm::vec3 mirrored = wallPoint + (wallPoint - p);
+    EXPECT_EQ(shadow::creaseLevel(mirrored, up, -half, true, q, wallNormal), all);
+    EXPECT_EQ(shadow::creaseLevel(p, up, half, true, q, -wallNormal),
+              shadow::creaseLevel(p, up, half, true, q, wallNormal));
+    // Levels all kept: the footprint is unchanged bit for bit.
+    glm::vec3 o = f.origin, u = f.u, v = f.v;
+    shadow::clipFootprint(p, glm::ivec4(all), o, u, v);
+    EXPECT_EQ(o, f.origin);
+    EXPECT_EQ(u, f.u);
+    EXPECT_EQ(v, f.v);
+}
+
+TEST(Sampling, FootprintRaysStartOnePixelDiagonalAway) {
+    render::FrameView view = testView();
+    glm::mat4 inv = glm::inverse(view.viewProj);
+    glm::vec2 size(view.width, view.height);
+    const glm::vec2 px(30, 60);
+    glm::vec3 d00 = shadow::pixelCornerDirection(inv, px, size);
+    glm::vec3 d10 = shadow::pixelCornerDirection(inv, px + glm::vec2(1, 0), size);
+    glm::vec3 d01 = shadow::pixelCornerDirection(inv, px + glm::vec2(0, 1), size);
+    glm::vec3 d11 = shadow::pixelCornerDirection(inv, px + glm::vec2(1, 1), size);
+    for (float dist : {0.01f, 7.0f, 3000.0f}) {
+        glm::vec3 p = dist * shadow::pixelCornerDirection(inv, px + glm::vec2(0.5f), size);
+        // The pixel's diagonal at the sample's distance, to first order.
+        const float diagonal = dist * glm::length(d11 - d00);
+        EXPECT_NEAR(shadow::footprintRayStart(p, d00, d10, d01), diagonal, 1e-2f * diagonal);
+    }
+    EXPECT_FLOAT_EQ(shadow::spotRayStartFraction({0, 0, 0}, {0, 4, 0}, 1.0f), 0.25f);
+    EXPECT_FLOAT_EQ(shadow::spotRayStartFraction({0, 0, 0}, {0, 1, 0}, 3.0f), 0.5f);
+}
+
 using SamplingGpuTest = GpuTest;
 
 TEST_F(SamplingGpuTest, GlslCompilationMatchesCpp) {
     struct Case {
-        glm::vec4 p, ng, pixel, light, axis;
+        glm::vec4 p, ng, pixel, light, axis, q, nq;
     };
-    static_assert(sizeof(Case) == 80, "std430 layout of sampling_check.comp");
+    static_assert(sizeof(Case) == 112, "std430 layout of sampling_check.comp");
     render::FrameView view = testView();
     glm::mat4 inv = glm::inverse(view.viewProj);
     glm::vec2 size(view.width, view.height);
@@ -165,6 +236,17 @@ TEST_F(SamplingGpuTest, GlslCompilationMatchesCpp) {
             c.pixel = glm::vec4(px, size);
             c.light = glm::vec4(toLight, 0.2f + 0.1f * float(n % 6));
             c.axis = glm::vec4(glm::normalize(glm::vec3(0.2f, -1.0f, 0.1f * float(n % 4))), 0.0f);
+            // A neighbour's plane crossing the +u half-axis at 0.2 .. 1.4 of its length,
+            // leaning either way: concave creases (a cut), convex ones and crossings beyond
+            // the half (none).
+            Footprint f = footprintAt(view, px, v * dist, ng);
+            const glm::vec3 cross = v * dist + (0.2f + 0.3f * float(n % 5)) * 0.5f * f.u;
+            const float lean = n % 2 ? 1.0f : -1.0f;
+            const glm::vec3 nq = glm::normalize(0.3f * ng - lean * glm::normalize(f.u));
+            // The neighbour's sample: in its plane, off p's (else it would count as coplanar).
+            const glm::vec3 offPlane = glm::normalize(ng - glm::dot(ng, nq) * nq);
+            c.q = glm::vec4(cross + 0.3f * glm::length(f.u) * offPlane, 0.0f);
+            c.nq = glm::vec4(nq, 0.0f);
             cases.push_back(c);
             ++n;
         }
@@ -172,7 +254,7 @@ TEST_F(SamplingGpuTest, GlslCompilationMatchesCpp) {
     const uint32_t count = uint32_t(cases.size());
     gpu::Buffer in(device(), cases.size() * sizeof(Case), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                    gpu::MemoryUse::Upload);
-    gpu::Buffer out(device(), count * 8 * sizeof(glm::vec4), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+    gpu::Buffer out(device(), count * 10 * sizeof(glm::vec4), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                     gpu::MemoryUse::Readback);
     gpu::Buffer samples(device(), 32 * sizeof(glm::vec2), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                         gpu::MemoryUse::Readback);
@@ -201,9 +283,10 @@ TEST_F(SamplingGpuTest, GlslCompilationMatchesCpp) {
     auto near = [](glm::vec3 gpu, glm::vec3 cpu, float tol) {
         return glm::length(gpu - cpu) <= tol;
     };
+    std::set<int> levels;  // the crease cases must include cuts and no-cuts
     for (uint32_t i = 0; i < count; ++i) {
         const Case& c = cases[i];
-        const glm::vec4* r = &res[i * 8];
+        const glm::vec4* r = &res[i * 10];
         glm::vec2 px(c.pixel);
         glm::vec3 d00 = shadow::pixelCornerDirection(inv, px, size);
         glm::vec3 d10 = shadow::pixelCornerDirection(inv, px + glm::vec2(1, 0), size);
@@ -226,7 +309,19 @@ TEST_F(SamplingGpuTest, GlslCompilationMatchesCpp) {
             << i;
         glm::vec3 s = shadow::footprintSample(o, u, v, int(i % 32));
         EXPECT_TRUE(near(r[7], s, 1e-6f * glm::length(glm::vec3(c.p)) + 1e-4f * pixel)) << i;
+        const float start = shadow::footprintRayStart(c.p, d00, d10, d01);
+        EXPECT_NEAR(r[8].x, start, 1e-4f * start) << i;
+        EXPECT_FLOAT_EQ(r[8].y, shadow::spotRayStartFraction(c.p, c.axis, r[8].x)) << i;
+        const int level =
+            shadow::creaseLevel(c.p, glm::normalize(glm::vec3(c.ng)), 0.5f * u, true, c.q, c.nq);
+        levels.insert(level);
+        EXPECT_EQ(int(r[8].z), level) << i;
+        glm::vec3 co = o, cu = u, cv = v;
+        shadow::clipFootprint(c.p, glm::ivec4(level, shadow::kCreaseSteps, 17, 40), co, cu, cv);
+        EXPECT_TRUE(near(r[9], co, 1e-6f * glm::length(glm::vec3(c.p)) + 1e-4f * pixel)) << i;
     }
+    EXPECT_GE(levels.size(), 3u) << "the cases should include cuts and whole halves";
+    EXPECT_TRUE(levels.count(shadow::kCreaseSteps));
 }
 
 }  // namespace shadowlab::test
