@@ -5,7 +5,8 @@ add_library(shadowlab_render STATIC
     shade_pass.cpp
     bounds_pass.cpp
     readback.cpp
-    prefix_sum.cpp)
-shadowlab_add_shaders(shadowlab_render gbuffer.vert gbuffer.frag shade.comp bounds.comp light_depth.vert prefix_sum_block.comp prefix_sum_add.comp)
+    prefix_sum.cpp
+    light_fit_pass.cpp)
+shadowlab_add_shaders(shadowlab_render gbuffer.vert gbuffer.frag shade.comp bounds.comp light_depth.vert prefix_sum_block.comp prefix_sum_add.comp light_fit.comp light_depth_xform.vert)
 target_include_directories(shadowlab_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(shadowlab_render PUBLIC shadowlab_gpu shadowlab_graph_vk shadowlab_scene shadowlab_view glm::glm)

@@ -6,6 +6,7 @@
 #include "framework/gpu/device.h"
 #include "framework/graph/typed_pass.h"
 #include "shaders/light_depth_vert.h"
+#include "shaders/light_depth_xform_vert.h"
 
 namespace shadowlab::render {
 
@@ -56,8 +57,8 @@ struct LightDepthData {
 
 LightDepthPass::LightDepthPass(gpu::Device& device) : m_device(device) {
     // The default format's pipelines up front, so the common case builds nothing mid-frame.
-    pipeline(VK_FORMAT_D32_SFLOAT, false);
-    if (device.features().depthClamp) pipeline(VK_FORMAT_D32_SFLOAT, true);
+    pipeline(VK_FORMAT_D32_SFLOAT, false, false);
+    if (device.features().depthClamp) pipeline(VK_FORMAT_D32_SFLOAT, true, false);
 }
 
 void LightDepthPass::checkOptions(const gpu::Features& features, const LightDepthOptions& options) {
@@ -82,15 +83,20 @@ void LightDepthPass::checkOptions(const gpu::Features& features, const LightDept
     }
 }
 
-const gpu::Pipeline& LightDepthPass::pipeline(VkFormat format, bool clamp) const {
+const gpu::Pipeline& LightDepthPass::pipeline(VkFormat format, bool clamp, bool fromBuffer) const {
     std::lock_guard lock(m_mutex);
-    auto it = m_pipelines.find({format, clamp});
+    auto it = m_pipelines.find({format, clamp, fromBuffer});
     if (it != m_pipelines.end()) return it->second;
     // Positions only (location 0 of the 24-byte Vertex); no fragment stage and no colour
     // attachment. Bias is dynamic so biased and unbiased maps share one pipeline; clamp cannot
     // be dynamic without VK_EXT_extended_dynamic_state3, hence one pipeline per setting.
+    std::vector<gpu::Binding> bindings;
+    if (fromBuffer)
+        bindings.push_back({0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT});
     gpu::Pipeline p = gpu::GraphicsPipelineBuilder(m_device)
-                          .vertex(kLightDepthVertSpv)
+                          .vertex(fromBuffer ? std::span<const uint32_t>(kLightDepthXformVertSpv)
+                                             : std::span<const uint32_t>(kLightDepthVertSpv))
+                          .bindings(bindings)
                           .vertexInput(sizeof(Vertex), {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}})
                           .depthFormat(format)
                           .depthTest(true, true, VK_COMPARE_OP_LESS)
@@ -98,13 +104,30 @@ const gpu::Pipeline& LightDepthPass::pipeline(VkFormat format, bool clamp) const
                           .dynamicDepthBias(true)
                           .pushConstantBytes(sizeof(LightDepthPush))
                           .build();
-    return m_pipelines.emplace(std::make_pair(format, clamp), std::move(p)).first->second;
+    return m_pipelines.emplace(std::make_tuple(format, clamp, fromBuffer), std::move(p))
+        .first->second;
 }
 
 graph::Handle LightDepthPass::add(graph::RenderGraph& graph, const GpuScene& scene,
                                   const SceneBuffers& buffers, const glm::mat4& viewProj,
                                   const glm::vec3& sceneOffset, const LightDepthOptions& options,
                                   const std::string& name) const {
+    return addImpl(graph, scene, buffers, viewProj, {}, sceneOffset, options, name);
+}
+
+graph::Handle LightDepthPass::add(graph::RenderGraph& graph, const GpuScene& scene,
+                                  const SceneBuffers& buffers, graph::Handle xform,
+                                  const glm::vec3& sceneOffset, const LightDepthOptions& options,
+                                  const std::string& name) const {
+    if (!xform.valid()) throw std::invalid_argument("light depth: the transform buffer is unset");
+    return addImpl(graph, scene, buffers, glm::mat4(1.0f), xform, sceneOffset, options, name);
+}
+
+graph::Handle LightDepthPass::addImpl(graph::RenderGraph& graph, const GpuScene& scene,
+                                      const SceneBuffers& buffers, const glm::mat4& viewProj,
+                                      graph::Handle xform, const glm::vec3& sceneOffset,
+                                      const LightDepthOptions& options,
+                                      const std::string& name) const {
     using graph::Usage;
     checkOptions(m_device.features(), options);
     VkFormatProperties fp{};
@@ -115,7 +138,8 @@ graph::Handle LightDepthPass::add(graph::RenderGraph& graph, const GpuScene& sce
                                  std::to_string(int(options.format)));
     }
     // Resolved here, at graph-building time: the exec callback must not build pipelines.
-    const gpu::Pipeline* pipe = &pipeline(options.format, options.depthClamp);
+    const bool fromBuffer = xform.valid();
+    const gpu::Pipeline* pipe = &pipeline(options.format, options.depthClamp, fromBuffer);
     const uint32_t res = options.resolution;
     graph::Handle image = graph.createImage(name + ".depth", {res, res, 1, options.format});
     LightDepthPush pc{viewProj, glm::vec4(sceneOffset, 0.0f)};
@@ -125,13 +149,17 @@ graph::Handle LightDepthPass::add(graph::RenderGraph& graph, const GpuScene& sce
                [&](graph::PassBuilder& b, LightDepthData& d) {
                    b.read(buffers.vertices, Usage::Vertex);
                    b.read(buffers.indices, Usage::Index);
+                   if (fromBuffer) b.read(xform, Usage::Storage);
                    d.depth = b.write(image, Usage::DepthAttachment, true);
                },
-               [pipe, &scene, buffers, pc, res, bias, options](const LightDepthData& d,
-                                                               graph::PassContext& ctx) {
+               [pipe, &scene, buffers, pc, res, bias, options, xform](const LightDepthData& d,
+                                                                      graph::PassContext& ctx) {
                    VkCommandBuffer cmd = ctx.commandBuffer();
                    beginSquareDepthRendering(cmd, ctx.imageView(d.depth), res, true);
                    pipe->bind(cmd);
+                   if (xform.valid())
+                       pipe->pushBuffer(cmd, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                                        ctx.buffer(xform));
                    // Bias off is a disabled stage, not a zero bias, so unbiased depths are exact.
                    vkCmdSetDepthBiasEnable(cmd, bias ? VK_TRUE : VK_FALSE);
                    // Clamp 0 = no bias clamp (the depthBiasClamp feature is not needed for it).

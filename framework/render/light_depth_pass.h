@@ -8,6 +8,7 @@
 #include <map>
 #include <mutex>
 #include <string>
+#include <tuple>
 #include <utility>
 
 #include <glm/glm.hpp>
@@ -59,20 +60,31 @@ class LightDepthPass {
                       const LightDepthOptions& options,
                       const std::string& name = "lightdepth") const;
 
+    // The same with the transform read on the GPU from `xform`, a render::LightXform buffer
+    // (light_xform.h), e.g. fitted to the visible samples the same frame (LightFitPass).
+    graph::Handle add(graph::RenderGraph& graph, const GpuScene& scene, const SceneBuffers& buffers,
+                      graph::Handle xform, const glm::vec3& sceneOffset,
+                      const LightDepthOptions& options,
+                      const std::string& name = "lightdepth") const;
+
     // The device-independent part of add()'s validation, separate so the messages can be tested
     // against made-up feature sets: resolution in [1, maxImageDimension2D], a depth-only format,
     // finite bias, depth clamp only where the device has it. Throws std::runtime_error.
     static void checkOptions(const gpu::Features& features, const LightDepthOptions& options);
 
   private:
-    // The pipeline for (format, clamp), built on first use. Pipelines are never erased, so the
-    // returned reference stays valid for the lifetime of the pass.
-    const gpu::Pipeline& pipeline(VkFormat format, bool clamp) const;
+    // The pipeline for (format, clamp, transform from a buffer), built on first use. Pipelines
+    // are never erased, so the returned reference stays valid for the lifetime of the pass.
+    const gpu::Pipeline& pipeline(VkFormat format, bool clamp, bool fromBuffer) const;
+    graph::Handle addImpl(graph::RenderGraph& graph, const GpuScene& scene,
+                          const SceneBuffers& buffers, const glm::mat4& viewProj,
+                          graph::Handle xform, const glm::vec3& sceneOffset,
+                          const LightDepthOptions& options, const std::string& name) const;
 
     gpu::Device& m_device;
     // Lazily filled from the const add(); the mutex makes concurrent graph building safe.
     mutable std::mutex m_mutex;
-    mutable std::map<std::pair<VkFormat, bool>, gpu::Pipeline> m_pipelines;
+    mutable std::map<std::tuple<VkFormat, bool, bool>, gpu::Pipeline> m_pipelines;
 };
 
 }  // namespace shadowlab::render

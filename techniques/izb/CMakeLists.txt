@@ -7,7 +7,7 @@ add_library(shadowlab_technique_izb STATIC
     izb_stats_passes.cpp
     izb_coverage_lut.cpp)
 shadowlab_add_shaders(shadowlab_technique_izb
-    izb_build.comp izb_build32.comp izb_count.comp izb_scatter.comp izb_fit.comp
+    izb_build.comp izb_build32.comp izb_count.comp izb_scatter.comp
     izb_traverse.vert izb_traverse.geom izb_traverse_tri.geom izb_traverse.frag
     izb_traverse_compact.frag izb_traverse32.frag
     izb_resolve.comp izb_stats.comp izb_duality.comp izb_mask_image.comp)

@@ -8,11 +8,7 @@
 // traversal took 7 s with ~0 as the terminator, for lists at most 5 long.)
 #define IZB_EMPTY 0u
 
-struct LightXform {
-    mat4 viewProj;  // camera-relative world -> light clip (Vulkan depth 0..1)
-    vec4 light;     // xyz: direction of travel (directional) or camera-relative position (spot); w: 0 / 1
-    vec4 spot;      // xyz: spot axis; w: cone half-angle (radians)
-};
+#include "framework/render/light_xform.glsl"
 
 // A node of the compact layout: the sample's shadow-ray origin inline (camera-relative world,
 // what the plane tests use) and its pixel; the top bit marks a sample already shadowed
@@ -62,10 +58,6 @@ layout(push_constant) uniform IzbPush {
                        // z: extra dilation of the conservative raster, texels (0 or 1)
     mat4 invViewProj;  // camera: clip -> camera-relative world (32 spp pixel footprints)
 } pc;
-
-vec3 toLightFrom(LightXform x, vec3 p) {
-    return x.light.w < 0.5 ? -normalize(x.light.xyz) : normalize(x.light.xyz - p);
-}
 
 // The shadow-ray origin the reference traces from (sampling.h), with izb.epsilon.
 vec3 izbRayOrigin(vec3 position, vec3 geoNormal) {

@@ -6,7 +6,6 @@
 #include "shaders/izb_build_comp.h"
 #include "shaders/izb_count_comp.h"
 #include "shaders/izb_duality_comp.h"
-#include "shaders/izb_fit_comp.h"
 #include "shaders/izb_mask_image_comp.h"
 #include "shaders/izb_resolve_comp.h"
 #include "shaders/izb_scatter_comp.h"
@@ -34,11 +33,9 @@ gpu::Pipeline compute(gpu::Device& device, std::span<const uint32_t> spirv,
 }
 }  // namespace
 
-IzbPipelines::IzbPipelines(gpu::Device& dev, Layout layout, Path path, bool withFit, bool withStats,
-                           bool spp32)
+IzbPipelines::IzbPipelines(gpu::Device& dev, Layout layout, Path path, bool withStats, bool spp32)
     : device(dev) {
     sampler = gpu::createNearestSampler(device);
-    if (withFit) fit = compute(device, kIzbFitCompSpv, {kSsbo, kSsbo, kSsbo});
     if (layout == Layout::Linked) {
         // Same bindings at 1 and 32 spp (binding 6: shadowed flags or masks).
         build = compute(device,

@@ -8,14 +8,13 @@
 namespace shadowlab::izb {
 
 struct IzbPipelines {
-    IzbPipelines(gpu::Device& device, Layout layout, Path path, bool fit, bool stats, bool spp32);
+    IzbPipelines(gpu::Device& device, Layout layout, Path path, bool stats, bool spp32);
     ~IzbPipelines();
     IzbPipelines(const IzbPipelines&) = delete;
     IzbPipelines& operator=(const IzbPipelines&) = delete;
 
     gpu::Device& device;
     VkSampler sampler = VK_NULL_HANDLE;  // nearest: the passes read the G-buffer texel by texel
-    gpu::Pipeline fit;                   // fit = samples
     gpu::Pipeline build;                 // linked (1 or 32 spp)
     gpu::Pipeline count, scatter;        // compact (with render::PrefixSum between them)
     gpu::Pipeline traverse, resolve;

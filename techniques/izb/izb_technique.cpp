@@ -10,7 +10,7 @@
 #include "framework/gpu/queries.h"
 #include "framework/gpu/resources.h"
 #include "framework/graph/typed_pass.h"
-#include "framework/render/bounds_pass.h"
+#include "framework/render/light_fit_pass.h"
 #include "framework/render/readback.h"
 #include "framework/shadow/registry.h"
 #include "framework/shadow/sampling.h"
@@ -85,13 +85,13 @@ class IzbTechnique final : public shadow::ShadowTechnique {
           m_approxInsert(m_spp32 && p.getEnum("insert") == "approx"),
           // Checked before any Vulkan object exists: a throwing constructor runs no destructor.
           m_path(choosePath(requireFeatures(device), p.getEnum("conservative"), m_approxInsert)),
-          m_pipes(device, m_layout, m_path, m_fitSamples, m_stats, m_spp32),
+          m_pipes(device, m_layout, m_path, m_stats, m_spp32),
           m_fragments(device),
           m_base(device, sizeof(LightXform), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                  gpu::MemoryUse::Upload),
           m_countersHost(device, sizeof(IzbCounters), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                          gpu::MemoryUse::Readback) {
-        if (m_fitSamples) m_bounds.emplace(device);
+        if (m_fitSamples) m_fit.emplace(device);
         if (m_layout == Layout::Compact) m_scan.emplace(device);
         if (m_spp32) {
             auto table = makeCoverageLut();
@@ -114,7 +114,6 @@ class IzbTechnique final : public shadow::ShadowTechnique {
     std::map<std::string, double> counters() const override;
 
   private:
-    LightXform hostXform(const shadow::FrameContext& ctx, bool viewOnly) const;
     void checkMemory(uint32_t grid, uint32_t width, uint32_t height);
 
     gpu::Device& m_device;
@@ -127,9 +126,9 @@ class IzbTechnique final : public shadow::ShadowTechnique {
     bool m_approxInsert;  // 32 spp: the paper's approximate insertion
     Path m_path;          // conservative path actually used
     IzbPipelines m_pipes;
-    std::optional<render::BoundsPass> m_bounds;  // fit = samples
-    std::optional<render::PrefixSum> m_scan;     // layout = compact
-    gpu::PipelineStatsQuery m_fragments;         // traversal fragment invocations
+    std::optional<render::LightFitPass> m_fit;  // fit = samples
+    std::optional<render::PrefixSum> m_scan;    // layout = compact
+    gpu::PipelineStatsQuery m_fragments;        // traversal fragment invocations
     gpu::Buffer m_base;  // host-written light transform (fit = scene) or light view (samples)
     gpu::Buffer m_countersHost, m_statsHost;  // read back every frame
     gpu::Buffer m_lut;                        // 32 spp: the coverage table (4 KiB)
@@ -196,32 +195,13 @@ std::map<std::string, double> IzbTechnique::counters() const {
     return c;
 }
 
-LightXform IzbTechnique::hostXform(const shadow::FrameContext& ctx, bool viewOnly) const {
-    const view::Light& light = ctx.view.light;
-    const view::Camera& cam = ctx.view.camera;
-    LightXform x{};
-    scene::Bounds local = ctx.scene.scene().bounds();
-    view::Box box;
-    box.extend(local.min + ctx.view.sceneOffset);
-    box.extend(local.max + ctx.view.sceneOffset);
-    view::LightSpace ls = view::fitLight(light, cam.position, box);
-    x.viewProj = viewOnly ? ls.view : ls.viewProj;
-    if (light.type == view::LightType::Directional) {
-        x.light = glm::vec4(glm::normalize(light.direction), 0.0f);
-    } else {
-        x.light = glm::vec4(glm::vec3(light.position - cam.position), 1.0f);
-        x.spot = glm::vec4(glm::normalize(light.direction), light.coneAngle);
-    }
-    return x;
-}
-
 shadow::TechniqueOutput IzbTechnique::addPasses(shadow::FrameContext& ctx) {
     const uint32_t w = ctx.view.width, h = ctx.view.height;
     m_grid = m_gridParam ? m_gridParam : autoGrid(w, h);
     checkMemory(m_grid, w, h);
     // Samples fitting is directional only: a spot light's cone already is its frustum.
     const bool fitSamples = m_fitSamples && ctx.view.light.type == view::LightType::Directional;
-    LightXform base = hostXform(ctx, fitSamples);
+    LightXform base = render::hostLightXform(ctx.view, ctx.scene.scene().bounds(), fitSamples);
     m_base.upload(&base, sizeof base);
 
     graph::RenderGraph& g = ctx.graph;
@@ -244,31 +224,10 @@ shadow::TechniqueOutput IzbTechnique::addPasses(shadow::FrameContext& ctx) {
     graph::Handle baseH =
         g.importBuffer("izb.base", {m_base.size()}, {m_base.handle(), m_base.usage()});
     f.xform = baseH;
-    if (fitSamples) {
-        graph::Handle bounds = m_bounds->add(g, ctx.gbuffer.position, base.viewProj, "izb.bounds");
-        struct FitData {
-            graph::Handle xform;
-        };
-        graph::Handle fitted = g.createBuffer("izb.xform", {sizeof(LightXform)});
-        f.xform = graph::addTypedPass<FitData>(
-                      g, "izb.fit", graph::PassKind::Compute,
-                      [&](graph::PassBuilder& b, FitData& d) {
-                          b.read(bounds, Usage::Storage);
-                          b.read(baseH, Usage::Storage);
-                          d.xform = b.write(fitted, Usage::Storage, true);
-                      },
-                      [this, bounds, baseH, pc = f.pc](const FitData& d, graph::PassContext& c) {
-                          VkCommandBuffer cmd = c.commandBuffer();
-                          constexpr auto kSsbo = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-                          m_pipes.fit.bind(cmd);
-                          m_pipes.fit.pushBuffer(cmd, 0, kSsbo, c.buffer(bounds));
-                          m_pipes.fit.pushBuffer(cmd, 1, kSsbo, c.buffer(d.xform));
-                          m_pipes.fit.pushBuffer(cmd, 2, kSsbo, c.buffer(baseH));
-                          m_pipes.fit.pushConstants(cmd, &pc, sizeof pc);
-                          vkCmdDispatch(cmd, 1, 1, 1);
-                      })
-                      .xform;
-    }
+    // One texel of margin: the traversal tests shadow-ray origins, lifted off the samples by
+    // up to a fraction of a texel, and they must stay inside the grid.
+    if (fitSamples)
+        f.xform = m_fit->add(g, ctx.gbuffer.position, baseH, base.viewProj, m_grid, 1.0f, "izb");
 
     Lists lists = m_layout == Layout::Linked ? addLinkedBuild(f, m_pipes)
                                              : addCompactBuild(f, m_pipes, *m_scan);

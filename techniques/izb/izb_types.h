@@ -8,6 +8,8 @@
 #include <vulkan/vulkan.h>
 #include <glm/glm.hpp>
 
+#include "framework/render/light_xform.h"
+
 #include "framework/graph/render_graph.h"
 #include "framework/render/gbuffer_pass.h"
 
@@ -28,11 +30,7 @@ constexpr uint32_t kPoolPerPixel = 4u;  // 32 spp: node pool size per pixel (IZB
 constexpr VkFormat kLightDepthFormat = VK_FORMAT_D32_SFLOAT;
 constexpr VkFormat kDebugFormat = VK_FORMAT_R32_SFLOAT;
 
-struct LightXform {
-    glm::mat4 viewProj;
-    glm::vec4 light;
-    glm::vec4 spot;
-};
+using render::LightXform;  // framework/render/light_xform.glsl on the GPU side
 
 struct IzbPush {
     glm::vec4 sceneOffset;

@@ -1,0 +1,72 @@
+#include "framework/render/light_fit_pass.h"
+
+#include "framework/gpu/device.h"
+#include "framework/graph/typed_pass.h"
+#include "framework/view/light_space.h"
+#include "shaders/light_fit_comp.h"
+
+namespace shadowlab::render {
+
+namespace {
+struct FitPush {  // mirrors light_fit.comp
+    uint32_t resolution;
+    float marginTexels;
+};
+constexpr auto kSsbo = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+}  // namespace
+
+LightXform hostLightXform(const FrameView& view, const scene::Bounds& localBounds, bool viewOnly) {
+    const view::Light& light = view.light;
+    const view::Camera& cam = view.camera;
+    view::Box box;
+    box.extend(localBounds.min + view.sceneOffset);
+    box.extend(localBounds.max + view.sceneOffset);
+    view::LightSpace ls = view::fitLight(light, cam.position, box);
+    LightXform x{};
+    x.viewProj = viewOnly ? ls.view : ls.viewProj;
+    if (light.type == view::LightType::Directional) {
+        x.light = glm::vec4(glm::normalize(light.direction), 0.0f);
+    } else {
+        x.light = glm::vec4(glm::vec3(light.position - cam.position), 1.0f);
+        x.spot = glm::vec4(glm::normalize(light.direction), light.coneAngle);
+    }
+    return x;
+}
+
+LightFitPass::LightFitPass(gpu::Device& device) : m_bounds(device) {
+    gpu::Binding bindings[] = {{0, kSsbo, VK_SHADER_STAGE_COMPUTE_BIT},
+                               {1, kSsbo, VK_SHADER_STAGE_COMPUTE_BIT},
+                               {2, kSsbo, VK_SHADER_STAGE_COMPUTE_BIT}};
+    m_fit = gpu::createComputePipeline(device, kLightFitCompSpv, bindings, sizeof(FitPush));
+}
+
+graph::Handle LightFitPass::add(graph::RenderGraph& graph, graph::Handle position,
+                                graph::Handle base, const glm::mat4& lightView, uint32_t resolution,
+                                float marginTexels, const std::string& name) const {
+    using graph::Usage;
+    graph::Handle bounds = m_bounds.add(graph, position, lightView, name + ".bounds");
+    struct FitData {
+        graph::Handle xform;
+    };
+    graph::Handle fitted = graph.createBuffer(name + ".xform", {sizeof(LightXform)});
+    const FitPush pc{resolution, marginTexels};
+    return graph::addTypedPass<FitData>(
+               graph, name + ".fit", graph::PassKind::Compute,
+               [&](graph::PassBuilder& b, FitData& d) {
+                   b.read(bounds, Usage::Storage);
+                   b.read(base, Usage::Storage);
+                   d.xform = b.write(fitted, Usage::Storage, true);
+               },
+               [this, bounds, base, pc](const FitData& d, graph::PassContext& c) {
+                   VkCommandBuffer cmd = c.commandBuffer();
+                   m_fit.bind(cmd);
+                   m_fit.pushBuffer(cmd, 0, kSsbo, c.buffer(bounds));
+                   m_fit.pushBuffer(cmd, 1, kSsbo, c.buffer(d.xform));
+                   m_fit.pushBuffer(cmd, 2, kSsbo, c.buffer(base));
+                   m_fit.pushConstants(cmd, &pc, sizeof pc);
+                   vkCmdDispatch(cmd, 1, 1, 1);
+               })
+        .xform;
+}
+
+}  // namespace shadowlab::render
