@@ -1,0 +1,22 @@
+#version 450
+// One axis of the separable box blur of the EVSM moments: each texel averages the 2 r + 1
+// texels along the axis (clamped at the borders), so a blur of the moments is a filter of the
+// shadow (what makes the map filterable).
+layout(local_size_x = 8, local_size_y = 8) in;
+layout(set = 0, binding = 0) uniform sampler2D src;
+layout(set = 0, binding = 1, rgba32f) uniform writeonly image2D dst;
+
+layout(push_constant) uniform Push {
+    uvec4 size;  // resolution, radius r, direction (0 = x, 1 = y), 0
+    vec4 evsm;   // unused
+} pc;
+
+void main() {
+    ivec2 t = ivec2(gl_GlobalInvocationID.xy);
+    int res = int(pc.size.x), r = int(pc.size.y);
+    if (t.x >= res || t.y >= res) return;
+    ivec2 axis = pc.size.z == 0u ? ivec2(1, 0) : ivec2(0, 1);
+    vec4 sum = vec4(0.0);
+    for (int k = -r; k <= r; ++k) sum += texelFetch(src, clamp(t + k * axis, ivec2(0), ivec2(res - 1)), 0);
+    imageStore(dst, t, sum / float(2 * r + 1));
+}

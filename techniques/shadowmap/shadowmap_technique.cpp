@@ -1,0 +1,307 @@
+// A filtered shadow map: the light's depth map (fitted to the scene or, on the GPU, to the
+// visible samples), rasteriser biases (constant, slope-scaled), a normal offset scaled by the
+// world size of a texel, receiver-plane depth bias, and one of five filters: hard compare,
+// hardware 2x2 PCF, n x n PCF, a rotated Poisson disc, or EVSM (exponential variance shadow
+// maps, 4 moments, separable blur). See docs/ARCHITECTURE.md, "Shadow maps".
+
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+
+#include "framework/gpu/device.h"
+#include "framework/gpu/pipeline.h"
+#include "framework/graph/typed_pass.h"
+#include "framework/render/shade_pass.h"
+#include "framework/shadow/registry.h"
+#include "shaders/evsm_blur_comp.h"
+#include "shaders/evsm_moments_comp.h"
+#include "shaders/shadowmap_apply_comp.h"
+#include "techniques/shadowmap/shadow_map_renderer.h"
+
+namespace shadowlab::shadowmap {
+
+namespace {
+
+using graph::Usage;
+using shadow::ParamDecl;
+
+constexpr auto kSsbo = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+constexpr auto kTex = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+constexpr auto kImage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+constexpr auto kCompute = VK_SHADER_STAGE_COMPUTE_BIT;
+constexpr VkFormat kMomentsFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+// The largest maps this technique allocates (depth plus EVSM's two moment images): refused
+// above it with the numbers, before anything is allocated. lavapipe has one 2 GiB heap.
+constexpr uint64_t kMaxMapBytes = 1536ull << 20;
+
+// Values of shadow_filter.glsl's SM_FILTER_*.
+enum class Filter : uint32_t { Hard = 0, Pcf2x2 = 1, Pcf = 2, Poisson = 3, Evsm = 4 };
+
+Filter parseFilter(const std::string& s) {
+    if (s == "hard") return Filter::Hard;
+    if (s == "pcf2x2") return Filter::Pcf2x2;
+    if (s == "pcf") return Filter::Pcf;
+    if (s == "poisson") return Filter::Poisson;
+    return Filter::Evsm;
+}
+
+struct ApplyPush {  // mirrors shadowmap_apply.comp
+    glm::uvec4 size;
+    glm::vec4 params;
+    glm::vec4 evsm;
+};
+
+struct MomentsPush {  // mirrors evsm_moments.comp and evsm_blur.comp
+    glm::uvec4 size;
+    glm::vec4 evsm;
+};
+
+VkSampler createSampler(gpu::Device& device, VkFilter filter, bool compare) {
+    VkSamplerCreateInfo ci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    ci.magFilter = ci.minFilter = filter;
+    ci.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+    // Outside the map is lit: the border is the far plane (depth 1), and clamped moments.
+    const VkSamplerAddressMode mode =
+        compare ? VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER : VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    ci.addressModeU = ci.addressModeV = ci.addressModeW = mode;
+    ci.borderColor = VK_BORDER_COLOR_FLOAT_OPAQUE_WHITE;
+    ci.compareEnable = compare ? VK_TRUE : VK_FALSE;
+    ci.compareOp = VK_COMPARE_OP_LESS_OR_EQUAL;  // lit where the receiver <= the stored depth
+    ci.maxLod = 0.0f;
+    VkSampler s = VK_NULL_HANDLE;
+    if (vkCreateSampler(device.handle(), &ci, nullptr, &s) != VK_SUCCESS)
+        throw std::runtime_error("shadowmap: vkCreateSampler failed");
+    return s;
+}
+
+class ShadowMapTechnique final : public shadow::ShadowTechnique {
+  public:
+    ShadowMapTechnique(gpu::Device& device, const shadow::ParamSet& p)
+        : m_device(device),
+          m_resolution(uint32_t(p.getInt("resolution"))),
+          m_filter(parseFilter(p.getEnum("filter"))),
+          m_kernel(int(p.getInt("kernel"))),
+          m_radius(float(p.getFloat("radius"))),
+          m_normalOffset(float(p.getFloat("normal_offset"))),
+          m_receiverPlane(p.getBool("receiver_plane")),
+          m_blur(int(p.getInt("evsm_blur"))),
+          m_bleed(float(p.getFloat("evsm_bleed"))),
+          m_exponents(float(p.getFloat("evsm_positive")), float(p.getFloat("evsm_negative"))),
+          m_renderer(device, p.getEnum("fit") == "samples") {
+        m_options.fitSamples = p.getEnum("fit") == "samples";
+        m_options.depth.depthBiasConstant = float(p.getFloat("bias_constant"));
+        m_options.depth.depthBiasSlope = float(p.getFloat("bias_slope"));
+        m_options.depth.depthClamp = device.features().depthClamp;
+        // The margin holds the widest filter footprint plus the normal offset.
+        m_options.marginTexels = 2.0f + std::ceil(m_normalOffset) +
+                                 (m_filter == Filter::Pcf       ? 0.5f * float(m_kernel)
+                                  : m_filter == Filter::Poisson ? m_radius
+                                  : m_filter == Filter::Evsm    ? float(m_blur)
+                                                                : 1.0f);
+        m_nearest = createSampler(device, VK_FILTER_NEAREST, false);
+        m_linear = createSampler(device, VK_FILTER_LINEAR, false);
+        m_compare = createSampler(device, VK_FILTER_LINEAR, true);
+        const gpu::Binding apply[] = {{0, kSsbo, kCompute}, {1, kTex, kCompute},
+                                      {2, kTex, kCompute},  {3, kTex, kCompute},
+                                      {4, kTex, kCompute},  {5, kTex, kCompute},
+                                      {6, kImage, kCompute}};
+        m_apply = gpu::createComputePipeline(device, kShadowmapApplyCompSpv, apply,
+                                             sizeof(ApplyPush));
+        if (m_filter == Filter::Evsm) {
+            const gpu::Binding two[] = {{0, kTex, kCompute}, {1, kImage, kCompute}};
+            m_moments = gpu::createComputePipeline(device, kEvsmMomentsCompSpv, two,
+                                                   sizeof(MomentsPush));
+            m_blurPipe =
+                gpu::createComputePipeline(device, kEvsmBlurCompSpv, two, sizeof(MomentsPush));
+        }
+    }
+
+    ~ShadowMapTechnique() override {
+        for (VkSampler s : {m_nearest, m_linear, m_compare})
+            vkDestroySampler(m_device.handle(), s, nullptr);
+    }
+
+    shadow::TechniqueOutput addPasses(shadow::FrameContext& ctx) override;
+
+    std::map<std::string, double> counters() const override {
+        return {{"resolution", double(m_used)},
+                {"bytes_depth", double(m_depthBytes)},
+                {"bytes_moments", double(m_momentBytes)},
+                {"taps", double(taps())}};
+    }
+    uint64_t persistentBytes() const override { return m_renderer.persistentBytes(); }
+
+  private:
+    int taps() const {
+        switch (m_filter) {
+            case Filter::Hard: return 1;
+            case Filter::Pcf2x2: return 4;
+            case Filter::Pcf: return m_kernel * m_kernel;
+            case Filter::Poisson: return 16;
+            case Filter::Evsm: return 4;  // one bilinear lookup of the blurred moments
+        }
+        return 0;
+    }
+    graph::Handle addMoments(graph::RenderGraph& g, graph::Handle depth, uint32_t res);
+
+    gpu::Device& m_device;
+    uint32_t m_resolution;
+    Filter m_filter;
+    int m_kernel;
+    float m_radius, m_normalOffset;
+    bool m_receiverPlane;
+    int m_blur;
+    float m_bleed;
+    glm::vec2 m_exponents;
+    ShadowMapRenderer m_renderer;
+    ShadowMapOptions m_options;
+    VkSampler m_nearest = VK_NULL_HANDLE, m_linear = VK_NULL_HANDLE, m_compare = VK_NULL_HANDLE;
+    gpu::Pipeline m_apply, m_moments, m_blurPipe;
+    uint32_t m_used = 0;
+    uint64_t m_depthBytes = 0, m_momentBytes = 0;
+};
+
+graph::Handle ShadowMapTechnique::addMoments(graph::RenderGraph& g, graph::Handle depth,
+                                             uint32_t res) {
+    struct Data {
+        graph::Handle out;
+    };
+    const uint32_t groups = gpu::groupCount(res, 8);
+    auto pass = [&](const std::string& name, graph::Handle src, const gpu::Pipeline& pipe,
+                    uint32_t direction, VkSampler sampler) {
+        graph::Handle dst = g.createImage(name, {res, res, 1, kMomentsFormat});
+        MomentsPush pc{glm::uvec4(res, uint32_t(m_blur), direction, 0), glm::vec4(m_exponents, 0, 0)};
+        return graph::addTypedPass<Data>(
+                   g, name, graph::PassKind::Compute,
+                   [&](graph::PassBuilder& b, Data& d) {
+                       b.read(src, Usage::Sampled);
+                       d.out = b.write(dst, Usage::Storage, true);
+                   },
+                   [&pipe, src, pc, groups, sampler](const Data& d, graph::PassContext& c) {
+                       VkCommandBuffer cmd = c.commandBuffer();
+                       pipe.bind(cmd);
+                       pipe.pushImage(cmd, 0, kTex, c.imageView(src),
+                                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, sampler);
+                       pipe.pushImage(cmd, 1, kImage, c.imageView(d.out),
+                                      VK_IMAGE_LAYOUT_GENERAL, VK_NULL_HANDLE);
+                       pipe.pushConstants(cmd, &pc, sizeof pc);
+                       vkCmdDispatch(cmd, groups, groups, 1);
+                   })
+            .out;
+    };
+    graph::Handle m = pass("shadowmap.moments", depth, m_moments, 0, m_nearest);
+    if (m_blur == 0) return m;
+    m = pass("shadowmap.blur_x", m, m_blurPipe, 0, m_nearest);
+    return pass("shadowmap.blur_y", m, m_blurPipe, 1, m_nearest);
+}
+
+shadow::TechniqueOutput ShadowMapTechnique::addPasses(shadow::FrameContext& ctx) {
+    const uint32_t w = ctx.view.width, h = ctx.view.height;
+    // auto: about one texel per eye pixel, like the IZB's grid.
+    const uint32_t res =
+        m_resolution ? m_resolution
+                     : uint32_t(std::clamp(std::ceil(std::sqrt(double(w) * h) / 64.0) * 64.0,
+                                           256.0, 8192.0));
+    const uint64_t texels = uint64_t(res) * res;
+    m_depthBytes = texels * 4;
+    m_momentBytes = m_filter == Filter::Evsm ? texels * 16 * (m_blur > 0 ? 3 : 1) : 0;
+    if (m_depthBytes + m_momentBytes > kMaxMapBytes) {
+        throw std::runtime_error("shadowmap.resolution=" + std::to_string(res) + " needs " +
+                                 std::to_string((m_depthBytes + m_momentBytes) >> 20) +
+                                 " MiB of maps, over the " + std::to_string(kMaxMapBytes >> 20) +
+                                 " MiB this technique allows itself");
+    }
+    m_used = res;
+    m_options.depth.resolution = res;
+    ShadowMap map = m_renderer.add(ctx, m_options, "shadowmap");
+    graph::RenderGraph& g = ctx.graph;
+    graph::Handle moments = m_filter == Filter::Evsm ? addMoments(g, map.depth, res) : map.depth;
+
+    ApplyPush pc{};
+    pc.size = glm::uvec4(w, h, res, uint32_t(m_filter));
+    pc.params = glm::vec4(m_normalOffset, m_filter == Filter::Poisson ? m_radius : float(m_kernel),
+                          m_receiverPlane ? 1.0f : 0.0f, m_bleed);
+    pc.evsm = glm::vec4(m_exponents, 0.0f, 0.0f);
+    struct Data {
+        graph::Handle visibility;
+    };
+    graph::Handle vis = g.createImage("visibility/shadowmap", {w, h, 1, render::kVisibilityFormat});
+    const render::GBuffer gb = ctx.gbuffer;
+    shadow::TechniqueOutput out;
+    out.visibility =
+        graph::addTypedPass<Data>(
+            g, "shadowmap.apply", graph::PassKind::Compute,
+            [&](graph::PassBuilder& b, Data& d) {
+                b.read(map.xform, Usage::Storage);
+                b.read(gb.position, Usage::Sampled);
+                b.read(gb.geoNormal, Usage::Sampled);
+                b.read(map.depth, Usage::Sampled);
+                if (moments != map.depth) b.read(moments, Usage::Sampled);
+                d.visibility = b.write(vis, Usage::Storage, true);
+            },
+            [this, map, moments, gb, pc, w, h](const Data& d, graph::PassContext& c) {
+                VkCommandBuffer cmd = c.commandBuffer();
+                constexpr auto kRead = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+                m_apply.bind(cmd);
+                m_apply.pushBuffer(cmd, 0, kSsbo, c.buffer(map.xform));
+                m_apply.pushImage(cmd, 1, kTex, c.imageView(gb.position), kRead, m_nearest);
+                m_apply.pushImage(cmd, 2, kTex, c.imageView(gb.geoNormal), kRead, m_nearest);
+                m_apply.pushImage(cmd, 3, kTex, c.imageView(map.depth), kRead, m_nearest);
+                m_apply.pushImage(cmd, 4, kTex, c.imageView(map.depth), kRead, m_compare);
+                // Without EVSM the binding holds the depth map: valid, never read.
+                m_apply.pushImage(cmd, 5, kTex, c.imageView(moments), kRead,
+                                  moments != map.depth ? m_linear : m_nearest);
+                m_apply.pushImage(cmd, 6, kImage, c.imageView(d.visibility),
+                                  VK_IMAGE_LAYOUT_GENERAL, VK_NULL_HANDLE);
+                m_apply.pushConstants(cmd, &pc, sizeof pc);
+                vkCmdDispatch(cmd, gpu::groupCount(w, 8), gpu::groupCount(h, 8), 1);
+            })
+            .visibility;
+    return out;
+}
+
+const shadow::TechniqueInfo kShadowMap{
+    "shadowmap",
+    "one filtered shadow map: constant, slope, normal-offset and receiver-plane biases; hard, "
+    "2x2 hardware PCF, n x n PCF, Poisson-disc PCF or EVSM",
+    {
+        ParamDecl::resolution("resolution", 2048, 256, 16384,
+                              "depth map texels per side (the device's limit applies); auto = "
+                              "about one texel per eye pixel"),
+        ParamDecl::choice("fit", "samples", {"scene", "samples"},
+                          "light frustum fitted to the scene bounds, or on the GPU to the "
+                          "visible samples (directional lights; spot lights use their cone)"),
+        ParamDecl::choice("filter", "pcf", {"hard", "pcf2x2", "pcf", "poisson", "evsm"},
+                          "hard compare; pcf2x2: hardware bilinear comparison; pcf: n x n "
+                          "texels (shadowmap.kernel); poisson: 16-tap disc rotated per pixel "
+                          "(shadowmap.radius); evsm: exponential variance shadow map, 4 "
+                          "moments, separable blur",
+                          true),
+        ParamDecl::integer("kernel", 3, 2, 9, "pcf: taps per axis (n x n)"),
+        ParamDecl::real("radius", 1.5, 0.5, 8.0, "poisson: disc radius, texels"),
+        ParamDecl::real("bias_constant", 4.0, 0.0, 1e6,
+                        "rasteriser constant depth bias, in the depth format's minimum "
+                        "resolvable difference"),
+        ParamDecl::real("bias_slope", 1.5, 0.0, 16.0,
+                        "rasteriser slope-scaled depth bias (times the triangle's depth slope)"),
+        ParamDecl::real("normal_offset", 1.0, 0.0, 8.0,
+                        "receiver moved along its geometric normal before the lookup, in world "
+                        "sizes of one texel at the receiver"),
+        ParamDecl::boolean("receiver_plane", true,
+                           "receiver-plane depth bias: each tap compares against the receiver "
+                           "plane's depth under it (hard, pcf, poisson)"),
+        ParamDecl::integer("evsm_blur", 2, 0, 8,
+                           "evsm: box blur radius, texels (2 r + 1 taps per axis)", true),
+        ParamDecl::real("evsm_bleed", 0.2, 0.0, 0.9, "evsm: light-bleeding reduction"),
+        ParamDecl::real("evsm_positive", 40.0, 1.0, 42.0,
+                        "evsm: positive exponent (42 is the fp32 limit)"),
+        ParamDecl::real("evsm_negative", 5.0, 1.0, 42.0, "evsm: negative exponent"),
+    },
+    [](gpu::Device& device, const shadow::ParamSet& p) {
+        return std::make_unique<ShadowMapTechnique>(device, p);
+    }};
+SHADOWLAB_REGISTER_TECHNIQUE(kShadowMap);
+
+}  // namespace
+
+}  // namespace shadowlab::shadowmap
