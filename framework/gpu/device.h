@@ -27,6 +27,7 @@ struct Features {
     float maxExtraPrimitiveOverestimation = 0.0f;
     bool geometryShader = false;
     bool depthClamp = false;
+    bool multiDrawIndirect = false;            // one vkCmdDrawIndexedIndirect for many draws
     bool storageImageExtendedFormats = false;  // r16f storage images (visibility writes)
     bool fragmentStoresAndAtomics = false;
     bool shaderInt64 = false;

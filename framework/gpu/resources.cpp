@@ -220,6 +220,13 @@ void Image::createView() {
     vi.format = m_desc.format;
     vi.subresourceRange = {aspect(), 0, 1, 0, m_desc.layers};
     SL_VK_CHECK(vkCreateImageView(m_device->handle(), &vi, nullptr, &m_view));
+    if (m_desc.layers <= 1) return;
+    vi.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    m_layerViews.resize(m_desc.layers, VK_NULL_HANDLE);
+    for (uint32_t l = 0; l < m_desc.layers; ++l) {
+        vi.subresourceRange = {aspect(), 0, 1, l, 1};
+        SL_VK_CHECK(vkCreateImageView(m_device->handle(), &vi, nullptr, &m_layerViews[l]));
+    }
 }
 
 Image::~Image() {
@@ -229,6 +236,8 @@ Image::~Image() {
 void Image::destroy() {
     if (!m_device) return;
     if (m_view) vkDestroyImageView(m_device->handle(), m_view, nullptr);
+    for (VkImageView v : m_layerViews) vkDestroyImageView(m_device->handle(), v, nullptr);
+    m_layerViews.clear();
     if (m_image) vkDestroyImage(m_device->handle(), m_image, nullptr);
     if (m_memory) vkFreeMemory(m_device->handle(), m_memory, nullptr);
     m_view = VK_NULL_HANDLE;
@@ -242,6 +251,8 @@ Image& Image::operator=(Image&& other) noexcept {
         m_device = std::exchange(other.m_device, nullptr);
         m_image = std::exchange(other.m_image, VK_NULL_HANDLE);
         m_view = std::exchange(other.m_view, VK_NULL_HANDLE);
+        m_layerViews = std::move(other.m_layerViews);
+        other.m_layerViews.clear();
         m_memory = std::exchange(other.m_memory, VK_NULL_HANDLE);
         m_desc = other.m_desc;
     }

@@ -96,6 +96,13 @@ class Image {
 
     VkImage handle() const { return m_image; }
     VkImageView view() const { return m_view; }
+    // A 2D view of one layer of an array image (render targets: one cascade per layer); for a
+    // single-layer image, view(). Null for images without views.
+    VkImageView layerView(uint32_t layer) const {
+        return m_desc.layers > 1
+                   ? (layer < m_layerViews.size() ? m_layerViews[layer] : VK_NULL_HANDLE)
+                   : (layer == 0 ? m_view : VK_NULL_HANDLE);
+    }
     const ImageCreate& desc() const { return m_desc; }
     VkImageAspectFlags aspect() const;
 
@@ -106,6 +113,7 @@ class Image {
     Device* m_device = nullptr;
     VkImage m_image = VK_NULL_HANDLE;
     VkImageView m_view = VK_NULL_HANDLE;
+    std::vector<VkImageView> m_layerViews;     // layers > 1 only
     VkDeviceMemory m_memory = VK_NULL_HANDLE;  // null when bound into a Heap
     ImageCreate m_desc;
 };

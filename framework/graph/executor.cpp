@@ -37,6 +37,9 @@ class Context final : public PassContext {
     VkImageView imageView(Handle h) const override {
         return check(m_exec.imageView(h.resource), h, "image view");
     }
+    VkImageView imageLayerView(Handle h, uint32_t layer) const override {
+        return check(m_exec.imageLayerView(h.resource, layer), h, "layer view");
+    }
     VkBuffer buffer(Handle h) const override {
         return check(m_exec.buffer(h.resource), h, "buffer");
     }
@@ -303,6 +306,12 @@ VkImage GraphExecutor::image(uint32_t resource) const {
 }
 VkImageView GraphExecutor::imageView(uint32_t resource) const {
     return resource < m_physical.size() ? m_physical[resource]->vkView : VK_NULL_HANDLE;
+}
+VkImageView GraphExecutor::imageLayerView(uint32_t resource, uint32_t layer) const {
+    // Transient images only: imported ones come with one view.
+    if (resource >= m_physical.size() || !m_physical[resource]->image.handle())
+        return layer == 0 ? imageView(resource) : VK_NULL_HANDLE;
+    return m_physical[resource]->image.layerView(layer);
 }
 VkBuffer GraphExecutor::buffer(uint32_t resource) const {
     return resource < m_physical.size() ? m_physical[resource]->vkBuffer : VK_NULL_HANDLE;

@@ -44,6 +44,7 @@ class GraphExecutor {
     // Physical objects behind a handle of the last recorded graph (tests, readback).
     VkImage image(uint32_t resource) const;
     VkImageView imageView(uint32_t resource) const;
+    VkImageView imageLayerView(uint32_t resource, uint32_t layer) const;
     VkBuffer buffer(uint32_t resource) const;
 
   private:

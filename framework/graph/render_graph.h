@@ -86,6 +86,8 @@ class PassContext {
     virtual VkCommandBuffer commandBuffer() const = 0;
     virtual VkImage image(Handle h) const = 0;
     virtual VkImageView imageView(Handle h) const = 0;
+    // A 2D view of one layer (rendering into one layer of an array image).
+    virtual VkImageView imageLayerView(Handle h, uint32_t layer) const = 0;
     virtual VkBuffer buffer(Handle h) const = 0;
     virtual const ImageDesc& imageDesc(Handle h) const = 0;
     virtual const BufferDesc& bufferDesc(Handle h) const = 0;

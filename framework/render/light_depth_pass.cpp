@@ -1,5 +1,6 @@
 #include "framework/render/light_depth_pass.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -37,9 +38,10 @@ void beginSquareDepthRendering(VkCommandBuffer cmd, VkImageView view, uint32_t r
 
 namespace {
 
-struct LightDepthPush {  // mirrors light_depth.vert
+struct LightDepthPush {  // mirrors light_depth.vert and light_depth_xform.vert
     glm::mat4 viewProj;
     glm::vec4 sceneOffset;
+    uint32_t layer;
 };
 static_assert(sizeof(LightDepthPush) <= 128, "push constants are limited to 128 bytes");
 
@@ -112,7 +114,7 @@ graph::Handle LightDepthPass::add(graph::RenderGraph& graph, const GpuScene& sce
                                   const SceneBuffers& buffers, const glm::mat4& viewProj,
                                   const glm::vec3& sceneOffset, const LightDepthOptions& options,
                                   const std::string& name) const {
-    return addImpl(graph, scene, buffers, viewProj, {}, sceneOffset, options, name);
+    return addImpl(graph, scene, buffers, viewProj, Layers{}, sceneOffset, options, name);
 }
 
 graph::Handle LightDepthPass::add(graph::RenderGraph& graph, const GpuScene& scene,
@@ -120,12 +122,27 @@ graph::Handle LightDepthPass::add(graph::RenderGraph& graph, const GpuScene& sce
                                   const glm::vec3& sceneOffset, const LightDepthOptions& options,
                                   const std::string& name) const {
     if (!xform.valid()) throw std::invalid_argument("light depth: the transform buffer is unset");
-    return addImpl(graph, scene, buffers, glm::mat4(1.0f), xform, sceneOffset, options, name);
+    return add(graph, scene, buffers, Layers{xform, 1, {}, 0}, sceneOffset, options, name);
+}
+
+graph::Handle LightDepthPass::add(graph::RenderGraph& graph, const GpuScene& scene,
+                                  const SceneBuffers& buffers, const Layers& layers,
+                                  const glm::vec3& sceneOffset, const LightDepthOptions& options,
+                                  const std::string& name) const {
+    if (!layers.xforms.valid())
+        throw std::invalid_argument("light depth: the transform buffer is unset");
+    if (layers.layers == 0 || (m_device.features().maxImageArrayLayers &&
+                               layers.layers > m_device.features().maxImageArrayLayers)) {
+        throw std::runtime_error("light depth: " + std::to_string(layers.layers) +
+                                 " layers is outside [1, " +
+                                 std::to_string(m_device.features().maxImageArrayLayers) + "]");
+    }
+    return addImpl(graph, scene, buffers, glm::mat4(1.0f), layers, sceneOffset, options, name);
 }
 
 graph::Handle LightDepthPass::addImpl(graph::RenderGraph& graph, const GpuScene& scene,
                                       const SceneBuffers& buffers, const glm::mat4& viewProj,
-                                      graph::Handle xform, const glm::vec3& sceneOffset,
+                                      const Layers& layers, const glm::vec3& sceneOffset,
                                       const LightDepthOptions& options,
                                       const std::string& name) const {
     using graph::Usage;
@@ -138,11 +155,15 @@ graph::Handle LightDepthPass::addImpl(graph::RenderGraph& graph, const GpuScene&
                                  std::to_string(int(options.format)));
     }
     // Resolved here, at graph-building time: the exec callback must not build pipelines.
-    const bool fromBuffer = xform.valid();
+    const bool fromBuffer = layers.xforms.valid();
+    const graph::Handle xform = layers.xforms, indirect = layers.indirect;
+    const uint32_t layerCount = std::max(layers.layers, 1u), perLayer = layers.drawsPerLayer;
+    const bool multiDraw = m_device.features().multiDrawIndirect;
     const gpu::Pipeline* pipe = &pipeline(options.format, options.depthClamp, fromBuffer);
     const uint32_t res = options.resolution;
-    graph::Handle image = graph.createImage(name + ".depth", {res, res, 1, options.format});
-    LightDepthPush pc{viewProj, glm::vec4(sceneOffset, 0.0f)};
+    graph::Handle image =
+        graph.createImage(name + ".depth", {res, res, layerCount, options.format});
+    LightDepthPush pc{viewProj, glm::vec4(sceneOffset, 0.0f), 0u};
     const bool bias = options.depthBiasConstant != 0.0f || options.depthBiasSlope != 0.0f;
     return graph::addTypedPass<LightDepthData>(
                graph, name, graph::PassKind::Graphics,
@@ -150,30 +171,51 @@ graph::Handle LightDepthPass::addImpl(graph::RenderGraph& graph, const GpuScene&
                    b.read(buffers.vertices, Usage::Vertex);
                    b.read(buffers.indices, Usage::Index);
                    if (fromBuffer) b.read(xform, Usage::Storage);
+                   if (indirect.valid()) b.read(indirect, Usage::Indirect);
                    d.depth = b.write(image, Usage::DepthAttachment, true);
                },
-               [pipe, &scene, buffers, pc, res, bias, options, xform](const LightDepthData& d,
-                                                                      graph::PassContext& ctx) {
+               [=, &scene](const LightDepthData& d, graph::PassContext& ctx) mutable {
                    VkCommandBuffer cmd = ctx.commandBuffer();
-                   beginSquareDepthRendering(cmd, ctx.imageView(d.depth), res, true);
-                   pipe->bind(cmd);
-                   if (xform.valid())
-                       pipe->pushBuffer(cmd, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                                        ctx.buffer(xform));
-                   // Bias off is a disabled stage, not a zero bias, so unbiased depths are exact.
-                   vkCmdSetDepthBiasEnable(cmd, bias ? VK_TRUE : VK_FALSE);
-                   // Clamp 0 = no bias clamp (the depthBiasClamp feature is not needed for it).
-                   vkCmdSetDepthBias(cmd, options.depthBiasConstant, 0.0f, options.depthBiasSlope);
-                   pipe->pushConstants(cmd, &pc, sizeof pc);
-                   VkDeviceSize zero = 0;
-                   VkBuffer vb = ctx.buffer(buffers.vertices);
-                   vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &zero);
-                   vkCmdBindIndexBuffer(cmd, ctx.buffer(buffers.indices), 0, VK_INDEX_TYPE_UINT32);
-                   for (const DrawRange& r : scene.draws()) {
-                       if (r.indexCount == 0) continue;
-                       vkCmdDrawIndexed(cmd, r.indexCount, 1, r.firstIndex, r.vertexOffset, 0);
+                   for (uint32_t layer = 0; layer < layerCount; ++layer) {
+                       VkImageView view = layerCount > 1 ? ctx.imageLayerView(d.depth, layer)
+                                                         : ctx.imageView(d.depth);
+                       beginSquareDepthRendering(cmd, view, res, true);
+                       pipe->bind(cmd);
+                       if (xform.valid())
+                           pipe->pushBuffer(cmd, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                                            ctx.buffer(xform));
+                       // Bias off is a disabled stage, not a zero bias, so unbiased depths are
+                       // exact. Clamp 0 = no bias clamp (no depthBiasClamp feature needed).
+                       vkCmdSetDepthBiasEnable(cmd, bias ? VK_TRUE : VK_FALSE);
+                       vkCmdSetDepthBias(cmd, options.depthBiasConstant, 0.0f,
+                                         options.depthBiasSlope);
+                       pc.layer = layer;
+                       pipe->pushConstants(cmd, &pc, sizeof pc);
+                       VkDeviceSize zero = 0;
+                       VkBuffer vb = ctx.buffer(buffers.vertices);
+                       vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &zero);
+                       vkCmdBindIndexBuffer(cmd, ctx.buffer(buffers.indices), 0,
+                                            VK_INDEX_TYPE_UINT32);
+                       if (indirect.valid()) {
+                           constexpr uint32_t kStride = sizeof(VkDrawIndexedIndirectCommand);
+                           const VkDeviceSize first = VkDeviceSize(layer) * perLayer * kStride;
+                           if (multiDraw) {
+                               vkCmdDrawIndexedIndirect(cmd, ctx.buffer(indirect), first, perLayer,
+                                                        kStride);
+                           } else {
+                               for (uint32_t k = 0; k < perLayer; ++k)
+                                   vkCmdDrawIndexedIndirect(cmd, ctx.buffer(indirect),
+                                                            first + k * kStride, 1, kStride);
+                           }
+                       } else {
+                           for (const DrawRange& r : scene.draws()) {
+                               if (r.indexCount == 0) continue;
+                               vkCmdDrawIndexed(cmd, r.indexCount, 1, r.firstIndex, r.vertexOffset,
+                                                0);
+                           }
+                       }
+                       vkCmdEndRendering(cmd);
                    }
-                   vkCmdEndRendering(cmd);
                })
         .depth;
 }

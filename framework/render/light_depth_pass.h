@@ -67,6 +67,21 @@ class LightDepthPass {
                       const LightDepthOptions& options,
                       const std::string& name = "lightdepth") const;
 
+    // A map of `layers` layers (cascades): layer k rendered with xforms[k] (a buffer of
+    // `layers` LightXform). With `indirect` set, layer k draws the drawsPerLayer
+    // VkDrawIndexedIndirectCommand at [k * drawsPerLayer, (k + 1) * drawsPerLayer) of it
+    // (caster culling writes them; culled draws have instanceCount 0) instead of every draw.
+    struct Layers {
+        graph::Handle xforms;
+        uint32_t layers = 1;
+        graph::Handle indirect;
+        uint32_t drawsPerLayer = 0;
+    };
+    graph::Handle add(graph::RenderGraph& graph, const GpuScene& scene, const SceneBuffers& buffers,
+                      const Layers& layers, const glm::vec3& sceneOffset,
+                      const LightDepthOptions& options,
+                      const std::string& name = "lightdepth") const;
+
     // The device-independent part of add()'s validation, separate so the messages can be tested
     // against made-up feature sets: resolution in [1, maxImageDimension2D], a depth-only format,
     // finite bias, depth clamp only where the device has it. Throws std::runtime_error.
@@ -78,7 +93,7 @@ class LightDepthPass {
     const gpu::Pipeline& pipeline(VkFormat format, bool clamp, bool fromBuffer) const;
     graph::Handle addImpl(graph::RenderGraph& graph, const GpuScene& scene,
                           const SceneBuffers& buffers, const glm::mat4& viewProj,
-                          graph::Handle xform, const glm::vec3& sceneOffset,
+                          const Layers& layers, const glm::vec3& sceneOffset,
                           const LightDepthOptions& options, const std::string& name) const;
 
     gpu::Device& m_device;

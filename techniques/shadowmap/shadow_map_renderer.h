@@ -5,6 +5,7 @@
 // read the map are in shadow_filter.glsl.
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -12,6 +13,7 @@
 #include "framework/render/light_depth_pass.h"
 #include "framework/render/light_fit_pass.h"
 #include "framework/shadow/technique.h"
+#include "techniques/shadowmap/caster_culling.h"
 
 namespace shadowlab::shadowmap {
 
@@ -21,6 +23,8 @@ struct ShadowMapOptions {
     bool fitSamples = true;
     // Whole texels of margin around the fitted samples, so filter taps stay inside the map.
     float marginTexels = 2.0f;
+    // Draw only the caster clusters inside the light's volume (GPU culling, indirect draws).
+    bool cullCasters = true;
     // Resolution (texels per side), depth format and rasteriser bias in Vulkan's units
     // (constant: the format's minimum resolvable difference; slope: times the triangle's
     // depth slope).
@@ -44,14 +48,23 @@ class ShadowMapRenderer {
     ShadowMap add(shadow::FrameContext& ctx, const ShadowMapOptions& options,
                   const std::string& name);
 
-    // The host-written transform buffer (kept between frames).
-    uint64_t persistentBytes() const { return m_host.size(); }
+    // The host-written transform, the clusters and the culling statistics (kept between frames).
+    uint64_t persistentBytes() const {
+        return m_host.size() + m_statsHost.size() + (m_culling ? m_culling->persistentBytes() : 0);
+    }
+    // After the frame: caster clusters in the scene, drawn, and triangles drawn (culling on).
+    std::map<std::string, double> counters() const;
 
   private:
     gpu::Device& m_device;
     render::LightDepthPass m_depth;
     std::optional<render::LightFitPass> m_fit;
     gpu::Buffer m_host;  // LightXform: the scene fit, or the light view for the GPU fit
+    // Built for the scene of the first frame that culls (rebuilt if the scene changes).
+    std::optional<CasterCulling> m_culling;
+    const render::GpuScene* m_cullingScene = nullptr;
+    gpu::Buffer m_statsHost;  // {clusters drawn, triangles drawn}
+    bool m_culled = false;    // the last frame culled
 };
 
 }  // namespace shadowlab::shadowmap

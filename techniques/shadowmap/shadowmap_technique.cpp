@@ -89,6 +89,7 @@ class ShadowMapTechnique final : public shadow::ShadowTechnique {
           m_exponents(float(p.getFloat("evsm_positive")), float(p.getFloat("evsm_negative"))),
           m_renderer(device, p.getEnum("fit") == "samples") {
         m_options.fitSamples = p.getEnum("fit") == "samples";
+        m_options.cullCasters = p.getBool("cull");
         m_options.depth.depthBiasConstant = float(p.getFloat("bias_constant"));
         m_options.depth.depthBiasSlope = float(p.getFloat("bias_slope"));
         m_options.depth.depthClamp = device.features().depthClamp;
@@ -101,16 +102,15 @@ class ShadowMapTechnique final : public shadow::ShadowTechnique {
         m_nearest = createSampler(device, VK_FILTER_NEAREST, false);
         m_linear = createSampler(device, VK_FILTER_LINEAR, false);
         m_compare = createSampler(device, VK_FILTER_LINEAR, true);
-        const gpu::Binding apply[] = {{0, kSsbo, kCompute}, {1, kTex, kCompute},
-                                      {2, kTex, kCompute},  {3, kTex, kCompute},
-                                      {4, kTex, kCompute},  {5, kTex, kCompute},
-                                      {6, kImage, kCompute}};
-        m_apply = gpu::createComputePipeline(device, kShadowmapApplyCompSpv, apply,
-                                             sizeof(ApplyPush));
+        const gpu::Binding apply[] = {
+            {0, kSsbo, kCompute}, {1, kTex, kCompute}, {2, kTex, kCompute},  {3, kTex, kCompute},
+            {4, kTex, kCompute},  {5, kTex, kCompute}, {6, kImage, kCompute}};
+        m_apply =
+            gpu::createComputePipeline(device, kShadowmapApplyCompSpv, apply, sizeof(ApplyPush));
         if (m_filter == Filter::Evsm) {
             const gpu::Binding two[] = {{0, kTex, kCompute}, {1, kImage, kCompute}};
-            m_moments = gpu::createComputePipeline(device, kEvsmMomentsCompSpv, two,
-                                                   sizeof(MomentsPush));
+            m_moments =
+                gpu::createComputePipeline(device, kEvsmMomentsCompSpv, two, sizeof(MomentsPush));
             m_blurPipe =
                 gpu::createComputePipeline(device, kEvsmBlurCompSpv, two, sizeof(MomentsPush));
         }
@@ -124,21 +124,28 @@ class ShadowMapTechnique final : public shadow::ShadowTechnique {
     shadow::TechniqueOutput addPasses(shadow::FrameContext& ctx) override;
 
     std::map<std::string, double> counters() const override {
-        return {{"resolution", double(m_used)},
-                {"bytes_depth", double(m_depthBytes)},
-                {"bytes_moments", double(m_momentBytes)},
-                {"taps", double(taps())}};
+        std::map<std::string, double> c = m_renderer.counters();
+        c["resolution"] = double(m_used);
+        c["bytes_depth"] = double(m_depthBytes);
+        c["bytes_moments"] = double(m_momentBytes);
+        c["taps"] = double(taps());
+        return c;
     }
     uint64_t persistentBytes() const override { return m_renderer.persistentBytes(); }
 
   private:
     int taps() const {
         switch (m_filter) {
-            case Filter::Hard: return 1;
-            case Filter::Pcf2x2: return 4;
-            case Filter::Pcf: return m_kernel * m_kernel;
-            case Filter::Poisson: return 16;
-            case Filter::Evsm: return 4;  // one bilinear lookup of the blurred moments
+            case Filter::Hard:
+                return 1;
+            case Filter::Pcf2x2:
+                return 4;
+            case Filter::Pcf:
+                return m_kernel * m_kernel;
+            case Filter::Poisson:
+                return 16;
+            case Filter::Evsm:
+                return 4;  // one bilinear lookup of the blurred moments
         }
         return 0;
     }
@@ -170,7 +177,8 @@ graph::Handle ShadowMapTechnique::addMoments(graph::RenderGraph& g, graph::Handl
     auto pass = [&](const std::string& name, graph::Handle src, const gpu::Pipeline& pipe,
                     uint32_t direction, VkSampler sampler) {
         graph::Handle dst = g.createImage(name, {res, res, 1, kMomentsFormat});
-        MomentsPush pc{glm::uvec4(res, uint32_t(m_blur), direction, 0), glm::vec4(m_exponents, 0, 0)};
+        MomentsPush pc{glm::uvec4(res, uint32_t(m_blur), direction, 0),
+                       glm::vec4(m_exponents, 0, 0)};
         return graph::addTypedPass<Data>(
                    g, name, graph::PassKind::Compute,
                    [&](graph::PassBuilder& b, Data& d) {
@@ -182,8 +190,8 @@ graph::Handle ShadowMapTechnique::addMoments(graph::RenderGraph& g, graph::Handl
                        pipe.bind(cmd);
                        pipe.pushImage(cmd, 0, kTex, c.imageView(src),
                                       VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, sampler);
-                       pipe.pushImage(cmd, 1, kImage, c.imageView(d.out),
-                                      VK_IMAGE_LAYOUT_GENERAL, VK_NULL_HANDLE);
+                       pipe.pushImage(cmd, 1, kImage, c.imageView(d.out), VK_IMAGE_LAYOUT_GENERAL,
+                                      VK_NULL_HANDLE);
                        pipe.pushConstants(cmd, &pc, sizeof pc);
                        vkCmdDispatch(cmd, groups, groups, 1);
                    })
@@ -200,8 +208,8 @@ shadow::TechniqueOutput ShadowMapTechnique::addPasses(shadow::FrameContext& ctx)
     // auto: about one texel per eye pixel, like the IZB's grid.
     const uint32_t res =
         m_resolution ? m_resolution
-                     : uint32_t(std::clamp(std::ceil(std::sqrt(double(w) * h) / 64.0) * 64.0,
-                                           256.0, 8192.0));
+                     : uint32_t(std::clamp(std::ceil(std::sqrt(double(w) * h) / 64.0) * 64.0, 256.0,
+                                           8192.0));
     const uint64_t texels = uint64_t(res) * res;
     m_depthBytes = texels * 4;
     m_momentBytes = m_filter == Filter::Evsm ? texels * 16 * (m_blur > 0 ? 3 : 1) : 0;
@@ -271,6 +279,9 @@ const shadow::TechniqueInfo kShadowMap{
         ParamDecl::choice("fit", "samples", {"scene", "samples"},
                           "light frustum fitted to the scene bounds, or on the GPU to the "
                           "visible samples (directional lights; spot lights use their cone)"),
+        ParamDecl::boolean("cull", true,
+                           "draw only the caster clusters inside the light's volume (GPU "
+                           "culling against the fitted frustum, indirect draws)"),
         ParamDecl::choice("filter", "pcf", {"hard", "pcf2x2", "pcf", "poisson", "evsm"},
                           "hard compare; pcf2x2: hardware bilinear comparison; pcf: n x n "
                           "texels (shadowmap.kernel); poisson: 16-tap disc rotated per pixel "

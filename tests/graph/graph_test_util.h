@@ -20,6 +20,7 @@ class FakeContext : public PassContext {
     VkCommandBuffer commandBuffer() const override { return VK_NULL_HANDLE; }
     VkImage image(Handle) const override { return VK_NULL_HANDLE; }
     VkImageView imageView(Handle) const override { return VK_NULL_HANDLE; }
+    VkImageView imageLayerView(Handle, uint32_t) const override { return VK_NULL_HANDLE; }
     VkBuffer buffer(Handle) const override { return VK_NULL_HANDLE; }
     const ImageDesc& imageDesc(Handle) const override { return m_image; }
     const BufferDesc& bufferDesc(Handle) const override { return m_buffer; }

@@ -13,7 +13,7 @@
 #include "techniques/reference/embree_scene.h"
 #include "techniques/reference/reference_tracer.h"
 #include "tests/gpu/gpu_test_env.h"
-#include "tests/izb/izb_test_util.h"
+#include "tests/shadow/technique_test_util.h"
 #include "tests/render/test_scenes.h"
 
 namespace shadowlab::test {

@@ -14,7 +14,7 @@
 #include "framework/shadow/frame_runner.h"
 #include "framework/shadow/registry.h"
 #include "tests/gpu/gpu_test_env.h"
-#include "tests/izb/izb_test_util.h"
+#include "tests/shadow/technique_test_util.h"
 
 namespace shadowlab::test {
 

@@ -1,5 +1,6 @@
 #pragma once
-// Shared by the IZB tests: the default scene at a test resolution, and one frame of a technique.
+// Shared by the technique tests (IZB, shadow maps, cascades): the default scene at a test
+// resolution, generated views, and one frame of a technique.
 
 #include "apps/shadowlab/default_scene.h"
 #include "framework/render/gpu_scene.h"

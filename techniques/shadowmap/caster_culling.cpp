@@ -1,0 +1,107 @@
+#include "techniques/shadowmap/caster_culling.h"
+
+#include <algorithm>
+
+#include "framework/gpu/device.h"
+#include "framework/graph/typed_pass.h"
+#include "shaders/caster_cull_comp.h"
+
+namespace shadowlab::shadowmap {
+
+namespace {
+constexpr auto kSsbo = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+struct CullPush {  // mirrors caster_cull.comp
+    glm::vec4 sceneOffset;
+    glm::uvec4 counts;
+};
+}  // namespace
+
+std::vector<CasterCluster> makeClusters(const render::GpuScene& gpuScene) {
+    std::vector<CasterCluster> out;
+    const auto& draws = gpuScene.draws();
+    size_t d = 0;
+    // GpuScene makes one draw per mesh with indices, in mesh order.
+    for (const scene::Mesh& m : gpuScene.scene().meshes) {
+        if (m.indices.empty()) continue;
+        const render::DrawRange& r = draws.at(d++);
+        for (uint32_t first = 0; first < r.indexCount; first += 3 * kClusterTriangles) {
+            const uint32_t count = std::min(3 * kClusterTriangles, r.indexCount - first);
+            scene::Bounds b;
+            for (uint32_t i = first; i < first + count; ++i) b.extend(m.positions[m.indices[i]]);
+            CasterCluster c;
+            c.firstIndex = r.firstIndex + first;
+            c.indexCount = count;
+            c.vertexOffset = r.vertexOffset;
+            c.lo = glm::vec4(b.min, 0.0f);
+            c.hi = glm::vec4(b.max, 0.0f);
+            out.push_back(c);
+        }
+    }
+    return out;
+}
+
+CasterCulling::CasterCulling(gpu::Device& device, const render::GpuScene& scene) {
+    const std::vector<CasterCluster> clusters = makeClusters(scene);
+    m_count = uint32_t(clusters.size());
+    m_clusters = gpu::Buffer(device, std::max<size_t>(clusters.size(), 1) * sizeof(CasterCluster),
+                             VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, gpu::MemoryUse::Upload);
+    if (!clusters.empty())
+        m_clusters.upload(clusters.data(), clusters.size() * sizeof(CasterCluster));
+    gpu::Binding bindings[5];
+    for (uint32_t i = 0; i < 5; ++i) bindings[i] = {i, kSsbo, VK_SHADER_STAGE_COMPUTE_BIT};
+    m_pipeline = gpu::createComputePipeline(device, kCasterCullCompSpv, bindings, sizeof(CullPush));
+}
+
+CullResult CasterCulling::add(graph::RenderGraph& g, graph::Handle xforms, uint32_t views,
+                              graph::Handle active, const glm::vec3& sceneOffset,
+                              const std::string& name) const {
+    using graph::Usage;
+    struct Data {
+        graph::Handle commands, stats;
+    };
+    graph::Handle clusters = g.importBuffer(name + ".clusters", {m_clusters.size()},
+                                            {m_clusters.handle(), m_clusters.usage()});
+    graph::Handle commands = g.createBuffer(
+        name + ".commands",
+        {std::max<VkDeviceSize>(VkDeviceSize(views) * m_count, 1) * 5 * sizeof(uint32_t)});
+    graph::Handle stats = g.createBuffer(name + ".stats", {VkDeviceSize(views) * 8});
+    struct Cleared {
+        graph::Handle stats;
+    };
+    stats = graph::addTypedPass<Cleared>(
+                g, name + ".clear", graph::PassKind::Transfer,
+                [&](graph::PassBuilder& b, Cleared& d) {
+                    d.stats = b.write(stats, Usage::TransferDst, true);
+                },
+                [](const Cleared& d, graph::PassContext& c) {
+                    vkCmdFillBuffer(c.commandBuffer(), c.buffer(d.stats), 0, VK_WHOLE_SIZE, 0u);
+                })
+                .stats;
+    const CullPush pc{glm::vec4(sceneOffset, 0.0f),
+                      glm::uvec4(m_count, views, active.valid() ? 1u : 0u, 0u)};
+    Data out = graph::addTypedPass<Data>(
+        g, name, graph::PassKind::Compute,
+        [&](graph::PassBuilder& b, Data& d) {
+            b.read(clusters, Usage::Storage);
+            b.read(xforms, Usage::Storage);
+            if (active.valid()) b.read(active, Usage::Storage);
+            d.commands = b.write(commands, Usage::Storage, true);
+            d.stats = b.write(stats, Usage::Storage);
+        },
+        [this, clusters, xforms, active, pc](const Data& d, graph::PassContext& c) {
+            VkCommandBuffer cmd = c.commandBuffer();
+            m_pipeline.bind(cmd);
+            m_pipeline.pushBuffer(cmd, 0, kSsbo, c.buffer(clusters));
+            m_pipeline.pushBuffer(cmd, 1, kSsbo, c.buffer(xforms));
+            // Without an active buffer the binding holds the transforms: valid, never read.
+            m_pipeline.pushBuffer(cmd, 2, kSsbo, c.buffer(active.valid() ? active : xforms));
+            m_pipeline.pushBuffer(cmd, 3, kSsbo, c.buffer(d.commands));
+            m_pipeline.pushBuffer(cmd, 4, kSsbo, c.buffer(d.stats));
+            m_pipeline.pushConstants(cmd, &pc, sizeof pc);
+            if (pc.counts.x > 0)
+                vkCmdDispatch(cmd, gpu::groupCount(pc.counts.x, 64), pc.counts.y, 1);
+        });
+    return {out.commands, out.stats};
+}
+
+}  // namespace shadowlab::shadowmap

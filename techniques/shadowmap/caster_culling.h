@@ -1,0 +1,57 @@
+#pragma once
+// Caster culling against light frusta on the GPU: the scene's triangles in clusters (runs of
+// kClusterTriangles consecutive triangles of one mesh; spatially sorted meshes make them
+// compact), each cluster's box tested against every view's light volume (a LightXform buffer
+// fitted the same frame, so the test cannot run on the host), giving one indirect draw per
+// cluster and view (instanceCount 0 when culled). Used by shadow maps and, one view per
+// cascade, by cascades (which also skip views that hold no sample).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "framework/gpu/pipeline.h"
+#include "framework/gpu/resources.h"
+#include "framework/graph/render_graph.h"
+#include "framework/render/gpu_scene.h"
+
+namespace shadowlab::shadowmap {
+
+inline constexpr uint32_t kClusterTriangles = 2048;
+
+// One cluster as caster_cull.comp reads it (std430, 48 bytes): local-space bounds.
+struct CasterCluster {
+    uint32_t firstIndex = 0, indexCount = 0;
+    int32_t vertexOffset = 0;
+    uint32_t pad = 0;
+    glm::vec4 lo{0.0f}, hi{0.0f};
+};
+
+// The clusters of a scene in GpuScene's index order (pure: tested without a device).
+std::vector<CasterCluster> makeClusters(const render::GpuScene& scene);
+
+struct CullResult {
+    graph::Handle indirect;  // views x clusters VkDrawIndexedIndirectCommand, view-major
+    graph::Handle stats;     // per view: {clusters drawn, triangles drawn}
+};
+
+class CasterCulling {
+  public:
+    CasterCulling(gpu::Device& device, const render::GpuScene& scene);
+
+    // xforms: `views` LightXform. active (optional): per view a uint, 0 = the view holds no
+    // sample and draws nothing. The pass is `<name>`.
+    CullResult add(graph::RenderGraph& graph, graph::Handle xforms, uint32_t views,
+                   graph::Handle active, const glm::vec3& sceneOffset,
+                   const std::string& name) const;
+
+    uint32_t clusterCount() const { return m_count; }
+    uint64_t persistentBytes() const { return m_clusters.size(); }
+
+  private:
+    gpu::Pipeline m_pipeline;
+    gpu::Buffer m_clusters;
+    uint32_t m_count = 0;
+};
+
+}  // namespace shadowlab::shadowmap
