@@ -6,7 +6,7 @@ function(shadowlab_technique target)
     target_link_libraries(shadowlab_techniques INTERFACE "$<LINK_LIBRARY:WHOLE_ARCHIVE,${target}>")
 endfunction()
 
-foreach(dir reference izb shadowmap)
+foreach(dir reference izb shadowmap cascades)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
         add_subdirectory(${dir})
     endif()

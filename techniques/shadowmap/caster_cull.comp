@@ -23,7 +23,7 @@ layout(std430, set = 0, binding = 4) buffer Stats { uint stats[]; };  // 2 per v
 
 layout(push_constant) uniform Push {
     vec4 sceneOffset;  // scene-local -> camera-relative
-    uvec4 counts;      // clusters, views, active buffer used (0 / 1)
+    uvec4 counts;      // clusters, views, active buffer used (0 / 1), frustum test off (0 / 1)
 } pc;
 
 bool visible(Cluster c, mat4 m) {
@@ -47,7 +47,8 @@ void main() {
     uint k = gl_GlobalInvocationID.x, v = gl_GlobalInvocationID.y;
     if (k >= pc.counts.x || v >= pc.counts.y) return;
     Cluster c = clusters[k];
-    bool draw = (pc.counts.z == 0u || viewActive[v] != 0u) && visible(c, xforms[v].viewProj);
+    bool draw = (pc.counts.z == 0u || viewActive[v] != 0u) &&
+                (pc.counts.w != 0u || visible(c, xforms[v].viewProj));
     uint o = 5u * (v * pc.counts.x + k);
     commands[o + 0u] = c.indexCount;
     commands[o + 1u] = draw ? 1u : 0u;

@@ -40,10 +40,11 @@ class CasterCulling {
     CasterCulling(gpu::Device& device, const render::GpuScene& scene);
 
     // xforms: `views` LightXform. active (optional): per view a uint, 0 = the view holds no
-    // sample and draws nothing. The pass is `<name>`.
+    // sample and draws nothing. frustumTest false: every cluster of an active view is drawn
+    // (culling off, the views' gating kept). The pass is `<name>`.
     CullResult add(graph::RenderGraph& graph, graph::Handle xforms, uint32_t views,
-                   graph::Handle active, const glm::vec3& sceneOffset,
-                   const std::string& name) const;
+                   graph::Handle active, const glm::vec3& sceneOffset, const std::string& name,
+                   bool frustumTest = true) const;
 
     uint32_t clusterCount() const { return m_count; }
     uint64_t persistentBytes() const { return m_clusters.size(); }

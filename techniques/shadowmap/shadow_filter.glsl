@@ -7,6 +7,15 @@
 #ifndef SHADOWLAB_SHADOWMAP_FILTER_GLSL
 #define SHADOWLAB_SHADOWMAP_FILTER_GLSL
 
+// The map types and lookups. One map by default; an includer with an array of maps (cascades)
+// defines all four first, e.g. SM_MAP sampler2DArray with a layer in a global variable.
+#ifndef SM_MAP
+#define SM_MAP sampler2D
+#define SM_FETCH(map, t) texelFetch(map, t, 0).r
+#define SM_COMPARE_MAP sampler2DShadow
+#define SM_COMPARE(map, uv, z) texture(map, vec3(uv, z))
+#endif
+
 // Filters (ShadowMapFilter in shadowmap_technique.cpp).
 #define SM_FILTER_HARD 0u
 #define SM_FILTER_PCF2X2 1u
@@ -15,9 +24,9 @@
 #define SM_FILTER_EVSM 4u
 
 // One nearest-texel compare at texel t (integer coordinates) against depth zRef: 1 = lit.
-float smTap(sampler2D map, ivec2 t, int res, float zRef) {
+float smTap(SM_MAP map, ivec2 t, int res, float zRef) {
     if (any(lessThan(t, ivec2(0))) || any(greaterThanEqual(t, ivec2(res)))) return 1.0;
-    return zRef <= texelFetch(map, t, 0).r ? 1.0 : 0.0;
+    return zRef <= SM_FETCH(map, t) ? 1.0 : 0.0;
 }
 
 // The receiver's depth at the centre of texel t, from its depth z at uv and the plane slope.
@@ -25,15 +34,15 @@ float smPlaneDepth(vec2 uv, float z, vec2 grad, ivec2 t, int res) {
     return z + dot(grad, vec2(t) + 0.5 - uv * float(res));
 }
 
-float smHard(sampler2D map, vec2 uv, float z, vec2 grad, int res) {
+float smHard(SM_MAP map, vec2 uv, float z, vec2 grad, int res) {
     ivec2 t = ivec2(floor(uv * float(res)));
     return smTap(map, t, res, smPlaneDepth(uv, z, grad, t, res));
 }
 
 // Hardware 2x2 comparison PCF (the sampler compares with LESS_OR_EQUAL and filters bilinearly;
 // no per-tap plane depth).
-float smPcf2x2(sampler2DShadow map, vec2 uv, float z) {
-    return texture(map, vec3(uv, z));
+float smPcf2x2(SM_COMPARE_MAP map, vec2 uv, float z) {
+    return SM_COMPARE(map, uv, z);
 }
 
 // n x n PCF, n >= 2: a box of n - 1 texels per axis centred on uv, each texel compare weighted
@@ -43,7 +52,7 @@ float smOverlap(float a, float b, float t) {
     return max(0.0, min(b, t + 0.5) - max(a, t - 0.5));
 }
 
-float smPcf(sampler2D map, vec2 uv, float z, vec2 grad, int res, int n) {
+float smPcf(SM_MAP map, vec2 uv, float z, vec2 grad, int res, int n) {
     vec2 lo = uv * float(res) - 0.5 - 0.5 * float(n - 1);  // texel-centre coordinates
     vec2 hi = lo + float(n - 1);
     ivec2 first = ivec2(floor(lo + 0.5));
@@ -71,7 +80,7 @@ const vec2 kSmPoisson[16] = vec2[](
     vec2(-0.24188840, 0.99706507), vec2(-0.81409955, 0.91437590), vec2(0.19984126, 0.78641367),
     vec2(0.14383161, -0.14100790));
 
-float smPoisson(sampler2D map, vec2 uv, float z, vec2 grad, int res, float radius, float angle) {
+float smPoisson(SM_MAP map, vec2 uv, float z, vec2 grad, int res, float radius, float angle) {
     float c = cos(angle), s = sin(angle);
     mat2 rot = mat2(c, s, -s, c);
     float sum = 0.0;

@@ -1,0 +1,100 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_control_flow_attributes : require
+// Per pixel: its cascade (by view depth), the lit fraction from that cascade's layer with the
+// shadow-map filters (shadow_filter.glsl on an array map), blended with the next cascade over
+// the last `blend band` of the cascade so the switch leaves no seam. Normal offset and
+// receiver-plane bias as techniques/shadowmap, per cascade (each has its own texel size).
+// Samples that face away from the light are shadowed by sampling.h's rule.
+#include "techniques/cascades/cascade_set.glsl"
+#include "framework/shadow/sampling.h"
+
+int smLayer = 0;
+#define SM_MAP sampler2DArray
+#define SM_FETCH(map, t) texelFetch(map, ivec3(t, smLayer), 0).r
+#define SM_COMPARE_MAP sampler2DArrayShadow
+#define SM_COMPARE(map, uv, z) texture(map, vec4(uv, float(smLayer), z))
+#include "techniques/shadowmap/shadow_filter.glsl"
+
+layout(local_size_x = 8, local_size_y = 8) in;
+layout(std430, set = 0, binding = 0) readonly buffer Set { CascadeSet set; };
+layout(set = 0, binding = 1) uniform sampler2D gPosition;
+layout(set = 0, binding = 2) uniform sampler2D gGeoNormal;
+layout(set = 0, binding = 3) uniform sampler2DArray maps;              // nearest
+layout(set = 0, binding = 4) uniform sampler2DArrayShadow mapsCompare;  // the same, compare
+layout(set = 0, binding = 5, r16f) uniform writeonly image2D visibility;
+layout(set = 0, binding = 6, r32f) uniform writeonly image2D cascadeIndex;
+
+layout(push_constant) uniform Push {  // mirrors ApplyPush in cascades_technique.cpp
+    uvec4 size;   // width, height, map resolution, filter
+    vec4 params;  // normal offset (texels), kernel n / Poisson radius (texels), plane bias on
+} pc;
+
+vec3 lightTexel(int c, vec3 q) {
+    vec4 h = set.xforms[c].viewProj * vec4(q, 1.0);
+    return vec3((h.xy / h.w * 0.5 + 0.5) * float(pc.size.z), h.z / h.w);
+}
+
+float worldTexel(int c) {
+    mat4 m = set.xforms[c].viewProj;
+    return 2.0 / (float(pc.size.z) * max(length(vec3(m[0][0], m[1][0], m[2][0])), 1e-30));
+}
+
+vec2 planeSlope(int c, vec3 q, vec3 n, float step) {
+    vec3 t1 = normalize(cross(n, abs(n.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0)));
+    vec3 t2 = cross(n, t1);
+    vec3 c0 = lightTexel(c, q), c1 = lightTexel(c, q + step * t1), c2 = lightTexel(c, q + step * t2);
+    vec2 a = c1.xy - c0.xy, b = c2.xy - c0.xy;
+    float dz1 = c1.z - c0.z, dz2 = c2.z - c0.z;
+    float det = a.x * b.y - a.y * b.x;
+    if (!(abs(det) > 1e-12)) return vec2(0.0);
+    vec2 g = vec2(b.y * dz1 - a.y * dz2, a.x * dz2 - b.x * dz1) / det;
+    float limit = 0.05;  // as techniques/shadowmap: bounded near grazing incidence
+    return length(g) > limit ? g * (limit / length(g)) : g;
+}
+
+float litIn(int c, vec3 p, vec3 ng, uvec2 px) {
+    smLayer = c;
+    float texel = worldTexel(c);
+    vec3 q = p + ng * (pc.params.x * texel);
+    vec3 t = lightTexel(c, q);
+    int res = int(pc.size.z);
+    vec2 uv = t.xy / float(res);
+    float z = t.z;
+    if (z > 1.0) return 1.0;
+    vec2 grad = pc.params.z > 0.5 ? planeSlope(c, q, ng, texel) : vec2(0.0);
+    if (pc.size.w == SM_FILTER_HARD) return smHard(maps, uv, z, grad, res);
+    if (pc.size.w == SM_FILTER_PCF2X2) return smPcf2x2(mapsCompare, uv, z);
+    if (pc.size.w == SM_FILTER_PCF) return smPcf(maps, uv, z, grad, res, int(pc.params.y));
+    return smPoisson(maps, uv, z, grad, res, pc.params.y, smRotation(px));
+}
+
+void main() {
+    uvec2 px = gl_GlobalInvocationID.xy;
+    if (px.x >= pc.size.x || px.y >= pc.size.y) return;
+    vec4 p = texelFetch(gPosition, ivec2(px), 0);
+    float lit = 1.0, index = -1.0;
+    if (p.w > 0.0) {
+        vec3 ng = normalize(texelFetch(gGeoNormal, ivec2(px), 0).xyz);
+        vec3 toLight = toLightFrom(set.xforms[0], p.xyz);
+        float d = dot(p.xyz, set.forward.xyz);
+        int c = cascadeOf(set, d);
+        index = float(c);
+        if (!mayBeLit(ng, toLight, false, vec3(0.0), 0.0)) {
+            lit = 0.0;
+        } else {
+            lit = litIn(c, p.xyz, ng, px);
+            // The blend band: the last fraction of this cascade fades into the next one.
+            int n = int(set.info.x);
+            float d0 = cascadeSplit(set, c), d1 = cascadeSplit(set, c + 1);
+            float band = set.params.y * (d1 - d0);
+            if (c + 1 < n && band > 0.0 && d > d1 - band) {
+                float t = clamp((d - (d1 - band)) / band, 0.0, 1.0);
+                lit = mix(lit, litIn(c + 1, p.xyz, ng, px), t);
+                index = float(c) + t;
+            }
+        }
+    }
+    imageStore(visibility, ivec2(px), vec4(lit));
+    imageStore(cascadeIndex, ivec2(px), vec4(index));
+}

@@ -1,0 +1,480 @@
+// Cascaded shadow maps for directional lights: the view depth range split into 1-8 cascades
+// (uniform, logarithmic, practical / PSSM, or SDSM from the visible samples' depth range on the
+// GPU), each with its own light frustum (stable: bounding sphere snapped to texels; tight: the
+// slice's light-space box; samples: its partition's samples, on the GPU), rendered into one
+// array map with techniques/shadowmap's culling and depth pass, filtered with its filter
+// library, blended across cascade boundaries. Cascades that hold no sample draw nothing.
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+
+#include "framework/gpu/device.h"
+#include "framework/gpu/pipeline.h"
+#include "framework/graph/typed_pass.h"
+#include "framework/render/bounds_pass.h"
+#include "framework/render/light_depth_pass.h"
+#include "framework/render/readback.h"
+#include "framework/render/shade_pass.h"
+#include "framework/shadow/registry.h"
+#include "shaders/cascade_density_comp.h"
+#include "shaders/cascade_partition_comp.h"
+#include "shaders/cascade_setup_comp.h"
+#include "shaders/cascade_splits_comp.h"
+#include "shaders/cascades_apply_comp.h"
+#include "techniques/cascades/cascade_layout.h"
+#include "techniques/cascades/cascade_set.h"
+#include "techniques/shadowmap/caster_culling.h"
+
+namespace shadowlab::cascades {
+
+namespace {
+
+using graph::Usage;
+using shadow::ParamDecl;
+
+constexpr auto kSsbo = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+constexpr auto kTex = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+constexpr auto kImage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+constexpr auto kCompute = VK_SHADER_STAGE_COMPUTE_BIT;
+constexpr VkFormat kDebugFormat = VK_FORMAT_R32_SFLOAT;
+constexpr auto kRead = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+
+SplitScheme parseSplits(const std::string& s) {
+    if (s == "uniform") return SplitScheme::Uniform;
+    if (s == "log") return SplitScheme::Logarithmic;
+    if (s == "practical") return SplitScheme::Practical;
+    return SplitScheme::Sdsm;
+}
+
+CascadeFit parseFit(const std::string& s) {
+    if (s == "stable") return CascadeFit::Stable;
+    if (s == "tight") return CascadeFit::Tight;
+    return CascadeFit::Samples;
+}
+
+// Values of shadow_filter.glsl's SM_FILTER_* (no EVSM for cascades).
+uint32_t parseFilter(const std::string& s) {
+    if (s == "hard") return 0;
+    if (s == "pcf2x2") return 1;
+    if (s == "pcf") return 2;
+    return 3;
+}
+
+struct ApplyPush {  // mirrors cascades_apply.comp
+    glm::uvec4 size;
+    glm::vec4 params;
+};
+
+VkSampler createSampler(gpu::Device& device, bool compare) {
+    VkSamplerCreateInfo ci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    ci.magFilter = ci.minFilter = compare ? VK_FILTER_LINEAR : VK_FILTER_NEAREST;
+    ci.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+    ci.addressModeU = ci.addressModeV = ci.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER;
+    ci.borderColor = VK_BORDER_COLOR_FLOAT_OPAQUE_WHITE;  // outside the map: the far plane, lit
+    ci.compareEnable = compare ? VK_TRUE : VK_FALSE;
+    ci.compareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
+    VkSampler s = VK_NULL_HANDLE;
+    if (vkCreateSampler(device.handle(), &ci, nullptr, &s) != VK_SUCCESS)
+        throw std::runtime_error("cascades: vkCreateSampler failed");
+    return s;
+}
+
+gpu::Pipeline compute(gpu::Device& device, std::span<const uint32_t> spirv,
+                      std::initializer_list<VkDescriptorType> types, uint32_t pushBytes) {
+    std::vector<gpu::Binding> bindings;
+    for (VkDescriptorType t : types) bindings.push_back({uint32_t(bindings.size()), t, kCompute});
+    return gpu::createComputePipeline(device, spirv, bindings, pushBytes);
+}
+
+class CascadesTechnique final : public shadow::ShadowTechnique {
+  public:
+    CascadesTechnique(gpu::Device& device, const shadow::ParamSet& p)
+        : m_device(device),
+          m_count(int(p.getInt("count"))),
+          m_resolution(uint32_t(p.getInt("resolution"))),
+          m_splits(parseSplits(p.getEnum("splits"))),
+          m_lambda(float(p.getFloat("lambda"))),
+          m_fit(parseFit(p.getEnum("fit"))),
+          m_blend(float(p.getFloat("blend"))),
+          m_filter(parseFilter(p.getEnum("filter"))),
+          m_kernel(int(p.getInt("kernel"))),
+          m_radius(float(p.getFloat("radius"))),
+          m_normalOffset(float(p.getFloat("normal_offset"))),
+          m_receiverPlane(p.getBool("receiver_plane")),
+          m_cull(p.getBool("cull")),
+          m_stats(p.getBool("stats")),
+          m_depth(device),
+          m_setHost(device, sizeof(CascadeSet),
+                    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                    gpu::MemoryUse::Upload),
+          m_setReadback(device, sizeof(CascadeSet), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                        gpu::MemoryUse::Readback),
+          m_cullReadback(device, 8 * kMaxCascades, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                         gpu::MemoryUse::Readback) {
+        if (m_splits == SplitScheme::Sdsm && m_fit != CascadeFit::Samples) {
+            throw std::invalid_argument(
+                "cascades.splits=sdsm needs cascades.fit=samples: its splits exist only on the "
+                "GPU, where the host's stable and tight fits cannot see them");
+        }
+        m_depthOptions.depthBiasConstant = float(p.getFloat("bias_constant"));
+        m_depthOptions.depthBiasSlope = float(p.getFloat("bias_slope"));
+        m_depthOptions.depthClamp = device.features().depthClamp;
+        if (m_splits == SplitScheme::Sdsm) m_bounds.emplace(device);
+        m_nearest = createSampler(device, false);
+        m_compare = createSampler(device, true);
+        m_splitsPipe = compute(device, kCascadeSplitsCompSpv, {kSsbo, kSsbo}, 0);
+        m_partition = compute(device, kCascadePartitionCompSpv, {kSsbo, kTex}, 16);
+        m_setup = compute(device, kCascadeSetupCompSpv, {kSsbo, kSsbo}, 0);
+        m_apply = compute(device, kCascadesApplyCompSpv,
+                          {kSsbo, kTex, kTex, kTex, kTex, kImage, kImage}, sizeof(ApplyPush));
+        if (m_stats)
+            m_density = compute(device, kCascadeDensityCompSpv, {kSsbo, kTex, kSsbo, kImage}, 16);
+    }
+
+    ~CascadesTechnique() override {
+        vkDestroySampler(m_device.handle(), m_nearest, nullptr);
+        vkDestroySampler(m_device.handle(), m_compare, nullptr);
+    }
+
+    shadow::TechniqueOutput addPasses(shadow::FrameContext& ctx) override;
+    std::map<std::string, double> counters() const override;
+    uint64_t persistentBytes() const override {
+        return m_setHost.size() + m_setReadback.size() + m_cullReadback.size() +
+               (m_culling ? m_culling->persistentBytes() : 0);
+    }
+
+  private:
+    CascadeSet hostSet(const shadow::FrameContext& ctx, uint32_t res) const;
+    graph::Handle addGpuLayout(shadow::FrameContext& ctx, graph::Handle set, graph::Handle& active);
+    graph::Handle addDensity(shadow::FrameContext& ctx, graph::Handle set, uint32_t res);
+
+    gpu::Device& m_device;
+    int m_count;
+    uint32_t m_resolution;
+    SplitScheme m_splits;
+    float m_lambda;
+    CascadeFit m_fit;
+    float m_blend;
+    uint32_t m_filter;
+    int m_kernel;
+    float m_radius, m_normalOffset;
+    bool m_receiverPlane, m_cull, m_stats;
+    render::LightDepthPass m_depth;
+    render::LightDepthOptions m_depthOptions;
+    std::optional<render::BoundsPass> m_bounds;  // SDSM: the samples' view-depth range
+    std::optional<shadowmap::CasterCulling> m_culling;
+    const render::GpuScene* m_cullingScene = nullptr;
+    gpu::Buffer m_setHost, m_setReadback, m_cullReadback;
+    VkSampler m_nearest = VK_NULL_HANDLE, m_compare = VK_NULL_HANDLE;
+    gpu::Pipeline m_splitsPipe, m_partition, m_setup, m_apply, m_density;
+    uint32_t m_used = 0;
+    uint64_t m_depthBytes = 0;
+};
+
+CascadeSet CascadesTechnique::hostSet(const shadow::FrameContext& ctx, uint32_t res) const {
+    const render::FrameView& view = ctx.view;
+    const scene::Bounds bounds = ctx.scene.scene().bounds();
+    const glm::vec2 range = sceneDepthRange(view, bounds);
+    const std::vector<float> d = splitDistances(m_splits, m_count, range.x, range.y, m_lambda);
+    CascadeSet set{};
+    const glm::mat4 lv = view::lightView(view.light, view.camera.position);
+    for (int c = 0; c < kMaxCascades; ++c) {
+        set.xforms[c].viewProj = lv;  // unused cascades, and fit = samples until fitted
+        set.xforms[c].light = glm::vec4(glm::normalize(view.light.direction), 0.0f);
+        if (c >= m_count || m_fit == CascadeFit::Samples) continue;
+        set.xforms[c].viewProj =
+            fitCascade(m_fit, view, sliceCorners(view, d[size_t(c)], d[size_t(c) + 1]), bounds, res)
+                .viewProj;
+    }
+    for (size_t i = 0; i < d.size(); ++i) set.splits[i / 4][int(i % 4)] = d[i];
+    set.info = glm::uvec4(uint32_t(m_count), m_fit == CascadeFit::Samples ? kFitSamples : kFitHost,
+                          m_splits == SplitScheme::Sdsm ? 1u : 0u, res);
+    // The margin holds the filter footprint and the normal offset.
+    const float margin = 2.0f + std::ceil(m_normalOffset) +
+                         (m_filter == 2   ? 0.5f * float(m_kernel)
+                          : m_filter == 3 ? m_radius
+                                          : 1.0f);
+    set.params = glm::vec4(m_lambda, m_blend, margin, 0.0f);
+    set.forward = glm::vec4(glm::normalize(view.camera.forward), 0.0f);
+    set.lightView = lv;
+    view::Box box;
+    box.extend(bounds.min + view.sceneOffset);
+    box.extend(bounds.max + view.sceneOffset);
+    const view::Box ls = view::lightSpaceBounds(lv, box);
+    set.sceneDepth = glm::vec4(ls.min.z, ls.max.z, 0.0f, 0.0f);
+    std::fill(std::begin(set.boundsMin), std::end(set.boundsMin), 0xffffffffu);
+    return set;
+}
+
+graph::Handle CascadesTechnique::addGpuLayout(shadow::FrameContext& ctx, graph::Handle set,
+                                              graph::Handle& active) {
+    graph::RenderGraph& g = ctx.graph;
+    struct SetData {
+        graph::Handle set;
+    };
+    const render::GBuffer gb = ctx.gbuffer;
+    if (m_splits == SplitScheme::Sdsm) {
+        // BoundsPass's x = dot(p, forward): the visible view-depth range.
+        glm::mat4 t(0.0f);
+        const glm::vec3 f = glm::normalize(ctx.view.camera.forward);
+        t[0][0] = f.x;
+        t[1][0] = f.y;
+        t[2][0] = f.z;
+        graph::Handle range = m_bounds->add(g, gb.position, t, "cascades.depth_range");
+        set = graph::addTypedPass<SetData>(
+                  g, "cascades.splits", graph::PassKind::Compute,
+                  [&](graph::PassBuilder& b, SetData& d) {
+                      b.read(range, Usage::Storage);
+                      d.set = b.write(set, Usage::Storage);
+                  },
+                  [this, range](const SetData& d, graph::PassContext& c) {
+                      VkCommandBuffer cmd = c.commandBuffer();
+                      m_splitsPipe.bind(cmd);
+                      m_splitsPipe.pushBuffer(cmd, 0, kSsbo, c.buffer(d.set));
+                      m_splitsPipe.pushBuffer(cmd, 1, kSsbo, c.buffer(range));
+                      vkCmdDispatch(cmd, 1, 1, 1);
+                  })
+                  .set;
+    }
+    const glm::uvec4 size(ctx.view.width, ctx.view.height, 0, 0);
+    set = graph::addTypedPass<SetData>(
+              g, "cascades.partition", graph::PassKind::Compute,
+              [&](graph::PassBuilder& b, SetData& d) {
+                  b.read(gb.position, Usage::Sampled);
+                  d.set = b.write(set, Usage::Storage);
+              },
+              [this, gb, size](const SetData& d, graph::PassContext& c) {
+                  VkCommandBuffer cmd = c.commandBuffer();
+                  m_partition.bind(cmd);
+                  m_partition.pushBuffer(cmd, 0, kSsbo, c.buffer(d.set));
+                  m_partition.pushImage(cmd, 1, kTex, c.imageView(gb.position), kRead, m_nearest);
+                  m_partition.pushConstants(cmd, &size, sizeof size);
+                  // One invocation per 4x4 pixels, 8x8 invocations per group.
+                  vkCmdDispatch(cmd, gpu::groupCount(size.x, 32), gpu::groupCount(size.y, 32), 1);
+              })
+              .set;
+    struct SetupData {
+        graph::Handle set, active;
+    };
+    graph::Handle activeBuf = g.createBuffer("cascades.active", {4 * kMaxCascades});
+    SetupData out = graph::addTypedPass<SetupData>(
+        g, "cascades.setup", graph::PassKind::Compute,
+        [&](graph::PassBuilder& b, SetupData& d) {
+            d.set = b.write(set, Usage::Storage);
+            d.active = b.write(activeBuf, Usage::Storage, true);
+        },
+        [this](const SetupData& d, graph::PassContext& c) {
+            VkCommandBuffer cmd = c.commandBuffer();
+            m_setup.bind(cmd);
+            m_setup.pushBuffer(cmd, 0, kSsbo, c.buffer(d.set));
+            m_setup.pushBuffer(cmd, 1, kSsbo, c.buffer(d.active));
+            vkCmdDispatch(cmd, 1, 1, 1);
+        });
+    active = out.active;
+    return out.set;
+}
+
+graph::Handle CascadesTechnique::addDensity(shadow::FrameContext& ctx, graph::Handle set,
+                                            uint32_t res) {
+    graph::RenderGraph& g = ctx.graph;
+    const uint32_t w = ctx.view.width, h = ctx.view.height;
+    const render::GBuffer gb = ctx.gbuffer;
+    graph::Handle counts =
+        g.createBuffer("cascades.density_counts", {VkDeviceSize(m_count) * res * res * 4});
+    graph::Handle image = g.createImage("cascades.texel_density", {w, h, 1, kDebugFormat});
+    struct Cleared {
+        graph::Handle counts;
+    };
+    counts = graph::addTypedPass<Cleared>(
+                 g, "cascades.density.clear", graph::PassKind::Transfer,
+                 [&](graph::PassBuilder& b, Cleared& d) {
+                     d.counts = b.write(counts, Usage::TransferDst, true);
+                 },
+                 [](const Cleared& d, graph::PassContext& c) {
+                     vkCmdFillBuffer(c.commandBuffer(), c.buffer(d.counts), 0, VK_WHOLE_SIZE, 0u);
+                 })
+                 .counts;
+    struct Data {
+        graph::Handle counts, image;
+    };
+    for (uint32_t mode = 0; mode < 2; ++mode) {
+        const glm::uvec4 pc(w, h, res, mode);
+        Data d2 = graph::addTypedPass<Data>(
+            g, mode == 0 ? "cascades.density.count" : "cascades.density", graph::PassKind::Compute,
+            [&](graph::PassBuilder& b, Data& d) {
+                b.read(set, Usage::Storage);
+                b.read(gb.position, Usage::Sampled);
+                d.counts = b.write(counts, Usage::Storage);
+                d.image = b.write(image, Usage::Storage, mode == 0);
+            },
+            [this, set, gb, pc](const Data& d, graph::PassContext& c) {
+                VkCommandBuffer cmd = c.commandBuffer();
+                m_density.bind(cmd);
+                m_density.pushBuffer(cmd, 0, kSsbo, c.buffer(set));
+                m_density.pushImage(cmd, 1, kTex, c.imageView(gb.position), kRead, m_nearest);
+                m_density.pushBuffer(cmd, 2, kSsbo, c.buffer(d.counts));
+                m_density.pushImage(cmd, 3, kImage, c.imageView(d.image), VK_IMAGE_LAYOUT_GENERAL,
+                                    VK_NULL_HANDLE);
+                m_density.pushConstants(cmd, &pc, sizeof pc);
+                vkCmdDispatch(cmd, gpu::groupCount(pc.x, 8), gpu::groupCount(pc.y, 8), 1);
+            });
+        counts = d2.counts;
+        image = d2.image;
+    }
+    return image;
+}
+
+shadow::TechniqueOutput CascadesTechnique::addPasses(shadow::FrameContext& ctx) {
+    if (ctx.view.light.type != view::LightType::Directional) {
+        throw std::invalid_argument(
+            "cascades need a directional light (a spot light's cone is one frustum: use "
+            "shadowmap)");
+    }
+    const uint32_t w = ctx.view.width, h = ctx.view.height;
+    const uint32_t res = m_resolution ? m_resolution : 2048;
+    m_depthBytes = uint64_t(res) * res * 4 * uint64_t(m_count);
+    if (m_stats &&
+        uint64_t(res) * res * 4 * uint64_t(m_count) > m_device.features().maxStorageBufferRange) {
+        throw std::runtime_error("cascades.stats at cascades.resolution=" + std::to_string(res) +
+                                 " with " + std::to_string(m_count) +
+                                 " cascades needs a texel-count buffer over the device's " +
+                                 std::to_string(m_device.features().maxStorageBufferRange >> 20) +
+                                 " MiB storage-buffer limit");
+    }
+    m_used = res;
+    m_depthOptions.resolution = res;
+    const CascadeSet host = hostSet(ctx, res);
+    m_setHost.upload(&host, sizeof host);
+    graph::RenderGraph& g = ctx.graph;
+    graph::Handle set =
+        g.importBuffer("cascades.set", {m_setHost.size()}, {m_setHost.handle(), m_setHost.usage()});
+    graph::Handle active;
+    set = addGpuLayout(ctx, set, active);
+    if (!m_culling || m_cullingScene != &ctx.scene) {
+        m_culling.emplace(m_device, ctx.scene);
+        m_cullingScene = &ctx.scene;
+    }
+    shadowmap::CullResult cull = m_culling->add(g, set, uint32_t(m_count), active,
+                                                ctx.view.sceneOffset, "cascades.cull", m_cull);
+    render::addBufferReadback(g, cull.stats, m_cullReadback);
+    render::LightDepthPass::Layers layers{set, uint32_t(m_count), cull.indirect,
+                                          m_culling->clusterCount()};
+    graph::Handle maps = m_depth.add(g, ctx.scene, ctx.sceneBuffers, layers, ctx.view.sceneOffset,
+                                     m_depthOptions, "cascades.depth");
+
+    ApplyPush pc{glm::uvec4(w, h, res, m_filter),
+                 glm::vec4(m_normalOffset, m_filter == 3 ? m_radius : float(m_kernel),
+                           m_receiverPlane ? 1.0f : 0.0f, 0.0f)};
+    struct Data {
+        graph::Handle visibility, index;
+    };
+    graph::Handle vis = g.createImage("visibility/cascades", {w, h, 1, render::kVisibilityFormat});
+    graph::Handle index = g.createImage("cascades.cascade_index", {w, h, 1, kDebugFormat});
+    const render::GBuffer gb = ctx.gbuffer;
+    Data out = graph::addTypedPass<Data>(
+        g, "cascades.apply", graph::PassKind::Compute,
+        [&](graph::PassBuilder& b, Data& d) {
+            b.read(set, Usage::Storage);
+            b.read(gb.position, Usage::Sampled);
+            b.read(gb.geoNormal, Usage::Sampled);
+            b.read(maps, Usage::Sampled);
+            d.visibility = b.write(vis, Usage::Storage, true);
+            d.index = b.write(index, Usage::Storage, true);
+        },
+        [this, set, gb, maps, pc](const Data& d, graph::PassContext& c) {
+            VkCommandBuffer cmd = c.commandBuffer();
+            m_apply.bind(cmd);
+            m_apply.pushBuffer(cmd, 0, kSsbo, c.buffer(set));
+            m_apply.pushImage(cmd, 1, kTex, c.imageView(gb.position), kRead, m_nearest);
+            m_apply.pushImage(cmd, 2, kTex, c.imageView(gb.geoNormal), kRead, m_nearest);
+            m_apply.pushImage(cmd, 3, kTex, c.imageView(maps), kRead, m_nearest);
+            m_apply.pushImage(cmd, 4, kTex, c.imageView(maps), kRead, m_compare);
+            m_apply.pushImage(cmd, 5, kImage, c.imageView(d.visibility), VK_IMAGE_LAYOUT_GENERAL,
+                              VK_NULL_HANDLE);
+            m_apply.pushImage(cmd, 6, kImage, c.imageView(d.index), VK_IMAGE_LAYOUT_GENERAL,
+                              VK_NULL_HANDLE);
+            m_apply.pushConstants(cmd, &pc, sizeof pc);
+            vkCmdDispatch(cmd, gpu::groupCount(pc.size.x, 8), gpu::groupCount(pc.size.y, 8), 1);
+        });
+    render::addBufferReadback(g, set, m_setReadback);
+    shadow::TechniqueOutput result;
+    result.visibility = out.visibility;
+    result.debugImages.push_back({"cascade_index", out.index});
+    if (m_stats) result.debugImages.push_back({"texel_density", addDensity(ctx, set, res)});
+    return result;
+}
+
+std::map<std::string, double> CascadesTechnique::counters() const {
+    CascadeSet s;
+    m_setReadback.download(&s, sizeof s);
+    uint32_t cull[2 * kMaxCascades] = {};
+    m_cullReadback.download(cull, sizeof cull);
+    std::map<std::string, double> c;
+    c["resolution"] = m_used;
+    c["cascades"] = m_count;
+    c["bytes_depth"] = double(m_depthBytes);
+    c["caster_clusters"] = m_culling ? double(m_culling->clusterCount()) : 0.0;
+    int active = 0;
+    for (int k = 0; k < m_count; ++k) {
+        const std::string p = "cascade" + std::to_string(k) + "_";
+        c[p + "samples"] = s.samples[k];
+        c[p + "clusters_drawn"] = cull[2 * k];
+        c[p + "triangles_drawn"] = cull[2 * k + 1];
+        c[p + "far"] = s.splits[(k + 1) / 4][(k + 1) % 4];
+        active += s.samples[k] > 0;
+    }
+    c["split_near"] = s.splits[0][0];
+    c["cascades_active"] = active;
+    c["cascades_skipped"] = m_count - active;
+    return c;
+}
+
+const shadow::TechniqueInfo kCascades{
+    "cascades",
+    "cascaded shadow maps (directional lights): uniform, logarithmic, practical or SDSM splits; "
+    "stable, tight or per-partition fits; blended cascades; techniques/shadowmap's filters",
+    {
+        ParamDecl::integer("count", 4, 1, kMaxCascades, "number of cascades", true),
+        ParamDecl::resolution("resolution", 2048, 256, 8192,
+                              "texels per side of each cascade's map; auto = 2048"),
+        ParamDecl::choice("splits", "practical", {"uniform", "log", "practical", "sdsm"},
+                          "split scheme over the view depth: uniform, logarithmic, practical "
+                          "(PSSM: lambda log + (1 - lambda) uniform), or sdsm (practical over the "
+                          "visible samples' depth range, on the GPU; needs fit=samples)"),
+        ParamDecl::real("lambda", 0.7, 0.0, 1.0,
+                        "practical / sdsm: weight of the logarithmic split"),
+        ParamDecl::choice("fit", "stable", {"stable", "tight", "samples"},
+                          "per-cascade light frustum: stable (bounding sphere, texel-snapped: no "
+                          "shimmer), tight (the slice's light-space box: sharper, shimmers), "
+                          "samples (each partition's visible samples, on the GPU)"),
+        ParamDecl::real("blend", 0.1, 0.0, 0.5,
+                        "blend band at the far end of each cascade, as a fraction of it"),
+        ParamDecl::choice("filter", "pcf", {"hard", "pcf2x2", "pcf", "poisson"},
+                          "the shadowmap technique's filters (no EVSM for cascades)"),
+        ParamDecl::integer("kernel", 3, 2, 9, "pcf: taps per axis (n x n)"),
+        ParamDecl::real("radius", 1.5, 0.5, 8.0, "poisson: disc radius, texels"),
+        ParamDecl::real("bias_constant", 4.0, 0.0, 1e6,
+                        "rasteriser constant depth bias (depth format units)"),
+        ParamDecl::real("bias_slope", 1.5, 0.0, 16.0, "rasteriser slope-scaled depth bias"),
+        ParamDecl::real("normal_offset", 1.0, 0.0, 8.0,
+                        "receiver moved along its normal, in world sizes of one texel of its "
+                        "cascade"),
+        ParamDecl::boolean("receiver_plane", true, "receiver-plane depth bias"),
+        ParamDecl::boolean("cull", true,
+                           "draw only the caster clusters inside each cascade's light volume "
+                           "(cascades without samples draw nothing either way)"),
+        ParamDecl::boolean("stats", false,
+                           "the texel_density debug image: eye samples per shadow texel, per "
+                           "pixel (the IZB list length's twin)",
+                           true),
+    },
+    [](gpu::Device& device, const shadow::ParamSet& p) {
+        return std::make_unique<CascadesTechnique>(device, p);
+    }};
+SHADOWLAB_REGISTER_TECHNIQUE(kCascades);
+
+}  // namespace
+
+}  // namespace shadowlab::cascades
