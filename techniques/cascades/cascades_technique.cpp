@@ -343,6 +343,12 @@ shadow::TechniqueOutput CascadesTechnique::addPasses(shadow::FrameContext& ctx) 
                                  std::to_string(m_device.features().maxStorageBufferRange >> 20) +
                                  " MiB storage-buffer limit");
     }
+    if (res > m_device.features().maxImageDimension2D) {
+        throw std::runtime_error("cascades.resolution=" + std::to_string(res) +
+                                 " exceeds the device's " +
+                                 std::to_string(m_device.features().maxImageDimension2D) +
+                                 " texel image limit");
+    }
     m_used = res;
     m_depthOptions.resolution = res;
     const CascadeSet host = hostSet(ctx, res);
@@ -461,7 +467,8 @@ const shadow::TechniqueInfo kCascades{
         ParamDecl::real("normal_offset", 1.0, 0.0, 8.0,
                         "receiver moved along its normal, in world sizes of one texel of its "
                         "cascade"),
-        ParamDecl::boolean("receiver_plane", true, "receiver-plane depth bias"),
+        ParamDecl::boolean("receiver_plane", false,
+                           "receiver-plane depth bias (off by default, as shadowmap's)"),
         ParamDecl::boolean("cull", true,
                            "draw only the caster clusters inside each cascade's light volume "
                            "(cascades without samples draw nothing either way)"),

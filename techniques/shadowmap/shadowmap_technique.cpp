@@ -219,6 +219,12 @@ shadow::TechniqueOutput ShadowMapTechnique::addPasses(shadow::FrameContext& ctx)
                                  " MiB of maps, over the " + std::to_string(kMaxMapBytes >> 20) +
                                  " MiB this technique allows itself");
     }
+    if (res > m_device.features().maxImageDimension2D) {
+        throw std::runtime_error("shadowmap.resolution=" + std::to_string(res) +
+                                 " exceeds the device's " +
+                                 std::to_string(m_device.features().maxImageDimension2D) +
+                                 " texel image limit");
+    }
     m_used = res;
     m_options.depth.resolution = res;
     ShadowMap map = m_renderer.add(ctx, m_options, "shadowmap");
@@ -298,9 +304,13 @@ const shadow::TechniqueInfo kShadowMap{
         ParamDecl::real("normal_offset", 1.0, 0.0, 8.0,
                         "receiver moved along its geometric normal before the lookup, in world "
                         "sizes of one texel at the receiver"),
-        ParamDecl::boolean("receiver_plane", true,
+        // Off by default: measured on Sponza (tests/shadowmap), extending the receiver's plane
+        // 1-1.5 texels out to a PCF or Poisson tap crosses concave creases onto the next facet
+        // and shadows lit roof tiles (up to 0.9 % of interior pixels at 512^2; 0.01 % without).
+        ParamDecl::boolean("receiver_plane", false,
                            "receiver-plane depth bias: each tap compares against the receiver "
-                           "plane's depth under it (hard, pcf, poisson)"),
+                           "plane's depth under it (hard, pcf, poisson); off by default, since "
+                           "the plane extended to a tap crosses creases"),
         ParamDecl::integer("evsm_blur", 2, 0, 8,
                            "evsm: box blur radius, texels (2 r + 1 taps per axis)", true),
         ParamDecl::real("evsm_bleed", 0.2, 0.0, 0.9, "evsm: light-bleeding reduction"),
