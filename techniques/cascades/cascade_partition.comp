@@ -1,9 +1,11 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
 // Each partition's samples: how many (an empty cascade is not rendered) and, for fit =
-// samples, their light-view bounds. One invocation per 4x4 pixel block accumulates a run of
-// pixels of one cascade in registers and flushes it with atomics when the cascade changes
-// (blocks are small, so runs are long): 16x fewer atomics than one per pixel.
+// samples, their light-view bounds; a sample in cascade c's blend band counts for c + 1 too
+// (cascade_set.glsl's blendWeight). One invocation per 4x4 pixel block accumulates runs of
+// pixels of one cascade in registers (one run for the samples' own cascades, one for the band
+// contributions) and flushes a run with atomics when its cascade changes (blocks are small, so
+// runs are long): 16x fewer atomics than one per pixel.
 #include "techniques/cascades/cascade_set.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
@@ -14,43 +16,53 @@ layout(push_constant) uniform Push {
     uvec4 size;  // width, height
 } pc;
 
-int runCascade = -1;
-uint runCount = 0u;
-vec3 runLo, runHi;
+struct Run {
+    int cascade;
+    uint count;
+    vec3 lo, hi;
+};
 
-void flush() {
-    if (runCascade < 0 || runCount == 0u) return;
-    uint c = uint(runCascade);
-    atomicAdd(set.samples[c], runCount);
+void flush(inout Run r) {
+    if (r.cascade < 0 || r.count == 0u) return;
+    uint c = uint(r.cascade);
+    atomicAdd(set.samples[c], r.count);
     if (set.info.y == CASCADE_FIT_SAMPLES) {
         for (uint a = 0u; a < 3u; ++a) {
-            atomicMin(set.boundsMin[3u * c + a], orderedBits(runLo[a]));
-            atomicMax(set.boundsMax[3u * c + a], orderedBits(runHi[a]));
+            atomicMin(set.boundsMin[3u * c + a], orderedBits(r.lo[a]));
+            atomicMax(set.boundsMax[3u * c + a], orderedBits(r.hi[a]));
         }
     }
-    runCount = 0u;
+    r.count = 0u;
+}
+
+void add(inout Run r, int c, vec3 l) {
+    if (c != r.cascade) {
+        flush(r);
+        r.cascade = c;
+        r.lo = vec3(1e30);
+        r.hi = vec3(-1e30);
+    }
+    r.lo = min(r.lo, l);
+    r.hi = max(r.hi, l);
+    ++r.count;
 }
 
 void main() {
     uvec2 base = gl_GlobalInvocationID.xy * 4u;
+    Run own = Run(-1, 0u, vec3(0.0), vec3(0.0)), band = Run(-1, 0u, vec3(0.0), vec3(0.0));
     for (uint j = 0u; j < 4u; ++j) {
         for (uint i = 0u; i < 4u; ++i) {
             uvec2 px = base + uvec2(i, j);
             if (px.x >= pc.size.x || px.y >= pc.size.y) continue;
             vec4 p = texelFetch(gPosition, ivec2(px), 0);
             if (!(p.w > 0.0)) continue;
-            int c = cascadeOf(set, dot(p.xyz, set.forward.xyz));
-            if (c != runCascade) {
-                flush();
-                runCascade = c;
-                runLo = vec3(1e30);
-                runHi = vec3(-1e30);
-            }
+            float d = dot(p.xyz, set.forward.xyz);
+            int c = cascadeOf(set, d);
             vec3 l = (set.lightView * vec4(p.xyz, 1.0)).xyz;
-            runLo = min(runLo, l);
-            runHi = max(runHi, l);
-            ++runCount;
+            add(own, c, l);
+            if (blendWeight(set, c, d) > 0.0) add(band, c + 1, l);
         }
     }
-    flush();
+    flush(own);
+    flush(band);
 }

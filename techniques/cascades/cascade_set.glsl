@@ -36,6 +36,17 @@ int cascadeOf(CascadeSet s, float d) {
     return c;
 }
 
+// How far into cascade c's blend band depth d lies: 0 before the band, rising to 1 at the
+// cascade's far end; always 0 in the last cascade. A sample in the band is filtered in cascade
+// c + 1 too, so it counts as one of c + 1's samples (its activity and its fit).
+float blendWeight(CascadeSet s, int c, float d) {
+    if (c + 1 >= int(s.info.x)) return 0.0;
+    float d0 = cascadeSplit(s, c), d1 = cascadeSplit(s, c + 1);
+    float band = s.params.y * (d1 - d0);
+    if (!(band > 0.0) || d <= d1 - band) return 0.0;
+    return clamp((d - (d1 - band)) / band, 0.0, 1.0);
+}
+
 uint orderedBits(float v) {
     uint u = floatBitsToUint(v);
     return (u & 0x80000000u) != 0u ? ~u : (u | 0x80000000u);

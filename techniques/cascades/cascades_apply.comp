@@ -53,6 +53,12 @@ vec2 planeSlope(int c, vec3 q, vec3 n, float step) {
     return length(g) > limit ? g * (limit / length(g)) : g;
 }
 
+bool insideMap(int c, vec3 p) {
+    vec4 h = set.xforms[c].viewProj * vec4(p, 1.0);
+    vec3 ndc = h.xyz / h.w;
+    return all(lessThanEqual(abs(ndc.xy), vec2(1.0))) && ndc.z <= 1.0;
+}
+
 float litIn(int c, vec3 p, vec3 ng, uvec2 px) {
     smLayer = c;
     float texel = worldTexel(c);
@@ -84,12 +90,12 @@ void main() {
             lit = 0.0;
         } else {
             lit = litIn(c, p.xyz, ng, px);
-            // The blend band: the last fraction of this cascade fades into the next one.
-            int n = int(set.info.x);
-            float d0 = cascadeSplit(set, c), d1 = cascadeSplit(set, c + 1);
-            float band = set.params.y * (d1 - d0);
-            if (c + 1 < n && band > 0.0 && d > d1 - band) {
-                float t = clamp((d - (d1 - band)) / band, 0.0, 1.0);
+            // The blend band: the last fraction of this cascade fades into the next one, whose
+            // map holds these samples (they count for its activity and fit, and the host's
+            // slices reach back over the band); blended only where the sample projects inside
+            // it, so no map that missed the sample can lend it light.
+            float t = blendWeight(set, c, d);
+            if (t > 0.0 && insideMap(c + 1, p.xyz)) {
                 lit = mix(lit, litIn(c + 1, p.xyz, ng, px), t);
                 index = float(c) + t;
             }

@@ -184,15 +184,18 @@ CascadeSet CascadesTechnique::hostSet(const shadow::FrameContext& ctx, uint32_t 
         set.xforms[c].viewProj = lv;  // unused cascades, and fit = samples until fitted
         set.xforms[c].light = glm::vec4(glm::normalize(view.light.direction), 0.0f);
         if (c >= m_count || m_fit == CascadeFit::Samples) continue;
+        // The slice reaches back over the previous cascade's blend band, which is filtered in
+        // this cascade too (cascade_set.glsl's blendWeight).
+        const size_t k = size_t(c);
+        const float start = c == 0 ? d[0] : d[k] - m_blend * (d[k] - d[k - 1]);
         set.xforms[c].viewProj =
-            fitCascade(m_fit, view, sliceCorners(view, d[size_t(c)], d[size_t(c) + 1]), bounds, res)
-                .viewProj;
+            fitCascade(m_fit, view, sliceCorners(view, start, d[k + 1]), bounds, res).viewProj;
     }
     for (size_t i = 0; i < d.size(); ++i) set.splits[i / 4][int(i % 4)] = d[i];
     set.info = glm::uvec4(uint32_t(m_count), m_fit == CascadeFit::Samples ? kFitSamples : kFitHost,
                           m_splits == SplitScheme::Sdsm ? 1u : 0u, res);
     // The margin holds the filter footprint and the normal offset.
-    const float margin = 2.0f + std::ceil(m_normalOffset) +
+    const float margin = 2.0f + std::ceil(m_normalOffset * std::max(1.0f, m_radius)) +
                          (m_filter == 2   ? 0.5f * float(m_kernel)
                           : m_filter == 3 ? m_radius
                                           : 1.0f);
@@ -344,10 +347,9 @@ shadow::TechniqueOutput CascadesTechnique::addPasses(shadow::FrameContext& ctx) 
                                  " MiB storage-buffer limit");
     }
     if (res > m_device.features().maxImageDimension2D) {
-        throw std::runtime_error("cascades.resolution=" + std::to_string(res) +
-                                 " exceeds the device's " +
-                                 std::to_string(m_device.features().maxImageDimension2D) +
-                                 " texel image limit");
+        throw std::runtime_error(
+            "cascades.resolution=" + std::to_string(res) + " exceeds the device's " +
+            std::to_string(m_device.features().maxImageDimension2D) + " texel image limit");
     }
     m_used = res;
     m_depthOptions.resolution = res;
@@ -370,9 +372,13 @@ shadow::TechniqueOutput CascadesTechnique::addPasses(shadow::FrameContext& ctx) 
     graph::Handle maps = m_depth.add(g, ctx.scene, ctx.sceneBuffers, layers, ctx.view.sceneOffset,
                                      m_depthOptions, "cascades.depth");
 
-    ApplyPush pc{glm::uvec4(w, h, res, m_filter),
-                 glm::vec4(m_normalOffset, m_filter == 3 ? m_radius : float(m_kernel),
-                           m_receiverPlane ? 1.0f : 0.0f, 0.0f)};
+    ApplyPush pc{
+        glm::uvec4(w, h, res, m_filter),
+        // As shadowmap: the normal offset grows with the filter's reach.
+        glm::vec4(m_normalOffset * std::max(1.0f, m_filter == 3   ? m_radius
+                                                  : m_filter == 2 ? 0.5f * float(m_kernel - 1)
+                                                                  : 1.0f),
+                  m_filter == 3 ? m_radius : float(m_kernel), m_receiverPlane ? 1.0f : 0.0f, 0.0f)};
     struct Data {
         graph::Handle visibility, index;
     };
@@ -466,7 +472,7 @@ const shadow::TechniqueInfo kCascades{
         ParamDecl::real("bias_slope", 1.5, 0.0, 16.0, "rasteriser slope-scaled depth bias"),
         ParamDecl::real("normal_offset", 1.0, 0.0, 8.0,
                         "receiver moved along its normal, in world sizes of one texel of its "
-                        "cascade"),
+                        "cascade, times the filter's reach in texels (at least 1)"),
         ParamDecl::boolean("receiver_plane", false,
                            "receiver-plane depth bias (off by default, as shadowmap's)"),
         ParamDecl::boolean("cull", true,
