@@ -37,3 +37,44 @@ function(shadowlab_add_shaders target)
     target_sources(${target} PRIVATE ${headers})
     target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 endfunction()
+
+# One shader compiled once per variant with a preprocessor define: for each `name=VALUE` after
+# the source, shaders/<stem>_<name>.h holds k<Stem><Name>Spv compiled with -D<define>=VALUE.
+# For per-variant code that a uniform branch cannot replace on lavapipe, whose per-invocation
+# cost grows with the shader's size even where the branch skips the code (the shadow-map apply
+# pass: 92 -> 41 ms at 1080p with one filter's code instead of five).
+function(shadowlab_add_shader_variants target src define)
+    set(outDir ${CMAKE_CURRENT_BINARY_DIR}/shaders)
+    file(MAKE_DIRECTORY ${outDir})
+    get_filename_component(abs ${src} ABSOLUTE)
+    get_filename_component(name ${src} NAME)
+    string(REPLACE "." "_" stem ${name})
+    set(headers)
+    foreach(variant ${ARGN})
+        string(REPLACE "=" ";" kv ${variant})
+        list(GET kv 0 vname)
+        list(GET kv 1 value)
+        string(REPLACE "_" ";" parts "${stem}_${vname}")
+        set(var "k")
+        foreach(p ${parts})
+            string(SUBSTRING ${p} 0 1 first)
+            string(TOUPPER ${first} first)
+            string(SUBSTRING ${p} 1 -1 rest)
+            string(APPEND var "${first}${rest}")
+        endforeach()
+        string(APPEND var "Spv")
+        set(out ${outDir}/${stem}_${vname}.h)
+        add_custom_command(
+            OUTPUT ${out}
+            COMMAND ${GLSLANG_VALIDATOR} --target-env vulkan1.2 -I${CMAKE_CURRENT_SOURCE_DIR}
+                    -I${PROJECT_SOURCE_DIR} -D${define}=${value} --quiet --vn ${var}
+                    --depfile ${out}.d -o ${out} ${abs}
+            DEPENDS ${abs}
+            DEPFILE ${out}.d
+            COMMENT "GLSL ${name} (${vname})"
+            VERBATIM)
+        list(APPEND headers ${out})
+    endforeach()
+    target_sources(${target} PRIVATE ${headers})
+    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+endfunction()

@@ -25,8 +25,13 @@ layout(set = 0, binding = 4) uniform sampler2DArrayShadow mapsCompare;  // the s
 layout(set = 0, binding = 5, r16f) uniform writeonly image2D visibility;
 layout(set = 0, binding = 6, r32f) uniform writeonly image2D cascadeIndex;
 
+// One pipeline per filter: SM_APPLY_FILTER is defined by CMake (shadowlab_add_shader_variants).
+#ifndef SM_APPLY_FILTER
+#error "compile with -DSM_APPLY_FILTER=<filter>"
+#endif
+
 layout(push_constant) uniform Push {  // mirrors ApplyPush in cascades_technique.cpp
-    uvec4 size;   // width, height, map resolution, filter
+    uvec4 size;   // width, height, map resolution, 0
     vec4 params;  // normal offset (texels), kernel n / Poisson radius (texels), plane bias on
 } pc;
 
@@ -69,10 +74,15 @@ float litIn(int c, vec3 p, vec3 ng, uvec2 px) {
     float z = t.z;
     if (z > 1.0) return 1.0;
     vec2 grad = pc.params.z > 0.5 ? planeSlope(c, q, ng, texel) : vec2(0.0);
-    if (pc.size.w == SM_FILTER_HARD) return smHard(maps, uv, z, grad, res);
-    if (pc.size.w == SM_FILTER_PCF2X2) return smPcf2x2(mapsCompare, uv, z);
-    if (pc.size.w == SM_FILTER_PCF) return smPcf(maps, uv, z, grad, res, int(pc.params.y));
+#if SM_APPLY_FILTER == SM_FILTER_HARD
+    return smHard(maps, uv, z, grad, res);
+#elif SM_APPLY_FILTER == SM_FILTER_PCF2X2
+    return smPcf2x2(mapsCompare, uv, z);
+#elif SM_APPLY_FILTER == SM_FILTER_PCF
+    return smPcf(maps, uv, z, grad, res, int(pc.params.y));
+#else
     return smPoisson(maps, uv, z, grad, res, pc.params.y, smRotation(px));
+#endif
 }
 
 void main() {

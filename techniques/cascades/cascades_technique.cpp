@@ -22,7 +22,10 @@
 #include "shaders/cascade_partition_comp.h"
 #include "shaders/cascade_setup_comp.h"
 #include "shaders/cascade_splits_comp.h"
-#include "shaders/cascades_apply_comp.h"
+#include "shaders/cascades_apply_comp_hard.h"
+#include "shaders/cascades_apply_comp_pcf.h"
+#include "shaders/cascades_apply_comp_pcf2x2.h"
+#include "shaders/cascades_apply_comp_poisson.h"
 #include "techniques/cascades/cascade_layout.h"
 #include "techniques/cascades/cascade_set.h"
 #include "techniques/shadowmap/caster_culling.h"
@@ -127,7 +130,10 @@ class CascadesTechnique final : public shadow::ShadowTechnique {
         m_splitsPipe = compute(device, kCascadeSplitsCompSpv, {kSsbo, kSsbo}, 0);
         m_partition = compute(device, kCascadePartitionCompSpv, {kSsbo, kTex}, 16);
         m_setup = compute(device, kCascadeSetupCompSpv, {kSsbo, kSsbo}, 0);
-        m_apply = compute(device, kCascadesApplyCompSpv,
+        const std::span<const uint32_t> applySpirv[] = {
+            kCascadesApplyCompHardSpv, kCascadesApplyCompPcf2x2Spv, kCascadesApplyCompPcfSpv,
+            kCascadesApplyCompPoissonSpv};  // one pipeline per filter (cascades_apply.comp)
+        m_apply = compute(device, applySpirv[m_filter],
                           {kSsbo, kTex, kTex, kTex, kTex, kImage, kImage}, sizeof(ApplyPush));
         if (m_stats)
             m_density = compute(device, kCascadeDensityCompSpv, {kSsbo, kTex, kSsbo, kImage}, 16);

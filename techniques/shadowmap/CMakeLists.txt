@@ -8,7 +8,9 @@ shadowlab_add_shaders(shadowlab_shadowmap_core caster_cull.comp)
 target_link_libraries(shadowlab_shadowmap_core PUBLIC shadowlab_shadow shadowlab_render)
 
 add_library(shadowlab_technique_shadowmap STATIC shadowmap_technique.cpp)
-shadowlab_add_shaders(shadowlab_technique_shadowmap
-    shadowmap_apply.comp evsm_moments.comp evsm_blur.comp)
+shadowlab_add_shaders(shadowlab_technique_shadowmap evsm_moments.comp evsm_blur.comp)
+# Values of shadow_filter.glsl's SM_FILTER_*.
+shadowlab_add_shader_variants(shadowlab_technique_shadowmap shadowmap_apply.comp SM_APPLY_FILTER
+    hard=0 pcf2x2=1 pcf=2 poisson=3 evsm=4)
 target_link_libraries(shadowlab_technique_shadowmap PUBLIC shadowlab_shadowmap_core)
 shadowlab_technique(shadowlab_technique_shadowmap)

@@ -17,11 +17,11 @@
 #endif
 
 // Filters (ShadowMapFilter in shadowmap_technique.cpp).
-#define SM_FILTER_HARD 0u
-#define SM_FILTER_PCF2X2 1u
-#define SM_FILTER_PCF 2u
-#define SM_FILTER_POISSON 3u
-#define SM_FILTER_EVSM 4u
+#define SM_FILTER_HARD 0
+#define SM_FILTER_PCF2X2 1
+#define SM_FILTER_PCF 2
+#define SM_FILTER_POISSON 3
+#define SM_FILTER_EVSM 4
 
 // One nearest-texel compare at texel t (integer coordinates) against depth zRef: 1 = lit.
 float smTap(SM_MAP map, ivec2 t, int res, float zRef) {

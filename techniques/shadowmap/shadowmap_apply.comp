@@ -19,8 +19,13 @@ layout(set = 0, binding = 4) uniform sampler2DShadow depthCompare;  // the same 
 layout(set = 0, binding = 5) uniform sampler2D moments;          // EVSM (else the depth map)
 layout(set = 0, binding = 6, r16f) uniform writeonly image2D visibility;
 
+// One pipeline per filter: SM_APPLY_FILTER is defined by CMake (shadowlab_add_shader_variants).
+#ifndef SM_APPLY_FILTER
+#error "compile with -DSM_APPLY_FILTER=<filter>"
+#endif
+
 layout(push_constant) uniform Push {  // mirrors ApplyPush in shadowmap_technique.cpp
-    uvec4 size;    // width, height, map resolution, filter
+    uvec4 size;    // width, height, map resolution, 0
     vec4 params;   // normal offset (texels), kernel n / Poisson radius (texels), plane bias on, bleed
     vec4 evsm;     // positive and negative exponents
 } pc;
@@ -77,16 +82,18 @@ void main() {
             vec2 grad = pc.params.z > 0.5 ? planeSlope(q, ng, texel) : vec2(0.0);
             if (z > 1.0) {
                 lit = 1.0;  // beyond the far plane: nothing behind it can be in front
-            } else if (pc.size.w == SM_FILTER_HARD) {
-                lit = smHard(depthMap, uv, z, grad, res);
-            } else if (pc.size.w == SM_FILTER_PCF2X2) {
-                lit = smPcf2x2(depthCompare, uv, z);
-            } else if (pc.size.w == SM_FILTER_PCF) {
-                lit = smPcf(depthMap, uv, z, grad, res, int(pc.params.y));
-            } else if (pc.size.w == SM_FILTER_POISSON) {
-                lit = smPoisson(depthMap, uv, z, grad, res, pc.params.y, smRotation(px));
             } else {
+#if SM_APPLY_FILTER == SM_FILTER_HARD
+                lit = smHard(depthMap, uv, z, grad, res);
+#elif SM_APPLY_FILTER == SM_FILTER_PCF2X2
+                lit = smPcf2x2(depthCompare, uv, z);
+#elif SM_APPLY_FILTER == SM_FILTER_PCF
+                lit = smPcf(depthMap, uv, z, grad, res, int(pc.params.y));
+#elif SM_APPLY_FILTER == SM_FILTER_POISSON
+                lit = smPoisson(depthMap, uv, z, grad, res, pc.params.y, smRotation(px));
+#else
                 lit = smEvsm(textureLod(moments, uv, 0.0), z, pc.evsm.xy, pc.params.w);
+#endif
             }
         }
     }

@@ -15,7 +15,11 @@
 #include "framework/shadow/registry.h"
 #include "shaders/evsm_blur_comp.h"
 #include "shaders/evsm_moments_comp.h"
-#include "shaders/shadowmap_apply_comp.h"
+#include "shaders/shadowmap_apply_comp_evsm.h"
+#include "shaders/shadowmap_apply_comp_hard.h"
+#include "shaders/shadowmap_apply_comp_pcf.h"
+#include "shaders/shadowmap_apply_comp_pcf2x2.h"
+#include "shaders/shadowmap_apply_comp_poisson.h"
 #include "techniques/shadowmap/shadow_map_renderer.h"
 
 namespace shadowlab::shadowmap {
@@ -36,6 +40,23 @@ constexpr uint64_t kMaxMapBytes = 1536ull << 20;
 
 // Values of shadow_filter.glsl's SM_FILTER_*.
 enum class Filter : uint32_t { Hard = 0, Pcf2x2 = 1, Pcf = 2, Poisson = 3, Evsm = 4 };
+
+// The apply pass compiled for one filter (a pipeline per filter: see shadowmap_apply.comp).
+std::span<const uint32_t> applySpirv(Filter f) {
+    switch (f) {
+        case Filter::Hard:
+            return kShadowmapApplyCompHardSpv;
+        case Filter::Pcf2x2:
+            return kShadowmapApplyCompPcf2x2Spv;
+        case Filter::Pcf:
+            return kShadowmapApplyCompPcfSpv;
+        case Filter::Poisson:
+            return kShadowmapApplyCompPoissonSpv;
+        case Filter::Evsm:
+            return kShadowmapApplyCompEvsmSpv;
+    }
+    return kShadowmapApplyCompPcfSpv;
+}
 
 Filter parseFilter(const std::string& s) {
     if (s == "hard") return Filter::Hard;
@@ -106,7 +127,7 @@ class ShadowMapTechnique final : public shadow::ShadowTechnique {
             {0, kSsbo, kCompute}, {1, kTex, kCompute}, {2, kTex, kCompute},  {3, kTex, kCompute},
             {4, kTex, kCompute},  {5, kTex, kCompute}, {6, kImage, kCompute}};
         m_apply =
-            gpu::createComputePipeline(device, kShadowmapApplyCompSpv, apply, sizeof(ApplyPush));
+            gpu::createComputePipeline(device, applySpirv(m_filter), apply, sizeof(ApplyPush));
         if (m_filter == Filter::Evsm) {
             const gpu::Binding two[] = {{0, kTex, kCompute}, {1, kImage, kCompute}};
             m_moments =
