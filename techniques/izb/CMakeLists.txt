@@ -7,9 +7,12 @@ add_library(shadowlab_technique_izb STATIC
     izb_stats_passes.cpp
     izb_coverage_lut.cpp)
 shadowlab_add_shaders(shadowlab_technique_izb
-    izb_build.comp izb_build32.comp izb_count.comp izb_scatter.comp
+    izb_build.comp izb_count.comp izb_scatter.comp
     izb_traverse.vert izb_traverse.geom izb_traverse_tri.geom izb_traverse.frag
-    izb_traverse_compact.frag izb_traverse32.frag
+    izb_traverse_compact.frag
     izb_resolve.comp izb_stats.comp izb_duality.comp izb_mask_image.comp)
+# 32 spp: one pipeline per insertion and coverage mode (lavapipe's cost grows with shader size).
+shadowlab_add_shader_variants(shadowlab_technique_izb izb_build32.comp IZB_APPROX exact=0 approx=1)
+shadowlab_add_shader_variants(shadowlab_technique_izb izb_traverse32.frag IZB_LUT exact=0 lut=1)
 target_link_libraries(shadowlab_technique_izb PUBLIC shadowlab_shadow shadowlab_render)
 shadowlab_technique(shadowlab_technique_izb)

@@ -23,6 +23,12 @@ layout(std430, set = 0, binding = 7) buffer Counters { IzbCounters counters; };
 
 #include "izb_footprint.glsl"
 
+// One pipeline per insertion mode (IZB_APPROX 0 or 1, defined by CMake): the exact build then
+// carries no approximate-insertion code (lavapipe's cost grows with shader size).
+#ifndef IZB_APPROX
+#error "compile with -DIZB_APPROX=0 or 1"
+#endif
+
 // sampling.h's creaseLevel against the neighbour at px + d (reference_tracer.cpp's twin). The
 // neighbour's normal is fetched only when its sample is off p's plane (most pixels: none).
 int creaseToward(uvec2 px, ivec2 d, vec3 p, vec3 ng, vec3 halfAxis) {
@@ -74,7 +80,8 @@ void main() {
             // sample lies within one texel (per axis) of a point; else exact insertion.
             uint points = 0u;
             vec2 center = vec2(0.0), longAxis = vec2(0.0);
-            if ((pc.size.w & IZB_FLAG_APPROX) != 0u && !isSpot) {
+#if IZB_APPROX
+            if (!isSpot) {
                 vec4 cc = cBase + 0.5 * cU + 0.5 * cV;
                 center = (cc.xy * 0.5 + 0.5) * float(grid);
                 vec2 tu = cU.xy * 0.5 * float(grid), tv = cV.xy * 0.5 * float(grid);
@@ -106,6 +113,7 @@ void main() {
                     any = true;
                 }
             } else {
+#endif
                 [[unroll]] for (int k = 0; k < 32; ++k) {
                     inserted[k] = false;
                     texelOf[k] = ivec2(0);
@@ -131,7 +139,9 @@ void main() {
                     farthest = max(farthest, clamp(ndc.z, 1e-7, 1.0));
                     any = true;
                 }
+#if IZB_APPROX
             }
+#endif
         }
         masks[2u * idx] = mask;
         masks[2u * idx + 1u] = crease;

@@ -2,7 +2,8 @@
 
 #include "framework/gpu/device.h"
 #include "framework/render/gpu_scene.h"
-#include "shaders/izb_build32_comp.h"
+#include "shaders/izb_build32_comp_approx.h"
+#include "shaders/izb_build32_comp_exact.h"
 #include "shaders/izb_build_comp.h"
 #include "shaders/izb_count_comp.h"
 #include "shaders/izb_duality_comp.h"
@@ -10,7 +11,8 @@
 #include "shaders/izb_resolve_comp.h"
 #include "shaders/izb_scatter_comp.h"
 #include "shaders/izb_stats_comp.h"
-#include "shaders/izb_traverse32_frag.h"
+#include "shaders/izb_traverse32_frag_exact.h"
+#include "shaders/izb_traverse32_frag_lut.h"
 #include "shaders/izb_traverse_compact_frag.h"
 #include "shaders/izb_traverse_frag.h"
 #include "shaders/izb_traverse_geom.h"
@@ -33,14 +35,16 @@ gpu::Pipeline compute(gpu::Device& device, std::span<const uint32_t> spirv,
 }
 }  // namespace
 
-IzbPipelines::IzbPipelines(gpu::Device& dev, Layout layout, Path path, bool withStats, bool spp32)
+IzbPipelines::IzbPipelines(gpu::Device& dev, Layout layout, Path path, bool withStats, bool spp32,
+                           bool approx, bool lut)
     : device(dev) {
     sampler = gpu::createNearestSampler(device);
     if (layout == Layout::Linked) {
         // Same bindings at 1 and 32 spp (binding 6: shadowed flags or masks).
         build = compute(device,
-                        spp32 ? std::span<const uint32_t>(kIzbBuild32CompSpv)
-                              : std::span<const uint32_t>(kIzbBuildCompSpv),
+                        !spp32   ? std::span<const uint32_t>(kIzbBuildCompSpv)
+                        : approx ? std::span<const uint32_t>(kIzbBuild32CompApproxSpv)
+                                 : std::span<const uint32_t>(kIzbBuild32CompExactSpv),
                         {kSsbo, kTex, kTex, kSsbo, kSsbo, kSsbo, kSsbo, kSsbo});
     } else {
         count = compute(device, kIzbCountCompSpv,
@@ -74,8 +78,9 @@ IzbPipelines::IzbPipelines(gpu::Device& dev, Layout layout, Path path, bool with
                                                 : std::span<const uint32_t>(kIzbTraverseTriGeomSpv))
                    .fragment(layout == Layout::Compact
                                  ? std::span<const uint32_t>(kIzbTraverseCompactFragSpv)
-                             : spp32 ? std::span<const uint32_t>(kIzbTraverse32FragSpv)
-                                     : std::span<const uint32_t>(kIzbTraverseFragSpv))
+                             : !spp32 ? std::span<const uint32_t>(kIzbTraverseFragSpv)
+                             : lut    ? std::span<const uint32_t>(kIzbTraverse32FragLutSpv)
+                                      : std::span<const uint32_t>(kIzbTraverse32FragExactSpv))
                    .vertexInput(sizeof(render::Vertex), {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}})
                    .depthFormat(kLightDepthFormat)
                    .depthTest(true, false, VK_COMPARE_OP_LESS)

@@ -8,7 +8,9 @@
 namespace shadowlab::izb {
 
 struct IzbPipelines {
-    IzbPipelines(gpu::Device& device, Layout layout, Path path, bool stats, bool spp32);
+    // approx, lut: 32 spp insertion and coverage modes (each its own shader variant).
+    IzbPipelines(gpu::Device& device, Layout layout, Path path, bool stats, bool spp32, bool approx,
+                 bool lut);
     ~IzbPipelines();
     IzbPipelines(const IzbPipelines&) = delete;
     IzbPipelines& operator=(const IzbPipelines&) = delete;

@@ -85,7 +85,8 @@ class IzbTechnique final : public shadow::ShadowTechnique {
           m_approxInsert(m_spp32 && p.getEnum("insert") == "approx"),
           // Checked before any Vulkan object exists: a throwing constructor runs no destructor.
           m_path(choosePath(requireFeatures(device), p.getEnum("conservative"), m_approxInsert)),
-          m_pipes(device, m_layout, m_path, m_stats, m_spp32),
+          m_pipes(device, m_layout, m_path, m_stats, m_spp32, m_approxInsert,
+                  m_spp32 && m_lutCoverage),
           m_fragments(device),
           m_base(device, sizeof(LightXform), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                  gpu::MemoryUse::Upload),

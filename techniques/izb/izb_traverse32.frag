@@ -7,6 +7,12 @@
 // mask changes). A node whose pixel's mask is full is unlinked (early-out).
 #include "izb_common.glsl"
 
+// One pipeline per coverage mode (IZB_LUT 0 or 1, defined by CMake): lavapipe's
+// per-invocation cost grows with the shader's size even where a branch skips the code.
+#ifndef IZB_LUT
+#error "compile with -DIZB_LUT=0 or 1"
+#endif
+
 layout(early_fragment_tests) in;
 
 layout(std430, set = 0, binding = 0) readonly buffer Xform { LightXform xform; };
@@ -128,19 +134,21 @@ void main() {
             } else if (every) {
                 hit = ~word;
                 ++tests;
-            } else if ((pc.size.w & IZB_FLAG_LUT) != 0u) {
+            } else {
+#if IZB_LUT
                 // "Behind the triangle" is plane < 0: the table takes the negated line.
                 hit = lutCoverage(lines.e0) & lutCoverage(lines.e1) & lutCoverage(lines.e2) &
                       lutCoverage(-lines.plane) & ~word;
                 tests += 4u;
-            } else {
-            // Unrolled: the sample positions become constants (indexing sampling.h's table
-            // with a variable costs a gather per lane on lavapipe).
-            [[unroll]] for (int k = 0; k < 32; ++k) {
-                if ((word & (1u << uint(k))) != 0u) continue;
-                ++tests;
-                if (inside(lines, samplePoint(k))) hit |= 1u << uint(k);
-            }
+#else
+                // Unrolled: the sample positions become constants (indexing sampling.h's
+                // table with a variable costs a gather per lane on lavapipe).
+                [[unroll]] for (int k = 0; k < 32; ++k) {
+                    if ((word & (1u << uint(k))) != 0u) continue;
+                    ++tests;
+                    if (inside(lines, samplePoint(k))) hit |= 1u << uint(k);
+                }
+#endif
             }
             if (hit != 0u) word = atomicOr(masks[2u * pixel], hit) | hit;
         }
