@@ -4,6 +4,7 @@
 // hardware 2x2 PCF, n x n PCF, a rotated Poisson disc, or EVSM (exponential variance shadow
 // maps, 4 moments, separable blur). See docs/ARCHITECTURE.md, "Shadow maps".
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
@@ -34,9 +35,18 @@ constexpr auto kTex = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
 constexpr auto kImage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
 constexpr auto kCompute = VK_SHADER_STAGE_COMPUTE_BIT;
 constexpr VkFormat kMomentsFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
-// The largest maps this technique allocates (depth plus EVSM's two moment images): refused
-// above it with the numbers, before anything is allocated. lavapipe has one 2 GiB heap.
-constexpr uint64_t kMaxMapBytes = 1536ull << 20;
+// The largest maps this technique allocates (depth plus EVSM's moment images): three quarters
+// of the device's largest device-local heap (the rest holds the G-buffer and the scene), so a
+// map that cannot fit is refused with the numbers before anything is allocated. lavapipe has
+// one 2 GiB heap: 1536 MiB.
+uint64_t maxMapBytes(const gpu::Device& device) {
+    const VkPhysicalDeviceMemoryProperties& m = device.memoryProperties();
+    VkDeviceSize largest = 0;
+    for (uint32_t i = 0; i < m.memoryHeapCount; ++i)
+        if (m.memoryHeaps[i].flags & VK_MEMORY_HEAP_DEVICE_LOCAL_BIT)
+            largest = std::max(largest, m.memoryHeaps[i].size);
+    return largest / 4 * 3;
+}
 
 // Values of shadow_filter.glsl's SM_FILTER_*.
 enum class Filter : uint32_t { Hard = 0, Pcf2x2 = 1, Pcf = 2, Poisson = 3, Evsm = 4 };
@@ -234,11 +244,12 @@ shadow::TechniqueOutput ShadowMapTechnique::addPasses(shadow::FrameContext& ctx)
     const uint64_t texels = uint64_t(res) * res;
     m_depthBytes = texels * 4;
     m_momentBytes = m_filter == Filter::Evsm ? texels * 16 * (m_blur > 0 ? 3 : 1) : 0;
-    if (m_depthBytes + m_momentBytes > kMaxMapBytes) {
+    const uint64_t limit = maxMapBytes(m_device);
+    if (m_depthBytes + m_momentBytes > limit) {
         throw std::runtime_error("shadowmap.resolution=" + std::to_string(res) + " needs " +
                                  std::to_string((m_depthBytes + m_momentBytes) >> 20) +
-                                 " MiB of maps, over the " + std::to_string(kMaxMapBytes >> 20) +
-                                 " MiB this technique allows itself");
+                                 " MiB of maps, over the " + std::to_string(limit >> 20) +
+                                 " MiB (three quarters of the device's memory) it may use");
     }
     if (res > m_device.features().maxImageDimension2D) {
         throw std::runtime_error(

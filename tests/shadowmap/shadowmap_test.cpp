@@ -297,8 +297,17 @@ TEST_F(ShadowMapTest, BadParametersAreRefused) {
         expectRefusal({"shadowmap.resolution=16384"});
     else
         std::printf("[ SKIPPED  ] the device takes 16384 texels per side (limit %u)\n", limit);
-    // 16384^2 texels * (4 depth + 3 * 16 moments) bytes is far over 1536 MiB.
-    expectRefusal({"shadowmap.filter=evsm", "shadowmap.resolution=16384"});
+    // EVSM at 16384: 16384^2 texels * (4 depth + 3 * 16 moments) bytes = 13 GiB, refused where
+    // that exceeds three quarters of the largest device-local heap (lavapipe's is 2 GiB).
+    const VkPhysicalDeviceMemoryProperties& mem = device().memoryProperties();
+    VkDeviceSize heap = 0;
+    for (uint32_t i = 0; i < mem.memoryHeapCount; ++i)
+        if (mem.memoryHeaps[i].flags & VK_MEMORY_HEAP_DEVICE_LOCAL_BIT)
+            heap = std::max(heap, mem.memoryHeaps[i].size);
+    if (16384ull * 16384ull * 52ull > heap / 4 * 3)
+        expectRefusal({"shadowmap.filter=evsm", "shadowmap.resolution=16384"});
+    else
+        std::printf("[ SKIPPED  ] the device holds 13 GiB of EVSM maps\n");
 }
 
 }  // namespace shadowlab::test
