@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Benchmarks of the shadow-map techniques (docs/BENCHMARKS.md, "Shadow maps"): time per pass of
-# every shadowmap filter at 2048/4096/8192 texels (EVSM: 2048/4096; 8192 needs 3 GiB of moment
-# maps and is refused) and of cascades 1-4, at 1920x1080 on the default scene and Sponza.
+# every shadowmap filter at 2048/4096/8192 texels (EVSM: 2048/4096; at 8192 its 3 GiB of moment
+# maps exceed what lavapipe's 2 GiB heap allows and are refused) and of cascades 1-4, at
+# 1920x1080 on the default scene and Sponza.
 # Usage: scripts/bench_shadowmaps.sh [OUT_DIR]   (JSON per run in OUT_DIR, default bench-out/)
 set -euo pipefail
 cd "$(dirname "$0")/.."
