@@ -1,3 +1,16 @@
+# The C++ name of a compiled shader: kGbufferVertSpv from gbuffer_vert.
+function(shadowlab_spirv_variable out stem)
+    string(REPLACE "_" ";" parts ${stem})
+    set(var "k")
+    foreach(p ${parts})
+        string(SUBSTRING ${p} 0 1 first)
+        string(TOUPPER ${first} first)
+        string(SUBSTRING ${p} 1 -1 rest)
+        string(APPEND var "${first}${rest}")
+    endforeach()
+    set(${out} "${var}Spv" PARENT_SCOPE)
+endfunction()
+
 # shadowlab_add_shaders(TARGET file.vert file.frag ...)
 # Compiles GLSL to SPIR-V at build time and embeds it as a uint32 array in a generated header
 # named after the file (gbuffer.vert -> shaders/gbuffer_vert.h, array kGbufferVertSpv), so the
@@ -11,16 +24,7 @@ function(shadowlab_add_shaders target)
         get_filename_component(abs ${src} ABSOLUTE)
         get_filename_component(name ${src} NAME)
         string(REPLACE "." "_" stem ${name})
-        # kGbufferVertSpv from gbuffer_vert
-        string(REPLACE "_" ";" parts ${stem})
-        set(var "k")
-        foreach(p ${parts})
-            string(SUBSTRING ${p} 0 1 first)
-            string(TOUPPER ${first} first)
-            string(SUBSTRING ${p} 1 -1 rest)
-            string(APPEND var "${first}${rest}")
-        endforeach()
-        string(APPEND var "Spv")
+        shadowlab_spirv_variable(var ${stem})
         set(out ${outDir}/${stem}.h)
         add_custom_command(
             OUTPUT ${out}
@@ -54,15 +58,7 @@ function(shadowlab_add_shader_variants target src define)
         string(REPLACE "=" ";" kv ${variant})
         list(GET kv 0 vname)
         list(GET kv 1 value)
-        string(REPLACE "_" ";" parts "${stem}_${vname}")
-        set(var "k")
-        foreach(p ${parts})
-            string(SUBSTRING ${p} 0 1 first)
-            string(TOUPPER ${first} first)
-            string(SUBSTRING ${p} 1 -1 rest)
-            string(APPEND var "${first}${rest}")
-        endforeach()
-        string(APPEND var "Spv")
+        shadowlab_spirv_variable(var "${stem}_${vname}")
         set(out ${outDir}/${stem}_${vname}.h)
         add_custom_command(
             OUTPUT ${out}

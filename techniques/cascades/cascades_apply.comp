@@ -35,29 +35,6 @@ layout(push_constant) uniform Push {  // mirrors ApplyPush in cascades_technique
     vec4 params;  // normal offset (texels), kernel n / Poisson radius (texels), plane bias on
 } pc;
 
-vec3 lightTexel(int c, vec3 q) {
-    vec4 h = set.xforms[c].viewProj * vec4(q, 1.0);
-    return vec3((h.xy / h.w * 0.5 + 0.5) * float(pc.size.z), h.z / h.w);
-}
-
-float worldTexel(int c) {
-    mat4 m = set.xforms[c].viewProj;
-    return 2.0 / (float(pc.size.z) * max(length(vec3(m[0][0], m[1][0], m[2][0])), 1e-30));
-}
-
-vec2 planeSlope(int c, vec3 q, vec3 n, float step) {
-    vec3 t1 = normalize(cross(n, abs(n.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0)));
-    vec3 t2 = cross(n, t1);
-    vec3 c0 = lightTexel(c, q), c1 = lightTexel(c, q + step * t1), c2 = lightTexel(c, q + step * t2);
-    vec2 a = c1.xy - c0.xy, b = c2.xy - c0.xy;
-    float dz1 = c1.z - c0.z, dz2 = c2.z - c0.z;
-    float det = a.x * b.y - a.y * b.x;
-    if (!(abs(det) > 1e-12)) return vec2(0.0);
-    vec2 g = vec2(b.y * dz1 - a.y * dz2, a.x * dz2 - b.x * dz1) / det;
-    float limit = 0.05;  // as techniques/shadowmap: bounded near grazing incidence
-    return length(g) > limit ? g * (limit / length(g)) : g;
-}
-
 bool insideMap(int c, vec3 p) {
     vec4 h = set.xforms[c].viewProj * vec4(p, 1.0);
     vec3 ndc = h.xyz / h.w;
@@ -66,14 +43,15 @@ bool insideMap(int c, vec3 p) {
 
 float litIn(int c, vec3 p, vec3 ng, uvec2 px) {
     smLayer = c;
-    float texel = worldTexel(c);
-    vec3 q = p + ng * (pc.params.x * texel);
-    vec3 t = lightTexel(c, q);
     int res = int(pc.size.z);
+    mat4 m = set.xforms[c].viewProj;
+    float texel = smWorldTexel(m, res, p);
+    vec3 q = p + ng * (pc.params.x * texel);
+    vec3 t = smLightTexel(m, res, q);
     vec2 uv = t.xy / float(res);
     float z = t.z;
     if (z > 1.0) return 1.0;
-    vec2 grad = pc.params.z > 0.5 ? planeSlope(c, q, ng, texel) : vec2(0.0);
+    vec2 grad = pc.params.z > 0.5 ? smPlaneSlope(m, res, q, ng, texel) : vec2(0.0);
 #if SM_APPLY_FILTER == SM_FILTER_HARD
     return smHard(maps, uv, z, grad, res);
 #elif SM_APPLY_FILTER == SM_FILTER_PCF2X2

@@ -29,6 +29,7 @@
 #include "techniques/cascades/cascade_layout.h"
 #include "techniques/cascades/cascade_set.h"
 #include "techniques/shadowmap/caster_culling.h"
+#include "techniques/shadowmap/map_samplers.h"
 
 namespace shadowlab::cascades {
 
@@ -70,20 +71,6 @@ struct ApplyPush {  // mirrors cascades_apply.comp
     glm::vec4 params;
 };
 
-VkSampler createSampler(gpu::Device& device, bool compare) {
-    VkSamplerCreateInfo ci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-    ci.magFilter = ci.minFilter = compare ? VK_FILTER_LINEAR : VK_FILTER_NEAREST;
-    ci.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
-    ci.addressModeU = ci.addressModeV = ci.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER;
-    ci.borderColor = VK_BORDER_COLOR_FLOAT_OPAQUE_WHITE;  // outside the map: the far plane, lit
-    ci.compareEnable = compare ? VK_TRUE : VK_FALSE;
-    ci.compareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
-    VkSampler s = VK_NULL_HANDLE;
-    if (vkCreateSampler(device.handle(), &ci, nullptr, &s) != VK_SUCCESS)
-        throw std::runtime_error("cascades: vkCreateSampler failed");
-    return s;
-}
-
 gpu::Pipeline compute(gpu::Device& device, std::span<const uint32_t> spirv,
                       std::initializer_list<VkDescriptorType> types, uint32_t pushBytes) {
     std::vector<gpu::Binding> bindings;
@@ -115,7 +102,8 @@ class CascadesTechnique final : public shadow::ShadowTechnique {
           m_setReadback(device, sizeof(CascadeSet), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                         gpu::MemoryUse::Readback),
           m_cullReadback(device, 8 * kMaxCascades, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                         gpu::MemoryUse::Readback) {
+                         gpu::MemoryUse::Readback),
+          m_samplers(device) {
         if (m_splits == SplitScheme::Sdsm && m_fit != CascadeFit::Samples) {
             throw std::invalid_argument(
                 "cascades.splits=sdsm needs cascades.fit=samples: its splits exist only on the "
@@ -125,8 +113,6 @@ class CascadesTechnique final : public shadow::ShadowTechnique {
         m_depthOptions.depthBiasSlope = float(p.getFloat("bias_slope"));
         m_depthOptions.depthClamp = device.features().depthClamp;
         if (m_splits == SplitScheme::Sdsm) m_bounds.emplace(device);
-        m_nearest = createSampler(device, false);
-        m_compare = createSampler(device, true);
         m_splitsPipe = compute(device, kCascadeSplitsCompSpv, {kSsbo, kSsbo}, 0);
         m_partition = compute(device, kCascadePartitionCompSpv, {kSsbo, kTex}, 16);
         m_setup = compute(device, kCascadeSetupCompSpv, {kSsbo, kSsbo}, 0);
@@ -137,11 +123,6 @@ class CascadesTechnique final : public shadow::ShadowTechnique {
                           {kSsbo, kTex, kTex, kTex, kTex, kImage, kImage}, sizeof(ApplyPush));
         if (m_stats)
             m_density = compute(device, kCascadeDensityCompSpv, {kSsbo, kTex, kSsbo, kImage}, 16);
-    }
-
-    ~CascadesTechnique() override {
-        vkDestroySampler(m_device.handle(), m_nearest, nullptr);
-        vkDestroySampler(m_device.handle(), m_compare, nullptr);
     }
 
     shadow::TechniqueOutput addPasses(shadow::FrameContext& ctx) override;
@@ -173,7 +154,7 @@ class CascadesTechnique final : public shadow::ShadowTechnique {
     std::optional<shadowmap::CasterCulling> m_culling;
     const render::GpuScene* m_cullingScene = nullptr;
     gpu::Buffer m_setHost, m_setReadback, m_cullReadback;
-    VkSampler m_nearest = VK_NULL_HANDLE, m_compare = VK_NULL_HANDLE;
+    shadowmap::MapSamplers m_samplers;
     gpu::Pipeline m_splitsPipe, m_partition, m_setup, m_apply, m_density;
     uint32_t m_used = 0;
     uint64_t m_depthBytes = 0;
@@ -258,7 +239,8 @@ graph::Handle CascadesTechnique::addGpuLayout(shadow::FrameContext& ctx, graph::
                   VkCommandBuffer cmd = c.commandBuffer();
                   m_partition.bind(cmd);
                   m_partition.pushBuffer(cmd, 0, kSsbo, c.buffer(d.set));
-                  m_partition.pushImage(cmd, 1, kTex, c.imageView(gb.position), kRead, m_nearest);
+                  m_partition.pushImage(cmd, 1, kTex, c.imageView(gb.position), kRead,
+                                        m_samplers.nearest());
                   m_partition.pushConstants(cmd, &size, sizeof size);
                   // One invocation per 4x4 pixels, 8x8 invocations per group.
                   vkCmdDispatch(cmd, gpu::groupCount(size.x, 32), gpu::groupCount(size.y, 32), 1);
@@ -322,7 +304,8 @@ graph::Handle CascadesTechnique::addDensity(shadow::FrameContext& ctx, graph::Ha
                 VkCommandBuffer cmd = c.commandBuffer();
                 m_density.bind(cmd);
                 m_density.pushBuffer(cmd, 0, kSsbo, c.buffer(set));
-                m_density.pushImage(cmd, 1, kTex, c.imageView(gb.position), kRead, m_nearest);
+                m_density.pushImage(cmd, 1, kTex, c.imageView(gb.position), kRead,
+                                    m_samplers.nearest());
                 m_density.pushBuffer(cmd, 2, kSsbo, c.buffer(d.counts));
                 m_density.pushImage(cmd, 3, kImage, c.imageView(d.image), VK_IMAGE_LAYOUT_GENERAL,
                                     VK_NULL_HANDLE);
@@ -405,10 +388,10 @@ shadow::TechniqueOutput CascadesTechnique::addPasses(shadow::FrameContext& ctx) 
             VkCommandBuffer cmd = c.commandBuffer();
             m_apply.bind(cmd);
             m_apply.pushBuffer(cmd, 0, kSsbo, c.buffer(set));
-            m_apply.pushImage(cmd, 1, kTex, c.imageView(gb.position), kRead, m_nearest);
-            m_apply.pushImage(cmd, 2, kTex, c.imageView(gb.geoNormal), kRead, m_nearest);
-            m_apply.pushImage(cmd, 3, kTex, c.imageView(maps), kRead, m_nearest);
-            m_apply.pushImage(cmd, 4, kTex, c.imageView(maps), kRead, m_compare);
+            m_apply.pushImage(cmd, 1, kTex, c.imageView(gb.position), kRead, m_samplers.nearest());
+            m_apply.pushImage(cmd, 2, kTex, c.imageView(gb.geoNormal), kRead, m_samplers.nearest());
+            m_apply.pushImage(cmd, 3, kTex, c.imageView(maps), kRead, m_samplers.nearest());
+            m_apply.pushImage(cmd, 4, kTex, c.imageView(maps), kRead, m_samplers.compare());
             m_apply.pushImage(cmd, 5, kImage, c.imageView(d.visibility), VK_IMAGE_LAYOUT_GENERAL,
                               VK_NULL_HANDLE);
             m_apply.pushImage(cmd, 6, kImage, c.imageView(d.index), VK_IMAGE_LAYOUT_GENERAL,

@@ -23,6 +23,44 @@
 #define SM_FILTER_POISSON 3
 #define SM_FILTER_EVSM 4
 
+// ---- The receiver: where it lands in the map, and its biases' units -----------------------
+
+// Map texel coordinates (uv * res) and depth of the camera-relative point q under viewProj.
+vec3 smLightTexel(mat4 viewProj, int res, vec3 q) {
+    vec4 c = viewProj * vec4(q, 1.0);
+    vec3 ndc = c.xyz / c.w;
+    return vec3((ndc.xy * 0.5 + 0.5) * float(res), ndc.z);
+}
+
+// World size of one texel at q: the clip-space x step of a texel over the row's length (for a
+// perspective light, at q's distance).
+float smWorldTexel(mat4 viewProj, int res, vec3 q) {
+    vec4 c = viewProj * vec4(q, 1.0);
+    vec3 row = vec3(viewProj[0][0], viewProj[1][0], viewProj[2][0]);
+    return 2.0 * abs(c.w) / (float(res) * max(length(row), 1e-30));
+}
+
+// Receiver-plane depth bias: the depth change per texel along the receiver's plane (through q,
+// normal n), from two tangent steps of about one texel: exact for an orthographic light, first
+// order for a spot. Bounded: near grazing incidence the slope grows without limit, and a bias
+// larger than a few texels' worth of depth only moves shadows.
+vec2 smPlaneSlope(mat4 viewProj, int res, vec3 q, vec3 n, float step) {
+    vec3 t1 = normalize(cross(n, abs(n.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0)));
+    vec3 t2 = cross(n, t1);
+    vec3 c0 = smLightTexel(viewProj, res, q);
+    vec3 c1 = smLightTexel(viewProj, res, q + step * t1);
+    vec3 c2 = smLightTexel(viewProj, res, q + step * t2);
+    vec2 a = c1.xy - c0.xy, b = c2.xy - c0.xy;
+    float dz1 = c1.z - c0.z, dz2 = c2.z - c0.z;
+    float det = a.x * b.y - a.y * b.x;
+    if (!(abs(det) > 1e-12)) return vec2(0.0);  // edge-on to the light
+    vec2 g = vec2(b.y * dz1 - a.y * dz2, a.x * dz2 - b.x * dz1) / det;
+    float limit = 0.05;
+    return length(g) > limit ? g * (limit / length(g)) : g;
+}
+
+// ---- Filters -------------------------------------------------------------------------------
+
 // One nearest-texel compare at texel t (integer coordinates) against depth zRef: 1 = lit.
 float smTap(SM_MAP map, ivec2 t, int res, float zRef) {
     if (any(lessThan(t, ivec2(0))) || any(greaterThanEqual(t, ivec2(res)))) return 1.0;

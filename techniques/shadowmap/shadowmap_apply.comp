@@ -30,37 +30,6 @@ layout(push_constant) uniform Push {  // mirrors ApplyPush in shadowmap_techniqu
     vec4 evsm;     // positive and negative exponents
 } pc;
 
-// Map texel coordinates (uv * resolution) and depth of the camera-relative point q.
-vec3 lightTexel(vec3 q) {
-    vec4 c = xform.viewProj * vec4(q, 1.0);
-    vec3 ndc = c.xyz / c.w;
-    return vec3((ndc.xy * 0.5 + 0.5) * float(pc.size.z), ndc.z);
-}
-
-// World size of one texel at q: the clip-space x step of a texel over the row's length.
-float worldTexel(vec3 q) {
-    vec4 c = xform.viewProj * vec4(q, 1.0);
-    vec3 row = vec3(xform.viewProj[0][0], xform.viewProj[1][0], xform.viewProj[2][0]);
-    return 2.0 * abs(c.w) / (float(pc.size.z) * max(length(row), 1e-30));
-}
-
-// Depth change per texel along the receiver's plane (through q, normal n), from two tangent
-// steps of about one texel: exact for an orthographic light, first order for a spot.
-vec2 planeSlope(vec3 q, vec3 n, float step) {
-    vec3 t1 = normalize(cross(n, abs(n.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0)));
-    vec3 t2 = cross(n, t1);
-    vec3 c0 = lightTexel(q), c1 = lightTexel(q + step * t1), c2 = lightTexel(q + step * t2);
-    vec2 a = c1.xy - c0.xy, b = c2.xy - c0.xy;
-    float dz1 = c1.z - c0.z, dz2 = c2.z - c0.z;
-    float det = a.x * b.y - a.y * b.x;
-    if (!(abs(det) > 1e-12)) return vec2(0.0);  // edge-on to the light
-    vec2 g = vec2(b.y * dz1 - a.y * dz2, a.x * dz2 - b.x * dz1) / det;
-    // Bounded: near grazing incidence the slope grows without limit, and a bias larger than
-    // a few texels' worth of depth only moves shadows.
-    float limit = 0.05;
-    return length(g) > limit ? g * (limit / length(g)) : g;
-}
-
 void main() {
     uvec2 px = gl_GlobalInvocationID.xy;
     if (px.x >= pc.size.x || px.y >= pc.size.y) return;
@@ -73,13 +42,14 @@ void main() {
         if (!mayBeLit(ng, toLight, spot, xform.spot.xyz, xform.spot.w)) {
             lit = 0.0;
         } else {
-            float texel = worldTexel(p.xyz);
-            vec3 q = p.xyz + ng * (pc.params.x * texel);
-            vec3 c = lightTexel(q);
             int res = int(pc.size.z);
+            float texel = smWorldTexel(xform.viewProj, res, p.xyz);
+            vec3 q = p.xyz + ng * (pc.params.x * texel);
+            vec3 c = smLightTexel(xform.viewProj, res, q);
             vec2 uv = c.xy / float(res);
             float z = c.z;
-            vec2 grad = pc.params.z > 0.5 ? planeSlope(q, ng, texel) : vec2(0.0);
+            vec2 grad = pc.params.z > 0.5 ? smPlaneSlope(xform.viewProj, res, q, ng, texel)
+                                          : vec2(0.0);
             if (z > 1.0) {
                 lit = 1.0;  // beyond the far plane: nothing behind it can be in front
             } else {

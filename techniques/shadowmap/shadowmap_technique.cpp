@@ -21,6 +21,7 @@
 #include "shaders/shadowmap_apply_comp_pcf.h"
 #include "shaders/shadowmap_apply_comp_pcf2x2.h"
 #include "shaders/shadowmap_apply_comp_poisson.h"
+#include "techniques/shadowmap/map_samplers.h"
 #include "techniques/shadowmap/shadow_map_renderer.h"
 
 namespace shadowlab::shadowmap {
@@ -87,24 +88,6 @@ struct MomentsPush {  // mirrors evsm_moments.comp and evsm_blur.comp
     glm::vec4 evsm;
 };
 
-VkSampler createSampler(gpu::Device& device, VkFilter filter, bool compare) {
-    VkSamplerCreateInfo ci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-    ci.magFilter = ci.minFilter = filter;
-    ci.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
-    // Outside the map is lit: the border is the far plane (depth 1), and clamped moments.
-    const VkSamplerAddressMode mode =
-        compare ? VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER : VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-    ci.addressModeU = ci.addressModeV = ci.addressModeW = mode;
-    ci.borderColor = VK_BORDER_COLOR_FLOAT_OPAQUE_WHITE;
-    ci.compareEnable = compare ? VK_TRUE : VK_FALSE;
-    ci.compareOp = VK_COMPARE_OP_LESS_OR_EQUAL;  // lit where the receiver <= the stored depth
-    ci.maxLod = 0.0f;
-    VkSampler s = VK_NULL_HANDLE;
-    if (vkCreateSampler(device.handle(), &ci, nullptr, &s) != VK_SUCCESS)
-        throw std::runtime_error("shadowmap: vkCreateSampler failed");
-    return s;
-}
-
 class ShadowMapTechnique final : public shadow::ShadowTechnique {
   public:
     ShadowMapTechnique(gpu::Device& device, const shadow::ParamSet& p)
@@ -118,7 +101,8 @@ class ShadowMapTechnique final : public shadow::ShadowTechnique {
           m_blur(int(p.getInt("evsm_blur"))),
           m_bleed(float(p.getFloat("evsm_bleed"))),
           m_exponents(float(p.getFloat("evsm_positive")), float(p.getFloat("evsm_negative"))),
-          m_renderer(device, p.getEnum("fit") == "samples") {
+          m_renderer(device, p.getEnum("fit") == "samples"),
+          m_samplers(device) {
         m_options.fitSamples = p.getEnum("fit") == "samples";
         m_options.cullCasters = p.getBool("cull");
         m_options.depth.depthBiasConstant = float(p.getFloat("bias_constant"));
@@ -130,9 +114,6 @@ class ShadowMapTechnique final : public shadow::ShadowTechnique {
                                   : m_filter == Filter::Poisson ? m_radius
                                   : m_filter == Filter::Evsm    ? float(m_blur)
                                                                 : 1.0f);
-        m_nearest = createSampler(device, VK_FILTER_NEAREST, false);
-        m_linear = createSampler(device, VK_FILTER_LINEAR, false);
-        m_compare = createSampler(device, VK_FILTER_LINEAR, true);
         const gpu::Binding apply[] = {
             {0, kSsbo, kCompute}, {1, kTex, kCompute}, {2, kTex, kCompute},  {3, kTex, kCompute},
             {4, kTex, kCompute},  {5, kTex, kCompute}, {6, kImage, kCompute}};
@@ -145,11 +126,6 @@ class ShadowMapTechnique final : public shadow::ShadowTechnique {
             m_blurPipe =
                 gpu::createComputePipeline(device, kEvsmBlurCompSpv, two, sizeof(MomentsPush));
         }
-    }
-
-    ~ShadowMapTechnique() override {
-        for (VkSampler s : {m_nearest, m_linear, m_compare})
-            vkDestroySampler(m_device.handle(), s, nullptr);
     }
 
     shadow::TechniqueOutput addPasses(shadow::FrameContext& ctx) override;
@@ -193,7 +169,7 @@ class ShadowMapTechnique final : public shadow::ShadowTechnique {
     glm::vec2 m_exponents;
     ShadowMapRenderer m_renderer;
     ShadowMapOptions m_options;
-    VkSampler m_nearest = VK_NULL_HANDLE, m_linear = VK_NULL_HANDLE, m_compare = VK_NULL_HANDLE;
+    MapSamplers m_samplers;
     gpu::Pipeline m_apply, m_moments, m_blurPipe;
     uint32_t m_used = 0;
     uint64_t m_depthBytes = 0, m_momentBytes = 0;
@@ -228,10 +204,10 @@ graph::Handle ShadowMapTechnique::addMoments(graph::RenderGraph& g, graph::Handl
                    })
             .out;
     };
-    graph::Handle m = pass("shadowmap.moments", depth, m_moments, 0, m_nearest);
+    graph::Handle m = pass("shadowmap.moments", depth, m_moments, 0, m_samplers.nearest());
     if (m_blur == 0) return m;
-    m = pass("shadowmap.blur_x", m, m_blurPipe, 0, m_nearest);
-    return pass("shadowmap.blur_y", m, m_blurPipe, 1, m_nearest);
+    m = pass("shadowmap.blur_x", m, m_blurPipe, 0, m_samplers.nearest());
+    return pass("shadowmap.blur_y", m, m_blurPipe, 1, m_samplers.nearest());
 }
 
 shadow::TechniqueOutput ShadowMapTechnique::addPasses(shadow::FrameContext& ctx) {
@@ -280,35 +256,39 @@ shadow::TechniqueOutput ShadowMapTechnique::addPasses(shadow::FrameContext& ctx)
     graph::Handle vis = g.createImage("visibility/shadowmap", {w, h, 1, render::kVisibilityFormat});
     const render::GBuffer gb = ctx.gbuffer;
     shadow::TechniqueOutput out;
-    out.visibility =
-        graph::addTypedPass<Data>(
-            g, "shadowmap.apply", graph::PassKind::Compute,
-            [&](graph::PassBuilder& b, Data& d) {
-                b.read(map.xform, Usage::Storage);
-                b.read(gb.position, Usage::Sampled);
-                b.read(gb.geoNormal, Usage::Sampled);
-                b.read(map.depth, Usage::Sampled);
-                if (moments != map.depth) b.read(moments, Usage::Sampled);
-                d.visibility = b.write(vis, Usage::Storage, true);
-            },
-            [this, map, moments, gb, pc, w, h](const Data& d, graph::PassContext& c) {
-                VkCommandBuffer cmd = c.commandBuffer();
-                constexpr auto kRead = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
-                m_apply.bind(cmd);
-                m_apply.pushBuffer(cmd, 0, kSsbo, c.buffer(map.xform));
-                m_apply.pushImage(cmd, 1, kTex, c.imageView(gb.position), kRead, m_nearest);
-                m_apply.pushImage(cmd, 2, kTex, c.imageView(gb.geoNormal), kRead, m_nearest);
-                m_apply.pushImage(cmd, 3, kTex, c.imageView(map.depth), kRead, m_nearest);
-                m_apply.pushImage(cmd, 4, kTex, c.imageView(map.depth), kRead, m_compare);
-                // Without EVSM the binding holds the depth map: valid, never read.
-                m_apply.pushImage(cmd, 5, kTex, c.imageView(moments), kRead,
-                                  moments != map.depth ? m_linear : m_nearest);
-                m_apply.pushImage(cmd, 6, kImage, c.imageView(d.visibility),
-                                  VK_IMAGE_LAYOUT_GENERAL, VK_NULL_HANDLE);
-                m_apply.pushConstants(cmd, &pc, sizeof pc);
-                vkCmdDispatch(cmd, gpu::groupCount(w, 8), gpu::groupCount(h, 8), 1);
-            })
-            .visibility;
+    out.visibility = graph::addTypedPass<Data>(
+                         g, "shadowmap.apply", graph::PassKind::Compute,
+                         [&](graph::PassBuilder& b, Data& d) {
+                             b.read(map.xform, Usage::Storage);
+                             b.read(gb.position, Usage::Sampled);
+                             b.read(gb.geoNormal, Usage::Sampled);
+                             b.read(map.depth, Usage::Sampled);
+                             if (moments != map.depth) b.read(moments, Usage::Sampled);
+                             d.visibility = b.write(vis, Usage::Storage, true);
+                         },
+                         [this, map, moments, gb, pc, w, h](const Data& d, graph::PassContext& c) {
+                             VkCommandBuffer cmd = c.commandBuffer();
+                             constexpr auto kRead = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+                             m_apply.bind(cmd);
+                             m_apply.pushBuffer(cmd, 0, kSsbo, c.buffer(map.xform));
+                             m_apply.pushImage(cmd, 1, kTex, c.imageView(gb.position), kRead,
+                                               m_samplers.nearest());
+                             m_apply.pushImage(cmd, 2, kTex, c.imageView(gb.geoNormal), kRead,
+                                               m_samplers.nearest());
+                             m_apply.pushImage(cmd, 3, kTex, c.imageView(map.depth), kRead,
+                                               m_samplers.nearest());
+                             m_apply.pushImage(cmd, 4, kTex, c.imageView(map.depth), kRead,
+                                               m_samplers.compare());
+                             // Without EVSM the binding holds the depth map: valid, never read.
+                             m_apply.pushImage(
+                                 cmd, 5, kTex, c.imageView(moments), kRead,
+                                 moments != map.depth ? m_samplers.linear() : m_samplers.nearest());
+                             m_apply.pushImage(cmd, 6, kImage, c.imageView(d.visibility),
+                                               VK_IMAGE_LAYOUT_GENERAL, VK_NULL_HANDLE);
+                             m_apply.pushConstants(cmd, &pc, sizeof pc);
+                             vkCmdDispatch(cmd, gpu::groupCount(w, 8), gpu::groupCount(h, 8), 1);
+                         })
+                         .visibility;
     return out;
 }
 
