@@ -1,4 +1,5 @@
-add_executable(izb_tests izb_test.cpp izb_spp32_test.cpp izb_coverage_lut_test.cpp)
+add_executable(izb_tests izb_test.cpp izb_spp32_test.cpp izb_coverage_lut_test.cpp
+    izb_stress_view_test.cpp)
 target_compile_definitions(izb_tests PRIVATE SHADOWLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(izb_tests PRIVATE shadowlab_app shadowlab_test_scenes shadowlab_gpu_test_env GTest::gtest_main)
 gtest_discover_tests(izb_tests PROPERTIES ENVIRONMENT "XDG_RUNTIME_DIR=/tmp" LABELS gpu DISCOVERY_TIMEOUT 60)
