@@ -131,6 +131,8 @@ void runBench(const BenchOptions& opt) {
                           {"runs", nlohmann::json::array()}};
     std::printf("device: %s (%s)\n", device.info().name.c_str(), device.info().driver.c_str());
     std::string markdown;
+    int failed = 0;
+    std::string firstError;
     for (const std::filesystem::path& path : scenes) {
         for (auto [w, h] : sizes) {
             SceneSetup setup = loadSceneSetup(path, float(w) / float(h));
@@ -146,19 +148,47 @@ void runBench(const BenchOptions& opt) {
                << "|---|---|---|---|---|\n";
             double baseMs = 0.0, lastGrid = 0.0;
             for (const Config& c : configs) {
-                std::unique_ptr<shadow::ShadowTechnique> technique;
-                if (c.floor) {
-                    technique = std::make_unique<DepthFloor>(device, uint32_t(lastGrid));
-                } else {
-                    shadow::ParamSet p = shadow::Registry::instance().defaults(opt.technique);
-                    for (const std::string& s : c.sets) p.assign(s);
-                    technique = shadow::Registry::instance().get(opt.technique).create(device, p);
-                }
                 std::printf("%s %ux%u %s %s ...\n", setup.scene.name.c_str(), w, h,
                             c.sweepValue.c_str(), c.label.c_str());
                 std::fflush(stdout);
-                shadow::Measurement m = shadow::measureFrames(runner, view, technique.get(),
-                                                              opt.warmup, opt.frames, {});
+                shadow::Measurement m;
+                // A configuration the device or the technique refuses (too much memory, a
+                // missing feature) is recorded as failed with its reason; the others go on.
+                try {
+                    if (c.floor && lastGrid <= 0.0)
+                        throw std::runtime_error("the floor needs the base run's grid");
+                    std::unique_ptr<shadow::ShadowTechnique> technique;
+                    if (c.floor) {
+                        technique = std::make_unique<DepthFloor>(device, uint32_t(lastGrid));
+                    } else {
+                        shadow::ParamSet p = shadow::Registry::instance().defaults(opt.technique);
+                        for (const std::string& s : c.sets) p.assign(s);
+                        technique =
+                            shadow::Registry::instance().get(opt.technique).create(device, p);
+                    }
+                    m = shadow::measureFrames(runner, view, technique.get(), opt.warmup, opt.frames,
+                                              {});
+                } catch (const std::exception& e) {
+                    ++failed;
+                    if (firstError.empty()) firstError = e.what();
+                    std::fprintf(stderr, "shadowlab: %s %s failed: %s\n", c.sweepValue.c_str(),
+                                 c.label.c_str(), e.what());
+                    nlohmann::json run = {{"scene", setup.scene.name},
+                                          {"scene_path", path.string()},
+                                          {"width", w},
+                                          {"height", h},
+                                          {"sweep_value", c.sweepValue},
+                                          {"configuration", c.label},
+                                          {"sets", c.sets},
+                                          {"failed", true},
+                                          {"error", e.what()}};
+                    doc["runs"].push_back(run);
+                    metrics::writeTextFileAtomic(opt.out, doc.dump(2) + "\n");
+                    if (c.label == "base") baseMs = lastGrid = 0.0;
+                    md << "| " << c.sweepValue << " | " << c.label << " | failed: " << e.what()
+                       << " | - | - |\n";
+                    continue;
+                }
                 if (c.floor) {  // the raster alone, not the constant visibility it returns
                     m.techniqueMs = 0.0;
                     for (const shadow::MeasuredPass& p : m.passes)
@@ -168,8 +198,9 @@ void runBench(const BenchOptions& opt) {
                     baseMs = m.techniqueMs;
                     auto grid = m.last.counters.find("grid");
                     lastGrid = grid == m.last.counters.end() ? 0.0 : grid->second;
-                    if (opt.floor && lastGrid <= 0.0)
+                    if (opt.floor && lastGrid <= 0.0) {
                         throw std::runtime_error("--floor needs a technique with a 'grid' counter");
+                    }
                 }
                 nlohmann::json run = toJson(m);
                 run["scene"] = setup.scene.name;
@@ -185,7 +216,9 @@ void runBench(const BenchOptions& opt) {
                 // Ablations: time with the change / time without (> 1: the optimisation it
                 // switches off saves time). Floor: how many floors the base configuration costs.
                 char ratio[64];
-                if (c.floor)
+                if (!(baseMs > 0.0))
+                    std::snprintf(ratio, sizeof ratio, "-");  // the base run failed
+                else if (c.floor)
                     std::snprintf(ratio, sizeof ratio, "base = %.2fx floor",
                                   baseMs / m.techniqueMs);
                 else
@@ -200,8 +233,13 @@ void runBench(const BenchOptions& opt) {
         }
     }
     doc["complete"] = true;
+    doc["failed"] = failed;
     metrics::writeTextFileAtomic(opt.out, doc.dump(2) + "\n");
     std::printf("%s\nwrote %s\n", markdown.c_str(), opt.out.c_str());
+    if (failed > 0) {
+        throw std::runtime_error(std::to_string(failed) + " configuration(s) failed (recorded in " +
+                                 opt.out.string() + "), the first: " + firstError);
+    }
 }
 
 }  // namespace shadowlab::app

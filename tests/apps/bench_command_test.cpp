@@ -1,5 +1,6 @@
 // `shadowlab bench` end to end on a tiny frame: one JSON run per configuration (sweep values,
-// ablations at one of them, the floor), and bad input refused before anything is written.
+// ablations at one of them, the floor), a refused configuration recorded while the others go
+// on, and bad input refused before anything is written.
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -44,6 +45,30 @@ TEST(BenchCommand, SweepAblationsAndFloorEachGetARun) {
     for (const auto& p : runs[5]["passes"])
         floorPass |= p["name"].get<std::string>() == "floor.lightdepth";
     EXPECT_TRUE(floorPass);
+}
+
+// SDSM splits with the host's stable fit are refused (its splits exist only on the GPU): that
+// run fails with its reason, the fit=samples run is measured, the file is complete, and the
+// exit code says something failed.
+TEST(BenchCommand, AFailingConfigurationIsRecordedAndTheOthersGoOn) {
+    std::filesystem::path dir = freshDir("bench_failing");
+    std::filesystem::create_directories(dir);
+    std::filesystem::path out = dir / "bench.json";
+    CommandResult r = runCli(
+        "bench --technique cascades --size 96x54 --set cascades.splits=sdsm "
+        "--sweep cascades.fit=stable,samples --frames 1 --warmup 0 --out " +
+        out.string());
+    EXPECT_NE(r.exitCode, 0);
+    EXPECT_NE(r.err.find("cascades.splits=sdsm"), std::string::npos) << r.err;
+    nlohmann::json doc = nlohmann::json::parse(readFile(out));
+    EXPECT_TRUE(doc["complete"].get<bool>());
+    EXPECT_EQ(doc["failed"].get<int>(), 1);
+    const auto& runs = doc["runs"];
+    ASSERT_EQ(runs.size(), 2u);
+    EXPECT_TRUE(runs[0]["failed"].get<bool>());
+    EXPECT_NE(runs[0]["error"].get<std::string>().find("fit=samples"), std::string::npos);
+    EXPECT_FALSE(runs[1].contains("failed"));
+    EXPECT_GT(runs[1]["technique_ms"].get<double>(), 0.0);
 }
 
 TEST(BenchCommand, BadInputIsRefusedBeforeAnythingIsWritten) {
