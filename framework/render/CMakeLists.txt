@@ -6,7 +6,11 @@ add_library(shadowlab_render STATIC
     bounds_pass.cpp
     readback.cpp
     prefix_sum.cpp
-    light_fit_pass.cpp)
-shadowlab_add_shaders(shadowlab_render gbuffer.vert gbuffer.frag shade.comp bounds.comp light_depth.vert prefix_sum_block.comp prefix_sum_add.comp light_fit.comp light_depth_xform.vert)
+    light_fit_pass.cpp
+    cascade_layout.cpp
+    cascade_partition_pass.cpp
+    caster_culling.cpp)
+shadowlab_add_shaders(shadowlab_render gbuffer.vert gbuffer.frag shade.comp bounds.comp light_depth.vert prefix_sum_block.comp prefix_sum_add.comp light_fit.comp light_depth_xform.vert
+    cascade_splits.comp cascade_partition.comp cascade_setup.comp caster_cull.comp)
 target_include_directories(shadowlab_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(shadowlab_render PUBLIC shadowlab_gpu shadowlab_graph_vk shadowlab_scene shadowlab_view glm::glm)

@@ -3,7 +3,7 @@
 // Texel density, pass 1 (mode 0): every visible sample adds one to the texel of its cascade's
 // map it falls in; pass 2 (mode 1): each pixel reads its texel's count: eye samples per shadow
 // texel, the shadow-map twin of an IZB list length (izb's pixel_list_length).
-#include "techniques/cascades/cascade_set.glsl"
+#include "framework/render/cascade_set.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(std430, set = 0, binding = 0) readonly buffer Set { CascadeSet set; };

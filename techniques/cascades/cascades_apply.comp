@@ -6,7 +6,7 @@
 // the last `blend band` of the cascade so the switch leaves no seam. Normal offset and
 // receiver-plane bias as techniques/shadowmap, per cascade (each has its own texel size).
 // Samples that face away from the light are shadowed by sampling.h's rule.
-#include "techniques/cascades/cascade_set.glsl"
+#include "framework/render/cascade_set.glsl"
 #include "framework/shadow/sampling.h"
 
 int smLayer = 0;

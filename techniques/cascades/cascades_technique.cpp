@@ -13,22 +13,17 @@
 #include "framework/gpu/device.h"
 #include "framework/gpu/pipeline.h"
 #include "framework/graph/typed_pass.h"
-#include "framework/render/bounds_pass.h"
+#include "framework/render/cascade_partition_pass.h"
+#include "framework/render/caster_culling.h"
 #include "framework/render/light_depth_pass.h"
 #include "framework/render/readback.h"
 #include "framework/render/shade_pass.h"
 #include "framework/shadow/registry.h"
 #include "shaders/cascade_density_comp.h"
-#include "shaders/cascade_partition_comp.h"
-#include "shaders/cascade_setup_comp.h"
-#include "shaders/cascade_splits_comp.h"
 #include "shaders/cascades_apply_comp_hard.h"
 #include "shaders/cascades_apply_comp_pcf.h"
 #include "shaders/cascades_apply_comp_pcf2x2.h"
 #include "shaders/cascades_apply_comp_poisson.h"
-#include "techniques/cascades/cascade_layout.h"
-#include "techniques/cascades/cascade_set.h"
-#include "techniques/shadowmap/caster_culling.h"
 #include "techniques/shadowmap/map_samplers.h"
 
 namespace shadowlab::cascades {
@@ -36,6 +31,10 @@ namespace shadowlab::cascades {
 namespace {
 
 using graph::Usage;
+using render::CascadeFit;
+using render::CascadeSet;
+using render::kMaxCascades;
+using render::SplitScheme;
 using shadow::ParamDecl;
 
 constexpr auto kSsbo = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
@@ -96,6 +95,7 @@ class CascadesTechnique final : public shadow::ShadowTechnique {
           m_cull(p.getBool("cull")),
           m_stats(p.getBool("stats")),
           m_depth(device),
+          m_layout(device, m_splits == SplitScheme::Sdsm),
           m_setHost(device, sizeof(CascadeSet),
                     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                     gpu::MemoryUse::Upload),
@@ -104,18 +104,10 @@ class CascadesTechnique final : public shadow::ShadowTechnique {
           m_cullReadback(device, 8 * kMaxCascades, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                          gpu::MemoryUse::Readback),
           m_samplers(device) {
-        if (m_splits == SplitScheme::Sdsm && m_fit != CascadeFit::Samples) {
-            throw std::invalid_argument(
-                "cascades.splits=sdsm needs cascades.fit=samples: its splits exist only on the "
-                "GPU, where the host's stable and tight fits cannot see them");
-        }
+        render::checkCascadeLayout(layoutOptions(2048));  // refused at creation
         m_depthOptions.depthBiasConstant = float(p.getFloat("bias_constant"));
         m_depthOptions.depthBiasSlope = float(p.getFloat("bias_slope"));
         m_depthOptions.depthClamp = device.features().depthClamp;
-        if (m_splits == SplitScheme::Sdsm) m_bounds.emplace(device);
-        m_splitsPipe = compute(device, kCascadeSplitsCompSpv, {kSsbo, kSsbo}, 0);
-        m_partition = compute(device, kCascadePartitionCompSpv, {kSsbo, kTex}, 16);
-        m_setup = compute(device, kCascadeSetupCompSpv, {kSsbo, kSsbo}, 0);
         const std::span<const uint32_t> applySpirv[] = {
             kCascadesApplyCompHardSpv, kCascadesApplyCompPcf2x2Spv, kCascadesApplyCompPcfSpv,
             kCascadesApplyCompPoissonSpv};  // one pipeline per filter (cascades_apply.comp)
@@ -133,8 +125,7 @@ class CascadesTechnique final : public shadow::ShadowTechnique {
     }
 
   private:
-    CascadeSet hostSet(const shadow::FrameContext& ctx, uint32_t res) const;
-    graph::Handle addGpuLayout(shadow::FrameContext& ctx, graph::Handle set, graph::Handle& active);
+    render::CascadeLayoutOptions layoutOptions(uint32_t res) const;
     graph::Handle addDensity(shadow::FrameContext& ctx, graph::Handle set, uint32_t res);
 
     gpu::Device& m_device;
@@ -150,121 +141,30 @@ class CascadesTechnique final : public shadow::ShadowTechnique {
     bool m_receiverPlane, m_cull, m_stats;
     render::LightDepthPass m_depth;
     render::LightDepthOptions m_depthOptions;
-    std::optional<render::BoundsPass> m_bounds;  // SDSM: the samples' view-depth range
-    std::optional<shadowmap::CasterCulling> m_culling;
+    render::CascadePartitionPass m_layout;
+    std::optional<render::CasterCulling> m_culling;
     const render::GpuScene* m_cullingScene = nullptr;
     gpu::Buffer m_setHost, m_setReadback, m_cullReadback;
     shadowmap::MapSamplers m_samplers;
-    gpu::Pipeline m_splitsPipe, m_partition, m_setup, m_apply, m_density;
+    gpu::Pipeline m_apply, m_density;
     uint32_t m_used = 0;
     uint64_t m_depthBytes = 0;
 };
 
-CascadeSet CascadesTechnique::hostSet(const shadow::FrameContext& ctx, uint32_t res) const {
-    const render::FrameView& view = ctx.view;
-    const scene::Bounds bounds = ctx.scene.scene().bounds();
-    const glm::vec2 range = sceneDepthRange(view, bounds);
-    const std::vector<float> d = splitDistances(m_splits, m_count, range.x, range.y, m_lambda);
-    CascadeSet set{};
-    const glm::mat4 lv = view::lightView(view.light, view.camera.position);
-    for (int c = 0; c < kMaxCascades; ++c) {
-        set.xforms[c].viewProj = lv;  // unused cascades, and fit = samples until fitted
-        set.xforms[c].light = glm::vec4(glm::normalize(view.light.direction), 0.0f);
-        if (c >= m_count || m_fit == CascadeFit::Samples) continue;
-        // The slice reaches back over the previous cascade's blend band, which is filtered in
-        // this cascade too (cascade_set.glsl's blendWeight).
-        const size_t k = size_t(c);
-        const float start = c == 0 ? d[0] : d[k] - m_blend * (d[k] - d[k - 1]);
-        set.xforms[c].viewProj =
-            fitCascade(m_fit, view, sliceCorners(view, start, d[k + 1]), bounds, res).viewProj;
-    }
-    for (size_t i = 0; i < d.size(); ++i) set.splits[i / 4][int(i % 4)] = d[i];
-    set.info = glm::uvec4(uint32_t(m_count), m_fit == CascadeFit::Samples ? kFitSamples : kFitHost,
-                          m_splits == SplitScheme::Sdsm ? 1u : 0u, res);
+render::CascadeLayoutOptions CascadesTechnique::layoutOptions(uint32_t res) const {
+    render::CascadeLayoutOptions o;
+    o.count = m_count;
+    o.splits = m_splits;
+    o.lambda = m_lambda;
+    o.fit = m_fit;
+    o.blend = m_blend;
+    o.resolution = res;
     // The margin holds the filter footprint and the normal offset.
-    const float margin = 2.0f + std::ceil(m_normalOffset * std::max(1.0f, m_radius)) +
-                         (m_filter == 2   ? 0.5f * float(m_kernel)
-                          : m_filter == 3 ? m_radius
-                                          : 1.0f);
-    set.params = glm::vec4(m_lambda, m_blend, margin, 0.0f);
-    set.forward = glm::vec4(glm::normalize(view.camera.forward), 0.0f);
-    set.lightView = lv;
-    view::Box box;
-    box.extend(bounds.min + view.sceneOffset);
-    box.extend(bounds.max + view.sceneOffset);
-    const view::Box ls = view::lightSpaceBounds(lv, box);
-    set.sceneDepth = glm::vec4(ls.min.z, ls.max.z, 0.0f, 0.0f);
-    std::fill(std::begin(set.boundsMin), std::end(set.boundsMin), 0xffffffffu);
-    return set;
-}
-
-graph::Handle CascadesTechnique::addGpuLayout(shadow::FrameContext& ctx, graph::Handle set,
-                                              graph::Handle& active) {
-    graph::RenderGraph& g = ctx.graph;
-    struct SetData {
-        graph::Handle set;
-    };
-    const render::GBuffer gb = ctx.gbuffer;
-    if (m_splits == SplitScheme::Sdsm) {
-        // BoundsPass's x = dot(p, forward): the visible view-depth range.
-        glm::mat4 t(0.0f);
-        const glm::vec3 f = glm::normalize(ctx.view.camera.forward);
-        t[0][0] = f.x;
-        t[1][0] = f.y;
-        t[2][0] = f.z;
-        graph::Handle range = m_bounds->add(g, gb.position, t, "cascades.depth_range");
-        set = graph::addTypedPass<SetData>(
-                  g, "cascades.splits", graph::PassKind::Compute,
-                  [&](graph::PassBuilder& b, SetData& d) {
-                      b.read(range, Usage::Storage);
-                      d.set = b.write(set, Usage::Storage);
-                  },
-                  [this, range](const SetData& d, graph::PassContext& c) {
-                      VkCommandBuffer cmd = c.commandBuffer();
-                      m_splitsPipe.bind(cmd);
-                      m_splitsPipe.pushBuffer(cmd, 0, kSsbo, c.buffer(d.set));
-                      m_splitsPipe.pushBuffer(cmd, 1, kSsbo, c.buffer(range));
-                      vkCmdDispatch(cmd, 1, 1, 1);
-                  })
-                  .set;
-    }
-    const glm::uvec4 size(ctx.view.width, ctx.view.height, 0, 0);
-    set = graph::addTypedPass<SetData>(
-              g, "cascades.partition", graph::PassKind::Compute,
-              [&](graph::PassBuilder& b, SetData& d) {
-                  b.read(gb.position, Usage::Sampled);
-                  d.set = b.write(set, Usage::Storage);
-              },
-              [this, gb, size](const SetData& d, graph::PassContext& c) {
-                  VkCommandBuffer cmd = c.commandBuffer();
-                  m_partition.bind(cmd);
-                  m_partition.pushBuffer(cmd, 0, kSsbo, c.buffer(d.set));
-                  m_partition.pushImage(cmd, 1, kTex, c.imageView(gb.position), kRead,
-                                        m_samplers.nearest());
-                  m_partition.pushConstants(cmd, &size, sizeof size);
-                  // One invocation per 4x4 pixels, 8x8 invocations per group.
-                  vkCmdDispatch(cmd, gpu::groupCount(size.x, 32), gpu::groupCount(size.y, 32), 1);
-              })
-              .set;
-    struct SetupData {
-        graph::Handle set, active;
-    };
-    graph::Handle activeBuf = g.createBuffer("cascades.active", {4 * kMaxCascades});
-    SetupData out = graph::addTypedPass<SetupData>(
-        g, "cascades.setup", graph::PassKind::Compute,
-        [&](graph::PassBuilder& b, SetupData& d) {
-            d.set = b.write(set, Usage::Storage);
-            d.active = b.write(activeBuf, Usage::Storage, true);
-        },
-        [this](const SetupData& d, graph::PassContext& c) {
-            VkCommandBuffer cmd = c.commandBuffer();
-            m_setup.bind(cmd);
-            m_setup.pushBuffer(cmd, 0, kSsbo, c.buffer(d.set));
-            m_setup.pushBuffer(cmd, 1, kSsbo, c.buffer(d.active));
-            vkCmdDispatch(cmd, 1, 1, 1);
-        });
-    active = out.active;
-    return out.set;
+    o.marginTexels = 2.0f + std::ceil(m_normalOffset * std::max(1.0f, m_radius)) +
+                     (m_filter == 2   ? 0.5f * float(m_kernel)
+                      : m_filter == 3 ? m_radius
+                                      : 1.0f);
+    return o;
 }
 
 graph::Handle CascadesTechnique::addDensity(shadow::FrameContext& ctx, graph::Handle set,
@@ -342,19 +242,22 @@ shadow::TechniqueOutput CascadesTechnique::addPasses(shadow::FrameContext& ctx) 
     }
     m_used = res;
     m_depthOptions.resolution = res;
-    const CascadeSet host = hostSet(ctx, res);
+    const CascadeSet host =
+        render::hostCascadeSet(ctx.view, ctx.scene.scene().bounds(), layoutOptions(res));
     m_setHost.upload(&host, sizeof host);
     graph::RenderGraph& g = ctx.graph;
     graph::Handle set =
         g.importBuffer("cascades.set", {m_setHost.size()}, {m_setHost.handle(), m_setHost.usage()});
-    graph::Handle active;
-    set = addGpuLayout(ctx, set, active);
+    const render::CascadePartitionPass::Result layout =
+        m_layout.add(g, ctx.view, ctx.gbuffer.position, set, "cascades");
+    set = layout.set;
+    const graph::Handle active = layout.active;
     if (!m_culling || m_cullingScene != &ctx.scene) {
         m_culling.emplace(m_device, ctx.scene);
         m_cullingScene = &ctx.scene;
     }
-    shadowmap::CullResult cull = m_culling->add(g, set, uint32_t(m_count), active,
-                                                ctx.view.sceneOffset, "cascades.cull", m_cull);
+    render::CullResult cull = m_culling->add(g, set, uint32_t(m_count), active,
+                                             ctx.view.sceneOffset, "cascades.cull", m_cull);
     render::addBufferReadback(g, cull.stats, m_cullReadback);
     render::LightDepthPass::Layers layers{set, uint32_t(m_count), cull.indirect,
                                           m_culling->clusterCount()};

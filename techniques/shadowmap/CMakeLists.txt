@@ -3,9 +3,7 @@
 # the technique libraries are linked whole (for their registration objects).
 add_library(shadowlab_shadowmap_core STATIC
     shadow_map_renderer.cpp
-    caster_culling.cpp
     map_samplers.cpp)
-shadowlab_add_shaders(shadowlab_shadowmap_core caster_cull.comp)
 target_link_libraries(shadowlab_shadowmap_core PUBLIC shadowlab_shadow shadowlab_render)
 
 add_library(shadowlab_technique_shadowmap STATIC shadowmap_technique.cpp)

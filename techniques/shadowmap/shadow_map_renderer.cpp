@@ -50,7 +50,8 @@ ShadowMap ShadowMapRenderer::add(shadow::FrameContext& ctx, const ShadowMapOptio
         m_statsHost =
             gpu::Buffer(m_device, 8, VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryUse::Readback);
     }
-    CullResult cull = m_culling->add(g, map.xform, 1, {}, ctx.view.sceneOffset, name + ".cull");
+    render::CullResult cull =
+        m_culling->add(g, map.xform, 1, {}, ctx.view.sceneOffset, name + ".cull");
     render::addBufferReadback(g, cull.stats, m_statsHost);
     render::LightDepthPass::Layers layers{map.xform, 1, cull.indirect, m_culling->clusterCount()};
     map.depth = m_depth.add(g, ctx.scene, ctx.sceneBuffers, layers, ctx.view.sceneOffset,

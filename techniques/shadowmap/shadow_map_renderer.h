@@ -10,10 +10,10 @@
 #include <string>
 
 #include "framework/gpu/resources.h"
+#include "framework/render/caster_culling.h"
 #include "framework/render/light_depth_pass.h"
 #include "framework/render/light_fit_pass.h"
 #include "framework/shadow/technique.h"
-#include "techniques/shadowmap/caster_culling.h"
 
 namespace shadowlab::shadowmap {
 
@@ -61,7 +61,7 @@ class ShadowMapRenderer {
     std::optional<render::LightFitPass> m_fit;
     gpu::Buffer m_host;  // LightXform: the scene fit, or the light view for the GPU fit
     // Built for the scene of the first frame that culls (rebuilt if the scene changes).
-    std::optional<CasterCulling> m_culling;
+    std::optional<render::CasterCulling> m_culling;
     const render::GpuScene* m_cullingScene = nullptr;
     gpu::Buffer m_statsHost;  // {clusters drawn, triangles drawn}
     bool m_culled = false;    // the last frame culled

@@ -17,10 +17,10 @@
 
 #include "framework/metrics/temporal.h"
 #include "framework/metrics/visibility_error.h"
+#include "framework/render/cascade_layout.h"
 #include "framework/render/gpu_scene.h"
 #include "framework/shadow/frame_runner.h"
 #include "framework/shadow/registry.h"
-#include "techniques/cascades/cascade_layout.h"
 #include "tests/gpu/gpu_test_env.h"
 #include "tests/render/test_scenes.h"
 #include "tests/shadow/technique_test_util.h"
@@ -356,14 +356,14 @@ TEST_F(CascadesTest, StableCascadesDoNotShimmer) {
     }
     // The texels of both cascades, as the technique fits them on the host.
     const render::FrameView& v0 = path[0];
-    const glm::vec2 range = cascades::sceneDepthRange(v0, f.scene.bounds());
+    const glm::vec2 range = render::sceneDepthRange(v0, f.scene.bounds());
     const std::vector<float> d =
-        cascades::splitDistances(cascades::SplitScheme::Practical, count, range.x, range.y, 0.7f);
+        render::splitDistances(render::SplitScheme::Practical, count, range.x, range.y, 0.7f);
     double texel[2] = {};
     for (int k = 0; k < count; ++k) {
-        const view::LightSpace ls = cascades::fitCascade(
-            cascades::CascadeFit::Stable, v0,
-            cascades::sliceCorners(v0, d[size_t(k)], d[size_t(k) + 1]), f.scene.bounds(), res);
+        const view::LightSpace ls = render::fitCascade(
+            render::CascadeFit::Stable, v0,
+            render::sliceCorners(v0, d[size_t(k)], d[size_t(k) + 1]), f.scene.bounds(), res);
         texel[k] = 2.0 / double(ls.proj[0][0]) / res;
     }
     std::printf(

@@ -1,4 +1,4 @@
-// The host side of cascaded shadow maps (techniques/cascades/cascade_layout.h), no device: the
+// The host side of cascaded shadow maps (framework/render/cascade_layout.h), no device: the
 // split schemes, the scene-clamped depth range, the slice corners and the two host fits (the
 // stable fit's texel grid stays fixed in the world, the tight fit's does not).
 
@@ -11,18 +11,18 @@
 
 #include <gtest/gtest.h>
 
+#include "framework/render/cascade_layout.h"
 #include "framework/render/frame_view.h"
 #include "framework/scene/scene.h"
 #include "framework/view/camera.h"
 #include "framework/view/light.h"
-#include "techniques/cascades/cascade_layout.h"
 
 namespace shadowlab::test {
 
 namespace {
 
-using cascades::CascadeFit;
-using cascades::SplitScheme;
+using render::CascadeFit;
+using render::SplitScheme;
 
 constexpr uint32_t kW = 320, kH = 180;
 
@@ -99,10 +99,10 @@ void expectCoversCorners(const view::LightSpace& ls, const std::array<glm::vec3,
 TEST(CascadeLayout, SplitsHaveExactEndsAndIncrease) {
     for (SplitScheme s : {SplitScheme::Uniform, SplitScheme::Logarithmic, SplitScheme::Practical,
                           SplitScheme::Sdsm}) {
-        for (int n = 1; n <= cascades::kMaxCascades; ++n) {
+        for (int n = 1; n <= render::kMaxCascades; ++n) {
             for (auto [near, far] : {std::pair{0.1f, 100.0f}, std::pair{0.05f, 500.0f},
                                      std::pair{3.7f, 3.9f}, std::pair{1.0f, 1e5f}}) {
-                const std::vector<float> d = cascades::splitDistances(s, n, near, far, 0.7f);
+                const std::vector<float> d = render::splitDistances(s, n, near, far, 0.7f);
                 ASSERT_EQ(d.size(), size_t(n) + 1);
                 EXPECT_EQ(d.front(), near);
                 EXPECT_EQ(d.back(), far);
@@ -118,9 +118,9 @@ TEST(CascadeLayout, SplitsHaveExactEndsAndIncrease) {
 // equal to logarithmic at lambda 1 and to uniform at lambda 0 (SDSM on the host = practical).
 TEST(CascadeLayout, SchemesFollowTheirFormulas) {
     const float near = 0.2f, far = 250.0f;
-    for (int n = 1; n <= cascades::kMaxCascades; ++n) {
-        const auto uni = cascades::splitDistances(SplitScheme::Uniform, n, near, far, 0.5f);
-        const auto lg = cascades::splitDistances(SplitScheme::Logarithmic, n, near, far, 0.5f);
+    for (int n = 1; n <= render::kMaxCascades; ++n) {
+        const auto uni = render::splitDistances(SplitScheme::Uniform, n, near, far, 0.5f);
+        const auto lg = render::splitDistances(SplitScheme::Logarithmic, n, near, far, 0.5f);
         const double step = (double(far) - near) / n;
         const double ratio = std::pow(double(far) / near, 1.0 / n);
         for (int i = 0; i <= n; ++i) {
@@ -132,8 +132,8 @@ TEST(CascadeLayout, SchemesFollowTheirFormulas) {
             EXPECT_NEAR(double(lg[size_t(i) + 1]) / lg[size_t(i)], ratio, 1e-5 * ratio);
         }
         for (float lambda : {0.0f, 0.3f, 0.7f, 1.0f}) {
-            const auto pr = cascades::splitDistances(SplitScheme::Practical, n, near, far, lambda);
-            const auto sd = cascades::splitDistances(SplitScheme::Sdsm, n, near, far, lambda);
+            const auto pr = render::splitDistances(SplitScheme::Practical, n, near, far, lambda);
+            const auto sd = render::splitDistances(SplitScheme::Sdsm, n, near, far, lambda);
             EXPECT_EQ(pr, sd) << "host sdsm splits like practical";
             for (int i = 0; i <= n; ++i) {
                 const float lo = lg[size_t(i)], hi = uni[size_t(i)];
@@ -144,8 +144,8 @@ TEST(CascadeLayout, SchemesFollowTheirFormulas) {
                 EXPECT_NEAR(pr[size_t(i)], expect, 1e-5 * hi);
             }
         }
-        EXPECT_EQ(cascades::splitDistances(SplitScheme::Practical, n, near, far, 1.0f), lg);
-        EXPECT_EQ(cascades::splitDistances(SplitScheme::Practical, n, near, far, 0.0f), uni);
+        EXPECT_EQ(render::splitDistances(SplitScheme::Practical, n, near, far, 1.0f), lg);
+        EXPECT_EQ(render::splitDistances(SplitScheme::Practical, n, near, far, 0.0f), uni);
     }
 }
 
@@ -155,21 +155,21 @@ TEST(CascadeLayout, InvalidSplitArgumentsThrow) {
     const float nan = std::numeric_limits<float>::quiet_NaN();
     for (SplitScheme s : {SplitScheme::Uniform, SplitScheme::Logarithmic, SplitScheme::Practical,
                           SplitScheme::Sdsm}) {
-        EXPECT_THROW(cascades::splitDistances(s, 0, 0.1f, 100.0f, 0.5f), std::invalid_argument);
-        EXPECT_THROW(cascades::splitDistances(s, 9, 0.1f, 100.0f, 0.5f), std::invalid_argument);
-        EXPECT_THROW(cascades::splitDistances(s, -1, 0.1f, 100.0f, 0.5f), std::invalid_argument);
-        EXPECT_THROW(cascades::splitDistances(s, 4, 0.1f, 100.0f, -0.1f), std::invalid_argument);
-        EXPECT_THROW(cascades::splitDistances(s, 4, 0.1f, 100.0f, 1.5f), std::invalid_argument);
-        EXPECT_THROW(cascades::splitDistances(s, 4, 0.1f, 100.0f, nan), std::invalid_argument);
-        EXPECT_THROW(cascades::splitDistances(s, 4, 0.0f, 100.0f, 0.5f), std::invalid_argument);
-        EXPECT_THROW(cascades::splitDistances(s, 4, -1.0f, 100.0f, 0.5f), std::invalid_argument);
-        EXPECT_THROW(cascades::splitDistances(s, 4, 5.0f, 5.0f, 0.5f), std::invalid_argument);
-        EXPECT_THROW(cascades::splitDistances(s, 4, 5.0f, 2.0f, 0.5f), std::invalid_argument);
-        EXPECT_THROW(cascades::splitDistances(s, 4, 0.1f, inf, 0.5f), std::invalid_argument);
-        EXPECT_THROW(cascades::splitDistances(s, 4, nan, 100.0f, 0.5f), std::invalid_argument);
-        EXPECT_THROW(cascades::splitDistances(s, 4, 0.1f, nan, 0.5f), std::invalid_argument);
-        EXPECT_NO_THROW(cascades::splitDistances(s, 1, 0.1f, 100.0f, 0.0f));
-        EXPECT_NO_THROW(cascades::splitDistances(s, 8, 0.1f, 100.0f, 1.0f));
+        EXPECT_THROW(render::splitDistances(s, 0, 0.1f, 100.0f, 0.5f), std::invalid_argument);
+        EXPECT_THROW(render::splitDistances(s, 9, 0.1f, 100.0f, 0.5f), std::invalid_argument);
+        EXPECT_THROW(render::splitDistances(s, -1, 0.1f, 100.0f, 0.5f), std::invalid_argument);
+        EXPECT_THROW(render::splitDistances(s, 4, 0.1f, 100.0f, -0.1f), std::invalid_argument);
+        EXPECT_THROW(render::splitDistances(s, 4, 0.1f, 100.0f, 1.5f), std::invalid_argument);
+        EXPECT_THROW(render::splitDistances(s, 4, 0.1f, 100.0f, nan), std::invalid_argument);
+        EXPECT_THROW(render::splitDistances(s, 4, 0.0f, 100.0f, 0.5f), std::invalid_argument);
+        EXPECT_THROW(render::splitDistances(s, 4, -1.0f, 100.0f, 0.5f), std::invalid_argument);
+        EXPECT_THROW(render::splitDistances(s, 4, 5.0f, 5.0f, 0.5f), std::invalid_argument);
+        EXPECT_THROW(render::splitDistances(s, 4, 5.0f, 2.0f, 0.5f), std::invalid_argument);
+        EXPECT_THROW(render::splitDistances(s, 4, 0.1f, inf, 0.5f), std::invalid_argument);
+        EXPECT_THROW(render::splitDistances(s, 4, nan, 100.0f, 0.5f), std::invalid_argument);
+        EXPECT_THROW(render::splitDistances(s, 4, 0.1f, nan, 0.5f), std::invalid_argument);
+        EXPECT_NO_THROW(render::splitDistances(s, 1, 0.1f, 100.0f, 0.0f));
+        EXPECT_NO_THROW(render::splitDistances(s, 8, 0.1f, 100.0f, 1.0f));
     }
 }
 
@@ -195,7 +195,7 @@ TEST(CascadeLayout, SceneDepthRangeStaysInsideCameraAndScene) {
     };
     for (const Case& c : cases) {
         const render::FrameView v = render::FrameView::make(c.camera, sunLight(), origin, kW, kH);
-        const glm::vec2 r = cascades::sceneDepthRange(v, local);
+        const glm::vec2 r = render::sceneDepthRange(v, local);
         double lo = 1e30, hi = -1e30;
         for (int i = 0; i < 8; ++i) {
             const glm::dvec3 p = origin + glm::dvec3((i & 1) ? local.max.x : local.min.x,
@@ -220,7 +220,7 @@ TEST(CascadeLayout, SceneDepthRangeStaysInsideCameraAndScene) {
     // Behind the camera: nothing to clamp to, the camera's own range.
     view::Camera away = lookAlong(origin + glm::dvec3(60, 5, 60), {1.0f, 0.0f, 1.0f}, 0.1f, 90.0f);
     const glm::vec2 r =
-        cascades::sceneDepthRange(render::FrameView::make(away, sunLight(), origin, kW, kH), local);
+        render::sceneDepthRange(render::FrameView::make(away, sunLight(), origin, kW, kH), local);
     EXPECT_EQ(r.x, 0.1f);
     EXPECT_EQ(r.y, 90.0f);
 }
@@ -234,7 +234,7 @@ TEST(CascadeLayout, SliceCornersAreOnTheFrustumEdgesAtTheirDepths) {
         const render::FrameView v = render::FrameView::make(cam, sunLight(), {}, kW, kH);
         for (auto [d0, d1] :
              {std::pair{0.1f, 2.0f}, std::pair{7.5f, 42.0f}, std::pair{100.0f, 300.0f}}) {
-            const std::array<glm::vec3, 8> c = cascades::sliceCorners(v, d0, d1);
+            const std::array<glm::vec3, 8> c = render::sliceCorners(v, d0, d1);
             for (int i = 0; i < 8; ++i) {
                 const float d = i < 4 ? d0 : d1;
                 const glm::vec4 h = v.viewProj * glm::vec4(c[size_t(i)], 1.0f);
@@ -263,9 +263,9 @@ TEST(CascadeLayout, StableFitKeepsExtentAndTexelGridTightDoesNot) {
                           -s * baseForward.x + c * baseForward.z);
         const view::Camera cam = lookAlong(start, f);
         const render::FrameView v = render::FrameView::make(cam, sunLight(), {}, kW, kH);
-        const auto corners = cascades::sliceCorners(v, d0, d1);
+        const auto corners = render::sliceCorners(v, d0, d1);
         const view::LightSpace ls =
-            cascades::fitCascade(CascadeFit::Stable, v, corners, kHugeScene, res);
+            render::fitCascade(CascadeFit::Stable, v, corners, kHugeScene, res);
         if (refWidth == 0.0) {
             refWidth = orthoWidth(ls);
             refHeight = orthoHeight(ls);
@@ -276,7 +276,7 @@ TEST(CascadeLayout, StableFitKeepsExtentAndTexelGridTightDoesNot) {
         EXPECT_NEAR(orthoHeight(ls), refHeight, 1e-5 * refHeight) << "yaw " << yaw;
         EXPECT_NEAR(refWidth, refHeight, 1e-5 * refWidth) << "square";
         expectCoversCorners(ls, corners, "stable, rotated");
-        expectCoversCorners(cascades::fitCascade(CascadeFit::Tight, v, corners, kHugeScene, res),
+        expectCoversCorners(render::fitCascade(CascadeFit::Tight, v, corners, kHugeScene, res),
                             corners, "tight, rotated");
     }
 
@@ -284,11 +284,11 @@ TEST(CascadeLayout, StableFitKeepsExtentAndTexelGridTightDoesNot) {
     const double texel = refWidth / res;
     const view::Camera cam0 = lookAlong(start, baseForward);
     const render::FrameView v0 = render::FrameView::make(cam0, sunLight(), {}, kW, kH);
-    const auto corners0 = cascades::sliceCorners(v0, d0, d1);
+    const auto corners0 = render::sliceCorners(v0, d0, d1);
     const view::LightSpace stable0 =
-        cascades::fitCascade(CascadeFit::Stable, v0, corners0, kHugeScene, res);
+        render::fitCascade(CascadeFit::Stable, v0, corners0, kHugeScene, res);
     const view::LightSpace tight0 =
-        cascades::fitCascade(CascadeFit::Tight, v0, corners0, kHugeScene, res);
+        render::fitCascade(CascadeFit::Tight, v0, corners0, kHugeScene, res);
     // Fixed world points inside the slice (its centre and two corners pulled inwards).
     std::vector<glm::dvec3> points;
     glm::vec3 centre(0.0f);
@@ -302,11 +302,11 @@ TEST(CascadeLayout, StableFitKeepsExtentAndTexelGridTightDoesNot) {
     for (double k : {0.13, 0.29, 0.5, 0.71, 0.93, 1.37, 3.61, 17.2}) {
         const view::Camera cam = lookAlong(start + dir * (k * texel), baseForward);
         const render::FrameView v = render::FrameView::make(cam, sunLight(), {}, kW, kH);
-        const auto corners = cascades::sliceCorners(v, d0, d1);
+        const auto corners = render::sliceCorners(v, d0, d1);
         const view::LightSpace stable =
-            cascades::fitCascade(CascadeFit::Stable, v, corners, kHugeScene, res);
+            render::fitCascade(CascadeFit::Stable, v, corners, kHugeScene, res);
         const view::LightSpace tight =
-            cascades::fitCascade(CascadeFit::Tight, v, corners, kHugeScene, res);
+            render::fitCascade(CascadeFit::Tight, v, corners, kHugeScene, res);
         EXPECT_NEAR(orthoWidth(stable), refWidth, 1e-5 * refWidth) << "step " << k;
         EXPECT_NEAR(orthoHeight(stable), refHeight, 1e-5 * refHeight) << "step " << k;
         expectCoversCorners(stable, corners, "stable, translated");

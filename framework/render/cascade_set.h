@@ -5,10 +5,10 @@
 
 #include <glm/glm.hpp>
 
+#include "framework/render/cascade_layout.h"
 #include "framework/render/light_xform.h"
-#include "techniques/cascades/cascade_layout.h"
 
-namespace shadowlab::cascades {
+namespace shadowlab::render {
 
 inline constexpr uint32_t kFitHost = 0, kFitSamples = 1;  // CASCADE_FIT_*
 
@@ -26,4 +26,4 @@ struct CascadeSet {
 };
 static_assert(sizeof(CascadeSet) == 1168, "std430 layout of cascade_set.glsl");
 
-}  // namespace shadowlab::cascades
+}  // namespace shadowlab::render

@@ -13,7 +13,7 @@
 #include "framework/scene/scene.h"
 #include "framework/view/light_space.h"
 
-namespace shadowlab::cascades {
+namespace shadowlab::render {
 
 inline constexpr int kMaxCascades = 8;
 
@@ -48,4 +48,4 @@ view::LightSpace fitCascade(CascadeFit fit, const render::FrameView& view,
                             const std::array<glm::vec3, 8>& corners,
                             const scene::Bounds& localBounds, uint32_t resolution);
 
-}  // namespace shadowlab::cascades
+}  // namespace shadowlab::render

@@ -15,7 +15,7 @@
 #include "framework/graph/render_graph.h"
 #include "framework/render/gpu_scene.h"
 
-namespace shadowlab::shadowmap {
+namespace shadowlab::render {
 
 inline constexpr uint32_t kClusterTriangles = 2048;
 
@@ -55,4 +55,4 @@ class CasterCulling {
     uint32_t m_count = 0;
 };
 
-}  // namespace shadowlab::shadowmap
+}  // namespace shadowlab::render

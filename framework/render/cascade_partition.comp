@@ -6,7 +6,7 @@
 // pixels of one cascade in registers (one run for the samples' own cascades, one for the band
 // contributions) and flushes a run with atomics when its cascade changes (blocks are small, so
 // runs are long): 16x fewer atomics than one per pixel.
-#include "techniques/cascades/cascade_set.glsl"
+#include "framework/render/cascade_set.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(std430, set = 0, binding = 0) buffer Set { CascadeSet set; };

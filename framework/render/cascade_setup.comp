@@ -3,7 +3,7 @@
 // Per cascade: active (it holds samples; else the culling draws nothing into it) and, for
 // fit = samples, its orthographic projection fitted to its partition's light-view bounds with
 // a margin of whole texels (light_fit.comp's closed form), depth over the scene's range.
-#include "techniques/cascades/cascade_set.glsl"
+#include "framework/render/cascade_set.glsl"
 
 layout(local_size_x = 8) in;
 layout(std430, set = 0, binding = 0) buffer Set { CascadeSet set; };

@@ -4,7 +4,7 @@
 // cascade_layout.cpp's splitDistances) over the visible samples' view-depth range, from
 // render::BoundsPass's reduction of dot(p, forward) (its x). No visible sample: the host's
 // splits stay.
-#include "techniques/cascades/cascade_set.glsl"
+#include "framework/render/cascade_set.glsl"
 
 layout(local_size_x = 1) in;
 layout(std430, set = 0, binding = 0) buffer Set { CascadeSet set; };

@@ -1,11 +1,11 @@
-#include "techniques/cascades/cascade_layout.h"
+#include "framework/render/cascade_layout.h"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-namespace shadowlab::cascades {
+namespace shadowlab::render {
 
 std::vector<float> splitDistances(SplitScheme scheme, int count, float near, float far,
                                   float lambda) {
@@ -118,4 +118,4 @@ view::LightSpace fitCascade(CascadeFit fit, const render::FrameView& view,
     return ls;
 }
 
-}  // namespace shadowlab::cascades
+}  // namespace shadowlab::render

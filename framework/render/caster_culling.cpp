@@ -1,4 +1,4 @@
-#include "techniques/shadowmap/caster_culling.h"
+#include "framework/render/caster_culling.h"
 
 #include <algorithm>
 
@@ -6,7 +6,7 @@
 #include "framework/graph/typed_pass.h"
 #include "shaders/caster_cull_comp.h"
 
-namespace shadowlab::shadowmap {
+namespace shadowlab::render {
 
 namespace {
 constexpr auto kSsbo = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
@@ -104,4 +104,4 @@ CullResult CasterCulling::add(graph::RenderGraph& g, graph::Handle xforms, uint3
     return {out.commands, out.stats};
 }
 
-}  // namespace shadowlab::shadowmap
+}  // namespace shadowlab::render
