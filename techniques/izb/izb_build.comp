@@ -22,7 +22,8 @@ layout(std430, set = 0, binding = 7) buffer Counters { IzbCounters counters; };
 void main() {
     uvec2 px = gl_GlobalInvocationID.xy;
     uint width = pc.size.y, height = pc.size.z;
-    bool inFrame = px.x < width && px.y < height;
+    bool inFrame = px.x < width && px.y < height &&
+                   izbInLayer(texelFetch(gPosition, ivec2(px), 0).w);
     bool inserted = false;
     if (inFrame) {
         uint idx = px.y * width + px.x;

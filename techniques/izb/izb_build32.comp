@@ -53,8 +53,8 @@ void main() {
     ivec2 lo = ivec2(1 << 30), hi = ivec2(-1);
     uint idx = px.y * width + px.x;
     bool any = false;
-    if (px.x < width && px.y < height) {
-        vec4 p = texelFetch(gPosition, ivec2(px), 0);
+    vec4 p = px.x < width && px.y < height ? texelFetch(gPosition, ivec2(px), 0) : vec4(0.0);
+    if (px.x < width && px.y < height && izbInLayer(p.w)) {
         uint mask = 0u;
         uint crease = 0u;  // never read for empty pixels: they have no nodes
         if (p.w > 0.0) {

@@ -17,6 +17,7 @@ layout(set = 0, binding = 4, r32f) uniform writeonly image2D pixelListLength;
 void main() {
     uvec2 px = gl_GlobalInvocationID.xy;
     if (px.x >= pc.size.y || px.y >= pc.size.z) return;
+    if (!izbInLayer(texelFetch(gPosition, ivec2(px), 0).w)) return;  // another layer's pass
     IzbSample s = izbClassify(ivec2(px));
     uint grid = pc.size.x;
     float length = s.inserted ? imageLoad(listLength, ivec2(s.texel % grid, s.texel / grid)).x : 0.0;

@@ -14,18 +14,33 @@ constexpr auto kRead = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
 
 // Records one of the per-pixel build shaders (they share a binding layout): the light
 // transform and the G-buffer samplers at bindings 0-2, `buffers` from binding 3 on, one
-// invocation per pixel.
+// invocation per pixel; once per layer (fit = cascades), with that layer's transform and its
+// slice of the per-texel buffers (`perTexel`: their positions in `buffers`).
 void dispatchPerPixel(const gpu::Pipeline& p, graph::PassContext& c, const IzbFrame& f,
-                      const IzbPipelines& pipes, std::initializer_list<graph::Handle> buffers) {
+                      const IzbPipelines& pipes, std::initializer_list<graph::Handle> buffers,
+                      std::initializer_list<uint32_t> perTexel = {}) {
     VkCommandBuffer cmd = c.commandBuffer();
     p.bind(cmd);
-    p.pushBuffer(cmd, 0, kSsbo, c.buffer(f.xform));
     p.pushImage(cmd, 1, kTex, c.imageView(f.gbuffer.position), kRead, pipes.sampler);
     p.pushImage(cmd, 2, kTex, c.imageView(f.gbuffer.geoNormal), kRead, pipes.sampler);
-    uint32_t binding = 3;
-    for (graph::Handle h : buffers) p.pushBuffer(cmd, binding++, kSsbo, c.buffer(h));
-    p.pushConstants(cmd, &f.pc, sizeof f.pc);
-    vkCmdDispatch(cmd, gpu::groupCount(f.width(), 8), gpu::groupCount(f.height(), 8), 1);
+    const VkDeviceSize texels = f.texelBytes();
+    for (uint32_t l = 0; l < f.layers; ++l) {
+        p.pushBuffer(cmd, 0, kSsbo, c.buffer(f.xform), l * kLayerXformStride, sizeof(LightXform));
+        uint32_t binding = 3, index = 0;
+        for (graph::Handle h : buffers) {
+            const bool sliced = f.layers > 1 && std::find(perTexel.begin(), perTexel.end(),
+                                                          index) != perTexel.end();
+            if (sliced)
+                p.pushBuffer(cmd, binding, kSsbo, c.buffer(h), l * texels, texels);
+            else
+                p.pushBuffer(cmd, binding, kSsbo, c.buffer(h));
+            ++binding;
+            ++index;
+        }
+        const IzbPush pc = f.layerPush(l);
+        p.pushConstants(cmd, &pc, sizeof pc);
+        vkCmdDispatch(cmd, gpu::groupCount(f.width(), 8), gpu::groupCount(f.height(), 8), 1);
+    }
 }
 
 void readSamples(graph::PassBuilder& b, const IzbFrame& f) {
@@ -63,8 +78,10 @@ VkDeviceSize ListBytes::largest() const {
     return std::max({head, nodes, maxDepth, shadowed, slots, counts});
 }
 
-ListBytes listBytes(Layout layout, uint32_t grid, uint32_t width, uint32_t height, bool spp32) {
-    const VkDeviceSize texels = VkDeviceSize(grid) * grid, pixels = VkDeviceSize(width) * height;
+ListBytes listBytes(Layout layout, uint32_t grid, uint32_t width, uint32_t height, bool spp32,
+                    uint32_t layers) {
+    const VkDeviceSize texels = VkDeviceSize(grid) * grid * layers;
+    const VkDeviceSize pixels = VkDeviceSize(width) * height;
     ListBytes b;
     b.maxDepth = texels * 4;
     // 32 spp: per pixel its mask and its footprint's crease levels (izb_footprint.glsl).
@@ -84,8 +101,8 @@ ListBytes listBytes(Layout layout, uint32_t grid, uint32_t width, uint32_t heigh
 
 Lists addLinkedBuild(IzbFrame& f, const IzbPipelines& pipes) {
     graph::RenderGraph& g = f.graph;
-    const ListBytes bytes =
-        listBytes(Layout::Linked, f.grid(), f.width(), f.height(), (f.pc.size.w & kFlagSpp32) != 0);
+    const ListBytes bytes = listBytes(Layout::Linked, f.grid(), f.width(), f.height(),
+                                      (f.pc.size.w & kFlagSpp32) != 0, f.layers);
     Cleared cleared = addClear(f, "izb.head", bytes.head);
     return graph::addTypedPass<Lists>(
         g, "izb.build", graph::PassKind::Compute,
@@ -100,13 +117,13 @@ Lists addLinkedBuild(IzbFrame& f, const IzbPipelines& pipes) {
         },
         [f, &pipes](const Lists& d, graph::PassContext& c) {
             dispatchPerPixel(pipes.build, c, f, pipes,
-                             {d.head, d.nodes, d.maxDepth, d.shadowed, d.counters});
+                             {d.head, d.nodes, d.maxDepth, d.shadowed, d.counters}, {0, 2});
         });
 }
 
 Lists addCompactBuild(IzbFrame& f, const IzbPipelines& pipes, const render::PrefixSum& scan) {
     graph::RenderGraph& g = f.graph;
-    const ListBytes bytes = listBytes(Layout::Compact, f.grid(), f.width(), f.height(), false);
+    const ListBytes bytes = listBytes(Layout::Compact, f.grid(), f.width(), f.height(), false, 1);
     Cleared cleared = addClear(f, "izb.count", bytes.counts);
     struct Counted {
         graph::Handle counts, slots, maxDepth, shadowed, counters;

@@ -19,7 +19,9 @@ struct ListBytes {
 };
 // spp32: 32 samples per pixel (linked only): a pool of kPoolPerPixel {pixel, next} nodes per
 // pixel, a 32-bit mask per pixel.
-ListBytes listBytes(Layout layout, uint32_t grid, uint32_t width, uint32_t height, bool spp32);
+// layers: grids (fit = cascades; linked layout only), each with its own heads and depths.
+ListBytes listBytes(Layout layout, uint32_t grid, uint32_t width, uint32_t height, bool spp32,
+                    uint32_t layers = 1);
 
 Lists addLinkedBuild(IzbFrame& frame, const IzbPipelines& pipes);
 Lists addCompactBuild(IzbFrame& frame, const IzbPipelines& pipes, const render::PrefixSum& scan);

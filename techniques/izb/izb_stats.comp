@@ -51,7 +51,9 @@ void main() {
     if (x < grid) {
         length = listLengthOf(texel);
         if (length > 0u) atomicAdd(sHistogram[min(findMSB(length), 15)], 1u);
-        imageStore(listLength, ivec2(texel % grid, texel / grid), vec4(float(length)));
+        // With layers (fit = cascades) the image shows layer 0, the nearest.
+        if (pc.layer.z == 0.0)
+            imageStore(listLength, ivec2(texel % grid, texel / grid), vec4(float(length)));
     }
     sSum[lid] = length;
     sMax[lid] = length;

@@ -43,18 +43,26 @@ std::vector<std::pair<std::string, graph::Handle>> addStatistics(IzbFrame& f,
                 b.write(g.createImage("izb.listLength", {f.grid(), f.grid(), 1, kDebugFormat}),
                         Usage::Storage, true);
         },
-        [&pipes, compact, lists, pc = f.pc](const StatsData& d, graph::PassContext& c) {
+        [&pipes, compact, lists, f](const StatsData& d, graph::PassContext& c) {
             VkCommandBuffer cmd = c.commandBuffer();
             const gpu::Pipeline& p = pipes.stats;
             p.bind(cmd);
-            p.pushBuffer(cmd, 0, kSsbo, c.buffer(lists.head));
             // The compact layout's lengths come from the offsets alone.
             p.pushBuffer(cmd, 1, kSsbo, c.buffer(compact ? lists.head : lists.nodes));
             p.pushBuffer(cmd, 2, kSsbo, c.buffer(d.stats));
             p.pushImage(cmd, 3, kImage, c.imageView(d.lengths), VK_IMAGE_LAYOUT_GENERAL);
-            p.pushConstants(cmd, &pc, sizeof pc);
-            vkCmdDispatch(cmd, gpu::groupCount(pc.size.x, 64), pc.size.x,
-                          1);  // a row per texel row
+            // Every layer's grid (fit = cascades) adds to the same statistics.
+            const VkDeviceSize texels = f.texelBytes();
+            for (uint32_t l = 0; l < f.layers; ++l) {
+                if (f.layers > 1)
+                    p.pushBuffer(cmd, 0, kSsbo, c.buffer(lists.head), l * texels, texels);
+                else
+                    p.pushBuffer(cmd, 0, kSsbo, c.buffer(lists.head));
+                const IzbPush pc = f.layerPush(l);
+                p.pushConstants(cmd, &pc, sizeof pc);
+                vkCmdDispatch(cmd, gpu::groupCount(pc.size.x, 64), pc.size.x,
+                              1);  // a row per texel row
+            }
         });
     render::addBufferReadback(g, counted.stats, statsHost);
 
@@ -63,6 +71,9 @@ std::vector<std::pair<std::string, graph::Handle>> addStatistics(IzbFrame& f,
         graph::Handle image;
     };
     graph::Handle lengths = counted.lengths;
+    // With layers the list-length image shows layer 0 only, which the per-pixel view cannot
+    // be built from.
+    if (f.layers > 1) return {{"list_length", lengths}};
     graph::Handle perPixel =
         graph::addTypedPass<DualityData>(
             g, "izb.stats.duality", graph::PassKind::Compute,

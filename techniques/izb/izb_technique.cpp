@@ -10,6 +10,8 @@
 #include "framework/gpu/queries.h"
 #include "framework/gpu/resources.h"
 #include "framework/graph/typed_pass.h"
+#include "framework/render/cascade_partition_pass.h"
+#include "framework/render/caster_culling.h"
 #include "framework/render/light_fit_pass.h"
 #include "framework/render/readback.h"
 #include "framework/shadow/registry.h"
@@ -53,7 +55,15 @@ bool requireLinkedFor32(const shadow::ParamSet& p) {
     const bool spp32 = p.getEnum("spp") == "32";
     if (spp32 && p.getEnum("layout") == "compact")
         throw std::invalid_argument("izb.spp=32 supports izb.layout=linked only");
+    if (p.getEnum("fit") == "cascades" && p.getEnum("layout") == "compact")
+        throw std::invalid_argument("izb.fit=cascades supports izb.layout=linked only");
     return spp32;
+}
+
+render::SplitScheme parseSplits(const std::string& s) {
+    return s == "uniform" ? render::SplitScheme::Uniform
+           : s == "log"   ? render::SplitScheme::Logarithmic
+                          : render::SplitScheme::Practical;
 }
 
 const gpu::Device& requireFeatures(const gpu::Device& device) {
@@ -75,6 +85,10 @@ class IzbTechnique final : public shadow::ShadowTechnique {
           m_gridParam(uint32_t(p.getInt("grid"))),
           m_layout(p.getEnum("layout") == "compact" ? Layout::Compact : Layout::Linked),
           m_fitSamples(p.getEnum("fit") == "samples"),
+          m_fitCascades(p.getEnum("fit") == "cascades"),
+          m_cascades(int(p.getInt("cascades"))),
+          m_splits(parseSplits(p.getEnum("splits"))),
+          m_lambda(float(p.getFloat("lambda"))),
           m_cull(p.getBool("cull")),
           m_nlCull(p.getBool("nlcull")),
           m_earlyOut(p.getBool("earlyout")),
@@ -93,6 +107,13 @@ class IzbTechnique final : public shadow::ShadowTechnique {
           m_countersHost(device, sizeof(IzbCounters), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                          gpu::MemoryUse::Readback) {
         if (m_fitSamples) m_fit.emplace(device);
+        if (m_fitCascades) {
+            m_partition.emplace(device, false);
+            m_set =
+                gpu::Buffer(device, sizeof(render::CascadeSet),
+                            VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                            gpu::MemoryUse::Upload);
+        }
         if (m_layout == Layout::Compact) m_scan.emplace(device);
         if (m_spp32) {
             auto table = makeCoverageLut();
@@ -107,6 +128,7 @@ class IzbTechnique final : public shadow::ShadowTechnique {
     }
 
     shadow::TechniqueOutput addPasses(shadow::FrameContext& ctx) override;
+    LayerDraws addLayers(shadow::FrameContext& ctx, IzbFrame& f);
 
     uint64_t persistentBytes() const override {
         return m_base.size() + m_countersHost.size() + (m_stats ? m_statsHost.size() : 0) +
@@ -120,7 +142,11 @@ class IzbTechnique final : public shadow::ShadowTechnique {
     gpu::Device& m_device;
     uint32_t m_gridParam;
     Layout m_layout;
-    bool m_fitSamples, m_cull, m_nlCull, m_earlyOut, m_stats;
+    bool m_fitSamples, m_fitCascades;
+    int m_cascades;                // fit = cascades: layers
+    render::SplitScheme m_splits;  // fit = cascades: how the view depth is split
+    float m_lambda;
+    bool m_cull, m_nlCull, m_earlyOut, m_stats;
     float m_epsilon;
     bool m_spp32;         // 32 samples per pixel (masks) instead of 1
     bool m_lutCoverage;   // 32 spp: coverage from the table
@@ -128,8 +154,15 @@ class IzbTechnique final : public shadow::ShadowTechnique {
     Path m_path;          // conservative path actually used
     IzbPipelines m_pipes;
     std::optional<render::LightFitPass> m_fit;  // fit = samples
-    std::optional<render::PrefixSum> m_scan;    // layout = compact
-    gpu::PipelineStatsQuery m_fragments;        // traversal fragment invocations
+    // fit = cascades: the partition into layers, its host-written set, and the traversal's
+    // per-layer caster culling (built for the first frame's scene).
+    std::optional<render::CascadePartitionPass> m_partition;
+    gpu::Buffer m_set;
+    std::optional<render::CasterCulling> m_culling;
+    const render::GpuScene* m_cullingScene = nullptr;
+    uint32_t m_layers = 1;
+    std::optional<render::PrefixSum> m_scan;  // layout = compact
+    gpu::PipelineStatsQuery m_fragments;      // traversal fragment invocations
     gpu::Buffer m_base;  // host-written light transform (fit = scene) or light view (samples)
     gpu::Buffer m_countersHost, m_statsHost;  // read back every frame
     gpu::Buffer m_lut;                        // 32 spp: the coverage table (4 KiB)
@@ -170,6 +203,7 @@ void IzbTechnique::checkMemory(uint32_t grid, uint32_t width, uint32_t height) {
 std::map<std::string, double> IzbTechnique::counters() const {
     std::map<std::string, double> c = m_bufferBytes;
     c["grid"] = m_grid;
+    c["layers"] = m_layers;
     c["conservative_hardware"] = m_path == Path::Hardware ? 1.0 : 0.0;
     c["conservative_geometry"] = m_path == Path::Geometry ? 1.0 : 0.0;
     IzbCounters k;
@@ -194,6 +228,60 @@ std::map<std::string, double> IzbTechnique::counters() const {
     for (int b = 0; b < 16; ++b)
         if (s.histogram[b]) c["lists_len_" + std::to_string(1u << b) + "+"] = s.histogram[b];
     return c;
+}
+
+// fit = cascades: the visible samples partitioned by view depth (render's cascade layout), one
+// grid per partition fitted to its samples with one texel of margin, each grid's transform
+// copied to its own binding slot, and the traversal's draws culled per layer (none for a layer
+// without samples).
+LayerDraws IzbTechnique::addLayers(shadow::FrameContext& ctx, IzbFrame& f) {
+    graph::RenderGraph& g = ctx.graph;
+    render::CascadeLayoutOptions o;
+    o.count = m_cascades;
+    o.splits = m_splits;
+    o.lambda = m_lambda;
+    o.fit = render::CascadeFit::Samples;
+    o.blend = 0.0f;  // each sample in exactly one layer
+    o.resolution = m_grid;
+    o.marginTexels = 1.0f;  // as fit = samples: shadow-ray origins stay inside the grid
+    const render::CascadeSet host = render::hostCascadeSet(ctx.view, ctx.scene.scene().bounds(), o);
+    m_set.upload(&host, sizeof host);
+    m_layers = uint32_t(m_cascades);
+    f.layers = m_layers;
+    f.splits.clear();
+    for (int i = 0; i <= m_cascades; ++i) f.splits.push_back(host.splits[i / 4][i % 4]);
+    graph::Handle set =
+        g.importBuffer("izb.cascades", {m_set.size()}, {m_set.handle(), m_set.usage()});
+    const render::CascadePartitionPass::Result layout =
+        m_partition->add(g, ctx.view, ctx.gbuffer.position, set, "izb.layers");
+    struct Copied {
+        graph::Handle xforms;
+    };
+    const uint32_t layers = m_layers;
+    f.xform = graph::addTypedPass<Copied>(
+                  g, "izb.layer_xforms", graph::PassKind::Transfer,
+                  [&](graph::PassBuilder& b, Copied& d) {
+                      b.read(layout.set, Usage::TransferSrc);
+                      d.xforms =
+                          b.write(g.createBuffer("izb.layerXforms", {layers * kLayerXformStride}),
+                                  Usage::TransferDst, true);
+                  },
+                  [set = layout.set, layers](const Copied& d, graph::PassContext& c) {
+                      std::vector<VkBufferCopy> regions(layers);
+                      for (uint32_t l = 0; l < layers; ++l)
+                          regions[l] = {l * sizeof(LightXform), l * kLayerXformStride,
+                                        sizeof(LightXform)};
+                      vkCmdCopyBuffer(c.commandBuffer(), c.buffer(set), c.buffer(d.xforms), layers,
+                                      regions.data());
+                  })
+                  .xforms;
+    if (!m_culling || m_cullingScene != &ctx.scene) {
+        m_culling.emplace(m_device, ctx.scene);
+        m_cullingScene = &ctx.scene;
+    }
+    render::CullResult cull = m_culling->add(g, layout.set, layers, layout.active,
+                                             ctx.view.sceneOffset, "izb.layers.cull");
+    return {cull.indirect, m_culling->clusterCount()};
 }
 
 shadow::TechniqueOutput IzbTechnique::addPasses(shadow::FrameContext& ctx) {
@@ -229,6 +317,10 @@ shadow::TechniqueOutput IzbTechnique::addPasses(shadow::FrameContext& ctx) {
     // up to a fraction of a texel, and they must stay inside the grid.
     if (fitSamples)
         f.xform = m_fit->add(g, ctx.gbuffer.position, baseH, base.viewProj, m_grid, 1.0f, "izb");
+    std::optional<LayerDraws> layerDraws;
+    m_layers = 1;
+    if (m_fitCascades && ctx.view.light.type == view::LightType::Directional)
+        layerDraws = addLayers(ctx, f);
 
     Lists lists = m_layout == Layout::Linked ? addLinkedBuild(f, m_pipes)
                                              : addCompactBuild(f, m_pipes, *m_scan);
@@ -237,7 +329,8 @@ shadow::TechniqueOutput IzbTechnique::addPasses(shadow::FrameContext& ctx) {
     if (m_stats) out.debugImages = addStatistics(f, m_pipes, lists, m_statsHost);
     graph::Handle lightDepth = addCullPrepass(f, lists, m_cull);
     lists = addTraversal(f, m_pipes, m_layout, lists, lightDepth, ctx.scene, ctx.sceneBuffers,
-                         m_fragments.supported() ? &m_fragments : nullptr);
+                         m_fragments.supported() ? &m_fragments : nullptr,
+                         layerDraws ? &*layerDraws : nullptr);
     render::addBufferReadback(g, lists.counters, m_countersHost);
     out.visibility = addResolve(f, m_pipes, lists.shadowed);
     if (m_spp32) {
@@ -272,9 +365,17 @@ const shadow::TechniqueInfo kIzb{
             "origins inline)",
             true),
         ParamDecl::choice(
-            "fit", "samples", {"scene", "samples"},
-            "light frustum fitted to the scene bounds, or on the GPU to the visible samples "
-            "(directional lights; spot lights use their cone)"),
+            "fit", "samples", {"scene", "samples", "cascades"},
+            "light frustum fitted to the scene bounds, on the GPU to the visible samples, or "
+            "cascades: the samples split by view depth (izb.splits) into izb.cascades grids, "
+            "each fitted to its partition (directional lights; spot lights use their cone; "
+            "linked layout)",
+            true),
+        ParamDecl::integer("cascades", 4, 1, 8, "fit=cascades: number of grids (layers)", true),
+        ParamDecl::choice("splits", "practical", {"uniform", "log", "practical"},
+                          "fit=cascades: view-depth split scheme (as cascades.splits)"),
+        ParamDecl::real("lambda", 0.7, 0.0, 1.0,
+                        "fit=cascades, practical splits: weight of the logarithmic split"),
         ParamDecl::boolean("cull", true,
                            "light-space culling prepass (farthest sample depth per texel)"),
         ParamDecl::boolean("nlcull", true, "skip inserting samples that face away from the light"),

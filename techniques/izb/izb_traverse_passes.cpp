@@ -1,5 +1,7 @@
 #include "techniques/izb/izb_traverse_passes.h"
 
+#include <vector>
+
 #include "framework/graph/typed_pass.h"
 #include "framework/render/light_depth_pass.h"
 #include "framework/render/shade_pass.h"
@@ -18,30 +20,35 @@ graph::Handle addCullPrepass(IzbFrame& f, const Lists& lists, bool cull) {
     struct DepthData {
         graph::Handle depth;
     };
-    const uint32_t grid = f.grid();
+    const uint32_t grid = f.grid(), layers = f.layers;
     return graph::addTypedPass<DepthData>(
                g, "izb.cull", graph::PassKind::Transfer,
                [&](graph::PassBuilder& b, DepthData& d) {
                    if (cull) b.read(lists.maxDepth, Usage::TransferSrc);
-                   d.depth =
-                       b.write(g.createImage("izb.lightDepth", {grid, grid, 1, kLightDepthFormat}),
-                               Usage::TransferDst, true);
+                   d.depth = b.write(
+                       g.createImage("izb.lightDepth", {grid, grid, layers, kLightDepthFormat}),
+                       Usage::TransferDst, true);
                },
-               [cull, maxDepth = lists.maxDepth, grid](const DepthData& d, graph::PassContext& c) {
+               [cull, maxDepth = lists.maxDepth, grid, layers](const DepthData& d,
+                                                               graph::PassContext& c) {
                    VkCommandBuffer cmd = c.commandBuffer();
                    constexpr auto kLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
                    if (cull) {
                        // The farthest depths are D32 values already (in [0, 1]: copyable
                        // into a depth aspect): a copy, not a full-grid draw writing
                        // gl_FragDepth (53 ms at 4096^2 on lavapipe).
-                       VkBufferImageCopy region{};
-                       region.imageSubresource = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 0, 1};
-                       region.imageExtent = {grid, grid, 1};
-                       vkCmdCopyBufferToImage(cmd, c.buffer(maxDepth), c.image(d.depth), kLayout, 1,
-                                              &region);
+                       // One region per layer: layer l's depths follow layer l - 1's.
+                       std::vector<VkBufferImageCopy> regions(layers);
+                       for (uint32_t l = 0; l < layers; ++l) {
+                           regions[l].bufferOffset = VkDeviceSize(l) * grid * grid * 4;
+                           regions[l].imageSubresource = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, l, 1};
+                           regions[l].imageExtent = {grid, grid, 1};
+                       }
+                       vkCmdCopyBufferToImage(cmd, c.buffer(maxDepth), c.image(d.depth), kLayout,
+                                              layers, regions.data());
                    } else {
                        VkClearDepthStencilValue one{1.0f, 0};
-                       VkImageSubresourceRange range{VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
+                       VkImageSubresourceRange range{VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, layers};
                        vkCmdClearDepthStencilImage(cmd, c.image(d.depth), kLayout, &one, 1, &range);
                    }
                })
@@ -50,7 +57,8 @@ graph::Handle addCullPrepass(IzbFrame& f, const Lists& lists, bool cull) {
 
 Lists addTraversal(IzbFrame& f, const IzbPipelines& pipes, Layout layout, const Lists& lists,
                    graph::Handle lightDepth, const render::GpuScene& scene,
-                   const render::SceneBuffers& sb, gpu::PipelineStatsQuery* fragments) {
+                   const render::SceneBuffers& sb, gpu::PipelineStatsQuery* fragments,
+                   const LayerDraws* layerDraws) {
     graph::RenderGraph& g = f.graph;
     const bool linked = layout == Layout::Linked;
     return graph::addTypedPass<Lists>(
@@ -69,44 +77,68 @@ Lists addTraversal(IzbFrame& f, const IzbPipelines& pipes, Layout layout, const 
             b.read(sb.indices, Usage::Index);
             b.read(lightDepth, Usage::DepthAttachment);
             if (f.lut.valid()) b.read(f.lut, Usage::Storage);
+            if (layerDraws) b.read(layerDraws->indirect, Usage::Indirect);
             d.nodes = b.write(lists.nodes, Usage::Storage);
             d.shadowed = b.write(lists.shadowed, Usage::Storage);
             d.counters = b.write(lists.counters, Usage::Storage);
             d.maxDepth = lists.maxDepth;
         },
-        [f, &pipes, linked, lightDepth, sb, &scene, fragments](const Lists& d,
-                                                               graph::PassContext& c) {
+        [f, &pipes, linked, lightDepth, sb, &scene, fragments,
+         draws = layerDraws ? *layerDraws : LayerDraws{}](const Lists& d, graph::PassContext& c) {
             VkCommandBuffer cmd = c.commandBuffer();
             // Query resets are not allowed inside a rendering instance.
             if (fragments) fragments->reset(cmd);
-            render::beginSquareDepthRendering(cmd, c.imageView(lightDepth), f.grid(), false);
-            const gpu::Pipeline& p = pipes.traverse;
-            p.bind(cmd);
-            p.pushBuffer(cmd, 0, kSsbo, c.buffer(f.xform));
-            if (linked) {
-                p.pushImage(cmd, 1, kTex, c.imageView(f.gbuffer.position), kRead, pipes.sampler);
-                p.pushBuffer(cmd, 2, kSsbo, c.buffer(d.head));
-                p.pushBuffer(cmd, 3, kSsbo, c.buffer(d.nodes));
-                p.pushBuffer(cmd, 4, kSsbo, c.buffer(d.shadowed));
-                p.pushImage(cmd, 5, kTex, c.imageView(f.gbuffer.geoNormal), kRead, pipes.sampler);
-                p.pushBuffer(cmd, 6, kSsbo, c.buffer(d.counters));
-                if (f.lut.valid()) p.pushBuffer(cmd, 7, kSsbo, c.buffer(f.lut));
-            } else {
-                p.pushBuffer(cmd, 1, kSsbo, c.buffer(d.head));
-                p.pushBuffer(cmd, 2, kSsbo, c.buffer(d.nodes));
-                p.pushBuffer(cmd, 3, kSsbo, c.buffer(d.shadowed));
-                p.pushBuffer(cmd, 4, kSsbo, c.buffer(d.counters));
-            }
-            p.pushConstants(cmd, &f.pc, sizeof f.pc);
-            VkDeviceSize zero = 0;
-            VkBuffer vb = c.buffer(sb.vertices);
-            vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &zero);
-            vkCmdBindIndexBuffer(cmd, c.buffer(sb.indices), 0, VK_INDEX_TYPE_UINT32);
+            // Begun outside the rendering instances, so that it may span every layer's.
             if (fragments) fragments->begin(cmd);
-            for (const render::DrawRange& r : scene.draws())
-                vkCmdDrawIndexed(cmd, r.indexCount, 1, r.firstIndex, r.vertexOffset, 0);
+            const VkDeviceSize texels = f.texelBytes();
+            for (uint32_t l = 0; l < f.layers; ++l) {
+                // One layer (fit = cascades) at a time: its grid's depth layer, transform and
+                // heads; the shaders see one grid, as without layers.
+                render::beginSquareDepthRendering(
+                    cmd, f.layers > 1 ? c.imageLayerView(lightDepth, l) : c.imageView(lightDepth),
+                    f.grid(), false);
+                const gpu::Pipeline& p = pipes.traverse;
+                p.bind(cmd);
+                p.pushBuffer(cmd, 0, kSsbo, c.buffer(f.xform), l * kLayerXformStride,
+                             sizeof(LightXform));
+                const VkDeviceSize headOffset = f.layers > 1 ? l * texels : 0;
+                const VkDeviceSize headRange = f.layers > 1 ? texels : VK_WHOLE_SIZE;
+                if (linked) {
+                    p.pushImage(cmd, 1, kTex, c.imageView(f.gbuffer.position), kRead,
+                                pipes.sampler);
+                    p.pushBuffer(cmd, 2, kSsbo, c.buffer(d.head), headOffset, headRange);
+                    p.pushBuffer(cmd, 3, kSsbo, c.buffer(d.nodes));
+                    p.pushBuffer(cmd, 4, kSsbo, c.buffer(d.shadowed));
+                    p.pushImage(cmd, 5, kTex, c.imageView(f.gbuffer.geoNormal), kRead,
+                                pipes.sampler);
+                    p.pushBuffer(cmd, 6, kSsbo, c.buffer(d.counters));
+                    if (f.lut.valid()) p.pushBuffer(cmd, 7, kSsbo, c.buffer(f.lut));
+                } else {
+                    p.pushBuffer(cmd, 1, kSsbo, c.buffer(d.head));
+                    p.pushBuffer(cmd, 2, kSsbo, c.buffer(d.nodes));
+                    p.pushBuffer(cmd, 3, kSsbo, c.buffer(d.shadowed));
+                    p.pushBuffer(cmd, 4, kSsbo, c.buffer(d.counters));
+                }
+                const IzbPush pc = f.layerPush(l);
+                p.pushConstants(cmd, &pc, sizeof pc);
+                VkDeviceSize zero = 0;
+                VkBuffer vb = c.buffer(sb.vertices);
+                vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &zero);
+                vkCmdBindIndexBuffer(cmd, c.buffer(sb.indices), 0, VK_INDEX_TYPE_UINT32);
+                if (draws.indirect.valid()) {
+                    // Clusters culled against the layer's frustum; none in an empty layer.
+                    constexpr uint32_t kStride = sizeof(VkDrawIndexedIndirectCommand);
+                    const VkDeviceSize first = VkDeviceSize(l) * draws.perLayer * kStride;
+                    for (uint32_t k = 0; k < draws.perLayer; ++k)
+                        vkCmdDrawIndexedIndirect(cmd, c.buffer(draws.indirect), first + k * kStride,
+                                                 1, kStride);
+                } else {
+                    for (const render::DrawRange& r : scene.draws())
+                        vkCmdDrawIndexed(cmd, r.indexCount, 1, r.firstIndex, r.vertexOffset, 0);
+                }
+                vkCmdEndRendering(cmd);
+            }
             if (fragments) fragments->end(cmd);
-            vkCmdEndRendering(cmd);
         });
 }
 

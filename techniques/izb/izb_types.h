@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <vulkan/vulkan.h>
 #include <glm/glm.hpp>
@@ -37,7 +38,14 @@ struct IzbPush {
     glm::uvec4 size;        // grid, width, height, flags
     glm::vec4 misc;         // scene radius, relative epsilon
     glm::mat4 invViewProj;  // camera clip -> camera-relative world (32 spp footprints)
+    glm::vec4 layer{0.0f, 0.0f, 0.0f, 1.0f};  // view-depth range, layer, layer count
 };
+static_assert(sizeof(IzbPush) <= 128, "push constants are limited to 128 bytes");
+
+// fit = cascades: the layers' transforms are bound one at a time at this stride (a multiple of
+// every device's minStorageBufferOffsetAlignment), each layer's heads and farthest depths at
+// grid^2 * 4 bytes (a multiple of 256 for every grid the parameter allows).
+constexpr VkDeviceSize kLayerXformStride = 256;
 
 struct IzbCounters {
     uint32_t samplesInserted, fragments, texelRejects, nodeTests, unlinked, overflows,
@@ -59,6 +67,18 @@ struct IzbFrame {
     graph::Handle xform;  // LightXform buffer (host-written or fitted on the GPU)
     render::GBuffer gbuffer;
     graph::Handle lut;  // 32 spp: the coverage table (izb_coverage_lut.h); invalid at 1 spp
+    // fit = cascades: one grid per layer, xform holding each layer's LightXform at
+    // kLayerXformStride; splits: layers + 1 view depths (render::CascadeSet's).
+    uint32_t layers = 1;
+    std::vector<float> splits;
+    // The push constants of layer l's passes.
+    IzbPush layerPush(uint32_t l) const {
+        IzbPush p = pc;
+        p.layer = layers > 1 ? glm::vec4(splits[l], splits[l + 1], float(l), float(layers))
+                             : glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+        return p;
+    }
+    VkDeviceSize texelBytes() const { return VkDeviceSize(grid()) * grid() * 4; }
     uint32_t grid() const { return pc.size.x; }
     uint32_t width() const { return pc.size.y; }
     uint32_t height() const { return pc.size.z; }

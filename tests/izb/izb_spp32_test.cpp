@@ -13,8 +13,8 @@
 #include "techniques/reference/embree_scene.h"
 #include "techniques/reference/reference_tracer.h"
 #include "tests/gpu/gpu_test_env.h"
-#include "tests/shadow/technique_test_util.h"
 #include "tests/render/test_scenes.h"
+#include "tests/shadow/technique_test_util.h"
 
 namespace shadowlab::test {
 

@@ -43,7 +43,7 @@ TEST_F(IzbStressViewTest, MatchesTheReferenceWhereListsAreLongest) {
             for (float v : ref.data) shadowed += v < 0.5f;
             EXPECT_GT(shadowed, 50u) << "the view should contain shadows";
             metrics::ImageF first;
-            for (const char* fit : {"samples", "scene"}) {
+            for (const char* fit : {"samples", "scene", "cascades"}) {
                 shadow::ParamSet p = shadow::Registry::instance().defaults("izb");
                 p.assign(std::string("izb.spp=") + spp);
                 p.assign(std::string("izb.fit=") + fit);
