@@ -15,7 +15,7 @@ struct CascadeSet {
     vec4 splits[3];       // view depths d0 .. dN (N + 1 <= 9): cascade k covers [dk, dk+1]
     uvec4 info;           // x: cascade count N, y: fit (CASCADE_FIT_*), z: SDSM (0 / 1), w: map resolution
     vec4 params;          // x: PSSM lambda, y: blend band (fraction of a cascade), z: margin texels
-    vec4 forward;         // xyz: camera forward (view depth = dot(p, forward)); w: 0
+    vec4 forward;         // xyz: camera forward; w: 0 (passes take view depth from the G-buffer's w)
     mat4 lightView;       // camera-relative world -> light view (one rotation for all cascades)
     vec4 sceneDepth;      // x, y: the scene's light-view z range (fits keep every caster)
     uint samples[CASCADE_MAX];            // GPU: samples per partition

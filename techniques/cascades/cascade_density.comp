@@ -22,7 +22,7 @@ void main() {
     uint res = pc.size.z;
     float value = 0.0;
     if (p.w > 0.0) {
-        int c = cascadeOf(set, dot(p.xyz, set.forward.xyz));
+        int c = cascadeOf(set, p.w);  // the G-buffer's view depth, as the partition
         vec4 h = set.xforms[c].viewProj * vec4(p.xyz, 1.0);
         ivec2 t = clamp(ivec2(floor((h.xy / h.w * 0.5 + 0.5) * float(res))), ivec2(0),
                         ivec2(int(res) - 1));

@@ -71,7 +71,7 @@ void main() {
     if (p.w > 0.0) {
         vec3 ng = normalize(texelFetch(gGeoNormal, ivec2(px), 0).xyz);
         vec3 toLight = toLightFrom(set.xforms[0], p.xyz);
-        float d = dot(p.xyz, set.forward.xyz);
+        float d = p.w;  // the G-buffer's view depth, as the partition
         int c = cascadeOf(set, d);
         index = float(c);
         if (!mayBeLit(ng, toLight, false, vec3(0.0), 0.0)) {
