@@ -132,7 +132,8 @@ class IzbTechnique final : public shadow::ShadowTechnique {
 
     uint64_t persistentBytes() const override {
         return m_base.size() + m_countersHost.size() + (m_stats ? m_statsHost.size() : 0) +
-               (m_spp32 ? m_lut.size() : 0);
+               (m_spp32 ? m_lut.size() : 0) + (m_fitCascades ? m_set.size() : 0) +
+               (m_culling ? m_culling->persistentBytes() : 0);
     }
     std::map<std::string, double> counters() const override;
 
