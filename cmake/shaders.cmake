@@ -11,35 +11,40 @@ function(shadowlab_spirv_variable out stem)
     set(${out} "${var}Spv" PARENT_SCOPE)
 endfunction()
 
+# One GLSL file to shaders/<out>.h holding the SPIR-V as the uint32 array <var>, added to
+# target's sources; ARGN: extra glslangValidator flags (defines).
+function(shadowlab_compile_shader target abs out var comment)
+    set(outDir ${CMAKE_CURRENT_BINARY_DIR}/shaders)
+    file(MAKE_DIRECTORY ${outDir})
+    set(header ${outDir}/${out}.h)
+    add_custom_command(
+        OUTPUT ${header}
+        COMMAND ${GLSLANG_VALIDATOR} --target-env vulkan1.2 -I${CMAKE_CURRENT_SOURCE_DIR}
+                -I${PROJECT_SOURCE_DIR} ${ARGN} --quiet --vn ${var} --depfile ${header}.d
+                -o ${header} ${abs}
+        DEPENDS ${abs}
+        # glslang's depfile lists every #included file, so editing a shared header
+        # (framework/shadow/sampling.h) rebuilds every shader that includes it.
+        DEPFILE ${header}.d
+        COMMENT "GLSL ${comment}"
+        VERBATIM)
+    target_sources(${target} PRIVATE ${header})
+    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+endfunction()
+
 # shadowlab_add_shaders(TARGET file.vert file.frag ...)
 # Compiles GLSL to SPIR-V at build time and embeds it as a uint32 array in a generated header
 # named after the file (gbuffer.vert -> shaders/gbuffer_vert.h, array kGbufferVertSpv), so the
 # binaries need no shader files at run time. A GLSL error fails the build; glslangValidator
 # prints the file and line.
 function(shadowlab_add_shaders target)
-    set(outDir ${CMAKE_CURRENT_BINARY_DIR}/shaders)
-    file(MAKE_DIRECTORY ${outDir})
-    set(headers)
     foreach(src ${ARGN})
         get_filename_component(abs ${src} ABSOLUTE)
         get_filename_component(name ${src} NAME)
         string(REPLACE "." "_" stem ${name})
         shadowlab_spirv_variable(var ${stem})
-        set(out ${outDir}/${stem}.h)
-        add_custom_command(
-            OUTPUT ${out}
-            COMMAND ${GLSLANG_VALIDATOR} --target-env vulkan1.2 -I${CMAKE_CURRENT_SOURCE_DIR}
-                    -I${PROJECT_SOURCE_DIR} --quiet --vn ${var} --depfile ${out}.d -o ${out} ${abs}
-            DEPENDS ${abs}
-            # glslang's depfile lists every #included file, so editing a shared header
-            # (framework/shadow/sampling.h) rebuilds every shader that includes it.
-            DEPFILE ${out}.d
-            COMMENT "GLSL ${name}"
-            VERBATIM)
-        list(APPEND headers ${out})
+        shadowlab_compile_shader(${target} ${abs} ${stem} ${var} ${name})
     endforeach()
-    target_sources(${target} PRIVATE ${headers})
-    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 endfunction()
 
 # One shader compiled once per variant with a preprocessor define: for each `name=VALUE` after
@@ -48,29 +53,15 @@ endfunction()
 # cost grows with the shader's size even where the branch skips the code (the shadow-map apply
 # pass: 92 -> 41 ms at 1080p with one filter's code instead of five).
 function(shadowlab_add_shader_variants target src define)
-    set(outDir ${CMAKE_CURRENT_BINARY_DIR}/shaders)
-    file(MAKE_DIRECTORY ${outDir})
     get_filename_component(abs ${src} ABSOLUTE)
     get_filename_component(name ${src} NAME)
     string(REPLACE "." "_" stem ${name})
-    set(headers)
     foreach(variant ${ARGN})
         string(REPLACE "=" ";" kv ${variant})
         list(GET kv 0 vname)
         list(GET kv 1 value)
         shadowlab_spirv_variable(var "${stem}_${vname}")
-        set(out ${outDir}/${stem}_${vname}.h)
-        add_custom_command(
-            OUTPUT ${out}
-            COMMAND ${GLSLANG_VALIDATOR} --target-env vulkan1.2 -I${CMAKE_CURRENT_SOURCE_DIR}
-                    -I${PROJECT_SOURCE_DIR} -D${define}=${value} --quiet --vn ${var}
-                    --depfile ${out}.d -o ${out} ${abs}
-            DEPENDS ${abs}
-            DEPFILE ${out}.d
-            COMMENT "GLSL ${name} (${vname})"
-            VERBATIM)
-        list(APPEND headers ${out})
+        shadowlab_compile_shader(${target} ${abs} ${stem}_${vname} ${var} "${name} (${vname})"
+                                 -D${define}=${value})
     endforeach()
-    target_sources(${target} PRIVATE ${headers})
-    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 endfunction()

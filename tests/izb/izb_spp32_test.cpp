@@ -53,6 +53,21 @@ Masks izbMasks(gpu::Device& device, shadow::FrameRunner& runner, const render::F
     return m;
 }
 
+// The third-party test scenes of the 1 spp issue, by path (missing ones are left out: a
+// checkout without ../shared still passes).
+std::vector<std::pair<std::string, scene::Scene>> realScenes() {
+    const std::filesystem::path root =
+        std::filesystem::path(SHADOWLAB_SOURCE_DIR) / "../shared/assets-external";
+    std::vector<std::pair<std::string, scene::Scene>> out;
+    for (const char* file :
+         {"stanford-bunny/stanford-bunny.obj", "sponza-intel-lod4/sponza_s_lod4.glb",
+          "sd-macross-city-diorama/scene.gltf", "vino-scooter/scene.gltf"}) {
+        if (std::filesystem::exists(root / file))
+            out.emplace_back(file, scene::loadScene(root / file));
+    }
+    return out;
+}
+
 Masks referenceMasks(shadow::FrameRunner& runner, const scene::Scene& s,
                      const render::FrameView& view) {
     shadow::HostGBuffer host = runner.readHostGBuffer(view);
@@ -119,14 +134,7 @@ TEST_F(IzbSpp32Test, EveryBitMatchesTheReferenceOnGeneratorsAndRealScenes) {
         params.triangleBudget = 40000;
         scenes.emplace_back(type, scene::makeProcedural(type, params));
     }
-    const std::filesystem::path root =
-        std::filesystem::path(SHADOWLAB_SOURCE_DIR) / "../shared/assets-external";
-    for (const char* file :
-         {"stanford-bunny/stanford-bunny.obj", "sponza-intel-lod4/sponza_s_lod4.glb",
-          "sd-macross-city-diorama/scene.gltf", "vino-scooter/scene.gltf"}) {
-        if (std::filesystem::exists(root / file))
-            scenes.emplace_back(file, scene::loadScene(root / file));
-    }
+    for (auto& [file, s] : realScenes()) scenes.emplace_back(file, std::move(s));
     for (const auto& [name, s] : scenes) {
         const uint32_t w = 240, h = 135;
         render::GpuScene gpuScene(device(), s);
@@ -187,14 +195,7 @@ TEST_F(IzbSpp32Test, LessErrorThanOneSampleAgainstTheTruth) {
         bool subPixel = std::string(type) == "wires" || std::string(type) == "grassField";
         cases.push_back({type, GeneratedView::generate(type, 3, 40000), subPixel ? 0.6 : 1.0});
     }
-    const std::filesystem::path root =
-        std::filesystem::path(SHADOWLAB_SOURCE_DIR) / "../shared/assets-external";
-    for (const char* file :
-         {"stanford-bunny/stanford-bunny.obj", "sponza-intel-lod4/sponza_s_lod4.glb",
-          "sd-macross-city-diorama/scene.gltf", "vino-scooter/scene.gltf"}) {
-        if (std::filesystem::exists(root / file))
-            cases.push_back({file, scene::loadScene(root / file), 1.0});
-    }
+    for (auto& [file, s] : realScenes()) cases.push_back({file, std::move(s), 1.0});
     for (const Case& c : cases) {
         const uint32_t w = 240, h = 135;
         render::GpuScene gpuScene(device(), c.scene);
