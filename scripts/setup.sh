@@ -12,6 +12,8 @@ packages=(
   libglm-dev libopenexr-dev libpng-dev libembree-dev libtbb-dev libgtest-dev
   # viewer
   libglfw3-dev libimgui-dev xvfb xauth
+  # comparison reports: plots; the report's browser test
+  gnuplot-nox chromium
   # malformed-glTF corpus used by the loader tests
   assimp-testmodels
 )

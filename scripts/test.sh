@@ -6,6 +6,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-/tmp}
+# setup.sh installed Chromium: the report's browser tests must run, not skip.
+export SHADOWLAB_REQUIRE_BROWSER=1
 jobs=$(nproc)
 
 # Sanitizers: the malformed-input corpus must load or be refused without crashes or leaks.

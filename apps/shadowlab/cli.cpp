@@ -5,6 +5,9 @@
 //   shadowlab bench [--scene FILE ...] [--size WxH ...] [--technique NAME] [--set N=V ...]
 //                   [--sweep NAME=V1,V2,...] [--ablate NAME=VALUE ...] [--ablate-at V]
 //                   [--floor] [--frames N] [--warmup N] [--device NAME] [--out FILE.json]
+//   shadowlab compare [--sweep FILE] [--out DIR] [--shard K/N] [--device NAME] [--validation]
+//                     [--png-plots]
+//   shadowlab compare --merge DIR ... --out DIR [--png-plots]
 //   shadowlab techniques
 //   shadowlab devices
 // Every failure prints one sentence to stderr and exits with a non-zero code.
@@ -17,6 +20,7 @@
 
 #include "apps/shadowlab/bench_command.h"
 #include "apps/shadowlab/cli.h"
+#include "apps/shadowlab/compare_command.h"
 #include "apps/shadowlab/render_command.h"
 #include "framework/gpu/device.h"
 #include "framework/shadow/registry.h"
@@ -31,6 +35,9 @@ const char* kUsage =
     "                       [--set NAME=VALUE ...] [--sweep NAME=V1,V2,...]\n"
     "                       [--ablate NAME=VALUE ...] [--ablate-at V] [--floor]\n"
     "                       [--frames N] [--warmup N] [--device NAME] [--out FILE.json]\n"
+    "       shadowlab compare [--sweep FILE] [--out DIR] [--shard K/N] [--device NAME]\n"
+    "                         [--validation] [--png-plots]\n"
+    "       shadowlab compare --merge DIR ... --out DIR [--png-plots]\n"
     "       shadowlab techniques   (every technique with its parameters)\n"
     "       shadowlab devices\n";
 
@@ -164,6 +171,7 @@ int runCli(std::vector<std::string> args) {
         args.erase(args.begin());
         if (command == "render") return runRenderCommand(args);
         if (command == "bench") return runBenchCommand(args);
+        if (command == "compare") return runCompareCommand(args);
         if (command == "techniques") {
             std::fputs(shadowlab::shadow::describeTechniques().c_str(), stdout);
             return 0;

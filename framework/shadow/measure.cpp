@@ -25,10 +25,15 @@ Measurement measureFrames(FrameRunner& runner, const render::FrameView& view,
         const bool isLast = frame == total - 1;
         FrameResult r = runner.run(view, technique, isLast ? lastFrameOutputs : FrameOutputs{});
         if (frame < warmup) continue;
+        double techniqueSum = 0.0, frameSum = 0.0;
         for (const PassStat& p : r.passes) {
             if (!times.count(p.name)) order.push_back(p);
             times[p.name].push_back(p.gpuMs);
+            frameSum += p.gpuMs;
+            if (p.technique) techniqueSum += p.gpuMs;
         }
+        m.techniqueFrameMs.push_back(techniqueSum);
+        m.frameMs.push_back(frameSum);
         if (isLast) m.last = std::move(r);
     }
     for (const PassStat& p : order) {

@@ -18,7 +18,10 @@ struct Measurement {
     std::vector<MeasuredPass> passes;  // in execution order
     double totalMs = 0.0;              // sum of the pass medians
     double techniqueMs = 0.0;          // ... of the technique's passes
-    FrameResult last;                  // the last timed frame (counters, images asked for)
+    // Per timed frame: the technique's passes summed, and every pass summed (their spread is
+    // the frame-to-frame noise a report shows as min..max).
+    std::vector<double> techniqueFrameMs, frameMs;
+    FrameResult last;  // the last timed frame (counters, images asked for)
 };
 
 double median(std::vector<double> values);

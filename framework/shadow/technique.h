@@ -67,6 +67,9 @@ class ShadowTechnique {
     // After the frame's submission completed: the technique's counters (list lengths,
     // fragments, rays, ...) and the bytes it holds outside the graph's transient heap.
     virtual std::map<std::string, double> counters() const { return {}; }
+    // The samples per pixel its visibility is made of (1: the G-buffer's sample; 32: the
+    // footprint samples of sampling.h): comparisons pick the same-samples reference by it.
+    virtual int samplesPerPixel() const { return 1; }
     virtual uint64_t persistentBytes() const { return 0; }
 };
 

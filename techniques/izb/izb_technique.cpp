@@ -136,6 +136,7 @@ class IzbTechnique final : public shadow::ShadowTechnique {
                (m_culling ? m_culling->persistentBytes() : 0);
     }
     std::map<std::string, double> counters() const override;
+    int samplesPerPixel() const override { return m_spp32 ? 32 : 1; }
 
   private:
     void checkMemory(uint32_t grid, uint32_t width, uint32_t height);

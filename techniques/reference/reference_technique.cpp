@@ -102,6 +102,7 @@ class ReferenceTechnique final : public shadow::ShadowTechnique {
         return {vis, {}};
     }
 
+    int samplesPerPixel() const override { return m_mode == "truth" ? m_rays : m_spp; }
     std::map<std::string, double> counters() const override {
         return {{"host_ms", m_traceMs},        {"trace_ms", m_pureTraceMs},
                 {"bvh_build_ms", m_buildMs},   {"primary_rays", m_primaryRays},

@@ -1,0 +1,326 @@
+#include "apps/compare/compare_runner.h"
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <memory>
+#include <optional>
+
+#include <nlohmann/json.hpp>
+
+#include "apps/compare/report.h"
+#include "apps/compare/run_images.h"
+#include "apps/compare/run_store.h"
+#include "apps/shadowlab/scene_setup.h"
+#include "framework/gpu/device.h"
+#include "framework/metrics/image_io.h"
+#include "framework/shadow/measure.h"
+#include "framework/shadow/registry.h"
+
+#ifndef SHADOWLAB_BUILD_ID
+#define SHADOWLAB_BUILD_ID "unknown build"
+#endif
+
+namespace shadowlab::compare {
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+constexpr uint32_t kInsetScale = 3;
+
+std::string utcNow() {
+    std::time_t t = std::time(nullptr);
+    char text[32];
+    std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+    return text;
+}
+
+std::string clock(double seconds) {
+    const long s = long(seconds + 0.5);
+    char text[32];
+    std::snprintf(text, sizeof text, "%ld:%02ld:%02ld", s / 3600, s / 60 % 60, s % 60);
+    return text;
+}
+
+// One view on the device: the scene, its frame runner and the references every run of the view
+// is compared with (traced once; the disk cache keeps them between calls).
+struct ViewContext {
+    ViewContext(gpu::Device& device, const ViewSpec& spec)
+        : setup(app::loadSceneSetup(spec.scene, float(spec.width) / float(spec.height))),
+          gpuScene(device, setup.scene),
+          runner(device, gpuScene, spec.width, spec.height),
+          view(render::FrameView::make(setup.camera, setup.light, setup.scene.origin, spec.width,
+                                       spec.height)) {}
+    app::SceneSetup setup;
+    render::GpuScene gpuScene;
+    shadow::FrameRunner runner;
+    render::FrameView view;
+    metrics::ImageF truth, lit;
+    metrics::PixelMask valid;
+    std::map<int, metrics::ImageF> same;  // by samples per pixel
+    json referenceMs = json::object();
+};
+
+shadow::FrameResult runReference(gpu::Device& device, ViewContext& v,
+                                 const std::vector<std::string>& sets,
+                                 const shadow::FrameOutputs& outputs, double& hostMs) {
+    shadow::ParamSet p = shadow::Registry::instance().defaults("reference");
+    for (const std::string& s : sets) p.assign(s);
+    auto t = shadow::Registry::instance().get("reference").create(device, p);
+    shadow::FrameResult r = v.runner.run(v.view, t.get(), outputs);
+    auto c = r.counters.find("cache_hit");
+    hostMs = c != r.counters.end() && c->second > 0.0 ? 0.0 : r.counters["host_ms"];
+    return r;
+}
+
+void traceTruth(gpu::Device& device, ViewContext& v, int rays) {
+    shadow::FrameOutputs out;
+    out.lit = out.visibility = out.gbuffer = true;
+    double ms = 0.0;
+    shadow::FrameResult r = runReference(
+        device, v, {"reference.mode=truth", "reference.rays=" + std::to_string(rays)}, out, ms);
+    v.referenceMs["truth"] = ms;
+    v.truth = std::move(r.visibility);
+    v.lit = std::move(r.lit);
+    // Background pixels (view depth 0) are trivially lit: left out of every metric.
+    v.valid.assign(v.truth.pixelCount(), 0);
+    for (size_t i = 0; i < v.valid.size(); ++i) v.valid[i] = r.gbuffer.data[i * 8 + 3] > 0.0f;
+}
+
+const metrics::ImageF& sameSamples(gpu::Device& device, ViewContext& v, int spp) {
+    auto it = v.same.find(spp);
+    if (it != v.same.end()) return it->second;
+    shadow::FrameOutputs out;
+    out.visibility = true;
+    double ms = 0.0;
+    shadow::FrameResult r = runReference(
+        device, v, {"reference.mode=same-samples", "reference.spp=" + std::to_string(spp)}, out,
+        ms);
+    v.referenceMs[spp == 1 ? "same" : "same" + std::to_string(spp)] = ms;
+    return v.same[spp] = std::move(r.visibility);
+}
+
+json viewRecord(const ViewSpec& spec, const ViewContext& v, const fs::path& dir) {
+    const std::string lit = "images/" + spec.id + "_lit.png";
+    const std::string truth = "images/" + spec.id + "_truth.png";
+    metrics::writePng8(dir / lit, v.lit);
+    metrics::writePng8(dir / truth, v.truth);
+    return {{"id", spec.id},
+            {"scene", v.setup.scene.name},
+            {"view", spec.scene == "default" ? "default" : spec.scene.stem().string()},
+            {"scene_path", spec.scene.string()},
+            {"triangles", v.setup.scene.triangleCount()},
+            {"width", spec.width},
+            {"height", spec.height},
+            {"reference_ms", v.referenceMs},
+            {"images", {{"lit", lit}, {"truth", truth}}}};
+}
+
+json baseRecord(const RunSpec& r, const Plan& plan) {
+    json swept = json::object();
+    for (const auto& [k, v] : r.swept) swept[k] = v;
+    return {{"id", r.id},
+            {"index", r.index},
+            {"view", plan.views[r.view].id},
+            {"configuration", r.configuration},
+            {"technique", r.technique},
+            {"label", r.label},
+            {"params", r.params},
+            {"swept", swept},
+            {"failed", false}};
+}
+
+json timingOf(const shadow::Measurement& m) {
+    json passes = json::array();
+    for (const shadow::MeasuredPass& p : m.passes) {
+        if (!p.technique) continue;
+        passes.push_back({{"name", p.name},
+                          {"median_ms", p.medianMs},
+                          {"min_ms", p.minMs},
+                          {"max_ms", p.maxMs}});
+    }
+    const auto& t = m.techniqueFrameMs;
+    return {{"technique_ms", shadow::median(t)},
+            {"technique_min_ms", *std::min_element(t.begin(), t.end())},
+            {"technique_max_ms", *std::max_element(t.begin(), t.end())},
+            {"frame_ms", shadow::median(m.frameMs)},
+            {"passes", passes}};
+}
+
+// Measures one run and writes its images; the record is complete when this returns.
+json measureRun(gpu::Device& device, ViewContext& v, const RunSpec& spec, const Plan& plan,
+                const fs::path& dir) {
+    json rec = baseRecord(spec, plan);
+    shadow::ParamSet p = shadow::Registry::instance().defaults(spec.technique);
+    for (const std::string& a : spec.assignments()) p.assign(a);
+    auto technique = shadow::Registry::instance().get(spec.technique).create(device, p);
+    shadow::FrameOutputs out;
+    out.lit = out.visibility = out.debug = true;
+    shadow::Measurement m = shadow::measureFrames(v.runner, v.view, technique.get(),
+                                                  plan.sweep.warmup, plan.sweep.frames, out);
+    const metrics::ImageF& vis = m.last.visibility;
+    const int spp = technique->samplesPerPixel();
+    const metrics::ImageF& same = sameSamples(device, v, spp);
+    rec["samples_per_pixel"] = spp;
+    rec["timing"] = timingOf(m);
+    rec["error_same"] = metrics::toJson(metrics::compareVisibility(vis, same, &v.valid));
+    rec["error_truth"] = metrics::toJson(metrics::compareVisibility(vis, v.truth, &v.valid));
+    json counters = json::object();
+    for (const auto& [k, c] : m.last.counters) counters[k] = c;
+    rec["counters"] = counters;
+    rec["memory_bytes"] = m.last.techniqueBytes;
+
+    const std::string stem = "images/" + spec.id + "_";
+    json images = json::object(), data = json::object();
+    auto put = [&](const std::string& key, const metrics::ImageF& image) {
+        metrics::writePng8(dir / (stem + key + ".png"), image);
+        images[key] = stem + key + ".png";
+    };
+    const metrics::ImageF error = signedErrorImage(vis, v.truth, v.valid);
+    const Window win = worstEdgeWindow(vis, v.truth, v.valid,
+                                       std::max(16u, std::min(v.view.width, v.view.height) / 5));
+    put("lit", m.last.lit);
+    put("visibility", vis);
+    put("error", error);
+    put("inset_lit", enlargedCrop(m.last.lit, win, kInsetScale));
+    put("inset_visibility", enlargedCrop(vis, win, kInsetScale));
+    put("inset_error", enlargedCrop(error, win, kInsetScale));
+    for (const auto& [name, image] : m.last.debugImages) {
+        put("debug_" + name, normalised(image));
+        if (name == "pixel_list_length" || name == "texel_density") {
+            metrics::writeExr(dir / (stem + name + ".exr"), image, {name});
+            data[name] = stem + name + ".exr";
+        }
+    }
+    rec["images"] = images;
+    rec["inset"] = {{"x", win.x}, {"y", win.y}, {"size", win.size}};
+    if (!data.empty()) rec["data"] = data;
+    return rec;
+}
+
+json failedRecord(const RunSpec& spec, const Plan& plan, const std::string& error) {
+    json rec = baseRecord(spec, plan);
+    rec["failed"] = true;
+    rec["error"] = error;
+    return rec;
+}
+
+void printRun(size_t k, size_t n, const ViewSpec& view, const json& rec, double elapsed,
+              double eta) {
+    char result[160];
+    if (rec["failed"])
+        std::snprintf(result, sizeof result, "FAILED: %s", rec["error"].get<std::string>().c_str());
+    else
+        std::snprintf(result, sizeof result, "%.2f ms, truth MAE %.5f",
+                      rec["timing"]["technique_ms"].get<double>(),
+                      rec["error_truth"]["all"]["mae"].get<double>());
+    std::printf("[%zu/%zu] %s %s %ux%u %s: %s | elapsed %s, about %s left\n", k, n, view.id.c_str(),
+                view.scene.filename().c_str(), view.width, view.height,
+                rec["label"].get<std::string>().c_str(), result, clock(elapsed).c_str(),
+                clock(eta).c_str());
+    std::fflush(stdout);
+}
+
+}  // namespace
+
+CompareSummary runCompare(const CompareOptions& opt) {
+    const Plan plan =
+        expandSweep(opt.sweepFile.empty() ? defaultSweep() : readSweepFile(opt.sweepFile));
+    const std::pair<size_t, size_t> shard =
+        opt.shard.empty() ? std::pair<size_t, size_t>{1, 1} : parseShard(opt.shard);
+    gpu::DeviceOptions deviceOptions;
+    deviceOptions.validation = opt.validation;
+    deviceOptions.deviceName = opt.deviceName;
+    gpu::Device device(deviceOptions);
+    json header = {{"device", device.info().name}, {"driver", device.info().driver},
+                   {"build", SHADOWLAB_BUILD_ID},  {"date", utcNow()},
+                   {"command", opt.command},       {"sweep", plan.sweep.source},
+                   {"sweep_hash", plan.hash},      {"frames", plan.sweep.frames},
+                   {"warmup", plan.sweep.warmup},  {"truth_rays", plan.sweep.truthRays}};
+    if (shard.second > 1) header["shard"] = opt.shard;
+    RunStore store(opt.out, plan, header, shard);
+
+    std::vector<const RunSpec*> pending;
+    for (const RunSpec& r : plan.runs)
+        if (store.inShard(r) && !store.hasRun(r.id)) pending.push_back(&r);
+    std::printf(
+        "device: %s (%s)\nsweep: %s, %zu views, %zu runs; %zu in this call (%zu already "
+        "measured)\n",
+        device.info().name.c_str(), device.info().driver.c_str(), plan.sweep.source.c_str(),
+        plan.views.size(), store.shardTotal(), pending.size(), store.shardTotal() - pending.size());
+    std::fflush(stdout);
+    store.writeResults();
+
+    const Clock::time_point start = Clock::now();
+    size_t measured = 0;
+    for (size_t vi = 0; vi < plan.views.size(); ++vi) {
+        std::vector<const RunSpec*> runs;
+        for (const RunSpec* r : pending)
+            if (r->view == vi) runs.push_back(r);
+        const ViewSpec& spec = plan.views[vi];
+        if (runs.empty()) continue;
+        // A view that cannot be opened (a scene that fails to load, a device limit) fails its
+        // runs, with the reason; the other views go on.
+        std::unique_ptr<ViewContext> ctx;
+        std::string viewError;
+        try {
+            ctx = std::make_unique<ViewContext>(device, spec);
+            traceTruth(device, *ctx, plan.sweep.truthRays);
+            sameSamples(device, *ctx, 1);
+            store.putView(viewRecord(spec, *ctx, store.dir()));
+        } catch (const std::exception& e) {
+            viewError = e.what();
+            store.putView({{"id", spec.id},
+                           {"scene", spec.scene.stem().string()},
+                           {"view", spec.scene.stem().string()},
+                           {"scene_path", spec.scene.string()},
+                           {"width", spec.width},
+                           {"height", spec.height},
+                           {"error", viewError}});
+        }
+        for (const RunSpec* r : runs) {
+            json rec;
+            if (!viewError.empty()) {
+                rec = failedRecord(*r, plan, viewError);
+            } else {
+                try {
+                    const size_t before = ctx->same.size();
+                    rec = measureRun(device, *ctx, *r, plan, store.dir());
+                    if (ctx->same.size() != before)  // a 32 spp reference was traced
+                        store.putView(viewRecord(spec, *ctx, store.dir()));
+                } catch (const std::exception& e) {
+                    rec = failedRecord(*r, plan, e.what());
+                }
+            }
+            store.putRun(rec);
+            ++measured;
+            const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+            printRun(store.done(), store.shardTotal(), spec, rec, elapsed,
+                     elapsed / double(measured) * double(pending.size() - measured));
+        }
+    }
+    const json doc = store.writeFinal();
+    ReportOptions ro;
+    ro.pngPlots = opt.pngPlots;
+    writeReport(doc, store.dir(), ro);
+    std::printf("wrote %s (%zu runs, %zu failed)\n", (store.dir() / "index.html").c_str(),
+                doc["done"].get<size_t>(), doc["failed"].get<size_t>());
+    return {store.shardTotal(), measured, doc["failed"].get<size_t>()};
+}
+
+CompareSummary runMerge(const std::vector<fs::path>& shards, const fs::path& out,
+                        const std::string& command, bool pngPlots) {
+    const json doc = mergeReports(shards, out, command);
+    ReportOptions ro;
+    ro.pngPlots = pngPlots;
+    writeReport(doc, out, ro);
+    std::printf("merged %zu directories into %s (%zu of %zu runs, %zu failed)\n", shards.size(),
+                (out / "index.html").c_str(), doc["done"].get<size_t>(), doc["total"].get<size_t>(),
+                doc["failed"].get<size_t>());
+    return {doc["total"].get<size_t>(), 0, doc["failed"].get<size_t>()};
+}
+
+}  // namespace shadowlab::compare

@@ -1,0 +1,38 @@
+#pragma once
+// `shadowlab compare`: every configuration of a sweep on every view, measured the same way
+// (shadow/measure.h: warm-up, then timed frames, per-pass GPU medians), compared with the Embree
+// reference on the same samples and with the supersampled truth (metrics/visibility_error.h),
+// stored run by run (run_store.h) and turned into the report (report.h).
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace shadowlab::compare {
+
+struct CompareOptions {
+    std::filesystem::path sweepFile;  // empty: defaultSweep()
+    std::filesystem::path out = "report";
+    std::string shard;  // "K/N"; empty: the whole sweep
+    std::string deviceName;
+    bool validation = false;
+    bool pngPlots = false;
+    std::string command;  // the command line, for the report's header
+};
+
+struct CompareSummary {
+    size_t total = 0;     // runs of the sweep (or of the shard)
+    size_t measured = 0;  // measured by this call (the others were already there)
+    size_t failed = 0;    // failed runs in the directory
+};
+
+// Bad input (sweep file, shard, output directory) throws before any GPU work. A failing run is
+// recorded with its error and the others go on.
+CompareSummary runCompare(const CompareOptions& options);
+
+// `shadowlab compare --merge DIR ... --out OUT`: joins shard directories and writes the report.
+CompareSummary runMerge(const std::vector<std::filesystem::path>& shards,
+                        const std::filesystem::path& out, const std::string& command,
+                        bool pngPlots);
+
+}  // namespace shadowlab::compare

@@ -1,0 +1,42 @@
+#include "apps/compare/report.h"
+
+#include <stdexcept>
+
+#include "apps/compare/gnuplot.h"
+#include "apps/compare/report_csv.h"
+#include "apps/compare/report_data.h"
+#include "apps/compare/report_html.h"
+#include "apps/compare/report_plots.h"
+#include "framework/metrics/atomic_file.h"
+
+namespace shadowlab::compare {
+
+namespace fs = std::filesystem;
+
+void writeReport(const nlohmann::json& results, const fs::path& directory,
+                 const ReportOptions& options) {
+    std::error_code ec;
+    if (!fs::is_directory(directory, ec)) {
+        throw std::runtime_error("cannot write the report: folder '" + directory.string() +
+                                 "' does not exist.");
+    }
+    const ReportIndex index = indexResults(results);
+    const std::vector<ReportPlot> plots = reportPlots(index);
+
+    // Plots first and the page last: a page on disk only ever refers to plots already drawn.
+    const fs::path plotFolder = directory / "plots";
+    fs::create_directories(plotFolder, ec);
+    if (ec) {
+        throw std::runtime_error("cannot write the report: cannot create folder '" +
+                                 plotFolder.string() + "' (" + ec.message() + ").");
+    }
+    if (!plots.empty()) {
+        const Gnuplot gnuplot;
+        for (const ReportPlot& plot : plots)
+            gnuplot.draw(plotFolder, plot.script, options.pngPlots);
+    }
+    metrics::writeTextFileAtomic(directory / "results.csv", resultsCsv(index));
+    metrics::writeTextFileAtomic(directory / "index.html", reportHtml(index, plots, directory));
+}
+
+}  // namespace shadowlab::compare

@@ -1,0 +1,170 @@
+#include "apps/compare/report_html.h"
+
+#include "apps/compare/report_html_text.h"
+
+namespace shadowlab::compare {
+
+namespace {
+
+constexpr const char* kStyle = R"css(
+body { font-family: sans-serif; font-size: 14px; margin: 1.5em; color: #1a1a1a; background: #fff; }
+h1 { font-size: 1.6em; } h2 { margin-top: 2em; border-bottom: 1px solid #ccc; }
+table { border-collapse: collapse; margin: 0.5em 0 1em; }
+th, td { border: 1px solid #d0d0d0; padding: 3px 6px; vertical-align: top; text-align: left; }
+th { background: #f0f0f0; }
+td.num { text-align: right; white-space: nowrap; font-variant-numeric: tabular-nums; }
+td.error { color: #a00000; }
+td.counters, span.note, span.range { font-size: 0.85em; color: #555; }
+td.label { max-width: 22em; }
+table.header th { width: 9em; }
+.banner { padding: 0.6em 1em; font-weight: bold; border-radius: 4px; }
+.incomplete { background: #fff0c0; border: 2px solid #d09000; }
+.front { font-size: 0.75em; background: #e0f0e0; border: 1px solid #60a060; padding: 0 3px; }
+.scroll { overflow-x: auto; }
+figure { margin: 0; }
+figure.plot { margin: 0.5em 0 1em; }
+figure.plot img { max-width: 100%; height: auto; border: 1px solid #e0e0e0; }
+figure.thumb { display: inline-block; margin: 0 4px 4px 0; }
+figure.thumb img { width: 128px; height: auto; display: block; }
+figure.inset img { image-rendering: pixelated; }
+figcaption { font-size: 0.8em; color: #555; max-width: 128px; }
+figure.plot figcaption { max-width: none; }
+.missing { width: 128px; padding: 1em 0; text-align: center; background: #f6f6f6;
+           color: #a00000; font-size: 0.8em; word-break: break-all; }
+p.empty { color: #666; font-style: italic; }
+nav a { margin-right: 0.8em; }
+)css";
+
+// Counts the page's images once everything has loaded; the browser test reads the result.
+constexpr const char* kScript = R"js(
+window.addEventListener('load', function () {
+  var images = document.images, loaded = 0;
+  for (var i = 0; i < images.length; ++i) {
+    if (images[i].complete && images[i].naturalWidth > 0) ++loaded;
+  }
+  document.body.setAttribute('data-images-total', String(images.length));
+  document.body.setAttribute('data-images-loaded', String(loaded));
+});
+)js";
+
+std::string headerRow(const std::string& name, const std::string& value) {
+    return "<tr><th>" + htmlEscape(name) + "</th><td>" + htmlEscape(value) + "</td></tr>\n";
+}
+
+bool isComplete(const Json& results) {
+    const Json* complete = findAt(results, {"complete"});
+    return complete && complete->is_boolean() && complete->get<bool>();
+}
+
+std::string headerHtml(const ReportIndex& index) {
+    const Json& results = *index.results;
+    const auto count = [&](const char* key) {
+        const std::string text = textAt(results, {key});
+        return text.empty() ? std::string("?") : text;
+    };
+    const std::string done = count("done");
+    const std::string total = count("total");
+    const std::string failed = count("failed");
+    std::string html;
+    if (!isComplete(results)) {
+        html += "<p class=\"banner incomplete\" id=\"incomplete\">INCOMPLETE: " + htmlEscape(done) +
+                " of " + htmlEscape(total) +
+                " runs are measured. This report is partial; resuming the run completes it.</p>\n";
+    }
+    html += "<table class=\"header\">\n";
+    for (const char* key : {"device", "driver", "build", "date", "command", "sweep", "sweep_hash",
+                            "frames", "warmup", "truth_rays", "shard"}) {
+        const Json* value = findAt(results, {"header", key});
+        if (value || std::string_view(key) != "shard") {
+            html += headerRow(key, value ? jsonText(*value) : "");
+        }
+    }
+    html += headerRow("runs", done + " done of " + total + ", " + failed + " failed");
+    return html + "</table>\n";
+}
+
+std::string failedHtml(const ReportIndex& index) {
+    std::string rows;
+    for (const Json* run : index.runs) {
+        if (!runFailed(*run)) continue;
+        const std::string viewId = textAt(*run, {"view"});
+        const Json* view = index.view(viewId);
+        const std::string viewCell = view ? "<a href=\"#" + htmlEscape(viewAnchor(*view)) + "\">" +
+                                                htmlEscape(viewId) + "</a>"
+                                          : htmlEscape(viewId);
+        rows += "<tr><td>" + htmlEscape(textAt(*run, {"label"})) + "</td><td>" + viewCell +
+                "</td><td class=\"error\">" + htmlEscape(textAt(*run, {"error"})) + "</td></tr>\n";
+    }
+    if (rows.empty()) return "";
+    return "<section id=\"failed\">\n<h2>Failed runs</h2>\n<table class=\"failed\">\n<thead><tr>"
+           "<th>run</th><th>view</th><th>error</th></tr></thead>\n<tbody>\n" +
+           rows + "</tbody></table>\n</section>\n";
+}
+
+std::string navHtml(const ReportIndex& index, bool anyFailed, bool scaling, bool duality) {
+    std::string html = "<nav>";
+    if (anyFailed) html += "<a href=\"#failed\">failed runs</a>";
+    for (const Json* view : index.views) {
+        html += "<a href=\"#" + htmlEscape(viewAnchor(*view)) + "\">" +
+                htmlEscape(textAt(*view, {"id"}) + " " + textAt(*view, {"scene"}) + " " +
+                           textAt(*view, {"width"}) + "x" + textAt(*view, {"height"})) +
+                "</a>";
+    }
+    if (scaling) html += "<a href=\"#scaling\">scaling</a>";
+    if (duality) html += "<a href=\"#duality\">duality</a>";
+    return html + "</nav>\n";
+}
+
+std::string plotsSection(const std::vector<ReportPlot>& plots, PlotKind kind, const char* id,
+                         const char* title, const char* intro) {
+    std::string figures;
+    for (const ReportPlot& p : plots) {
+        if (p.kind == kind) figures += plotFigure(p);
+    }
+    if (figures.empty()) return "";
+    return "<section id=\"" + std::string(id) + "\">\n<h2>" + title + "</h2>\n<p>" + intro +
+           "</p>\n" + figures + "</section>\n";
+}
+
+bool hasKind(const std::vector<ReportPlot>& plots, PlotKind kind) {
+    for (const ReportPlot& p : plots) {
+        if (p.kind == kind) return true;
+    }
+    return false;
+}
+
+}  // namespace
+
+std::string reportHtml(const ReportIndex& index, const std::vector<ReportPlot>& plots,
+                       const std::filesystem::path& directory) {
+    const std::string device = textAt(*index.results, {"header", "device"});
+    const std::string failed = failedHtml(index);
+    std::string html = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
+    html += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
+    html += "<title>" + htmlEscape("shadowlab comparison" + (device.empty() ? "" : ": " + device)) +
+            "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n";
+    html += "<h1>Hard-shadow comparison</h1>\n";
+    html += headerHtml(index);
+    html += navHtml(index, !failed.empty(), hasKind(plots, PlotKind::Scaling),
+                    hasKind(plots, PlotKind::Duality));
+    html += failed;
+    for (const Json* view : index.views) html += viewSectionHtml(index, *view, plots, directory);
+    if (index.views.empty()) html += "<p class=\"empty\">The document has no views.</p>\n";
+    html += plotsSection(plots, PlotKind::Scaling, "scaling", "Scaling",
+                         "Technique time as the scene, the image or a swept parameter grows; "
+                         "each line joins runs that differ only in that quantity.");
+    html += plotsSection(plots, PlotKind::Duality, "duality",
+                         "Duality: IZB list length and "
+                         "shadow-map texel density",
+                         "The irregular z-buffer's mean list length per pixel against the "
+                         "shadow map's texel density at the same pixels, in density bins; where "
+                         "both count the same thing the points follow the dashed y = x.");
+    html +=
+        "<footer><p>Data: <a href=\"results.csv\">results.csv</a>, "
+        "<a href=\"results.json\">results.json</a>; plot scripts and data in "
+        "<a href=\"plots/\">plots/</a>.</p></footer>\n";
+    html += std::string("<script>") + kScript + "</script>\n</body>\n</html>\n";
+    return html;
+}
+
+}  // namespace shadowlab::compare

@@ -1,0 +1,30 @@
+#pragma once
+// index.html: the report page. Self-contained (inline style and script, no URL outside the
+// report directory), every text escaped, images and plots by relative path. An inline script
+// records on <body> how many images the browser loaded (data-images-total,
+// data-images-loaded), which the browser test checks.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "apps/compare/report_data.h"
+#include "apps/compare/report_plots.h"
+
+namespace shadowlab::compare {
+
+// The page for `index` whose plots (already drawn into plots/) are `plots`; `directory` is the
+// report directory, used to leave out images that are not there.
+std::string reportHtml(const ReportIndex& index, const std::vector<ReportPlot>& plots,
+                       const std::filesystem::path& directory);
+
+// One view's section: facts, error-time plot, results table, per-pass plot, image grid
+// (report_html_view.cpp).
+std::string viewSectionHtml(const ReportIndex& index, const Json& view,
+                            const std::vector<ReportPlot>& plots,
+                            const std::filesystem::path& directory);
+
+// The section's anchor: "view-" + the view's id made safe for an id attribute.
+std::string viewAnchor(const Json& view);
+
+}  // namespace shadowlab::compare

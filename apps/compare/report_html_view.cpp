@@ -1,0 +1,219 @@
+// One view's section of index.html: what was measured, how the runs compare, and their images.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <set>
+
+#include "apps/compare/gnuplot.h"
+#include "apps/compare/report_html.h"
+#include "apps/compare/report_html_text.h"
+
+namespace shadowlab::compare {
+
+namespace {
+
+constexpr double kMiB = 1024.0 * 1024.0;
+
+// The run images in grid order; anything else in run.images (debug_*) follows in one cell.
+constexpr std::array<std::pair<const char*, const char*>, 6> kRunImages = {{
+    {"lit", "lit"},
+    {"visibility", "visibility"},
+    {"error", "error vs truth"},
+    {"inset_lit", "inset lit"},
+    {"inset_visibility", "inset visibility"},
+    {"inset_error", "inset error"},
+}};
+
+std::string cell(const std::string& html, const char* cssClass = nullptr) {
+    return cssClass ? "<td class=\"" + std::string(cssClass) + "\">" + html + "</td>"
+                    : "<td>" + html + "</td>";
+}
+
+std::string numberCell(std::optional<double> value, int digits = 4) {
+    return value ? cell(formatNumber(*value, digits), "num") : cell("&ndash;", "num");
+}
+
+std::string percentCell(std::optional<double> fraction) {
+    return fraction ? cell(formatNumber(*fraction * 100.0, 3) + "&nbsp;%", "num")
+                    : cell("&ndash;", "num");
+}
+
+std::string timeCell(const Json& run) {
+    const auto median = numberAt(run, {"timing", "technique_ms"});
+    if (!median) return cell("&ndash;", "num");
+    std::string text = formatNumber(*median, 4);
+    const auto lo = numberAt(run, {"timing", "technique_min_ms"});
+    const auto hi = numberAt(run, {"timing", "technique_max_ms"});
+    if (lo && hi) {
+        text += " <span class=\"range\">[" + formatNumber(*lo, 4) + "&ndash;" +
+                formatNumber(*hi, 4) + "]</span>";
+    }
+    return cell(text, "num");
+}
+
+std::string countersText(const Json& run) {
+    const Json* counters = findAt(run, {"counters"});
+    if (!counters || !counters->is_object() || counters->empty()) return "";
+    std::string text;
+    for (const auto& [name, value] : counters->items()) {
+        // Whole counts exactly (a list total of 123456789 is not 1.23457e+08), even when the
+        // runner stored them as doubles.
+        std::string shown = jsonText(value);
+        if (value.is_number_float()) {
+            const double v = value.get<double>();
+            shown =
+                std::abs(v) < 1e15 && v == std::floor(v) ? formatFixed(v, 0) : formatNumber(v, 6);
+        }
+        text += (text.empty() ? "" : ", ") + htmlEscape(name) + "=" + htmlEscape(shown);
+    }
+    return text;
+}
+
+std::string factsHtml(const Json& view) {
+    std::string html = "<p class=\"facts\">Scene <b>" + htmlEscape(textAt(view, {"scene"})) +
+                       "</b>, view <b>" + htmlEscape(textAt(view, {"view"})) + "</b> (" +
+                       htmlEscape(textAt(view, {"scene_path"})) + "), " +
+                       htmlEscape(textAt(view, {"width"})) + "&times;" +
+                       htmlEscape(textAt(view, {"height"})) + " pixels, " +
+                       htmlEscape(textAt(view, {"triangles"})) + " triangles.";
+    const Json* reference = findAt(view, {"reference_ms"});
+    if (reference && reference->is_object() && !reference->empty()) {
+        html += " Embree reference time:";
+        bool first = true;
+        for (const auto& [name, value] : reference->items()) {
+            const double ms = value.is_number() ? value.get<double>() : 0.0;
+            html += std::string(first ? " " : ", ") + htmlEscape(name) + " " +
+                    (ms > 0.0 ? formatNumber(ms, 4) + "&nbsp;ms" : std::string("cached"));
+            first = false;
+        }
+        html += ".";
+    }
+    return html + "</p>\n";
+}
+
+std::string resultsTable(const std::vector<const Json*>& runs) {
+    const std::vector<CostRun> costs = costRuns(runs);
+    std::set<const Json*> front;
+    for (size_t i : costFront(costs)) front.insert(costs[i].run);
+
+    std::string html =
+        "<div class=\"scroll\"><table class=\"results\">\n<thead><tr><th>run</th><th>spp</th>"
+        "<th>technique ms<br>median [min&ndash;max]</th><th>frame ms</th>"
+        "<th>truth MAE<br>all</th><th>truth MAE<br>edge</th><th>truth MAE<br>interior</th>"
+        "<th>same-samples wrong<br>interior</th><th>same-samples wrong<br>edge</th>"
+        "<th>memory MiB</th><th>counters</th></tr></thead>\n<tbody>\n";
+    for (const Json* run : runs) {
+        std::string label = htmlEscape(textAt(*run, {"label"}));
+        if (front.count(run)) {
+            label +=
+                " <span class=\"front\" title=\"on the Pareto front of error and time\">"
+                "Pareto</span>";
+        }
+        html += "<tr>" + cell(label, "label");
+        if (runFailed(*run)) {
+            html += "<td colspan=\"10\" class=\"error\">failed: " +
+                    htmlEscape(textAt(*run, {"error"})) + "</td></tr>\n";
+            continue;
+        }
+        const auto memory = numberAt(*run, {"memory_bytes"});
+        html += numberCell(numberAt(*run, {"samples_per_pixel"})) + timeCell(*run) +
+                numberCell(numberAt(*run, {"timing", "frame_ms"})) +
+                numberCell(numberAt(*run, {"error_truth", "all", "mae"}), 3) +
+                numberCell(numberAt(*run, {"error_truth", "edge", "mae"}), 3) +
+                numberCell(numberAt(*run, {"error_truth", "interior", "mae"}), 3) +
+                percentCell(numberAt(*run, {"error_same", "interior", "wrong_fraction"})) +
+                percentCell(numberAt(*run, {"error_same", "edge", "wrong_fraction"})) +
+                (memory ? cell(formatFixed(*memory / kMiB, 2), "num") : cell("&ndash;", "num")) +
+                cell(countersText(*run), "counters") + "</tr>\n";
+    }
+    return html + "</tbody></table></div>\n";
+}
+
+std::string imagePath(const Json& owner, const std::string& key) {
+    return textAt(owner, {"images", key});
+}
+
+std::string imageGrid(const Json& view, const std::vector<const Json*>& runs,
+                      const std::filesystem::path& directory) {
+    std::string html = "<div class=\"scroll\"><table class=\"images\">\n<thead><tr><th>run</th>";
+    for (const auto& [key, title] : kRunImages) html += "<th>" + std::string(title) + "</th>";
+    html += "<th>debug</th></tr></thead>\n<tbody>\n";
+
+    html += "<tr><td class=\"label\">truth (Embree, supersampled)</td>" +
+            cell(imageFigure(directory, imagePath(view, "lit"), "lit with the truth")) +
+            cell(imageFigure(directory, imagePath(view, "truth"), "truth visibility")) +
+            "<td colspan=\"5\"></td></tr>\n";
+
+    for (const Json* run : runs) {
+        if (runFailed(*run)) continue;
+        const std::string label = textAt(*run, {"label"});
+        std::string labelHtml = htmlEscape(label);
+        if (const Json* inset = findAt(*run, {"inset"}); inset && inset->is_object()) {
+            labelHtml += "<br><span class=\"note\">inset " + htmlEscape(textAt(*inset, {"size"})) +
+                         " px at (" + htmlEscape(textAt(*inset, {"x"})) + ", " +
+                         htmlEscape(textAt(*inset, {"y"})) + ")</span>";
+        }
+        html += "<tr>" + cell(labelHtml, "label");
+        for (const auto& [key, title] : kRunImages) {
+            const std::string path = imagePath(*run, key);
+            html += path.empty()
+                        ? cell("")
+                        : cell(imageFigure(
+                              directory, path, label + ": " + title,
+                              std::string(key).starts_with("inset") ? "thumb inset" : "thumb"));
+        }
+        std::string debug;
+        if (const Json* images = findAt(*run, {"images"}); images && images->is_object()) {
+            for (const auto& [key, value] : images->items()) {
+                const bool known = std::any_of(kRunImages.begin(), kRunImages.end(),
+                                               [&](const auto& k) { return key == k.first; });
+                if (!known) debug += imageFigure(directory, jsonText(value), label + ": " + key);
+            }
+        }
+        html += cell(debug, "debug") + "</tr>\n";
+    }
+    return html + "</tbody></table></div>\n";
+}
+
+const ReportPlot* findPlot(const std::vector<ReportPlot>& plots, PlotKind kind,
+                           const std::string& viewId) {
+    for (const ReportPlot& p : plots) {
+        if (p.kind == kind && p.viewId == viewId) return &p;
+    }
+    return nullptr;
+}
+
+}  // namespace
+
+std::string viewAnchor(const Json& view) {
+    return "view-" + safeFileName(textAt(view, {"id"}));
+}
+
+std::string viewSectionHtml(const ReportIndex& index, const Json& view,
+                            const std::vector<ReportPlot>& plots,
+                            const std::filesystem::path& directory) {
+    const std::string id = textAt(view, {"id"});
+    const auto& runs = index.runsOf(id);
+    std::string html = "<section class=\"view\" id=\"" + htmlEscape(viewAnchor(view)) + "\">\n";
+    html += "<h2>" + htmlEscape(id) + ": " + htmlEscape(textAt(view, {"scene"})) + " / " +
+            htmlEscape(textAt(view, {"view"})) + " " + htmlEscape(textAt(view, {"width"})) +
+            "&times;" + htmlEscape(textAt(view, {"height"})) + "</h2>\n";
+    html += factsHtml(view);
+    if (runs.empty()) {
+        html += "<p class=\"empty\">This view has no measured runs yet.</p>\n";
+    } else {
+        if (const ReportPlot* p = findPlot(plots, PlotKind::ErrorTime, id)) {
+            html += plotFigure(*p);
+        } else {
+            html += "<p class=\"empty\">No successful run with a time and an error to plot.</p>\n";
+        }
+        html += "<h3>Results</h3>\n" + resultsTable(runs);
+        if (const ReportPlot* p = findPlot(plots, PlotKind::Passes, id)) {
+            html += "<h3>GPU time per pass</h3>\n" + plotFigure(*p);
+        }
+    }
+    html += "<h3>Images</h3>\n" + imageGrid(view, runs, directory);
+    return html + "</section>\n";
+}
+
+}  // namespace shadowlab::compare

@@ -1,0 +1,331 @@
+#include "apps/compare/report_plots.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+
+namespace shadowlab::compare {
+
+namespace {
+
+// Distinct on white and for the common colour-vision deficiencies as far as 10 colours can be.
+constexpr std::array<const char*, 10> kColours = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e",
+                                                  "#9467bd", "#8c564b", "#e377c2", "#17becf",
+                                                  "#7f7f7f", "#bcbd22"};
+// Filled shapes first (they read best at small sizes), then open ones.
+constexpr std::array<int, 12> kPointTypes = {7, 5, 9, 11, 13, 15, 1, 2, 3, 4, 6, 8};
+constexpr double kBarHalfHeight = 0.38;
+
+std::string num(double v) {
+    return formatNumber(v, 10);
+}
+
+// Names in data-file comments: a line break would end the comment and corrupt the data.
+std::string comment(std::string text) {
+    std::replace(text.begin(), text.end(), '\n', ' ');
+    std::replace(text.begin(), text.end(), '\r', ' ');
+    return text;
+}
+
+std::string quotedData(const std::string& name) {
+    return gnuplotString(name + ".dat");
+}
+
+// Axis settings fitted to `values`: a padded range (gnuplot's own autoscale sticks points to the
+// border and warns on a single value), logarithmic when allowed and the values span a factor of
+// 10 or more, else linear from zero when `fromZero`.
+std::string axisSettings(char axis, const std::vector<double>& values, bool allowLog,
+                         bool fromZero) {
+    const std::string a(1, axis);
+    if (values.empty()) return "";
+    const auto [minIt, maxIt] = std::minmax_element(values.begin(), values.end());
+    const double lo = *minIt;
+    const double hi = *maxIt;
+    if (allowLog && lo > 0.0 && (hi / lo >= 10.0 || !fromZero)) {
+        const double pad = hi > lo ? 1.3 : 2.0;
+        return "set logscale " + a + "\nset " + a + "range [" + num(lo / pad) + ":" +
+               num(hi * pad) + "]\n";
+    }
+    double low = fromZero ? std::min(lo, 0.0) : lo;
+    double span = hi - low;
+    if (span <= 0.0) span = std::abs(hi) > 0.0 ? std::abs(hi) : 1.0;
+    double high = hi + 0.08 * span;
+    if (!fromZero) low -= 0.08 * span;
+    return "unset logscale " + a + "\nset " + a + "range [" + num(low) + ":" + num(high) + "]\n";
+}
+
+std::string viewTitle(const Json& view) {
+    std::string title = textAt(view, {"id"}) + ": " + textAt(view, {"scene"});
+    const std::string stem = textAt(view, {"view"});
+    if (!stem.empty() && stem != textAt(view, {"scene"})) title += " / " + stem;
+    return title + " " + textAt(view, {"width"}) + "x" + textAt(view, {"height"});
+}
+
+// Configuration name -> style index, in document order, so colours agree between views.
+std::map<std::string, size_t> configurationStyles(const ReportIndex& index) {
+    std::map<std::string, size_t> styles;
+    for (const Json* run : index.runs) {
+        styles.emplace(textAt(*run, {"configuration"}), styles.size());
+    }
+    return styles;
+}
+
+std::string styleSpec(size_t i, double pointSize) {
+    return "pt " + std::to_string(plotPointType(i)) + " ps " + formatNumber(pointSize, 3) + " lc " +
+           plotColour(i);
+}
+
+bool errorTimePlot(const Json& view, const std::vector<const Json*>& runs,
+                   const std::map<std::string, size_t>& styles, PlotNames& names, ReportPlot& out) {
+    const std::vector<CostRun> points = costRuns(runs);
+    if (points.empty()) return false;
+    const std::vector<size_t> front = costFront(points);
+    const std::string id = textAt(view, {"id"});
+    PlotScript& s = out.script;
+    s.name = names.unique("error_time_" + id);
+
+    std::vector<std::string> configurations;  // in document order
+    for (const CostRun& p : points) {
+        const std::string c = textAt(*p.run, {"configuration"});
+        if (std::find(configurations.begin(), configurations.end(), c) == configurations.end()) {
+            configurations.push_back(c);
+        }
+    }
+    s.data = "# " + s.name + ": technique_ms truth_all_mae; one block per configuration (" +
+             std::to_string(configurations.size()) + "), then the Pareto front\n";
+    std::vector<std::string> plots;
+    for (size_t b = 0; b < configurations.size(); ++b) {
+        s.data += "# block " + std::to_string(b) + ": " + comment(configurations[b]) + "\n";
+        for (const CostRun& p : points) {
+            if (textAt(*p.run, {"configuration"}) != configurations[b]) continue;
+            s.data += num(p.cost.time) + " " + num(p.cost.error) + "\n";
+        }
+        s.data += "\n\n";
+        const auto style = styles.find(configurations[b]);
+        plots.push_back(quotedData(s.name) + " index " + std::to_string(b) +
+                        " using 1:2 with points " +
+                        styleSpec(style == styles.end() ? b : style->second, 1.2) + " title " +
+                        gnuplotString(configurations[b]));
+    }
+    const size_t frontBlock = configurations.size();
+    s.data += "# block " + std::to_string(frontBlock) + ": Pareto front, by time\n";
+    for (size_t i : front)
+        s.data += num(points[i].cost.time) + " " + num(points[i].cost.error) + "\n";
+    plots.push_back(quotedData(s.name) + " index " + std::to_string(frontBlock) +
+                    " using 1:2 with steps dt 2 lw 1.5 lc rgb '#404040' title 'Pareto front'");
+    plots.push_back(quotedData(s.name) + " index " + std::to_string(frontBlock) +
+                    " using 1:2 with points pt 6 ps 2.4 lw 1.2 lc rgb '#404040' notitle");
+
+    std::vector<double> xs, ys;
+    for (const CostRun& p : points) {
+        xs.push_back(p.cost.time);
+        ys.push_back(p.cost.error);
+    }
+    s.settings = "set title " + gnuplotString(viewTitle(view) + ": error against time") + "\n";
+    s.settings += "set xlabel 'technique GPU time, median (ms, log scale)'\n";
+    s.settings += "set ylabel 'visibility MAE against the truth (all pixels)'\n";
+    s.settings += "set grid\nset key outside right top\n";
+    // Log x always (times span orders of magnitude between techniques); the error is linear so
+    // an exact technique's zero stays on the plot.
+    s.settings += axisSettings('x', xs, true, false);
+    s.settings += axisSettings('y', ys, false, true);
+    // Labels are script text rather than data columns: gnuplot data files cannot escape a
+    // double quote, script literals can hold anything.
+    for (size_t i = 0; i < points.size(); ++i) {
+        s.settings += "set label " + std::to_string(i + 1) + " " +
+                      gnuplotString(textAt(*points[i].run, {"label"})) + " at first " +
+                      num(points[i].cost.time) + ", first " + num(points[i].cost.error) +
+                      " font ',7' offset character 0.7,0.5 left front\n";
+    }
+    s.plot = "plot ";
+    for (size_t i = 0; i < plots.size(); ++i) s.plot += (i ? ", \\\n     " : "") + plots[i];
+
+    out.kind = PlotKind::ErrorTime;
+    out.viewId = id;
+    out.caption = viewTitle(view) +
+                  ": visibility error against the truth over technique time; "
+                  "the dashed staircase is the Pareto front.";
+    return true;
+}
+
+bool passesPlot(const Json& view, const std::vector<const Json*>& runs, PlotNames& names,
+                ReportPlot& out) {
+    std::vector<const Json*> rows;
+    std::vector<std::string> passNames;  // union, in the order the runs execute them
+    for (const Json* run : runs) {
+        const Json* passes = findAt(*run, {"timing", "passes"});
+        if (runFailed(*run) || !passes || !passes->is_array()) continue;
+        rows.push_back(run);
+        for (const Json& pass : *passes) {
+            const std::string name = textAt(pass, {"name"});
+            if (std::find(passNames.begin(), passNames.end(), name) == passNames.end()) {
+                passNames.push_back(name);
+            }
+        }
+    }
+    if (rows.empty() || passNames.empty()) return false;
+    // medians[row][pass], 0 where the run has no such pass (or no usable time for it).
+    std::vector<std::vector<double>> medians(rows.size(), std::vector<double>(passNames.size()));
+    for (size_t r = 0; r < rows.size(); ++r) {
+        for (const Json& pass : *findAt(*rows[r], {"timing", "passes"})) {
+            const auto at = std::find(passNames.begin(), passNames.end(), textAt(pass, {"name"}));
+            const double ms = numberAt(pass, {"median_ms"}).value_or(0.0);
+            medians[r][size_t(at - passNames.begin())] += std::max(ms, 0.0);
+        }
+    }
+
+    const std::string id = textAt(view, {"id"});
+    PlotScript& s = out.script;
+    s.name = names.unique("passes_" + id);
+    // Room for a bar per run and for the key below, which gnuplot lays out three to a row.
+    const int keyRows = int(passNames.size() + 2) / 3;
+    s.height = std::max(320, 150 + 24 * int(rows.size()) + 18 * keyRows);
+    s.data = "# " + s.name + ": x_mid row x_low x_high median_ms; one block per pass (" +
+             std::to_string(passNames.size()) + "), rows are runs in the view's order\n";
+    std::vector<double> start(rows.size(), 0.0);
+    double widest = 0.0;
+    s.plot = "plot ";
+    for (size_t p = 0; p < passNames.size(); ++p) {
+        s.data += "# block " + std::to_string(p) + ": " + comment(passNames[p]) + "\n";
+        for (size_t r = 0; r < rows.size(); ++r) {
+            const double lo = start[r];
+            const double hi = lo + medians[r][p];
+            s.data += num((lo + hi) / 2) + " " + std::to_string(r) + " " + num(lo) + " " + num(hi) +
+                      " " + num(medians[r][p]) + "\n";
+            start[r] = hi;
+            widest = std::max(widest, hi);
+        }
+        s.data += "\n\n";
+        s.plot += std::string(p ? ", \\\n     " : "") + quotedData(s.name) + " index " +
+                  std::to_string(p) + " using 1:2:3:4:($2-" + num(kBarHalfHeight) + "):($2+" +
+                  num(kBarHalfHeight) + ") with boxxyerror fc " + plotColour(p) + " title " +
+                  gnuplotString(passNames[p]);
+    }
+    s.settings = "set title " + gnuplotString(viewTitle(view) + ": GPU time per pass") + "\n";
+    s.settings += "set xlabel 'GPU time, median per pass (ms)'\n";
+    s.settings += "set style fill solid 0.85 noborder\nset grid xtics\nset key below\n";
+    s.settings += "set xrange [0:" + num(widest > 0.0 ? widest * 1.05 : 1.0) + "]\n";
+    s.settings += "set yrange [" + num(double(rows.size()) - 0.5) + ":-0.5]\n";
+    s.settings += "set ytics font ',8' (";
+    for (size_t r = 0; r < rows.size(); ++r) {
+        s.settings += std::string(r ? ", " : "") + gnuplotString(textAt(*rows[r], {"label"})) +
+                      " " + std::to_string(r);
+    }
+    s.settings += ")\n";
+
+    out.kind = PlotKind::Passes;
+    out.viewId = id;
+    out.caption = viewTitle(view) + ": median GPU time of each of the technique's passes.";
+    return true;
+}
+
+void dualityPlots(const ReportIndex& index, const Json& view, PlotNames& names,
+                  std::vector<ReportPlot>& plots) {
+    const Json* entries = findAt(view, {"duality"});
+    if (!entries || !entries->is_array()) return;
+    const std::string id = textAt(view, {"id"});
+    for (size_t k = 0; k < entries->size(); ++k) {
+        const Json& entry = (*entries)[k];
+        const Json* bins = findAt(entry, {"bins"});
+        if (!bins || !bins->is_array()) continue;
+        ReportPlot out;
+        PlotScript& s = out.script;
+        s.name = names.unique("duality_" + id + "_" + std::to_string(k));
+        s.data = "# " + s.name + ": density mean_list_length pixels, one line per bin\n";
+        std::vector<double> values;
+        for (const Json& bin : *bins) {
+            const auto density = numberAt(bin, {"density"});
+            const auto mean = numberAt(bin, {"mean_list_length"});
+            if (!density || !mean) continue;
+            s.data += num(*density) + " " + num(*mean) + " " +
+                      num(numberAt(bin, {"pixels"}).value_or(0.0)) + "\n";
+            values.push_back(*density);
+            values.push_back(*mean);
+        }
+        if (values.empty()) continue;
+
+        const auto runLabel = [&](const char* key) {
+            const Json* run = index.run(textAt(entry, {key}));
+            return run ? textAt(*run, {"label"}) : textAt(entry, {key});
+        };
+        const auto r = numberAt(entry, {"correlation"});
+        std::string title = viewTitle(view) + ": IZB list length against texel density, r = " +
+                            (r ? formatFixed(*r, 3) : std::string("n/a"));
+        if (const auto pixels = numberAt(entry, {"pixels"})) {
+            title += " over " + formatNumber(*pixels, 10) + " pixels";
+        }
+        s.settings = "set title " + gnuplotString(title) + "\n";
+        s.settings +=
+            "set xlabel " + gnuplotString("texel density (" + runLabel("density_run") + ")") + "\n";
+        s.settings +=
+            "set ylabel " + gnuplotString("mean list length (" + runLabel("list_run") + ")") + "\n";
+        s.settings += "set grid\nset key top left\nset samples 200\n";
+        s.settings += axisSettings('x', values, false, true);
+        s.settings += axisSettings('y', values, false, true);
+        s.plot = "plot " + quotedData(s.name) + " using 1:2 with linespoints " + styleSpec(0, 1.0) +
+                 " title 'mean list length per density bin', \\\n     x with lines dt 2 lc rgb "
+                 "'#404040' title 'y = x'";
+        out.kind = PlotKind::Duality;
+        out.viewId = id;
+        out.caption = title + ".";
+        plots.push_back(std::move(out));
+    }
+}
+
+}  // namespace
+
+std::string plotColour(size_t i) {
+    return std::string("rgb '") + kColours[i % kColours.size()] + "'";
+}
+
+int plotPointType(size_t i) {
+    return kPointTypes[i % kPointTypes.size()];
+}
+
+PlotScript linePlot(const std::string& name, const std::string& title, const std::string& xLabel,
+                    const std::string& yLabel, const std::vector<PlotSeries>& series) {
+    PlotScript s;
+    s.name = name;
+    s.height = std::max(500, 120 + 14 * int(series.size()));
+    s.data = "# " + name + ": x y; one block per line (" + std::to_string(series.size()) + ")\n";
+    std::vector<double> xs, ys;
+    s.plot = "plot ";
+    for (size_t i = 0; i < series.size(); ++i) {
+        s.data += "# block " + std::to_string(i) + ": " + comment(series[i].title) + "\n";
+        for (const auto& [x, y] : series[i].points) {
+            s.data += num(x) + " " + num(y) + "\n";
+            xs.push_back(x);
+            ys.push_back(y);
+        }
+        s.data += "\n\n";
+        s.plot += std::string(i ? ", \\\n     " : "") + quotedData(name) + " index " +
+                  std::to_string(i) + " using 1:2 with linespoints " + styleSpec(i, 1.0) +
+                  " title " + gnuplotString(series[i].title);
+    }
+    s.settings = "set title " + gnuplotString(title) + "\n";
+    s.settings += "set xlabel " + gnuplotString(xLabel) + "\n";
+    s.settings += "set ylabel " + gnuplotString(yLabel) + "\n";
+    s.settings += "set grid\nset key outside right top font ',8'\n";
+    s.settings += axisSettings('x', xs, true, true);
+    s.settings += axisSettings('y', ys, true, true);
+    return s;
+}
+
+std::vector<ReportPlot> reportPlots(const ReportIndex& index) {
+    std::vector<ReportPlot> plots;
+    PlotNames names;
+    const auto styles = configurationStyles(index);
+    for (const Json* view : index.views) {
+        const auto& runs = index.runsOf(textAt(*view, {"id"}));
+        ReportPlot plot;
+        if (errorTimePlot(*view, runs, styles, names, plot)) plots.push_back(std::move(plot));
+        plot = {};
+        if (passesPlot(*view, runs, names, plot)) plots.push_back(std::move(plot));
+    }
+    for (ReportPlot& plot : scalingPlots(index, names)) plots.push_back(std::move(plot));
+    for (const Json* view : index.views) dualityPlots(index, *view, names, plots);
+    return plots;
+}
+
+}  // namespace shadowlab::compare

@@ -1,0 +1,49 @@
+#pragma once
+// The report's plots, as gnuplot scripts and data (gnuplot.h draws them): per view the error
+// against time with its Pareto front and the per-pass GPU times; across views and sweeps the
+// scaling of technique time; per IZB duality entry the list length against texel density.
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "apps/compare/gnuplot.h"
+#include "apps/compare/report_data.h"
+
+namespace shadowlab::compare {
+
+enum class PlotKind { ErrorTime, Passes, Scaling, Duality };
+
+struct ReportPlot {
+    PlotScript script;
+    PlotKind kind = PlotKind::ErrorTime;
+    std::string viewId;   // the view it belongs to (error-time, passes, duality), else empty
+    std::string caption;  // one line for the page (also the image's alt text)
+};
+
+// Every plot the document supports, views in document order, then scaling, then duality.
+// A plot without data (a view without successful runs, a sweep of one value) is left out.
+std::vector<ReportPlot> reportPlots(const ReportIndex& index);
+
+// -- shared by the plot builders --
+
+// One line of a line plot.
+struct PlotSeries {
+    std::string title;
+    std::vector<std::pair<double, double>> points;  // drawn in this order
+};
+
+// A line plot of `series` (one data block each, in order), axes logarithmic when their values
+// are all positive and span a factor of 10 or more.
+PlotScript linePlot(const std::string& name, const std::string& title, const std::string& xLabel,
+                    const std::string& yLabel, const std::vector<PlotSeries>& series);
+
+// The i-th style of the report's cycle: colour as a gnuplot "rgb '#rrggbb'" spec and a point
+// type, so the same configuration looks the same in every plot of a view.
+std::string plotColour(size_t i);
+int plotPointType(size_t i);
+
+// The scaling plots: scale_triangles, scale_pixels and scale_<param> (report_scaling.cpp).
+std::vector<ReportPlot> scalingPlots(const ReportIndex& index, PlotNames& names);
+
+}  // namespace shadowlab::compare

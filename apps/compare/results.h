@@ -1,0 +1,68 @@
+#pragma once
+// The comparison report's data: `results.json` in a report directory, written by the runner
+// (compare_runner.h) as runs finish and read by the report writer (report.h). Everything the
+// HTML, the CSV and the plots show comes from this document, so a merged or resumed report is
+// made exactly like a fresh one.
+//
+// results.json:
+// {
+//   "format": "shadowlab-compare-1",
+//   "header": { "device", "driver", "build", "date" (ISO 8601 UTC, when the run began),
+//               "command" (the exact command line), "sweep" (sweep file or "built-in"),
+//               "sweep_hash" (16 hex digits: the expanded sweep; shards and resumes must agree),
+//               "frames", "warmup", "truth_rays", "shard" ("K/N", only in a shard's directory) },
+//   "total": runs in the whole sweep, "done": runs present below, "failed": failed runs,
+//   "complete": true when every run of the sweep (or of the shard) is present,
+//   "views": [ {                         one per scene file x image size, in sweep order
+//       "id": "v0", "scene": scene name, "view": the scene file's stem ("default" built in),
+//       "scene_path", "triangles", "width", "height",
+//       "reference_ms": {"same": ms, "same32": ms (only if a 32 spp run needed it), "truth": ms}
+//                       (Embree on the CPU, 0 when the disk cache had it),
+//       "error": one sentence, only when the view could not be opened (its runs failed too),
+//       "images": {"lit": "images/v0_lit.png" (shaded with the truth's visibility),
+//                  "truth": "images/v0_truth.png" (the truth's visibility)},
+//       "duality": [ {                   only when an IZB run has `pixel_list_length` and
+//           "list_run": run id,          another run of the view has `texel_density`
+//           "density_run": run id,
+//           "correlation": Pearson r over the lit-side pixels both images cover,
+//           "pixels": pixels used,
+//           "bins": [ {"density": bin centre, "mean_list_length", "pixels"} ] } ] } ],
+//   "runs": [ {                          in sweep order; absent until measured
+//       "id": "r0003-1a2b3c4d" (index and a hash of the run's inputs), "index": 3,
+//       "view": "v0", "configuration": the sweep entry's name, "technique",
+//       "label": "shadowmap resolution=1024" (configuration plus swept values),
+//       "params": {name: value} (every parameter, defaults included, as strings),
+//       "swept": {name: value} (the values this run's sweep entry varies, as strings),
+//       "failed": bool, "error": one sentence (failed runs only),
+//       -- the rest only when not failed --
+//       "samples_per_pixel": 1 or 32,
+//       "timing": {"technique_ms" (median over the timed frames of the technique's GPU time),
+//                  "technique_min_ms", "technique_max_ms", "frame_ms" (median whole frame),
+//                  "passes": [{"name", "median_ms", "min_ms", "max_ms"}] (technique's passes,
+//                  in execution order)},
+//       "error_same": against the Embree reference on the same samples,
+//       "error_truth": against the supersampled truth; both as metrics::toJson(VisibilityError):
+//                  {"all"|"edge"|"interior": {"mae", "rmse", "max", "wrong_fraction",
+//                   "false_lit_fraction", "false_shadowed_fraction", "pixels", "wrong_pixels"}},
+//       "counters": {name: number}, "memory_bytes",
+//       "images": {"lit", "visibility", "error" (signed error against the truth: red = too
+//                  bright, blue = too dark), "inset_lit", "inset_visibility", "inset_error"
+//                  (the inset window, enlarged), "debug_<name>" (each debug image, scaled)}
+//                  paths relative to the report directory,
+//       "inset": {"x", "y", "size"} (the window of the worst edge error, full-image pixels) } ]
+// }
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace shadowlab::compare {
+
+inline constexpr const char* kResultsFormat = "shadowlab-compare-1";
+
+// The document with every measured number that varies between identical runs removed (the
+// "timing" objects, reference times and the header's date and command): what a resumed, a
+// sharded and a fresh run of one sweep must agree on exactly.
+nlohmann::json withoutTimings(nlohmann::json results);
+
+}  // namespace shadowlab::compare

@@ -1,0 +1,287 @@
+#include "apps/compare/sweep_file.h"
+
+#include <cstdio>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "framework/shadow/registry.h"
+
+#ifndef SHADOWLAB_ASSET_DIR
+#define SHADOWLAB_ASSET_DIR ""
+#endif
+
+namespace shadowlab::compare {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+[[noreturn]] void refuse(const std::string& source, const std::string& problem) {
+    throw std::invalid_argument("sweep '" + source + "': " + problem + ".");
+}
+
+std::pair<uint32_t, uint32_t> parseSize(const std::string& source, const Json& j) {
+    if (!j.is_string()) refuse(source, "a size must be a string \"WxH\", got " + j.dump());
+    const std::string text = j.get<std::string>();
+    unsigned w = 0, h = 0;
+    char tail = 0;
+    if (std::sscanf(text.c_str(), "%ux%u%c", &w, &h, &tail) != 2 || w == 0 || h == 0 || w > 16384 ||
+        h > 16384)
+        refuse(source, "size '" + text + "' is not WxH with both in 1..16384");
+    return {w, h};
+}
+
+std::vector<std::pair<uint32_t, uint32_t>> parseSizes(const std::string& source, const Json& j) {
+    if (!j.is_array() || j.empty()) refuse(source, "\"sizes\" must be a non-empty array");
+    std::vector<std::pair<uint32_t, uint32_t>> sizes;
+    for (const Json& s : j) sizes.push_back(parseSize(source, s));
+    return sizes;
+}
+
+int parseCount(const std::string& source, const Json& doc, const char* key, int def, int lo,
+               int hi) {
+    if (!doc.contains(key)) return def;
+    const Json& j = doc[key];
+    if (!j.is_number_integer() || j.get<int64_t>() < lo || j.get<int64_t>() > hi)
+        refuse(source, std::string("\"") + key + "\" must be an integer in " + std::to_string(lo) +
+                           ".." + std::to_string(hi) + ", got " + j.dump());
+    return j.get<int>();
+}
+
+void requireKeys(const std::string& source, const Json& j, const std::set<std::string>& known,
+                 const std::string& where) {
+    if (!j.is_object()) refuse(source, where + " must be an object");
+    for (const auto& [k, v] : j.items())
+        if (!known.count(k)) refuse(source, "unknown key \"" + k + "\" in " + where);
+}
+
+// The canonical text of a value (as `--set` takes it), checked against the declaration.
+std::string valueText(const std::string& source, const std::string& technique,
+                      const std::string& name, const Json& value) {
+    const shadow::ParamSet defaults = shadow::Registry::instance().defaults(technique);
+    try {
+        const shadow::ParamDecl& decl = defaults.decl(name);
+        return decl.valueText(decl.fromJson(value, name));
+    } catch (const std::exception& e) {
+        refuse(source, e.what());
+    }
+}
+
+std::string qualified(const std::string& technique, const std::string& name) {
+    return name.find('.') == std::string::npos ? technique + "." + name : name;
+}
+
+SweepEntry parseEntry(const std::string& source, const Json& j) {
+    requireKeys(source, j, {"name", "technique", "set", "sweep"}, "a configuration");
+    SweepEntry e;
+    if (!j.contains("technique") || !j["technique"].is_string())
+        refuse(source, "every configuration needs a \"technique\" string");
+    e.technique = j["technique"].get<std::string>();
+    try {
+        shadow::Registry::instance().get(e.technique);
+    } catch (const std::exception& ex) {
+        refuse(source, ex.what());
+    }
+    e.name =
+        j.contains("name") && j["name"].is_string() ? j["name"].get<std::string>() : e.technique;
+    if (e.name.empty() || e.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOP"
+                                                   "QRSTUVWXYZ0123456789_.+-") != std::string::npos)
+        refuse(source, "configuration name '" + e.name + "' is not made of [A-Za-z0-9_.+-]");
+    if (j.contains("set") && !j["set"].is_object())
+        refuse(source, "\"set\" of '" + e.name + "' must be an object");
+    return e;
+}
+
+}  // namespace
+
+Sweep parseSweep(const Json& doc, const std::string& source, const std::filesystem::path& base) {
+    requireKeys(source, doc,
+                {"scenes", "sizes", "frames", "warmup", "truth_rays", "configurations"},
+                "the sweep");
+    Sweep s;
+    s.source = source;
+    s.sizes = doc.contains("sizes") ? parseSizes(source, doc["sizes"])
+                                    : std::vector<std::pair<uint32_t, uint32_t>>{{480, 270}};
+    s.frames = parseCount(source, doc, "frames", s.frames, 1, 1000);
+    s.warmup = parseCount(source, doc, "warmup", s.warmup, 0, 1000);
+    s.truthRays = parseCount(source, doc, "truth_rays", s.truthRays, 1, 256);
+    if (!doc.contains("scenes") || !doc["scenes"].is_array() || doc["scenes"].empty())
+        refuse(source, "\"scenes\" must be a non-empty array of scene files");
+    for (const Json& j : doc["scenes"]) {
+        Sweep::Scene scene;
+        const Json* path = &j;
+        if (j.is_object()) {
+            requireKeys(source, j, {"path", "sizes"}, "a scene");
+            if (!j.contains("path")) refuse(source, "a scene object needs a \"path\"");
+            path = &j["path"];
+            if (j.contains("sizes")) scene.sizes = parseSizes(source, j["sizes"]);
+        }
+        if (!path->is_string() || path->get<std::string>().empty())
+            refuse(source, "a scene must be a file path or \"default\", got " + path->dump());
+        const std::filesystem::path p = path->get<std::string>();
+        scene.path = p == "default" || p.is_absolute() ? p : base / p;
+        if (scene.path != "default" && !std::filesystem::is_regular_file(scene.path))
+            refuse(source, "scene file '" + scene.path.string() + "' does not exist");
+        s.scenes.push_back(std::move(scene));
+    }
+    if (!doc.contains("configurations") || !doc["configurations"].is_array() ||
+        doc["configurations"].empty())
+        refuse(source, "\"configurations\" must be a non-empty array");
+    std::set<std::string> names;
+    for (const Json& j : doc["configurations"]) {
+        SweepEntry e = parseEntry(source, j);
+        if (!names.insert(e.name).second)
+            refuse(source, "two configurations are named '" + e.name + "'");
+        if (j.contains("set")) {
+            for (const auto& [k, v] : j["set"].items()) {
+                const std::string name = qualified(e.technique, k);
+                e.sets.emplace_back(name, valueText(source, e.technique, name, v));
+            }
+        }
+        if (j.contains("sweep")) {
+            if (!j["sweep"].is_object())
+                refuse(source, "\"sweep\" of '" + e.name + "' must be an object");
+            for (const auto& [k, v] : j["sweep"].items()) {
+                const std::string name = qualified(e.technique, k);
+                if (!v.is_array() || v.empty())
+                    refuse(source,
+                           "range of " + name + " in '" + e.name + "' must be a non-empty array");
+                std::vector<std::string> values;
+                for (const Json& x : v) values.push_back(valueText(source, e.technique, name, x));
+                e.ranges.emplace_back(name, std::move(values));
+            }
+        }
+        s.entries.push_back(std::move(e));
+    }
+    return s;
+}
+
+Sweep readSweepFile(const std::filesystem::path& path) {
+    std::ifstream in(path);
+    if (!in) throw std::invalid_argument("sweep '" + path.string() + "': cannot be read.");
+    Json doc;
+    try {
+        doc = Json::parse(in);
+    } catch (const std::exception& e) {
+        refuse(path.string(), std::string("is not valid JSON (") + e.what() + ")");
+    }
+    return parseSweep(doc, path.string(), path.parent_path());
+}
+
+Sweep defaultSweep() {
+    // Small sizes: the whole default report takes minutes on two CPU cores (lavapipe).
+    Json doc = Json::parse(R"({
+      "sizes": ["480x270"], "frames": 5, "warmup": 2, "truth_rays": 16,
+      "configurations": [
+        {"name": "izb", "technique": "izb", "sweep": {"izb.grid": [256, 512, 1024]}},
+        {"name": "izb-stats", "technique": "izb", "set": {"izb.grid": 512, "izb.stats": true}},
+        {"name": "izb32", "technique": "izb", "set": {"izb.spp": "32"}},
+        {"name": "izb-cascades", "technique": "izb", "set": {"izb.fit": "cascades"},
+         "sweep": {"izb.cascades": [2, 4]}},
+        {"name": "shadowmap", "technique": "shadowmap",
+         "sweep": {"shadowmap.resolution": [512, 1024, 2048, 4096]}},
+        {"name": "shadowmap-filters", "technique": "shadowmap",
+         "sweep": {"shadowmap.filter": ["hard", "pcf2x2", "poisson", "evsm"]}},
+        {"name": "cascades", "technique": "cascades", "sweep": {"cascades.count": [1, 2, 4]}},
+        {"name": "cascades-density", "technique": "cascades",
+         "set": {"cascades.count": 1, "cascades.fit": "samples", "cascades.resolution": 512,
+                 "cascades.stats": true}}
+      ]})");
+    Json scenes = Json::array({Json{{"path", "default"}, {"sizes", {"480x270", "960x540"}}}});
+    const std::filesystem::path assets = SHADOWLAB_ASSET_DIR;
+    for (const char* view :
+         {"stress/default_dueling.json", "stress/default_grazing.json", "grass.json"}) {
+        if (!assets.empty() && std::filesystem::is_regular_file(assets / view))
+            scenes.push_back((assets / view).string());
+    }
+    doc["scenes"] = scenes;
+    return parseSweep(doc, "built-in", ".");
+}
+
+std::vector<std::string> RunSpec::assignments() const {
+    std::vector<std::string> out;
+    for (const auto& [k, v] : params) out.push_back(k + "=" + v);
+    return out;
+}
+
+std::string hex64(uint64_t value) {
+    char text[17];
+    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(value));
+    return text;
+}
+
+uint64_t fnv1a(const std::string& text, uint64_t seed) {
+    uint64_t h = seed;
+    for (unsigned char c : text) {
+        h ^= c;
+        h *= 1099511628211ull;
+    }
+    return h;
+}
+
+Plan expandSweep(const Sweep& sweep) {
+    Plan plan;
+    plan.sweep = sweep;
+    // A run's id depends on its own inputs only (and the protocol), so a changed entry leaves
+    // the other runs' results reusable.
+    const uint64_t protocol =
+        fnv1a("frames=" + std::to_string(sweep.frames) + " warmup=" + std::to_string(sweep.warmup) +
+              " truth=" + std::to_string(sweep.truthRays));
+    uint64_t hash = protocol;
+    for (const Sweep::Scene& scene : sweep.scenes) {
+        for (auto [w, h] : scene.sizes.empty() ? sweep.sizes : scene.sizes) {
+            ViewSpec v{"v" + std::to_string(plan.views.size()), scene.path, w, h};
+            const std::string viewKey =
+                v.scene.string() + " " + std::to_string(w) + "x" + std::to_string(h);
+            for (const SweepEntry& e : sweep.entries) {
+                // The Cartesian product of the ranges, the last range varying fastest.
+                std::vector<size_t> at(e.ranges.size(), 0);
+                while (true) {
+                    RunSpec r;
+                    r.index = plan.runs.size();
+                    r.view = plan.views.size();
+                    r.configuration = e.name;
+                    r.technique = e.technique;
+                    shadow::ParamSet p = shadow::Registry::instance().defaults(e.technique);
+                    for (const auto& [k, val] : e.sets) p.set(k, val);
+                    r.label = e.name;
+                    for (size_t i = 0; i < e.ranges.size(); ++i) {
+                        const auto& [k, values] = e.ranges[i];
+                        p.set(k, values[at[i]]);
+                        r.swept.emplace_back(k, values[at[i]]);
+                        r.label += " " + k.substr(k.find('.') + 1) + "=" + values[at[i]];
+                    }
+                    for (const shadow::ParamDecl& d : p.decls())
+                        r.params[e.technique + "." + d.name] = d.valueText(p.value(d.name));
+                    std::string key = viewKey + " " + e.name + " " + e.technique;
+                    for (const std::string& a : r.assignments()) key += " " + a;
+                    const uint64_t runHash = fnv1a(key, protocol);
+                    char prefix[16];
+                    std::snprintf(prefix, sizeof prefix, "r%04zu-", r.index);
+                    r.id = prefix + hex64(runHash).substr(0, 8);
+                    hash = fnv1a(r.id, hash);
+                    plan.runs.push_back(std::move(r));
+                    size_t i = e.ranges.size();
+                    while (i > 0 && ++at[i - 1] == e.ranges[i - 1].second.size()) at[--i] = 0;
+                    if (i == 0) break;
+                }
+            }
+            hash = fnv1a(viewKey, hash);
+            plan.views.push_back(std::move(v));
+        }
+    }
+    plan.hash = hex64(hash);
+    return plan;
+}
+
+std::pair<size_t, size_t> parseShard(const std::string& text) {
+    unsigned k = 0, n = 0;
+    char tail = 0;
+    if (std::sscanf(text.c_str(), "%u/%u%c", &k, &n, &tail) != 2 || n == 0 || k == 0 || k > n)
+        throw std::invalid_argument("--shard expects K/N with 1 <= K <= N, got '" + text + "'");
+    return {k, n};
+}
+
+}  // namespace shadowlab::compare

@@ -1,0 +1,20 @@
+# The report writer, without a GPU: synthetic results documents, plots, the page in Chromium.
+add_executable(compare_report_tests report_test.cpp pareto_test.cpp report_browser_test.cpp)
+target_link_libraries(compare_report_tests PRIVATE shadowlab_report GTest::gtest_main)
+# The browser test keeps its screenshot of the page as an artefact for people to look at.
+target_compile_definitions(compare_report_tests PRIVATE
+    SHADOWLAB_REPORT_SCREENSHOT="${CMAKE_BINARY_DIR}/test-artifacts/report_screenshot.png")
+gtest_discover_tests(compare_report_tests DISCOVERY_TIMEOUT 60)
+
+# The runner: sweep files, the run store, and `shadowlab compare` end to end.
+add_executable(compare_tests sweep_file_test.cpp run_store_test.cpp compare_command_test.cpp)
+target_link_libraries(compare_tests PRIVATE shadowlab_compare shadowlab_techniques GTest::gtest_main)
+target_compile_definitions(compare_tests PRIVATE SHADOWLAB_BINARY="$<TARGET_FILE:shadowlab>"
+    SHADOWLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SHADOWLAB_COMPARE_SCREENSHOT="${CMAKE_BINARY_DIR}/test-artifacts/compare_report.png")
+add_dependencies(compare_tests shadowlab)
+# One process for the whole suite: the end-to-end cases share one full run (resume, shards and
+# merge are compared with it), which a process per case would repeat.
+add_test(NAME compare_tests COMMAND compare_tests)
+set_tests_properties(compare_tests PROPERTIES ENVIRONMENT
+    "XDG_RUNTIME_DIR=/tmp;SHADOWLAB_CACHE=${CMAKE_BINARY_DIR}/test-cache" LABELS gpu TIMEOUT 1200)

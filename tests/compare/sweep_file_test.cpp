@@ -1,0 +1,145 @@
+// Sweep files: parsing, validation against the parameter declarations, expansion into runs.
+
+#include "apps/compare/sweep_file.h"
+
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "framework/shadow/registry.h"
+
+namespace shadowlab::compare {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Sweep parse(const std::string& text) {
+    return parseSweep(Json::parse(text), "test.json", ".");
+}
+
+std::string refusal(const std::string& text) {
+    try {
+        parse(text);
+    } catch (const std::invalid_argument& e) {
+        return e.what();
+    }
+    return "accepted";
+}
+
+TEST(SweepFile, ExpandsTheCartesianProductInFileOrder) {
+    const Plan plan = expandSweep(parse(R"({
+        "scenes": ["default"], "sizes": ["64x32", "32x16"], "frames": 2, "warmup": 0,
+        "configurations": [
+          {"name": "a", "technique": "shadowmap", "set": {"shadowmap.kernel": 5},
+           "sweep": {"shadowmap.resolution": [512, 1024], "filter": ["hard", "pcf", "evsm"]}},
+          {"technique": "izb"}]})"));
+    ASSERT_EQ(plan.views.size(), 2u);
+    EXPECT_EQ(plan.views[1].width, 32u);
+    ASSERT_EQ(plan.runs.size(), 2u * (2 * 3 + 1));
+    // The last range varies fastest; the fixed value and the defaults are in every run.
+    EXPECT_EQ(plan.runs[0].label, "a resolution=512 filter=hard");
+    EXPECT_EQ(plan.runs[1].label, "a resolution=512 filter=pcf");
+    EXPECT_EQ(plan.runs[3].label, "a resolution=1024 filter=hard");
+    EXPECT_EQ(plan.runs[3].params.at("shadowmap.kernel"), "5");
+    EXPECT_EQ(plan.runs[3].params.at("shadowmap.bias_slope"), "1.5");
+    EXPECT_EQ(plan.runs[6].label, "izb");
+    EXPECT_EQ(plan.runs[6].configuration, "izb");
+    EXPECT_EQ(plan.runs[7].view, 1u);
+    std::set<std::string> ids;
+    for (size_t i = 0; i < plan.runs.size(); ++i) {
+        EXPECT_EQ(plan.runs[i].index, i);
+        ids.insert(plan.runs[i].id);
+    }
+    EXPECT_EQ(ids.size(), plan.runs.size());
+    EXPECT_EQ(plan.hash.size(), 16u);
+}
+
+TEST(SweepFile, IdsDependOnTheirOwnRunOnly) {
+    const char* base = R"({"scenes": ["default"], "configurations": [
+        {"name": "a", "technique": "shadowmap", "sweep": {"shadowmap.resolution": [%s]}},
+        {"name": "b", "technique": "izb", "set": {"izb.grid": 256}}]})";
+    char one[512], two[512];
+    std::snprintf(one, sizeof one, base, "512, 1024");
+    std::snprintf(two, sizeof two, base, "512, 2048");
+    const Plan a = expandSweep(parse(one)), b = expandSweep(parse(two));
+    EXPECT_EQ(a.runs[0].id, b.runs[0].id);  // unchanged run: its results stay reusable
+    EXPECT_NE(a.runs[1].id, b.runs[1].id);
+    EXPECT_EQ(a.runs[2].id, b.runs[2].id);
+    EXPECT_NE(a.hash, b.hash);
+    EXPECT_EQ(expandSweep(parse(one)).hash, a.hash);  // deterministic
+}
+
+TEST(SweepFile, RefusesBadInputNamingTheFileAndTheProblem) {
+    EXPECT_NE(refusal(R"({"scenes": ["default"], "configurations": [{"technique": "nope"}]})")
+                  .find("nope"),
+              std::string::npos);
+    const std::string range = refusal(R"({"scenes": ["default"], "configurations": [
+        {"technique": "izb", "sweep": {"izb.grid": [16]}}]})");
+    EXPECT_NE(range.find("test.json"), std::string::npos) << range;
+    EXPECT_NE(range.find("64..8192"), std::string::npos) << range;
+    EXPECT_NE(refusal(R"({"scenes": ["default"], "configurations": [
+        {"technique": "izb", "set": {"izb.nonsense": 1}}]})")
+                  .find("nonsense"),
+              std::string::npos);
+    EXPECT_NE(refusal(R"({"scenes": ["default"], "colours": 1, "configurations": [
+        {"technique": "izb"}]})")
+                  .find("unknown key \"colours\""),
+              std::string::npos);
+    EXPECT_NE(refusal(R"({"scenes": ["/no/such/scene.json"], "configurations": [
+        {"technique": "izb"}]})")
+                  .find("does not exist"),
+              std::string::npos);
+    EXPECT_NE(refusal(R"({"scenes": ["default"], "sizes": ["0x10"], "configurations": [
+        {"technique": "izb"}]})")
+                  .find("0x10"),
+              std::string::npos);
+    EXPECT_NE(refusal(R"({"scenes": ["default"], "configurations": [
+        {"name": "x", "technique": "izb"}, {"name": "x", "technique": "shadowmap"}]})")
+                  .find("two configurations"),
+              std::string::npos);
+    EXPECT_NE(refusal(R"({"scenes": ["default"], "configurations": [
+        {"technique": "izb", "sweep": {"izb.grid": []}}]})")
+                  .find("non-empty"),
+              std::string::npos);
+    EXPECT_NE(refusal(R"({"scenes": [], "configurations": [{"technique": "izb"}]})").find("scenes"),
+              std::string::npos);
+    EXPECT_NE(refusal(R"({"scenes": ["default"], "frames": 0, "configurations": [
+        {"technique": "izb"}]})")
+                  .find("frames"),
+              std::string::npos);
+    EXPECT_THROW(readSweepFile("/no/such/sweep.json"), std::invalid_argument);
+}
+
+TEST(SweepFile, DefaultSweepCoversEveryTechnique) {
+    const Plan plan = expandSweep(defaultSweep());
+    std::set<std::string> techniques;
+    for (const RunSpec& r : plan.runs) techniques.insert(r.technique);
+    for (const shadow::TechniqueInfo* t : shadow::Registry::instance().all()) {
+        if (t->name == "reference") continue;  // every run is compared with it
+        EXPECT_TRUE(techniques.count(t->name)) << t->name;
+    }
+    EXPECT_GE(plan.views.size(), 1u);
+    EXPECT_EQ(plan.sweep.source, "built-in");
+}
+
+TEST(SweepFile, ShippedSweepsAreValid) {
+    const std::filesystem::path dir = std::string(SHADOWLAB_SOURCE_DIR) + "/assets/sweeps";
+    size_t files = 0;
+    for (const auto& e : std::filesystem::directory_iterator(dir)) {
+        SCOPED_TRACE(e.path().string());
+        const Plan plan = expandSweep(readSweepFile(e.path()));
+        EXPECT_GT(plan.runs.size(), 0u);
+        ++files;
+    }
+    EXPECT_GT(files, 0u);
+}
+
+TEST(SweepFile, ShardsAreOneBased) {
+    EXPECT_EQ(parseShard("1/1"), (std::pair<size_t, size_t>{1, 1}));
+    EXPECT_EQ(parseShard("2/3"), (std::pair<size_t, size_t>{2, 3}));
+    for (const char* bad : {"0/2", "3/2", "1/0", "1", "a/b", "1/2x", ""})
+        EXPECT_THROW(parseShard(bad), std::invalid_argument) << bad;
+}
+
+}  // namespace
+}  // namespace shadowlab::compare
