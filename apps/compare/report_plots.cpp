@@ -34,18 +34,18 @@ std::string quotedData(const std::string& name) {
 
 // Axis settings fitted to `values`: a padded range (gnuplot's own autoscale sticks points to the
 // border and warns on a single value), logarithmic when allowed and the values span a factor of
-// 10 or more, else linear from zero when `fromZero`.
-std::string axisSettings(char axis, const std::vector<double>& values, bool allowLog,
-                         bool fromZero) {
+// `logSpan` or more, else linear from zero when `fromZero`.
+std::string axisSettings(char axis, const std::vector<double>& values, bool allowLog, bool fromZero,
+                         double logSpan = 10.0, int logBase = 10) {
     const std::string a(1, axis);
     if (values.empty()) return "";
     const auto [minIt, maxIt] = std::minmax_element(values.begin(), values.end());
     const double lo = *minIt;
     const double hi = *maxIt;
-    if (allowLog && lo > 0.0 && (hi / lo >= 10.0 || !fromZero)) {
+    if (allowLog && lo > 0.0 && (hi / lo >= logSpan || !fromZero)) {
         const double pad = hi > lo ? 1.3 : 2.0;
-        return "set logscale " + a + "\nset " + a + "range [" + num(lo / pad) + ":" +
-               num(hi * pad) + "]\n";
+        return "set logscale " + a + " " + std::to_string(logBase) + "\nset " + a + "range [" +
+               num(lo / pad) + ":" + num(hi * pad) + "]\n";
     }
     double low = fromZero ? std::min(lo, 0.0) : lo;
     double span = hi - low;
@@ -287,7 +287,8 @@ PlotScript linePlot(const std::string& name, const std::string& title, const std
                     const std::string& yLabel, const std::vector<PlotSeries>& series) {
     PlotScript s;
     s.name = name;
-    s.height = std::max(500, 120 + 14 * int(series.size()));
+    // The key goes below the plot, one line per series: long labels must not squeeze the axes.
+    s.height = 440 + 13 * int(series.size());
     s.data = "# " + name + ": x y; one block per line (" + std::to_string(series.size()) + ")\n";
     std::vector<double> xs, ys;
     s.plot = "plot ";
@@ -306,8 +307,9 @@ PlotScript linePlot(const std::string& name, const std::string& title, const std
     s.settings = "set title " + gnuplotString(title) + "\n";
     s.settings += "set xlabel " + gnuplotString(xLabel) + "\n";
     s.settings += "set ylabel " + gnuplotString(yLabel) + "\n";
-    s.settings += "set grid\nset key outside right top font ',8'\n";
-    s.settings += axisSettings('x', xs, true, true);
+    s.settings += "set grid\nset key outside below left Left reverse maxcols 1 font ',8'\n";
+    // Resolutions and sizes grow by powers of two: a log axis from a factor of 4 on.
+    s.settings += axisSettings('x', xs, true, true, 4.0, 2);
     s.settings += axisSettings('y', ys, true, true);
     return s;
 }
