@@ -227,8 +227,20 @@ void printRun(size_t k, size_t n, const ViewSpec& view, const json& rec, double 
 }  // namespace
 
 CompareSummary runCompare(const CompareOptions& opt) {
-    const Plan plan =
-        expandSweep(opt.sweepFile.empty() ? defaultSweep() : readSweepFile(opt.sweepFile));
+    Sweep sweep = opt.sweepFile.empty() ? defaultSweep() : readSweepFile(opt.sweepFile);
+    if (!opt.scenes.empty()) {
+        sweep.scenes.clear();
+        for (const fs::path& p : opt.scenes) {
+            if (p != "default" && !fs::is_regular_file(p))
+                throw std::invalid_argument("scene file '" + p.string() + "' does not exist.");
+            sweep.scenes.push_back({p, {}});
+        }
+    }
+    if (!opt.sizes.empty()) {
+        sweep.sizes = opt.sizes;
+        for (Sweep::Scene& s : sweep.scenes) s.sizes.clear();
+    }
+    const Plan plan = expandSweep(sweep);
     const std::pair<size_t, size_t> shard =
         opt.shard.empty() ? std::pair<size_t, size_t>{1, 1} : parseShard(opt.shard);
     gpu::DeviceOptions deviceOptions;
@@ -245,7 +257,9 @@ CompareSummary runCompare(const CompareOptions& opt) {
 
     std::vector<const RunSpec*> pending;
     for (const RunSpec& r : plan.runs)
-        if (store.inShard(r) && !store.hasRun(r.id)) pending.push_back(&r);
+        if (store.inShard(r) &&
+            (!store.hasRun(r.id) || (opt.retryFailed && store.run(r.id).value("failed", false))))
+            pending.push_back(&r);
     std::printf(
         "device: %s (%s)\nsweep: %s, %zu views, %zu runs; %zu in this call (%zu already "
         "measured)\n",

@@ -4,14 +4,20 @@
 // reference on the same samples and with the supersampled truth (metrics/visibility_error.h),
 // stored run by run (run_store.h) and turned into the report (report.h).
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace shadowlab::compare {
 
 struct CompareOptions {
     std::filesystem::path sweepFile;  // empty: defaultSweep()
+    // Replace the sweep's scenes / sizes (the configurations stay): a sweep on one's own scenes.
+    std::vector<std::filesystem::path> scenes;
+    std::vector<std::pair<uint32_t, uint32_t>> sizes;
+    bool retryFailed = false;  // measure again the runs a previous call recorded as failed
     std::filesystem::path out = "report";
     std::string shard;  // "K/N"; empty: the whole sweep
     std::string deviceName;

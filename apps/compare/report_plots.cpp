@@ -284,7 +284,8 @@ int plotPointType(size_t i) {
 }
 
 PlotScript linePlot(const std::string& name, const std::string& title, const std::string& xLabel,
-                    const std::string& yLabel, const std::vector<PlotSeries>& series) {
+                    const std::string& yLabel, const std::vector<PlotSeries>& series,
+                    const std::vector<std::string>& categories) {
     PlotScript s;
     s.name = name;
     // The key goes below the plot, one line per series: long labels must not squeeze the axes.
@@ -308,8 +309,16 @@ PlotScript linePlot(const std::string& name, const std::string& title, const std
     s.settings += "set xlabel " + gnuplotString(xLabel) + "\n";
     s.settings += "set ylabel " + gnuplotString(yLabel) + "\n";
     s.settings += "set grid\nset key outside below left Left reverse maxcols 1 font ',8'\n";
-    // Resolutions and sizes grow by powers of two: a log axis from a factor of 4 on.
-    s.settings += axisSettings('x', xs, true, true, 4.0, 2);
+    if (categories.empty()) {
+        // Resolutions and sizes grow by powers of two: a log axis from a factor of 4 on.
+        s.settings += axisSettings('x', xs, true, true, 4.0, 2);
+    } else {
+        s.settings += "unset logscale x\nset xrange [-0.5:" + num(double(categories.size()) - 0.5) +
+                      "]\nset xtics (";
+        for (size_t i = 0; i < categories.size(); ++i)
+            s.settings += (i ? ", " : "") + gnuplotString(categories[i]) + " " + std::to_string(i);
+        s.settings += ")\n";
+    }
     s.settings += axisSettings('y', ys, true, true);
     return s;
 }

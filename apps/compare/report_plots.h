@@ -34,9 +34,11 @@ struct PlotSeries {
 };
 
 // A line plot of `series` (one data block each, in order), axes logarithmic when their values
-// are all positive and span a factor of 10 or more.
+// are all positive and span a factor of 10 (x: 4) or more. With `categories`, x is the index of
+// a category (a non-numeric parameter's values, such as izb.fit), labelled with its name.
 PlotScript linePlot(const std::string& name, const std::string& title, const std::string& xLabel,
-                    const std::string& yLabel, const std::vector<PlotSeries>& series);
+                    const std::string& yLabel, const std::vector<PlotSeries>& series,
+                    const std::vector<std::string>& categories = {});
 
 // The i-th style of the report's cycle: colour as a gnuplot "rgb '#rrggbb'" spec and a point
 // type, so the same configuration looks the same in every plot of a view.

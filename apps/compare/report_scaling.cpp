@@ -1,5 +1,6 @@
 // The scaling plots of reportPlots: how technique time grows with the scene's triangles, the
-// image's pixels and each numeric swept parameter. A line joins runs that differ only in the
+// image's pixels and each swept parameter (numeric on a numeric axis, else one tick per value,
+// e.g. the IZB's time against izb.fit). A line joins runs that differ only in the
 // plotted quantity, so each line is one configuration's cost curve.
 #include <algorithm>
 #include <map>
@@ -54,12 +55,12 @@ std::string sizeText(const Json& view) {
 
 void addPlot(std::vector<ReportPlot>& plots, PlotNames& names, const std::string& base,
              const std::string& title, const std::string& xLabel, const SeriesSet& set,
-             const std::string& caption) {
+             const std::string& caption, const std::vector<std::string>& categories = {}) {
     const std::vector<PlotSeries> lines = set.lines();
     if (lines.empty()) return;
     ReportPlot plot;
-    plot.script =
-        linePlot(names.unique(base), title, xLabel, "technique GPU time, median (ms)", lines);
+    plot.script = linePlot(names.unique(base), title, xLabel, "technique GPU time, median (ms)",
+                           lines, categories);
     plot.kind = PlotKind::Scaling;
     plot.caption = caption;
     plots.push_back(std::move(plot));
@@ -113,8 +114,20 @@ bool numericParameter(const ReportIndex& index, const std::string& name) {
     return true;
 }
 
+// A non-numeric parameter's values (izb.fit: scene, samples, cascades) in first-seen order.
+std::vector<std::string> categoriesOf(const ReportIndex& index, const std::string& name) {
+    std::vector<std::string> out;
+    for (const Json* run : index.runs)
+        for (const auto& [key, value] : stringPairs(*run, "swept"))
+            if (key == name && std::find(out.begin(), out.end(), value) == out.end())
+                out.push_back(value);
+    return out;
+}
+
 void parameterPlot(const ReportIndex& index, const std::string& name, PlotNames& names,
                    std::vector<ReportPlot>& plots) {
+    const std::vector<std::string> categories =
+        numericParameter(index, name) ? std::vector<std::string>{} : categoriesOf(index, name);
     SeriesSet set;
     for (const Json* run : index.runs) {
         const auto ms = techniqueMs(*run);
@@ -123,7 +136,9 @@ void parameterPlot(const ReportIndex& index, const std::string& name, PlotNames&
         std::string others;
         for (const auto& [key, value] : stringPairs(*run, "swept")) {
             if (key == name) {
-                x = parseNumber(value);
+                const auto at = std::find(categories.begin(), categories.end(), value);
+                x = categories.empty() ? parseNumber(value)
+                                       : std::optional<double>(double(at - categories.begin()));
             } else {
                 others += " " + key + "=" + value;
             }
@@ -138,7 +153,8 @@ void parameterPlot(const ReportIndex& index, const std::string& name, PlotNames&
     }
     addPlot(plots, names, "scale_" + name, "Technique time against " + name, name, set,
             "Technique time against the swept parameter " + name +
-                ": one line per view, configuration and other swept values.");
+                ": one line per view, configuration and other swept values.",
+            categories);
 }
 
 }  // namespace
@@ -147,9 +163,7 @@ std::vector<ReportPlot> scalingPlots(const ReportIndex& index, PlotNames& names)
     std::vector<ReportPlot> plots;
     trianglesPlot(index, names, plots);
     pixelsPlot(index, names, plots);
-    for (const std::string& name : index.sweptNames) {
-        if (numericParameter(index, name)) parameterPlot(index, name, names, plots);
-    }
+    for (const std::string& name : index.sweptNames) parameterPlot(index, name, names, plots);
     return plots;
 }
 

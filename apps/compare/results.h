@@ -10,7 +10,9 @@
 //   "header": { "device", "driver", "build", "date" (ISO 8601 UTC, when the run began),
 //               "command" (the exact command line), "sweep" (sweep file or "built-in"),
 //               "sweep_hash" (16 hex digits: the expanded sweep; shards and resumes must agree),
-//               "frames", "warmup", "truth_rays", "shard" ("K/N", only in a shard's directory) },
+//               "frames", "warmup", "truth_rays", "shard" ("K/N", only in a shard's directory),
+//               "merged_from": [{"dir", "device", "driver", "date"}] (merged reports only; the
+//               header's device then names every shard's device, "A; B", when they differ) },
 //   "total": runs in the whole sweep, "done": runs present below, "failed": failed runs,
 //   "complete": true when every run of the sweep (or of the shard) is present,
 //   "views": [ {                         one per scene file x image size, in sweep order

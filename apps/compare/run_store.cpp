@@ -166,7 +166,7 @@ json mergeReports(const std::vector<fs::path>& shards, const fs::path& out,
     json header;
     size_t total = 0;
     std::map<std::string, json> runs, views;
-    std::vector<std::string> from;
+    json from = json::array();
     for (const fs::path& dir : shards) {
         const json doc = readJsonFile(dir / "results.json");
         if (doc.value("format", "") != kResultsFormat)
@@ -181,7 +181,16 @@ json mergeReports(const std::vector<fs::path>& shards, const fs::path& out,
                                      shards.front().string() + "' (" +
                                      header.value("sweep_hash", "") + ").");
         }
-        from.push_back(dir.string());
+        // Shards may run on different machines: each one's device stays on record, and a mix
+        // is named in the header, since times from different devices do not compare.
+        const json& h = doc["header"];
+        from.push_back({{"dir", dir.string()},
+                        {"device", h.value("device", "")},
+                        {"driver", h.value("driver", "")},
+                        {"date", h.value("date", "")}});
+        const std::string device = h.value("device", "");
+        const std::string known = header.value("device", "");
+        if (known.find(device) == std::string::npos) header["device"] = known + "; " + device;
         for (auto& [id, j] : readRecords(dir / "runs")) runs.emplace(id, std::move(j));
         for (auto& [id, j] : readRecords(dir / "views")) views.emplace(id, std::move(j));
     }

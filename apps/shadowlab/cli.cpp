@@ -5,7 +5,8 @@
 //   shadowlab bench [--scene FILE ...] [--size WxH ...] [--technique NAME] [--set N=V ...]
 //                   [--sweep NAME=V1,V2,...] [--ablate NAME=VALUE ...] [--ablate-at V]
 //                   [--floor] [--frames N] [--warmup N] [--device NAME] [--out FILE.json]
-//   shadowlab compare [--sweep FILE] [--out DIR] [--shard K/N] [--device NAME] [--validation]
+//   shadowlab compare [--sweep FILE] [--scene FILE ...] [--size WxH ...] [--out DIR]
+//                     [--shard K/N] [--retry-failed] [--device NAME] [--validation]
 //                     [--png-plots]
 //   shadowlab compare --merge DIR ... --out DIR [--png-plots]
 //   shadowlab techniques
@@ -35,8 +36,9 @@ const char* kUsage =
     "                       [--set NAME=VALUE ...] [--sweep NAME=V1,V2,...]\n"
     "                       [--ablate NAME=VALUE ...] [--ablate-at V] [--floor]\n"
     "                       [--frames N] [--warmup N] [--device NAME] [--out FILE.json]\n"
-    "       shadowlab compare [--sweep FILE] [--out DIR] [--shard K/N] [--device NAME]\n"
-    "                         [--validation] [--png-plots]\n"
+    "       shadowlab compare [--sweep FILE] [--scene FILE ...] [--size WxH ...] [--out DIR]\n"
+    "                         [--shard K/N] [--retry-failed] [--device NAME] [--validation]\n"
+    "                         [--png-plots]\n"
     "       shadowlab compare --merge DIR ... --out DIR [--png-plots]\n"
     "       shadowlab techniques   (every technique with its parameters)\n"
     "       shadowlab devices\n";

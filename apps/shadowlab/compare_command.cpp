@@ -45,6 +45,19 @@ int runCompareCommand(const std::vector<std::string>& args) {
         };
         if (a == "--sweep") {
             opt.sweepFile = value();
+        } else if (a == "--scene") {
+            opt.scenes.push_back(value());
+        } else if (a == "--size") {
+            const std::string text = value();
+            unsigned w = 0, h = 0;
+            char tail = 0;
+            if (std::sscanf(text.c_str(), "%ux%u%c", &w, &h, &tail) != 2 || w == 0 || h == 0 ||
+                w > 16384 || h > 16384)
+                throw std::invalid_argument("--size expects WxH with both in 1..16384, got '" +
+                                            text + "'");
+            opt.sizes.push_back({w, h});
+        } else if (a == "--retry-failed") {
+            opt.retryFailed = true;
         } else if (a == "--out") {
             opt.out = value();
             outGiven = true;
@@ -68,8 +81,11 @@ int runCompareCommand(const std::vector<std::string>& args) {
     compare::CompareSummary s;
     if (merging) {
         if (!outGiven) throw std::invalid_argument("--merge needs --out DIR for the joined report");
-        if (!opt.sweepFile.empty() || !opt.shard.empty())
-            throw std::invalid_argument("--merge takes shard directories, not --sweep or --shard");
+        if (!opt.sweepFile.empty() || !opt.shard.empty() || !opt.scenes.empty() ||
+            !opt.sizes.empty() || opt.retryFailed)
+            throw std::invalid_argument(
+                "--merge takes shard directories and --out only, no sweep, scene, size, shard "
+                "or retry options");
         s = compare::runMerge(merge, opt.out, opt.command, opt.pngPlots);
     } else {
         s = compare::runCompare(opt);

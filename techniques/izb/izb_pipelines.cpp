@@ -55,7 +55,7 @@ IzbPipelines::IzbPipelines(gpu::Device& dev, Layout layout, Path path, bool with
     if (withStats) {
         stats = compute(device, kIzbStatsCompSpv, {kSsbo, kSsbo, kSsbo, kImage});
         if (!spp32)
-            duality = compute(device, kIzbDualityCompSpv, {kSsbo, kTex, kTex, kImage, kImage});
+            duality = compute(device, kIzbDualityCompSpv, {kSsbo, kTex, kTex, kSsbo, kSsbo, kImage});
     }
     if (spp32) maskImage = compute(device, kIzbMaskImageCompSpv, {kSsbo, kImage, kImage});
     std::vector<gpu::Binding> traverseBindings;

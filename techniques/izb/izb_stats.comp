@@ -24,19 +24,7 @@ shared uint sMax[64];
 shared uint sNonEmpty[64];
 shared uint sHistogram[16];
 
-uint listLengthOf(uint texel) {
-    if ((pc.size.w & IZB_FLAG_COMPACT) != 0u) return head[texel + 1u] - head[texel];
-    // Bounded by the pixel count: a list cannot hold a node twice.
-    uint length = 0u;
-    uint cur = head[texel];
-    uint limit = pc.size.y * pc.size.z * ((pc.size.w & IZB_FLAG_SPP32) != 0u ? IZB_POOL_PER_PIXEL : 1u);
-    while (cur != IZB_EMPTY && length < limit) {
-        ++length;
-        // 32 spp nodes are {pixel, next} pairs.
-        cur = (pc.size.w & IZB_FLAG_SPP32) != 0u ? next[2u * (cur - 1u) + 1u] : next[cur - 1u];
-    }
-    return length;
-}
+#include "izb_list_length.glsl"
 
 void main() {
     // One dispatch row per texel row: grid^2 / 64 groups in one dimension would exceed the

@@ -70,10 +70,8 @@ std::vector<std::pair<std::string, graph::Handle>> addStatistics(IzbFrame& f,
     struct DualityData {
         graph::Handle image;
     };
+    // The per-pixel view of a 32 spp pixel would need one length per sample: left out.
     graph::Handle lengths = counted.lengths;
-    // With layers the list-length image shows layer 0 only, which the per-pixel view cannot
-    // be built from.
-    if (f.layers > 1) return {{"list_length", lengths}};
     graph::Handle perPixel =
         graph::addTypedPass<DualityData>(
             g, "izb.stats.duality", graph::PassKind::Compute,
@@ -81,23 +79,34 @@ std::vector<std::pair<std::string, graph::Handle>> addStatistics(IzbFrame& f,
                 b.read(f.xform, Usage::Storage);
                 b.read(f.gbuffer.position, Usage::Sampled);
                 b.read(f.gbuffer.geoNormal, Usage::Sampled);
-                b.read(lengths, Usage::Storage);
+                // The lists as built: the traversal's unlinking comes after.
+                b.read(lists.head, Usage::Storage);
+                if (!compact) b.read(lists.nodes, Usage::Storage);
                 d.image = b.write(
                     g.createImage("izb.pixelListLength", {f.width(), f.height(), 1, kDebugFormat}),
                     Usage::Storage, true);
             },
-            [&pipes, f, lengths](const DualityData& d, graph::PassContext& c) {
+            [&pipes, f, lists, compact](const DualityData& d, graph::PassContext& c) {
                 VkCommandBuffer cmd = c.commandBuffer();
                 const gpu::Pipeline& p = pipes.duality;
                 p.bind(cmd);
-                p.pushBuffer(cmd, 0, kSsbo, c.buffer(f.xform));
                 p.pushImage(cmd, 1, kTex, c.imageView(f.gbuffer.position), kRead, pipes.sampler);
                 p.pushImage(cmd, 2, kTex, c.imageView(f.gbuffer.geoNormal), kRead, pipes.sampler);
-                p.pushImage(cmd, 3, kImage, c.imageView(lengths), VK_IMAGE_LAYOUT_GENERAL);
-                p.pushImage(cmd, 4, kImage, c.imageView(d.image), VK_IMAGE_LAYOUT_GENERAL);
-                p.pushConstants(cmd, &f.pc, sizeof f.pc);
-                vkCmdDispatch(cmd, gpu::groupCount(f.width(), 8), gpu::groupCount(f.height(), 8),
-                              1);
+                p.pushBuffer(cmd, 4, kSsbo, c.buffer(compact ? lists.head : lists.nodes));
+                p.pushImage(cmd, 5, kImage, c.imageView(d.image), VK_IMAGE_LAYOUT_GENERAL);
+                const VkDeviceSize texels = f.texelBytes();
+                for (uint32_t l = 0; l < f.layers; ++l) {
+                    p.pushBuffer(cmd, 0, kSsbo, c.buffer(f.xform), l * kLayerXformStride,
+                                 sizeof(LightXform));
+                    if (f.layers > 1)
+                        p.pushBuffer(cmd, 3, kSsbo, c.buffer(lists.head), l * texels, texels);
+                    else
+                        p.pushBuffer(cmd, 3, kSsbo, c.buffer(lists.head));
+                    const IzbPush pc = f.layerPush(l);
+                    p.pushConstants(cmd, &pc, sizeof pc);
+                    vkCmdDispatch(cmd, gpu::groupCount(f.width(), 8),
+                                  gpu::groupCount(f.height(), 8), 1);
+                }
             })
             .image;
     return {{"list_length", lengths}, {"pixel_list_length", perPixel}};

@@ -11,6 +11,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <set>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -220,6 +221,48 @@ TEST(CompareCommand, ShardsMergeIntoTheFullRun) {
         for (const auto& [key, path] : images.items())
             EXPECT_TRUE(fs::is_regular_file(root() / "merged" / path.get<std::string>())) << key;
     }
+}
+
+TEST(CompareCommand, RetriesOnlyTheFailedRunsWhenAsked) {
+    fullRun();
+    const fs::path dir = root() / "retry";
+    fs::copy(root() / "full", dir, fs::copy_options::recursive);
+    std::map<std::string, fs::file_time_type> before;
+    for (const std::string& f : runFiles(dir)) before[f] = fs::last_write_time(dir / "runs" / f);
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));  // mtime resolution
+    EXPECT_EQ(runCli(compareArgs(dir)).exitCode, 1);             // a plain resume: nothing to do
+    for (const std::string& f : runFiles(dir))
+        EXPECT_EQ(fs::last_write_time(dir / "runs" / f), before[f]) << f;
+    EXPECT_EQ(runCli(compareArgs(dir, "--retry-failed")).exitCode, 1);  // still refused
+    const json doc = readJsonFile(dir / "results.json");
+    for (const json& run : doc["runs"]) {
+        const fs::path f = dir / "runs" / (run["id"].get<std::string>() + ".json");
+        if (run["failed"])
+            EXPECT_NE(fs::last_write_time(f), before[f.filename()]) << f;
+        else
+            EXPECT_EQ(fs::last_write_time(f), before[f.filename()]) << f;
+    }
+    EXPECT_EQ(comparable(doc), comparable(fullRun()));
+}
+
+TEST(CompareCommand, ScenesAndSizesReplaceTheSweeps) {
+    // The built-in sweep's configurations on one small view.
+    const fs::path dir = root() / "own_scene";
+    const test::CommandResult r =
+        runCli("compare --scene default --size 48x27 --out " + dir.string());
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    const json doc = readJsonFile(dir / "results.json");
+    ASSERT_EQ(doc["views"].size(), 1u);
+    EXPECT_EQ(doc["views"][0]["width"], 48);
+    EXPECT_EQ(doc["views"][0]["scene_path"], "default");
+    std::set<std::string> techniques;
+    for (const json& run : doc["runs"]) techniques.insert(run["technique"].get<std::string>());
+    EXPECT_EQ(techniques, (std::set<std::string>{"cascades", "izb", "shadowmap"}));
+    EXPECT_EQ(doc["failed"], 0);
+    const test::CommandResult bad = runCli("compare --scene /no/such.glb --out " + dir.string());
+    EXPECT_NE(bad.exitCode, 0);
+    EXPECT_NE(bad.err.find("/no/such.glb"), std::string::npos) << bad.err;
+    EXPECT_NE(runCli("compare --size 0x5 --out " + dir.string()).exitCode, 0);
 }
 
 TEST(CompareCommand, RefusesBadInputAndLosesNothing) {

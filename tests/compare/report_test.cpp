@@ -443,5 +443,27 @@ TEST(Report, MissingFolderThrows) {
                  std::runtime_error);
 }
 
+// A sweep over a non-numeric parameter (the IZB's fitting mode) gets a time plot with one tick
+// per value, in the order the runs give them.
+TEST(Report, CategoricalSweepGetsATickPerValue) {
+    TempDir dir;
+    nlohmann::json results = testing::syntheticResults(true);
+    results["runs"] = nlohmann::json::array();
+    const char* fits[] = {"scene", "samples", "cascades"};
+    for (int i = 0; i < 3; ++i) {
+        nlohmann::json r = testing::detail::run(
+            "r000" + std::to_string(i) + "-fit", "v0", "izb-fit", "izb",
+            std::string("izb-fit fit=") + fits[i], {{"izb.fit", fits[i]}}, 10.0 + i, 0.01, 1.0);
+        r["index"] = i;
+        results["runs"].push_back(r);
+    }
+    writeWithImages(results, dir.path());
+    const std::string script = readFile(dir.path() / "plots" / "scale_izb_fit.gp");
+    ASSERT_FALSE(script.empty());
+    EXPECT_TRUE(contains(script, "set xtics ('scene' 0, 'samples' 1, 'cascades' 2)")) << script;
+    EXPECT_TRUE(contains(readFile(dir.path() / "plots" / "scale_izb_fit.svg"), "</svg>"));
+    EXPECT_TRUE(contains(readFile(dir.path() / "index.html"), "plots/scale_izb_fit.svg"));
+}
+
 }  // namespace
 }  // namespace shadowlab::compare

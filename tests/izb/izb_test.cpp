@@ -236,6 +236,34 @@ TEST_F(IzbTest, ListStatisticsAndDebugImagesAreConsistent) {
     }
 }
 
+// With one grid per view-depth partition every pixel's list is in its own layer's grid: each
+// inserted sample reports a length, and the longest list of any layer appears.
+TEST_F(IzbTest, PixelListLengthsCoverEveryLayer) {
+    Fixture f(device());
+    render::FrameView view = f.view(scene::defaultSun(f.scene));
+    shadow::ParamSet p = shadow::Registry::instance().defaults("izb");
+    for (const char* s : {"izb.stats=true", "izb.grid=128", "izb.fit=cascades", "izb.cascades=3"})
+        p.assign(s);
+    auto izb = shadow::Registry::instance().get("izb").create(device(), p);
+    shadow::FrameOutputs out;
+    out.gbuffer = out.debug = true;
+    shadow::FrameResult r = f.runner.run(view, izb.get(), out);
+    ASSERT_EQ(r.counters.at("layers"), 3.0);
+    ASSERT_EQ(r.debugImages.size(), 2u);
+    ASSERT_EQ(r.debugImages[1].first, "pixel_list_length");
+    const metrics::ImageF& pixels = r.debugImages[1].second;
+    double members = 0, longest = 0;
+    for (size_t i = 0; i < pixels.pixelCount(); ++i) {
+        const float v = pixels.data[i];
+        members += v > 0.0f;
+        longest = std::max(longest, double(v));
+        EXPECT_TRUE(std::isfinite(v));
+        if (r.gbuffer.data[i * 8 + 3] <= 0.0f) EXPECT_EQ(v, 0.0f) << "background pixel " << i;
+    }
+    EXPECT_EQ(members, r.counters.at("samples_inserted"));
+    EXPECT_EQ(longest, r.counters.at("max_list_length"));
+}
+
 TEST_F(IzbTest, OversizedGridIsRefusedWithTheLimit) {
     Fixture f(device(), 64, 36);
     render::FrameView view = f.view(scene::defaultSun(f.scene));

@@ -1,0 +1,16 @@
+// The length of one light texel's list, for the statistics and the duality view. The including
+// shader declares `head` (linked: heads; compact: grid^2 + 1 offsets) and `next` (linked: the
+// nodes; compact: the offsets again).
+uint listLengthOf(uint texel) {
+    if ((pc.size.w & IZB_FLAG_COMPACT) != 0u) return head[texel + 1u] - head[texel];
+    // Bounded by the pixel count: a list cannot hold a node twice.
+    uint length = 0u;
+    uint cur = head[texel];
+    uint limit = pc.size.y * pc.size.z * ((pc.size.w & IZB_FLAG_SPP32) != 0u ? IZB_POOL_PER_PIXEL : 1u);
+    while (cur != IZB_EMPTY && length < limit) {
+        ++length;
+        // 32 spp nodes are {pixel, next} pairs.
+        cur = (pc.size.w & IZB_FLAG_SPP32) != 0u ? next[2u * (cur - 1u) + 1u] : next[cur - 1u];
+    }
+    return length;
+}
