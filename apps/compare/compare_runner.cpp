@@ -122,15 +122,17 @@ json viewRecord(const ViewSpec& spec, const ViewContext& v, const fs::path& dir)
 json baseRecord(const RunSpec& r, const Plan& plan) {
     json swept = json::object();
     for (const auto& [k, v] : r.swept) swept[k] = v;
-    return {{"id", r.id},
-            {"index", r.index},
-            {"view", plan.views[r.view].id},
-            {"configuration", r.configuration},
-            {"technique", r.technique},
-            {"label", r.label},
-            {"params", r.params},
-            {"swept", swept},
-            {"failed", false}};
+    json rec = {{"id", r.id},
+                {"index", r.index},
+                {"view", plan.views[r.view].id},
+                {"configuration", r.configuration},
+                {"technique", r.technique},
+                {"label", r.label},
+                {"params", r.params},
+                {"swept", swept},
+                {"failed", false}};
+    if (!r.dualityWith.empty()) rec["duality_with"] = r.dualityWith;
+    return rec;
 }
 
 json timingOf(const shadow::Measurement& m) {

@@ -17,10 +17,13 @@ namespace shadowlab::compare {
 inline constexpr const char* kListLengthImage = "pixel_list_length";
 inline constexpr const char* kDensityImage = "texel_density";
 
-// {"correlation", "pixels", "bins": [{"density", "mean_list_length", "pixels"}]} over the pixels
-// where both are positive; bins are powers of two of the density ([1,2), [2,4), ...), "density"
-// is a bin's geometric centre. Correlation is Pearson's r (0 when undefined: < 2 pixels or a
-// constant image). Images must be 1 channel and of one size (else std::invalid_argument).
+// {"correlation", "pixels", "max_list_length", "max_density",
+//  "bins": [{"density", "mean_list_length", "pixels"}],
+//  "list_histogram" / "density_histogram": [{"from", "pixels"}]} over the pixels where both are
+// positive. Bins are powers of two ([1,2), [2,4), ...): of the density for "bins" ("density" is
+// a bin's geometric centre), of each value for its histogram ("from": the bin's lower end).
+// Correlation is Pearson's r (0 when undefined: < 2 pixels or a constant image). Images must be 1
+// channel and of one size (else std::invalid_argument).
 nlohmann::json compareDuality(const metrics::ImageF& listLength, const metrics::ImageF& density);
 
 // Sets every view's "duality" in a results document, reading the runs' EXRs ("data") from the

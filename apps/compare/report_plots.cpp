@@ -220,6 +220,40 @@ bool passesPlot(const Json& view, const std::vector<const Json*>& runs, PlotName
     return true;
 }
 
+// The two distributions of one duality entry: the fraction of pixels per power-of-two bin of
+// the IZB list length and of the texel density (the same pixels for both).
+void distributionPlot(const Json& entry, const std::string& viewId, size_t k,
+                      const std::string& listLabel, const std::string& densityLabel,
+                      PlotNames& names, std::vector<ReportPlot>& plots) {
+    const double pixels = numberAt(entry, {"pixels"}).value_or(0.0);
+    if (!(pixels > 0.0)) return;
+    std::vector<PlotSeries> series;
+    for (auto [key, label] : {std::pair{"list_histogram", "list length, " + listLabel},
+                              std::pair{"density_histogram", "texel density, " + densityLabel}}) {
+        const Json* bins = findAt(entry, {key});
+        if (!bins || !bins->is_array()) continue;
+        PlotSeries line{label, {}};
+        for (const Json& bin : *bins) {
+            const auto from = numberAt(bin, {"from"});
+            const auto n = numberAt(bin, {"pixels"});
+            if (from && n) line.points.emplace_back(*from, *n / pixels);
+        }
+        if (!line.points.empty()) series.push_back(std::move(line));
+    }
+    if (series.size() != 2) return;
+    ReportPlot out;
+    out.script =
+        linePlot(names.unique("duality_dist_" + viewId + "_" + std::to_string(k)),
+                 viewId + ": distributions of list length and texel density",
+                 "samples per texel (power-of-two bins, lower end)", "fraction of pixels", series);
+    out.kind = PlotKind::Duality;
+    out.viewId = viewId;
+    out.caption = viewId +
+                  ": the fraction of pixels per power-of-two bin of their IZB list "
+                  "length and of their texel density.";
+    plots.push_back(std::move(out));
+}
+
 void dualityPlots(const ReportIndex& index, const Json& view, PlotNames& names,
                   std::vector<ReportPlot>& plots) {
     const Json* entries = findAt(view, {"duality"});
@@ -270,6 +304,7 @@ void dualityPlots(const ReportIndex& index, const Json& view, PlotNames& names,
         out.viewId = id;
         out.caption = title + ".";
         plots.push_back(std::move(out));
+        distributionPlot(entry, id, k, runLabel("list_run"), runLabel("density_run"), names, plots);
     }
 }
 

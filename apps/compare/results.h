@@ -28,13 +28,16 @@
 //           "density_run": run id,
 //           "correlation": Pearson r over the lit-side pixels both images cover,
 //           "pixels": pixels used,
-//           "bins": [ {"density": bin centre, "mean_list_length", "pixels"} ] } ] } ],
+//           "max_list_length", "max_density",
+//           "bins": [ {"density": bin centre, "mean_list_length", "pixels"} ],
+//           "list_histogram", "density_histogram": [ {"from": 2^b, "pixels"} ] } ] } ],
 //   "runs": [ {                          in sweep order; absent until measured
 //       "id": "r0003-1a2b3c4d" (index and a hash of the run's inputs), "index": 3,
 //       "view": "v0", "configuration": the sweep entry's name, "technique",
 //       "label": "shadowmap resolution=1024" (configuration plus swept values),
 //       "params": {name: value} (every parameter, defaults included, as strings),
 //       "swept": {name: value} (the values this run's sweep entry varies, as strings),
+//       "duality_with": run id (only when the sweep pairs this run with a density run),
 //       "failed": bool, "error": one sentence (failed runs only),
 //       -- the rest only when not failed --
 //       "samples_per_pixel": 1 or 32,

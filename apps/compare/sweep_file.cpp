@@ -1,5 +1,6 @@
 #include "apps/compare/sweep_file.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <set>
@@ -74,7 +75,7 @@ std::string qualified(const std::string& technique, const std::string& name) {
 }
 
 SweepEntry parseEntry(const std::string& source, const Json& j) {
-    requireKeys(source, j, {"name", "technique", "set", "sweep"}, "a configuration");
+    requireKeys(source, j, {"name", "technique", "set", "sweep", "duality"}, "a configuration");
     SweepEntry e;
     if (!j.contains("technique") || !j["technique"].is_string())
         refuse(source, "every configuration needs a \"technique\" string");
@@ -89,6 +90,11 @@ SweepEntry parseEntry(const std::string& source, const Json& j) {
     if (e.name.empty() || e.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOP"
                                                    "QRSTUVWXYZ0123456789_.+-") != std::string::npos)
         refuse(source, "configuration name '" + e.name + "' is not made of [A-Za-z0-9_.+-]");
+    if (j.contains("duality")) {
+        if (!j["duality"].is_string() || j["duality"].get<std::string>() == e.name)
+            refuse(source, "\"duality\" of '" + e.name + "' must name another configuration");
+        e.duality = j["duality"].get<std::string>();
+    }
     if (j.contains("set") && !j["set"].is_object())
         refuse(source, "\"set\" of '" + e.name + "' must be an object");
     return e;
@@ -154,6 +160,24 @@ Sweep parseSweep(const Json& doc, const std::string& source, const std::filesyst
             }
         }
         s.entries.push_back(std::move(e));
+    }
+    const auto combinations = [](const SweepEntry& e) {
+        size_t n = 1;
+        for (const auto& [name, values] : e.ranges) n *= values.size();
+        return n;
+    };
+    for (const SweepEntry& e : s.entries) {
+        if (e.duality.empty()) continue;
+        auto other = std::find_if(s.entries.begin(), s.entries.end(),
+                                  [&](const SweepEntry& o) { return o.name == e.duality; });
+        if (other == s.entries.end())
+            refuse(source,
+                   "\"duality\" of '" + e.name + "' names no configuration ('" + e.duality + "')");
+        if (combinations(*other) != combinations(e))
+            refuse(source, "'" + e.name + "' and its duality partner '" + e.duality +
+                               "' have different numbers of combinations (" +
+                               std::to_string(combinations(e)) + " and " +
+                               std::to_string(combinations(*other)) + ")");
     }
     return s;
 }
@@ -235,6 +259,7 @@ Plan expandSweep(const Sweep& sweep) {
             ViewSpec v{"v" + std::to_string(plan.views.size()), scene.path, w, h};
             const std::string viewKey =
                 v.scene.string() + " " + std::to_string(w) + "x" + std::to_string(h);
+            std::map<std::string, std::vector<size_t>> runsOf;  // this view's, per configuration
             for (const SweepEntry& e : sweep.entries) {
                 // The Cartesian product of the ranges, the last range varying fastest.
                 std::vector<size_t> at(e.ranges.size(), 0);
@@ -262,11 +287,19 @@ Plan expandSweep(const Sweep& sweep) {
                     std::snprintf(prefix, sizeof prefix, "r%04zu-", r.index);
                     r.id = prefix + hex64(runHash).substr(0, 8);
                     hash = fnv1a(r.id, hash);
+                    runsOf[e.name].push_back(plan.runs.size());
                     plan.runs.push_back(std::move(r));
                     size_t i = e.ranges.size();
                     while (i > 0 && ++at[i - 1] == e.ranges[i - 1].second.size()) at[--i] = 0;
                     if (i == 0) break;
                 }
+            }
+            for (const SweepEntry& e : sweep.entries) {
+                if (e.duality.empty()) continue;
+                const std::vector<size_t>& mine = runsOf[e.name];
+                const std::vector<size_t>& theirs = runsOf[e.duality];
+                for (size_t k = 0; k < mine.size(); ++k)
+                    plan.runs[mine[k]].dualityWith = plan.runs[theirs[k]].id;
             }
             hash = fnv1a(viewKey, hash);
             plan.views.push_back(std::move(v));

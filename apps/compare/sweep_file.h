@@ -17,8 +17,11 @@
 //       { "name": "izb",                                     unique, [A-Za-z0-9_.+-]
 //         "technique": "izb",
 //         "set":   { "izb.stats": true },                   fixed values
-//         "sweep": { "izb.grid": [512, 1024, 2048] } } ]    ranges (names and values checked
-//   }                                                        against the declarations)
+//         "sweep": { "izb.grid": [512, 1024, 2048] },       ranges (names and values checked
+//                                                            against the declarations)
+//         "duality": "maps" } ]                              optional: pair each run's IZB list
+//   }                                                        lengths with the texel density of
+//                                                            the same combination of "maps"
 //
 // Every name and value is validated when the sweep is expanded, before any GPU work, and
 // refused with one sentence naming the sweep file and the problem.
@@ -39,6 +42,7 @@ struct SweepEntry {
     std::string technique;
     std::vector<std::pair<std::string, std::string>> sets;                 // qualified name, value
     std::vector<std::pair<std::string, std::vector<std::string>>> ranges;  // in file order
+    std::string duality;  // the configuration whose k-th combination pairs with this one's k-th
 };
 
 struct Sweep {
@@ -79,6 +83,7 @@ struct RunSpec {
     std::string configuration, technique, label;
     std::map<std::string, std::string> params;               // every parameter, qualified
     std::vector<std::pair<std::string, std::string>> swept;  // the ranges' values
+    std::string dualityWith;  // id of the run on the same view whose density pairs with it
     std::vector<std::string> assignments() const;            // "izb.grid=1024", ...
 };
 

@@ -19,12 +19,12 @@
 #include "framework/render/readback.h"
 #include "framework/render/shade_pass.h"
 #include "framework/shadow/registry.h"
-#include "shaders/cascade_density_comp.h"
 #include "shaders/cascades_apply_comp_hard.h"
 #include "shaders/cascades_apply_comp_pcf.h"
 #include "shaders/cascades_apply_comp_pcf2x2.h"
 #include "shaders/cascades_apply_comp_poisson.h"
 #include "techniques/shadowmap/map_samplers.h"
+#include "techniques/shadowmap/texel_density.h"
 
 namespace shadowlab::cascades {
 
@@ -113,8 +113,7 @@ class CascadesTechnique final : public shadow::ShadowTechnique {
             kCascadesApplyCompPoissonSpv};  // one pipeline per filter (cascades_apply.comp)
         m_apply = compute(device, applySpirv[m_filter],
                           {kSsbo, kTex, kTex, kTex, kTex, kImage, kImage}, sizeof(ApplyPush));
-        if (m_stats)
-            m_density = compute(device, kCascadeDensityCompSpv, {kSsbo, kTex, kSsbo, kImage}, 16);
+        if (m_stats) m_density.emplace(device, shadowmap::TexelDensityPass::Source::CascadeSet);
     }
 
     shadow::TechniqueOutput addPasses(shadow::FrameContext& ctx) override;
@@ -126,7 +125,6 @@ class CascadesTechnique final : public shadow::ShadowTechnique {
 
   private:
     render::CascadeLayoutOptions layoutOptions(uint32_t res) const;
-    graph::Handle addDensity(shadow::FrameContext& ctx, graph::Handle set, uint32_t res);
 
     gpu::Device& m_device;
     int m_count;
@@ -146,7 +144,8 @@ class CascadesTechnique final : public shadow::ShadowTechnique {
     const render::GpuScene* m_cullingScene = nullptr;
     gpu::Buffer m_setHost, m_setReadback, m_cullReadback;
     shadowmap::MapSamplers m_samplers;
-    gpu::Pipeline m_apply, m_density;
+    gpu::Pipeline m_apply;
+    std::optional<shadowmap::TexelDensityPass> m_density;  // cascades.stats
     uint32_t m_used = 0;
     uint64_t m_depthBytes = 0;
 };
@@ -165,57 +164,6 @@ render::CascadeLayoutOptions CascadesTechnique::layoutOptions(uint32_t res) cons
                       : m_filter == 3 ? m_radius
                                       : 1.0f);
     return o;
-}
-
-graph::Handle CascadesTechnique::addDensity(shadow::FrameContext& ctx, graph::Handle set,
-                                            uint32_t res) {
-    graph::RenderGraph& g = ctx.graph;
-    const uint32_t w = ctx.view.width, h = ctx.view.height;
-    const render::GBuffer gb = ctx.gbuffer;
-    graph::Handle counts =
-        g.createBuffer("cascades.density_counts", {VkDeviceSize(m_count) * res * res * 4});
-    graph::Handle image = g.createImage("cascades.texel_density", {w, h, 1, kDebugFormat});
-    struct Cleared {
-        graph::Handle counts;
-    };
-    counts = graph::addTypedPass<Cleared>(
-                 g, "cascades.density.clear", graph::PassKind::Transfer,
-                 [&](graph::PassBuilder& b, Cleared& d) {
-                     d.counts = b.write(counts, Usage::TransferDst, true);
-                 },
-                 [](const Cleared& d, graph::PassContext& c) {
-                     vkCmdFillBuffer(c.commandBuffer(), c.buffer(d.counts), 0, VK_WHOLE_SIZE, 0u);
-                 })
-                 .counts;
-    struct Data {
-        graph::Handle counts, image;
-    };
-    for (uint32_t mode = 0; mode < 2; ++mode) {
-        const glm::uvec4 pc(w, h, res, mode);
-        Data d2 = graph::addTypedPass<Data>(
-            g, mode == 0 ? "cascades.density.count" : "cascades.density", graph::PassKind::Compute,
-            [&](graph::PassBuilder& b, Data& d) {
-                b.read(set, Usage::Storage);
-                b.read(gb.position, Usage::Sampled);
-                d.counts = b.write(counts, Usage::Storage);
-                d.image = b.write(image, Usage::Storage, mode == 0);
-            },
-            [this, set, gb, pc](const Data& d, graph::PassContext& c) {
-                VkCommandBuffer cmd = c.commandBuffer();
-                m_density.bind(cmd);
-                m_density.pushBuffer(cmd, 0, kSsbo, c.buffer(set));
-                m_density.pushImage(cmd, 1, kTex, c.imageView(gb.position), kRead,
-                                    m_samplers.nearest());
-                m_density.pushBuffer(cmd, 2, kSsbo, c.buffer(d.counts));
-                m_density.pushImage(cmd, 3, kImage, c.imageView(d.image), VK_IMAGE_LAYOUT_GENERAL,
-                                    VK_NULL_HANDLE);
-                m_density.pushConstants(cmd, &pc, sizeof pc);
-                vkCmdDispatch(cmd, gpu::groupCount(pc.x, 8), gpu::groupCount(pc.y, 8), 1);
-            });
-        counts = d2.counts;
-        image = d2.image;
-    }
-    return image;
 }
 
 shadow::TechniqueOutput CascadesTechnique::addPasses(shadow::FrameContext& ctx) {
@@ -306,7 +254,10 @@ shadow::TechniqueOutput CascadesTechnique::addPasses(shadow::FrameContext& ctx) 
     shadow::TechniqueOutput result;
     result.visibility = out.visibility;
     result.debugImages.push_back({"cascade_index", out.index});
-    if (m_stats) result.debugImages.push_back({"texel_density", addDensity(ctx, set, res)});
+    if (m_density)
+        result.debugImages.push_back(
+            {"texel_density",
+             m_density->add(ctx, set, res, uint32_t(m_count), m_samplers.nearest(), "cascades")});
     return result;
 }
 

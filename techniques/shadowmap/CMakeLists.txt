@@ -3,7 +3,11 @@
 # the technique libraries are linked whole (for their registration objects).
 add_library(shadowlab_shadowmap_core STATIC
     shadow_map_renderer.cpp
-    map_samplers.cpp)
+    map_samplers.cpp
+    texel_density.cpp)
+# The density debug image, for one map (a LightXform) or a CascadeSet's maps.
+shadowlab_add_shader_variants(shadowlab_shadowmap_core texel_density.comp DENSITY_CASCADES
+    single=0 cascades=1)
 target_link_libraries(shadowlab_shadowmap_core PUBLIC shadowlab_shadow shadowlab_render)
 
 add_library(shadowlab_technique_shadowmap STATIC shadowmap_technique.cpp)

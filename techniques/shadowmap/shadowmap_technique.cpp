@@ -23,6 +23,7 @@
 #include "shaders/shadowmap_apply_comp_poisson.h"
 #include "techniques/shadowmap/map_samplers.h"
 #include "techniques/shadowmap/shadow_map_renderer.h"
+#include "techniques/shadowmap/texel_density.h"
 
 namespace shadowlab::shadowmap {
 
@@ -126,6 +127,7 @@ class ShadowMapTechnique final : public shadow::ShadowTechnique {
             m_blurPipe =
                 gpu::createComputePipeline(device, kEvsmBlurCompSpv, two, sizeof(MomentsPush));
         }
+        if (p.getBool("stats")) m_density.emplace(device, TexelDensityPass::Source::LightXform);
     }
 
     shadow::TechniqueOutput addPasses(shadow::FrameContext& ctx) override;
@@ -171,6 +173,7 @@ class ShadowMapTechnique final : public shadow::ShadowTechnique {
     ShadowMapOptions m_options;
     MapSamplers m_samplers;
     gpu::Pipeline m_apply, m_moments, m_blurPipe;
+    std::optional<TexelDensityPass> m_density;  // shadowmap.stats
     uint32_t m_used = 0;
     uint64_t m_depthBytes = 0, m_momentBytes = 0;
 };
@@ -289,6 +292,10 @@ shadow::TechniqueOutput ShadowMapTechnique::addPasses(shadow::FrameContext& ctx)
                              vkCmdDispatch(cmd, gpu::groupCount(w, 8), gpu::groupCount(h, 8), 1);
                          })
                          .visibility;
+    if (m_density)
+        out.debugImages.push_back(
+            {"texel_density",
+             m_density->add(ctx, map.xform, res, 1, m_samplers.nearest(), "shadowmap")});
     return out;
 }
 
@@ -336,6 +343,10 @@ const shadow::TechniqueInfo kShadowMap{
         ParamDecl::real("evsm_positive", 40.0, 1.0, 42.0,
                         "evsm: positive exponent (42 is the fp32 limit)"),
         ParamDecl::real("evsm_negative", 5.0, 1.0, 42.0, "evsm: negative exponent"),
+        ParamDecl::boolean("stats", false,
+                           "the texel_density debug image: eye samples per shadow texel, per "
+                           "pixel (the IZB list length's twin)",
+                           true),
     },
     [](gpu::Device& device, const shadow::ParamSet& p) {
         return std::make_unique<ShadowMapTechnique>(device, p);

@@ -151,6 +151,12 @@ TEST(Duality, IdenticalImagesCorrelatePerfectly) {
     ASSERT_EQ(d["bins"].size(), 4u);  // [1,2), [2,4), [4,8), [8,16)
     EXPECT_NEAR(d["bins"][0]["density"].get<double>(), std::sqrt(2.0), 1e-12);
     EXPECT_EQ(d["bins"][3]["mean_list_length"], 9.0);
+    EXPECT_EQ(d["max_list_length"], 9.0);
+    EXPECT_EQ(d["max_density"], 9.0);
+    ASSERT_EQ(d["list_histogram"].size(), 4u);
+    EXPECT_EQ(d["list_histogram"][2]["from"], 4.0);
+    EXPECT_EQ(d["list_histogram"][2]["pixels"], 1);
+    EXPECT_EQ(d["density_histogram"], d["list_histogram"]);
 }
 
 TEST(Duality, SkipsEmptyPixelsAndHandlesConstants) {
@@ -175,6 +181,11 @@ TEST(Duality, PairsListAndDensityRunsOfOneView) {
                   {{"id", "c"}, {"view", "v1"}, {"data", {{"texel_density", "d.exr"}}}}}}};
     addDuality(doc, dir);
     ASSERT_EQ(doc["views"][0]["duality"].size(), 1u);
+    // An explicit partner ("duality_with") replaces the all-pairs default.
+    json paired = doc;
+    paired["runs"][0]["duality_with"] = "c";  // another view's run: no pair at all
+    addDuality(paired, dir);
+    EXPECT_FALSE(paired["views"][0].contains("duality"));
     EXPECT_EQ(doc["views"][0]["duality"][0]["list_run"], "a");
     EXPECT_EQ(doc["views"][0]["duality"][0]["density_run"], "b");
     EXPECT_FALSE(doc["views"][1].contains("duality"));

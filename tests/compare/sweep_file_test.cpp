@@ -122,6 +122,36 @@ TEST(SweepFile, DefaultSweepCoversEveryTechnique) {
     EXPECT_EQ(plan.sweep.source, "built-in");
 }
 
+TEST(SweepFile, DualityPairsTheKthCombinations) {
+    const Plan plan = expandSweep(parse(R"({
+        "scenes": ["default"], "sizes": ["64x32", "32x16"],
+        "configurations": [
+          {"name": "lists", "technique": "izb", "set": {"izb.stats": true, "izb.fit": "cascades"},
+           "sweep": {"izb.cascades": [1, 2]}, "duality": "maps"},
+          {"name": "maps", "technique": "cascades", "set": {"cascades.stats": true},
+           "sweep": {"cascades.count": [1, 2]}}]})"));
+    ASSERT_EQ(plan.runs.size(), 8u);
+    for (size_t v = 0; v < 2; ++v) {
+        const size_t base = v * 4;
+        EXPECT_EQ(plan.runs[base + 0].dualityWith, plan.runs[base + 2].id);
+        EXPECT_EQ(plan.runs[base + 1].dualityWith, plan.runs[base + 3].id);
+        EXPECT_TRUE(plan.runs[base + 2].dualityWith.empty());
+    }
+    EXPECT_NE(refusal(R"({"scenes": ["default"], "configurations": [
+        {"name": "a", "technique": "izb", "duality": "nobody"}]})")
+                  .find("nobody"),
+              std::string::npos);
+    EXPECT_NE(refusal(R"({"scenes": ["default"], "configurations": [
+        {"name": "a", "technique": "izb", "sweep": {"izb.grid": [128, 256]}, "duality": "b"},
+        {"name": "b", "technique": "shadowmap"}]})")
+                  .find("different numbers of combinations (2 and 1)"),
+              std::string::npos);
+    EXPECT_NE(refusal(R"({"scenes": ["default"], "configurations": [
+        {"name": "a", "technique": "izb", "duality": "a"}]})")
+                  .find("another configuration"),
+              std::string::npos);
+}
+
 TEST(SweepFile, ShippedSweepsAreValid) {
     const std::filesystem::path dir = std::string(SHADOWLAB_SOURCE_DIR) + "/assets/sweeps";
     size_t files = 0;

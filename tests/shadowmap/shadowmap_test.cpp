@@ -275,6 +275,48 @@ TEST_F(ShadowMapTest, DefaultBiasesKeepAcneAndPeterPanningSmall) {
 
 // Out-of-range parameters are refused when assigned; a map the device or the technique's
 // memory limit cannot hold is refused when the frame is built, naming the parameter.
+// shadowmap.stats: per pixel, the number of visible samples in its texel (the IZB list
+// length's twin). Covered pixels hold whole counts >= 1, background 0, and the counts add up:
+// summing 1 / count over the covered pixels gives each non-empty texel once.
+TEST_F(ShadowMapTest, TexelDensityCountsEverySampleOnce) {
+    Fixture f(device(), 320, 180);
+    render::FrameView view = f.view(sun({-0.6f, -0.65f, -0.45f}));
+    for (const char* fit : {"scene", "samples"}) {
+        shadow::ParamSet p = shadow::Registry::instance().defaults("shadowmap");
+        for (const std::string& s :
+             {std::string("shadowmap.stats=true"), std::string("shadowmap.resolution=256"),
+              std::string("shadowmap.fit=") + fit})
+            p.assign(s);
+        auto t = shadow::Registry::instance().get("shadowmap").create(device(), p);
+        shadow::FrameOutputs out;
+        out.gbuffer = out.debug = true;
+        const shadow::FrameResult r = f.runner.run(view, t.get(), out);
+        ASSERT_EQ(r.debugImages.size(), 1u) << fit;
+        ASSERT_EQ(r.debugImages[0].first, "texel_density");
+        const metrics::ImageF& density = r.debugImages[0].second;
+        size_t covered = 0, bad = 0;
+        double texels = 0.0, densest = 0.0;
+        for (size_t i = 0; i < density.pixelCount(); ++i) {
+            const float v = density.data[i];
+            if (r.gbuffer.data[i * 8 + 3] > 0.0f) {
+                ++covered;
+                bad += !(std::isfinite(v) && v >= 1.0f && v == std::floor(v));
+                if (v >= 1.0f) texels += 1.0 / v;
+                densest = std::max(densest, double(v));
+            } else {
+                bad += v != 0.0f;
+            }
+        }
+        EXPECT_EQ(bad, 0u) << fit;
+        EXPECT_GT(covered, density.pixelCount() / 20) << fit;
+        EXPECT_NEAR(texels, std::round(texels), 1e-2) << fit << ": every texel counts once";
+        EXPECT_LT(texels, double(covered)) << fit << ": some texels hold several samples";
+        EXPECT_GT(densest, 1.0) << fit;
+        std::printf("[ INFO     ] fit %s: %zu samples in %.0f texels, densest %.0f\n", fit, covered,
+                    texels, densest);
+    }
+}
+
 TEST_F(ShadowMapTest, BadParametersAreRefused) {
     shadow::ParamSet p = shadow::Registry::instance().defaults("shadowmap");
     EXPECT_THROW(p.assign("shadowmap.kernel=1"), shadow::ParamError);
