@@ -200,7 +200,8 @@ Sweep defaultSweep() {
       "sizes": ["480x270"], "frames": 5, "warmup": 2, "truth_rays": 16,
       "configurations": [
         {"name": "izb", "technique": "izb", "sweep": {"izb.grid": [256, 512, 1024]}},
-        {"name": "izb-stats", "technique": "izb", "set": {"izb.grid": 512, "izb.stats": true}},
+        {"name": "izb-stats", "technique": "izb", "set": {"izb.grid": 512, "izb.stats": true},
+         "duality": "cascades-density"},
         {"name": "izb32", "technique": "izb", "set": {"izb.spp": "32"}},
         {"name": "izb-cascades", "technique": "izb", "set": {"izb.fit": "cascades"},
          "sweep": {"izb.cascades": [2, 4]}},
