@@ -1,2 +1,3 @@
 add_subdirectory(compare)
 add_subdirectory(shadowlab)
+add_subdirectory(viewer)

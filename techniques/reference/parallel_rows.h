@@ -9,8 +9,18 @@
 #include <cstdio>
 #include <exception>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
 #include <vector>
+
+namespace shadowlab::reference {
+
+// A trace stopped by TraceOptions::cancel: its result was no longer wanted.
+struct TraceCancelled : std::runtime_error {
+    TraceCancelled() : std::runtime_error("the trace was cancelled") {}
+};
+
+}  // namespace shadowlab::reference
 
 namespace shadowlab::reference::detail {
 
@@ -23,8 +33,12 @@ inline unsigned workerCount(unsigned requested, uint32_t rows) {
 // Scratch (ray buffers), and afterCall(scratch) once per worker at its end (error checks,
 // statistics). The first
 // exception thrown by any worker stops the others and is rethrown here.
+// rowsDone (optional) counts finished rows for a progress bar; cancel (optional), once set,
+// stops every worker at its next row and throws TraceCancelled.
 template <typename Scratch, typename Fn, typename After>
-void parallelRows(uint32_t rows, unsigned threads, bool progress, Fn&& fn, After&& afterCall) {
+void parallelRows(uint32_t rows, unsigned threads, bool progress, Fn&& fn, After&& afterCall,
+                  std::atomic<uint32_t>* rowsDone = nullptr,
+                  const std::atomic<bool>* cancel = nullptr) {
     using Clock = std::chrono::steady_clock;
     constexpr int64_t kProgressPeriodMs = 2000;
     const auto start = Clock::now();
@@ -37,10 +51,12 @@ void parallelRows(uint32_t rows, unsigned threads, bool progress, Fn&& fn, After
         try {
             Scratch scratch;
             while (!failed.load(std::memory_order_relaxed)) {
+                if (cancel && cancel->load(std::memory_order_relaxed)) throw TraceCancelled();
                 uint32_t row = next.fetch_add(1);
                 if (row >= rows) break;
                 fn(row, scratch);
                 uint32_t finished = done.fetch_add(1) + 1;
+                if (rowsDone) rowsDone->store(finished, std::memory_order_relaxed);
                 if (!progress) continue;
                 int64_t now =
                     std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - start)

@@ -214,12 +214,14 @@ SameSamplesResult traceSameSamples(const EmbreeScene& scene, const HostGBuffer& 
     };
     std::mutex statsMutex;
     TraceStats total;
-    detail::parallelRows<SameScratch>(h, options.threads, options.progress, row,
-                                      [&](const SameScratch& s) {
-                                          scene.checkError("tracing shadow rays");
-                                          std::lock_guard lock(statsMutex);
-                                          total.shadowRays += s.stats.shadowRays;
-                                      });
+    detail::parallelRows<SameScratch>(
+        h, options.threads, options.progress, row,
+        [&](const SameScratch& s) {
+            scene.checkError("tracing shadow rays");
+            std::lock_guard lock(statsMutex);
+            total.shadowRays += s.stats.shadowRays;
+        },
+        options.rowsDone, options.cancel);
     if (options.stats) *options.stats = total;
     return result;
 }
@@ -299,13 +301,15 @@ metrics::ImageF traceTruth(const EmbreeScene& scene, const render::FrameView& vi
     };
     std::mutex statsMutex;
     TraceStats total;
-    detail::parallelRows<TruthScratch>(h, options.threads, options.progress, row,
-                                       [&](const TruthScratch& s) {
-                                           scene.checkError("tracing primary and shadow rays");
-                                           std::lock_guard lock(statsMutex);
-                                           total.primaryRays += s.stats.primaryRays;
-                                           total.shadowRays += s.stats.shadowRays;
-                                       });
+    detail::parallelRows<TruthScratch>(
+        h, options.threads, options.progress, row,
+        [&](const TruthScratch& s) {
+            scene.checkError("tracing primary and shadow rays");
+            std::lock_guard lock(statsMutex);
+            total.primaryRays += s.stats.primaryRays;
+            total.shadowRays += s.stats.shadowRays;
+        },
+        options.rowsDone, options.cancel);
     if (options.stats) *options.stats = total;
     return out;
 }

@@ -16,6 +16,7 @@
 // Directional light: rays along -light.direction, tfar = +inf. Spot: rays to the light,
 // tfar = distance - eps (the light itself never occludes).
 
+#include <atomic>
 #include <cstdint>
 #include <vector>
 
@@ -46,6 +47,10 @@ struct TraceOptions {
     unsigned threads = 0;         // worker threads; 0 = all cores
     bool progress = false;        // print "% done" to stderr every ~2 s
     TraceStats* stats = nullptr;  // optional: receives the ray counts (overwritten)
+    // For callers on another thread (the viewer): rows finished so far, and a flag that stops
+    // the trace at the next row with reference::TraceCancelled (parallel_rows.h).
+    std::atomic<uint32_t>* rowsDone = nullptr;
+    const std::atomic<bool>* cancel = nullptr;
 };
 
 struct SameSamplesResult {

@@ -1,0 +1,19 @@
+# The side-by-side technique viewer: GLFW window, Vulkan swapchain, Dear ImGui (Debian's
+# libimgui-dev 1.86, whose static library carries the GLFW and Vulkan backends).
+find_package(glfw3 REQUIRED)
+find_library(SHADOWLAB_IMGUI_LIBRARY imgui REQUIRED)
+
+# Config files and the parameter panel: no window, no GPU (tested in tests/viewer).
+include(${CMAKE_CURRENT_SOURCE_DIR}/ui.cmake)
+
+add_library(shadowlab_viewer STATIC viewer_app.cpp viewer_ui.cpp viewer_script.cpp pane.cpp layout.cpp
+    swapchain.cpp reference_job.cpp)
+target_include_directories(shadowlab_viewer PUBLIC ${PROJECT_SOURCE_DIR} /usr/include/imgui)
+# The error view traces with the reference's library directly (on a worker thread) and draws
+# the compare report's signed-error image.
+target_link_libraries(shadowlab_viewer PUBLIC shadowlab_viewer_ui shadowlab_setup shadowlab_shadow
+                      shadowlab_metrics shadowlab_reference_core shadowlab_compare glfw
+                      Vulkan::Vulkan)
+
+add_executable(shadowlab-viewer main.cpp)
+target_link_libraries(shadowlab-viewer PRIVATE shadowlab_viewer shadowlab_techniques)

@@ -1,0 +1,168 @@
+#include "apps/viewer/pane.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "apps/compare/run_images.h"
+#include "framework/shadow/registry.h"
+
+namespace shadowlab::viewer {
+
+namespace {
+constexpr size_t kHistory = 120;  // frames in the timing graph
+}
+
+Pane::Pane(gpu::Device& device, const render::GpuScene& gpuScene, const scene::Scene& scene,
+           const std::string& technique)
+    : m_device(device), m_gpuScene(gpuScene), m_scene(scene) {
+    setTechnique(technique);
+}
+
+void Pane::setTechnique(const std::string& technique) {
+    m_params =
+        technique == "none" ? shadow::ParamSet{} : shadow::Registry::instance().defaults(technique);
+    m_technique = technique;
+    m_history.clear();
+    changed(true);
+}
+
+void Pane::changed(bool reallocate) {
+    m_dirty = true;
+    m_recreate = m_recreate || reallocate;
+}
+
+double Pane::techniqueMs() const {
+    double ms = 0.0;
+    for (const shadow::PassStat& p : m_last.passes)
+        if (p.technique) ms += p.gpuMs;
+    return ms;
+}
+
+std::vector<std::string> Pane::debugNames() const {
+    std::vector<std::string> names;
+    for (const auto& [name, image] : m_last.debugImages) names.push_back(name);
+    return names;
+}
+
+bool Pane::render(const render::FrameView& view, bool interactive) {
+    const bool rendered = renderFrame(view);
+    updateReference(view, interactive);
+    return rendered;
+}
+
+namespace {
+
+// Everything the reference of a frame depends on, as text.
+std::string keyOf(const render::FrameView& v, int spp, const std::string& technique) {
+    char text[512];
+    std::snprintf(
+        text, sizeof text,
+        "%ux%u spp%d %s cam %.9g %.9g %.9g %.9g %.9g %.9g light %.9g %.9g %.9g %.9g %.9g %.9g",
+        v.width, v.height, spp, technique.c_str(), v.camera.position.x, v.camera.position.y,
+        v.camera.position.z, v.camera.forward.x, v.camera.forward.y, v.camera.forward.z,
+        v.light.direction.x, v.light.direction.y, v.light.direction.z, v.light.position.x,
+        v.light.position.y, v.light.position.z);
+    return text;
+}
+
+}  // namespace
+
+void Pane::updateReference(const render::FrameView& view, bool interactive) {
+    if (auto traced = m_reference.take()) {
+        m_refVisibility = std::move(*traced);
+        m_refKey = m_jobKey;
+        m_refError.reset();
+        if (!m_last.visibility.empty() && m_last.visibility.width == m_refVisibility.width &&
+            m_last.visibility.height == m_refVisibility.height)
+            m_refError = metrics::compareVisibility(m_last.visibility, m_refVisibility, &m_valid);
+        rebuildImage();
+    }
+    if (show != "error" || m_last.visibility.empty()) return;
+    const int spp = m_instance ? m_instance->samplesPerPixel() : 1;
+    const std::string key = keyOf(view, spp, m_technique);
+    if (key == m_refKey) return;
+    if (interactive) {  // the view is moving: a trace now would be stale before it ended
+        m_reference.cancel();
+        m_jobKey.clear();
+        return;
+    }
+    if (m_reference.running() && key == m_jobKey) return;
+    const shadow::HostGBuffer gb = m_runner->readHostGBuffer(view);
+    m_valid.assign(gb.position.pixelCount(), 0);
+    for (size_t i = 0; i < m_valid.size(); ++i) m_valid[i] = gb.position.data[i * 4 + 3] > 0.0f;
+    m_jobKey = key;
+    m_reference.start(m_scene, gb, view, spp);
+}
+
+bool Pane::renderFrame(const render::FrameView& view) {
+    if (view.width != m_width || view.height != m_height || !m_runner) {
+        m_runner =
+            std::make_unique<shadow::FrameRunner>(m_device, m_gpuScene, view.width, view.height);
+        m_width = view.width;
+        m_height = view.height;
+        m_dirty = true;
+    }
+    if (!m_dirty) {
+        if (m_shown != show) rebuildImage();
+        return false;
+    }
+    try {
+        // Parameters that change no resource are read at creation too: re-creating is cheap
+        // next to a frame on a CPU device, and keeps one code path.
+        m_instance.reset();
+        if (m_technique != "none")
+            m_instance = shadow::Registry::instance().get(m_technique).create(m_device, m_params);
+        shadow::FrameOutputs out;
+        out.lit = out.visibility = out.debug = true;
+        m_last = m_runner->run(view, m_instance.get(), out);
+        m_error.clear();
+        m_history.push_back(float(techniqueMs()));
+        if (m_history.size() > kHistory) m_history.pop_front();
+    } catch (const std::exception& e) {
+        m_error = e.what();
+        m_last = {};
+    }
+    m_dirty = m_recreate = false;
+    rebuildImage();
+    return true;
+}
+
+void Pane::rebuildImage() {
+    m_shown = show;
+    m_image = metrics::ImageF(m_width, m_height, 3, 0.15f);
+    const metrics::ImageF* src = nullptr;
+    bool normalise = false;
+    if (show == "lit") {
+        src = &m_last.lit;
+    } else if (show == "visibility") {
+        src = &m_last.visibility;
+    } else if (show == "error") {
+        // The signed error once the reference of this frame is known; the visibility until.
+        if (m_refError && m_refVisibility.width == m_width && m_refVisibility.height == m_height) {
+            m_image = compare::signedErrorImage(m_last.visibility, m_refVisibility, m_valid);
+            return;
+        }
+        src = &m_last.visibility;
+    } else if (show.rfind("debug:", 0) == 0) {
+        for (const auto& [name, image] : m_last.debugImages)
+            if (name == show.substr(6)) src = &image;
+        normalise = true;
+    }
+    if (!src || src->empty() || src->width != m_width || src->height != m_height) return;
+    float scale = 1.0f;
+    if (normalise) {
+        float top = 0.0f;
+        for (float v : src->data)
+            if (std::isfinite(v)) top = std::max(top, v);
+        scale = top > 0.0f ? 1.0f / top : 1.0f;
+    }
+    for (size_t i = 0; i < m_image.pixelCount(); ++i) {
+        for (uint32_t c = 0; c < 3; ++c) {
+            const float v = src->data[i * src->channels + std::min(c, src->channels - 1)] * scale;
+            m_image.data[i * 3 + c] = std::isfinite(v) ? std::clamp(v, 0.0f, 1.0f) : 1.0f;
+        }
+    }
+}
+
+}  // namespace shadowlab::viewer

@@ -1,0 +1,342 @@
+#include "apps/viewer/viewer_app.h"
+
+#define GLFW_INCLUDE_VULKAN
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_vulkan.h>
+#include <imgui.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <stdexcept>
+#include <thread>
+
+#include "apps/shadowlab/scene_setup.h"
+#include "apps/viewer/layout.h"
+#include "apps/viewer/pane.h"
+#include "apps/viewer/swapchain.h"
+#include "apps/viewer/viewer_ui.h"
+#include "framework/gpu/device.h"
+#include "framework/gpu/resources.h"
+#include "framework/gpu/vk_check.h"
+#include "framework/metrics/image_io.h"
+#include "framework/scene/framing.h"
+#include "framework/view/camera_controls.h"
+
+namespace shadowlab::viewer {
+
+namespace {
+
+// GLFW and the window, released in reverse order of creation whatever happens.
+struct Window {
+    Window(int width, int height) {
+        glfwSetErrorCallback(
+            [](int, const char* text) { std::fprintf(stderr, "glfw: %s\n", text); });
+        if (!glfwInit())
+            throw std::runtime_error("cannot open a window: no display (run it under xvfb-run)");
+        glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
+        handle = glfwCreateWindow(width, height, "shadowlab viewer", nullptr, nullptr);
+        if (!handle) {
+            glfwTerminate();
+            throw std::runtime_error("cannot create the viewer's window");
+        }
+    }
+    ~Window() {
+        glfwDestroyWindow(handle);
+        glfwTerminate();
+    }
+    GLFWwindow* handle = nullptr;
+};
+
+std::vector<std::string> instanceExtensions() {
+    uint32_t n = 0;
+    const char** names = glfwGetRequiredInstanceExtensions(&n);
+    if (!names) throw std::runtime_error("this display cannot show Vulkan images (no surface)");
+    return std::vector<std::string>(names, names + n);
+}
+
+// ImGui's Vulkan side: its descriptor pool and the font texture, released with it.
+struct Gui {
+    Gui(gpu::Device& device, GLFWwindow* window, const Swapchain& swapchain) : device(device) {
+        const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 16};
+        VkDescriptorPoolCreateInfo pi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+        pi.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
+        pi.maxSets = 16;
+        pi.poolSizeCount = 1;
+        pi.pPoolSizes = &size;
+        SL_VK_CHECK(vkCreateDescriptorPool(device.handle(), &pi, nullptr, &pool));
+        IMGUI_CHECKVERSION();
+        ImGui::CreateContext();
+        ImGui::GetIO().IniFilename = nullptr;  // the layout lives in --config files, not imgui.ini
+        ImGui::StyleColorsDark();
+        ImGui_ImplGlfw_InitForVulkan(window, true);
+        ImGui_ImplVulkan_InitInfo info{};
+        info.Instance = device.instance();
+        info.PhysicalDevice = device.physical();
+        info.Device = device.handle();
+        info.QueueFamily = device.queueFamily();
+        info.Queue = device.queue();
+        info.DescriptorPool = pool;
+        info.MinImageCount = std::max(2u, swapchain.imageCount());
+        info.ImageCount = std::max(2u, swapchain.imageCount());
+        info.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
+        ImGui_ImplVulkan_Init(&info, swapchain.renderPass());
+        device.oneShot([](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); });
+        ImGui_ImplVulkan_DestroyFontUploadObjects();
+    }
+    ~Gui() {
+        vkDeviceWaitIdle(device.handle());
+        ImGui_ImplVulkan_Shutdown();
+        ImGui_ImplGlfw_Shutdown();
+        ImGui::DestroyContext();
+        vkDestroyDescriptorPool(device.handle(), pool, nullptr);
+    }
+    gpu::Device& device;
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+};
+
+void barrier(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayout to,
+             VkPipelineStageFlags src, VkAccessFlags srcAccess, VkPipelineStageFlags dst,
+             VkAccessFlags dstAccess) {
+    VkImageMemoryBarrier b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
+    b.oldLayout = from;
+    b.newLayout = to;
+    b.srcAccessMask = srcAccess;
+    b.dstAccessMask = dstAccess;
+    b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    b.image = image;
+    b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    vkCmdPipelineBarrier(cmd, src, dst, 0, 0, nullptr, 0, nullptr, 1, &b);
+}
+
+// This frame's scripted events. A scripted mouse replaces the real one in ImGui's input (set
+// after the backend's NewFrame read the window's), so it is handled like a real drag.
+void applyScript(const std::vector<ScriptEvent>& script, int frame, ViewerState& state,
+                 std::optional<std::pair<std::pair<float, float>, bool>>& mouse) {
+    for (const ScriptEvent& e : script) {
+        if (e.frame != frame) continue;
+        if (e.pane) {
+            if (*e.pane >= state.panes.size())
+                throw std::invalid_argument("the script sets pane " + std::to_string(*e.pane) +
+                                            ", which the layout does not have");
+            Pane& pane = *state.panes[*e.pane];
+            pane.params().set(e.name, e.value);
+            pane.changed(pane.params().decl(e.name).reallocates);
+        } else if (e.mouse) {
+            mouse = std::pair{*e.mouse, e.down};
+        } else if (!e.save.empty()) {
+            writeViewerConfig(e.save, currentConfig(state));
+        } else if (e.waitReference) {
+            const auto until = std::chrono::steady_clock::now() + std::chrono::minutes(1);
+            for (const auto& p : state.panes)
+                while (p->referenceRunning() && std::chrono::steady_clock::now() < until)
+                    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        }
+    }
+    if (mouse) {
+        ImGuiIO& io = ImGui::GetIO();
+        io.MousePos = ImVec2(mouse->first.first, mouse->first.second);
+        io.MouseDown[0] = mouse->second;
+    }
+}
+
+view::Light lightOf(const ViewerConfig& c, const view::Light& sceneLight) {
+    if (c.lightFromScene) return sceneLight;
+    view::Light l;
+    const float az = glm::radians(c.lightAzimuthDeg), el = glm::radians(c.lightElevationDeg);
+    l.direction = glm::normalize(
+        glm::vec3(std::cos(az) * std::cos(el), -std::sin(el), std::sin(az) * std::cos(el)));
+    return l;
+}
+
+}  // namespace
+
+uint32_t runViewer(const ViewerOptions& options) {
+    ViewerConfig config = options.config;
+    Window window(int(config.width), int(config.height));
+    gpu::DeviceOptions deviceOptions;
+    deviceOptions.validation = options.validation;
+    deviceOptions.deviceName = options.deviceName;
+    deviceOptions.instanceExtensions = instanceExtensions();
+    gpu::Device device(deviceOptions);
+
+    VkSurfaceKHR surface = VK_NULL_HANDLE;
+    SL_VK_CHECK(glfwCreateWindowSurface(device.instance(), window.handle, nullptr, &surface));
+    struct SurfaceGuard {
+        VkInstance instance;
+        VkSurfaceKHR surface;
+        ~SurfaceGuard() { vkDestroySurfaceKHR(instance, surface, nullptr); }
+    } surfaceGuard{device.instance(), surface};
+
+    int fbw = 0, fbh = 0;
+    glfwGetFramebufferSize(window.handle, &fbw, &fbh);
+    // The swapchain (and ImGui, which holds the device) go before the surface and the device.
+    auto swapchain = std::make_unique<Swapchain>(device, surface);
+    swapchain->recreate(uint32_t(std::max(fbw, 1)), uint32_t(std::max(fbh, 1)));
+    Gui gui(device, window.handle, *swapchain);
+
+    ViewerState state;
+    state.device = &device;
+    state.config = config;
+    state.configPath = options.configPath;
+    state.setup = std::make_unique<app::SceneSetup>(
+        app::loadSceneSetup(config.scene, float(config.width) / float(config.height)));
+    state.gpuScene = std::make_unique<render::GpuScene>(device, state.setup->scene);
+    state.lens = config.camera ? *config.camera : state.setup->camera;
+    state.orbit = orbitFor(state.lens, state.setup->scene);
+    for (const PaneConfig& pc : config.panes) {
+        state.panes.push_back(
+            std::make_unique<Pane>(device, *state.gpuScene, state.setup->scene, pc.technique));
+        for (const auto& [name, value] : pc.sets) state.panes.back()->params().set(name, value);
+        state.panes.back()->show = pc.show;
+    }
+
+    VkSemaphoreCreateInfo si{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+    VkSemaphore acquired = VK_NULL_HANDLE, rendered = VK_NULL_HANDLE;
+    SL_VK_CHECK(vkCreateSemaphore(device.handle(), &si, nullptr, &acquired));
+    SL_VK_CHECK(vkCreateSemaphore(device.handle(), &si, nullptr, &rendered));
+    struct SyncGuard {
+        VkDevice d;
+        VkSemaphore a, b;
+        ~SyncGuard() {
+            vkDeviceWaitIdle(d);
+            vkDestroySemaphore(d, a, nullptr);
+            vkDestroySemaphore(d, b, nullptr);
+        }
+    } syncGuard{device.handle(), acquired, rendered};
+
+    gpu::Buffer staging, readback;
+    int frame = 0;
+    std::optional<std::pair<std::pair<float, float>, bool>> scriptMouse;
+    while (!glfwWindowShouldClose(window.handle)) {
+        glfwPollEvents();
+        glfwGetFramebufferSize(window.handle, &fbw, &fbh);
+        if (fbw <= 0 || fbh <= 0) {  // minimised: nothing to draw into
+            glfwWaitEventsTimeout(0.1);
+            continue;
+        }
+        if (uint32_t(fbw) != swapchain->extent().width ||
+            uint32_t(fbh) != swapchain->extent().height) {
+            swapchain->recreate(uint32_t(fbw), uint32_t(fbh));
+            ImGui_ImplVulkan_SetMinImageCount(std::max(2u, swapchain->imageCount()));
+        }
+        const int w = int(swapchain->extent().width), h = int(swapchain->extent().height);
+
+        ImGui_ImplVulkan_NewFrame();
+        ImGui_ImplGlfw_NewFrame();
+        applyScript(options.script, frame, state, scriptMouse);
+        ImGui::NewFrame();
+        handleInput(state, w);
+        drawPanel(state, w, h);
+
+        // Panes: each at its rectangle's size, halved while the camera is dragged so a slow
+        // technique on a CPU device keeps up; the full size follows when the drag ends.
+        const std::vector<Rect> rects = paneRects(state.config.layout, state.config.split, w, h);
+        const view::Camera camera = state.orbit.camera(state.lens);
+        const view::Light light = lightOf(state.config, state.setup->light);
+        std::vector<const metrics::ImageF*> images;
+        for (size_t i = 0; i < state.panes.size() && i < rects.size(); ++i) {
+            const int div = state.dragging ? 2 : 1;
+            const uint32_t pw = uint32_t(std::max(1, rects[i].width / div));
+            const uint32_t ph = uint32_t(std::max(1, rects[i].height / div));
+            state.panes[i]->render(
+                render::FrameView::make(camera, light, state.setup->scene.origin, pw, ph),
+                state.dragging);
+            images.push_back(&state.panes[i]->image());
+        }
+        drawPaneLabels(state, rects);
+        ImGui::Render();
+
+        const std::vector<uint8_t> pixels = compose(images, rects, w, h, swapchain->bgra());
+        if (staging.size() != pixels.size())
+            staging = gpu::Buffer(device, pixels.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                                  gpu::MemoryUse::Upload);
+        staging.upload(pixels.data(), pixels.size());
+        const bool shoot =
+            options.frames > 0 && frame + 1 == options.frames && !options.screenshot.empty();
+        if (shoot && readback.size() != pixels.size())
+            readback = gpu::Buffer(device, pixels.size(), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                   gpu::MemoryUse::Readback);
+
+        uint32_t index = 0;
+        VkResult ar = vkAcquireNextImageKHR(device.handle(), swapchain->handle(), UINT64_MAX,
+                                            acquired, VK_NULL_HANDLE, &index);
+        if (ar == VK_ERROR_OUT_OF_DATE_KHR) {
+            swapchain->recreate(uint32_t(fbw), uint32_t(fbh));
+            continue;
+        }
+        if (ar != VK_SUBOPTIMAL_KHR) SL_VK_CHECK(ar);
+        const VkImage image = swapchain->image(index);
+        VkCommandBuffer cmd = device.beginOneShot();
+        barrier(cmd, image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                VK_PIPELINE_STAGE_TRANSFER_BIT, 0, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                VK_ACCESS_TRANSFER_WRITE_BIT);
+        VkBufferImageCopy region{};
+        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+        region.imageExtent = {uint32_t(w), uint32_t(h), 1};
+        vkCmdCopyBufferToImage(cmd, staging.handle(), image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                               1, &region);
+        barrier(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
+                VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT);
+        VkRenderPassBeginInfo rb{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+        rb.renderPass = swapchain->renderPass();
+        rb.framebuffer = swapchain->framebuffer(index);
+        rb.renderArea = {{0, 0}, swapchain->extent()};
+        vkCmdBeginRenderPass(cmd, &rb, VK_SUBPASS_CONTENTS_INLINE);
+        ImGui_ImplVulkan_RenderDrawData(ImGui::GetDrawData(), cmd);
+        vkCmdEndRenderPass(cmd);  // leaves TRANSFER_SRC_OPTIMAL
+        if (shoot)
+            vkCmdCopyImageToBuffer(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                   readback.handle(), 1, &region);
+        barrier(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR,
+                VK_PIPELINE_STAGE_TRANSFER_BIT | VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
+                VK_ACCESS_TRANSFER_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
+                VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, 0);
+        SL_VK_CHECK(vkEndCommandBuffer(cmd));
+        VkPipelineStageFlags waitStage = VK_PIPELINE_STAGE_TRANSFER_BIT;
+        VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+        submit.waitSemaphoreCount = 1;
+        submit.pWaitSemaphores = &acquired;
+        submit.pWaitDstStageMask = &waitStage;
+        submit.commandBufferCount = 1;
+        submit.pCommandBuffers = &cmd;
+        submit.signalSemaphoreCount = 1;
+        submit.pSignalSemaphores = &rendered;
+        SL_VK_CHECK(vkQueueSubmit(device.queue(), 1, &submit, VK_NULL_HANDLE));
+        VkPresentInfoKHR present{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
+        present.waitSemaphoreCount = 1;
+        present.pWaitSemaphores = &rendered;
+        present.swapchainCount = 1;
+        VkSwapchainKHR sc = swapchain->handle();
+        present.pSwapchains = &sc;
+        present.pImageIndices = &index;
+        const VkResult pr = vkQueuePresentKHR(device.queue(), &present);
+        // One frame in flight: the CPU-side panes dominate anyway, and this keeps every buffer
+        // (staging, readback, the command buffer) free to reuse at the next frame.
+        vkQueueWaitIdle(device.queue());
+        vkFreeCommandBuffers(device.handle(), device.commandPool(), 1, &cmd);
+        if (pr == VK_ERROR_OUT_OF_DATE_KHR || pr == VK_SUBOPTIMAL_KHR)
+            swapchain->recreate(uint32_t(fbw), uint32_t(fbh));
+        else
+            SL_VK_CHECK(pr);
+
+        if (shoot) {
+            std::vector<uint8_t> raw(pixels.size());
+            readback.download(raw.data(), raw.size());
+            metrics::ImageF png(uint32_t(w), uint32_t(h), 3);
+            for (size_t i = 0; i < png.pixelCount(); ++i)
+                for (int c = 0; c < 3; ++c)
+                    png.data[i * 3 + c] =
+                        float(raw[i * 4 + (swapchain->bgra() ? 2 - c : c)]) / 255.0f;
+            metrics::writePng8(options.screenshot, png);
+        }
+        if (options.frames > 0 && ++frame >= options.frames) break;
+    }
+    return device.validationErrors();
+}
+
+}  // namespace shadowlab::viewer

@@ -1,0 +1,53 @@
+#include "apps/viewer/viewer_script.h"
+
+#include <fstream>
+#include <stdexcept>
+
+namespace shadowlab::viewer {
+
+std::vector<ScriptEvent> readScript(const std::filesystem::path& file) {
+    const std::string where = "script '" + file.string() + "': ";
+    std::ifstream in(file);
+    if (!in) throw std::invalid_argument(where + "cannot be read.");
+    nlohmann::json doc;
+    try {
+        doc = nlohmann::json::parse(in);
+    } catch (const std::exception& e) {
+        throw std::invalid_argument(where + "is not valid JSON (" + e.what() + ").");
+    }
+    if (!doc.is_array()) throw std::invalid_argument(where + "must be an array of events.");
+    std::vector<ScriptEvent> events;
+    for (const nlohmann::json& j : doc) {
+        ScriptEvent e;
+        if (!j.is_object() || !j.contains("frame") || !j["frame"].is_number_integer() ||
+            j["frame"].get<int>() < 0)
+            throw std::invalid_argument(where + "every event needs a \"frame\" >= 0.");
+        e.frame = j["frame"];
+        if (j.contains("set")) {
+            const nlohmann::json& s = j["set"];
+            if (!s.is_object() || !s.contains("pane") || !s["pane"].is_number_unsigned() ||
+                !s.contains("name") || !s["name"].is_string() || !s.contains("value"))
+                throw std::invalid_argument(where + "\"set\" needs \"pane\", \"name\", \"value\".");
+            e.pane = s["pane"].get<size_t>();
+            e.name = s["name"];
+            e.value = s["value"].is_string() ? s["value"].get<std::string>() : s["value"].dump();
+        } else if (j.contains("mouse")) {
+            const nlohmann::json& m = j["mouse"];
+            if (!m.is_array() || m.size() != 2 || !m[0].is_number() || !m[1].is_number())
+                throw std::invalid_argument(where + "\"mouse\" must be [x, y].");
+            e.mouse = std::pair<float, float>(m[0].get<float>(), m[1].get<float>());
+            e.down = j.value("down", false);
+        } else if (j.contains("save") && j["save"].is_string()) {
+            e.save = j["save"].get<std::string>();
+        } else if (j.contains("wait") && j["wait"] == "reference") {
+            e.waitReference = true;
+        } else {
+            throw std::invalid_argument(where +
+                                        "an event needs \"set\", \"mouse\", \"save\" or \"wait\".");
+        }
+        events.push_back(std::move(e));
+    }
+    return events;
+}
+
+}  // namespace shadowlab::viewer

@@ -1,0 +1,40 @@
+#pragma once
+// Scripted input for tests and demos (`--script FILE`): events applied at given frames, through
+// the same paths as the user's input. Mouse events go into ImGui's input state, so a scripted
+// drag is handled exactly like a real one; parameter changes go through the pane as the panel's
+// widgets do; "save" writes the layout as the button does.
+//
+//   [ { "frame": 1, "set": { "pane": 0, "name": "izb.grid", "value": 256 } },
+//     { "frame": 2, "mouse": [100, 200], "down": true },      held until the next mouse event
+//     { "frame": 5, "mouse": [160, 200], "down": false },
+//     { "frame": 6, "save": "layout.json" },
+//     { "frame": 7, "wait": "reference" } ]                   waits (up to a minute) until every
+//                                                            pane's reference trace finished
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace shadowlab::viewer {
+
+struct ScriptEvent {
+    int frame = 0;
+    // set
+    std::optional<size_t> pane;
+    std::string name, value;
+    // mouse
+    std::optional<std::pair<float, float>> mouse;
+    bool down = false;
+    // save
+    std::filesystem::path save;
+    // wait
+    bool waitReference = false;
+};
+
+// Throws std::invalid_argument with one sentence naming the file and the problem.
+std::vector<ScriptEvent> readScript(const std::filesystem::path& file);
+
+}  // namespace shadowlab::viewer

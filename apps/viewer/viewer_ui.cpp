@@ -1,0 +1,228 @@
+#include "apps/viewer/viewer_ui.h"
+
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "apps/viewer/param_panel.h"
+#include "framework/shadow/registry.h"
+
+namespace shadowlab::viewer {
+
+namespace {
+
+void invalidateAll(ViewerState& s) {
+    for (auto& p : s.panes) p->invalidate();
+}
+
+std::vector<std::string> techniqueNames() {
+    std::vector<std::string> names = {"none"};
+    for (const shadow::TechniqueInfo* t : shadow::Registry::instance().all())
+        names.push_back(t->name);
+    return names;
+}
+
+bool combo(const char* label, std::string& value, const std::vector<std::string>& items) {
+    bool changed = false;
+    if (ImGui::BeginCombo(label, value.c_str())) {
+        for (const std::string& item : items) {
+            if (ImGui::Selectable(item.c_str(), item == value)) {
+                changed = item != value;
+                value = item;
+            }
+        }
+        ImGui::EndCombo();
+    }
+    return changed;
+}
+
+void timingTable(const Pane& pane) {
+    if (!ImGui::BeginTable("passes", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp))
+        return;
+    for (const shadow::PassStat& p : pane.passes()) {
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(p.name.c_str());
+        ImGui::TableNextColumn();
+        ImGui::Text(p.technique ? "%.2f ms" : "(%.2f ms)", p.gpuMs);
+    }
+    ImGui::EndTable();
+    ImGui::Text("technique %.2f ms, %.1f MiB", pane.techniqueMs(),
+                double(pane.memoryBytes()) / 1048576.0);
+    std::vector<float> h(pane.history().begin(), pane.history().end());
+    if (!h.empty())
+        ImGui::PlotLines("##history", h.data(), int(h.size()), 0, "GPU ms per render", 0.0f,
+                         FLT_MAX, ImVec2(-1, 40));
+    if (ImGui::TreeNode("counters")) {
+        for (const auto& [name, value] : pane.counters())
+            ImGui::Text("%s %.6g", name.c_str(), value);
+        ImGui::TreePop();
+    }
+}
+
+void paneSection(ViewerState& s, size_t i) {
+    Pane& pane = *s.panes[i];
+    ImGui::PushID(int(i));
+    char title[64];
+    std::snprintf(title, sizeof title, "pane %zu: %s", i + 1, pane.technique().c_str());
+    if (ImGui::CollapsingHeader(title, ImGuiTreeNodeFlags_DefaultOpen)) {
+        std::string technique = pane.technique();
+        if (combo("technique", technique, techniqueNames())) pane.setTechnique(technique);
+        std::vector<std::string> shows = {"lit", "visibility", "error"};
+        for (const std::string& d : pane.debugNames()) shows.push_back("debug:" + d);
+        combo("show", pane.show, shows);
+        if (!pane.error().empty()) ImGui::TextWrapped("error: %s", pane.error().c_str());
+        if (pane.show == "error") {
+            // The reference traces on worker threads: the interface keeps drawing meanwhile.
+            if (pane.referenceRunning()) {
+                ImGui::ProgressBar(pane.referenceProgress(), ImVec2(-1, 0),
+                                   "tracing the reference");
+            } else if (const auto& e = pane.referenceError()) {
+                ImGui::Text("MAE %.5f, wrong %.3f %%", e->all.mae, 100.0 * e->all.wrongFraction);
+                ImGui::Text("wrong: interior %.3f %%, edge %.3f %%",
+                            100.0 * e->interior.wrongFraction, 100.0 * e->edge.wrongFraction);
+                ImGui::TextUnformatted("red: too bright, blue: too dark");
+            }
+        }
+        if (pane.technique() != "none") {
+            const std::vector<std::string> changed = drawParamPanel(pane.params());
+            if (!changed.empty()) pane.changed(needsReallocation(pane.params(), changed));
+        }
+        timingTable(pane);
+    }
+    ImGui::PopID();
+}
+
+}  // namespace
+
+view::OrbitController orbitFor(const view::Camera& camera, const scene::Scene& scene) {
+    const scene::Bounds b = scene.bounds();
+    const glm::dvec3 centre = glm::dvec3(b.min + b.max) * 0.5 + scene.origin;
+    const glm::dvec3 offset = camera.position - centre;
+    const double distance = std::max(1e-3, glm::length(offset));
+    const glm::dvec3 dir = -offset / distance;  // from the camera to the centre
+    const float yaw = float(std::atan2(dir.x, -dir.z));
+    const float pitch = float(std::asin(std::clamp(dir.y, -1.0, 1.0)));
+    view::OrbitController orbit(centre, distance, yaw, pitch);
+    orbit.maxDistance = std::max(orbit.maxDistance, distance * 100.0);
+    return orbit;
+}
+
+void handleInput(ViewerState& s, int width) {
+    const ImGuiIO& io = ImGui::GetIO();
+    const bool inPanes = io.MousePos.x < float(width - kPanelWidth);
+    const float lastX = float(splitX(s.config.split, width));
+    bool moved = false;
+    if (s.config.layout == Layout::Two && ImGui::IsMouseClicked(0) && !io.WantCaptureMouse &&
+        std::fabs(io.MousePos.x - lastX) <= float(kSplitGrab))
+        s.draggingSplit = true;
+    if (!ImGui::IsMouseDown(0)) s.draggingSplit = false;
+    if (s.draggingSplit) {
+        s.config.split =
+            std::clamp(io.MousePos.x / float(std::max(1, width - kPanelWidth)), 0.05f, 0.95f);
+        ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
+    } else if (!io.WantCaptureMouse && inPanes) {
+        // Not on the press frame: its delta is how far the cursor moved before the press.
+        if (ImGui::IsMouseDragging(0, 0.0f) && !ImGui::IsMouseClicked(0) &&
+            (io.MouseDelta.x != 0 || io.MouseDelta.y != 0)) {
+            s.orbit.rotate(io.MouseDelta.x, io.MouseDelta.y);
+            moved = true;
+        }
+        if (ImGui::IsMouseDragging(1, 0.0f) && !ImGui::IsMouseClicked(1) &&
+            (io.MouseDelta.x != 0 || io.MouseDelta.y != 0)) {
+            s.orbit.pan(io.MouseDelta.x, io.MouseDelta.y);
+            moved = true;
+        }
+        if (io.MouseWheel != 0.0f) {
+            s.orbit.zoom(io.MouseWheel);
+            moved = true;
+        }
+    }
+    if (!io.WantCaptureKeyboard) {
+        const float step = 60.0f * io.DeltaTime;  // pixels of drag per frame, as if dragged
+        if (ImGui::IsKeyDown(GLFW_KEY_W)) s.orbit.zoom(2.0f * io.DeltaTime), moved = true;
+        if (ImGui::IsKeyDown(GLFW_KEY_S)) s.orbit.zoom(-2.0f * io.DeltaTime), moved = true;
+        if (ImGui::IsKeyDown(GLFW_KEY_A) || ImGui::IsKeyDown(GLFW_KEY_LEFT))
+            s.orbit.rotate(-step, 0), moved = true;
+        if (ImGui::IsKeyDown(GLFW_KEY_D) || ImGui::IsKeyDown(GLFW_KEY_RIGHT))
+            s.orbit.rotate(step, 0), moved = true;
+        if (ImGui::IsKeyDown(GLFW_KEY_UP)) s.orbit.rotate(0, -step), moved = true;
+        if (ImGui::IsKeyDown(GLFW_KEY_DOWN)) s.orbit.rotate(0, step), moved = true;
+    }
+    const bool wasDragging = s.dragging;
+    s.dragging = moved && (ImGui::IsMouseDown(0) || ImGui::IsMouseDown(1));
+    // Moving, or a drag that just ended (the panes refine to full size).
+    if (moved || wasDragging != s.dragging) invalidateAll(s);
+}
+
+void drawPanel(ViewerState& s, int width, int height) {
+    ImGui::SetNextWindowPos(ImVec2(float(width - kPanelWidth), 0));
+    ImGui::SetNextWindowSize(ImVec2(float(kPanelWidth), float(height)));
+    ImGui::Begin("shadowlab", nullptr,
+                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+    ImGui::Text("%s, %zu triangles", s.setup->scene.name.c_str(), s.setup->scene.triangleCount());
+    const char* layouts[] = {"one pane", "two panes", "2x2 grid"};
+    int layout = int(s.config.layout);
+    if (ImGui::Combo("layout", &layout, layouts, 3)) {
+        s.config.layout = Layout(layout);
+        // New panes start as the first pane's technique, at its defaults.
+        while (s.panes.size() < paneCount(s.config.layout))
+            s.panes.push_back(std::make_unique<Pane>(*s.device, *s.gpuScene, s.setup->scene,
+                                                     s.panes.front()->technique()));
+        invalidateAll(s);
+    }
+    bool light = false;
+    light |= ImGui::Checkbox("scene light", &s.config.lightFromScene);
+    if (!s.config.lightFromScene) {
+        light |=
+            ImGui::SliderFloat("azimuth", &s.config.lightAzimuthDeg, -180.0f, 180.0f, "%.1f deg");
+        light |=
+            ImGui::SliderFloat("elevation", &s.config.lightElevationDeg, 0.5f, 90.0f, "%.1f deg");
+    }
+    if (light) invalidateAll(s);
+    if (ImGui::Button("save layout")) {
+        try {
+            writeViewerConfig(s.configPath, currentConfig(s));
+            s.status = "saved " + s.configPath.string();
+        } catch (const std::exception& e) {
+            s.status = e.what();
+        }
+    }
+    if (!s.status.empty()) ImGui::TextWrapped("%s", s.status.c_str());
+    for (size_t i = 0; i < paneCount(s.config.layout) && i < s.panes.size(); ++i) paneSection(s, i);
+    ImGui::End();
+}
+
+void drawPaneLabels(const ViewerState& s, const std::vector<Rect>& rects) {
+    ImDrawList* draw = ImGui::GetForegroundDrawList();
+    for (size_t i = 0; i < rects.size() && i < s.panes.size(); ++i) {
+        char text[128];
+        std::snprintf(text, sizeof text, "%s (%s) %.1f ms", s.panes[i]->technique().c_str(),
+                      s.panes[i]->show.c_str(), s.panes[i]->techniqueMs());
+        draw->AddText(ImVec2(float(rects[i].x + 6), float(rects[i].y + 4)),
+                      IM_COL32(255, 255, 0, 255), text);
+    }
+}
+
+ViewerConfig currentConfig(const ViewerState& s) {
+    ViewerConfig c = s.config;
+    c.camera = s.orbit.camera(s.lens);
+    c.panes.clear();
+    for (size_t i = 0; i < paneCount(s.config.layout) && i < s.panes.size(); ++i) {
+        PaneConfig p;
+        p.technique = s.panes[i]->technique();
+        p.show = s.panes[i]->show;
+        if (p.technique != "none") {
+            const shadow::ParamSet& params = s.panes[i]->params();
+            for (const shadow::ParamDecl& d : params.decls())
+                p.sets.emplace_back(p.technique + "." + d.name, d.valueText(params.value(d.name)));
+        }
+        c.panes.push_back(std::move(p));
+    }
+    return c;
+}
+
+}  // namespace shadowlab::viewer

@@ -1,0 +1,47 @@
+#pragma once
+// The viewer's state and its ImGui interface: the control panel (layout, light, one section per
+// pane with its technique, what it shows, its parameters and its timing table), the pane labels,
+// and the mouse and keyboard camera.
+
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+#include "apps/shadowlab/scene_setup.h"
+#include "apps/viewer/layout.h"
+#include "apps/viewer/pane.h"
+#include "apps/viewer/viewer_config.h"
+#include "framework/render/gpu_scene.h"
+#include "framework/view/camera_controls.h"
+
+namespace shadowlab::viewer {
+
+struct ViewerState {
+    gpu::Device* device = nullptr;
+    ViewerConfig config;
+    std::filesystem::path configPath;
+    std::unique_ptr<app::SceneSetup> setup;
+    std::unique_ptr<render::GpuScene> gpuScene;
+    view::Camera lens;  // fov and clip planes
+    view::OrbitController orbit;
+    std::vector<std::unique_ptr<Pane>> panes;
+    bool dragging = false;       // the camera is being dragged (panes render at half size)
+    bool draggingSplit = false;  // the split line is
+    std::string status;          // the last save, or an error
+};
+
+// An orbit around the scene's centre, placed where `camera` is.
+view::OrbitController orbitFor(const view::Camera& camera, const scene::Scene& scene);
+
+// Mouse (left drag: orbit, right drag: pan, wheel: zoom, drag on the split line: move it) and
+// keys (GLFW key codes, as ImGui 1.86's GLFW backend reports them: W/S zoom, A/D and arrows
+// orbit), where ImGui does not want them. Invalidates the panes
+// when the camera moves.
+void handleInput(ViewerState& state, int width);
+void drawPanel(ViewerState& state, int width, int height);
+void drawPaneLabels(const ViewerState& state, const std::vector<Rect>& rects);
+
+// The state as a config (what "save layout" writes).
+ViewerConfig currentConfig(const ViewerState& state);
+
+}  // namespace shadowlab::viewer

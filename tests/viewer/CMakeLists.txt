@@ -1,0 +1,16 @@
+# The viewer's GPU-free pieces: saved layouts and the generated parameter panel (headless ImGui).
+# shadowlab_techniques: the registry holds the real techniques, whose declarations the tests
+# validate against and draw; nothing here creates a device.
+add_executable(viewer_tests viewer_config_test.cpp param_panel_test.cpp)
+target_link_libraries(viewer_tests PRIVATE shadowlab_viewer_ui shadowlab_techniques
+    GTest::gtest_main)
+gtest_discover_tests(viewer_tests DISCOVERY_TIMEOUT 60)
+
+# The viewer itself, under Xvfb on lavapipe (one process: each case starts the viewer).
+add_executable(viewer_app_tests viewer_app_test.cpp)
+target_link_libraries(viewer_app_tests PRIVATE shadowlab_metrics GTest::gtest_main)
+target_compile_definitions(viewer_app_tests PRIVATE SHADOWLAB_VIEWER="$<TARGET_FILE:shadowlab-viewer>")
+add_dependencies(viewer_app_tests shadowlab-viewer)
+gtest_discover_tests(viewer_app_tests PROPERTIES ENVIRONMENT
+    "XDG_RUNTIME_DIR=/tmp;SHADOWLAB_CACHE=${CMAKE_BINARY_DIR}/test-cache" LABELS gpu
+    DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,225 @@
+// The viewer on lavapipe under Xvfb, started with a saved layout for a few frames and a
+// screenshot: the image is not blank, the two panes differ where their techniques differ, the
+// ImGui panel is there, and no validation error occurred. Other layouts and a tiny window run
+// clean; a bad layout file is refused with one sentence.
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "framework/metrics/image_io.h"
+
+namespace shadowlab::viewer {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path root() {
+    static const fs::path r = [] {
+        fs::path p = fs::temp_directory_path() / ("shadowlab_viewer_" + std::to_string(getpid()));
+        fs::remove_all(p);
+        fs::create_directories(p);
+        return p;
+    }();
+    return r;
+}
+
+class RemoveRoot : public ::testing::Environment {
+  public:
+    void TearDown() override {
+        std::error_code ec;
+        fs::remove_all(root(), ec);
+    }
+};
+[[maybe_unused]] ::testing::Environment* const kRemoveRoot =
+    ::testing::AddGlobalTestEnvironment(new RemoveRoot);
+
+struct Result {
+    int exitCode;
+    std::string err;
+};
+
+// The viewer under its own X server (xvfb-run -a picks a free display number).
+Result runViewer(const std::string& args) {
+    const fs::path err = root() / "stderr.txt";
+    const std::string cmd = "timeout 300 xvfb-run -a -s '-screen 0 1280x800x24' " +
+                            std::string(SHADOWLAB_VIEWER) + " " + args + " >/dev/null 2>" +
+                            err.string();
+    const int status = std::system(cmd.c_str());
+    std::ifstream in(err);
+    std::stringstream s;
+    s << in.rdbuf();
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, s.str()};
+}
+
+fs::path writeConfig(const std::string& name, const std::string& json) {
+    const fs::path p = root() / name;
+    std::ofstream(p) << json;
+    return p;
+}
+
+double meanLuminance(const metrics::ImageF& im, int x0, int x1, int y0, int y1) {
+    double sum = 0.0;
+    for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x)
+            for (int c = 0; c < 3; ++c) sum += im.at(uint32_t(x), uint32_t(y), uint32_t(c));
+    return sum / (3.0 * (x1 - x0) * (y1 - y0));
+}
+
+class ViewerTest : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        if (!fs::exists("/usr/bin/xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed";
+    }
+};
+
+TEST_F(ViewerTest, ScreenshotShowsBothPanesAndThePanel) {
+    // Left: the IZB's shadows; right: no shadows at all. Same scene, camera and light.
+    const fs::path config = writeConfig("two.json", R"({
+        "scene": "default", "layout": "two", "split": 0.5, "window": [800, 450],
+        "panes": [{"technique": "izb", "set": {"izb.grid": 512}, "show": "lit"},
+                  {"technique": "none", "show": "lit"}]})");
+    const fs::path shot = root() / "two.png";
+    const Result r = runViewer("--config " + config.string() + " --frames 3 --screenshot " +
+                               shot.string() + " --validation");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const metrics::ImageF im = metrics::readPng(shot);
+    ASSERT_EQ(im.width, 800u);
+    ASSERT_EQ(im.height, 450u);
+    // Pane area: 800 - 360 (panel) = 440 pixels, split at 220.
+    const double left = meanLuminance(im, 10, 210, 40, 440);
+    const double right = meanLuminance(im, 230, 430, 40, 440);
+    EXPECT_GT(right, left + 0.002) << "the unshadowed pane must be brighter (shadows only darken)";
+    size_t differing = 0, bright = 0, bluish = 0;
+    for (uint32_t y = 40; y < 440; ++y)
+        for (uint32_t x = 0; x < 210; ++x) {
+            double d = 0;
+            for (uint32_t c = 0; c < 3; ++c) d += std::fabs(im.at(x, y, c) - im.at(x + 220, y, c));
+            differing += d > 0.1;
+        }
+    EXPECT_GT(differing, 500u) << "shadows make the panes differ";
+    // The ImGui panel: widget frames (blue-grey) and text (near white) right of x = 440.
+    for (uint32_t y = 0; y < 450; ++y)
+        for (uint32_t x = 445; x < 800; ++x) {
+            const float rr = im.at(x, y, 0), g = im.at(x, y, 1), b = im.at(x, y, 2);
+            bright += rr > 0.8f && g > 0.8f && b > 0.8f;
+            bluish += b > rr + 0.12f;
+        }
+    EXPECT_GT(bright, 200u) << "the panel's text";
+    EXPECT_GT(bluish, 2000u) << "the panel's widgets";
+}
+
+// Scripted input: a parameter change and a camera drag (mouse events through ImGui, as a user's
+// would be) change the saved layout and the image.
+TEST_F(ViewerTest, ScriptedSliderAndDragChangeTheParameterAndTheFrame) {
+    const fs::path config = writeConfig("one.json", R"({"scene": "default", "layout": "one",
+        "window": [640, 360], "panes": [{"technique": "izb", "set": {"izb.grid": 512}}]})");
+    const fs::path before = root() / "before.json", after = root() / "after.json";
+    const fs::path script = writeConfig("script.json", R"([
+        {"frame": 0, "save": ")" + before.string() + R"("},
+        {"frame": 1, "set": {"pane": 0, "name": "izb.grid", "value": 256}},
+        {"frame": 2, "mouse": [100, 180], "down": false},
+        {"frame": 3, "mouse": [100, 180], "down": true},
+        {"frame": 4, "mouse": [120, 175], "down": true},
+        {"frame": 5, "mouse": [140, 170], "down": true},
+        {"frame": 6, "mouse": [140, 170], "down": false},
+        {"frame": 7, "save": ")" + after.string() + R"("}])");
+    const fs::path still = root() / "still.png", moved = root() / "moved.png";
+    Result r =
+        runViewer("--config " + config.string() + " --frames 8 --screenshot " + still.string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    r = runViewer("--config " + config.string() + " --script " + script.string() +
+                  " --frames 8 --validation --screenshot " + moved.string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto read = [](const fs::path& p) {
+        std::ifstream in(p);
+        return nlohmann::json::parse(in);
+    };
+    const nlohmann::json a = read(before), b = read(after);
+    const auto grid = [](const nlohmann::json& c) {
+        return c["panes"][0]["set"]["izb.grid"].dump();
+    };
+    EXPECT_EQ(grid(a), "512");
+    EXPECT_EQ(grid(b), "256");
+    EXPECT_NE(a["camera"], b["camera"]) << "the drag moved the camera";
+    const metrics::ImageF x = metrics::readPng(still), y = metrics::readPng(moved);
+    ASSERT_EQ(x.width, y.width);
+    size_t differing = 0;
+    for (uint32_t yy = 20; yy < 360; ++yy)
+        for (uint32_t xx = 0; xx < 270; ++xx)
+            differing += std::fabs(x.at(xx, yy, 0) - y.at(xx, yy, 0)) > 0.05f;
+    EXPECT_GT(differing, 1000u) << "the dragged view differs from the still one";
+}
+
+// The error view: the reference is traced in the background and the pane then shows the signed
+// error. The IZB is exact on its samples away from edges (almost all white); a coarse shadow
+// map is not.
+TEST_F(ViewerTest, ErrorViewShowsTheReferenceError) {
+    const fs::path config = writeConfig("error.json", R"({"scene": "default", "layout": "two",
+        "window": [800, 400],
+        "panes": [{"technique": "izb", "show": "error"},
+                  {"technique": "shadowmap", "set": {"shadowmap.resolution": 256,
+                   "shadowmap.filter": "hard"}, "show": "error"}]})");
+    const fs::path script = writeConfig("wait.json", R"([
+        {"frame": 2, "wait": "reference"}, {"frame": 4, "wait": "reference"}])");
+    const fs::path shot = root() / "error.png";
+    const Result r = runViewer("--config " + config.string() + " --script " + script.string() +
+                               " --frames 6 --validation --screenshot " + shot.string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const metrics::ImageF im = metrics::readPng(shot);
+    // Panes: x 0..219 and 221..439 (the panel takes 360 of 800).
+    auto count = [&](uint32_t x0, uint32_t x1, size_t& white, size_t& coloured) {
+        white = coloured = 0;
+        for (uint32_t y = 24; y < 400; ++y)
+            for (uint32_t x = x0; x < x1; ++x) {
+                const float rr = im.at(x, y, 0), g = im.at(x, y, 1), b = im.at(x, y, 2);
+                white += rr > 0.97f && g > 0.97f && b > 0.97f;
+                coloured += std::fabs(rr - b) > 0.3f;
+            }
+    };
+    size_t izbWhite = 0, izbColoured = 0, smWhite = 0, smColoured = 0;
+    count(4, 216, izbWhite, izbColoured);
+    count(225, 436, smWhite, smColoured);
+    EXPECT_GT(izbWhite, 10000u) << "the error image, not the visibility";
+    EXPECT_GT(smColoured, izbColoured) << "a 256^2 hard shadow map errs more than the IZB";
+    EXPECT_GT(smColoured, 20u);
+}
+
+TEST_F(ViewerTest, GridLayoutAndATinyWindowRunClean) {
+    const fs::path grid = writeConfig("grid.json", R"({
+        "scene": "default", "layout": "grid", "window": [640, 400],
+        "panes": [{"technique": "izb", "show": "visibility"},
+                  {"technique": "shadowmap", "set": {"shadowmap.resolution": 512}},
+                  {"technique": "cascades", "set": {"cascades.count": 2}, "show": "debug:cascade_index"},
+                  {"technique": "none"}]})");
+    Result r = runViewer("--config " + grid.string() + " --frames 2 --validation");
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    // Narrower than the panel: the panes shrink to a pixel, nothing breaks.
+    const fs::path tiny = writeConfig("tiny.json", R"({"layout": "one", "window": [96, 64],
+        "panes": [{"technique": "shadowmap", "set": {"shadowmap.resolution": 256}}]})");
+    r = runViewer("--config " + tiny.string() + " --frames 2 --validation --screenshot " +
+                  (root() / "tiny.png").string());
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(metrics::readPng(root() / "tiny.png").width, 96u);
+}
+
+TEST_F(ViewerTest, BadLayoutFileIsRefusedWithOneSentence) {
+    const fs::path bad = writeConfig("bad.json", R"({"layout": "three"})");
+    const Result r = runViewer("--config " + bad.string() + " --frames 1");
+    EXPECT_NE(r.exitCode, 0);
+    EXPECT_NE(r.err.find("bad.json"), std::string::npos) << r.err;
+    const Result missing = runViewer("--config /no/such/layout.json --frames 1");
+    EXPECT_NE(missing.exitCode, 0);
+    EXPECT_NE(missing.err.find("/no/such/layout.json"), std::string::npos) << missing.err;
+}
+
+}  // namespace
+}  // namespace shadowlab::viewer
