@@ -15,5 +15,9 @@ target_link_libraries(shadowlab_viewer PUBLIC shadowlab_viewer_ui shadowlab_setu
                       shadowlab_metrics shadowlab_reference_core shadowlab_compare glfw
                       Vulkan::Vulkan)
 
+# The scene picker lists the project's scene files.
+target_compile_definitions(shadowlab_viewer PRIVATE
+    SHADOWLAB_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets/scenes")
+
 add_executable(shadowlab-viewer main.cpp)
 target_link_libraries(shadowlab-viewer PRIVATE shadowlab_viewer shadowlab_techniques)

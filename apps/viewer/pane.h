@@ -52,6 +52,7 @@ class Pane {
     // RGB 0..1, display-encoded, of the last render (empty before the first).
     const metrics::ImageF& image() const { return m_image; }
     const std::string& error() const { return m_error; }
+    const metrics::ImageF& visibility() const { return m_last.visibility; }
     const std::vector<shadow::PassStat>& passes() const { return m_last.passes; }
     const std::map<std::string, double>& counters() const { return m_last.counters; }
     uint64_t memoryBytes() const { return m_last.techniqueBytes; }

@@ -6,6 +6,7 @@
 #include <backends/imgui_impl_vulkan.h>
 #include <imgui.h>
 
+#include <cfloat>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -114,6 +115,7 @@ void barrier(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayo
 // This frame's scripted events. A scripted mouse replaces the real one in ImGui's input (set
 // after the backend's NewFrame read the window's), so it is handled like a real drag.
 void applyScript(const std::vector<ScriptEvent>& script, int frame, ViewerState& state,
+                 GLFWwindow* window,
                  std::optional<std::pair<std::pair<float, float>, bool>>& mouse) {
     for (const ScriptEvent& e : script) {
         if (e.frame != frame) continue;
@@ -128,6 +130,16 @@ void applyScript(const std::vector<ScriptEvent>& script, int frame, ViewerState&
             mouse = std::pair{*e.mouse, e.down};
         } else if (!e.save.empty()) {
             writeViewerConfig(e.save, currentConfig(state));
+        } else if (!e.scene.empty()) {
+            switchScene(state, e.scene);
+        } else if (e.resize) {
+            glfwSetWindowSize(window, e.resize->first, e.resize->second);
+        } else if (e.window == "iconify") {
+            glfwIconifyWindow(window);
+        } else if (e.window == "restore") {
+            glfwRestoreWindow(window);
+        } else if (e.window == "close") {
+            glfwSetWindowShouldClose(window, GLFW_TRUE);
         } else if (e.waitReference) {
             const auto until = std::chrono::steady_clock::now() + std::chrono::minutes(1);
             for (const auto& p : state.panes)
@@ -213,8 +225,10 @@ uint32_t runViewer(const ViewerOptions& options) {
     while (!glfwWindowShouldClose(window.handle)) {
         glfwPollEvents();
         glfwGetFramebufferSize(window.handle, &fbw, &fbh);
-        if (fbw <= 0 || fbh <= 0) {  // minimised: nothing to draw into
-            glfwWaitEventsTimeout(0.1);
+        if (fbw <= 0 || fbh <= 0) {  // minimised: nothing to draw into, frames still count
+            glfwWaitEventsTimeout(0.05);
+            applyScript(options.script, frame, state, window.handle, scriptMouse);
+            if (options.frames > 0 && ++frame >= options.frames) break;
             continue;
         }
         if (uint32_t(fbw) != swapchain->extent().width ||
@@ -226,7 +240,14 @@ uint32_t runViewer(const ViewerOptions& options) {
 
         ImGui_ImplVulkan_NewFrame();
         ImGui_ImplGlfw_NewFrame();
-        applyScript(options.script, frame, state, scriptMouse);
+        applyScript(options.script, frame, state, window.handle, scriptMouse);
+        if (options.frames > 0 && !scriptMouse) {
+            // A run of N frames (tests, screenshots) ignores the real pointer: where Xvfb put
+            // it must not show up as hover highlights or tooltips in the image.
+            ImGuiIO& io = ImGui::GetIO();
+            io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
+            for (bool& down : io.MouseDown) down = false;
+        }
         ImGui::NewFrame();
         handleInput(state, w);
         drawPanel(state, w, h);
@@ -254,8 +275,12 @@ uint32_t runViewer(const ViewerOptions& options) {
             staging = gpu::Buffer(device, pixels.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                                   gpu::MemoryUse::Upload);
         staging.upload(pixels.data(), pixels.size());
-        const bool shoot =
-            options.frames > 0 && frame + 1 == options.frames && !options.screenshot.empty();
+        // The last frame of --frames, or the panel's button.
+        std::filesystem::path shotPath;
+        if (options.frames > 0 && frame + 1 == options.frames) shotPath = options.screenshot;
+        if (!state.screenshotRequest.empty()) shotPath = state.screenshotRequest;
+        state.screenshotRequest.clear();
+        const bool shoot = !shotPath.empty();
         if (shoot && readback.size() != pixels.size())
             readback = gpu::Buffer(device, pixels.size(), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                    gpu::MemoryUse::Readback);
@@ -332,7 +357,13 @@ uint32_t runViewer(const ViewerOptions& options) {
                 for (int c = 0; c < 3; ++c)
                     png.data[i * 3 + c] =
                         float(raw[i * 4 + (swapchain->bgra() ? 2 - c : c)]) / 255.0f;
-            metrics::writePng8(options.screenshot, png);
+            try {
+                metrics::writePng8(shotPath, png);
+                state.status = "wrote " + shotPath.string();
+            } catch (const std::exception& e) {
+                if (options.frames > 0) throw;  // the test's screenshot must not fail quietly
+                state.status = e.what();
+            }
         }
         if (options.frames > 0 && ++frame >= options.frames) break;
     }

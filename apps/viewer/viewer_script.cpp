@@ -41,9 +41,22 @@ std::vector<ScriptEvent> readScript(const std::filesystem::path& file) {
             e.save = j["save"].get<std::string>();
         } else if (j.contains("wait") && j["wait"] == "reference") {
             e.waitReference = true;
+        } else if (j.contains("scene") && j["scene"].is_string()) {
+            e.scene = j["scene"].get<std::string>();
+        } else if (j.contains("resize")) {
+            const nlohmann::json& r = j["resize"];
+            if (!r.is_array() || r.size() != 2 || !r[0].is_number_integer() ||
+                !r[1].is_number_integer() || r[0].get<int>() < 1 || r[1].get<int>() < 1)
+                throw std::invalid_argument(where +
+                                            "\"resize\" must be [width, height], both >= 1.");
+            e.resize = std::pair<int, int>(r[0].get<int>(), r[1].get<int>());
+        } else if (j.contains("window") && (j["window"] == "iconify" || j["window"] == "restore" ||
+                                            j["window"] == "close")) {
+            e.window = j["window"].get<std::string>();
         } else {
             throw std::invalid_argument(where +
-                                        "an event needs \"set\", \"mouse\", \"save\" or \"wait\".");
+                                        "an event needs one of \"set\", \"mouse\", \"save\", "
+                                        "\"wait\", \"scene\", \"resize\" or \"window\".");
         }
         events.push_back(std::move(e));
     }

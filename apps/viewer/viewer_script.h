@@ -8,8 +8,12 @@
 //     { "frame": 2, "mouse": [100, 200], "down": true },      held until the next mouse event
 //     { "frame": 5, "mouse": [160, 200], "down": false },
 //     { "frame": 6, "save": "layout.json" },
-//     { "frame": 7, "wait": "reference" } ]                   waits (up to a minute) until every
+//     { "frame": 7, "wait": "reference" },                    waits (up to a minute) until every
 //                                                            pane's reference trace finished
+//     { "frame": 8, "scene": "assets/scenes/grass.json" },   switches the scene
+//     { "frame": 9, "resize": [64, 48] },                    resizes the window
+//     { "frame": 10, "window": "iconify" },                  iconify | restore | close
+//   ]
 
 #include <filesystem>
 #include <optional>
@@ -32,6 +36,10 @@ struct ScriptEvent {
     std::filesystem::path save;
     // wait
     bool waitReference = false;
+    // scene, resize, window
+    std::string scene;
+    std::optional<std::pair<int, int>> resize;
+    std::string window;  // "iconify", "restore" or "close"
 };
 
 // Throws std::invalid_argument with one sentence naming the file and the problem.

@@ -8,7 +8,12 @@
 #include <cstdio>
 
 #include "apps/viewer/param_panel.h"
+#include "framework/metrics/image_io.h"
 #include "framework/shadow/registry.h"
+
+#ifndef SHADOWLAB_ASSET_DIR
+#define SHADOWLAB_ASSET_DIR ""
+#endif
 
 namespace shadowlab::viewer {
 
@@ -96,7 +101,65 @@ void paneSection(ViewerState& s, size_t i) {
     ImGui::PopID();
 }
 
+// The project's scene files, for the picker (empty when the source tree is not there).
+std::vector<std::string> sceneFiles() {
+    std::vector<std::string> out = {"default"};
+    const std::filesystem::path dir = SHADOWLAB_ASSET_DIR;
+    std::error_code ec;
+    if (dir.empty() || !std::filesystem::is_directory(dir, ec)) return out;
+    for (const auto& e : std::filesystem::recursive_directory_iterator(dir, ec))
+        if (e.path().extension() == ".json") out.push_back(e.path().string());
+    std::sort(out.begin() + 1, out.end());
+    return out;
+}
+
+void sceneSection(ViewerState& s) {
+    if (!ImGui::CollapsingHeader("scene")) return;
+    static const std::vector<std::string> files = sceneFiles();
+    std::string picked;
+    if (combo("scene file", picked, files))
+        std::snprintf(s.scenePath, sizeof s.scenePath, "%s", picked.c_str());
+    ImGui::InputText("path", s.scenePath, sizeof s.scenePath);
+    if (ImGui::Button("load")) {
+        try {
+            switchScene(s, s.scenePath);
+            s.status = "loaded " + std::string(s.scenePath);
+        } catch (const std::exception& e) {
+            s.status = e.what();
+        }
+    }
+}
+
 }  // namespace
+
+void switchScene(ViewerState& s, const std::string& path) {
+    auto setup = std::make_unique<app::SceneSetup>(app::loadSceneSetup(
+        path, float(std::max(1u, s.config.width)) / float(std::max(1u, s.config.height))));
+    // Panes first (their runners and reference jobs use the scene), then the scene itself.
+    std::vector<PaneConfig> panes = currentConfig(s).panes;
+    s.panes.clear();
+    s.gpuScene = std::make_unique<render::GpuScene>(*s.device, setup->scene);
+    s.setup = std::move(setup);
+    s.config.scene = path;
+    s.config.camera.reset();
+    s.lens = s.setup->camera;
+    s.orbit = orbitFor(s.lens, s.setup->scene);
+    for (const PaneConfig& pc : panes) {
+        s.panes.push_back(
+            std::make_unique<Pane>(*s.device, *s.gpuScene, s.setup->scene, pc.technique));
+        for (const auto& [name, value] : pc.sets) s.panes.back()->params().set(name, value);
+        s.panes.back()->show = pc.show;
+    }
+}
+
+void exportVisibility(const ViewerState& s, const std::filesystem::path& dir) {
+    for (size_t i = 0; i < s.panes.size(); ++i) {
+        const metrics::ImageF& v = s.panes[i]->visibility();
+        if (v.empty()) continue;
+        metrics::writeExr(dir / ("pane" + std::to_string(i + 1) + "_visibility.exr"), v,
+                          {"visibility"});
+    }
+}
 
 view::OrbitController orbitFor(const view::Camera& camera, const scene::Scene& scene) {
     const scene::Bounds b = scene.bounds();
@@ -191,7 +254,19 @@ void drawPanel(ViewerState& s, int width, int height) {
             s.status = e.what();
         }
     }
+    ImGui::SameLine();
+    if (ImGui::Button("screenshot")) s.screenshotRequest = s.exportDir / "viewer_screenshot.png";
+    ImGui::SameLine();
+    if (ImGui::Button("export EXR")) {
+        try {
+            exportVisibility(s, s.exportDir);
+            s.status = "wrote pane*_visibility.exr to " + s.exportDir.string();
+        } catch (const std::exception& e) {
+            s.status = e.what();
+        }
+    }
     if (!s.status.empty()) ImGui::TextWrapped("%s", s.status.c_str());
+    sceneSection(s);
     for (size_t i = 0; i < paneCount(s.config.layout) && i < s.panes.size(); ++i) paneSection(s, i);
     ImGui::End();
 }

@@ -28,7 +28,17 @@ struct ViewerState {
     bool dragging = false;       // the camera is being dragged (panes render at half size)
     bool draggingSplit = false;  // the split line is
     std::string status;          // the last save, or an error
+    std::filesystem::path exportDir = ".";    // screenshots and EXR exports from the panel
+    std::filesystem::path screenshotRequest;  // set by the panel: written after the next frame
+    char scenePath[512] = {};                 // the scene picker's text field
 };
+
+// Replaces the scene (a scene file, a glTF/OBJ model, or "default"); the panes keep their
+// techniques, parameters and what they show. Throws with one sentence (the old scene stays).
+void switchScene(ViewerState& state, const std::string& path);
+
+// Writes every pane's visibility as <dir>/pane<k>_visibility.exr (channel "visibility").
+void exportVisibility(const ViewerState& state, const std::filesystem::path& dir);
 
 // An orbit around the scene's centre, placed where `camera` is.
 view::OrbitController orbitFor(const view::Camera& camera, const scene::Scene& scene);

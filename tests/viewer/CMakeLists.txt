@@ -9,7 +9,8 @@ gtest_discover_tests(viewer_tests DISCOVERY_TIMEOUT 60)
 # The viewer itself, under Xvfb on lavapipe (one process: each case starts the viewer).
 add_executable(viewer_app_tests viewer_app_test.cpp)
 target_link_libraries(viewer_app_tests PRIVATE shadowlab_metrics GTest::gtest_main)
-target_compile_definitions(viewer_app_tests PRIVATE SHADOWLAB_VIEWER="$<TARGET_FILE:shadowlab-viewer>")
+target_compile_definitions(viewer_app_tests PRIVATE SHADOWLAB_VIEWER="$<TARGET_FILE:shadowlab-viewer>"
+    SHADOWLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(viewer_app_tests shadowlab-viewer)
 gtest_discover_tests(viewer_app_tests PROPERTIES ENVIRONMENT
     "XDG_RUNTIME_DIR=/tmp;SHADOWLAB_CACHE=${CMAKE_BINARY_DIR}/test-cache" LABELS gpu

@@ -211,6 +211,25 @@ TEST_F(ViewerTest, GridLayoutAndATinyWindowRunClean) {
     EXPECT_EQ(metrics::readPng(root() / "tiny.png").width, 96u);
 }
 
+// Resizing to a few pixels and back, iconifying and restoring, switching scenes and closing the
+// window: no validation error, a clean exit.
+TEST_F(ViewerTest, ResizeIconifySceneSwitchAndCloseRunClean) {
+    const fs::path config = writeConfig("life.json", R"({"layout": "two", "window": [640, 360],
+        "panes": [{"technique": "izb"}, {"technique": "cascades", "set": {"cascades.count": 2}}]})");
+    const std::string grazing =
+        std::string(SHADOWLAB_SOURCE_DIR) + "/assets/scenes/stress/default_grazing.json";
+    const fs::path script = writeConfig("life_script.json", R"([
+        {"frame": 1, "resize": [24, 16]}, {"frame": 3, "resize": [900, 500]},
+        {"frame": 5, "window": "iconify"}, {"frame": 7, "window": "restore"},
+        {"frame": 9, "scene": ")" + grazing + R"("},
+        {"frame": 11, "set": {"pane": 1, "name": "cascades.count", "value": 3}},
+        {"frame": 13, "window": "close"}])");
+    const Result r = runViewer("--config " + config.string() + " --script " + script.string() +
+                               " --frames 60 --validation");
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(r.err.find("error"), std::string::npos) << r.err;
+}
+
 TEST_F(ViewerTest, BadLayoutFileIsRefusedWithOneSentence) {
     const fs::path bad = writeConfig("bad.json", R"({"layout": "three"})");
     const Result r = runViewer("--config " + bad.string() + " --frames 1");
