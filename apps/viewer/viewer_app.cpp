@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <thread>
 
@@ -115,8 +116,8 @@ void barrier(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayo
 // This frame's scripted events. A scripted mouse replaces the real one in ImGui's input (set
 // after the backend's NewFrame read the window's), so it is handled like a real drag.
 void applyScript(const std::vector<ScriptEvent>& script, int frame, ViewerState& state,
-                 GLFWwindow* window,
-                 std::optional<std::pair<std::pair<float, float>, bool>>& mouse) {
+                 GLFWwindow* window, std::optional<std::pair<std::pair<float, float>, bool>>& mouse,
+                 std::set<int>& keys) {
     for (const ScriptEvent& e : script) {
         if (e.frame != frame) continue;
         if (e.pane) {
@@ -140,6 +141,15 @@ void applyScript(const std::vector<ScriptEvent>& script, int frame, ViewerState&
             glfwRestoreWindow(window);
         } else if (e.window == "close") {
             glfwSetWindowShouldClose(window, GLFW_TRUE);
+        } else if (!e.camera.empty()) {
+            setFly(state, e.camera == "fly");
+        } else if (e.key >= 0) {
+            if (e.down) {
+                keys.insert(e.key);
+            } else {
+                keys.erase(e.key);
+                ImGui::GetIO().KeysDown[e.key] = false;
+            }
         } else if (e.waitReference) {
             const auto until = std::chrono::steady_clock::now() + std::chrono::minutes(1);
             for (const auto& p : state.panes)
@@ -147,20 +157,12 @@ void applyScript(const std::vector<ScriptEvent>& script, int frame, ViewerState&
                     std::this_thread::sleep_for(std::chrono::milliseconds(10));
         }
     }
+    ImGuiIO& io = ImGui::GetIO();
     if (mouse) {
-        ImGuiIO& io = ImGui::GetIO();
         io.MousePos = ImVec2(mouse->first.first, mouse->first.second);
         io.MouseDown[0] = mouse->second;
     }
-}
-
-view::Light lightOf(const ViewerConfig& c, const view::Light& sceneLight) {
-    if (c.lightFromScene) return sceneLight;
-    view::Light l;
-    const float az = glm::radians(c.lightAzimuthDeg), el = glm::radians(c.lightElevationDeg);
-    l.direction = glm::normalize(
-        glm::vec3(std::cos(az) * std::cos(el), -std::sin(el), std::sin(az) * std::cos(el)));
-    return l;
+    for (int k : keys) io.KeysDown[k] = true;  // held keys, as the backend's callback sets them
 }
 
 }  // namespace
@@ -198,6 +200,7 @@ uint32_t runViewer(const ViewerOptions& options) {
     state.gpuScene = std::make_unique<render::GpuScene>(device, state.setup->scene);
     state.lens = config.camera ? *config.camera : state.setup->camera;
     state.orbit = orbitFor(state.lens, state.setup->scene);
+    state.light = state.setup->light;
     for (const PaneConfig& pc : config.panes) {
         state.panes.push_back(
             std::make_unique<Pane>(device, *state.gpuScene, state.setup->scene, pc.technique));
@@ -222,12 +225,13 @@ uint32_t runViewer(const ViewerOptions& options) {
     gpu::Buffer staging, readback;
     int frame = 0;
     std::optional<std::pair<std::pair<float, float>, bool>> scriptMouse;
+    std::set<int> scriptKeys;
     while (!glfwWindowShouldClose(window.handle)) {
         glfwPollEvents();
         glfwGetFramebufferSize(window.handle, &fbw, &fbh);
         if (fbw <= 0 || fbh <= 0) {  // minimised: nothing to draw into, frames still count
             glfwWaitEventsTimeout(0.05);
-            applyScript(options.script, frame, state, window.handle, scriptMouse);
+            applyScript(options.script, frame, state, window.handle, scriptMouse, scriptKeys);
             if (options.frames > 0 && ++frame >= options.frames) break;
             continue;
         }
@@ -240,7 +244,7 @@ uint32_t runViewer(const ViewerOptions& options) {
 
         ImGui_ImplVulkan_NewFrame();
         ImGui_ImplGlfw_NewFrame();
-        applyScript(options.script, frame, state, window.handle, scriptMouse);
+        applyScript(options.script, frame, state, window.handle, scriptMouse, scriptKeys);
         if (options.frames > 0 && !scriptMouse) {
             // A run of N frames (tests, screenshots) ignores the real pointer: where Xvfb put
             // it must not show up as hover highlights or tooltips in the image.
@@ -255,8 +259,9 @@ uint32_t runViewer(const ViewerOptions& options) {
         // Panes: each at its rectangle's size, halved while the camera is dragged so a slow
         // technique on a CPU device keeps up; the full size follows when the drag ends.
         const std::vector<Rect> rects = paneRects(state.config.layout, state.config.split, w, h);
-        const view::Camera camera = state.orbit.camera(state.lens);
-        const view::Light light = lightOf(state.config, state.setup->light);
+        advance(state, ImGui::GetIO().DeltaTime);
+        const view::Camera camera = currentCamera(state);
+        const view::Light light = currentLight(state);
         std::vector<const metrics::ImageF*> images;
         for (size_t i = 0; i < state.panes.size() && i < rects.size(); ++i) {
             const int div = state.dragging ? 2 : 1;

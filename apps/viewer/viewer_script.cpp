@@ -1,5 +1,7 @@
 #include "apps/viewer/viewer_script.h"
 
+#include <GLFW/glfw3.h>
+
 #include <fstream>
 #include <stdexcept>
 
@@ -50,13 +52,31 @@ std::vector<ScriptEvent> readScript(const std::filesystem::path& file) {
                 throw std::invalid_argument(where +
                                             "\"resize\" must be [width, height], both >= 1.");
             e.resize = std::pair<int, int>(r[0].get<int>(), r[1].get<int>());
+        } else if (j.contains("camera") && (j["camera"] == "fly" || j["camera"] == "orbit")) {
+            e.camera = j["camera"].get<std::string>();
+        } else if (j.contains("key") && j["key"].is_string()) {
+            const std::string k = j["key"];
+            if (k.size() == 1 && k[0] >= 'A' && k[0] <= 'Z')
+                e.key = GLFW_KEY_A + (k[0] - 'A');
+            else if (k == "LEFT")
+                e.key = GLFW_KEY_LEFT;
+            else if (k == "RIGHT")
+                e.key = GLFW_KEY_RIGHT;
+            else if (k == "UP")
+                e.key = GLFW_KEY_UP;
+            else if (k == "DOWN")
+                e.key = GLFW_KEY_DOWN;
+            else
+                throw std::invalid_argument(where + "unknown key \"" + k + "\".");
+            e.down = j.value("down", false);
         } else if (j.contains("window") && (j["window"] == "iconify" || j["window"] == "restore" ||
                                             j["window"] == "close")) {
             e.window = j["window"].get<std::string>();
         } else {
-            throw std::invalid_argument(where +
-                                        "an event needs one of \"set\", \"mouse\", \"save\", "
-                                        "\"wait\", \"scene\", \"resize\" or \"window\".");
+            throw std::invalid_argument(
+                where +
+                "an event needs one of \"set\", \"mouse\", \"save\", "
+                "\"wait\", \"scene\", \"resize\", \"window\", \"camera\" or \"key\".");
         }
         events.push_back(std::move(e));
     }

@@ -13,7 +13,9 @@
 //     { "frame": 8, "scene": "assets/scenes/grass.json" },   switches the scene
 //     { "frame": 9, "resize": [64, 48] },                    resizes the window
 //     { "frame": 10, "window": "iconify" },                  iconify | restore | close
-//   ]
+//     { "frame": 11, "camera": "fly" },                      fly | orbit
+//     { "frame": 12, "key": "W", "down": true } ]            a key (a letter, or LEFT, RIGHT,
+//                                                            UP, DOWN), held until released
 
 #include <filesystem>
 #include <optional>
@@ -40,6 +42,8 @@ struct ScriptEvent {
     std::string scene;
     std::optional<std::pair<int, int>> resize;
     std::string window;  // "iconify", "restore" or "close"
+    std::string camera;  // "fly" or "orbit"
+    int key = -1;        // a GLFW key code
 };
 
 // Throws std::invalid_argument with one sentence naming the file and the problem.

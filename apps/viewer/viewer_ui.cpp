@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "apps/viewer/param_panel.h"
 #include "framework/metrics/image_io.h"
 #include "framework/shadow/registry.h"
@@ -144,6 +146,9 @@ void switchScene(ViewerState& s, const std::string& path) {
     s.config.camera.reset();
     s.lens = s.setup->camera;
     s.orbit = orbitFor(s.lens, s.setup->scene);
+    s.light = s.setup->light;
+    s.fly = false;
+    s.animationTime = 0.0;
     for (const PaneConfig& pc : panes) {
         s.panes.push_back(
             std::make_unique<Pane>(*s.device, *s.gpuScene, s.setup->scene, pc.technique));
@@ -191,29 +196,55 @@ void handleInput(ViewerState& s, int width) {
         // Not on the press frame: its delta is how far the cursor moved before the press.
         if (ImGui::IsMouseDragging(0, 0.0f) && !ImGui::IsMouseClicked(0) &&
             (io.MouseDelta.x != 0 || io.MouseDelta.y != 0)) {
-            s.orbit.rotate(io.MouseDelta.x, io.MouseDelta.y);
+            if (s.fly)
+                s.flyCam.look(io.MouseDelta.x, io.MouseDelta.y);
+            else
+                s.orbit.rotate(io.MouseDelta.x, io.MouseDelta.y);
             moved = true;
         }
-        if (ImGui::IsMouseDragging(1, 0.0f) && !ImGui::IsMouseClicked(1) &&
+        if (!s.fly && ImGui::IsMouseDragging(1, 0.0f) && !ImGui::IsMouseClicked(1) &&
             (io.MouseDelta.x != 0 || io.MouseDelta.y != 0)) {
             s.orbit.pan(io.MouseDelta.x, io.MouseDelta.y);
             moved = true;
         }
-        if (io.MouseWheel != 0.0f) {
+        if (!s.fly && io.MouseWheel != 0.0f) {
             s.orbit.zoom(io.MouseWheel);
             moved = true;
         }
     }
+    if (s.fly && !io.WantCaptureKeyboard) {
+        view::FlyInput in;
+        in.forward = float(ImGui::IsKeyDown(GLFW_KEY_W)) - float(ImGui::IsKeyDown(GLFW_KEY_S));
+        in.right = float(ImGui::IsKeyDown(GLFW_KEY_D)) - float(ImGui::IsKeyDown(GLFW_KEY_A));
+        in.up = float(ImGui::IsKeyDown(GLFW_KEY_E)) - float(ImGui::IsKeyDown(GLFW_KEY_Q));
+        in.speedScale = io.KeyShift ? 4.0f : 1.0f;
+        if (in.forward != 0 || in.right != 0 || in.up != 0) {
+            s.flyCam.move(in, io.DeltaTime);
+            moved = true;
+        }
+    }
     if (!io.WantCaptureKeyboard) {
+        // Arrow keys turn the sun (the panel's azimuth and elevation).
+        const float degrees = 45.0f * io.DeltaTime;
+        const float az =
+            float(ImGui::IsKeyDown(GLFW_KEY_RIGHT)) - float(ImGui::IsKeyDown(GLFW_KEY_LEFT));
+        const float el =
+            float(ImGui::IsKeyDown(GLFW_KEY_UP)) - float(ImGui::IsKeyDown(GLFW_KEY_DOWN));
+        if (az != 0 || el != 0) {
+            s.config.lightFromScene = false;
+            s.config.lightAzimuthDeg =
+                std::remainder(s.config.lightAzimuthDeg + az * degrees, 360.0f);
+            s.config.lightElevationDeg =
+                std::clamp(s.config.lightElevationDeg + el * degrees, 0.5f, 90.0f);
+            invalidateAll(s);
+        }
+    }
+    if (!s.fly && !io.WantCaptureKeyboard) {
         const float step = 60.0f * io.DeltaTime;  // pixels of drag per frame, as if dragged
         if (ImGui::IsKeyDown(GLFW_KEY_W)) s.orbit.zoom(2.0f * io.DeltaTime), moved = true;
         if (ImGui::IsKeyDown(GLFW_KEY_S)) s.orbit.zoom(-2.0f * io.DeltaTime), moved = true;
-        if (ImGui::IsKeyDown(GLFW_KEY_A) || ImGui::IsKeyDown(GLFW_KEY_LEFT))
-            s.orbit.rotate(-step, 0), moved = true;
-        if (ImGui::IsKeyDown(GLFW_KEY_D) || ImGui::IsKeyDown(GLFW_KEY_RIGHT))
-            s.orbit.rotate(step, 0), moved = true;
-        if (ImGui::IsKeyDown(GLFW_KEY_UP)) s.orbit.rotate(0, -step), moved = true;
-        if (ImGui::IsKeyDown(GLFW_KEY_DOWN)) s.orbit.rotate(0, step), moved = true;
+        if (ImGui::IsKeyDown(GLFW_KEY_A)) s.orbit.rotate(-step, 0), moved = true;
+        if (ImGui::IsKeyDown(GLFW_KEY_D)) s.orbit.rotate(step, 0), moved = true;
     }
     const bool wasDragging = s.dragging;
     s.dragging = moved && (ImGui::IsMouseDown(0) || ImGui::IsMouseDown(1));
@@ -237,8 +268,27 @@ void drawPanel(ViewerState& s, int width, int height) {
                                                      s.panes.front()->technique()));
         invalidateAll(s);
     }
+    bool fly = s.fly;
+    if (ImGui::Checkbox("fly (WASD, Q/E, drag to look)", &fly)) setFly(s, fly);
     bool light = false;
     light |= ImGui::Checkbox("scene light", &s.config.lightFromScene);
+    if (s.config.lightFromScene && s.light.type == view::LightType::Spot) {
+        float cone = glm::degrees(s.light.coneAngle);
+        if (ImGui::SliderFloat("cone", &cone, 0.25f, 85.0f, "%.2f deg half-angle")) {
+            s.light.coneAngle = glm::radians(cone);
+            light = true;
+        }
+        glm::vec3 pos(s.light.position);
+        if (ImGui::DragFloat3("spot position", &pos.x, 0.05f)) {
+            s.light.position = glm::dvec3(pos);
+            light = true;
+        }
+    }
+    if (s.setup->scene.animation) {
+        if (ImGui::Checkbox("play animation", &s.playing)) light = true;
+        ImGui::SameLine();
+        ImGui::Text("t = %.1f s", s.animationTime);
+    }
     if (!s.config.lightFromScene) {
         light |=
             ImGui::SliderFloat("azimuth", &s.config.lightAzimuthDeg, -180.0f, 180.0f, "%.1f deg");
@@ -282,9 +332,68 @@ void drawPaneLabels(const ViewerState& s, const std::vector<Rect>& rects) {
     }
 }
 
+view::Camera currentCamera(const ViewerState& s) {
+    const auto& anim = s.setup->scene.animation;
+    if (s.playing && anim && !anim->cameraPath.empty()) {
+        // Key frames one second apart, looped; linear between them.
+        const auto& path = anim->cameraPath;
+        const double t = std::fmod(s.animationTime, double(path.size()));
+        const size_t i = size_t(t) % path.size(), j = (i + 1) % path.size();
+        const float f = float(t - std::floor(t));
+        view::Camera c = path[i];
+        c.position = glm::mix(path[i].position, path[j].position, double(f));
+        c.forward = glm::normalize(glm::mix(path[i].forward, path[j].forward, f));
+        c.up = glm::normalize(glm::mix(path[i].up, path[j].up, f));
+        return c;
+    }
+    return s.fly ? s.flyCam.camera(s.lens) : s.orbit.camera(s.lens);
+}
+
+view::Light currentLight(const ViewerState& s) {
+    view::Light l = s.light;
+    if (!s.config.lightFromScene) {
+        l = view::Light{};
+        const float az = glm::radians(s.config.lightAzimuthDeg);
+        const float el = glm::radians(s.config.lightElevationDeg);
+        l.direction = glm::normalize(
+            glm::vec3(std::cos(az) * std::cos(el), -std::sin(el), std::sin(az) * std::cos(el)));
+    }
+    const auto& anim = s.setup->scene.animation;
+    if (anim && anim->lightRotationSpeed != 0.0f && s.animationTime > 0.0) {
+        const glm::mat3 r(glm::rotate(glm::mat4(1.0f),
+                                      anim->lightRotationSpeed * float(s.animationTime),
+                                      glm::vec3(0, 1, 0)));
+        l.direction = glm::normalize(r * l.direction);
+        l.position = glm::dvec3(r * glm::vec3(l.position));
+    }
+    return l;
+}
+
+void setFly(ViewerState& s, bool fly) {
+    if (fly == s.fly) return;
+    const view::Camera c = currentCamera(s);
+    s.fly = fly;
+    if (fly) {
+        s.flyCam = view::FlyController(c.position, std::atan2(c.forward.x, -c.forward.z),
+                                       std::asin(std::clamp(c.forward.y, -1.0f, 1.0f)));
+        // A quarter of the scene per second, whatever its units.
+        s.flyCam.moveSpeed =
+            0.25 * std::max(1e-6, double(glm::length(s.setup->scene.bounds().extent())));
+    } else {
+        s.orbit = orbitFor(c, s.setup->scene);
+    }
+    invalidateAll(s);
+}
+
+void advance(ViewerState& s, float dt) {
+    if (!s.playing || !s.setup->scene.animation || !(dt > 0.0f)) return;
+    s.animationTime += double(dt);
+    invalidateAll(s);
+}
+
 ViewerConfig currentConfig(const ViewerState& s) {
     ViewerConfig c = s.config;
-    c.camera = s.orbit.camera(s.lens);
+    c.camera = currentCamera(s);
     c.panes.clear();
     for (size_t i = 0; i < paneCount(s.config.layout) && i < s.panes.size(); ++i) {
         PaneConfig p;

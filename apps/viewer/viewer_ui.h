@@ -24,6 +24,11 @@ struct ViewerState {
     std::unique_ptr<render::GpuScene> gpuScene;
     view::Camera lens;  // fov and clip planes
     view::OrbitController orbit;
+    bool fly = false;  // fly (WASD + mouse look) instead of orbit
+    view::FlyController flyCam;
+    view::Light light;         // the scene's first light, as edited in the panel (spot controls)
+    bool playing = false;      // the scene's animation (camera path, light rotation)
+    double animationTime = 0;  // seconds
     std::vector<std::unique_ptr<Pane>> panes;
     bool dragging = false;       // the camera is being dragged (panes render at half size)
     bool draggingSplit = false;  // the split line is
@@ -50,6 +55,15 @@ view::OrbitController orbitFor(const view::Camera& camera, const scene::Scene& s
 void handleInput(ViewerState& state, int width);
 void drawPanel(ViewerState& state, int width, int height);
 void drawPaneLabels(const ViewerState& state, const std::vector<Rect>& rects);
+
+// This frame's camera and light: orbit or fly, the panel's sun or the (edited) scene light, the
+// scene's animation at animationTime.
+view::Camera currentCamera(const ViewerState& state);
+view::Light currentLight(const ViewerState& state);
+// Switches between orbit and fly; each starts where the other left the camera.
+void setFly(ViewerState& state, bool fly);
+// Advances the animation by dt seconds when playing (the panes re-render).
+void advance(ViewerState& state, float dt);
 
 // The state as a config (what "save layout" writes).
 ViewerConfig currentConfig(const ViewerState& state);

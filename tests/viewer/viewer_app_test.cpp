@@ -193,6 +193,32 @@ TEST_F(ViewerTest, ErrorViewShowsTheReferenceError) {
     EXPECT_GT(smColoured, 20u);
 }
 
+// Keys: in fly mode W moves the camera; the arrow keys turn the sun.
+TEST_F(ViewerTest, FlyKeysMoveTheCameraAndArrowsTurnTheSun) {
+    const fs::path config = writeConfig("fly.json", R"({"layout": "one", "window": [480, 270],
+        "panes": [{"technique": "shadowmap", "set": {"shadowmap.resolution": 512}}]})");
+    const fs::path before = root() / "fly_before.json", after = root() / "fly_after.json";
+    const fs::path script = writeConfig("fly_script.json", R"([
+        {"frame": 0, "save": ")" + before.string() + R"("},
+        {"frame": 1, "camera": "fly"},
+        {"frame": 2, "key": "W", "down": true}, {"frame": 6, "key": "W", "down": false},
+        {"frame": 7, "key": "RIGHT", "down": true}, {"frame": 11, "key": "RIGHT", "down": false},
+        {"frame": 12, "save": ")" + after.string() + R"("}])");
+    const Result r = runViewer("--config " + config.string() + " --script " + script.string() +
+                               " --frames 14 --validation");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto read = [](const fs::path& p) {
+        std::ifstream in(p);
+        return nlohmann::json::parse(in);
+    };
+    const nlohmann::json a = read(before), b = read(after);
+    EXPECT_NE(a["camera"]["position"], b["camera"]["position"]) << "W flew forward";
+    EXPECT_EQ(a["camera"]["forward"], b["camera"]["forward"]) << "flying does not turn";
+    EXPECT_EQ(a["light"], "scene");
+    ASSERT_TRUE(b["light"].is_object()) << b["light"];
+    EXPECT_GT(b["light"]["azimuth"].get<double>(), 0.0) << "RIGHT turned the sun";
+}
+
 TEST_F(ViewerTest, GridLayoutAndATinyWindowRunClean) {
     const fs::path grid = writeConfig("grid.json", R"({
         "scene": "default", "layout": "grid", "window": [640, 400],
