@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include <glm/glm.hpp>
+
 #include "apps/compare/run_images.h"
 #include "framework/shadow/registry.h"
 
@@ -11,7 +13,20 @@ namespace shadowlab::viewer {
 
 namespace {
 constexpr size_t kHistory = 120;  // frames in the timing graph
+
+// Debug images (list lengths, texel density, cascade index) as a heat map: black at 0, then
+// purple, red, orange to pale yellow at the image's maximum, so long lists stand out.
+glm::vec3 heat(float v) {
+    static const glm::vec3 kStops[] = {{0.0f, 0.0f, 0.0f},
+                                       {0.23f, 0.05f, 0.45f},
+                                       {0.85f, 0.2f, 0.3f},
+                                       {0.99f, 0.65f, 0.1f},
+                                       {1.0f, 1.0f, 0.75f}};
+    const float x = std::clamp(v, 0.0f, 1.0f) * 4.0f;
+    const int i = std::min(3, int(x));
+    return glm::mix(kStops[i], kStops[i + 1], x - float(i));
 }
+}  // namespace
 
 Pane::Pane(gpu::Device& device, const render::GpuScene& gpuScene, const scene::Scene& scene,
            const std::string& technique)
@@ -24,12 +39,12 @@ void Pane::setTechnique(const std::string& technique) {
         technique == "none" ? shadow::ParamSet{} : shadow::Registry::instance().defaults(technique);
     m_technique = technique;
     m_history.clear();
-    changed(true);
+    changed();
 }
 
-void Pane::changed(bool reallocate) {
+void Pane::changed() {
     m_dirty = true;
-    m_recreate = m_recreate || reallocate;
+    m_recreate = true;
 }
 
 double Pane::techniqueMs() const {
@@ -108,11 +123,12 @@ bool Pane::renderFrame(const render::FrameView& view) {
         return false;
     }
     try {
-        // Parameters that change no resource are read at creation too: re-creating is cheap
-        // next to a frame on a CPU device, and keeps one code path.
-        m_instance.reset();
-        if (m_technique != "none")
-            m_instance = shadow::Registry::instance().get(m_technique).create(m_device, m_params);
+        if (m_recreate) {
+            m_instance.reset();
+            if (m_technique != "none")
+                m_instance =
+                    shadow::Registry::instance().get(m_technique).create(m_device, m_params);
+        }
         shadow::FrameOutputs out;
         out.lit = out.visibility = out.debug = true;
         m_last = m_runner->run(view, m_instance.get(), out);
@@ -122,6 +138,11 @@ bool Pane::renderFrame(const render::FrameView& view) {
     } catch (const std::exception& e) {
         m_error = e.what();
         m_last = {};
+        m_instance.reset();  // a failed frame may leave the technique half-set-up: start over
+        m_dirty = false;
+        m_recreate = true;
+        rebuildImage();
+        return true;
     }
     m_dirty = m_recreate = false;
     rebuildImage();
@@ -158,6 +179,12 @@ void Pane::rebuildImage() {
         scale = top > 0.0f ? 1.0f / top : 1.0f;
     }
     for (size_t i = 0; i < m_image.pixelCount(); ++i) {
+        if (normalise) {
+            const float v = src->data[i * src->channels] * scale;
+            const glm::vec3 rgb = heat(std::isfinite(v) ? v : 1.0f);
+            for (uint32_t c = 0; c < 3; ++c) m_image.data[i * 3 + c] = rgb[c];
+            continue;
+        }
         for (uint32_t c = 0; c < 3; ++c) {
             const float v = src->data[i * src->channels + std::min(c, src->channels - 1)] * scale;
             m_image.data[i * 3 + c] = std::isfinite(v) ? std::clamp(v, 0.0f, 1.0f) : 1.0f;

@@ -32,8 +32,9 @@ class Pane {
     shadow::ParamSet& params() { return m_params; }
     // Switches technique (its parameters start at the defaults).
     void setTechnique(const std::string& technique);
-    // After a parameter change: `reallocate` re-creates the technique (its resources change).
-    void changed(bool reallocate);
+    // After a parameter change. Techniques read their parameters when they are created, so the
+    // pane re-creates its technique (a camera or light change, invalidate(), only re-renders).
+    void changed();
     void invalidate() { m_dirty = true; }
 
     std::string show = "lit";  // "lit", "visibility", "error" or "debug:<name>"

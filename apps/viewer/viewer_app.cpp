@@ -126,7 +126,7 @@ void applyScript(const std::vector<ScriptEvent>& script, int frame, ViewerState&
                                             ", which the layout does not have");
             Pane& pane = *state.panes[*e.pane];
             pane.params().set(e.name, e.value);
-            pane.changed(pane.params().decl(e.name).reallocates);
+            pane.changed();
         } else if (e.mouse) {
             mouse = std::pair{*e.mouse, e.down};
         } else if (!e.save.empty()) {

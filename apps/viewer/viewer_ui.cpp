@@ -96,7 +96,7 @@ void paneSection(ViewerState& s, size_t i) {
         }
         if (pane.technique() != "none") {
             const std::vector<std::string> changed = drawParamPanel(pane.params());
-            if (!changed.empty()) pane.changed(needsReallocation(pane.params(), changed));
+            if (!changed.empty()) pane.changed();
         }
         timingTable(pane);
     }
@@ -327,8 +327,12 @@ void drawPaneLabels(const ViewerState& s, const std::vector<Rect>& rects) {
         char text[128];
         std::snprintf(text, sizeof text, "%s (%s) %.1f ms", s.panes[i]->technique().c_str(),
                       s.panes[i]->show.c_str(), s.panes[i]->techniqueMs());
-        draw->AddText(ImVec2(float(rects[i].x + 6), float(rects[i].y + 4)),
-                      IM_COL32(255, 255, 0, 255), text);
+        // Clipped to its pane: a long label must not run into the next one.
+        const Rect& r = rects[i];
+        draw->PushClipRect(ImVec2(float(r.x), float(r.y)),
+                           ImVec2(float(r.x + r.width), float(r.y + r.height)), true);
+        draw->AddText(ImVec2(float(r.x + 6), float(r.y + 4)), IM_COL32(255, 255, 0, 255), text);
+        draw->PopClipRect();
     }
 }
 

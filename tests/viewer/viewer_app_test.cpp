@@ -219,6 +219,27 @@ TEST_F(ViewerTest, FlyKeysMoveTheCameraAndArrowsTurnTheSun) {
     EXPECT_GT(b["light"]["azimuth"].get<double>(), 0.0) << "RIGHT turned the sun";
 }
 
+// Debug images as heat maps: the IZB's per-pixel list length (purple to yellow over black).
+TEST_F(ViewerTest, DebugImagesShowAsHeatMaps) {
+    const fs::path config = writeConfig("heat.json", R"({"layout": "one", "window": [640, 360],
+        "panes": [{"technique": "izb", "set": {"izb.stats": true},
+                   "show": "debug:pixel_list_length"}]})");
+    const fs::path shot = root() / "heat.png";
+    const Result r = runViewer("--config " + config.string() + " --frames 3 --validation " +
+                               "--screenshot " + shot.string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const metrics::ImageF im = metrics::readPng(shot);
+    size_t purple = 0, hot = 0;
+    for (uint32_t y = 24; y < 360; ++y)
+        for (uint32_t x = 0; x < 270; ++x) {
+            const float rr = im.at(x, y, 0), g = im.at(x, y, 1), b = im.at(x, y, 2);
+            purple += b > 0.3f && rr > 0.15f && g < 0.15f;
+            hot += rr > 0.8f && g > 0.3f && b < 0.4f;
+        }
+    EXPECT_GT(purple, 1000u) << "short lists";
+    EXPECT_GT(hot, 0u) << "the longest lists";
+}
+
 TEST_F(ViewerTest, GridLayoutAndATinyWindowRunClean) {
     const fs::path grid = writeConfig("grid.json", R"({
         "scene": "default", "layout": "grid", "window": [640, 400],
