@@ -141,6 +141,12 @@ void applyScript(const std::vector<ScriptEvent>& script, int frame, ViewerState&
             glfwRestoreWindow(window);
         } else if (e.window == "close") {
             glfwSetWindowShouldClose(window, GLFW_TRUE);
+        } else if (!e.animation.empty()) {
+            if (e.time) {
+                // Jump there: the next advance() applies it to the moving object too.
+                state.animationTime = std::max(0.0, *e.time - 1e-3);
+            }
+            setPlaying(state, e.animation == "play");
         } else if (!e.camera.empty()) {
             setFly(state, e.camera == "fly");
         } else if (e.key >= 0) {
@@ -201,12 +207,9 @@ uint32_t runViewer(const ViewerOptions& options) {
     state.lens = config.camera ? *config.camera : state.setup->camera;
     state.orbit = orbitFor(state.lens, state.setup->scene);
     state.light = state.setup->light;
-    for (const PaneConfig& pc : config.panes) {
-        state.panes.push_back(
-            std::make_unique<Pane>(device, *state.gpuScene, state.setup->scene, pc.technique));
-        for (const auto& [name, value] : pc.sets) state.panes.back()->params().set(name, value);
-        state.panes.back()->show = pc.show;
-    }
+    if (hasMovingObject(state.setup->scene))
+        state.baseScene = std::make_unique<scene::Scene>(state.setup->scene);
+    makePanes(state, config.panes);
 
     VkSemaphoreCreateInfo si{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
     VkSemaphore acquired = VK_NULL_HANDLE, rendered = VK_NULL_HANDLE;

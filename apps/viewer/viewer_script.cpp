@@ -69,14 +69,22 @@ std::vector<ScriptEvent> readScript(const std::filesystem::path& file) {
             else
                 throw std::invalid_argument(where + "unknown key \"" + k + "\".");
             e.down = j.value("down", false);
+        } else if (j.contains("animation") &&
+                   (j["animation"] == "play" || j["animation"] == "pause")) {
+            e.animation = j["animation"].get<std::string>();
+            if (j.contains("time")) {
+                if (!j["time"].is_number() || !(j["time"].get<double>() >= 0.0))
+                    throw std::invalid_argument(where + "\"time\" must be a number >= 0.");
+                e.time = j["time"].get<double>();
+            }
         } else if (j.contains("window") && (j["window"] == "iconify" || j["window"] == "restore" ||
                                             j["window"] == "close")) {
             e.window = j["window"].get<std::string>();
         } else {
-            throw std::invalid_argument(
-                where +
-                "an event needs one of \"set\", \"mouse\", \"save\", "
-                "\"wait\", \"scene\", \"resize\", \"window\", \"camera\" or \"key\".");
+            throw std::invalid_argument(where +
+                                        "an event needs one of \"set\", \"mouse\", \"save\", "
+                                        "\"wait\", \"scene\", \"resize\", \"window\", \"camera\", "
+                                        "\"key\" or \"animation\".");
         }
         events.push_back(std::move(e));
     }

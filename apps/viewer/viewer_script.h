@@ -14,8 +14,10 @@
 //     { "frame": 9, "resize": [64, 48] },                    resizes the window
 //     { "frame": 10, "window": "iconify" },                  iconify | restore | close
 //     { "frame": 11, "camera": "fly" },                      fly | orbit
-//     { "frame": 12, "key": "W", "down": true } ]            a key (a letter, or LEFT, RIGHT,
+//     { "frame": 12, "key": "W", "down": true },             a key (a letter, or LEFT, RIGHT,
 //                                                            UP, DOWN), held until released
+//     { "frame": 13, "animation": "play", "time": 2.0 } ]    play | pause; "time" (optional)
+//                                                            jumps to that many seconds
 
 #include <filesystem>
 #include <optional>
@@ -41,9 +43,11 @@ struct ScriptEvent {
     // scene, resize, window
     std::string scene;
     std::optional<std::pair<int, int>> resize;
-    std::string window;  // "iconify", "restore" or "close"
-    std::string camera;  // "fly" or "orbit"
-    int key = -1;        // a GLFW key code
+    std::string window;          // "iconify", "restore" or "close"
+    std::string camera;          // "fly" or "orbit"
+    int key = -1;                // a GLFW key code
+    std::string animation;       // "play" or "pause"
+    std::optional<double> time;  // with animation: jump to this time, seconds
 };
 
 // Throws std::invalid_argument with one sentence naming the file and the problem.

@@ -7,10 +7,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include <glm/gtc/matrix_transform.hpp>
-
 #include "apps/viewer/param_panel.h"
 #include "framework/metrics/image_io.h"
+#include "framework/scene/animation.h"
 #include "framework/shadow/registry.h"
 
 #ifndef SHADOWLAB_ASSET_DIR
@@ -149,12 +148,22 @@ void switchScene(ViewerState& s, const std::string& path) {
     s.light = s.setup->light;
     s.fly = false;
     s.animationTime = 0.0;
+    s.baseScene =
+        hasMovingObject(s.setup->scene) ? std::make_unique<scene::Scene>(s.setup->scene) : nullptr;
+    makePanes(s, panes);
+}
+
+void makePanes(ViewerState& s, const std::vector<PaneConfig>& panes) {
     for (const PaneConfig& pc : panes) {
         s.panes.push_back(
             std::make_unique<Pane>(*s.device, *s.gpuScene, s.setup->scene, pc.technique));
         for (const auto& [name, value] : pc.sets) s.panes.back()->params().set(name, value);
         s.panes.back()->show = pc.show;
     }
+}
+
+bool hasMovingObject(const scene::Scene& scene) {
+    return scene.animation && scene.animation->movingMesh >= 0;
 }
 
 void exportVisibility(const ViewerState& s, const std::filesystem::path& dir) {
@@ -285,7 +294,11 @@ void drawPanel(ViewerState& s, int width, int height) {
         }
     }
     if (s.setup->scene.animation) {
-        if (ImGui::Checkbox("play animation", &s.playing)) light = true;
+        bool playing = s.playing;
+        if (ImGui::Checkbox("play animation", &playing)) {
+            setPlaying(s, playing);
+            light = true;
+        }
         ImGui::SameLine();
         ImGui::Text("t = %.1f s", s.animationTime);
     }
@@ -338,18 +351,8 @@ void drawPaneLabels(const ViewerState& s, const std::vector<Rect>& rects) {
 
 view::Camera currentCamera(const ViewerState& s) {
     const auto& anim = s.setup->scene.animation;
-    if (s.playing && anim && !anim->cameraPath.empty()) {
-        // Key frames one second apart, looped; linear between them.
-        const auto& path = anim->cameraPath;
-        const double t = std::fmod(s.animationTime, double(path.size()));
-        const size_t i = size_t(t) % path.size(), j = (i + 1) % path.size();
-        const float f = float(t - std::floor(t));
-        view::Camera c = path[i];
-        c.position = glm::mix(path[i].position, path[j].position, double(f));
-        c.forward = glm::normalize(glm::mix(path[i].forward, path[j].forward, f));
-        c.up = glm::normalize(glm::mix(path[i].up, path[j].up, f));
-        return c;
-    }
+    if (s.playing && anim && !anim->cameraPath.empty())
+        return scene::cameraAt(*anim, s.animationTime);
     return s.fly ? s.flyCam.camera(s.lens) : s.orbit.camera(s.lens);
 }
 
@@ -363,14 +366,7 @@ view::Light currentLight(const ViewerState& s) {
             glm::vec3(std::cos(az) * std::cos(el), -std::sin(el), std::sin(az) * std::cos(el)));
     }
     const auto& anim = s.setup->scene.animation;
-    if (anim && anim->lightRotationSpeed != 0.0f && s.animationTime > 0.0) {
-        const glm::mat3 r(glm::rotate(glm::mat4(1.0f),
-                                      anim->lightRotationSpeed * float(s.animationTime),
-                                      glm::vec3(0, 1, 0)));
-        l.direction = glm::normalize(r * l.direction);
-        l.position = glm::dvec3(r * glm::vec3(l.position));
-    }
-    return l;
+    return anim ? scene::lightAt(*anim, l, s.animationTime) : l;
 }
 
 void setFly(ViewerState& s, bool fly) {
@@ -389,10 +385,29 @@ void setFly(ViewerState& s, bool fly) {
     invalidateAll(s);
 }
 
+void setPlaying(ViewerState& s, bool playing) {
+    const auto& anim = s.setup->scene.animation;
+    // Paused, the camera stays where the path took it (and can be moved from there).
+    if (s.playing && !playing && anim && !anim->cameraPath.empty()) {
+        s.orbit = orbitFor(scene::cameraAt(*anim, s.animationTime), s.setup->scene);
+        s.fly = false;
+    }
+    s.playing = playing;
+    invalidateAll(s);
+}
+
 void advance(ViewerState& s, float dt) {
     if (!s.playing || !s.setup->scene.animation || !(dt > 0.0f)) return;
     s.animationTime += double(dt);
     invalidateAll(s);
+    if (!s.baseScene) return;
+    // The moving object: a displaced copy of the scene, uploaded again. Its caster clusters,
+    // bounds and BVH all follow, so every technique and the reference see the same geometry.
+    const std::vector<PaneConfig> panes = currentConfig(s).panes;
+    s.panes.clear();
+    s.setup->scene = scene::animatedScene(*s.baseScene, s.animationTime);
+    s.gpuScene = std::make_unique<render::GpuScene>(*s.device, s.setup->scene);
+    makePanes(s, panes);
 }
 
 ViewerConfig currentConfig(const ViewerState& s) {

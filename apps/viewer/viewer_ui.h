@@ -21,6 +21,7 @@ struct ViewerState {
     ViewerConfig config;
     std::filesystem::path configPath;
     std::unique_ptr<app::SceneSetup> setup;
+    std::unique_ptr<scene::Scene> baseScene;  // the scene at t = 0, when an object moves
     std::unique_ptr<render::GpuScene> gpuScene;
     view::Camera lens;  // fov and clip planes
     view::OrbitController orbit;
@@ -42,6 +43,10 @@ struct ViewerState {
 // techniques, parameters and what they show. Throws with one sentence (the old scene stays).
 void switchScene(ViewerState& state, const std::string& path);
 
+// Adds a pane per config on the current scene (techniques, parameters, what they show).
+void makePanes(ViewerState& state, const std::vector<PaneConfig>& panes);
+bool hasMovingObject(const scene::Scene& scene);
+
 // Writes every pane's visibility as <dir>/pane<k>_visibility.exr (channel "visibility").
 void exportVisibility(const ViewerState& state, const std::filesystem::path& dir);
 
@@ -62,6 +67,8 @@ view::Camera currentCamera(const ViewerState& state);
 view::Light currentLight(const ViewerState& state);
 // Switches between orbit and fly; each starts where the other left the camera.
 void setFly(ViewerState& state, bool fly);
+// Plays or pauses the animation; paused, the camera stays where its path took it.
+void setPlaying(ViewerState& state, bool playing);
 // Advances the animation by dt seconds when playing (the panes re-render).
 void advance(ViewerState& state, float dt);
 

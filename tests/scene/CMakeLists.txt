@@ -1,6 +1,7 @@
 # scene_tests: loaders, validation (malformed corpus and hand-written files), scene files,
 # procedural generators, spatial sort. Folders of external data are skipped when absent.
 add_executable(scene_tests
+    test_animation.cpp
     test_corpus.cpp
     test_procedural.cpp
     test_real_scenes.cpp

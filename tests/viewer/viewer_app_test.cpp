@@ -240,6 +240,40 @@ TEST_F(ViewerTest, DebugImagesShowAsHeatMaps) {
     EXPECT_GT(hot, 0u) << "the longest lists";
 }
 
+// The scene's animation: at t = 2 s the camera is on its path between the second and third
+// keys, the light has turned and the moving box has moved, so the image differs from t = 0.
+TEST_F(ViewerTest, AnimationPlaysTheCameraPathLightAndMovingObject) {
+    const std::string animated = std::string(SHADOWLAB_SOURCE_DIR) + "/assets/scenes/animated.json";
+    const fs::path config = writeConfig("anim.json", R"({"scene": ")" + animated + R"(",
+        "layout": "one", "window": [480, 270], "panes": [{"technique": "izb"}]})");
+    const fs::path still = root() / "anim0.png", played = root() / "anim2.png";
+    const fs::path saved = root() / "anim_layout.json";
+    Result r =
+        runViewer("--config " + config.string() + " --frames 2 --screenshot " + still.string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const fs::path script = writeConfig("anim_script.json", R"([
+        {"frame": 1, "animation": "play", "time": 2.0},
+        {"frame": 2, "animation": "pause"},
+        {"frame": 3, "save": ")" + saved.string() + R"("}])");
+    r = runViewer("--config " + config.string() + " --script " + script.string() +
+                  " --frames 5 --validation --screenshot " + played.string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    std::ifstream in(saved);
+    const nlohmann::json layout = nlohmann::json::parse(in);
+    // Keys 2 and 3 of the path are (-24, 16, -24) and (24, 12, -24); a little after t = 2 s
+    // (frames take real time) the camera is early on that segment.
+    const nlohmann::json& pos = layout["camera"]["position"];
+    EXPECT_NEAR(pos[2].get<double>(), -24.0, 1e-3);
+    EXPECT_GE(pos[0].get<double>(), -24.0 - 1e-3);
+    EXPECT_LT(pos[0].get<double>(), 0.0);
+    const metrics::ImageF a = metrics::readPng(still), b = metrics::readPng(played);
+    size_t differing = 0;
+    for (uint32_t y = 24; y < 270; ++y)
+        for (uint32_t x = 0; x < 120; ++x)
+            differing += std::fabs(a.at(x, y, 1) - b.at(x, y, 1)) > 0.05f;
+    EXPECT_GT(differing, 1000u);
+}
+
 TEST_F(ViewerTest, GridLayoutAndATinyWindowRunClean) {
     const fs::path grid = writeConfig("grid.json", R"({
         "scene": "default", "layout": "grid", "window": [640, 400],
