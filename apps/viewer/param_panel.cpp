@@ -158,7 +158,8 @@ std::vector<size_t> panelOrder(const std::vector<ParamDecl>& decls) {
     return order;
 }
 
-std::vector<std::string> drawParamPanel(shadow::ParamSet& params) {
+std::vector<std::string> drawParamPanel(shadow::ParamSet& params,
+                                        std::map<std::string, WidgetRect>* rects) {
     std::vector<std::string> changed;
     const std::vector<ParamDecl>& decls = params.decls();
     for (size_t i : panelOrder(decls)) {
@@ -183,6 +184,10 @@ std::vector<std::string> drawParamPanel(shadow::ParamSet& params) {
             case ParamType::Resolution:
                 next = drawResolution(d, current);
                 break;
+        }
+        if (rects) {
+            const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+            (*rects)[qualified] = {a.x, a.y, b.x, b.y};
         }
         ImGui::PopID();
         if (!next) continue;

@@ -15,6 +15,7 @@
 // not every frame; number fields commit on Enter.
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -29,7 +30,13 @@ std::vector<size_t> panelOrder(const std::vector<shadow::ParamDecl>& decls);
 // Draws one widget per parameter into the current window (ImGui must be inside a frame and a
 // Begin/End). Returns the qualified names ("izb.grid") of the parameters the user changed this
 // frame, whose new values are already set in `params`.
-std::vector<std::string> drawParamPanel(shadow::ParamSet& params);
+// `rects` (optional) receives each parameter's main widget rectangle, in window pixels, by
+// qualified name: scripted input clicks the real widgets through it.
+struct WidgetRect {
+    float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+std::vector<std::string> drawParamPanel(shadow::ParamSet& params,
+                                        std::map<std::string, WidgetRect>* rects = nullptr);
 
 // True when any of `changed` (qualified or local names of `params`) is a reallocating parameter:
 // the pane re-creates its technique. Throws shadow::ParamError for an unknown name.

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -117,7 +118,8 @@ void barrier(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayo
 // after the backend's NewFrame read the window's), so it is handled like a real drag.
 void applyScript(const std::vector<ScriptEvent>& script, int frame, ViewerState& state,
                  GLFWwindow* window, std::optional<std::pair<std::pair<float, float>, bool>>& mouse,
-                 std::set<int>& keys) {
+                 std::set<int>& keys,
+                 std::map<int, std::pair<std::pair<float, float>, bool>>& clicks) {
     for (const ScriptEvent& e : script) {
         if (e.frame != frame) continue;
         if (e.pane) {
@@ -141,6 +143,18 @@ void applyScript(const std::vector<ScriptEvent>& script, int frame, ViewerState&
             glfwRestoreWindow(window);
         } else if (e.window == "close") {
             glfwSetWindowShouldClose(window, GLFW_TRUE);
+        } else if (!e.click.empty()) {
+            auto it = state.widgetRects.find(e.click);
+            if (it == state.widgetRects.end())
+                throw std::invalid_argument("the script clicks '" + e.click +
+                                            "', which the panel did not draw");
+            const WidgetRect& r = it->second;
+            // Inside the widget by a pixel at either end, on its middle line.
+            const float x = r.x0 + 1.0f + e.at * std::max(0.0f, r.x1 - r.x0 - 2.0f);
+            const float y = 0.5f * (r.y0 + r.y1);
+            clicks[frame] = {{x, y}, false};
+            clicks[frame + 1] = {{x, y}, true};
+            clicks[frame + 2] = {{x, y}, false};
         } else if (!e.animation.empty()) {
             if (e.time) {
                 // Jump there: the next advance() applies it to the moving object too.
@@ -163,6 +177,7 @@ void applyScript(const std::vector<ScriptEvent>& script, int frame, ViewerState&
                     std::this_thread::sleep_for(std::chrono::milliseconds(10));
         }
     }
+    if (auto c = clicks.find(frame); c != clicks.end()) mouse = c->second;
     ImGuiIO& io = ImGui::GetIO();
     if (mouse) {
         io.MousePos = ImVec2(mouse->first.first, mouse->first.second);
@@ -229,12 +244,14 @@ uint32_t runViewer(const ViewerOptions& options) {
     int frame = 0;
     std::optional<std::pair<std::pair<float, float>, bool>> scriptMouse;
     std::set<int> scriptKeys;
+    std::map<int, std::pair<std::pair<float, float>, bool>> scriptClicks;  // by frame
     while (!glfwWindowShouldClose(window.handle)) {
         glfwPollEvents();
         glfwGetFramebufferSize(window.handle, &fbw, &fbh);
         if (fbw <= 0 || fbh <= 0) {  // minimised: nothing to draw into, frames still count
             glfwWaitEventsTimeout(0.05);
-            applyScript(options.script, frame, state, window.handle, scriptMouse, scriptKeys);
+            applyScript(options.script, frame, state, window.handle, scriptMouse, scriptKeys,
+                        scriptClicks);
             if (options.frames > 0 && ++frame >= options.frames) break;
             continue;
         }
@@ -247,7 +264,8 @@ uint32_t runViewer(const ViewerOptions& options) {
 
         ImGui_ImplVulkan_NewFrame();
         ImGui_ImplGlfw_NewFrame();
-        applyScript(options.script, frame, state, window.handle, scriptMouse, scriptKeys);
+        applyScript(options.script, frame, state, window.handle, scriptMouse, scriptKeys,
+                    scriptClicks);
         if (options.frames > 0 && !scriptMouse) {
             // A run of N frames (tests, screenshots) ignores the real pointer: where Xvfb put
             // it must not show up as hover highlights or tooltips in the image.

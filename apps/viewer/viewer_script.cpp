@@ -77,6 +77,11 @@ std::vector<ScriptEvent> readScript(const std::filesystem::path& file) {
                     throw std::invalid_argument(where + "\"time\" must be a number >= 0.");
                 e.time = j["time"].get<double>();
             }
+        } else if (j.contains("click") && j["click"].is_string()) {
+            e.click = j["click"].get<std::string>();
+            e.at = j.value("at", 0.5f);
+            if (!(e.at >= 0.0f && e.at <= 1.0f))
+                throw std::invalid_argument(where + "\"at\" must be in [0, 1].");
         } else if (j.contains("window") && (j["window"] == "iconify" || j["window"] == "restore" ||
                                             j["window"] == "close")) {
             e.window = j["window"].get<std::string>();
@@ -84,7 +89,7 @@ std::vector<ScriptEvent> readScript(const std::filesystem::path& file) {
             throw std::invalid_argument(where +
                                         "an event needs one of \"set\", \"mouse\", \"save\", "
                                         "\"wait\", \"scene\", \"resize\", \"window\", \"camera\", "
-                                        "\"key\" or \"animation\".");
+                                        "\"key\", \"animation\" or \"click\".");
         }
         events.push_back(std::move(e));
     }

@@ -16,8 +16,12 @@
 //     { "frame": 11, "camera": "fly" },                      fly | orbit
 //     { "frame": 12, "key": "W", "down": true },             a key (a letter, or LEFT, RIGHT,
 //                                                            UP, DOWN), held until released
-//     { "frame": 13, "animation": "play", "time": 2.0 } ]    play | pause; "time" (optional)
+//     { "frame": 13, "animation": "play", "time": 2.0 },     play | pause; "time" (optional)
 //                                                            jumps to that many seconds
+//     { "frame": 14, "click": "pane0/shadowmap.resolution", "at": 0.0 } ]
+//                            a real mouse click on that parameter's widget (as drawn in the
+//                            frame before), `at` of the way along it: pointer moved there at
+//                            this frame, pressed at the next, released at the one after
 
 #include <filesystem>
 #include <optional>
@@ -48,6 +52,8 @@ struct ScriptEvent {
     int key = -1;                // a GLFW key code
     std::string animation;       // "play" or "pause"
     std::optional<double> time;  // with animation: jump to this time, seconds
+    std::string click;           // "pane<k>/<qualified parameter name>"
+    float at = 0.5f;             // along the widget, 0 = left end, 1 = right end
 };
 
 // Throws std::invalid_argument with one sentence naming the file and the problem.

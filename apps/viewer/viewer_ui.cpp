@@ -94,7 +94,10 @@ void paneSection(ViewerState& s, size_t i) {
             }
         }
         if (pane.technique() != "none") {
-            const std::vector<std::string> changed = drawParamPanel(pane.params());
+            std::map<std::string, WidgetRect> rects;
+            const std::vector<std::string> changed = drawParamPanel(pane.params(), &rects);
+            for (const auto& [name, r] : rects)
+                s.widgetRects["pane" + std::to_string(i) + "/" + name] = r;
             if (!changed.empty()) pane.changed();
         }
         timingTable(pane);

@@ -4,12 +4,14 @@
 // and the mouse and keyboard camera.
 
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <vector>
 
 #include "apps/shadowlab/scene_setup.h"
 #include "apps/viewer/layout.h"
 #include "apps/viewer/pane.h"
+#include "apps/viewer/param_panel.h"
 #include "apps/viewer/viewer_config.h"
 #include "framework/render/gpu_scene.h"
 #include "framework/view/camera_controls.h"
@@ -37,6 +39,8 @@ struct ViewerState {
     std::filesystem::path exportDir = ".";    // screenshots and EXR exports from the panel
     std::filesystem::path screenshotRequest;  // set by the panel: written after the next frame
     char scenePath[512] = {};                 // the scene picker's text field
+    // Last frame's parameter widgets, "pane<k>/<qualified name>" (k from 0): scripted clicks.
+    std::map<std::string, WidgetRect> widgetRects;
 };
 
 // Replaces the scene (a scene file, a glTF/OBJ model, or "default"); the panes keep their

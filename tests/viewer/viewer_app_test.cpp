@@ -274,6 +274,34 @@ TEST_F(ViewerTest, AnimationPlaysTheCameraPathLightAndMovingObject) {
     EXPECT_GT(differing, 1000u);
 }
 
+// A real click on the panel's generated slider: the map resolution slider's left end is its
+// smallest power of two. The layout file shows the new value and the image changes with it.
+TEST_F(ViewerTest, ClickingTheResolutionSliderReallocatesTheMap) {
+    const fs::path config = writeConfig("click.json", R"({"layout": "one", "window": [640, 360],
+        "panes": [{"technique": "shadowmap",
+                   "set": {"shadowmap.resolution": 2048, "shadowmap.filter": "hard"}}]})");
+    const fs::path saved = root() / "click_layout.json";
+    const fs::path script = writeConfig("click_script.json", R"([
+        {"frame": 2, "click": "pane0/shadowmap.resolution", "at": 0.0},
+        {"frame": 6, "save": ")" + saved.string() + R"("}])");
+    const fs::path before = root() / "click0.png", after = root() / "click1.png";
+    Result r =
+        runViewer("--config " + config.string() + " --frames 8 --screenshot " + before.string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    r = runViewer("--config " + config.string() + " --script " + script.string() +
+                  " --frames 8 --validation --screenshot " + after.string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    std::ifstream in(saved);
+    const nlohmann::json layout = nlohmann::json::parse(in);
+    EXPECT_EQ(layout["panes"][0]["set"]["shadowmap.resolution"].dump(), "256");
+    const metrics::ImageF a = metrics::readPng(before), b = metrics::readPng(after);
+    size_t differing = 0;
+    for (uint32_t y = 24; y < 360; ++y)
+        for (uint32_t x = 0; x < 280; ++x)
+            differing += std::fabs(a.at(x, y, 0) - b.at(x, y, 0)) > 0.05f;
+    EXPECT_GT(differing, 50u) << "a 256^2 map's shadows differ from a 2048^2 map's";
+}
+
 TEST_F(ViewerTest, GridLayoutAndATinyWindowRunClean) {
     const fs::path grid = writeConfig("grid.json", R"({
         "scene": "default", "layout": "grid", "window": [640, 400],
