@@ -1,6 +1,7 @@
 // shadowlab-viewer: the side-by-side technique viewer (viewer_app.h).
 //   shadowlab-viewer [--config FILE] [--scene FILE] [--frames N --screenshot FILE.png]
-//                    [--script FILE] [--save-layout FILE] [--device NAME] [--validation]
+//                    [--script FILE] [--save-layout FILE] [--export-dir DIR] [--device NAME]
+//                    [--validation]
 // Every failure prints one sentence to stderr and exits non-zero.
 
 #include <cstdio>
@@ -15,8 +16,8 @@ namespace {
 
 const char* kUsage =
     "usage: shadowlab-viewer [--config FILE] [--scene FILE] [--frames N --screenshot FILE.png]\n"
-    "                        [--script FILE] [--save-layout FILE] [--device NAME]\n"
-    "                        [--validation]\n";
+    "                        [--script FILE] [--save-layout FILE] [--export-dir DIR]\n"
+    "                        [--device NAME] [--validation]\n";
 
 int run(const std::vector<std::string>& args) {
     using namespace shadowlab::viewer;
@@ -51,6 +52,8 @@ int run(const std::vector<std::string>& args) {
             opt.script = readScript(value());
         } else if (a == "--screenshot") {
             opt.screenshot = value();
+        } else if (a == "--export-dir") {
+            opt.exportDir = value();
         } else if (a == "--save-layout") {
             opt.configPath = value();
         } else if (a == "--device") {

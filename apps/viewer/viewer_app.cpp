@@ -216,6 +216,7 @@ uint32_t runViewer(const ViewerOptions& options) {
     state.device = &device;
     state.config = config;
     state.configPath = options.configPath;
+    state.exportDir = options.exportDir;
     state.setup = std::make_unique<app::SceneSetup>(
         app::loadSceneSetup(config.scene, float(config.width) / float(config.height)));
     state.gpuScene = std::make_unique<render::GpuScene>(device, state.setup->scene);

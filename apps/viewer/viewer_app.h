@@ -21,6 +21,7 @@ struct ViewerOptions {
     int frames = 0;                    // > 0: render this many frames, then exit
     std::filesystem::path screenshot;  // with frames: the last frame's window as PNG
     std::vector<ScriptEvent> script;   // scripted input (viewer_script.h)
+    std::filesystem::path exportDir = ".";  // the panel's screenshot and EXR export
     std::string deviceName;
     bool validation = false;
 };

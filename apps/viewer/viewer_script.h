@@ -19,6 +19,7 @@
 //     { "frame": 13, "animation": "play", "time": 2.0 },     play | pause; "time" (optional)
 //                                                            jumps to that many seconds
 //     { "frame": 14, "click": "pane0/shadowmap.resolution", "at": 0.0 } ]
+//                            (or "button/screenshot", "button/export")
 //                            a real mouse click on that parameter's widget (as drawn in the
 //                            frame before), `at` of the way along it: pointer moved there at
 //                            this frame, pressed at the next, released at the one after

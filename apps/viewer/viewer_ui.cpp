@@ -45,6 +45,12 @@ bool combo(const char* label, std::string& value, const std::vector<std::string>
     return changed;
 }
 
+// The last item's rectangle, for scripted clicks (viewer_script.h).
+void recordButton(ViewerState& s, const std::string& name) {
+    const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+    s.widgetRects[name] = {a.x, a.y, b.x, b.y};
+}
+
 void timingTable(const Pane& pane) {
     if (!ImGui::BeginTable("passes", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp))
         return;
@@ -56,7 +62,9 @@ void timingTable(const Pane& pane) {
         ImGui::Text(p.technique ? "%.2f ms" : "(%.2f ms)", p.gpuMs);
     }
     ImGui::EndTable();
-    ImGui::Text("technique %.2f ms, %.1f MiB", pane.techniqueMs(),
+    double frameMs = 0.0;
+    for (const shadow::PassStat& p : pane.passes()) frameMs += p.gpuMs;
+    ImGui::Text("technique %.2f ms of a %.2f ms frame, %.1f MiB", pane.techniqueMs(), frameMs,
                 double(pane.memoryBytes()) / 1048576.0);
     std::vector<float> h(pane.history().begin(), pane.history().end());
     if (!h.empty())
@@ -322,8 +330,11 @@ void drawPanel(ViewerState& s, int width, int height) {
     }
     ImGui::SameLine();
     if (ImGui::Button("screenshot")) s.screenshotRequest = s.exportDir / "viewer_screenshot.png";
+    recordButton(s, "button/screenshot");
     ImGui::SameLine();
-    if (ImGui::Button("export EXR")) {
+    const bool exportClicked = ImGui::Button("export EXR");
+    recordButton(s, "button/export");
+    if (exportClicked) {
         try {
             exportVisibility(s, s.exportDir);
             s.status = "wrote pane*_visibility.exr to " + s.exportDir.string();

@@ -302,6 +302,45 @@ TEST_F(ViewerTest, ClickingTheResolutionSliderReallocatesTheMap) {
     EXPECT_GT(differing, 50u) << "a 256^2 map's shadows differ from a 2048^2 map's";
 }
 
+// The panel's screenshot and EXR export buttons, clicked: a PNG of the window and one
+// visibility EXR per pane.
+TEST_F(ViewerTest, ScreenshotAndExportButtonsWriteTheirFiles) {
+    const fs::path config = writeConfig("buttons.json", R"({"layout": "two", "window": [640, 360],
+        "panes": [{"technique": "izb"}, {"technique": "shadowmap"}]})");
+    const fs::path out = root() / "exports";
+    fs::create_directories(out);
+    const fs::path script = writeConfig("buttons_script.json", R"([
+        {"frame": 2, "click": "button/screenshot"}, {"frame": 6, "click": "button/export"}])");
+    const Result r = runViewer("--config " + config.string() + " --script " + script.string() +
+                               " --export-dir " + out.string() + " --frames 10 --validation");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(metrics::readPng(out / "viewer_screenshot.png").width, 640u);
+    for (const char* name : {"pane1_visibility.exr", "pane2_visibility.exr"}) {
+        const metrics::ImageF v = metrics::readExr(out / name);
+        EXPECT_EQ(v.channels, 1u) << name;
+        EXPECT_GT(v.width, 100u) << name;
+    }
+}
+
+// Dragging the split line of the two-pane layout moves it (and not the camera).
+TEST_F(ViewerTest, TheSplitLineDrags) {
+    const fs::path config = writeConfig("split.json", R"({"layout": "two", "split": 0.5,
+        "window": [640, 360], "panes": [{"technique": "none"}, {"technique": "none"}]})");
+    const fs::path saved = root() / "split_layout.json";
+    // The pane area is 640 - 360 = 280 pixels wide: the line starts at x = 140.
+    const fs::path script = writeConfig("split_script.json", R"([
+        {"frame": 2, "mouse": [140, 200], "down": false}, {"frame": 3, "mouse": [140, 200], "down": true},
+        {"frame": 4, "mouse": [170, 200], "down": true}, {"frame": 5, "mouse": [210, 200], "down": true},
+        {"frame": 6, "mouse": [210, 200], "down": false},
+        {"frame": 7, "save": ")" + saved.string() + R"("}])");
+    const Result r = runViewer("--config " + config.string() + " --script " + script.string() +
+                               " --frames 8 --validation");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    std::ifstream in(saved);
+    const nlohmann::json layout = nlohmann::json::parse(in);
+    EXPECT_NEAR(layout["split"].get<double>(), 210.0 / 280.0, 0.01);
+}
+
 TEST_F(ViewerTest, GridLayoutAndATinyWindowRunClean) {
     const fs::path grid = writeConfig("grid.json", R"({
         "scene": "default", "layout": "grid", "window": [640, 400],
