@@ -13,22 +13,39 @@ layout(triangles) in;
 layout(triangle_strip, max_vertices = 4) out;
 layout(std430, set = 0, binding = 0) readonly buffer Xform { LightXform xform; };
 
+#include "izb_light_plane.glsl"
+
 layout(location = 0) in vec3 inRelative[];
 layout(location = 0) flat out vec3 outV0;
 layout(location = 1) flat out vec3 outV1;
 layout(location = 2) flat out vec3 outV2;
 
+void emitBox(vec3 v[3], vec2 lo, vec2 hi, float grid) {
+    vec2 corners[4] = vec2[](lo, vec2(hi.x, lo.y), vec2(lo.x, hi.y), hi);
+    for (int i = 0; i < 4; ++i) {
+        outV0 = v[0];
+        outV1 = v[1];
+        outV2 = v[2];
+        gl_Position = vec4(corners[i] / grid * 2.0 - 1.0, 0.0, 1.0);
+        EmitVertex();
+    }
+    EndPrimitive();
+}
+
 void main() {
     vec3 v[3] = vec3[](inRelative[0], inRelative[1], inRelative[2]);
+    if (izbStraddles(v)) {  // izb_light_plane.glsl
+        vec2 lo, hi;
+        if (izbStraddleBox(v, float(pc.size.x), pc.misc.z, lo, hi))
+            emitBox(v, lo, hi, float(pc.size.x));
+        return;
+    }
     vec2 lo = vec2(1e30), hi = vec2(-1e30);
     vec2 t[3];
     float zs[3];
     float grid = float(pc.size.x);
     for (int i = 0; i < 3; ++i) {
         vec4 c = xform.viewProj * vec4(v[i], 1.0);
-        // A vertex behind a spot light: the triangle is skipped (documented limitation: such
-        // triangles straddle the light's plane and are rare in practice).
-        if (c.w <= 1e-20) return;
         vec3 ndc = c.xyz / c.w;
         lo = min(lo, ndc.xy);
         hi = max(hi, ndc.xy);

@@ -13,6 +13,9 @@ bool touchesTexel(vec2 texel) {
     vec3 v[3] = vec3[](inV0, inV1, inV2);
     for (int i = 0; i < 3; ++i) {
         vec4 c = xform.viewProj * vec4(v[i], 1.0);
+        // A triangle straddling a spot light's plane has no projection to test against (see
+        // izb_light_plane.glsl): every texel of its cover goes on to the exact per-sample test.
+        if (c.w <= 1e-6) return true;
         q[i] = (c.xy / c.w * 0.5 + 0.5) * grid;
     }
     vec2 lo = min(min(q[0], q[1]), q[2]), hi = max(max(q[0], q[1]), q[2]);

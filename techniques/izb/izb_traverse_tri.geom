@@ -22,6 +22,8 @@ layout(location = 0) flat out vec3 outV0;
 layout(location = 1) flat out vec3 outV1;
 layout(location = 2) flat out vec3 outV2;
 
+#include "izb_light_plane.glsl"
+
 float cross2(vec2 a, vec2 b) { return a.x * b.y - a.y * b.x; }
 
 void emit(vec2 texel, DepthPlane z) {
@@ -34,11 +36,22 @@ void emit(vec2 texel, DepthPlane z) {
 
 void main() {
     float grid = float(pc.size.x);
+    vec3 verts[3] = vec3[](inRelative[0], inRelative[1], inRelative[2]);
+    if (izbStraddles(verts)) {  // a vertex at or behind a spot light: izb_light_plane.glsl
+        vec2 lo, hi;
+        if (!izbStraddleBox(verts, grid, pc.misc.z, lo, hi)) return;
+        const DepthPlane nearest = DepthPlane(vec3(0.0), 0.0, 0.0, false);  // depth 0: never culled
+        emit(lo, nearest);
+        emit(vec2(hi.x, lo.y), nearest);
+        emit(vec2(lo.x, hi.y), nearest);
+        emit(hi, nearest);
+        EndPrimitive();
+        return;
+    }
     vec2 t[3];
     float zs[3];
     for (int i = 0; i < 3; ++i) {
         vec4 c = xform.viewProj * vec4(inRelative[i], 1.0);
-        if (c.w <= 1e-20) return;  // behind a spot light (see izb_traverse.geom)
         vec3 ndc = c.xyz / c.w;
         t[i] = (ndc.xy * 0.5 + 0.5) * grid;
         zs[i] = ndc.z;
