@@ -151,6 +151,7 @@ bool Pane::renderFrame(const render::FrameView& view) {
 
 void Pane::rebuildImage() {
     m_shown = show;
+    ++m_imageVersion;
     m_image = metrics::ImageF(m_width, m_height, 3, 0.15f);
     const metrics::ImageF* src = nullptr;
     bool normalise = false;

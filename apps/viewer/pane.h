@@ -52,6 +52,7 @@ class Pane {
 
     // RGB 0..1, display-encoded, of the last render (empty before the first).
     const metrics::ImageF& image() const { return m_image; }
+    uint64_t imageVersion() const { return m_imageVersion; }  // changes whenever image() does
     const std::string& error() const { return m_error; }
     const metrics::ImageF& visibility() const { return m_last.visibility; }
     const std::vector<shadow::PassStat>& passes() const { return m_last.passes; }
@@ -77,6 +78,7 @@ class Pane {
     bool m_dirty = true, m_recreate = true;
     shadow::FrameResult m_last;
     metrics::ImageF m_image;
+    uint64_t m_imageVersion = 0;
     std::string m_error, m_shown;
     std::deque<float> m_history;
     // The reference of the frame last rendered: its key (camera, light, size, samples), the

@@ -242,6 +242,7 @@ uint32_t runViewer(const ViewerOptions& options) {
     } syncGuard{device.handle(), acquired, rendered};
 
     gpu::Buffer staging, readback;
+    std::string lastComposeKey;
     int frame = 0;
     std::optional<std::pair<std::pair<float, float>, bool>> scriptMouse;
     std::set<int> scriptKeys;
@@ -285,6 +286,10 @@ uint32_t runViewer(const ViewerOptions& options) {
         const view::Camera camera = currentCamera(state);
         const view::Light light = currentLight(state);
         std::vector<const metrics::ImageF*> images;
+        // What the composed window depends on: a still frame re-uses the staging buffer.
+        std::string composeKey = std::to_string(w) + "x" + std::to_string(h) +
+                                 std::to_string(state.config.layout == Layout::Two) +
+                                 std::to_string(splitX(state.config.split, w));
         for (size_t i = 0; i < state.panes.size() && i < rects.size(); ++i) {
             const int div = state.dragging ? 2 : 1;
             const uint32_t pw = uint32_t(std::max(1, rects[i].width / div));
@@ -293,23 +298,30 @@ uint32_t runViewer(const ViewerOptions& options) {
                 render::FrameView::make(camera, light, state.setup->scene.origin, pw, ph),
                 state.dragging);
             images.push_back(&state.panes[i]->image());
+            composeKey += " " + std::to_string(uintptr_t(state.panes[i].get())) + ":" +
+                          std::to_string(state.panes[i]->imageVersion());
         }
+        composeKey += " " + std::to_string(int(state.config.layout));
         drawPaneLabels(state, rects);
         ImGui::Render();
 
-        const std::vector<uint8_t> pixels = compose(images, rects, w, h, swapchain->bgra());
-        if (staging.size() != pixels.size())
-            staging = gpu::Buffer(device, pixels.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                                  gpu::MemoryUse::Upload);
-        staging.upload(pixels.data(), pixels.size());
+        const size_t bytes = size_t(w) * size_t(h) * 4;
+        if (composeKey != lastComposeKey || staging.size() != bytes) {
+            const std::vector<uint8_t> pixels = compose(images, rects, w, h, swapchain->bgra());
+            if (staging.size() != bytes)
+                staging = gpu::Buffer(device, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                                      gpu::MemoryUse::Upload);
+            staging.upload(pixels.data(), bytes);
+            lastComposeKey = composeKey;
+        }
         // The last frame of --frames, or the panel's button.
         std::filesystem::path shotPath;
         if (options.frames > 0 && frame + 1 == options.frames) shotPath = options.screenshot;
         if (!state.screenshotRequest.empty()) shotPath = state.screenshotRequest;
         state.screenshotRequest.clear();
         const bool shoot = !shotPath.empty();
-        if (shoot && readback.size() != pixels.size())
-            readback = gpu::Buffer(device, pixels.size(), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+        if (shoot && readback.size() != bytes)
+            readback = gpu::Buffer(device, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                    gpu::MemoryUse::Readback);
 
         uint32_t index = 0;
@@ -377,7 +389,7 @@ uint32_t runViewer(const ViewerOptions& options) {
             SL_VK_CHECK(pr);
 
         if (shoot) {
-            std::vector<uint8_t> raw(pixels.size());
+            std::vector<uint8_t> raw(bytes);
             readback.download(raw.data(), raw.size());
             metrics::ImageF png(uint32_t(w), uint32_t(h), 3);
             for (size_t i = 0; i < png.pixelCount(); ++i)

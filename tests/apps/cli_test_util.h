@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -17,6 +18,28 @@ inline std::filesystem::path freshDir(const std::string& name) {
     std::filesystem::path p = std::filesystem::temp_directory_path() / ("shadowlab_test_" + name);
     std::filesystem::remove_all(p);
     return p;
+}
+
+// One folder for a whole test program (per process: ctest may run programs side by side),
+// created empty on first use and removed when the program's tests end.
+inline const std::filesystem::path& suiteDir(const std::string& name) {
+    static const std::filesystem::path dir = [&] {
+        std::filesystem::path p = std::filesystem::temp_directory_path() /
+                                  ("shadowlab_" + name + "_" + std::to_string(getpid()));
+        std::filesystem::remove_all(p);
+        std::filesystem::create_directories(p);
+        struct Remove : ::testing::Environment {
+            explicit Remove(std::filesystem::path p) : path(std::move(p)) {}
+            void TearDown() override {
+                std::error_code ec;
+                std::filesystem::remove_all(path, ec);
+            }
+            std::filesystem::path path;
+        };
+        ::testing::AddGlobalTestEnvironment(new Remove(p));
+        return p;
+    }();
+    return dir;
 }
 
 inline std::string readFile(const std::filesystem::path& p) {
@@ -31,6 +54,7 @@ struct CommandResult {
     std::string err;
 };
 
+#ifdef SHADOWLAB_BINARY
 inline CommandResult runCli(const std::string& args) {
     // One file per process: ctest runs test cases in parallel processes.
     std::filesystem::path err = std::filesystem::temp_directory_path() /
@@ -39,5 +63,6 @@ inline CommandResult runCli(const std::string& args) {
     int status = std::system(cmd.c_str());
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readFile(err)};
 }
+#endif
 
 }  // namespace shadowlab::test

@@ -33,13 +33,7 @@ using test::runCli;
 constexpr size_t kRuns = 12;  // 2 views x 6 configurations
 
 fs::path root() {
-    static const fs::path r = [] {
-        fs::path p = fs::temp_directory_path() / ("shadowlab_compare_" + std::to_string(getpid()));
-        fs::remove_all(p);
-        fs::create_directories(p);
-        return p;
-    }();
-    return r;
+    return test::suiteDir("compare");
 }
 
 fs::path sweepFile() {
@@ -77,17 +71,6 @@ const json& fullRun() {
     }();
     return doc;
 }
-
-// The reports are large (images): removed when the suite ends.
-class RemoveRoot : public ::testing::Environment {
-  public:
-    void TearDown() override {
-        std::error_code ec;
-        fs::remove_all(root(), ec);
-    }
-};
-[[maybe_unused]] ::testing::Environment* const kRemoveRoot =
-    ::testing::AddGlobalTestEnvironment(new RemoveRoot);
 
 // Everything but times, dates and how the document was made.
 json comparable(const json& doc) {

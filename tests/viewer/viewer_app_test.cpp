@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "framework/metrics/image_io.h"
+#include "tests/apps/cli_test_util.h"
 
 namespace shadowlab::viewer {
 namespace {
@@ -23,24 +24,8 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path root() {
-    static const fs::path r = [] {
-        fs::path p = fs::temp_directory_path() / ("shadowlab_viewer_" + std::to_string(getpid()));
-        fs::remove_all(p);
-        fs::create_directories(p);
-        return p;
-    }();
-    return r;
+    return test::suiteDir("viewer");
 }
-
-class RemoveRoot : public ::testing::Environment {
-  public:
-    void TearDown() override {
-        std::error_code ec;
-        fs::remove_all(root(), ec);
-    }
-};
-[[maybe_unused]] ::testing::Environment* const kRemoveRoot =
-    ::testing::AddGlobalTestEnvironment(new RemoveRoot);
 
 struct Result {
     int exitCode;
