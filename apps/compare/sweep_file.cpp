@@ -205,6 +205,7 @@ Sweep defaultSweep() {
         {"name": "izb32", "technique": "izb", "set": {"izb.spp": "32"}},
         {"name": "izb-cascades", "technique": "izb", "set": {"izb.fit": "cascades"},
          "sweep": {"izb.cascades": [2, 4]}},
+        {"name": "izb-hotspot", "technique": "izb", "sweep": {"izb.hotspot": [0, 2]}},
         {"name": "shadowmap", "technique": "shadowmap",
          "sweep": {"shadowmap.resolution": [512, 1024, 2048, 4096]}},
         {"name": "shadowmap-filters", "technique": "shadowmap",

@@ -272,6 +272,7 @@ void Device::createDevice(bool presentation) {
     want2.features.pipelineStatisticsQuery = f2.features.pipelineStatisticsQuery;
     want2.features.depthClamp = f2.features.depthClamp;
     want2.features.multiDrawIndirect = f2.features.multiDrawIndirect;
+    want2.features.drawIndirectFirstInstance = f2.features.drawIndirectFirstInstance;
     want2.features.depthBiasClamp = f2.features.depthBiasClamp;
     want2.features.samplerAnisotropy = f2.features.samplerAnisotropy;
     want2.features.shaderStorageImageExtendedFormats =
@@ -337,6 +338,7 @@ void Device::createDevice(bool presentation) {
     m_features.geometryShader = f2.features.geometryShader;
     m_features.depthClamp = f2.features.depthClamp;
     m_features.multiDrawIndirect = f2.features.multiDrawIndirect;
+    m_features.drawIndirectFirstInstance = f2.features.drawIndirectFirstInstance;
     m_features.storageImageExtendedFormats = f2.features.shaderStorageImageExtendedFormats;
     m_features.fragmentStoresAndAtomics = f2.features.fragmentStoresAndAtomics;
     m_features.shaderInt64 = f2.features.shaderInt64;

@@ -28,6 +28,7 @@ struct Features {
     bool geometryShader = false;
     bool depthClamp = false;
     bool multiDrawIndirect = false;            // one vkCmdDrawIndexedIndirect for many draws
+    bool drawIndirectFirstInstance = false;    // indirect draws may start at an instance != 0
     bool storageImageExtendedFormats = false;  // r16f storage images (visibility writes)
     bool fragmentStoresAndAtomics = false;
     bool shaderInt64 = false;

@@ -21,9 +21,12 @@ layout(std430, set = 0, binding = 2) readonly buffer Active { uint viewActive[];
 layout(std430, set = 0, binding = 3) writeonly buffer Commands { uint commands[]; };  // 5 per draw
 layout(std430, set = 0, binding = 4) buffer Stats { uint stats[]; };  // 2 per view
 
+#define CULL_ACTIVE 1u         // viewActive is bound and gates each view
+#define CULL_VIEW_INSTANCE 2u  // firstInstance = the view (one instanced draw routes all views)
+
 layout(push_constant) uniform Push {
     vec4 sceneOffset;  // scene-local -> camera-relative
-    uvec4 counts;      // clusters, views, active buffer used (0 / 1), frustum test off (0 / 1)
+    uvec4 counts;      // clusters, views, flags (CULL_*), frustum test off (0 / 1)
 } pc;
 
 bool visible(Cluster c, mat4 m) {
@@ -47,14 +50,14 @@ void main() {
     uint k = gl_GlobalInvocationID.x, v = gl_GlobalInvocationID.y;
     if (k >= pc.counts.x || v >= pc.counts.y) return;
     Cluster c = clusters[k];
-    bool draw = (pc.counts.z == 0u || viewActive[v] != 0u) &&
+    bool draw = ((pc.counts.z & CULL_ACTIVE) == 0u || viewActive[v] != 0u) &&
                 (pc.counts.w != 0u || visible(c, xforms[v].viewProj));
     uint o = 5u * (v * pc.counts.x + k);
     commands[o + 0u] = c.indexCount;
     commands[o + 1u] = draw ? 1u : 0u;
     commands[o + 2u] = c.firstIndex;
     commands[o + 3u] = uint(c.vertexOffset);
-    commands[o + 4u] = 0u;
+    commands[o + 4u] = (pc.counts.z & CULL_VIEW_INSTANCE) != 0u ? v : 0u;
     if (draw) {
         atomicAdd(stats[2u * v], 1u);
         atomicAdd(stats[2u * v + 1u], c.indexCount / 3u);

@@ -54,7 +54,8 @@ CasterCulling::CasterCulling(gpu::Device& device, const render::GpuScene& scene)
 
 CullResult CasterCulling::add(graph::RenderGraph& g, graph::Handle xforms, uint32_t views,
                               graph::Handle active, const glm::vec3& sceneOffset,
-                              const std::string& name, bool frustumTest) const {
+                              const std::string& name, bool frustumTest,
+                              bool viewAsInstance) const {
     using graph::Usage;
     struct Data {
         graph::Handle commands, stats;
@@ -77,8 +78,10 @@ CullResult CasterCulling::add(graph::RenderGraph& g, graph::Handle xforms, uint3
                     vkCmdFillBuffer(c.commandBuffer(), c.buffer(d.stats), 0, VK_WHOLE_SIZE, 0u);
                 })
                 .stats;
-    const CullPush pc{glm::vec4(sceneOffset, 0.0f),
-                      glm::uvec4(m_count, views, active.valid() ? 1u : 0u, frustumTest ? 0u : 1u)};
+    const CullPush pc{
+        glm::vec4(sceneOffset, 0.0f),
+        glm::uvec4(m_count, views, (active.valid() ? 1u : 0u) | (viewAsInstance ? 2u : 0u),
+                   frustumTest ? 0u : 1u)};
     Data out = graph::addTypedPass<Data>(
         g, name, graph::PassKind::Compute,
         [&](graph::PassBuilder& b, Data& d) {

@@ -41,10 +41,12 @@ class CasterCulling {
 
     // xforms: `views` LightXform. active (optional): per view a uint, 0 = the view holds no
     // sample and draws nothing. frustumTest false: every cluster of an active view is drawn
-    // (culling off, the views' gating kept). The pass is `<name>`.
+    // (culling off, the views' gating kept). viewAsInstance: each command's firstInstance is its
+    // view (needs drawIndirectFirstInstance), so one multi-draw can route every view's draws by
+    // gl_InstanceIndex (the IZB's layers); otherwise 0. The pass is `<name>`.
     CullResult add(graph::RenderGraph& graph, graph::Handle xforms, uint32_t views,
                    graph::Handle active, const glm::vec3& sceneOffset, const std::string& name,
-                   bool frustumTest = true) const;
+                   bool frustumTest = true, bool viewAsInstance = false) const;
 
     uint32_t clusterCount() const { return m_count; }
     uint64_t persistentBytes() const { return m_clusters.size(); }

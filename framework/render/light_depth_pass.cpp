@@ -12,7 +12,7 @@
 namespace shadowlab::render {
 
 void beginSquareDepthRendering(VkCommandBuffer cmd, VkImageView view, uint32_t resolution,
-                               bool write) {
+                               bool write, uint32_t layers) {
     VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     depth.imageView = view;
     if (write) {
@@ -27,7 +27,7 @@ void beginSquareDepthRendering(VkCommandBuffer cmd, VkImageView view, uint32_t r
     }
     VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
     ri.renderArea = {{0, 0}, {resolution, resolution}};
-    ri.layerCount = 1;
+    ri.layerCount = layers;
     ri.pDepthAttachment = &depth;
     vkCmdBeginRendering(cmd, &ri);
     VkViewport vp{0.0f, 0.0f, float(resolution), float(resolution), 0.0f, 1.0f};

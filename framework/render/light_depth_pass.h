@@ -41,8 +41,9 @@ struct LightDepthOptions {
 // Begins dynamic rendering into a square depth-only target of `resolution` texels with the
 // viewport and scissor set to it. write: cleared to 1 and stored (a depth pass); otherwise
 // loaded read-only (a pass tested against an earlier depth, e.g. the IZB traversal).
+// layers > 1: a layered target (a 2D array view), the layer chosen per primitive by gl_Layer.
 void beginSquareDepthRendering(VkCommandBuffer cmd, VkImageView depth, uint32_t resolution,
-                               bool write);
+                               bool write, uint32_t layers = 1);
 
 class LightDepthPass {
   public:

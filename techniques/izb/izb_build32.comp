@@ -12,7 +12,6 @@
 #include "izb_common.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(std430, set = 0, binding = 0) readonly buffer Xform { LightXform xform; };
 layout(set = 0, binding = 1) uniform sampler2D gPosition;
 layout(set = 0, binding = 2) uniform sampler2D gGeoNormal;
 layout(std430, set = 0, binding = 3) buffer Heads { uint head[]; };
@@ -20,14 +19,19 @@ layout(std430, set = 0, binding = 4) buffer Nodes { uvec2 nodes[]; };  // pixel,
 layout(std430, set = 0, binding = 5) buffer MaxDepth { uint maxDepth[]; };
 layout(std430, set = 0, binding = 6) buffer Masks { uint masks[]; };
 layout(std430, set = 0, binding = 7) buffer Counters { IzbCounters counters; };
+#define IZB_ROUTE_BINDING 8
+#define IZB_LAYERED ((IZB_VARIANT >> 1) & 1)
+#include "izb_layers.glsl"
 
 #include "izb_footprint.glsl"
 
 // One pipeline per insertion mode (IZB_APPROX 0 or 1, defined by CMake): the exact build then
 // carries no approximate-insertion code (lavapipe's cost grows with shader size).
-#ifndef IZB_APPROX
-#error "compile with -DIZB_APPROX=0 or 1"
+// IZB_VARIANT (CMake) = approx + 2 * layered: one grid or layers (izb_layers.glsl).
+#ifndef IZB_VARIANT
+#error "compile with -DIZB_VARIANT=0..3"
 #endif
+#define IZB_APPROX (IZB_VARIANT & 1)
 
 // sampling.h's creaseLevel against the neighbour at px + d (reference_tracer.cpp's twin). The
 // neighbour's normal is fetched only when its sample is off p's plane (most pixels: none).
@@ -54,7 +58,8 @@ void main() {
     uint idx = px.y * width + px.x;
     bool any = false;
     vec4 p = px.x < width && px.y < height ? texelFetch(gPosition, ivec2(px), 0) : vec4(0.0);
-    if (px.x < width && px.y < height && izbInLayer(p.w)) {
+    if (px.x < width && px.y < height) izbUseLayer(izbRoutePixel(ivec2(px)));
+    if (px.x < width && px.y < height) {
         uint mask = 0u;
         uint crease = 0u;  // never read for empty pixels: they have no nodes
         if (p.w > 0.0) {
@@ -185,7 +190,7 @@ void main() {
         } else {
             t = lo + ivec2(int(j) % size.x, int(j) / size.x);
         }
-        uint texel = uint(t.y) * grid + uint(t.x);
+        uint texel = izbTexelBase() + uint(t.y) * grid + uint(t.x);
         atomicMax(maxDepth[texel], depthBits);
         uint node = first + j;
         nodes[node] = uvec2(idx, atomicExchange(head[texel], node + 1u));

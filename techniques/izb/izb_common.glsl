@@ -57,20 +57,8 @@ layout(push_constant) uniform IzbPush {
     vec4 misc;         // x: scene radius (epsilon scale), y: relative self-shadow epsilon,
                        // z: extra dilation of the conservative raster, texels (0 or 1)
     mat4 invViewProj;  // camera: clip -> camera-relative world (32 spp pixel footprints)
-    vec4 layer;        // fit = cascades: x, y: the layer's view-depth range (lo, hi], z: layer,
-                       // w: layer count (1: a single grid, every pixel in it)
+    vec4 layer;        // z: the layer (per-layer passes: izb.stats), w: layer count (every pass)
 } pc;
-
-// fit = cascades: each pass over the pixels runs once per layer (grid) and handles the pixels
-// whose view depth (the G-buffer's w) lies in the layer's range: render::cascadeOf's rule, so
-// the layers partition the pixels exactly as render::CascadePartitionPass fitted them. Empty
-// pixels belong to layer 0.
-bool izbInLayer(float viewDepth) {
-    int n = int(pc.layer.w), l = int(pc.layer.z);
-    if (n <= 1) return true;
-    if (!(viewDepth > 0.0)) return l == 0;
-    return (l == 0 || viewDepth > pc.layer.x) && (l == n - 1 || viewDepth <= pc.layer.y);
-}
 
 // The shadow-ray origin the reference traces from (sampling.h), with izb.epsilon.
 vec3 izbRayOrigin(vec3 position, vec3 geoNormal) {

@@ -7,7 +7,6 @@
 #include "izb_common.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(std430, set = 0, binding = 0) readonly buffer Xform { LightXform xform; };
 layout(set = 0, binding = 1) uniform sampler2D gPosition;
 layout(set = 0, binding = 2) uniform sampler2D gGeoNormal;
 layout(std430, set = 0, binding = 3) buffer Counts { uint count[]; };
@@ -16,10 +15,14 @@ layout(std430, set = 0, binding = 5) buffer MaxDepth { uint maxDepth[]; };
 layout(std430, set = 0, binding = 6) buffer Shadowed { uint shadowed[]; };
 layout(std430, set = 0, binding = 7) buffer Counters { IzbCounters counters; };
 
+#define IZB_LAYERED 0  // one grid: the compact layout has no layers
+#include "izb_layers.glsl"
 #include "izb_insert.glsl"
 #include "izb_count_inserted.glsl"
 
+
 void main() {
+    izbUseLayer(0u);
     uvec2 px = gl_GlobalInvocationID.xy;
     uint width = pc.size.y, height = pc.size.z;
     bool inserted = false;

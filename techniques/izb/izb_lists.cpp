@@ -12,39 +12,29 @@ constexpr auto kSsbo = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 constexpr auto kTex = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
 constexpr auto kRead = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
 
-// Records one of the per-pixel build shaders (they share a binding layout): the light
-// transform and the G-buffer samplers at bindings 0-2, `buffers` from binding 3 on, one
-// invocation per pixel; once per layer (fit = cascades), with that layer's transform and its
-// slice of the per-texel buffers (`perTexel`: their positions in `buffers`).
+// Records one of the per-pixel build shaders (they share a binding layout): the layers'
+// light transforms and the G-buffer samplers at bindings 0-2, `buffers` from binding 3 on, one
+// invocation per pixel. The linked build also takes the routing (f.route) after `buffers`:
+// every pixel goes into its own layer's lists in the same dispatch.
 void dispatchPerPixel(const gpu::Pipeline& p, graph::PassContext& c, const IzbFrame& f,
                       const IzbPipelines& pipes, std::initializer_list<graph::Handle> buffers,
-                      std::initializer_list<uint32_t> perTexel = {}) {
+                      bool routed = false) {
     VkCommandBuffer cmd = c.commandBuffer();
     p.bind(cmd);
+    p.pushBuffer(cmd, 0, kSsbo, c.buffer(f.xform));
     p.pushImage(cmd, 1, kTex, c.imageView(f.gbuffer.position), kRead, pipes.sampler);
     p.pushImage(cmd, 2, kTex, c.imageView(f.gbuffer.geoNormal), kRead, pipes.sampler);
-    const VkDeviceSize texels = f.texelBytes();
-    for (uint32_t l = 0; l < f.layers; ++l) {
-        p.pushBuffer(cmd, 0, kSsbo, c.buffer(f.xform), l * kLayerXformStride, sizeof(LightXform));
-        uint32_t binding = 3, index = 0;
-        for (graph::Handle h : buffers) {
-            const bool sliced = f.layers > 1 && std::find(perTexel.begin(), perTexel.end(),
-                                                          index) != perTexel.end();
-            if (sliced)
-                p.pushBuffer(cmd, binding, kSsbo, c.buffer(h), l * texels, texels);
-            else
-                p.pushBuffer(cmd, binding, kSsbo, c.buffer(h));
-            ++binding;
-            ++index;
-        }
-        const IzbPush pc = f.layerPush(l);
-        p.pushConstants(cmd, &pc, sizeof pc);
-        vkCmdDispatch(cmd, gpu::groupCount(f.width(), 8), gpu::groupCount(f.height(), 8), 1);
-    }
+    uint32_t binding = 3;
+    for (graph::Handle h : buffers) p.pushBuffer(cmd, binding++, kSsbo, c.buffer(h));
+    if (routed) p.pushBuffer(cmd, binding, kSsbo, c.buffer(f.route));
+    const IzbPush pc = f.layerPush(0);
+    p.pushConstants(cmd, &pc, sizeof pc);
+    vkCmdDispatch(cmd, gpu::groupCount(f.width(), 8), gpu::groupCount(f.height(), 8), 1);
 }
 
 void readSamples(graph::PassBuilder& b, const IzbFrame& f) {
     b.read(f.xform, Usage::Storage);
+    if (f.route.valid()) b.read(f.route, Usage::Storage);
     b.read(f.gbuffer.position, Usage::Sampled);
     b.read(f.gbuffer.geoNormal, Usage::Sampled);
 }
@@ -117,7 +107,7 @@ Lists addLinkedBuild(IzbFrame& f, const IzbPipelines& pipes) {
         },
         [f, &pipes](const Lists& d, graph::PassContext& c) {
             dispatchPerPixel(pipes.build, c, f, pipes,
-                             {d.head, d.nodes, d.maxDepth, d.shadowed, d.counters}, {0, 2});
+                             {d.head, d.nodes, d.maxDepth, d.shadowed, d.counters}, true);
         });
 }
 

@@ -3,8 +3,11 @@
 #include "framework/gpu/device.h"
 #include "framework/render/gpu_scene.h"
 #include "shaders/izb_build32_comp_approx.h"
+#include "shaders/izb_build32_comp_approx_layered.h"
 #include "shaders/izb_build32_comp_exact.h"
-#include "shaders/izb_build_comp.h"
+#include "shaders/izb_build32_comp_exact_layered.h"
+#include "shaders/izb_build_comp_layered.h"
+#include "shaders/izb_build_comp_single.h"
 #include "shaders/izb_count_comp.h"
 #include "shaders/izb_duality_comp.h"
 #include "shaders/izb_mask_image_comp.h"
@@ -36,16 +39,18 @@ gpu::Pipeline compute(gpu::Device& device, std::span<const uint32_t> spirv,
 }  // namespace
 
 IzbPipelines::IzbPipelines(gpu::Device& dev, Layout layout, Path path, bool withStats, bool spp32,
-                           bool approx, bool lut)
+                           bool approx, bool lut, bool layered)
     : device(dev) {
     sampler = gpu::createNearestSampler(device);
     if (layout == Layout::Linked) {
         // Same bindings at 1 and 32 spp (binding 6: shadowed flags or masks).
-        build = compute(device,
-                        !spp32   ? std::span<const uint32_t>(kIzbBuildCompSpv)
-                        : approx ? std::span<const uint32_t>(kIzbBuild32CompApproxSpv)
-                                 : std::span<const uint32_t>(kIzbBuild32CompExactSpv),
-                        {kSsbo, kTex, kTex, kSsbo, kSsbo, kSsbo, kSsbo, kSsbo});
+        using Spv = std::span<const uint32_t>;
+        const Spv spv =
+            !spp32 ? (layered ? Spv(kIzbBuildCompLayeredSpv) : Spv(kIzbBuildCompSingleSpv))
+            : approx
+                ? (layered ? Spv(kIzbBuild32CompApproxLayeredSpv) : Spv(kIzbBuild32CompApproxSpv))
+                : (layered ? Spv(kIzbBuild32CompExactLayeredSpv) : Spv(kIzbBuild32CompExactSpv));
+        build = compute(device, spv, {kSsbo, kTex, kTex, kSsbo, kSsbo, kSsbo, kSsbo, kSsbo, kSsbo});
     } else {
         count = compute(device, kIzbCountCompSpv,
                         {kSsbo, kTex, kTex, kSsbo, kSsbo, kSsbo, kSsbo, kSsbo});
@@ -55,7 +60,8 @@ IzbPipelines::IzbPipelines(gpu::Device& dev, Layout layout, Path path, bool with
     if (withStats) {
         stats = compute(device, kIzbStatsCompSpv, {kSsbo, kSsbo, kSsbo, kImage});
         if (!spp32)
-            duality = compute(device, kIzbDualityCompSpv, {kSsbo, kTex, kTex, kSsbo, kSsbo, kImage});
+            duality = compute(device, kIzbDualityCompSpv,
+                              {kSsbo, kTex, kTex, kSsbo, kSsbo, kImage, kSsbo});
     }
     if (spp32) maskImage = compute(device, kIzbMaskImageCompSpv, {kSsbo, kImage, kImage});
     std::vector<gpu::Binding> traverseBindings;

@@ -8,9 +8,10 @@
 namespace shadowlab::izb {
 
 struct IzbPipelines {
-    // approx, lut: 32 spp insertion and coverage modes (each its own shader variant).
+    // approx, lut: 32 spp insertion and coverage modes (each its own shader variant); layered:
+    // the build routes pixels to layers (fit = cascades, hot spot), else its one-grid variant.
     IzbPipelines(gpu::Device& device, Layout layout, Path path, bool stats, bool spp32, bool approx,
-                 bool lut);
+                 bool lut, bool layered);
     ~IzbPipelines();
     IzbPipelines(const IzbPipelines&) = delete;
     IzbPipelines& operator=(const IzbPipelines&) = delete;

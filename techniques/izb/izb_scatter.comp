@@ -6,14 +6,17 @@
 #include "izb_common.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(std430, set = 0, binding = 0) readonly buffer Xform { LightXform xform; };
 layout(set = 0, binding = 1) uniform sampler2D gPosition;
 layout(set = 0, binding = 2) uniform sampler2D gGeoNormal;
 layout(std430, set = 0, binding = 3) readonly buffer Offsets { uint offset[]; };
 layout(std430, set = 0, binding = 4) readonly buffer Slots { uvec2 slot[]; };  // texel, rank
 layout(std430, set = 0, binding = 5) writeonly buffer Nodes { IzbNode nodes[]; };
 
+#define IZB_LAYERED 0  // one grid: the compact layout has no layers
+#include "izb_layers.glsl"
+
 void main() {
+    izbUseLayer(0u);
     uvec2 px = gl_GlobalInvocationID.xy;
     uint width = pc.size.y, height = pc.size.z;
     if (px.x >= width || px.y >= height) return;

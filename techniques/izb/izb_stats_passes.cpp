@@ -77,6 +77,7 @@ std::vector<std::pair<std::string, graph::Handle>> addStatistics(IzbFrame& f,
             g, "izb.stats.duality", graph::PassKind::Compute,
             [&](graph::PassBuilder& b, DualityData& d) {
                 b.read(f.xform, Usage::Storage);
+                b.read(f.route, Usage::Storage);
                 b.read(f.gbuffer.position, Usage::Sampled);
                 b.read(f.gbuffer.geoNormal, Usage::Sampled);
                 // The lists as built: the traversal's unlinking comes after.
@@ -94,19 +95,14 @@ std::vector<std::pair<std::string, graph::Handle>> addStatistics(IzbFrame& f,
                 p.pushImage(cmd, 2, kTex, c.imageView(f.gbuffer.geoNormal), kRead, pipes.sampler);
                 p.pushBuffer(cmd, 4, kSsbo, c.buffer(compact ? lists.head : lists.nodes));
                 p.pushImage(cmd, 5, kImage, c.imageView(d.image), VK_IMAGE_LAYOUT_GENERAL);
-                const VkDeviceSize texels = f.texelBytes();
-                for (uint32_t l = 0; l < f.layers; ++l) {
-                    p.pushBuffer(cmd, 0, kSsbo, c.buffer(f.xform), l * kLayerXformStride,
-                                 sizeof(LightXform));
-                    if (f.layers > 1)
-                        p.pushBuffer(cmd, 3, kSsbo, c.buffer(lists.head), l * texels, texels);
-                    else
-                        p.pushBuffer(cmd, 3, kSsbo, c.buffer(lists.head));
-                    const IzbPush pc = f.layerPush(l);
-                    p.pushConstants(cmd, &pc, sizeof pc);
-                    vkCmdDispatch(cmd, gpu::groupCount(f.width(), 8),
-                                  gpu::groupCount(f.height(), 8), 1);
-                }
+                // Every pixel in its own layer (the build's routing), in one dispatch.
+                p.pushBuffer(cmd, 0, kSsbo, c.buffer(f.xform));
+                p.pushBuffer(cmd, 3, kSsbo, c.buffer(lists.head));
+                p.pushBuffer(cmd, 6, kSsbo, c.buffer(f.route));
+                const IzbPush pc = f.layerPush(0);
+                p.pushConstants(cmd, &pc, sizeof pc);
+                vkCmdDispatch(cmd, gpu::groupCount(f.width(), 8), gpu::groupCount(f.height(), 8),
+                              1);
             })
             .image;
     return {{"list_length", lengths}, {"pixel_list_length", perPixel}};

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <optional>
 
 #include "framework/gpu/device.h"
@@ -18,6 +19,7 @@
 #include "framework/shadow/sampling.h"
 #include "framework/view/light_space.h"
 #include "techniques/izb/izb_coverage_lut.h"
+#include "techniques/izb/izb_hotspot.h"
 #include "techniques/izb/izb_lists.h"
 #include "techniques/izb/izb_stats_passes.h"
 #include "techniques/izb/izb_traverse_passes.h"
@@ -57,6 +59,12 @@ bool requireLinkedFor32(const shadow::ParamSet& p) {
         throw std::invalid_argument("izb.spp=32 supports izb.layout=linked only");
     if (p.getEnum("fit") == "cascades" && p.getEnum("layout") == "compact")
         throw std::invalid_argument("izb.fit=cascades supports izb.layout=linked only");
+    if (p.getFloat("hotspot") > 0.0 && p.getEnum("layout") == "compact")
+        throw std::invalid_argument("izb.hotspot supports izb.layout=linked only");
+    if (p.getFloat("hotspot") > 0.0 && p.getEnum("fit") == "cascades")
+        throw std::invalid_argument(
+            "izb.hotspot reprojects one fitted grid: use it with izb.fit=scene or samples, not "
+            "cascades");
     return spp32;
 }
 
@@ -89,6 +97,7 @@ class IzbTechnique final : public shadow::ShadowTechnique {
           m_cascades(int(p.getInt("cascades"))),
           m_splits(parseSplits(p.getEnum("splits"))),
           m_lambda(float(p.getFloat("lambda"))),
+          m_hotspot(float(p.getFloat("hotspot"))),
           m_cull(p.getBool("cull")),
           m_nlCull(p.getBool("nlcull")),
           m_earlyOut(p.getBool("earlyout")),
@@ -100,12 +109,14 @@ class IzbTechnique final : public shadow::ShadowTechnique {
           // Checked before any Vulkan object exists: a throwing constructor runs no destructor.
           m_path(choosePath(requireFeatures(device), p.getEnum("conservative"), m_approxInsert)),
           m_pipes(device, m_layout, m_path, m_stats, m_spp32, m_approxInsert,
-                  m_spp32 && m_lutCoverage),
+                  m_spp32 && m_lutCoverage, m_fitCascades || m_hotspot > 0.0f),
           m_fragments(device),
           m_base(device, sizeof(LightXform), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                  gpu::MemoryUse::Upload),
           m_countersHost(device, sizeof(IzbCounters), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                          gpu::MemoryUse::Readback) {
+        m_route = gpu::Buffer(device, sizeof(IzbRouteHeader), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                              gpu::MemoryUse::Upload);
         if (m_fitSamples) m_fit.emplace(device);
         if (m_fitCascades) {
             m_partition.emplace(device, false);
@@ -113,6 +124,11 @@ class IzbTechnique final : public shadow::ShadowTechnique {
                 gpu::Buffer(device, sizeof(render::CascadeSet),
                             VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                             gpu::MemoryUse::Upload);
+        }
+        if (m_hotspot > 0.0f) {
+            m_hotspotPass.emplace(device);
+            m_foundHost =
+                gpu::Buffer(device, 16, VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryUse::Readback);
         }
         if (m_layout == Layout::Compact) m_scan.emplace(device);
         if (m_spp32) {
@@ -129,9 +145,12 @@ class IzbTechnique final : public shadow::ShadowTechnique {
 
     shadow::TechniqueOutput addPasses(shadow::FrameContext& ctx) override;
     LayerDraws addLayers(shadow::FrameContext& ctx, IzbFrame& f);
+    LayerDraws addHotspot(shadow::FrameContext& ctx, IzbFrame& f);
+    LayerDraws layerDraws(shadow::FrameContext& ctx, graph::Handle xforms, graph::Handle active);
 
     uint64_t persistentBytes() const override {
-        return m_base.size() + m_countersHost.size() + (m_stats ? m_statsHost.size() : 0) +
+        return m_base.size() + m_countersHost.size() + m_route.size() +
+               (m_stats ? m_statsHost.size() : 0) + (m_hotspotPass ? m_foundHost.size() : 0) +
                (m_spp32 ? m_lut.size() : 0) + (m_fitCascades ? m_set.size() : 0) +
                (m_culling ? m_culling->persistentBytes() : 0);
     }
@@ -139,7 +158,7 @@ class IzbTechnique final : public shadow::ShadowTechnique {
     int samplesPerPixel() const override { return m_spp32 ? 32 : 1; }
 
   private:
-    void checkMemory(uint32_t grid, uint32_t width, uint32_t height);
+    void checkMemory(uint32_t grid, uint32_t width, uint32_t height, uint32_t layers);
 
     gpu::Device& m_device;
     uint32_t m_gridParam;
@@ -148,6 +167,7 @@ class IzbTechnique final : public shadow::ShadowTechnique {
     int m_cascades;                // fit = cascades: layers
     render::SplitScheme m_splits;  // fit = cascades: how the view depth is split
     float m_lambda;
+    float m_hotspot;  // hot-spot threshold: the list length that makes a tile hot; 0 = off
     bool m_cull, m_nlCull, m_earlyOut, m_stats;
     float m_epsilon;
     bool m_spp32;         // 32 samples per pixel (masks) instead of 1
@@ -163,8 +183,11 @@ class IzbTechnique final : public shadow::ShadowTechnique {
     std::optional<render::CasterCulling> m_culling;
     const render::GpuScene* m_cullingScene = nullptr;
     uint32_t m_layers = 1;
-    std::optional<render::PrefixSum> m_scan;  // layout = compact
-    gpu::PipelineStatsQuery m_fragments;      // traversal fragment invocations
+    gpu::Buffer m_route;                       // the routing header when the host writes it
+    std::optional<HotspotPass> m_hotspotPass;  // izb.hotspot > 0
+    gpu::Buffer m_foundHost;                   // what the hot-spot setup found (read back)
+    std::optional<render::PrefixSum> m_scan;   // layout = compact
+    gpu::PipelineStatsQuery m_fragments;       // traversal fragment invocations
     gpu::Buffer m_base;  // host-written light transform (fit = scene) or light view (samples)
     gpu::Buffer m_countersHost, m_statsHost;  // read back every frame
     gpu::Buffer m_lut;                        // 32 spp: the coverage table (4 KiB)
@@ -172,14 +195,15 @@ class IzbTechnique final : public shadow::ShadowTechnique {
     std::map<std::string, double> m_bufferBytes;  // memory per buffer, for the counters
 };
 
-void IzbTechnique::checkMemory(uint32_t grid, uint32_t width, uint32_t height) {
+void IzbTechnique::checkMemory(uint32_t grid, uint32_t width, uint32_t height, uint32_t layers) {
     // Everything is sized before anything is allocated, so a refusal loses nothing.
-    const ListBytes b = listBytes(m_layout, grid, width, height, m_spp32);
+    const ListBytes b = listBytes(m_layout, grid, width, height, m_spp32, layers);
     const VkDeviceSize limit = m_device.features().maxStorageBufferRange;
-    const VkDeviceSize texelBytes = VkDeviceSize(grid) * grid * 4;
+    const VkDeviceSize texelBytes = VkDeviceSize(grid) * grid * 4 * layers;
     if (b.largest() > limit || texelBytes > limit) {
-        throw std::runtime_error("izb.grid=" + std::to_string(grid) + " at " +
-                                 std::to_string(width) + "x" + std::to_string(height) +
+        throw std::runtime_error("izb.grid=" + std::to_string(grid) +
+                                 (layers > 1 ? " with " + std::to_string(layers) + " layers" : "") +
+                                 " at " + std::to_string(width) + "x" + std::to_string(height) +
                                  " needs a " +
                                  std::to_string(std::max(b.largest(), texelBytes) >> 20) +
                                  " MiB list buffer, over the device's " +
@@ -206,6 +230,14 @@ std::map<std::string, double> IzbTechnique::counters() const {
     std::map<std::string, double> c = m_bufferBytes;
     c["grid"] = m_grid;
     c["layers"] = m_layers;
+    if (m_hotspotPass) {
+        uint32_t found[4];
+        m_foundHost.download(found, sizeof found);
+        float zoom;
+        std::memcpy(&zoom, &found[3], sizeof zoom);
+        c["hotspot_tiles"] = found[2];  // tiles of 1/64 of the grid's side found hot
+        c["hotspot_zoom"] = zoom;       // layer 0's texel size over layer 1's
+    }
     c["conservative_hardware"] = m_path == Path::Hardware ? 1.0 : 0.0;
     c["conservative_geometry"] = m_path == Path::Geometry ? 1.0 : 0.0;
     IzbCounters k;
@@ -232,10 +264,25 @@ std::map<std::string, double> IzbTechnique::counters() const {
     return c;
 }
 
+// The traversal's draws for every layer: the scene's clusters culled against each layer's
+// frustum (none for an inactive layer), each command's first instance its layer, so one
+// instanced multi-draw covers all layers. A device without first-instance indirect draws gets
+// every draw instanced per layer instead (the geometry stage drops what misses a grid).
+LayerDraws IzbTechnique::layerDraws(shadow::FrameContext& ctx, graph::Handle xforms,
+                                    graph::Handle active) {
+    if (!m_device.features().drawIndirectFirstInstance) return {};
+    if (!m_culling || m_cullingScene != &ctx.scene) {
+        m_culling.emplace(m_device, ctx.scene);
+        m_cullingScene = &ctx.scene;
+    }
+    render::CullResult cull = m_culling->add(ctx.graph, xforms, m_layers, active,
+                                             ctx.view.sceneOffset, "izb.layers.cull", true, true);
+    return {cull.indirect, m_culling->clusterCount(), m_device.features().multiDrawIndirect};
+}
+
 // fit = cascades: the visible samples partitioned by view depth (render's cascade layout), one
-// grid per partition fitted to its samples with one texel of margin, each grid's transform
-// copied to its own binding slot, and the traversal's draws culled per layer (none for a layer
-// without samples).
+// grid per partition fitted to its samples with one texel of margin, the pixels routed to
+// their layer by the same split depths.
 LayerDraws IzbTechnique::addLayers(shadow::FrameContext& ctx, IzbFrame& f) {
     graph::RenderGraph& g = ctx.graph;
     render::CascadeLayoutOptions o;
@@ -250,48 +297,39 @@ LayerDraws IzbTechnique::addLayers(shadow::FrameContext& ctx, IzbFrame& f) {
     m_set.upload(&host, sizeof host);
     m_layers = uint32_t(m_cascades);
     f.layers = m_layers;
-    f.splits.clear();
-    for (int i = 0; i <= m_cascades; ++i) f.splits.push_back(host.splits[i / 4][i % 4]);
+    IzbRouteHeader route;
+    route.info = glm::uvec4(kRouteDepth, m_layers, 0, 0);
+    for (int i = 0; i < 3; ++i) route.splits[i] = host.splits[i];
+    m_route.upload(&route, sizeof route);
+    f.route = g.importBuffer("izb.route", {m_route.size()}, {m_route.handle(), m_route.usage()});
     graph::Handle set =
         g.importBuffer("izb.cascades", {m_set.size()}, {m_set.handle(), m_set.usage()});
     const render::CascadePartitionPass::Result layout =
         m_partition->add(g, ctx.view, ctx.gbuffer.position, set, "izb.layers");
-    struct Copied {
-        graph::Handle xforms;
-    };
-    const uint32_t layers = m_layers;
-    f.xform = graph::addTypedPass<Copied>(
-                  g, "izb.layer_xforms", graph::PassKind::Transfer,
-                  [&](graph::PassBuilder& b, Copied& d) {
-                      b.read(layout.set, Usage::TransferSrc);
-                      d.xforms =
-                          b.write(g.createBuffer("izb.layerXforms", {layers * kLayerXformStride}),
-                                  Usage::TransferDst, true);
-                  },
-                  [set = layout.set, layers](const Copied& d, graph::PassContext& c) {
-                      std::vector<VkBufferCopy> regions(layers);
-                      for (uint32_t l = 0; l < layers; ++l)
-                          regions[l] = {l * sizeof(LightXform), l * kLayerXformStride,
-                                        sizeof(LightXform)};
-                      vkCmdCopyBuffer(c.commandBuffer(), c.buffer(set), c.buffer(d.xforms), layers,
-                                      regions.data());
-                  })
-                  .xforms;
-    if (!m_culling || m_cullingScene != &ctx.scene) {
-        m_culling.emplace(m_device, ctx.scene);
-        m_cullingScene = &ctx.scene;
-    }
-    render::CullResult cull = m_culling->add(g, layout.set, layers, layout.active,
-                                             ctx.view.sceneOffset, "izb.layers.cull");
-    return {cull.indirect, m_culling->clusterCount()};
+    f.xform = layout.set;  // CascadeSet begins with its LightXform array
+    return layerDraws(ctx, layout.set, layout.active);
+}
+
+// izb.hotspot: layer 0 is the fitted grid, layer 1 its crop to the hot tiles (izb_hotspot.h).
+LayerDraws IzbTechnique::addHotspot(shadow::FrameContext& ctx, IzbFrame& f) {
+    const HotspotPass::Result hot = m_hotspotPass->add(f, m_hotspot, m_pipes.sampler);
+    m_layers = 2;
+    f.layers = 2;
+    f.xform = hot.xforms;
+    f.route = hot.route;
+    render::addBufferReadback(ctx.graph, hot.found, m_foundHost);
+    return layerDraws(ctx, hot.xforms, hot.found);  // found begins with the layers' activity
 }
 
 shadow::TechniqueOutput IzbTechnique::addPasses(shadow::FrameContext& ctx) {
     const uint32_t w = ctx.view.width, h = ctx.view.height;
     m_grid = m_gridParam ? m_gridParam : autoGrid(w, h);
-    checkMemory(m_grid, w, h);
+    const bool directional = ctx.view.light.type == view::LightType::Directional;
+    const bool cascades = m_fitCascades && directional;
+    const bool hotspot = m_hotspotPass.has_value();
+    checkMemory(m_grid, w, h, cascades ? uint32_t(m_cascades) : hotspot ? 2u : 1u);
     // Samples fitting is directional only: a spot light's cone already is its frustum.
-    const bool fitSamples = m_fitSamples && ctx.view.light.type == view::LightType::Directional;
+    const bool fitSamples = m_fitSamples && directional;
     LightXform base = render::hostLightXform(ctx.view, ctx.scene.scene().bounds(), fitSamples);
     m_base.upload(&base, sizeof base);
 
@@ -319,10 +357,18 @@ shadow::TechniqueOutput IzbTechnique::addPasses(shadow::FrameContext& ctx) {
     // up to a fraction of a texel, and they must stay inside the grid.
     if (fitSamples)
         f.xform = m_fit->add(g, ctx.gbuffer.position, baseH, base.viewProj, m_grid, 1.0f, "izb");
-    std::optional<LayerDraws> layerDraws;
+    std::optional<LayerDraws> draws;
     m_layers = 1;
-    if (m_fitCascades && ctx.view.light.type == view::LightType::Directional)
-        layerDraws = addLayers(ctx, f);
+    if (cascades) {
+        draws = addLayers(ctx, f);
+    } else if (hotspot) {
+        draws = addHotspot(ctx, f);
+    } else {
+        const IzbRouteHeader single;
+        m_route.upload(&single, sizeof single);
+        f.route =
+            g.importBuffer("izb.route", {m_route.size()}, {m_route.handle(), m_route.usage()});
+    }
 
     Lists lists = m_layout == Layout::Linked ? addLinkedBuild(f, m_pipes)
                                              : addCompactBuild(f, m_pipes, *m_scan);
@@ -332,7 +378,7 @@ shadow::TechniqueOutput IzbTechnique::addPasses(shadow::FrameContext& ctx) {
     graph::Handle lightDepth = addCullPrepass(f, lists, m_cull);
     lists = addTraversal(f, m_pipes, m_layout, lists, lightDepth, ctx.scene, ctx.sceneBuffers,
                          m_fragments.supported() ? &m_fragments : nullptr,
-                         layerDraws ? &*layerDraws : nullptr);
+                         draws && draws->indirect.valid() ? &*draws : nullptr);
     render::addBufferReadback(g, lists.counters, m_countersHost);
     out.visibility = addResolve(f, m_pipes, lists.shadowed);
     if (m_spp32) {
@@ -374,6 +420,12 @@ const shadow::TechniqueInfo kIzb{
             "linked layout)",
             true),
         ParamDecl::integer("cascades", 4, 1, 8, "fit=cascades: number of grids (layers)", true),
+        ParamDecl::real("hotspot", 0.0, 0.0, 1024.0,
+                        "hot-spot reprojection: a tile of the fitted grid (1/64 of its side) "
+                        "holding a list this long is hot, and the hot tiles' samples get a second "
+                        "grid cropped to them (the threshold doubles until they fit half the "
+                        "grid); 0 = off (fit=scene or samples, linked layout)",
+                        true),
         ParamDecl::choice("splits", "practical", {"uniform", "log", "practical"},
                           "fit=cascades: view-depth split scheme (as cascades.splits)"),
         ParamDecl::real("lambda", 0.7, 0.0, 1.0,

@@ -8,7 +8,6 @@
 
 layout(early_fragment_tests) in;
 
-layout(std430, set = 0, binding = 0) readonly buffer Xform { LightXform xform; };
 layout(set = 0, binding = 1) uniform sampler2D gPosition;
 layout(std430, set = 0, binding = 2) buffer Heads { uint head[]; };
 layout(std430, set = 0, binding = 3) buffer Nodes { uint next[]; };
@@ -19,10 +18,14 @@ layout(std430, set = 0, binding = 6) buffer Counters { IzbCounters counters; };
 layout(location = 0) flat in vec3 inV0;
 layout(location = 1) flat in vec3 inV1;
 layout(location = 2) flat in vec3 inV2;
+layout(location = 3) flat in uint inLayer;  // the grid (layer) the geometry stage routed to
+
+#include "izb_layers.glsl"
 
 #include "izb_traverse_common.glsl"
 
 void main() {
+    izbUseLayer(inLayer);
     ShadowVolume sv;
     if (!makeShadowVolume(sv)) return;
     uint texel;

@@ -11,7 +11,7 @@
 
 layout(triangles) in;
 layout(triangle_strip, max_vertices = 4) out;
-layout(std430, set = 0, binding = 0) readonly buffer Xform { LightXform xform; };
+#include "izb_layers.glsl"
 
 #include "izb_light_plane.glsl"
 
@@ -19,6 +19,8 @@ layout(location = 0) in vec3 inRelative[];
 layout(location = 0) flat out vec3 outV0;
 layout(location = 1) flat out vec3 outV1;
 layout(location = 2) flat out vec3 outV2;
+layout(location = 3) flat out uint outLayer;
+layout(location = 1) flat in uint inLayer[];  // gl_InstanceIndex: the grid to cover
 
 void emitBox(vec3 v[3], vec2 lo, vec2 hi, float grid) {
     vec2 corners[4] = vec2[](lo, vec2(hi.x, lo.y), vec2(lo.x, hi.y), hi);
@@ -26,6 +28,8 @@ void emitBox(vec3 v[3], vec2 lo, vec2 hi, float grid) {
         outV0 = v[0];
         outV1 = v[1];
         outV2 = v[2];
+        outLayer = izbLayer;
+        gl_Layer = int(izbLayer);
         gl_Position = vec4(corners[i] / grid * 2.0 - 1.0, 0.0, 1.0);
         EmitVertex();
     }
@@ -33,6 +37,7 @@ void emitBox(vec3 v[3], vec2 lo, vec2 hi, float grid) {
 }
 
 void main() {
+    izbUseLayer(inLayer[0]);
     vec3 v[3] = vec3[](inRelative[0], inRelative[1], inRelative[2]);
     if (izbStraddles(v)) {  // izb_light_plane.glsl
         vec2 lo, hi;
@@ -65,6 +70,8 @@ void main() {
         outV0 = v[0];
         outV1 = v[1];
         outV2 = v[2];
+        outLayer = izbLayer;
+        gl_Layer = int(izbLayer);
         gl_Position = vec4(corners[i] / grid * 2.0 - 1.0, depthAt(z, corners[i]), 1.0);
         EmitVertex();
     }

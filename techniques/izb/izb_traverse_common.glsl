@@ -1,6 +1,7 @@
 // Shared by both traversal layouts: the triangle's shadow volume (3 planes through the light
 // and an edge, and the triangle's own plane), the exact texel-overlap test, and the heavy
-// counters. The includer declares `xform` and `counters` and the flat inputs inV0..inV2.
+// counters. The includer declares `counters` and the flat inputs inV0..inV2 and includes
+// izb_layers.glsl.
 
 float cross2(vec2 a, vec2 b) { return a.x * b.y - a.y * b.x; }
 
@@ -88,7 +89,7 @@ bool inShadowVolume(ShadowVolume sv, vec3 p) {
 // The fragment's texel, or false when the exact test rejects it (counted with IZB_FLAG_COUNT).
 bool traversalTexel(out uint texel) {
     uvec2 t = uvec2(gl_FragCoord.xy);
-    texel = t.y * pc.size.x + t.x;
+    texel = izbTexelBase() + t.y * pc.size.x + t.x;
     bool counting = (pc.size.w & IZB_FLAG_COUNT) != 0u;
     if (counting) atomicAdd(counters.fragments, 1u);
     if ((pc.size.w & IZB_FLAG_EXACT_TEXEL) != 0u && !touchesTexel(vec2(t))) {

@@ -7,7 +7,6 @@
 
 layout(early_fragment_tests) in;
 
-layout(std430, set = 0, binding = 0) readonly buffer Xform { LightXform xform; };
 layout(std430, set = 0, binding = 1) readonly buffer Offsets { uint offset[]; };  // grid^2 + 1
 layout(std430, set = 0, binding = 2) buffer Nodes { IzbNode nodes[]; };
 layout(std430, set = 0, binding = 3) buffer Shadowed { uint shadowed[]; };
@@ -16,10 +15,14 @@ layout(std430, set = 0, binding = 4) buffer Counters { IzbCounters counters; };
 layout(location = 0) flat in vec3 inV0;
 layout(location = 1) flat in vec3 inV1;
 layout(location = 2) flat in vec3 inV2;
+layout(location = 3) flat in uint inLayer;  // the grid (layer) the geometry stage routed to
+
+#include "izb_layers.glsl"
 
 #include "izb_traverse_common.glsl"
 
 void main() {
+    izbUseLayer(inLayer);
     ShadowVolume sv;
     if (!makeShadowVolume(sv)) return;
     uint texel;

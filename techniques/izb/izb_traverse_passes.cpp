@@ -88,56 +88,53 @@ Lists addTraversal(IzbFrame& f, const IzbPipelines& pipes, Layout layout, const 
             VkCommandBuffer cmd = c.commandBuffer();
             // Query resets are not allowed inside a rendering instance.
             if (fragments) fragments->reset(cmd);
-            // Begun outside the rendering instances, so that it may span every layer's.
             if (fragments) fragments->begin(cmd);
-            const VkDeviceSize texels = f.texelBytes();
-            for (uint32_t l = 0; l < f.layers; ++l) {
-                // One layer (fit = cascades) at a time: its grid's depth layer, transform and
-                // heads; the shaders see one grid, as without layers.
-                render::beginSquareDepthRendering(
-                    cmd, f.layers > 1 ? c.imageLayerView(lightDepth, l) : c.imageView(lightDepth),
-                    f.grid(), false);
-                const gpu::Pipeline& p = pipes.traverse;
-                p.bind(cmd);
-                p.pushBuffer(cmd, 0, kSsbo, c.buffer(f.xform), l * kLayerXformStride,
-                             sizeof(LightXform));
-                const VkDeviceSize headOffset = f.layers > 1 ? l * texels : 0;
-                const VkDeviceSize headRange = f.layers > 1 ? texels : VK_WHOLE_SIZE;
-                if (linked) {
-                    p.pushImage(cmd, 1, kTex, c.imageView(f.gbuffer.position), kRead,
-                                pipes.sampler);
-                    p.pushBuffer(cmd, 2, kSsbo, c.buffer(d.head), headOffset, headRange);
-                    p.pushBuffer(cmd, 3, kSsbo, c.buffer(d.nodes));
-                    p.pushBuffer(cmd, 4, kSsbo, c.buffer(d.shadowed));
-                    p.pushImage(cmd, 5, kTex, c.imageView(f.gbuffer.geoNormal), kRead,
-                                pipes.sampler);
-                    p.pushBuffer(cmd, 6, kSsbo, c.buffer(d.counters));
-                    if (f.lut.valid()) p.pushBuffer(cmd, 7, kSsbo, c.buffer(f.lut));
-                } else {
-                    p.pushBuffer(cmd, 1, kSsbo, c.buffer(d.head));
-                    p.pushBuffer(cmd, 2, kSsbo, c.buffer(d.nodes));
-                    p.pushBuffer(cmd, 3, kSsbo, c.buffer(d.shadowed));
-                    p.pushBuffer(cmd, 4, kSsbo, c.buffer(d.counters));
-                }
-                const IzbPush pc = f.layerPush(l);
-                p.pushConstants(cmd, &pc, sizeof pc);
-                VkDeviceSize zero = 0;
-                VkBuffer vb = c.buffer(sb.vertices);
-                vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &zero);
-                vkCmdBindIndexBuffer(cmd, c.buffer(sb.indices), 0, VK_INDEX_TYPE_UINT32);
-                if (draws.indirect.valid()) {
-                    // Clusters culled against the layer's frustum; none in an empty layer.
-                    constexpr uint32_t kStride = sizeof(VkDrawIndexedIndirectCommand);
-                    const VkDeviceSize first = VkDeviceSize(l) * draws.perLayer * kStride;
-                    for (uint32_t k = 0; k < draws.perLayer; ++k)
-                        vkCmdDrawIndexedIndirect(cmd, c.buffer(draws.indirect), first + k * kStride,
-                                                 1, kStride);
-                } else {
-                    for (const render::DrawRange& r : scene.draws())
-                        vkCmdDrawIndexed(cmd, r.indexCount, 1, r.firstIndex, r.vertexOffset, 0);
-                }
-                vkCmdEndRendering(cmd);
+            // Every layer in one rendering instance: instance l of a triangle covers layer l's
+            // grid (the geometry stage routes it with gl_Layer), with that layer's transform
+            // and heads; the shaders see one grid, as without layers.
+            render::beginSquareDepthRendering(cmd, c.imageView(lightDepth), f.grid(), false,
+                                              f.layers);
+            const gpu::Pipeline& p = pipes.traverse;
+            p.bind(cmd);
+            p.pushBuffer(cmd, 0, kSsbo, c.buffer(f.xform));
+            if (linked) {
+                p.pushImage(cmd, 1, kTex, c.imageView(f.gbuffer.position), kRead, pipes.sampler);
+                p.pushBuffer(cmd, 2, kSsbo, c.buffer(d.head));
+                p.pushBuffer(cmd, 3, kSsbo, c.buffer(d.nodes));
+                p.pushBuffer(cmd, 4, kSsbo, c.buffer(d.shadowed));
+                p.pushImage(cmd, 5, kTex, c.imageView(f.gbuffer.geoNormal), kRead, pipes.sampler);
+                p.pushBuffer(cmd, 6, kSsbo, c.buffer(d.counters));
+                if (f.lut.valid()) p.pushBuffer(cmd, 7, kSsbo, c.buffer(f.lut));
+            } else {
+                p.pushBuffer(cmd, 1, kSsbo, c.buffer(d.head));
+                p.pushBuffer(cmd, 2, kSsbo, c.buffer(d.nodes));
+                p.pushBuffer(cmd, 3, kSsbo, c.buffer(d.shadowed));
+                p.pushBuffer(cmd, 4, kSsbo, c.buffer(d.counters));
             }
+            const IzbPush pc = f.layerPush(0);
+            p.pushConstants(cmd, &pc, sizeof pc);
+            VkDeviceSize zero = 0;
+            VkBuffer vb = c.buffer(sb.vertices);
+            vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &zero);
+            vkCmdBindIndexBuffer(cmd, c.buffer(sb.indices), 0, VK_INDEX_TYPE_UINT32);
+            if (draws.indirect.valid()) {
+                // Clusters culled against each layer's frustum (none in an empty layer), each
+                // command's first instance its layer: all layers in one multi-draw.
+                constexpr uint32_t kStride = sizeof(VkDrawIndexedIndirectCommand);
+                const uint32_t count = f.layers * draws.perLayer;
+                if (draws.multiDraw) {
+                    vkCmdDrawIndexedIndirect(cmd, c.buffer(draws.indirect), 0, count, kStride);
+                } else {
+                    for (uint32_t k = 0; k < count; ++k)
+                        vkCmdDrawIndexedIndirect(cmd, c.buffer(draws.indirect), k * kStride, 1,
+                                                 kStride);
+                }
+            } else {
+                // Every triangle in every layer; the geometry stage drops what misses a grid.
+                for (const render::DrawRange& r : scene.draws())
+                    vkCmdDrawIndexed(cmd, r.indexCount, f.layers, r.firstIndex, r.vertexOffset, 0);
+            }
+            vkCmdEndRendering(cmd);
             if (fragments) fragments->end(cmd);
         });
 }

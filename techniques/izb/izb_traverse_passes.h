@@ -15,14 +15,16 @@ graph::Handle addCullPrepass(IzbFrame& frame, const Lists& lists, bool cull);
 
 // Returns the lists after the traversal (shadowed flags set, shadowed samples unlinked or
 // marked). `fragments`, when supported, counts the traversal's fragment-shader invocations.
-// fit = cascades: the traversal's draws per layer, from render::CasterCulling (the clusters
-// inside each layer's frustum; none for a layer without samples).
+// With layers: the traversal's draws per layer, from render::CasterCulling with the layer as
+// each command's first instance (the clusters inside each layer's frustum; none for a layer
+// without samples).
 struct LayerDraws {
     graph::Handle indirect;  // layers x perLayer VkDrawIndexedIndirectCommand
     uint32_t perLayer = 0;
+    bool multiDraw = false;  // the device draws them with one call
 };
 
-// Without layerDraws every draw of the scene, in every layer.
+// Without layerDraws every draw of the scene, instanced once per layer.
 Lists addTraversal(IzbFrame& frame, const IzbPipelines& pipes, Layout layout, const Lists& lists,
                    graph::Handle lightDepth, const render::GpuScene& scene,
                    const render::SceneBuffers& sceneBuffers, gpu::PipelineStatsQuery* fragments,

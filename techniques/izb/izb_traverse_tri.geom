@@ -15,12 +15,14 @@
 
 layout(triangles) in;
 layout(triangle_strip, max_vertices = 4) out;
-layout(std430, set = 0, binding = 0) readonly buffer Xform { LightXform xform; };
+#include "izb_layers.glsl"
 
 layout(location = 0) in vec3 inRelative[];
 layout(location = 0) flat out vec3 outV0;
 layout(location = 1) flat out vec3 outV1;
 layout(location = 2) flat out vec3 outV2;
+layout(location = 3) flat out uint outLayer;
+layout(location = 1) flat in uint inLayer[];  // gl_InstanceIndex: the grid to cover
 
 #include "izb_light_plane.glsl"
 
@@ -30,11 +32,14 @@ void emit(vec2 texel, DepthPlane z) {
     outV0 = inRelative[0];
     outV1 = inRelative[1];
     outV2 = inRelative[2];
+    outLayer = izbLayer;
+    gl_Layer = int(izbLayer);
     gl_Position = vec4(texel / float(pc.size.x) * 2.0 - 1.0, depthAt(z, texel), 1.0);
     EmitVertex();
 }
 
 void main() {
+    izbUseLayer(inLayer[0]);
     float grid = float(pc.size.x);
     vec3 verts[3] = vec3[](inRelative[0], inRelative[1], inRelative[2]);
     if (izbStraddles(verts)) {  // a vertex at or behind a spot light: izb_light_plane.glsl

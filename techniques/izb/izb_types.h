@@ -42,10 +42,15 @@ struct IzbPush {
 };
 static_assert(sizeof(IzbPush) <= 128, "push constants are limited to 128 bytes");
 
-// fit = cascades: the layers' transforms are bound one at a time at this stride (a multiple of
-// every device's minStorageBufferOffsetAlignment), each layer's heads and farthest depths at
-// grid^2 * 4 bytes (a multiple of 256 for every grid the parameter allows).
-constexpr VkDeviceSize kLayerXformStride = 256;
+// The routing of pixels to layers (izb_layers.glsl's Route block, std430): a header, then
+// (hot-spot reprojection) the samples per tile of layer 0's grid.
+constexpr uint32_t kRouteSingle = 0, kRouteDepth = 1, kRouteHotspot = 2;  // IZB_ROUTE_*
+struct IzbRouteHeader {
+    glm::uvec4 info{kRouteSingle, 1, 0, 0};  // mode, layers, tile side (texels), tiles per row
+    glm::vec4 splits[3]{};                   // depth: view depths d0 .. dN
+    glm::uvec4 hot{0};                       // hot spot: samples that make a tile hot, hot tiles
+};
+static_assert(sizeof(IzbRouteHeader) == 80, "std430 layout of izb_layers.glsl's Route");
 
 struct IzbCounters {
     uint32_t samplesInserted, fragments, texelRejects, nodeTests, unlinked, overflows,
@@ -67,15 +72,15 @@ struct IzbFrame {
     graph::Handle xform;  // LightXform buffer (host-written or fitted on the GPU)
     render::GBuffer gbuffer;
     graph::Handle lut;  // 32 spp: the coverage table (izb_coverage_lut.h); invalid at 1 spp
-    // fit = cascades: one grid per layer, xform holding each layer's LightXform at
-    // kLayerXformStride; splits: layers + 1 view depths (render::CascadeSet's).
+    // Layers (fit = cascades, hot-spot reprojection): one grid each, xform holding `layers`
+    // consecutive LightXform and each per-texel buffer `layers` grids; route says which layer
+    // each pixel belongs to (IzbRouteHeader; with one grid: mode single).
     uint32_t layers = 1;
-    std::vector<float> splits;
-    // The push constants of layer l's passes.
+    graph::Handle route;
+    // The push constants of a pass over layer l's texels (the statistics).
     IzbPush layerPush(uint32_t l) const {
         IzbPush p = pc;
-        p.layer = layers > 1 ? glm::vec4(splits[l], splits[l + 1], float(l), float(layers))
-                             : glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+        p.layer = glm::vec4(0.0f, 0.0f, float(l), float(layers));
         return p;
     }
     VkDeviceSize texelBytes() const { return VkDeviceSize(grid()) * grid() * 4; }

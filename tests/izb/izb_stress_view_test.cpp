@@ -1,7 +1,8 @@
 // The stress views (assets/scenes/stress/: the camera facing a low sun, a sun grazing a long
 // floor, a close-up beside a distant horizon), where IZB lists are longest: the IZB still
-// matches Embree away from edges at 1 and 32 spp, for both fits. Prints the list statistics
-// the cascade-fitted IZB (issue 7) is to improve.
+// matches Embree away from edges at 1 and 32 spp, for every fit and with hot-spot
+// reprojection, with the same pixels for all. Prints the list statistics that the cascade fit
+// and the hot spot improve (issue 7).
 
 #include <filesystem>
 
@@ -43,10 +44,14 @@ TEST_F(IzbStressViewTest, MatchesTheReferenceWhereListsAreLongest) {
             for (float v : ref.data) shadowed += v < 0.5f;
             EXPECT_GT(shadowed, 50u) << "the view should contain shadows";
             metrics::ImageF first;
-            for (const char* fit : {"samples", "scene", "cascades"}) {
+            double samplesFitLongest = 0.0;
+            // fit: a light fitting, or "hotspot": fit = samples with hot-spot reprojection.
+            for (const char* fit : {"samples", "scene", "cascades", "hotspot"}) {
+                const bool hotspot = std::string(fit) == "hotspot";
                 shadow::ParamSet p = shadow::Registry::instance().defaults("izb");
                 p.assign(std::string("izb.spp=") + spp);
-                p.assign(std::string("izb.fit=") + fit);
+                p.assign(std::string("izb.fit=") + (hotspot ? "samples" : fit));
+                if (hotspot) p.assign("izb.hotspot=2");
                 p.assign("izb.stats=true");
                 auto izb = shadow::Registry::instance().get("izb").create(device(), p);
                 shadow::FrameOutputs out;
@@ -60,6 +65,21 @@ TEST_F(IzbStressViewTest, MatchesTheReferenceWhereListsAreLongest) {
                     r.counters["mean_list_length"], r.counters["samples_inserted"],
                     e.interior.wrongPixels, e.edge.wrongPixels);
                 EXPECT_EQ(e.interior.wrongPixels, 0u) << spp << " spp, fit " << fit;
+                if (std::string(fit) == "samples")
+                    samplesFitLongest = r.counters["max_list_length"];
+                if (hotspot) {
+                    std::printf("[ INFO     ]   hot tiles %.0f, zoom %.2f\n",
+                                r.counters["hotspot_tiles"], r.counters["hotspot_zoom"]);
+                    // It never makes the longest list longer; on the views built to have
+                    // one dense region (the camera facing the sun, the close-up by the
+                    // horizon) it finds that region and shortens the longest list.
+                    EXPECT_LE(r.counters["max_list_length"], samplesFitLongest);
+                    if (name.find("dueling") != std::string::npos ||
+                        name.find("horizon") != std::string::npos) {
+                        EXPECT_GT(r.counters["hotspot_tiles"], 0.0);
+                        EXPECT_LT(r.counters["max_list_length"], samplesFitLongest);
+                    }
+                }
                 EXPECT_LE(double(e.edge.wrongPixels), 0.001 * w * h) << spp << " spp, " << fit;
                 // Exactness does not depend on the fit: the same pixels for both.
                 if (first.data.empty())

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "apps/shadowlab/default_scene.h"
+#include "apps/shadowlab/scene_setup.h"
 #include "framework/metrics/visibility_error.h"
 #include "framework/render/gpu_scene.h"
 #include "framework/scene/framing.h"
@@ -118,7 +119,7 @@ TEST_F(IzbTest, OptimisationsChangeTimeNotVisibility) {
     for (const char* s :
          {"izb.cull=false", "izb.nlcull=false", "izb.earlyout=false", "izb.fit=scene",
           "izb.grid=64", "izb.grid=1024", "izb.stats=true", "izb.conservative=bbox",
-          "izb.conservative=geometry", "izb.epsilon=1e-4"}) {
+          "izb.conservative=geometry", "izb.epsilon=1e-4", "izb.hotspot=1", "izb.hotspot=1024"}) {
         metrics::ImageF other = visibilityOf(device(), f.runner, view, "izb", {s});
         EXPECT_EQ(other.data, base.data) << s;
     }
@@ -238,30 +239,65 @@ TEST_F(IzbTest, ListStatisticsAndDebugImagesAreConsistent) {
 
 // With one grid per view-depth partition every pixel's list is in its own layer's grid: each
 // inserted sample reports a length, and the longest list of any layer appears.
+// Every layer of the cascade fit and of the hot spot: each covered sample is in exactly one
+// list, so the per-pixel lengths count every inserted sample and reach the longest list. On
+// the camera-facing-the-sun view, where the hot spot finds a dense region.
 TEST_F(IzbTest, PixelListLengthsCoverEveryLayer) {
-    Fixture f(device());
-    render::FrameView view = f.view(scene::defaultSun(f.scene));
-    shadow::ParamSet p = shadow::Registry::instance().defaults("izb");
-    for (const char* s : {"izb.stats=true", "izb.grid=128", "izb.fit=cascades", "izb.cascades=3"})
-        p.assign(s);
-    auto izb = shadow::Registry::instance().get("izb").create(device(), p);
-    shadow::FrameOutputs out;
-    out.gbuffer = out.debug = true;
-    shadow::FrameResult r = f.runner.run(view, izb.get(), out);
-    ASSERT_EQ(r.counters.at("layers"), 3.0);
-    ASSERT_EQ(r.debugImages.size(), 2u);
-    ASSERT_EQ(r.debugImages[1].first, "pixel_list_length");
-    const metrics::ImageF& pixels = r.debugImages[1].second;
-    double members = 0, longest = 0;
-    for (size_t i = 0; i < pixels.pixelCount(); ++i) {
-        const float v = pixels.data[i];
-        members += v > 0.0f;
-        longest = std::max(longest, double(v));
-        EXPECT_TRUE(std::isfinite(v));
-        if (r.gbuffer.data[i * 8 + 3] <= 0.0f) EXPECT_EQ(v, 0.0f) << "background pixel " << i;
+    const uint32_t w = 320, h = 180;
+    app::SceneSetup setup = app::loadSceneSetup(
+        std::filesystem::path(SHADOWLAB_SOURCE_DIR) / "assets/scenes/stress/default_dueling.json",
+        float(w) / float(h));
+    render::GpuScene gpuScene(device(), setup.scene);
+    shadow::FrameRunner runner(device(), gpuScene, w, h);
+    render::FrameView view =
+        render::FrameView::make(setup.camera, setup.light, setup.scene.origin, w, h);
+    for (const auto& [layering, layers] :
+         {std::pair{std::vector<std::string>{"izb.fit=cascades", "izb.cascades=3"}, 3.0},
+          std::pair{std::vector<std::string>{"izb.hotspot=2"}, 2.0}}) {
+        SCOPED_TRACE(layering[0]);
+        shadow::ParamSet p = shadow::Registry::instance().defaults("izb");
+        for (const char* s : {"izb.stats=true", "izb.grid=128"}) p.assign(s);
+        for (const std::string& s : layering) p.assign(s);
+        auto izb = shadow::Registry::instance().get("izb").create(device(), p);
+        shadow::FrameOutputs out;
+        out.gbuffer = out.debug = true;
+        shadow::FrameResult r = runner.run(view, izb.get(), out);
+        ASSERT_EQ(r.counters.at("layers"), layers);
+        if (layers == 2.0) {
+            EXPECT_GT(r.counters.at("hotspot_tiles"), 0.0);
+        }
+        ASSERT_EQ(r.debugImages.size(), 2u);
+        ASSERT_EQ(r.debugImages[1].first, "pixel_list_length");
+        const metrics::ImageF& pixels = r.debugImages[1].second;
+        double members = 0, longest = 0;
+        for (size_t i = 0; i < pixels.pixelCount(); ++i) {
+            const float v = pixels.data[i];
+            members += v > 0.0f;
+            longest = std::max(longest, double(v));
+            EXPECT_TRUE(std::isfinite(v));
+            if (r.gbuffer.data[i * 8 + 3] <= 0.0f) {
+                EXPECT_EQ(v, 0.0f) << "background pixel " << i;
+            }
+        }
+        EXPECT_EQ(members, r.counters.at("samples_inserted"));
+        EXPECT_EQ(longest, r.counters.at("max_list_length"));
     }
-    EXPECT_EQ(members, r.counters.at("samples_inserted"));
-    EXPECT_EQ(longest, r.counters.at("max_list_length"));
+}
+
+// Combinations without a meaning are refused before any GPU work, with the reason.
+TEST_F(IzbTest, HotspotCombinationsAreRefused) {
+    for (const auto& [extra, expected] : {std::pair{"izb.fit=cascades", "not cascades"},
+                                          std::pair{"izb.layout=compact", "linked"}}) {
+        shadow::ParamSet p = shadow::Registry::instance().defaults("izb");
+        p.assign("izb.hotspot=2");
+        p.assign(extra);
+        try {
+            shadow::Registry::instance().get("izb").create(device(), p);
+            ADD_FAILURE() << extra << ": expected a refusal";
+        } catch (const std::invalid_argument& e) {
+            EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+        }
+    }
 }
 
 TEST_F(IzbTest, OversizedGridIsRefusedWithTheLimit) {
@@ -275,6 +311,24 @@ TEST_F(IzbTest, OversizedGridIsRefusedWithTheLimit) {
     } catch (const std::runtime_error& e) {
         EXPECT_NE(std::string(e.what()).find("storage-buffer limit"), std::string::npos)
             << e.what();
+    }
+}
+
+// All layers' heads are one binding: a grid that fits alone can be refused with 8 layers.
+TEST_F(IzbTest, LayersCountInTheStorageLimit) {
+    Fixture f(device(), 64, 36);
+    render::FrameView view = f.view(scene::defaultSun(f.scene));
+    const uint64_t limit = device().features().maxStorageBufferRange;
+    uint32_t grid = 64;
+    while (uint64_t(grid * 2) * grid * 2 * 4 <= limit && grid < 8192) grid *= 2;
+    if (uint64_t(grid) * grid * 4 * 8 <= limit) GTEST_SKIP() << "8 layers of the largest grid fit";
+    const std::string g = "izb.grid=" + std::to_string(grid);
+    EXPECT_NO_THROW(visibilityOf(device(), f.runner, view, "izb", {g}));
+    try {
+        visibilityOf(device(), f.runner, view, "izb", {g, "izb.fit=cascades", "izb.cascades=8"});
+        FAIL() << "expected a refusal";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("with 8 layers"), std::string::npos) << e.what();
     }
 }
 
