@@ -16,6 +16,8 @@ packages=(
   gnuplot-nox chromium
   # malformed-glTF corpus used by the loader tests
   assimp-testmodels
+  # the parsers' fuzzers (scripts/fuzz.sh): clang and its libFuzzer runtime
+  clang libclang-rt-14-dev
 )
 
 missing=()

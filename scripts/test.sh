@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Every test: installs what is missing, builds, runs the loader and graph suites under
 # AddressSanitizer/UndefinedBehaviorSanitizer, then the whole suite (GPU tests on lavapipe
-# with validation layers). Exits non-zero when any test fails.
+# with validation layers), then the parsers' fuzzers for 60 s each. Exits non-zero when any
+# test fails or a fuzzer finds anything.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -18,3 +19,6 @@ ctest --test-dir build-asan --output-on-failure -j"$jobs"
 
 bash scripts/build.sh build
 ctest --test-dir build --output-on-failure -j"$jobs"
+
+# Fuzzers: the glTF, OBJ and scene-file parsers, 60 s each under ASan/UBSan, no finding.
+bash scripts/fuzz.sh 60

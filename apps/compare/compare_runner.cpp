@@ -13,6 +13,7 @@
 #include "apps/compare/run_store.h"
 #include "apps/shadowlab/scene_setup.h"
 #include "framework/gpu/device.h"
+#include "framework/gpu/vk_check.h"
 #include "framework/metrics/image_io.h"
 #include "framework/shadow/measure.h"
 #include "framework/shadow/registry.h"
@@ -272,7 +273,8 @@ CompareSummary runCompare(const CompareOptions& opt) {
 
     const Clock::time_point start = Clock::now();
     size_t measured = 0;
-    for (size_t vi = 0; vi < plan.views.size(); ++vi) {
+    std::string lost;  // the device-loss error, once it happened
+    for (size_t vi = 0; vi < plan.views.size() && lost.empty(); ++vi) {
         std::vector<const RunSpec*> runs;
         for (const RunSpec* r : pending)
             if (r->view == vi) runs.push_back(r);
@@ -287,6 +289,9 @@ CompareSummary runCompare(const CompareOptions& opt) {
             traceTruth(device, *ctx, plan.sweep.truthRays);
             sameSamples(device, *ctx, 1);
             store.putView(viewRecord(spec, *ctx, store.dir()));
+        } catch (const gpu::DeviceLost& e) {
+            lost = e.what();
+            break;
         } catch (const std::exception& e) {
             viewError = e.what();
             store.putView({{"id", spec.id},
@@ -307,6 +312,11 @@ CompareSummary runCompare(const CompareOptions& opt) {
                     rec = measureRun(device, *ctx, *r, plan, store.dir());
                     if (ctx->same.size() != before)  // a 32 spp reference was traced
                         store.putView(viewRecord(spec, *ctx, store.dir()));
+                } catch (const gpu::DeviceLost& e) {
+                    // Not this configuration's fault, and nothing after it can run: it stays
+                    // pending (the same command measures it), the results so far are kept.
+                    lost = e.what();
+                    break;
                 } catch (const std::exception& e) {
                     rec = failedRecord(*r, plan, e.what());
                 }
@@ -324,7 +334,7 @@ CompareSummary runCompare(const CompareOptions& opt) {
     writeReport(doc, store.dir(), ro);
     std::printf("wrote %s (%zu runs, %zu failed)\n", (store.dir() / "index.html").c_str(),
                 doc["done"].get<size_t>(), doc["failed"].get<size_t>());
-    return {store.shardTotal(), measured, doc["failed"].get<size_t>()};
+    return {store.shardTotal(), measured, doc["failed"].get<size_t>(), lost};
 }
 
 CompareSummary runMerge(const std::vector<fs::path>& shards, const fs::path& out,

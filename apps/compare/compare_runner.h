@@ -30,10 +30,14 @@ struct CompareSummary {
     size_t total = 0;     // runs of the sweep (or of the shard)
     size_t measured = 0;  // measured by this call (the others were already there)
     size_t failed = 0;    // failed runs in the directory
+    // Non-empty when the device was lost: the runs measured before are kept, the one running
+    // and the rest stay pending, so the same command resumes them.
+    std::string deviceLost;
 };
 
 // Bad input (sweep file, shard, output directory) throws before any GPU work. A failing run is
-// recorded with its error and the others go on.
+// recorded with its error and the others go on. A lost device stops the call (see
+// CompareSummary::deviceLost).
 CompareSummary runCompare(const CompareOptions& options);
 
 // `shadowlab compare --merge DIR ... --out OUT`: joins shard directories and writes the report.

@@ -90,6 +90,13 @@ int runCompareCommand(const std::vector<std::string>& args) {
     } else {
         s = compare::runCompare(opt);
     }
+    if (!s.deviceLost.empty()) {
+        std::fprintf(stderr,
+                     "shadowlab: the device was lost (%s); the %zu run(s) measured before are "
+                     "kept in %s, and the same command resumes the rest\n",
+                     s.deviceLost.c_str(), s.measured, opt.out.c_str());
+        return 1;
+    }
     if (s.failed > 0) {
         std::fprintf(stderr, "shadowlab: %zu run(s) failed; the report lists each with its error\n",
                      s.failed);

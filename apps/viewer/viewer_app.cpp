@@ -370,7 +370,7 @@ uint32_t runViewer(const ViewerOptions& options) {
         submit.pCommandBuffers = &cmd;
         submit.signalSemaphoreCount = 1;
         submit.pSignalSemaphores = &rendered;
-        SL_VK_CHECK(vkQueueSubmit(device.queue(), 1, &submit, VK_NULL_HANDLE));
+        SL_VK_CHECK(device.submit(submit, VK_NULL_HANDLE));
         VkPresentInfoKHR present{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
         present.waitSemaphoreCount = 1;
         present.pWaitSemaphores = &rendered;

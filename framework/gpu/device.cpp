@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 #include "framework/gpu/vk_check.h"
@@ -238,10 +239,16 @@ void Device::createDevice(bool presentation) {
         throw GpuError(std::string("device '") + props.deviceName + "' lacks " +
                        VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME);
     }
+    VkPhysicalDeviceMaintenance3Properties maintenance3{
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES};
     VkPhysicalDeviceProperties2 props2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
-    props2.pNext = &driver;
+    props2.pNext = &maintenance3;
+    maintenance3.pNext = &driver;
     if (hasConservative) driver.pNext = &conservative;
     vkGetPhysicalDeviceProperties2(m_physical, &props2);
+    m_maxAllocation = maintenance3.maxMemoryAllocationSize;
+    if (const char* n = std::getenv("SHADOWLAB_FAULT_DEVICE_LOST_AFTER"))
+        m_loseAfter = std::strtoull(n, nullptr, 10);
 
     m_info.name = props.deviceName;
     m_info.driver = std::string(driver.driverName) + " " + driver.driverInfo;
@@ -356,6 +363,33 @@ void Device::createDevice(bool presentation) {
         m_features.maxComputeWorkGroupCount[i] = props.limits.maxComputeWorkGroupCount[i];
 }
 
+VkResult Device::submit(const VkSubmitInfo& info, VkFence fence) {
+    if (m_lost) return VK_ERROR_DEVICE_LOST;
+    if (m_loseAfter > 0 && ++m_submissions >= m_loseAfter) {
+        m_lost = true;  // injected (SHADOWLAB_FAULT_DEVICE_LOST_AFTER): nothing is submitted
+        return VK_ERROR_DEVICE_LOST;
+    }
+    return vkQueueSubmit(m_queue, 1, &info, fence);
+}
+
+VkResult Device::waitForFences(uint32_t count, const VkFence* fences) {
+    // A lost device signals nothing: waiting on work it never ran would never end.
+    if (m_lost) return VK_ERROR_DEVICE_LOST;
+    return vkWaitForFences(m_device, count, fences, VK_TRUE, UINT64_MAX);
+}
+
+void Device::checkAllocation(VkDeviceSize bytes, uint32_t typeBits, VkMemoryPropertyFlags required,
+                             const std::string& what) const {
+    const uint32_t type = memoryType(typeBits, required);
+    const VkDeviceSize heap = m_memory.memoryHeaps[m_memory.memoryTypes[type].heapIndex].size;
+    const VkDeviceSize available = std::min(heap, m_maxAllocation ? m_maxAllocation : heap);
+    if (bytes <= available) return;
+    auto mib = [](VkDeviceSize b) { return std::to_string((b + (1u << 20) - 1) >> 20); };
+    throw GpuError(what + " " + mib(bytes) + " MiB of device memory in one allocation; device '" +
+                   m_info.name + "' offers " + mib(available) + " MiB (heap " + mib(heap) +
+                   " MiB, largest allocation " + mib(m_maxAllocation) + " MiB)");
+}
+
 uint32_t Device::memoryType(uint32_t typeBits, VkMemoryPropertyFlags required) const {
     for (uint32_t i = 0; i < m_memory.memoryTypeCount; ++i) {
         if ((typeBits & (1u << i)) &&
@@ -386,9 +420,8 @@ void Device::endOneShot(VkCommandBuffer cmd) {
     VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
     si.commandBufferCount = 1;
     si.pCommandBuffers = &cmd;
-    VkResult submit = vkQueueSubmit(m_queue, 1, &si, fence);
-    VkResult wait =
-        submit == VK_SUCCESS ? vkWaitForFences(m_device, 1, &fence, VK_TRUE, UINT64_MAX) : submit;
+    VkResult submit = this->submit(si, fence);
+    VkResult wait = submit == VK_SUCCESS ? waitForFences(1, &fence) : submit;
     vkDestroyFence(m_device, fence, nullptr);
     vkFreeCommandBuffers(m_device, m_pool, 1, &cmd);
     SL_VK_CHECK(submit);
@@ -438,7 +471,8 @@ void throwVkError(VkResult result, const char* call, const char* file, int line)
     char buf[512];
     std::snprintf(buf, sizeof buf, "Vulkan call %s failed with %s (%d) at %s:%d", call,
                   resultString(result), static_cast<int>(result), file, line);
-    throw GpuError(buf);
+    if (result == VK_ERROR_DEVICE_LOST) throw DeviceLost(buf, result);
+    throw GpuError(buf, result);
 }
 
 }  // namespace shadowlab::gpu

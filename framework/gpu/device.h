@@ -73,6 +73,17 @@ class Device {
 
     // Index of a memory type allowed by typeBits with all of `required`; throws if none.
     uint32_t memoryType(uint32_t typeBits, VkMemoryPropertyFlags required) const;
+    // Every submission and fence wait goes through these. With the environment variable
+    // SHADOWLAB_FAULT_DEVICE_LOST_AFTER=N the N-th submission and everything after it report
+    // VK_ERROR_DEVICE_LOST, as a lost device does (for the tests of what survives one).
+    VkResult submit(const VkSubmitInfo& info, VkFence fence);
+    VkResult waitForFences(uint32_t count, const VkFence* fences);
+    // Throws GpuError with the numbers (needed, available) when `bytes` in one allocation of
+    // such memory exceeds its heap or the device's largest allocation: checked before
+    // allocating, so a refusal never reaches the driver. `what` starts the sentence (subject
+    // and verb: "the frame's transient resources need").
+    void checkAllocation(VkDeviceSize bytes, uint32_t typeBits, VkMemoryPropertyFlags required,
+                         const std::string& what) const;
 
     // Validation messages of severity error seen so far (0 when validation is off).
     uint32_t validationErrors() const { return m_validationErrors.load(); }
@@ -110,6 +121,9 @@ class Device {
     Features m_features;
     DeviceInfo m_info;
     VkPhysicalDeviceMemoryProperties m_memory{};
+    VkDeviceSize m_maxAllocation = 0;             // maxMemoryAllocationSize (0: not reported)
+    uint64_t m_loseAfter = 0, m_submissions = 0;  // fault injection (submit())
+    bool m_lost = false;
     std::atomic<uint32_t> m_validationErrors{0};
     mutable std::mutex m_messageMutex;
     std::vector<std::string> m_messages;

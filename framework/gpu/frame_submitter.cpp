@@ -32,7 +32,7 @@ FrameSubmitter::~FrameSubmitter() {
 VkCommandBuffer FrameSubmitter::begin() {
     if (m_recording) throw GpuError("FrameSubmitter::begin called twice without submit");
     m_slot = static_cast<uint32_t>(m_frame % m_cmds.size());
-    SL_VK_CHECK(vkWaitForFences(m_device.handle(), 1, &m_fences[m_slot], VK_TRUE, UINT64_MAX));
+    SL_VK_CHECK(m_device.waitForFences(1, &m_fences[m_slot]));
     SL_VK_CHECK(vkResetFences(m_device.handle(), 1, &m_fences[m_slot]));
     VkCommandBuffer cmd = m_cmds[m_slot];
     SL_VK_CHECK(vkResetCommandBuffer(cmd, 0));
@@ -60,13 +60,12 @@ void FrameSubmitter::submit(VkSemaphore wait, VkPipelineStageFlags waitStage, Vk
         si.pSignalSemaphores = &signal;
     }
     m_recording = false;
-    SL_VK_CHECK(vkQueueSubmit(m_device.queue(), 1, &si, m_fences[m_slot]));
+    SL_VK_CHECK(m_device.submit(si, m_fences[m_slot]));
     ++m_frame;
 }
 
 void FrameSubmitter::waitIdle() {
-    SL_VK_CHECK(vkWaitForFences(m_device.handle(), static_cast<uint32_t>(m_fences.size()),
-                                m_fences.data(), VK_TRUE, UINT64_MAX));
+    SL_VK_CHECK(m_device.waitForFences(static_cast<uint32_t>(m_fences.size()), m_fences.data()));
 }
 
 }  // namespace shadowlab::gpu

@@ -24,6 +24,7 @@ VkMemoryPropertyFlags propertiesFor(MemoryUse use) {
 
 VkDeviceMemory allocate(Device& device, const VkMemoryRequirements& req,
                         VkMemoryPropertyFlags props) {
+    device.checkAllocation(req.size, req.memoryTypeBits, props, "a buffer or image needs");
     VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
     ai.allocationSize = req.size;
     ai.memoryTypeIndex = device.memoryType(req.memoryTypeBits, props);
@@ -43,6 +44,8 @@ VkDeviceMemory allocate(Device& device, const VkMemoryRequirements& req,
 Heap::Heap(Device& device, VkDeviceSize size, uint32_t memoryTypeBits)
     : m_device(&device), m_size(size) {
     VkMemoryRequirements req{size, 1, memoryTypeBits};
+    device.checkAllocation(size, memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT,
+                           "the frame's transient resources need");
     m_memory = allocate(device, req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
 }
 

@@ -10,7 +10,19 @@ namespace shadowlab::gpu {
 
 class GpuError : public std::runtime_error {
   public:
-    using std::runtime_error::runtime_error;
+    explicit GpuError(const std::string& what, VkResult result = VK_ERROR_UNKNOWN)
+        : std::runtime_error(what), m_result(result) {}
+    VkResult result() const { return m_result; }
+
+  private:
+    VkResult m_result;
+};
+
+// VK_ERROR_DEVICE_LOST: nothing more can run on this device (callers stop and keep what they
+// have; see the compare tool).
+class DeviceLost : public GpuError {
+  public:
+    using GpuError::GpuError;
 };
 
 const char* resultString(VkResult result);

@@ -63,17 +63,23 @@ void generateNormals(Mesh& mesh) {
         n[i1] += f;
         n[i2] += f;
     }
+    // Lengths in double: a float vector's squared length can overflow (components ~1e20) or
+    // underflow (~1e-23) in float, never in double.
     for (glm::vec3& v : n) {
-        const float len = glm::length(v);
-        v = (len > 0.0f && std::isfinite(len)) ? v / len : glm::vec3(0.0f, 1.0f, 0.0f);
+        const double len = glm::length(glm::dvec3(v));
+        v = (len > 0.0 && std::isfinite(len)) ? glm::vec3(glm::dvec3(v) / len)
+                                              : glm::vec3(0.0f, 1.0f, 0.0f);
     }
     mesh.normals = std::move(n);
 }
 
 bool normalsUsable(const Mesh& mesh) {
     if (mesh.normals.size() != mesh.positions.size()) return false;
-    return std::all_of(mesh.normals.begin(), mesh.normals.end(),
-                       [](const glm::vec3& v) { return finite(v) && glm::dot(v, v) > 0.0f; });
+    // In double, as in generateNormals: in float, (1e20, 0, 0) squared overflows to infinity
+    // and normalises to zero (found by fuzz_gltf).
+    return std::all_of(mesh.normals.begin(), mesh.normals.end(), [](const glm::vec3& v) {
+        return finite(v) && glm::dot(glm::dvec3(v), glm::dvec3(v)) > 0.0;
+    });
 }
 
 void ensureNormals(Mesh& mesh) {
@@ -81,7 +87,7 @@ void ensureNormals(Mesh& mesh) {
         generateNormals(mesh);
         return;
     }
-    for (glm::vec3& v : mesh.normals) v = glm::normalize(v);
+    for (glm::vec3& v : mesh.normals) v = glm::vec3(glm::normalize(glm::dvec3(v)));
 }
 
 void refuseIfNoTriangles(const Scene& scene, const std::filesystem::path& file) {

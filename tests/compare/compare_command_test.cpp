@@ -181,6 +181,40 @@ TEST(CompareCommand, ResumesAKilledRunWithTheSameResults) {
     for (const auto& [f, text] : before) EXPECT_EQ(test::readFile(dir / "runs" / f), text) << f;
 }
 
+// A lost device (injected: the device's N-th submission and all after it fail with
+// VK_ERROR_DEVICE_LOST; N doubled until some runs finish first) stops the call with one
+// sentence; what was measured is kept, the run that met the loss is not recorded as the
+// configuration's failure, and the same command then resumes to the full run.
+TEST(CompareCommand, DeviceLossKeepsTheMeasuredRunsAndResumes) {
+    const json& full = fullRun();
+    const fs::path dir = root() / "lost";
+    test::CommandResult lost{0, ""};
+    for (int n = 8; n <= 512; n *= 2) {
+        fs::remove_all(dir);
+        setenv("SHADOWLAB_FAULT_DEVICE_LOST_AFTER", std::to_string(n).c_str(), 1);
+        lost = runCli(compareArgs(dir));
+        unsetenv("SHADOWLAB_FAULT_DEVICE_LOST_AFTER");
+        if (readJsonFile(dir / "results.json")["done"].get<size_t>() >= 1) break;
+    }
+    EXPECT_EQ(lost.exitCode, 1) << lost.err;
+    EXPECT_NE(lost.err.find("the device was lost"), std::string::npos) << lost.err;
+    EXPECT_NE(lost.err.find("the same command resumes"), std::string::npos) << lost.err;
+    const json partial = readJsonFile(dir / "results.json");
+    EXPECT_FALSE(partial["complete"]);
+    EXPECT_GE(partial["done"].get<size_t>(), 1u);
+    EXPECT_LT(partial["done"].get<size_t>(), kRuns);
+    for (const json& run : partial["runs"])
+        EXPECT_EQ(run["failed"], run["configuration"] == "broken") << run["label"];
+    std::map<std::string, std::string> before;
+    for (const std::string& f : runFiles(dir)) before[f] = test::readFile(dir / "runs" / f);
+    ASSERT_FALSE(before.empty());
+
+    const test::CommandResult resumed = runCli(compareArgs(dir));
+    EXPECT_EQ(resumed.exitCode, 1) << resumed.err;  // the broken configuration only
+    EXPECT_EQ(comparable(readJsonFile(dir / "results.json")), comparable(full));
+    for (const auto& [f, text] : before) EXPECT_EQ(test::readFile(dir / "runs" / f), text) << f;
+}
+
 TEST(CompareCommand, ShardsMergeIntoTheFullRun) {
     const json& full = fullRun();
     const test::CommandResult a = runCli(compareArgs(root() / "s1", "--shard 1/2"));
@@ -226,6 +260,35 @@ TEST(CompareCommand, RetriesOnlyTheFailedRunsWhenAsked) {
             EXPECT_EQ(fs::last_write_time(f), before[f.filename()]) << f;
     }
     EXPECT_EQ(comparable(doc), comparable(fullRun()));
+}
+
+// A configuration too large for the device is refused before any allocation, with the
+// numbers; it is recorded as failed and every other run is measured (lavapipe: 128 MiB per
+// storage binding refuses the 8192^2 grid's heads; a device that takes them runs it).
+TEST(CompareCommand, OversizedConfigurationIsRecordedWithTheNumbers) {
+    const fs::path dir = root() / "oversized";
+    const fs::path sweep = root() / "oversized.json";
+    std::ofstream(sweep) << R"({"scenes": ["default"], "sizes": ["64x36"], "frames": 1,
+      "warmup": 0, "truth_rays": 1, "configurations": [
+        {"name": "huge", "technique": "izb", "set": {"izb.grid": 8192, "izb.fit": "cascades",
+                                                     "izb.cascades": 8}},
+        {"name": "sm", "technique": "shadowmap", "set": {"shadowmap.resolution": 256}}]})";
+    const test::CommandResult r =
+        runCli("compare --sweep " + sweep.string() + " --out " + dir.string());
+    const json doc = readJsonFile(dir / "results.json");
+    EXPECT_TRUE(doc["complete"]);
+    ASSERT_EQ(doc["runs"].size(), 2u);
+    for (const json& run : doc["runs"]) {
+        if (run["configuration"] == "sm") {
+            EXPECT_FALSE(run["failed"]);
+            continue;
+        }
+        if (!run["failed"]) continue;  // a device with room for it
+        EXPECT_EQ(r.exitCode, 1);
+        const std::string error = run["error"].get<std::string>();
+        EXPECT_NE(error.find("izb.grid=8192 with 8 layers"), std::string::npos) << error;
+        EXPECT_NE(error.find("MiB storage-buffer limit"), std::string::npos) << error;
+    }
 }
 
 TEST(CompareCommand, ScenesAndSizesReplaceTheSweeps) {

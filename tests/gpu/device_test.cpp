@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cstring>
 #include <numeric>
 
@@ -63,6 +64,30 @@ TEST_F(DeviceTest, ZeroSizedResourcesAreRefused) {
     EXPECT_THROW(
         gpu::Image(device(), {tooBig, 4, 1, VK_FORMAT_R8_UNORM, VK_IMAGE_USAGE_SAMPLED_BIT}),
         gpu::GpuError);
+}
+
+// More memory than a heap holds is refused before vkAllocateMemory, with the numbers; the
+// device stays usable.
+TEST_F(DeviceTest, OversizedAllocationIsRefusedWithTheNumbers) {
+    const VkPhysicalDeviceMemoryProperties& m = device().memoryProperties();
+    VkDeviceSize largest = 0;
+    for (uint32_t i = 0; i < m.memoryHeapCount; ++i)
+        largest = std::max(largest, m.memoryHeaps[i].size);
+    const VkDeviceSize huge = largest + (VkDeviceSize(1) << 30);
+    try {
+        gpu::Heap heap(device(), huge, ~0u);
+        FAIL() << "expected a refusal";
+    } catch (const gpu::GpuError& e) {
+        const std::string what = e.what();
+        const VkDeviceSize mib = (huge + (VkDeviceSize(1) << 20) - 1) >> 20;
+        EXPECT_NE(what.find("transient resources need " + std::to_string(mib) + " MiB"),
+                  std::string::npos)
+            << what;
+        EXPECT_NE(what.find("offers"), std::string::npos) << what;
+        EXPECT_NE(what.find(device().info().name), std::string::npos) << what;
+    }
+    gpu::Buffer small(device(), 256, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    EXPECT_EQ(small.size(), 256u);
 }
 
 TEST_F(DeviceTest, ImageClearAndReadback) {

@@ -332,4 +332,33 @@ TEST_F(IzbTest, LayersCountInTheStorageLimit) {
     }
 }
 
+// The largest sizes the parameters allow, at 3840x2160: each runs or is refused before any GPU
+// work with one sentence giving the numbers (lavapipe: 128 MiB per storage binding refuses an
+// 8192^2 grid and the 32 spp node pool; a 4096^2 grid at 1 spp runs).
+TEST_F(IzbTest, LargestSizesRunOrAreRefusedWithTheNumbers) {
+    Fixture f(device(), 3840, 2160);
+    render::FrameView view = f.view(scene::defaultSun(f.scene));
+    const uint64_t limit = device().features().maxStorageBufferRange;
+    for (const std::vector<std::string>& sets : {std::vector<std::string>{"izb.grid=8192"},
+                                                 {"izb.grid=8192", "izb.spp=32"},
+                                                 {"izb.spp=32"}}) {
+        SCOPED_TRACE(sets.back());
+        try {
+            const metrics::ImageF v = visibilityOf(device(), f.runner, view, "izb", sets);
+            size_t bad = 0;
+            for (float x : v.data) bad += !(x >= 0.0f && x <= 1.0f);
+            EXPECT_EQ(bad, 0u);
+        } catch (const std::runtime_error& e) {
+            const std::string what = e.what();
+            EXPECT_NE(what.find("storage-buffer limit"), std::string::npos) << what;
+            EXPECT_NE(what.find(std::to_string(limit >> 20) + " MiB"), std::string::npos) << what;
+        }
+    }
+    // A 4096^2 grid's buffers fit one binding on every device the project supports.
+    const metrics::ImageF v = visibilityOf(device(), f.runner, view, "izb", {"izb.grid=4096"});
+    size_t lit = 0;
+    for (float x : v.data) lit += x == 1.0f;
+    EXPECT_GT(lit, v.data.size() / 4);
+}
+
 }  // namespace shadowlab::test

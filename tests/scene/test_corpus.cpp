@@ -16,20 +16,22 @@ namespace {
 namespace fs = std::filesystem;
 const fs::path kCorpus = "/usr/share/assimp/models/glTF2";
 
-std::vector<fs::path> corpusFiles() {
+// The files under `dir` with one of `extensions`, sorted.
+std::vector<fs::path> corpusFiles(const fs::path& dir,
+                                  std::initializer_list<const char*> extensions) {
     std::vector<fs::path> files;
-    for (const auto& e : fs::recursive_directory_iterator(kCorpus)) {
+    for (const auto& e : fs::recursive_directory_iterator(dir)) {
         const std::string ext = e.path().extension().string();
-        if (e.is_regular_file() && (ext == ".gltf" || ext == ".glb")) files.push_back(e.path());
+        for (const char* x : extensions)
+            if (e.is_regular_file() && ext == x) files.push_back(e.path());
     }
     std::sort(files.begin(), files.end());
     return files;
 }
 
-TEST(GltfCorpus, EveryFileLoadsOrIsRefusedCleanly) {
-    if (!fs::is_directory(kCorpus)) GTEST_SKIP() << kCorpus << " is absent";
-    const std::vector<fs::path> files = corpusFiles();
-    ASSERT_GT(files.size(), 10u);
+// Every file loads (a usable scene) or is refused with one sentence naming it, quickly.
+// Returns how many loaded.
+size_t expectLoadedOrRefusedCleanly(const std::vector<fs::path>& files) {
     size_t loaded = 0;
     for (const fs::path& file : files) {
         SCOPED_TRACE(file.string());
@@ -38,11 +40,11 @@ TEST(GltfCorpus, EveryFileLoadsOrIsRefusedCleanly) {
             const Scene s = loadScene(file);
             ++loaded;
             EXPECT_GT(s.triangleCount(), 0u);
-            ASSERT_FALSE(s.materials.empty());
+            EXPECT_FALSE(s.materials.empty());
             for (const Mesh& m : s.meshes) {
                 EXPECT_EQ(m.normals.size(), m.positions.size());
                 EXPECT_LT(m.material, s.materials.size());
-                for (uint32_t i : m.indices) ASSERT_LT(i, m.positions.size());
+                for (uint32_t i : m.indices) EXPECT_LT(i, m.positions.size());
             }
         } catch (const SceneError& e) {
             const std::string what = e.what();
@@ -54,7 +56,24 @@ TEST(GltfCorpus, EveryFileLoadsOrIsRefusedCleanly) {
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         EXPECT_LT(seconds, 20.0) << "loading took too long (hang?)";
     }
-    EXPECT_GT(loaded, 10u);
+    return loaded;
+}
+
+TEST(GltfCorpus, EveryFileLoadsOrIsRefusedCleanly) {
+    if (!fs::is_directory(kCorpus)) GTEST_SKIP() << kCorpus << " is absent";
+    const std::vector<fs::path> files = corpusFiles(kCorpus, {".gltf", ".glb"});
+    ASSERT_GT(files.size(), 10u);
+    EXPECT_GT(expectLoadedOrRefusedCleanly(files), 10u);
+}
+
+// assimp's OBJ models: odd encodings (UTF-16), long lines, spaces in material names, quads
+// and polygons, missing material libraries.
+TEST(ObjCorpus, EveryFileLoadsOrIsRefusedCleanly) {
+    const fs::path dir = "/usr/share/assimp/models/OBJ";
+    if (!fs::is_directory(dir)) GTEST_SKIP() << dir << " is absent";
+    const std::vector<fs::path> files = corpusFiles(dir, {".obj"});
+    ASSERT_GT(files.size(), 10u);
+    EXPECT_GT(expectLoadedOrRefusedCleanly(files), 10u);
 }
 
 void expectRefused(const fs::path& file, const std::string& fragment) {

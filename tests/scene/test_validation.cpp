@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "framework/scene/load.h"
+#include "framework/scene/mesh_validation.h"
 #include "framework/scene/scene_error.h"
 #include "tests/scene/test_util.h"
 
@@ -210,6 +211,27 @@ TEST(Validation, ObjLoadsAndGeneratesNormals) {
     for (const glm::vec3& n : s.meshes[0].normals) EXPECT_NEAR(std::abs(n.y), 1.0f, 1e-6f);
     expectRefused(dir.write("bad.obj", "v 0 0 0\nv 0 0 1\nv 1 0 1\nf 1 2 9\n"), "bad.obj");
     expectRefused(dir.write("empty.obj", "# nothing\n"), "contains no triangles");
+}
+
+// Found by fuzz_gltf: a normal whose squared length overflows float (1e20) was "usable" and
+// normalised to zero; one whose squared length underflows (1e-23) was regenerated. Every
+// given normal that is finite and non-zero now normalises to unit length.
+TEST(Validation, ExtremeNormalsNormaliseToUnitLength) {
+    TempDir dir;
+    const fs::path f = dir.write("normals.obj",
+                                 "v 0 0 0\nv 1 0 0\nv 0 0 1\nvn 1e20 0 0\nvn 0 1e-23 0\n"
+                                 "vn 0 0 3e38\nf 1//1 3//2 2//3\n");
+    const Scene s = loadScene(f);
+    ASSERT_EQ(s.meshes.size(), 1u);
+    for (const glm::vec3& n : s.meshes[0].normals) EXPECT_NEAR(glm::length(n), 1.0f, 1e-6f);
+    Mesh m;
+    m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 0, 1}};
+    m.indices = {0, 2, 1};
+    m.normals = {{1e20f, 0, 0}, {0, 1e-23f, 0}, {0, 0, -3e38f}};
+    ensureNormals(m);
+    EXPECT_EQ(m.normals[0], glm::vec3(1, 0, 0));  // kept, normalised: not regenerated
+    EXPECT_EQ(m.normals[1], glm::vec3(0, 1, 0));
+    EXPECT_EQ(m.normals[2], glm::vec3(0, 0, -1));
 }
 
 }  // namespace
