@@ -115,6 +115,9 @@ std::vector<Config> makeConfigs(const BenchOptions& opt) {
 void runBench(const BenchOptions& opt) {
     if (opt.frames < 1) throw std::invalid_argument("--frames must be at least 1");
     const std::vector<Config> configs = makeConfigs(opt);
+    // Before any GPU work (the results file is written after each configuration).
+    metrics::requireWritableFolder(std::filesystem::absolute(opt.out).parent_path(),
+                                   "results file's folder");
     std::vector<std::filesystem::path> scenes = opt.scenes;
     if (scenes.empty()) scenes.push_back("default");
     auto sizes = opt.sizes;

@@ -45,6 +45,8 @@ RenderResult runRender(const RenderOptions& opt) {
     }
     if (opt.frames < 1) throw std::invalid_argument("--frames must be at least 1");
     shadow::ParamSet params = resolveParams(opt);
+    // Before any GPU work: a folder that cannot be written would lose the whole render.
+    metrics::requireWritableFolder(opt.outDir, "output folder");
 
     SceneSetup setup = loadSceneSetup(opt.scenePath, float(opt.width) / float(opt.height));
     const scene::Scene& scene = setup.scene;

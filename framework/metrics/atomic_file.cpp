@@ -1,6 +1,7 @@
 #include "framework/metrics/atomic_file.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -120,6 +121,24 @@ void writeFileAtomic(const fs::path& path, std::string_view what,
 
 void writeTextFileAtomic(const fs::path& path, std::string_view text) {
     writeFileAtomic(path, "text file", [&](const fs::path& tmp) { writeAll(tmp, text); });
+}
+
+void requireWritableFolder(const fs::path& dir, std::string_view what) {
+    auto refuse = [&](const std::string& reason) {
+        throw std::runtime_error("cannot write the " + std::string(what) + " " + quoted(dir) +
+                                 ": " + reason + ".");
+    };
+    fs::path existing = fs::absolute(dir);
+    std::error_code ec;
+    while (!fs::exists(existing, ec) && existing.has_parent_path() &&
+           existing != existing.parent_path())
+        existing = existing.parent_path();
+    if (!fs::is_directory(existing, ec)) refuse(quoted(existing) + " is not a folder");
+    // access() says yes to root everywhere; only making something there proves it (/proc).
+    const fs::path probe = existing / (".shadowlab-probe-" + std::to_string(::getpid()));
+    if (::mkdir(probe.c_str(), 0700) != 0)
+        refuse("cannot create anything in " + quoted(existing) + " (" + errnoText(errno) + ")");
+    ::rmdir(probe.c_str());
 }
 
 }  // namespace shadowlab::metrics

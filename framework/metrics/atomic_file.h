@@ -26,6 +26,12 @@ void writeTextFileAtomic(const std::filesystem::path& path, std::string_view tex
 void writeFileAtomic(const std::filesystem::path& path, std::string_view what,
                      const std::function<void(const std::filesystem::path& tempPath)>& writeTemp);
 
+// Checks, before any work, that `dir` (a folder that may not exist yet) can be created and
+// written: its nearest existing ancestor must be a folder in which a probe folder can be made
+// (made and removed at once, so nothing is left). Throws std::runtime_error with one sentence:
+// "cannot write the <what> '<dir>': <reason>.".
+void requireWritableFolder(const std::filesystem::path& dir, std::string_view what);
+
 namespace detail {
 // Turns a library's message into a clause for "cannot ... '<path>': <clause>.": trailing
 // full stops and newlines go, inner ". " become ": " (OpenEXR writes two sentences).

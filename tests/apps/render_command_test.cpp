@@ -94,12 +94,38 @@ TEST(RenderCommand, BadArgumentsFailCleanly) {
     fs::path out = freshDir("badargs");
     for (const char* args :
          {"render --width 0", "render --height -3", "render --width abc", "render --frobnicate",
-          "render --device no-such-device-xyz", "nosuchcommand"}) {
+          "render --device no-such-device-xyz", "nosuchcommand", "render --width 20000",
+          "render --technique izb --set izb.grid=10", "render --technique izb --set izb.grid=99999",
+          "render --technique izb --set izb.epsilon=nan", "render --technique izb --set izb.spp=7",
+          "render --technique izb --set izb.hotspot=-1", "render --set nosuch.param=1",
+          "render --scene /tmp"}) {
         CommandResult r = runCli(std::string(args) + " --out " + out.string());
         EXPECT_NE(r.exitCode, 0) << args;
         EXPECT_FALSE(r.err.empty()) << args;
+        // One sentence (an unknown command adds the usage after it).
+        if (std::string(args) != "nosuchcommand") {
+            EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
+        }
         EXPECT_FALSE(fs::exists(out)) << args;
     }
+}
+
+// An output folder that cannot be made is refused before any GPU work, with one sentence,
+// and nothing is left behind (/proc refuses new entries even to root).
+TEST(RenderCommand, UnwritableOutputFolderIsRefusedFirst) {
+    const fs::path file = freshDir("unwritable_file");
+    fs::create_directories(file.parent_path());
+    std::ofstream(file) << "not a folder";
+    for (const fs::path& out : {fs::path("/proc/shadowlab_render_test"), file / "sub"}) {
+        CommandResult r = runCli("render --width 32 --height 18 --out " + out.string());
+        EXPECT_NE(r.exitCode, 0) << out;
+        EXPECT_NE(r.err.find("cannot write the output folder '" + out.string() + "'"),
+                  std::string::npos)
+            << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+        EXPECT_FALSE(fs::exists(out)) << out;
+    }
+    EXPECT_TRUE(fs::is_regular_file(file));
 }
 
 }  // namespace shadowlab::test
