@@ -1,11 +1,7 @@
 #include "techniques/izb/izb_hotspot.h"
 
-#include <vector>
-
 #include "framework/gpu/device.h"
 #include "framework/graph/typed_pass.h"
-#include "shaders/izb_hotspot_count_comp.h"
-#include "shaders/izb_hotspot_setup_comp.h"
 
 namespace shadowlab::izb {
 
@@ -14,30 +10,16 @@ using graph::Usage;
 constexpr auto kSsbo = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 constexpr auto kTex = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
 constexpr auto kRead = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
-constexpr auto kAll = VK_SHADER_STAGE_ALL;
 }  // namespace
 
-namespace {
-gpu::Pipeline compute(gpu::Device& device, std::span<const uint32_t> spirv,
-                      std::initializer_list<VkDescriptorType> types) {
-    std::vector<gpu::Binding> bindings;
-    for (VkDescriptorType t : types) bindings.push_back({uint32_t(bindings.size()), t, kAll});
-    return gpu::createComputePipeline(device, spirv, bindings, sizeof(IzbPush));
-}
-}  // namespace
-
-HotspotPass::HotspotPass(gpu::Device& device)
-    : m_count(compute(device, kIzbHotspotCountCompSpv, {kSsbo, kTex, kTex, kSsbo, kSsbo})),
-      m_setup(compute(device, kIzbHotspotSetupCompSpv, {kSsbo, kSsbo, kSsbo, kSsbo})) {}
-
-glm::uvec2 HotspotPass::tiling(uint32_t grid) {
+glm::uvec2 hotspotTiling(uint32_t grid) {
     const uint32_t side = (grid + kHotspotTilesPerRow - 1) / kHotspotTilesPerRow;
     return {side, (grid + side - 1) / side};
 }
 
-HotspotPass::Result HotspotPass::add(IzbFrame& f, float threshold, VkSampler sampler) const {
+HotspotLayers addHotspot(IzbFrame& f, const IzbPipelines& pipes, float threshold) {
     graph::RenderGraph& g = f.graph;
-    const glm::uvec2 tiles = tiling(f.grid());
+    const glm::uvec2 tiles = hotspotTiling(f.grid());
     IzbPush pc = f.pc;
     pc.layer = glm::vec4(float(tiles.x), float(tiles.y), threshold, kHotspotMarginTexels);
     struct Counted {
@@ -65,20 +47,21 @@ HotspotPass::Result HotspotPass::add(IzbFrame& f, float threshold, VkSampler sam
                 d.route = b.write(cleared.route, Usage::Storage);
                 d.texels = b.write(cleared.texels, Usage::Storage);
             },
-            [this, f, pc, sampler](const Counted& d, graph::PassContext& c) {
+            [&pipes, f, pc](const Counted& d, graph::PassContext& c) {
                 VkCommandBuffer cmd = c.commandBuffer();
-                m_count.bind(cmd);
-                m_count.pushBuffer(cmd, 0, kSsbo, c.buffer(f.xform));
-                m_count.pushImage(cmd, 1, kTex, c.imageView(f.gbuffer.position), kRead, sampler);
-                m_count.pushImage(cmd, 2, kTex, c.imageView(f.gbuffer.geoNormal), kRead, sampler);
-                m_count.pushBuffer(cmd, 3, kSsbo, c.buffer(d.route));
-                m_count.pushBuffer(cmd, 4, kSsbo, c.buffer(d.texels));
-                m_count.pushConstants(cmd, &pc, sizeof pc);
+                const gpu::Pipeline& p = pipes.hotspotCount;
+                p.bind(cmd);
+                p.pushBuffer(cmd, 0, kSsbo, c.buffer(f.xform));
+                p.pushImage(cmd, 1, kTex, c.imageView(f.gbuffer.position), kRead, pipes.sampler);
+                p.pushImage(cmd, 2, kTex, c.imageView(f.gbuffer.geoNormal), kRead, pipes.sampler);
+                p.pushBuffer(cmd, 3, kSsbo, c.buffer(d.route));
+                p.pushBuffer(cmd, 4, kSsbo, c.buffer(d.texels));
+                p.pushConstants(cmd, &pc, sizeof pc);
                 vkCmdDispatch(cmd, gpu::groupCount(f.width(), 8), gpu::groupCount(f.height(), 8),
                               1);
             })
             .route;
-    Result out;
+    HotspotLayers out;
     struct Setup {
         graph::Handle route, xforms, found;
     };
@@ -91,14 +74,15 @@ HotspotPass::Result HotspotPass::add(IzbFrame& f, float threshold, VkSampler sam
                                Usage::Storage, true);
             d.found = b.write(g.createBuffer("izb.hotspot.found", {16}), Usage::Storage, true);
         },
-        [this, xform = f.xform, pc](const Setup& d, graph::PassContext& c) {
+        [&pipes, xform = f.xform, pc](const Setup& d, graph::PassContext& c) {
             VkCommandBuffer cmd = c.commandBuffer();
-            m_setup.bind(cmd);
-            m_setup.pushBuffer(cmd, 0, kSsbo, c.buffer(xform));
-            m_setup.pushBuffer(cmd, 1, kSsbo, c.buffer(d.route));
-            m_setup.pushBuffer(cmd, 2, kSsbo, c.buffer(d.xforms));
-            m_setup.pushBuffer(cmd, 3, kSsbo, c.buffer(d.found));
-            m_setup.pushConstants(cmd, &pc, sizeof pc);
+            const gpu::Pipeline& p = pipes.hotspotSetup;
+            p.bind(cmd);
+            p.pushBuffer(cmd, 0, kSsbo, c.buffer(xform));
+            p.pushBuffer(cmd, 1, kSsbo, c.buffer(d.route));
+            p.pushBuffer(cmd, 2, kSsbo, c.buffer(d.xforms));
+            p.pushBuffer(cmd, 3, kSsbo, c.buffer(d.found));
+            p.pushConstants(cmd, &pc, sizeof pc);
             vkCmdDispatch(cmd, 1, 1, 1);
         });
     out.xforms = s.xforms;

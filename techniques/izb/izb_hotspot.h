@@ -6,9 +6,7 @@
 // stays exact: each sample is in exactly one layer, every layer is traversed by every
 // occluder that can reach it, and the per-sample test does not depend on the projection.
 
-#include "framework/gpu/pipeline.h"
-#include "framework/gpu/resources.h"
-#include "techniques/izb/izb_types.h"
+#include "techniques/izb/izb_pipelines.h"
 
 namespace shadowlab::izb {
 
@@ -17,24 +15,17 @@ inline constexpr uint32_t kHotspotTilesPerRow = 64;
 // Layer 1 reaches this many of layer 0's texels beyond the hot tiles.
 inline constexpr float kHotspotMarginTexels = 2.0f;
 
-class HotspotPass {
-  public:
-    explicit HotspotPass(gpu::Device& device);
-
-    struct Result {
-        graph::Handle xforms;  // 2 LightXform: the fitted grid and the cropped one
-        graph::Handle route;   // IzbRouteHeader + samples per tile
-        graph::Handle found;   // uint[4]: layer activity (2), hot tiles, zoom (float bits)
-    };
-    // threshold: the list length that makes a tile hot. f.xform: layer 0's
-    // transform; sampler: nearest, for the G-buffer. Passes `izb.hotspot.*`.
-    Result add(IzbFrame& f, float threshold, VkSampler sampler) const;
-
-    // Tile side in texels and tiles per row for a grid (tiles cover the grid).
-    static glm::uvec2 tiling(uint32_t grid);
-
-  private:
-    gpu::Pipeline m_count, m_setup;
+struct HotspotLayers {
+    graph::Handle xforms;  // 2 LightXform: the fitted grid and the cropped one
+    graph::Handle route;   // IzbRouteHeader + the longest list per tile
+    graph::Handle found;   // uint[4]: layer activity (2), hot tiles, zoom (float bits)
 };
+
+// threshold: the list length that makes a tile hot. f.xform: layer 0's transform; pipes:
+// with the hot-spot pipelines. Passes `izb.hotspot.*`.
+HotspotLayers addHotspot(IzbFrame& f, const IzbPipelines& pipes, float threshold);
+
+// Tile side in texels and tiles per row for a grid (tiles cover the grid).
+glm::uvec2 hotspotTiling(uint32_t grid);
 
 }  // namespace shadowlab::izb

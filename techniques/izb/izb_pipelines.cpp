@@ -10,6 +10,8 @@
 #include "shaders/izb_build_comp_single.h"
 #include "shaders/izb_count_comp.h"
 #include "shaders/izb_duality_comp.h"
+#include "shaders/izb_hotspot_count_comp.h"
+#include "shaders/izb_hotspot_setup_comp.h"
 #include "shaders/izb_mask_image_comp.h"
 #include "shaders/izb_resolve_comp.h"
 #include "shaders/izb_scatter_comp.h"
@@ -39,7 +41,7 @@ gpu::Pipeline compute(gpu::Device& device, std::span<const uint32_t> spirv,
 }  // namespace
 
 IzbPipelines::IzbPipelines(gpu::Device& dev, Layout layout, Path path, bool withStats, bool spp32,
-                           bool approx, bool lut, bool layered)
+                           bool approx, bool lut, bool layered, bool hotspot)
     : device(dev) {
     sampler = gpu::createNearestSampler(device);
     if (layout == Layout::Linked) {
@@ -64,6 +66,10 @@ IzbPipelines::IzbPipelines(gpu::Device& dev, Layout layout, Path path, bool with
                               {kSsbo, kTex, kTex, kSsbo, kSsbo, kImage, kSsbo});
     }
     if (spp32) maskImage = compute(device, kIzbMaskImageCompSpv, {kSsbo, kImage, kImage});
+    if (hotspot) {
+        hotspotCount = compute(device, kIzbHotspotCountCompSpv, {kSsbo, kTex, kTex, kSsbo, kSsbo});
+        hotspotSetup = compute(device, kIzbHotspotSetupCompSpv, {kSsbo, kSsbo, kSsbo, kSsbo});
+    }
     std::vector<gpu::Binding> traverseBindings;
     if (layout == Layout::Linked) {
         traverseBindings = {{0, kSsbo, kAll}, {1, kTex, kAll}, {2, kSsbo, kAll}, {3, kSsbo, kAll},

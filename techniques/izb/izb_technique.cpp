@@ -109,7 +109,7 @@ class IzbTechnique final : public shadow::ShadowTechnique {
           // Checked before any Vulkan object exists: a throwing constructor runs no destructor.
           m_path(choosePath(requireFeatures(device), p.getEnum("conservative"), m_approxInsert)),
           m_pipes(device, m_layout, m_path, m_stats, m_spp32, m_approxInsert,
-                  m_spp32 && m_lutCoverage, m_fitCascades || m_hotspot > 0.0f),
+                  m_spp32 && m_lutCoverage, m_fitCascades || m_hotspot > 0.0f, m_hotspot > 0.0f),
           m_fragments(device),
           m_base(device, sizeof(LightXform), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                  gpu::MemoryUse::Upload),
@@ -126,7 +126,6 @@ class IzbTechnique final : public shadow::ShadowTechnique {
                             gpu::MemoryUse::Upload);
         }
         if (m_hotspot > 0.0f) {
-            m_hotspotPass.emplace(device);
             m_foundHost =
                 gpu::Buffer(device, 16, VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryUse::Readback);
         }
@@ -150,7 +149,7 @@ class IzbTechnique final : public shadow::ShadowTechnique {
 
     uint64_t persistentBytes() const override {
         return m_base.size() + m_countersHost.size() + m_route.size() +
-               (m_stats ? m_statsHost.size() : 0) + (m_hotspotPass ? m_foundHost.size() : 0) +
+               (m_stats ? m_statsHost.size() : 0) + (m_hotspot > 0.0f ? m_foundHost.size() : 0) +
                (m_spp32 ? m_lut.size() : 0) + (m_fitCascades ? m_set.size() : 0) +
                (m_culling ? m_culling->persistentBytes() : 0);
     }
@@ -183,11 +182,10 @@ class IzbTechnique final : public shadow::ShadowTechnique {
     std::optional<render::CasterCulling> m_culling;
     const render::GpuScene* m_cullingScene = nullptr;
     uint32_t m_layers = 1;
-    gpu::Buffer m_route;                       // the routing header when the host writes it
-    std::optional<HotspotPass> m_hotspotPass;  // izb.hotspot > 0
-    gpu::Buffer m_foundHost;                   // what the hot-spot setup found (read back)
-    std::optional<render::PrefixSum> m_scan;   // layout = compact
-    gpu::PipelineStatsQuery m_fragments;       // traversal fragment invocations
+    gpu::Buffer m_route;                      // the routing header when the host writes it
+    gpu::Buffer m_foundHost;                  // what the hot-spot setup found (read back)
+    std::optional<render::PrefixSum> m_scan;  // layout = compact
+    gpu::PipelineStatsQuery m_fragments;      // traversal fragment invocations
     gpu::Buffer m_base;  // host-written light transform (fit = scene) or light view (samples)
     gpu::Buffer m_countersHost, m_statsHost;  // read back every frame
     gpu::Buffer m_lut;                        // 32 spp: the coverage table (4 KiB)
@@ -230,7 +228,7 @@ std::map<std::string, double> IzbTechnique::counters() const {
     std::map<std::string, double> c = m_bufferBytes;
     c["grid"] = m_grid;
     c["layers"] = m_layers;
-    if (m_hotspotPass) {
+    if (m_hotspot > 0.0f) {
         uint32_t found[4];
         m_foundHost.download(found, sizeof found);
         float zoom;
@@ -312,7 +310,7 @@ LayerDraws IzbTechnique::addLayers(shadow::FrameContext& ctx, IzbFrame& f) {
 
 // izb.hotspot: layer 0 is the fitted grid, layer 1 its crop to the hot tiles (izb_hotspot.h).
 LayerDraws IzbTechnique::addHotspot(shadow::FrameContext& ctx, IzbFrame& f) {
-    const HotspotPass::Result hot = m_hotspotPass->add(f, m_hotspot, m_pipes.sampler);
+    const HotspotLayers hot = izb::addHotspot(f, m_pipes, m_hotspot);
     m_layers = 2;
     f.layers = 2;
     f.xform = hot.xforms;
@@ -326,7 +324,7 @@ shadow::TechniqueOutput IzbTechnique::addPasses(shadow::FrameContext& ctx) {
     m_grid = m_gridParam ? m_gridParam : autoGrid(w, h);
     const bool directional = ctx.view.light.type == view::LightType::Directional;
     const bool cascades = m_fitCascades && directional;
-    const bool hotspot = m_hotspotPass.has_value();
+    const bool hotspot = m_hotspot > 0.0f;
     checkMemory(m_grid, w, h, cascades ? uint32_t(m_cascades) : hotspot ? 2u : 1u);
     // Samples fitting is directional only: a spot light's cone already is its frustum.
     const bool fitSamples = m_fitSamples && directional;
