@@ -378,16 +378,55 @@ VkResult Device::waitForFences(uint32_t count, const VkFence* fences) {
     return vkWaitForFences(m_device, count, fences, VK_TRUE, UINT64_MAX);
 }
 
-void Device::checkAllocation(VkDeviceSize bytes, uint32_t typeBits, VkMemoryPropertyFlags required,
-                             const std::string& what) const {
+VkDeviceMemory Device::allocateMemory(VkDeviceSize bytes, uint32_t typeBits,
+                                      VkMemoryPropertyFlags required, const std::string& what) {
     const uint32_t type = memoryType(typeBits, required);
-    const VkDeviceSize heap = m_memory.memoryHeaps[m_memory.memoryTypes[type].heapIndex].size;
-    const VkDeviceSize available = std::min(heap, m_maxAllocation ? m_maxAllocation : heap);
-    if (bytes <= available) return;
+    const uint32_t heapIndex = m_memory.memoryTypes[type].heapIndex;
+    const VkDeviceSize heap = m_memory.memoryHeaps[heapIndex].size;
+    std::lock_guard<std::mutex> lock(m_allocMutex);
+    if (m_heapUsed.size() < m_memory.memoryHeapCount)
+        m_heapUsed.resize(m_memory.memoryHeapCount, 0);
+    const VkDeviceSize left = heap > m_heapUsed[heapIndex] ? heap - m_heapUsed[heapIndex] : 0;
+    const VkDeviceSize available = std::min(left, m_maxAllocation ? m_maxAllocation : left);
     auto mib = [](VkDeviceSize b) { return std::to_string((b + (1u << 20) - 1) >> 20); };
-    throw GpuError(what + " " + mib(bytes) + " MiB of device memory in one allocation; device '" +
-                   m_info.name + "' offers " + mib(available) + " MiB (heap " + mib(heap) +
-                   " MiB, largest allocation " + mib(m_maxAllocation) + " MiB)");
+    if (bytes > available) {
+        throw GpuError(what + " " + mib(bytes) +
+                       " MiB of device memory in one allocation; device '" + m_info.name +
+                       "' has " + mib(available) + " MiB for it (heap " + mib(heap) + " MiB, " +
+                       mib(m_heapUsed[heapIndex]) + " MiB in use, largest allocation " +
+                       mib(m_maxAllocation) + " MiB)");
+    }
+    VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+    ai.allocationSize = bytes;
+    ai.memoryTypeIndex = type;
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    const VkResult r = vkAllocateMemory(m_device, &ai, nullptr, &memory);
+    if (r != VK_SUCCESS) {
+        throw GpuError(what + " " + mib(bytes) + " MiB of device memory, and device '" +
+                           m_info.name + "' could not allocate it (" + resultString(r) + ")",
+                       r);
+    }
+    m_heapUsed[heapIndex] += bytes;
+    m_allocations[memory] = {heapIndex, bytes};
+    return memory;
+}
+
+void Device::freeMemory(VkDeviceMemory memory) {
+    if (!memory) return;
+    {
+        std::lock_guard<std::mutex> lock(m_allocMutex);
+        auto it = m_allocations.find(memory);
+        if (it != m_allocations.end()) {
+            m_heapUsed[it->second.first] -= it->second.second;
+            m_allocations.erase(it);
+        }
+    }
+    vkFreeMemory(m_device, memory, nullptr);
+}
+
+VkDeviceSize Device::allocatedBytes(uint32_t heap) const {
+    std::lock_guard<std::mutex> lock(m_allocMutex);
+    return heap < m_heapUsed.size() ? m_heapUsed[heap] : 0;
 }
 
 uint32_t Device::memoryType(uint32_t typeBits, VkMemoryPropertyFlags required) const {

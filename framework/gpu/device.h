@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <mutex>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include <vulkan/vulkan.h>
@@ -78,12 +79,15 @@ class Device {
     // VK_ERROR_DEVICE_LOST, as a lost device does (for the tests of what survives one).
     VkResult submit(const VkSubmitInfo& info, VkFence fence);
     VkResult waitForFences(uint32_t count, const VkFence* fences);
-    // Throws GpuError with the numbers (needed, available) when `bytes` in one allocation of
-    // such memory exceeds its heap or the device's largest allocation: checked before
-    // allocating, so a refusal never reaches the driver. `what` starts the sentence (subject
-    // and verb: "the frame's transient resources need").
-    void checkAllocation(VkDeviceSize bytes, uint32_t typeBits, VkMemoryPropertyFlags required,
-                         const std::string& what) const;
+    // Every device allocation goes through these, which keep the bytes allocated per heap.
+    // Before vkAllocateMemory, a request larger than the heap has left (its size minus what
+    // this device already holds there) or than the device's largest allocation throws
+    // GpuError with the numbers, so a refusal never reaches the driver. `what` starts the
+    // sentence (subject and verb: "the frame's transient resources need").
+    VkDeviceMemory allocateMemory(VkDeviceSize bytes, uint32_t typeBits,
+                                  VkMemoryPropertyFlags required, const std::string& what);
+    void freeMemory(VkDeviceMemory memory);
+    VkDeviceSize allocatedBytes(uint32_t heap) const;
 
     // Validation messages of severity error seen so far (0 when validation is off).
     uint32_t validationErrors() const { return m_validationErrors.load(); }
@@ -123,6 +127,9 @@ class Device {
     VkPhysicalDeviceMemoryProperties m_memory{};
     VkDeviceSize m_maxAllocation = 0;             // maxMemoryAllocationSize (0: not reported)
     uint64_t m_loseAfter = 0, m_submissions = 0;  // fault injection (submit())
+    mutable std::mutex m_allocMutex;
+    std::vector<VkDeviceSize> m_heapUsed;  // per heap
+    std::unordered_map<VkDeviceMemory, std::pair<uint32_t, VkDeviceSize>> m_allocations;
     bool m_lost = false;
     std::atomic<uint32_t> m_validationErrors{0};
     mutable std::mutex m_messageMutex;

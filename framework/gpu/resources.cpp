@@ -23,18 +23,8 @@ VkMemoryPropertyFlags propertiesFor(MemoryUse use) {
 }
 
 VkDeviceMemory allocate(Device& device, const VkMemoryRequirements& req,
-                        VkMemoryPropertyFlags props) {
-    device.checkAllocation(req.size, req.memoryTypeBits, props, "a buffer or image needs");
-    VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-    ai.allocationSize = req.size;
-    ai.memoryTypeIndex = device.memoryType(req.memoryTypeBits, props);
-    VkDeviceMemory memory = VK_NULL_HANDLE;
-    VkResult r = vkAllocateMemory(device.handle(), &ai, nullptr, &memory);
-    if (r != VK_SUCCESS) {
-        throw GpuError("could not allocate " + std::to_string(req.size) +
-                       " bytes of device memory (" + resultString(r) + ")");
-    }
-    return memory;
+                        VkMemoryPropertyFlags props, const char* what = "a buffer or image needs") {
+    return device.allocateMemory(req.size, req.memoryTypeBits, props, what);
 }
 
 }  // namespace
@@ -44,18 +34,17 @@ VkDeviceMemory allocate(Device& device, const VkMemoryRequirements& req,
 Heap::Heap(Device& device, VkDeviceSize size, uint32_t memoryTypeBits)
     : m_device(&device), m_size(size) {
     VkMemoryRequirements req{size, 1, memoryTypeBits};
-    device.checkAllocation(size, memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT,
-                           "the frame's transient resources need");
-    m_memory = allocate(device, req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    m_memory = allocate(device, req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT,
+                        "the frame's transient resources need");
 }
 
 Heap::~Heap() {
-    if (m_memory) vkFreeMemory(m_device->handle(), m_memory, nullptr);
+    if (m_memory) m_device->freeMemory(m_memory);
 }
 
 Heap& Heap::operator=(Heap&& other) noexcept {
     if (this != &other) {
-        if (m_memory) vkFreeMemory(m_device->handle(), m_memory, nullptr);
+        if (m_memory) m_device->freeMemory(m_memory);
         m_device = std::exchange(other.m_device, nullptr);
         m_memory = std::exchange(other.m_memory, VK_NULL_HANDLE);
         m_size = std::exchange(other.m_size, 0);
@@ -99,7 +88,7 @@ void Buffer::destroy() {
     if (!m_device) return;
     if (m_mapped) vkUnmapMemory(m_device->handle(), m_memory);
     if (m_buffer) vkDestroyBuffer(m_device->handle(), m_buffer, nullptr);
-    if (m_memory) vkFreeMemory(m_device->handle(), m_memory, nullptr);
+    if (m_memory) m_device->freeMemory(m_memory);
     m_buffer = VK_NULL_HANDLE;
     m_memory = VK_NULL_HANDLE;
     m_mapped = nullptr;
@@ -242,7 +231,7 @@ void Image::destroy() {
     for (VkImageView v : m_layerViews) vkDestroyImageView(m_device->handle(), v, nullptr);
     m_layerViews.clear();
     if (m_image) vkDestroyImage(m_device->handle(), m_image, nullptr);
-    if (m_memory) vkFreeMemory(m_device->handle(), m_memory, nullptr);
+    if (m_memory) m_device->freeMemory(m_memory);
     m_view = VK_NULL_HANDLE;
     m_image = VK_NULL_HANDLE;
     m_memory = VK_NULL_HANDLE;

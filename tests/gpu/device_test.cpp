@@ -83,11 +83,35 @@ TEST_F(DeviceTest, OversizedAllocationIsRefusedWithTheNumbers) {
         EXPECT_NE(what.find("transient resources need " + std::to_string(mib) + " MiB"),
                   std::string::npos)
             << what;
-        EXPECT_NE(what.find("offers"), std::string::npos) << what;
+        EXPECT_NE(what.find("MiB for it (heap"), std::string::npos) << what;
         EXPECT_NE(what.find(device().info().name), std::string::npos) << what;
     }
     gpu::Buffer small(device(), 256, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
     EXPECT_EQ(small.size(), 256u);
+}
+
+// What this device already holds counts: two allocations that each fit the heap but not
+// together are refused at the second, with the bytes in use; freeing makes room again.
+TEST_F(DeviceTest, AllocationsAddUpAgainstTheHeap) {
+    const VkPhysicalDeviceMemoryProperties& m = device().memoryProperties();
+    const uint32_t type = device().memoryType(~0u, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    const uint32_t heap = m.memoryTypes[type].heapIndex;
+    const VkDeviceSize size = m.memoryHeaps[heap].size;
+    if (size > (VkDeviceSize(8) << 30)) GTEST_SKIP() << "a heap this large is not filled in a test";
+    const VkDeviceSize before = device().allocatedBytes(heap);
+    const VkDeviceSize part = (size - before) / 2 + (VkDeviceSize(64) << 20);
+    {
+        gpu::Heap first(device(), part, ~0u);
+        EXPECT_EQ(device().allocatedBytes(heap), before + part);
+        try {
+            gpu::Heap second(device(), part, ~0u);
+            FAIL() << "expected a refusal";
+        } catch (const gpu::GpuError& e) {
+            EXPECT_NE(std::string(e.what()).find("MiB in use"), std::string::npos) << e.what();
+        }
+    }
+    EXPECT_EQ(device().allocatedBytes(heap), before);
+    EXPECT_NO_THROW(gpu::Heap(device(), part, ~0u));
 }
 
 TEST_F(DeviceTest, ImageClearAndReadback) {
