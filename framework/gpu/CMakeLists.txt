@@ -5,6 +5,8 @@ target_link_libraries(shadowlab_formats PUBLIC Vulkan::Headers)
 
 add_library(shadowlab_gpu STATIC
     device.cpp
+    device_memory.cpp
+    vk_check.cpp
     resources.cpp
     pipeline.cpp
     queries.cpp

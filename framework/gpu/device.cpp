@@ -378,66 +378,6 @@ VkResult Device::waitForFences(uint32_t count, const VkFence* fences) {
     return vkWaitForFences(m_device, count, fences, VK_TRUE, UINT64_MAX);
 }
 
-VkDeviceMemory Device::allocateMemory(VkDeviceSize bytes, uint32_t typeBits,
-                                      VkMemoryPropertyFlags required, const std::string& what) {
-    const uint32_t type = memoryType(typeBits, required);
-    const uint32_t heapIndex = m_memory.memoryTypes[type].heapIndex;
-    const VkDeviceSize heap = m_memory.memoryHeaps[heapIndex].size;
-    std::lock_guard<std::mutex> lock(m_allocMutex);
-    if (m_heapUsed.size() < m_memory.memoryHeapCount)
-        m_heapUsed.resize(m_memory.memoryHeapCount, 0);
-    const VkDeviceSize left = heap > m_heapUsed[heapIndex] ? heap - m_heapUsed[heapIndex] : 0;
-    const VkDeviceSize available = std::min(left, m_maxAllocation ? m_maxAllocation : left);
-    auto mib = [](VkDeviceSize b) { return std::to_string((b + (1u << 20) - 1) >> 20); };
-    if (bytes > available) {
-        throw GpuError(what + " " + mib(bytes) +
-                       " MiB of device memory in one allocation; device '" + m_info.name +
-                       "' has " + mib(available) + " MiB for it (heap " + mib(heap) + " MiB, " +
-                       mib(m_heapUsed[heapIndex]) + " MiB in use, largest allocation " +
-                       mib(m_maxAllocation) + " MiB)");
-    }
-    VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-    ai.allocationSize = bytes;
-    ai.memoryTypeIndex = type;
-    VkDeviceMemory memory = VK_NULL_HANDLE;
-    const VkResult r = vkAllocateMemory(m_device, &ai, nullptr, &memory);
-    if (r != VK_SUCCESS) {
-        throw GpuError(what + " " + mib(bytes) + " MiB of device memory, and device '" +
-                           m_info.name + "' could not allocate it (" + resultString(r) + ")",
-                       r);
-    }
-    m_heapUsed[heapIndex] += bytes;
-    m_allocations[memory] = {heapIndex, bytes};
-    return memory;
-}
-
-void Device::freeMemory(VkDeviceMemory memory) {
-    if (!memory) return;
-    {
-        std::lock_guard<std::mutex> lock(m_allocMutex);
-        auto it = m_allocations.find(memory);
-        if (it != m_allocations.end()) {
-            m_heapUsed[it->second.first] -= it->second.second;
-            m_allocations.erase(it);
-        }
-    }
-    vkFreeMemory(m_device, memory, nullptr);
-}
-
-VkDeviceSize Device::allocatedBytes(uint32_t heap) const {
-    std::lock_guard<std::mutex> lock(m_allocMutex);
-    return heap < m_heapUsed.size() ? m_heapUsed[heap] : 0;
-}
-
-uint32_t Device::memoryType(uint32_t typeBits, VkMemoryPropertyFlags required) const {
-    for (uint32_t i = 0; i < m_memory.memoryTypeCount; ++i) {
-        if ((typeBits & (1u << i)) &&
-            (m_memory.memoryTypes[i].propertyFlags & required) == required)
-            return i;
-    }
-    throw GpuError("no Vulkan memory type has the required properties");
-}
-
 VkCommandBuffer Device::beginOneShot() {
     VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
     ai.commandPool = m_pool;
@@ -465,53 +405,6 @@ void Device::endOneShot(VkCommandBuffer cmd) {
     vkFreeCommandBuffers(m_device, m_pool, 1, &cmd);
     SL_VK_CHECK(submit);
     SL_VK_CHECK(wait);
-}
-
-const char* resultString(VkResult result) {
-    switch (result) {
-        case VK_SUCCESS:
-            return "VK_SUCCESS";
-        case VK_NOT_READY:
-            return "VK_NOT_READY";
-        case VK_TIMEOUT:
-            return "VK_TIMEOUT";
-        case VK_ERROR_OUT_OF_HOST_MEMORY:
-            return "VK_ERROR_OUT_OF_HOST_MEMORY";
-        case VK_ERROR_OUT_OF_DEVICE_MEMORY:
-            return "VK_ERROR_OUT_OF_DEVICE_MEMORY";
-        case VK_ERROR_INITIALIZATION_FAILED:
-            return "VK_ERROR_INITIALIZATION_FAILED";
-        case VK_ERROR_DEVICE_LOST:
-            return "VK_ERROR_DEVICE_LOST";
-        case VK_ERROR_MEMORY_MAP_FAILED:
-            return "VK_ERROR_MEMORY_MAP_FAILED";
-        case VK_ERROR_LAYER_NOT_PRESENT:
-            return "VK_ERROR_LAYER_NOT_PRESENT";
-        case VK_ERROR_EXTENSION_NOT_PRESENT:
-            return "VK_ERROR_EXTENSION_NOT_PRESENT";
-        case VK_ERROR_FEATURE_NOT_PRESENT:
-            return "VK_ERROR_FEATURE_NOT_PRESENT";
-        case VK_ERROR_INCOMPATIBLE_DRIVER:
-            return "VK_ERROR_INCOMPATIBLE_DRIVER";
-        case VK_ERROR_TOO_MANY_OBJECTS:
-            return "VK_ERROR_TOO_MANY_OBJECTS";
-        case VK_ERROR_FORMAT_NOT_SUPPORTED:
-            return "VK_ERROR_FORMAT_NOT_SUPPORTED";
-        case VK_ERROR_OUT_OF_DATE_KHR:
-            return "VK_ERROR_OUT_OF_DATE_KHR";
-        case VK_SUBOPTIMAL_KHR:
-            return "VK_SUBOPTIMAL_KHR";
-        default:
-            return "VkResult error";
-    }
-}
-
-void throwVkError(VkResult result, const char* call, const char* file, int line) {
-    char buf[512];
-    std::snprintf(buf, sizeof buf, "Vulkan call %s failed with %s (%d) at %s:%d", call,
-                  resultString(result), static_cast<int>(result), file, line);
-    if (result == VK_ERROR_DEVICE_LOST) throw DeviceLost(buf, result);
-    throw GpuError(buf, result);
 }
 
 }  // namespace shadowlab::gpu
