@@ -5,12 +5,7 @@
 
 namespace shadowlab::izb {
 
-namespace {
 using graph::Usage;
-constexpr auto kSsbo = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-constexpr auto kTex = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-constexpr auto kRead = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
-}  // namespace
 
 glm::uvec2 hotspotTiling(uint32_t grid) {
     const uint32_t side = (grid + kHotspotTilesPerRow - 1) / kHotspotTilesPerRow;

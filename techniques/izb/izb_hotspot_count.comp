@@ -27,7 +27,7 @@ void main() {
     if (px.x >= pc.size.y || px.y >= pc.size.z) return;
     IzbSample s = izbClassify(ivec2(px));
     if (!s.inserted) return;
-    int tile = izbHotTile(izbRayOrigin(s.position, s.geoNormal), uint(pc.layer.x), uint(pc.layer.y));
+    int tile = izbHotTile(s.origin, uint(pc.layer.x), uint(pc.layer.y));
     if (tile < 0) return;
     uint length = atomicAdd(texelCount[s.texel], 1u) + 1u;
     atomicMax(route.tileLongest[tile], length);

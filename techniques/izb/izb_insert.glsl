@@ -5,6 +5,7 @@
 struct IzbSample {
     vec3 position;  // camera-relative world position (G-buffer)
     vec3 geoNormal;
+    vec3 origin;    // the shadow-ray origin (what the traversal tests) when inserted
     bool covered;   // something was drawn at this pixel
     bool mayBeLit;  // faces the light and lies inside a spot cone (sampling.h)
     bool inserted;  // goes into a list (may be lit, or N.L culling off)
@@ -33,7 +34,8 @@ IzbSample izbClassify(ivec2 px) {
     // The texel and depth of the point the traversal tests (the shadow-ray origin), not of the
     // G-buffer sample: the origin is lifted by up to a tenth of a texel, which can cross into
     // the neighbouring texel, whose triangles the sample's texel never sees.
-    vec4 c = xform.viewProj * vec4(izbRayOrigin(s.position, s.geoNormal), 1.0);
+    s.origin = izbRayOrigin(s.position, s.geoNormal);
+    vec4 c = xform.viewProj * vec4(s.origin, 1.0);
     if (c.w <= 0.0) return s;  // behind a spot light: cannot be lit through the cone
     vec3 ndc = c.xyz / c.w;
     uint grid = pc.size.x;

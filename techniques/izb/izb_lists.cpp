@@ -8,9 +8,6 @@ namespace shadowlab::izb {
 
 namespace {
 using graph::Usage;
-constexpr auto kSsbo = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-constexpr auto kTex = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-constexpr auto kRead = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
 
 // Records one of the per-pixel build shaders (they share a binding layout): the layers'
 // light transforms and the G-buffer samplers at bindings 0-2, `buffers` from binding 3 on, one

@@ -27,9 +27,6 @@
 namespace shadowlab::izb {
 
 namespace {
-constexpr auto kSsbo = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-constexpr auto kTex = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-constexpr auto kImage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
 constexpr auto kAll = VK_SHADER_STAGE_ALL;
 
 gpu::Pipeline compute(gpu::Device& device, std::span<const uint32_t> spirv,

@@ -5,13 +5,7 @@
 
 namespace shadowlab::izb {
 
-namespace {
 using graph::Usage;
-constexpr auto kSsbo = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-constexpr auto kTex = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-constexpr auto kImage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-constexpr auto kRead = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
-}  // namespace
 
 std::vector<std::pair<std::string, graph::Handle>> addStatistics(IzbFrame& f,
                                                                  const IzbPipelines& pipes,

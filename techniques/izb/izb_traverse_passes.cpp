@@ -8,12 +8,7 @@
 
 namespace shadowlab::izb {
 
-namespace {
 using graph::Usage;
-constexpr auto kSsbo = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-constexpr auto kTex = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-constexpr auto kRead = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
-}  // namespace
 
 graph::Handle addCullPrepass(IzbFrame& f, const Lists& lists, bool cull) {
     graph::RenderGraph& g = f.graph;

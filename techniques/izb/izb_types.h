@@ -33,6 +33,12 @@ constexpr VkFormat kDebugFormat = VK_FORMAT_R32_SFLOAT;
 
 using render::LightXform;  // framework/render/light_xform.glsl on the GPU side
 
+// The descriptor types and layout every IZB pass builder binds with.
+inline constexpr auto kSsbo = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+inline constexpr auto kTex = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+inline constexpr auto kImage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+inline constexpr auto kRead = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+
 struct IzbPush {
     glm::vec4 sceneOffset;
     glm::uvec4 size;        // grid, width, height, flags
