@@ -65,3 +65,17 @@ function(shadowlab_add_shader_variants target src define)
                                  -D${define}=${value})
     endforeach()
 endfunction()
+
+# One variant of a shader with any number of defines: shadowlab_add_shader_variant(TARGET src
+# NAME DEF=VALUE ...) writes shaders/<stem>_<name>.h holding k<Stem><Name>Spv.
+function(shadowlab_add_shader_variant target src vname)
+    get_filename_component(abs ${src} ABSOLUTE)
+    get_filename_component(name ${src} NAME)
+    string(REPLACE "." "_" stem ${name})
+    set(flags "")
+    foreach(d ${ARGN})
+        list(APPEND flags -D${d})
+    endforeach()
+    shadowlab_spirv_variable(var "${stem}_${vname}")
+    shadowlab_compile_shader(${target} ${abs} ${stem}_${vname} ${var} "${name} (${vname})" ${flags})
+endfunction()

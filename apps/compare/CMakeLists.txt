@@ -1,5 +1,9 @@
 # The report writer: results.json -> index.html, results.csv, gnuplot plots. No GPU, no scenes.
+# The document's own helpers (results.cpp: withoutTimings; cost_model.cpp: the fitted cost
+# model results.json carries) are here too, so their tests need no GPU either.
 add_library(shadowlab_report STATIC
+    results.cpp
+    cost_model.cpp
     report.cpp
     pareto.cpp
     report_data.cpp
@@ -10,12 +14,14 @@ add_library(shadowlab_report STATIC
     report_html.cpp
     report_html_view.cpp
     report_html_text.cpp
+    report_html_cost.cpp
+    report_cost_plots.cpp
 )
 target_include_directories(shadowlab_report PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(shadowlab_report PUBLIC shadowlab_metrics nlohmann_json::nlohmann_json)
 
 # The runner: sweep files, measuring each run, the run store (resume, shards, merge).
-add_library(shadowlab_compare STATIC results.cpp sweep_file.cpp run_store.cpp duality.cpp run_images.cpp compare_runner.cpp)
+add_library(shadowlab_compare STATIC sweep_file.cpp run_store.cpp duality.cpp run_images.cpp compare_runner.cpp)
 target_include_directories(shadowlab_compare PUBLIC ${PROJECT_SOURCE_DIR})
 # Techniques come through the registry only: the executables link shadowlab_techniques.
 target_link_libraries(shadowlab_compare PUBLIC shadowlab_report shadowlab_setup shadowlab_shadow)

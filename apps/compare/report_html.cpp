@@ -101,7 +101,8 @@ std::string failedHtml(const ReportIndex& index) {
            rows + "</tbody></table>\n</section>\n";
 }
 
-std::string navHtml(const ReportIndex& index, bool anyFailed, bool scaling, bool duality) {
+std::string navHtml(const ReportIndex& index, bool anyFailed, bool scaling, bool duality,
+                    bool costModel) {
     std::string html = "<nav>";
     if (anyFailed) html += "<a href=\"#failed\">failed runs</a>";
     for (const Json* view : index.views) {
@@ -112,6 +113,7 @@ std::string navHtml(const ReportIndex& index, bool anyFailed, bool scaling, bool
     }
     if (scaling) html += "<a href=\"#scaling\">scaling</a>";
     if (duality) html += "<a href=\"#duality\">duality</a>";
+    if (costModel) html += "<a href=\"#cost-model\">cost model</a>";
     return html + "</nav>\n";
 }
 
@@ -139,6 +141,7 @@ std::string reportHtml(const ReportIndex& index, const std::vector<ReportPlot>& 
                        const std::filesystem::path& directory) {
     const std::string device = textAt(*index.results, {"header", "device"});
     const std::string failed = failedHtml(index);
+    const std::string costModel = costModelSectionHtml(index, plots);
     std::string html = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
     html += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
     html += "<title>" + htmlEscape("shadowlab comparison" + (device.empty() ? "" : ": " + device)) +
@@ -146,7 +149,7 @@ std::string reportHtml(const ReportIndex& index, const std::vector<ReportPlot>& 
     html += "<h1>Hard-shadow comparison</h1>\n";
     html += headerHtml(index);
     html += navHtml(index, !failed.empty(), hasKind(plots, PlotKind::Scaling),
-                    hasKind(plots, PlotKind::Duality));
+                    hasKind(plots, PlotKind::Duality), !costModel.empty());
     html += failed;
     for (const Json* view : index.views) html += viewSectionHtml(index, *view, plots, directory);
     if (index.views.empty()) html += "<p class=\"empty\">The document has no views.</p>\n";
@@ -159,6 +162,7 @@ std::string reportHtml(const ReportIndex& index, const std::vector<ReportPlot>& 
                          "The irregular z-buffer's mean list length per pixel against the "
                          "shadow map's texel density at the same pixels, in density bins; where "
                          "both count the same thing the points follow the dashed y = x.");
+    html += costModel;
     html +=
         "<footer><p>Data: <a href=\"results.csv\">results.csv</a>, "
         "<a href=\"results.json\">results.json</a>; plot scripts and data in "

@@ -21,13 +21,6 @@ std::string num(double v) {
     return formatNumber(v, 10);
 }
 
-// Names in data-file comments: a line break would end the comment and corrupt the data.
-std::string comment(std::string text) {
-    std::replace(text.begin(), text.end(), '\n', ' ');
-    std::replace(text.begin(), text.end(), '\r', ' ');
-    return text;
-}
-
 std::string quotedData(const std::string& name) {
     return gnuplotString(name + ".dat");
 }
@@ -96,7 +89,7 @@ bool errorTimePlot(const Json& view, const std::vector<const Json*>& runs,
              std::to_string(configurations.size()) + "), then the Pareto front\n";
     std::vector<std::string> plots;
     for (size_t b = 0; b < configurations.size(); ++b) {
-        s.data += "# block " + std::to_string(b) + ": " + comment(configurations[b]) + "\n";
+        s.data += "# block " + std::to_string(b) + ": " + dataComment(configurations[b]) + "\n";
         for (const CostRun& p : points) {
             if (textAt(*p.run, {"configuration"}) != configurations[b]) continue;
             s.data += num(p.cost.time) + " " + num(p.cost.error) + "\n";
@@ -187,7 +180,7 @@ bool passesPlot(const Json& view, const std::vector<const Json*>& runs, PlotName
     double widest = 0.0;
     s.plot = "plot ";
     for (size_t p = 0; p < passNames.size(); ++p) {
-        s.data += "# block " + std::to_string(p) + ": " + comment(passNames[p]) + "\n";
+        s.data += "# block " + std::to_string(p) + ": " + dataComment(passNames[p]) + "\n";
         for (size_t r = 0; r < rows.size(); ++r) {
             const double lo = start[r];
             const double hi = lo + medians[r][p];
@@ -310,6 +303,12 @@ void dualityPlots(const ReportIndex& index, const Json& view, PlotNames& names,
 
 }  // namespace
 
+std::string dataComment(std::string text) {
+    std::replace(text.begin(), text.end(), '\n', ' ');
+    std::replace(text.begin(), text.end(), '\r', ' ');
+    return text;
+}
+
 std::string plotColour(size_t i) {
     return std::string("rgb '") + kColours[i % kColours.size()] + "'";
 }
@@ -329,7 +328,7 @@ PlotScript linePlot(const std::string& name, const std::string& title, const std
     std::vector<double> xs, ys;
     s.plot = "plot ";
     for (size_t i = 0; i < series.size(); ++i) {
-        s.data += "# block " + std::to_string(i) + ": " + comment(series[i].title) + "\n";
+        s.data += "# block " + std::to_string(i) + ": " + dataComment(series[i].title) + "\n";
         for (const auto& [x, y] : series[i].points) {
             s.data += num(x) + " " + num(y) + "\n";
             xs.push_back(x);
@@ -371,6 +370,7 @@ std::vector<ReportPlot> reportPlots(const ReportIndex& index) {
     }
     for (ReportPlot& plot : scalingPlots(index, names)) plots.push_back(std::move(plot));
     for (const Json* view : index.views) dualityPlots(index, *view, names, plots);
+    for (ReportPlot& plot : costDualityPlots(index, names)) plots.push_back(std::move(plot));
     return plots;
 }
 

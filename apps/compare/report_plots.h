@@ -1,7 +1,8 @@
 #pragma once
 // The report's plots, as gnuplot scripts and data (gnuplot.h draws them): per view the error
 // against time with its Pareto front and the per-pass GPU times; across views and sweeps the
-// scaling of technique time; per IZB duality entry the list length against texel density.
+// scaling of technique time; per IZB duality entry the list length against texel density; per
+// view with IZB work counters the warp-model work beside the time (the cost duality).
 
 #include <string>
 #include <utility>
@@ -12,16 +13,17 @@
 
 namespace shadowlab::compare {
 
-enum class PlotKind { ErrorTime, Passes, Scaling, Duality };
+enum class PlotKind { ErrorTime, Passes, Scaling, Duality, CostDuality };
 
 struct ReportPlot {
     PlotScript script;
     PlotKind kind = PlotKind::ErrorTime;
-    std::string viewId;   // the view it belongs to (error-time, passes, duality), else empty
+    std::string viewId;   // the view it belongs to (all but scaling), else empty
     std::string caption;  // one line for the page (also the image's alt text)
 };
 
-// Every plot the document supports, views in document order, then scaling, then duality.
+// Every plot the document supports, views in document order, then scaling, then duality, then
+// cost duality.
 // A plot without data (a view without successful runs, a sweep of one value) is left out.
 std::vector<ReportPlot> reportPlots(const ReportIndex& index);
 
@@ -40,6 +42,10 @@ PlotScript linePlot(const std::string& name, const std::string& title, const std
                     const std::string& yLabel, const std::vector<PlotSeries>& series,
                     const std::vector<std::string>& categories = {});
 
+// Text for a data-file comment: line breaks (which would end the comment and corrupt the data)
+// become spaces.
+std::string dataComment(std::string text);
+
 // The i-th style of the report's cycle: colour as a gnuplot "rgb '#rrggbb'" spec and a point
 // type, so the same configuration looks the same in every plot of a view.
 std::string plotColour(size_t i);
@@ -47,5 +53,10 @@ int plotPointType(size_t i);
 
 // The scaling plots: scale_triangles, scale_pixels and scale_<param> (report_scaling.cpp).
 std::vector<ReportPlot> scalingPlots(const ReportIndex& index, PlotNames& names);
+
+// The cost-duality plots: cost_duality_<view> (report_cost_plots.cpp). Per view with at least
+// two successful IZB runs that have the counter simt_steps_w32, their simt_steps_w32 and
+// technique_ms side by side as bars, each relative to the first run with work.
+std::vector<ReportPlot> costDualityPlots(const ReportIndex& index, PlotNames& names);
 
 }  // namespace shadowlab::compare

@@ -3,6 +3,8 @@
 namespace shadowlab::compare {
 
 nlohmann::json withoutTimings(nlohmann::json results) {
+    // The cost model is fitted to the times, so it varies with them.
+    results.erase("cost_model");
     if (results.contains("header")) {
         for (const char* key : {"date", "command"}) results["header"].erase(key);
     }

@@ -49,12 +49,33 @@
 //       "error_truth": against the supersampled truth; both as metrics::toJson(VisibilityError):
 //                  {"all"|"edge"|"interior": {"mae", "rmse", "max", "wrong_fraction",
 //                   "false_lit_fraction", "false_shadowed_fraction", "pixels", "wrong_pixels"}},
-//       "counters": {name: number}, "memory_bytes",
+//       "counters": {name: number} (the IZB's work counters, when it has them:
+//                  "triangles_drawn", "traverse_fragments", "list_steps", "simt_steps_w32",
+//                  "simt_steps_wN" at "subgroup_size" N, "samples_inserted", "node_tests",
+//                  "build_atomics"), "memory_bytes",
 //       "images": {"lit", "visibility", "error" (signed error against the truth: red = too
 //                  bright, blue = too dark), "inset_lit", "inset_visibility", "inset_error"
 //                  (the inset window, enlarged), "debug_<name>" (each debug image, scaled)}
 //                  paths relative to the report directory,
-//       "inset": {"x", "y", "size"} (the window of the worst edge error, full-image pixels) } ]
+//       "inset": {"x", "y", "size"} (the window of the worst edge error, full-image pixels) } ],
+//   "cost_model": [ {                    only when a technique's runs have the work counters
+//       "technique",                     (cost_model.h): one entry per such technique, in the
+//                                        order of its first run
+//       "device": the header's device (the coefficients hold for it only),
+//       "features": ["triangles_drawn", "traverse_fragments", "simt_steps_wN",
+//                    "samples_inserted"] (counters of the run; runs lacking one are left out),
+//       "subgroup_size": N of simt_steps_wN (only when every run used agrees),
+//       "fits": [ {                      first the technique's time (timing.technique_ms),
+//                                        then each pass of timing.passes (median_ms) in
+//                                        execution order, over the runs that have that pass
+//           "pass": "technique" or the pass name,
+//           "coefficients": {feature: ms per unit} (>= 0; {} when not fitted),
+//           "r2": 1 - SS_res / SS_tot about the mean (null when undefined or not fitted),
+//           "runs": samples used,
+//           "status": "" when fitted, else one sentence why not (too few runs, a merge of
+//                     shards measured on different devices) } ] } ]
+//   The model is time = sum of coefficient * feature with no intercept, fitted by
+//   non-negative least squares over the non-failed runs of the document (every view).
 // }
 
 #include <string>
@@ -66,7 +87,8 @@ namespace shadowlab::compare {
 inline constexpr const char* kResultsFormat = "shadowlab-compare-1";
 
 // The document with every measured number that varies between identical runs removed (the
-// "timing" objects, reference times and the header's date and command): what a resumed, a
+// "timing" objects, reference times, the cost model fitted to the times and the header's date
+// and command): what a resumed, a
 // sharded and a fresh run of one sweep must agree on exactly.
 nlohmann::json withoutTimings(nlohmann::json results);
 

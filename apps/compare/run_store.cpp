@@ -4,6 +4,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "apps/compare/cost_model.h"
 #include "apps/compare/duality.h"
 #include "apps/compare/results.h"
 #include "framework/metrics/atomic_file.h"
@@ -46,6 +47,8 @@ json assemble(json header, const std::map<std::string, json>& views,
     }
     for (const json* j : v) doc["views"].push_back(*j);
     doc["failed"] = failed;
+    // Derived from the runs alone, so a resumed, sharded or merged document gets the same one.
+    if (json model = costModel(doc); !model.empty()) doc["cost_model"] = std::move(model);
     return doc;
 }
 

@@ -1,10 +1,14 @@
 #include "apps/shadowlab/bench_command.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <map>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "apps/compare/cost_model.h"
 #include "apps/shadowlab/scene_setup.h"
 #include "framework/gpu/device.h"
 #include "framework/metrics/atomic_file.h"
@@ -110,6 +114,81 @@ std::vector<Config> makeConfigs(const BenchOptions& opt) {
     return configs;
 }
 
+// The cost model over the bench's runs (floors and failures left out): one fit of the
+// technique's time and one per pass, on compare::kCostFeatures.
+nlohmann::json fitBenchCost(const nlohmann::json& runs) {
+    const std::vector<std::string> features(compare::kCostFeatures.begin(),
+                                            compare::kCostFeatures.end());
+    // Per pass (and "technique"): the rows of the runs that have it, and its times. A run
+    // without a pass (a hot-spot pass in a one-grid run) is left out of that pass's fit.
+    struct Samples {
+        std::vector<std::vector<double>> rows;
+        std::vector<double> ms;
+    };
+    std::map<std::string, Samples> perPass;
+    std::vector<std::string> passOrder = {"technique"};
+    for (const nlohmann::json& r : runs) {
+        if (r.value("failed", false) || r.value("configuration", "") == "floor") continue;
+        const nlohmann::json& c = r["counters"];
+        if (!std::all_of(features.begin(), features.end(),
+                         [&](const std::string& f) { return c.contains(f); }))
+            continue;
+        std::vector<double> row;
+        for (const std::string& f : features) row.push_back(c[f].get<double>());
+        perPass["technique"].rows.push_back(row);
+        perPass["technique"].ms.push_back(r["technique_ms"].get<double>());
+        for (const nlohmann::json& p : r["passes"]) {
+            if (!p.value("technique", false)) continue;
+            const std::string name = p["name"];
+            if (!perPass.count(name)) passOrder.push_back(name);
+            perPass[name].rows.push_back(row);
+            perPass[name].ms.push_back(p["median_ms"].get<double>());
+        }
+    }
+    nlohmann::json fits = nlohmann::json::array();
+    for (const std::string& pass : passOrder) {
+        const Samples& s = perPass[pass];
+        const compare::CostFit fit = compare::fitNonNegative(features, s.rows, s.ms);
+        nlohmann::json coefficients = nlohmann::json::object();
+        for (size_t k = 0; k < fit.coefficients.size(); ++k)
+            coefficients[features[k]] = fit.coefficients[k];
+        fits.push_back({{"pass", pass},
+                        {"coefficients", coefficients},
+                        {"r2", std::isfinite(fit.r2) ? nlohmann::json(fit.r2) : nlohmann::json()},
+                        {"runs", fit.samples},
+                        {"status", fit.status}});
+    }
+    return {{"features", features}, {"fits", fits}};
+}
+
+// The fit as Markdown: one row per pass, coefficients in ns per unit.
+std::string costTable(const nlohmann::json& model) {
+    std::ostringstream md;
+    md << "\n#### Cost model: ms = sum of coefficient x counter (non-negative least squares)\n\n"
+       << "| pass | runs | R^2 |";
+    for (const auto& f : model["features"]) md << " " << f.get<std::string>() << " (ns) |";
+    md << "\n|---|---|---|";
+    for (size_t k = 0; k < model["features"].size(); ++k) md << "---|";
+    md << "\n";
+    for (const nlohmann::json& fit : model["fits"]) {
+        md << "| " << fit["pass"].get<std::string>() << " | " << fit["runs"].get<size_t>() << " | ";
+        if (!fit["status"].get<std::string>().empty()) {
+            md << fit["status"].get<std::string>() << " |\n";
+            continue;
+        }
+        char r2[32];
+        std::snprintf(r2, sizeof r2, "%.3f", fit["r2"].is_null() ? NAN : fit["r2"].get<double>());
+        md << r2 << " |";
+        for (const auto& f : model["features"]) {
+            char v[32];
+            std::snprintf(v, sizeof v, " %.4g |", fit["coefficients"][f.get<std::string>()].get<double>() * 1e6);
+            md << v;
+        }
+        md << "\n";
+    }
+    return md.str();
+}
+
 }  // namespace
 
 void runBench(const BenchOptions& opt) {
@@ -155,6 +234,7 @@ void runBench(const BenchOptions& opt) {
                             c.sweepValue.c_str(), c.label.c_str());
                 std::fflush(stdout);
                 shadow::Measurement m;
+                std::map<std::string, double> work;
                 // A configuration the device or the technique refuses (too much memory, a
                 // missing feature) is recorded as failed with its reason; the others go on.
                 try {
@@ -171,6 +251,12 @@ void runBench(const BenchOptions& opt) {
                     }
                     m = shadow::measureFrames(runner, view, technique.get(), opt.warmup, opt.frames,
                                               {});
+                    if (opt.fitCost && !c.floor) {
+                        shadow::ParamSet p = shadow::Registry::instance().defaults(opt.technique);
+                        for (const std::string& s : c.sets) p.assign(s);
+                        technique.reset();  // one instance's memory at a time
+                        work = shadow::measureWorkCounters(device, runner, view, opt.technique, p);
+                    }
                 } catch (const std::exception& e) {
                     ++failed;
                     if (firstError.empty()) firstError = e.what();
@@ -206,6 +292,7 @@ void runBench(const BenchOptions& opt) {
                     }
                 }
                 nlohmann::json run = toJson(m);
+                for (const auto& [k, v] : work) run["counters"][k] = v;
                 run["scene"] = setup.scene.name;
                 run["scene_path"] = path.string();
                 run["triangles"] = setup.scene.triangleCount();
@@ -234,6 +321,10 @@ void runBench(const BenchOptions& opt) {
             }
             markdown += md.str();
         }
+    }
+    if (opt.fitCost) {
+        doc["cost_model"] = fitBenchCost(doc["runs"]);
+        markdown += costTable(doc["cost_model"]);
     }
     doc["complete"] = true;
     doc["failed"] = failed;

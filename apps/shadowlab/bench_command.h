@@ -21,6 +21,10 @@ struct BenchOptions {
     std::vector<std::string> ablations;    // "izb.cull=false", each alone
     std::string ablateAt;                  // sweep value the ablations run at; empty: the first
     bool floor = false;  // also time a depth-only raster at the technique's "grid" counter
+    // Also measure each configuration's exact work counters (the technique's `work` parameter,
+    // untimed frames) and fit time = sum of coefficient * counter per pass, non-negative least
+    // squares over the runs (compare::kCostFeatures): "cost_model" in the JSON, a table printed.
+    bool fitCost = false;
     int warmup = 1;
     int frames = 3;
     std::string deviceName;

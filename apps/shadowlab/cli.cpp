@@ -4,7 +4,7 @@
 //                    [--validation]
 //   shadowlab bench [--scene FILE ...] [--size WxH ...] [--technique NAME] [--set N=V ...]
 //                   [--sweep NAME=V1,V2,...] [--ablate NAME=VALUE ...] [--ablate-at V]
-//                   [--floor] [--frames N] [--warmup N] [--device NAME] [--out FILE.json]
+//                   [--floor] [--fit-cost] [--frames N] [--warmup N] [--device NAME] [--out FILE.json]
 //   shadowlab compare [--sweep FILE] [--scene FILE ...] [--size WxH ...] [--out DIR]
 //                     [--shard K/N] [--retry-failed] [--device NAME] [--validation]
 //                     [--png-plots]
@@ -34,7 +34,7 @@ const char* kUsage =
     "                        [--validation]\n"
     "       shadowlab bench [--scene FILE ...] [--size WxH ...] [--technique NAME]\n"
     "                       [--set NAME=VALUE ...] [--sweep NAME=V1,V2,...]\n"
-    "                       [--ablate NAME=VALUE ...] [--ablate-at V] [--floor]\n"
+    "                       [--ablate NAME=VALUE ...] [--ablate-at V] [--floor] [--fit-cost]\n"
     "                       [--frames N] [--warmup N] [--device NAME] [--out FILE.json]\n"
     "       shadowlab compare [--sweep FILE] [--scene FILE ...] [--size WxH ...] [--out DIR]\n"
     "                         [--shard K/N] [--retry-failed] [--device NAME] [--validation]\n"
@@ -141,6 +141,8 @@ int runBenchCommand(const std::vector<std::string>& args) {
             opt.ablateAt = value();
         } else if (a == "--floor") {
             opt.floor = true;
+        } else if (a == "--fit-cost") {
+            opt.fitCost = true;
         } else if (a == "--frames") {
             opt.frames = static_cast<int>(parseUint(a, value()));
         } else if (a == "--warmup") {

@@ -32,6 +32,7 @@ struct Features {
     bool drawIndirectFirstInstance = false;    // indirect draws may start at an instance != 0
     bool storageImageExtendedFormats = false;  // r16f storage images (visibility writes)
     bool fragmentStoresAndAtomics = false;
+    bool vertexPipelineStoresAndAtomics = false;  // geometry-stage atomics (izb.work)
     bool shaderInt64 = false;
     bool bufferInt64Atomics = false;
     bool multiViewport = false;
@@ -43,6 +44,10 @@ struct Features {
     uint32_t maxImageArrayLayers = 0;
     VkDeviceSize maxStorageBufferRange = 0;
     uint32_t maxComputeWorkGroupCount[3] = {0, 0, 0};
+    // The device's subgroup (a SIMT warp or SIMD batch) and whether fragment shaders have
+    // ballot and arithmetic subgroup operations (izb.work's warp model at the device's width).
+    uint32_t subgroupSize = 0;
+    bool fragmentSubgroupOps = false;
 };
 
 struct DeviceInfo {

@@ -4,6 +4,8 @@
 #include <map>
 #include <stdexcept>
 
+#include "framework/shadow/registry.h"
+
 namespace shadowlab::shadow {
 
 double median(std::vector<double> v) {
@@ -45,6 +47,25 @@ Measurement measureFrames(FrameRunner& runner, const render::FrameView& view,
         m.passes.push_back(std::move(mp));
     }
     return m;
+}
+
+std::map<std::string, double> measureWorkCounters(gpu::Device& device, FrameRunner& runner,
+                                                  const render::FrameView& view,
+                                                  const std::string& technique,
+                                                  ParamSet params) {
+    const TechniqueInfo& info = Registry::instance().get(technique);
+    const bool declared = std::any_of(info.params.begin(), info.params.end(),
+                                      [](const ParamDecl& d) { return d.name == "work"; });
+    if (!declared || params.getBool("work")) return {};
+    params.assign(technique + ".work=true");
+    auto counting = info.create(device, params);
+    std::map<std::string, double> counters;
+    for (int frame = 0; frame < 4; ++frame) {
+        counters = runner.run(view, counting.get(), FrameOutputs{}).counters;
+        const auto incomplete = counters.find("work_incomplete");
+        if (incomplete == counters.end() || incomplete->second == 0.0) break;
+    }
+    return counters;
 }
 
 }  // namespace shadowlab::shadow

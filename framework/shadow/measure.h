@@ -31,4 +31,15 @@ Measurement measureFrames(FrameRunner& runner, const render::FrameView& view,
                           ShadowTechnique* technique, int warmup, int frames,
                           const FrameOutputs& lastFrameOutputs);
 
+// A technique that declares the boolean parameter `work` has exact work counters that cost
+// time of their own (izb.work): the timed frames run without them, and this runs untimed
+// frames of a second instance with work = true (params as given otherwise) and returns that
+// instance's counters. A frame whose counters say `work_incomplete` > 0 (a table that had to
+// grow) is run again, at most 4 frames. Empty when the technique declares no `work` or
+// params already has it on (the timed frames then carry the counters).
+std::map<std::string, double> measureWorkCounters(gpu::Device& device, FrameRunner& runner,
+                                                  const render::FrameView& view,
+                                                  const std::string& technique,
+                                                  ParamSet params);
+
 }  // namespace shadowlab::shadow

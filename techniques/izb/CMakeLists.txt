@@ -6,13 +6,15 @@ add_library(shadowlab_technique_izb STATIC
     izb_traverse_passes.cpp
     izb_stats_passes.cpp
     izb_hotspot.cpp
+    izb_work_passes.cpp
     izb_coverage_lut.cpp)
 shadowlab_add_shaders(shadowlab_technique_izb
     izb_count.comp izb_scatter.comp
     izb_traverse.vert izb_traverse.geom izb_traverse_tri.geom izb_traverse.frag
     izb_traverse_compact.frag
     izb_resolve.comp izb_stats.comp izb_duality.comp izb_mask_image.comp
-    izb_hotspot_count.comp izb_hotspot_setup.comp)
+    izb_hotspot_count.comp izb_hotspot_setup.comp
+    izb_work_lengths.comp izb_work_reduce.comp izb_work_pixels.comp)
 # 32 spp: one pipeline per insertion and coverage mode (lavapipe's cost grows with shader size).
 # One grid or layers (fit = cascades, hot spot): the one-grid builds read the light transform at
 # a constant index (izb_layers.glsl).
@@ -20,5 +22,12 @@ shadowlab_add_shader_variants(shadowlab_technique_izb izb_build.comp IZB_LAYERED
 shadowlab_add_shader_variants(shadowlab_technique_izb izb_build32.comp IZB_VARIANT
     exact=0 approx=1 exact_layered=2 approx_layered=3)
 shadowlab_add_shader_variants(shadowlab_technique_izb izb_traverse32.frag IZB_LUT exact=0 lut=1)
+# izb.work: the traversal's counting variants (izb_work.glsl), so the timed shaders stay small.
+shadowlab_add_shader_variant(shadowlab_technique_izb izb_traverse.frag work IZB_WORK=1)
+shadowlab_add_shader_variant(shadowlab_technique_izb izb_traverse_compact.frag work IZB_WORK=1)
+shadowlab_add_shader_variant(shadowlab_technique_izb izb_traverse32.frag exact_work IZB_LUT=0 IZB_WORK=1)
+shadowlab_add_shader_variant(shadowlab_technique_izb izb_traverse32.frag lut_work IZB_LUT=1 IZB_WORK=1)
+shadowlab_add_shader_variant(shadowlab_technique_izb izb_traverse.geom work IZB_WORK=1)
+shadowlab_add_shader_variant(shadowlab_technique_izb izb_traverse_tri.geom work IZB_WORK=1)
 target_link_libraries(shadowlab_technique_izb PUBLIC shadowlab_shadow shadowlab_render)
 shadowlab_technique(shadowlab_technique_izb)

@@ -44,5 +44,6 @@ void main() {
             inserted = true;
         }
     }
-    countInserted(inserted ? 1u : 0u);
+    // The farthest-depth max and the head exchange.
+    countInserted(inserted ? 1u : 0u, inserted ? 2u : 0u);
 }

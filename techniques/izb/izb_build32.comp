@@ -97,7 +97,10 @@ void main() {
                 float along = 0.5 * max(abs(longAxis.x), abs(longAxis.y));
                 for (uint m = 1u; m <= 8u && points == 0u; ++m)
                     if (along / float(m) + reach < 1.0) points = m;
-                if (points == 0u) atomicAdd(counters.approxFallbacks, 1u);
+                if (points == 0u) {
+                    atomicAdd(counters.approxFallbacks, 1u);
+                    if ((pc.size.w & IZB_FLAG_WORK) != 0u) atomicAdd(counters.buildAtomics, 1u);
+                }
             }
             if (points > 0u) {
                 if (!pixelLit) mask = IZB_FULL_MASK;
@@ -170,16 +173,22 @@ void main() {
     barrier();
     uint local = count > 0u ? atomicAdd(sNodes, count) : 0u;
     barrier();
-    if (gl_LocalInvocationIndex == 0u && sNodes > 0u)
+    bool work = (pc.size.w & IZB_FLAG_WORK) != 0u;
+    if (gl_LocalInvocationIndex == 0u && sNodes > 0u) {
         sBase = atomicAdd(counters.samplesInserted, sNodes);
+        if (work) atomicAdd(counters.buildAtomics, 1u);
+    }
     barrier();
     if (count == 0u) return;
     uint first = sBase + local;
     uint pool = width * height * IZB_POOL_PER_PIXEL;
     if (first + count > pool) {
         atomicAdd(counters.overflows, 1u);
+        if (work) atomicAdd(counters.buildAtomics, 1u);
         return;
     }
+    // Per node: the farthest-depth max and the head exchange.
+    if (work) atomicAdd(counters.buildAtomics, 2u * count);
     uint depthBits = floatBitsToUint(farthest);
     for (uint j = 0u; j < count; ++j) {
         ivec2 t;

@@ -30,6 +30,7 @@ struct IzbNode {
 #define IZB_FLAG_SPP32 64u        // 32 samples per pixel: 32-bit masks
 #define IZB_FLAG_LUT 128u         // 32 spp coverage from the paper's table (else every sample)
 #define IZB_FLAG_APPROX 256u      // 32 spp: the paper's approximate insertion (1-8 points)
+#define IZB_FLAG_WORK 512u        // izb.work: the builds count their atomics (buildAtomics)
 
 // 32 spp: a pixel joins the list of every distinct light texel its samples' shadow-ray origins
 // fall in (1 to 32); nodes {pixel, next} come from a pool of IZB_POOL_PER_PIXEL nodes per pixel
@@ -48,7 +49,7 @@ struct IzbCounters {
     uint unlinked;       // samples unlinked (early-out) after being shadowed
     uint overflows;      // 32 spp: pixels left out because the node pool was full
     uint approxFallbacks;  // 32 spp approximate insertion: pixels inserted exactly instead
-    uint pad0;
+    uint buildAtomics;   // izb.work: global atomics of the builds (this counter's own too)
 };
 
 layout(push_constant) uniform IzbPush {

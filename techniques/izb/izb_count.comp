@@ -38,5 +38,6 @@ void main() {
         }
         slot[idx] = slotValue;
     }
-    countInserted(inserted ? 1u : 0u);
+    // The farthest-depth max and the count.
+    countInserted(inserted ? 1u : 0u, inserted ? 2u : 0u);
 }

@@ -17,12 +17,21 @@
 #include "shaders/izb_scatter_comp.h"
 #include "shaders/izb_stats_comp.h"
 #include "shaders/izb_traverse32_frag_exact.h"
+#include "shaders/izb_traverse32_frag_exact_work.h"
 #include "shaders/izb_traverse32_frag_lut.h"
+#include "shaders/izb_traverse32_frag_lut_work.h"
 #include "shaders/izb_traverse_compact_frag.h"
+#include "shaders/izb_traverse_compact_frag_work.h"
 #include "shaders/izb_traverse_frag.h"
+#include "shaders/izb_traverse_frag_work.h"
 #include "shaders/izb_traverse_geom.h"
+#include "shaders/izb_traverse_geom_work.h"
 #include "shaders/izb_traverse_tri_geom.h"
+#include "shaders/izb_traverse_tri_geom_work.h"
 #include "shaders/izb_traverse_vert.h"
+#include "shaders/izb_work_lengths_comp.h"
+#include "shaders/izb_work_pixels_comp.h"
+#include "shaders/izb_work_reduce_comp.h"
 
 namespace shadowlab::izb {
 
@@ -35,15 +44,29 @@ gpu::Pipeline compute(gpu::Device& device, std::span<const uint32_t> spirv,
     for (VkDescriptorType t : types) bindings.push_back({uint32_t(bindings.size()), t, kAll});
     return gpu::createComputePipeline(device, spirv, bindings, sizeof(IzbPush));
 }
+
+using Spv = std::span<const uint32_t>;
+
+Spv traverseFragment(const PipelineOptions& o) {
+    if (o.layout == Layout::Compact)
+        return o.work ? Spv(kIzbTraverseCompactFragWorkSpv) : Spv(kIzbTraverseCompactFragSpv);
+    if (!o.spp32) return o.work ? Spv(kIzbTraverseFragWorkSpv) : Spv(kIzbTraverseFragSpv);
+    if (o.lut) return o.work ? Spv(kIzbTraverse32FragLutWorkSpv) : Spv(kIzbTraverse32FragLutSpv);
+    return o.work ? Spv(kIzbTraverse32FragExactWorkSpv) : Spv(kIzbTraverse32FragExactSpv);
+}
+
+Spv traverseGeometry(const PipelineOptions& o) {
+    if (o.path == Path::Bbox) return o.work ? Spv(kIzbTraverseGeomWorkSpv) : Spv(kIzbTraverseGeomSpv);
+    return o.work ? Spv(kIzbTraverseTriGeomWorkSpv) : Spv(kIzbTraverseTriGeomSpv);
+}
 }  // namespace
 
-IzbPipelines::IzbPipelines(gpu::Device& dev, Layout layout, Path path, bool withStats, bool spp32,
-                           bool approx, bool lut, bool layered, bool hotspot)
-    : device(dev) {
+IzbPipelines::IzbPipelines(gpu::Device& dev, const PipelineOptions& o) : device(dev) {
+    const Layout layout = o.layout;
+    const bool spp32 = o.spp32, approx = o.approx, layered = o.layered;
     sampler = gpu::createNearestSampler(device);
     if (layout == Layout::Linked) {
         // Same bindings at 1 and 32 spp (binding 6: shadowed flags or masks).
-        using Spv = std::span<const uint32_t>;
         const Spv spv =
             !spp32 ? (layered ? Spv(kIzbBuildCompLayeredSpv) : Spv(kIzbBuildCompSingleSpv))
             : approx
@@ -56,14 +79,21 @@ IzbPipelines::IzbPipelines(gpu::Device& dev, Layout layout, Path path, bool with
         scatter = compute(device, kIzbScatterCompSpv, {kSsbo, kTex, kTex, kSsbo, kSsbo, kSsbo});
     }
     resolve = compute(device, kIzbResolveCompSpv, {kSsbo, kImage});
-    if (withStats) {
+    if (o.stats) {
         stats = compute(device, kIzbStatsCompSpv, {kSsbo, kSsbo, kSsbo, kImage});
         if (!spp32)
             duality = compute(device, kIzbDualityCompSpv,
                               {kSsbo, kTex, kTex, kSsbo, kSsbo, kImage, kSsbo});
     }
     if (spp32) maskImage = compute(device, kIzbMaskImageCompSpv, {kSsbo, kImage, kImage});
-    if (hotspot) {
+    if (o.work) {
+        workLengths = compute(device, kIzbWorkLengthsCompSpv, {kSsbo, kSsbo, kSsbo, kSsbo});
+        workReduce = compute(device, kIzbWorkReduceCompSpv, {kSsbo, kSsbo, kSsbo});
+        if (!spp32)
+            workPixels = compute(device, kIzbWorkPixelsCompSpv,
+                                 {kSsbo, kTex, kTex, kSsbo, kSsbo, kImage, kSsbo});
+    }
+    if (o.hotspot) {
         hotspotCount = compute(device, kIzbHotspotCountCompSpv, {kSsbo, kTex, kTex, kSsbo, kSsbo});
         hotspotSetup = compute(device, kIzbHotspotSetupCompSpv, {kSsbo, kSsbo, kSsbo, kSsbo});
     }
@@ -79,22 +109,24 @@ IzbPipelines::IzbPipelines(gpu::Device& dev, Layout layout, Path path, bool with
                             {3, kSsbo, kAll},
                             {4, kSsbo, kAll}};
     }
+    if (o.work) {
+        // izb_work.glsl: the counters and the group slots (geometry and fragment stages), the
+        // lists' lengths as built (linked; the compact offsets give them).
+        traverseBindings.push_back({8, kSsbo, kAll});
+        traverseBindings.push_back({9, kSsbo, kAll});
+        if (layout == Layout::Linked) traverseBindings.push_back({10, kSsbo, kAll});
+    }
     // Test only (no writes): a fragment survives when the triangle's nearest depth is less
     // than the texel's farthest sample depth (empty texels hold 0: never).
     traverse = gpu::GraphicsPipelineBuilder(device)
                    .vertex(kIzbTraverseVertSpv)
-                   .geometry(path == Path::Bbox ? std::span<const uint32_t>(kIzbTraverseGeomSpv)
-                                                : std::span<const uint32_t>(kIzbTraverseTriGeomSpv))
-                   .fragment(layout == Layout::Compact
-                                 ? std::span<const uint32_t>(kIzbTraverseCompactFragSpv)
-                             : !spp32 ? std::span<const uint32_t>(kIzbTraverseFragSpv)
-                             : lut    ? std::span<const uint32_t>(kIzbTraverse32FragLutSpv)
-                                      : std::span<const uint32_t>(kIzbTraverse32FragExactSpv))
+                   .geometry(traverseGeometry(o))
+                   .fragment(traverseFragment(o))
                    .vertexInput(sizeof(render::Vertex), {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}})
                    .depthFormat(kLightDepthFormat)
                    .depthTest(true, false, VK_COMPARE_OP_LESS)
                    .depthClamp(true)
-                   .conservative(path == Path::Hardware)
+                   .conservative(o.path == Path::Hardware)
                    .bindings(traverseBindings)
                    .pushConstantBytes(sizeof(IzbPush))
                    .build();

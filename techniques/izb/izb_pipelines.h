@@ -7,11 +7,22 @@
 
 namespace shadowlab::izb {
 
+// Which pipelines a technique instance needs (each a shader variant of its own where lavapipe
+// would pay for the unused code).
+struct PipelineOptions {
+    Layout layout = Layout::Linked;
+    Path path = Path::Geometry;
+    bool stats = false;    // izb.stats
+    bool spp32 = false;    // 32 samples per pixel
+    bool approx = false;   // 32 spp: the paper's approximate insertion
+    bool lut = false;      // 32 spp: the coverage table
+    bool layered = false;  // the build routes pixels to layers (fit = cascades, hot spot)
+    bool hotspot = false;  // izb.hotspot
+    bool work = false;     // izb.work: the traversal's counting variants and the work passes
+};
+
 struct IzbPipelines {
-    // approx, lut: 32 spp insertion and coverage modes (each its own shader variant); layered:
-    // the build routes pixels to layers (fit = cascades, hot spot), else its one-grid variant.
-    IzbPipelines(gpu::Device& device, Layout layout, Path path, bool stats, bool spp32, bool approx,
-                 bool lut, bool layered, bool hotspot);
+    IzbPipelines(gpu::Device& device, const PipelineOptions& options);
     ~IzbPipelines();
     IzbPipelines(const IzbPipelines&) = delete;
     IzbPipelines& operator=(const IzbPipelines&) = delete;
@@ -24,6 +35,7 @@ struct IzbPipelines {
     gpu::Pipeline stats, duality;              // izb.stats (duality: 1 spp)
     gpu::Pipeline maskImage;                   // 32 spp: the masks as debug images
     gpu::Pipeline hotspotCount, hotspotSetup;  // izb.hotspot (izb_hotspot.h)
+    gpu::Pipeline workLengths, workReduce, workPixels;  // izb.work (izb_work_passes.h)
 };
 
 }  // namespace shadowlab::izb

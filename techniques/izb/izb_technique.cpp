@@ -23,6 +23,7 @@
 #include "techniques/izb/izb_lists.h"
 #include "techniques/izb/izb_stats_passes.h"
 #include "techniques/izb/izb_traverse_passes.h"
+#include "techniques/izb/izb_work.h"
 
 namespace shadowlab::izb {
 
@@ -86,6 +87,24 @@ const gpu::Device& requireFeatures(const gpu::Device& device) {
     return device;
 }
 
+// izb.work needs atomics in the geometry stage, 64-bit buffer atomics and fragment-stage
+// subgroup ballots and arithmetic; refused with the reason before any Vulkan object exists.
+bool requireWork(const gpu::Device& device, bool work) {
+    const gpu::Features& f = device.features();
+    if (work && !(f.vertexPipelineStoresAndAtomics && f.bufferInt64Atomics && f.shaderInt64 &&
+                  f.fragmentSubgroupOps)) {
+        throw std::runtime_error(
+            "izb.work needs geometry-stage atomics, 64-bit buffer atomics and fragment-stage "
+            "subgroup ballot and arithmetic operations; device '" +
+            device.info().name + "' lacks one");
+    }
+    return work;
+}
+
+// The warp model's group table a frame starts with (slots, a power of two: 16 MiB); a frame
+// that fills more than half grows the next one's (IzbTechnique::addWorkCounters).
+constexpr uint32_t kInitialGroupSlots = 1u << 20;
+
 class IzbTechnique final : public shadow::ShadowTechnique {
   public:
     IzbTechnique(gpu::Device& device, const shadow::ParamSet& p)
@@ -102,14 +121,16 @@ class IzbTechnique final : public shadow::ShadowTechnique {
           m_nlCull(p.getBool("nlcull")),
           m_earlyOut(p.getBool("earlyout")),
           m_stats(p.getBool("stats")),
+          m_work(requireWork(device, p.getBool("work"))),
           m_epsilon(float(p.getFloat("epsilon"))),
           m_spp32(requireLinkedFor32(p)),
           m_lutCoverage(p.getEnum("coverage") == "lut"),
           m_approxInsert(m_spp32 && p.getEnum("insert") == "approx"),
           // Checked before any Vulkan object exists: a throwing constructor runs no destructor.
           m_path(choosePath(requireFeatures(device), p.getEnum("conservative"), m_approxInsert)),
-          m_pipes(device, m_layout, m_path, m_stats, m_spp32, m_approxInsert,
-                  m_spp32 && m_lutCoverage, m_fitCascades || m_hotspot > 0.0f, m_hotspot > 0.0f),
+          m_pipes(device, {m_layout, m_path, m_stats, m_spp32, m_approxInsert,
+                           m_spp32 && m_lutCoverage, m_fitCascades || m_hotspot > 0.0f,
+                           m_hotspot > 0.0f, m_work}),
           m_fragments(device),
           m_base(device, sizeof(LightXform), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                  gpu::MemoryUse::Upload),
@@ -140,6 +161,10 @@ class IzbTechnique final : public shadow::ShadowTechnique {
             m_statsHost = gpu::Buffer(device, sizeof(ListStats), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                       gpu::MemoryUse::Readback);
         }
+        if (m_work) {
+            m_workHost = gpu::Buffer(device, sizeof(IzbWorkCounters),
+                                     VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryUse::Readback);
+        }
     }
 
     shadow::TechniqueOutput addPasses(shadow::FrameContext& ctx) override;
@@ -149,7 +174,8 @@ class IzbTechnique final : public shadow::ShadowTechnique {
 
     uint64_t persistentBytes() const override {
         return m_base.size() + m_countersHost.size() + m_route.size() +
-               (m_stats ? m_statsHost.size() : 0) + (m_hotspot > 0.0f ? m_foundHost.size() : 0) +
+               (m_stats ? m_statsHost.size() : 0) + (m_work ? m_workHost.size() : 0) +
+               (m_hotspot > 0.0f ? m_foundHost.size() : 0) +
                (m_spp32 ? m_lut.size() : 0) + (m_fitCascades ? m_set.size() : 0) +
                (m_culling ? m_culling->persistentBytes() : 0);
     }
@@ -158,6 +184,7 @@ class IzbTechnique final : public shadow::ShadowTechnique {
 
   private:
     void checkMemory(uint32_t grid, uint32_t width, uint32_t height, uint32_t layers);
+    void addWorkCounters(std::map<std::string, double>& c) const;
 
     gpu::Device& m_device;
     uint32_t m_gridParam;
@@ -168,6 +195,7 @@ class IzbTechnique final : public shadow::ShadowTechnique {
     float m_lambda;
     float m_hotspot;  // hot-spot threshold: the list length that makes a tile hot; 0 = off
     bool m_cull, m_nlCull, m_earlyOut, m_stats;
+    bool m_work;  // izb.work: the exact work counters (izb_work.h)
     float m_epsilon;
     bool m_spp32;         // 32 samples per pixel (masks) instead of 1
     bool m_lutCoverage;   // 32 spp: coverage from the table
@@ -189,6 +217,11 @@ class IzbTechnique final : public shadow::ShadowTechnique {
     gpu::Buffer m_base;  // host-written light transform (fit = scene) or light view (samples)
     gpu::Buffer m_countersHost, m_statsHost;  // read back every frame
     gpu::Buffer m_lut;                        // 32 spp: the coverage table (4 KiB)
+    gpu::Buffer m_workHost;                   // izb.work: IzbWorkCounters, read back
+    // izb.work: group slots of this frame; grown after a frame that asked for more (counters()
+    // runs after the frame, so the next frame's graph gets the larger buffer).
+    mutable uint32_t m_groupSlots = kInitialGroupSlots;
+    uint32_t m_frameGroupSlots = kInitialGroupSlots;
     uint32_t m_grid = 0;
     std::map<std::string, double> m_bufferBytes;  // memory per buffer, for the counters
 };
@@ -247,8 +280,16 @@ std::map<std::string, double> IzbTechnique::counters() const {
         // lavapipe counts 4x4 blocks before the depth test (framework/gpu/queries.h).
         c["traverse_fragment_invocations"] = double(m_fragments.results().fragmentInvocations);
     }
+    if (m_work) {
+        addWorkCounters(c);
+        c["build_atomics"] = k.buildAtomics;
+        c["node_tests"] = k.nodeTests;
+        c["unlinked_nodes"] = k.unlinked;
+        c["traverse_depth_passed"] = k.fragments;
+        c["traverse_texel_rejects"] = k.texelRejects;
+    }
     if (!m_stats) return c;
-    c["traverse_fragments"] = k.fragments;  // after the early depth test
+    c["traverse_depth_passed"] = k.fragments;  // after the early depth test
     c["traverse_texel_rejects"] = k.texelRejects;
     c["node_tests"] = k.nodeTests;
     c["unlinked_nodes"] = k.unlinked;
@@ -260,6 +301,27 @@ std::map<std::string, double> IzbTechnique::counters() const {
     for (int b = 0; b < 16; ++b)
         if (s.histogram[b]) c["lists_len_" + std::to_string(1u << b) + "+"] = s.histogram[b];
     return c;
+}
+
+// izb.work's counters (izb_work.h). The group table is kept at most half full: a frame that
+// filled more doubles the next frame's (a frame with warp_group_overflows > 0 left some
+// groups out of simt_steps_w32: the comparison measures again).
+void IzbTechnique::addWorkCounters(std::map<std::string, double>& c) const {
+    IzbWorkCounters w;
+    m_workHost.download(&w, sizeof w);
+    c["triangles_drawn"] = w.trianglesDrawn;
+    c["traverse_fragments"] = double(w.fragments);
+    c["list_steps"] = double(w.listSteps);
+    c["simt_steps_w32"] = double(w.simtW32);
+    c["simt_steps_wN"] = double(w.simtWN);
+    c["subgroup_size"] = w.subgroupSize ? w.subgroupSize : m_device.features().subgroupSize;
+    c["warp_groups"] = w.groupsUsed;
+    c["warp_group_overflows"] = w.groupOverflows;
+    c["work_incomplete"] = w.groupOverflows > 0 ? 1.0 : 0.0;  // measureWorkCounters runs again
+    c["bytes_warp_groups"] = double(workGroupBytes(m_frameGroupSlots));
+    const VkDeviceSize limit = m_device.features().maxStorageBufferRange;
+    while (uint64_t(w.groupsUsed) * 2 > m_groupSlots && workGroupBytes(m_groupSlots * 2) <= limit)
+        m_groupSlots *= 2;
 }
 
 // The traversal's draws for every layer: the scene's clusters culled against each layer's
@@ -340,7 +402,7 @@ shadow::TechniqueOutput IzbTechnique::addPasses(shadow::FrameContext& ctx) {
             (m_path == Path::Geometry ? kFlagExpand : 0u) | kFlagExactTexel |
             (m_stats ? kFlagCount : 0u) | (m_layout == Layout::Compact ? kFlagCompact : 0u) |
             (m_spp32 ? kFlagSpp32 : 0u) | (m_spp32 && m_lutCoverage ? kFlagLut : 0u) |
-            (m_approxInsert ? kFlagApprox : 0u));
+            (m_approxInsert ? kFlagApprox : 0u) | (m_work ? kFlagWork | kFlagCount : 0u));
     scene::Bounds local = ctx.scene.scene().bounds();
     f.pc.misc =
         glm::vec4(glm::length(glm::max(glm::abs(local.min), glm::abs(local.max))), m_epsilon, 0, 0);
@@ -373,11 +435,19 @@ shadow::TechniqueOutput IzbTechnique::addPasses(shadow::FrameContext& ctx) {
     shadow::TechniqueOutput out;
     // Before the traversal, which unlinks (or marks) shadowed samples.
     if (m_stats) out.debugImages = addStatistics(f, m_pipes, lists, m_statsHost);
+    std::optional<WorkBuffers> work;
+    m_frameGroupSlots = m_groupSlots;
+    if (m_work) work = addWorkLengths(f, m_pipes, lists, m_frameGroupSlots);
     graph::Handle lightDepth = addCullPrepass(f, lists, m_cull);
     lists = addTraversal(f, m_pipes, m_layout, lists, lightDepth, ctx.scene, ctx.sceneBuffers,
                          m_fragments.supported() ? &m_fragments : nullptr,
-                         draws && draws->indirect.valid() ? &*draws : nullptr);
+                         draws && draws->indirect.valid() ? &*draws : nullptr,
+                         work ? &*work : nullptr);
     render::addBufferReadback(g, lists.counters, m_countersHost);
+    if (work) {
+        auto images = addWorkReduce(f, m_pipes, *work, m_frameGroupSlots, m_workHost);
+        out.debugImages.insert(out.debugImages.end(), images.begin(), images.end());
+    }
     out.visibility = addResolve(f, m_pipes, lists.shadowed);
     if (m_spp32) {
         auto masks = addMaskImages(f, m_pipes, lists.shadowed);
@@ -444,6 +514,13 @@ const shadow::TechniqueInfo kIzb{
         ParamDecl::real("epsilon", shadow::kRelativeEpsilon, 1e-7, 1e-1,
                         "self-shadow offset along the geometric normal, relative to the sample's "
                         "distance from the camera (sampling.h); the reference uses 1e-4"),
+        ParamDecl::boolean(
+            "work", false,
+            "exact work counters of the warp model: triangles drawn, fragments that walk a list, "
+            "list steps, warp-model steps at 32 lanes and at the device's subgroup, build atomics, "
+            "node tests, and the pixel_warp_steps debug image (1 spp); the comparison turns it on "
+            "for one extra frame per run",
+            true),
         ParamDecl::boolean(
             "stats", false,
             "heavy statistics: list lengths (mean, max, histogram), traversal fragments, node "

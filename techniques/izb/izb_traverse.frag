@@ -22,6 +22,18 @@ layout(location = 3) flat in uint inLayer;  // the grid (layer) the geometry sta
 
 #include "izb_layers.glsl"
 
+// izb.work (IZB_WORK=1): the warp model's counts (izb_work.glsl).
+#ifndef IZB_WORK
+#define IZB_WORK 0
+#endif
+#if IZB_WORK
+#define IZB_WORK_BINDING 8
+#define IZB_WORK_FRAGMENT
+#include "izb_work.glsl"
+layout(location = 4) flat in uint inTriangle;  // izbWorkTriangle's number
+layout(std430, set = 0, binding = 10) readonly buffer Lengths { uint listLength[]; };  // as built
+#endif
+
 #include "izb_traverse_common.glsl"
 
 void main() {
@@ -30,6 +42,9 @@ void main() {
     if (!makeShadowVolume(sv)) return;
     uint texel;
     if (!traversalTexel(texel)) return;
+#if IZB_WORK
+    izbWorkFragment(uvec2(gl_FragCoord.xy), inLayer, listLength[texel], inTriangle);
+#endif
     uint width = pc.size.y;
     bool earlyOut = (pc.size.w & IZB_FLAG_EARLY_OUT) != 0u;
     uint tests = 0u, unlinked = 0u;

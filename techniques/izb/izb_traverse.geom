@@ -20,6 +20,21 @@ layout(location = 0) flat out vec3 outV0;
 layout(location = 1) flat out vec3 outV1;
 layout(location = 2) flat out vec3 outV2;
 layout(location = 3) flat out uint outLayer;
+
+// izb.work (IZB_WORK=1): the triangle's number, which names its warp-model groups (izb_work.glsl).
+#ifndef IZB_WORK
+#define IZB_WORK 0
+#endif
+#if IZB_WORK
+#define IZB_WORK_BINDING 8
+#define IZB_WORK_GEOMETRY
+#include "izb_work.glsl"
+layout(location = 4) flat out uint outTriangle;
+uint izbTriangle = 0u;
+#define IZB_SET_WORK() outTriangle = izbTriangle
+#else
+#define IZB_SET_WORK()
+#endif
 layout(location = 1) flat in uint inLayer[];  // gl_InstanceIndex: the grid to cover
 
 void emitBox(vec3 v[3], vec2 lo, vec2 hi, float grid) {
@@ -31,6 +46,7 @@ void emitBox(vec3 v[3], vec2 lo, vec2 hi, float grid) {
         outLayer = izbLayer;
         gl_Layer = int(izbLayer);
         gl_Position = vec4(corners[i] / grid * 2.0 - 1.0, 0.0, 1.0);
+        IZB_SET_WORK();
         EmitVertex();
     }
     EndPrimitive();
@@ -38,11 +54,15 @@ void emitBox(vec3 v[3], vec2 lo, vec2 hi, float grid) {
 
 void main() {
     izbUseLayer(inLayer[0]);
+#if IZB_WORK
+    izbTriangle = izbWorkTriangle();
+#endif
     vec3 v[3] = vec3[](inRelative[0], inRelative[1], inRelative[2]);
     if (izbStraddles(v)) {  // izb_light_plane.glsl
         vec2 lo, hi;
-        if (izbStraddleBox(v, float(pc.size.x), pc.misc.z, lo, hi))
+        if (izbStraddleBox(v, float(pc.size.x), pc.misc.z, lo, hi)) {
             emitBox(v, lo, hi, float(pc.size.x));
+        }
         return;
     }
     vec2 lo = vec2(1e30), hi = vec2(-1e30);
@@ -73,6 +93,7 @@ void main() {
         outLayer = izbLayer;
         gl_Layer = int(izbLayer);
         gl_Position = vec4(corners[i] / grid * 2.0 - 1.0, depthAt(z, corners[i]), 1.0);
+        IZB_SET_WORK();
         EmitVertex();
     }
     EndPrimitive();

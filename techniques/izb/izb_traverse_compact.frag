@@ -19,6 +19,17 @@ layout(location = 3) flat in uint inLayer;  // the grid (layer) the geometry sta
 
 #include "izb_layers.glsl"
 
+// izb.work (IZB_WORK=1): the warp model's counts (izb_work.glsl).
+#ifndef IZB_WORK
+#define IZB_WORK 0
+#endif
+#if IZB_WORK
+#define IZB_WORK_BINDING 8
+#define IZB_WORK_FRAGMENT
+#include "izb_work.glsl"
+layout(location = 4) flat in uint inTriangle;  // izbWorkTriangle's number
+#endif
+
 #include "izb_traverse_common.glsl"
 
 void main() {
@@ -27,6 +38,9 @@ void main() {
     if (!makeShadowVolume(sv)) return;
     uint texel;
     if (!traversalTexel(texel)) return;
+#if IZB_WORK
+    izbWorkFragment(uvec2(gl_FragCoord.xy), inLayer, offset[texel + 1u] - offset[texel], inTriangle);
+#endif
     bool earlyOut = (pc.size.w & IZB_FLAG_EARLY_OUT) != 0u;
     uint tests = 0u, unlinked = 0u;
     uint end = offset[texel + 1u];

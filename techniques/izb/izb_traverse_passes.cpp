@@ -53,12 +53,24 @@ graph::Handle addCullPrepass(IzbFrame& f, const Lists& lists, bool cull) {
 Lists addTraversal(IzbFrame& f, const IzbPipelines& pipes, Layout layout, const Lists& lists,
                    graph::Handle lightDepth, const render::GpuScene& scene,
                    const render::SceneBuffers& sb, gpu::PipelineStatsQuery* fragments,
-                   const LayerDraws* layerDraws) {
+                   const LayerDraws* layerDraws, WorkBuffers* work) {
     graph::RenderGraph& g = f.graph;
     const bool linked = layout == Layout::Linked;
-    return graph::addTypedPass<Lists>(
+    struct Traversed {
+        Lists lists;
+        WorkBuffers work;
+    };
+    const WorkBuffers workIn = work ? *work : WorkBuffers{};
+    const Traversed out = graph::addTypedPass<Traversed>(
         g, "izb.traverse", graph::PassKind::Graphics,
-        [&](graph::PassBuilder& b, Lists& d) {
+        [&](graph::PassBuilder& b, Traversed& t) {
+            Lists& d = t.lists;
+            if (work) {
+                t.work = workIn;
+                t.work.counters = b.write(workIn.counters, Usage::Storage);
+                t.work.groups = b.write(workIn.groups, Usage::Storage);
+                if (linked) b.read(workIn.lengths, Usage::Storage);
+            }
             b.read(f.xform, Usage::Storage);
             if (linked) {
                 b.read(f.gbuffer.position, Usage::Sampled);
@@ -79,7 +91,9 @@ Lists addTraversal(IzbFrame& f, const IzbPipelines& pipes, Layout layout, const 
             d.maxDepth = lists.maxDepth;
         },
         [f, &pipes, linked, lightDepth, sb, &scene, fragments,
-         draws = layerDraws ? *layerDraws : LayerDraws{}](const Lists& d, graph::PassContext& c) {
+         draws = layerDraws ? *layerDraws : LayerDraws{}](const Traversed& t,
+                                                          graph::PassContext& c) {
+            const Lists& d = t.lists;
             VkCommandBuffer cmd = c.commandBuffer();
             // Query resets are not allowed inside a rendering instance.
             if (fragments) fragments->reset(cmd);
@@ -105,6 +119,11 @@ Lists addTraversal(IzbFrame& f, const IzbPipelines& pipes, Layout layout, const 
                 p.pushBuffer(cmd, 2, kSsbo, c.buffer(d.nodes));
                 p.pushBuffer(cmd, 3, kSsbo, c.buffer(d.shadowed));
                 p.pushBuffer(cmd, 4, kSsbo, c.buffer(d.counters));
+            }
+            if (t.work.counters.valid()) {
+                p.pushBuffer(cmd, 8, kSsbo, c.buffer(t.work.counters));
+                p.pushBuffer(cmd, 9, kSsbo, c.buffer(t.work.groups));
+                if (linked) p.pushBuffer(cmd, 10, kSsbo, c.buffer(t.work.lengths));
             }
             const IzbPush pc = f.layerPush(0);
             p.pushConstants(cmd, &pc, sizeof pc);
@@ -132,6 +151,8 @@ Lists addTraversal(IzbFrame& f, const IzbPipelines& pipes, Layout layout, const 
             vkCmdEndRendering(cmd);
             if (fragments) fragments->end(cmd);
         });
+    if (work) *work = out.work;
+    return out.lists;
 }
 
 graph::Handle addResolve(IzbFrame& f, const IzbPipelines& pipes, graph::Handle shadowed) {

@@ -5,6 +5,7 @@
 #include "framework/gpu/queries.h"
 #include "framework/render/gpu_scene.h"
 #include "techniques/izb/izb_pipelines.h"
+#include "techniques/izb/izb_work_passes.h"
 
 namespace shadowlab::izb {
 
@@ -24,11 +25,15 @@ struct LayerDraws {
     bool multiDraw = false;  // the device draws them with one call
 };
 
-// Without layerDraws every draw of the scene, instanced once per layer.
-Lists addTraversal(IzbFrame& frame, const IzbPipelines& pipes, Layout layout, const Lists& lists,
-                   graph::Handle lightDepth, const render::GpuScene& scene,
-                   const render::SceneBuffers& sceneBuffers, gpu::PipelineStatsQuery* fragments,
-                   const LayerDraws* layerDraws = nullptr);
+// Without layerDraws every draw of the scene, instanced once per layer. With `work` (izb.work)
+// the traversal's counting variants add to its counters and groups (their new versions are
+// written back into *work).
+[[nodiscard]] Lists addTraversal(IzbFrame& frame, const IzbPipelines& pipes, Layout layout,
+                                 const Lists& lists, graph::Handle lightDepth,
+                                 const render::GpuScene& scene,
+                                 const render::SceneBuffers& sceneBuffers,
+                                 gpu::PipelineStatsQuery* fragments,
+                                 const LayerDraws* layerDraws, WorkBuffers* work);
 
 // The visibility image (render::kVisibilityFormat, 1 = lit).
 graph::Handle addResolve(IzbFrame& frame, const IzbPipelines& pipes, graph::Handle shadowed);

@@ -22,6 +22,21 @@ layout(location = 0) flat out vec3 outV0;
 layout(location = 1) flat out vec3 outV1;
 layout(location = 2) flat out vec3 outV2;
 layout(location = 3) flat out uint outLayer;
+
+// izb.work (IZB_WORK=1): the triangle's number, which names its warp-model groups (izb_work.glsl).
+#ifndef IZB_WORK
+#define IZB_WORK 0
+#endif
+#if IZB_WORK
+#define IZB_WORK_BINDING 8
+#define IZB_WORK_GEOMETRY
+#include "izb_work.glsl"
+layout(location = 4) flat out uint outTriangle;
+uint izbTriangle = 0u;
+#define IZB_SET_WORK() outTriangle = izbTriangle
+#else
+#define IZB_SET_WORK()
+#endif
 layout(location = 1) flat in uint inLayer[];  // gl_InstanceIndex: the grid to cover
 
 #include "izb_light_plane.glsl"
@@ -35,11 +50,15 @@ void emit(vec2 texel, DepthPlane z) {
     outLayer = izbLayer;
     gl_Layer = int(izbLayer);
     gl_Position = vec4(texel / float(pc.size.x) * 2.0 - 1.0, depthAt(z, texel), 1.0);
+    IZB_SET_WORK();
     EmitVertex();
 }
 
 void main() {
     izbUseLayer(inLayer[0]);
+#if IZB_WORK
+    izbTriangle = izbWorkTriangle();
+#endif
     float grid = float(pc.size.x);
     vec3 verts[3] = vec3[](inRelative[0], inRelative[1], inRelative[2]);
     if (izbStraddles(verts)) {  // a vertex at or behind a spot light: izb_light_plane.glsl

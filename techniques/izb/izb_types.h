@@ -26,6 +26,7 @@ constexpr uint32_t kFlagCompact = 32u;
 constexpr uint32_t kFlagSpp32 = 64u;
 constexpr uint32_t kFlagLut = 128u;
 constexpr uint32_t kFlagApprox = 256u;
+constexpr uint32_t kFlagWork = 512u;
 constexpr uint32_t kPoolPerPixel = 4u;  // 32 spp: node pool size per pixel (IZB_POOL_PER_PIXEL)
 
 constexpr VkFormat kLightDepthFormat = VK_FORMAT_D32_SFLOAT;
@@ -60,7 +61,7 @@ static_assert(sizeof(IzbRouteHeader) == 80, "std430 layout of izb_layers.glsl's 
 
 struct IzbCounters {
     uint32_t samplesInserted, fragments, texelRejects, nodeTests, unlinked, overflows,
-        approxFallbacks, pad;
+        approxFallbacks, buildAtomics;
 };
 
 struct ListStats {  // mirrors izb_stats.comp

@@ -137,6 +137,49 @@ TEST_F(RunStoreTest, ShardsMergeIntoTheFullRun) {
                  std::runtime_error);
 }
 
+// Runs with the IZB's work counters give results.json a cost model (cost_model.h), derived
+// from the records alone: a resumed store and a merge of shards hold the one their records
+// give, and withoutTimings removes it with the times it is fitted to.
+TEST_F(RunStoreTest, CostModelComesFromTheRecordsAndLeavesWithTheTimes) {
+    const auto withCounters = [&](const RunSpec& r, double timing) {
+        json j = record(r, m_plan, timing * double(r.index + 1));
+        const double n = double(r.index + 1);
+        j["technique"] = "izb";
+        j["counters"] = {{"triangles_drawn", 100 * n},
+                         {"traverse_fragments", 50 * n * n},
+                         {"simt_steps_wN", 7 * n * n * n},
+                         {"samples_inserted", 1000 + n}};
+        return j;
+    };
+    json full;
+    {
+        RunStore store(m_root / "full", m_plan, header(m_plan));
+        for (const RunSpec& r : m_plan.runs) store.putRun(withCounters(r, 1.0));
+        full = store.writeFinal();
+    }
+    ASSERT_TRUE(full.contains("cost_model"));
+    ASSERT_EQ(full["cost_model"].size(), 1u);
+    EXPECT_EQ(full["cost_model"][0]["technique"], "izb");
+    EXPECT_EQ(full["cost_model"][0]["fits"][0]["pass"], "technique");
+    EXPECT_EQ(full["cost_model"][0]["fits"][0]["runs"], 5);  // run 4 failed
+    EXPECT_EQ(full["cost_model"][0]["fits"][0]["status"], "");
+    EXPECT_EQ(RunStore(m_root / "full", m_plan, header(m_plan)).document()["cost_model"],
+              full["cost_model"]);
+
+    for (size_t k = 1; k <= 2; ++k) {
+        json h = header(m_plan);
+        h["shard"] = std::to_string(k) + "/2";
+        RunStore store(m_root / ("s" + std::to_string(k)), m_plan, h, {k, 2});
+        for (const RunSpec& r : m_plan.runs)
+            if (store.inShard(r)) store.putRun(withCounters(r, 1.0));
+        store.writeFinal();
+    }
+    const json merged = mergeReports({m_root / "s1", m_root / "s2"}, m_root / "m", "merge");
+    EXPECT_EQ(merged["cost_model"], full["cost_model"]);
+    EXPECT_FALSE(withoutTimings(full).contains("cost_model"));
+    EXPECT_EQ(withoutTimings(full)["runs"], withoutTimings(merged)["runs"]);
+}
+
 metrics::ImageF image(uint32_t w, uint32_t h, std::vector<float> values) {
     metrics::ImageF im(w, h, 1);
     im.data = std::move(values);

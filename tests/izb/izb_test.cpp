@@ -210,7 +210,7 @@ TEST_F(IzbTest, ListStatisticsAndDebugImagesAreConsistent) {
         EXPECT_GT(c.at("unlinked_nodes"), 0.0);
         EXPECT_LE(c.at("unlinked_nodes"), inserted);
         EXPECT_LE(c.at("unlinked_nodes"), c.at("node_tests"));
-        EXPECT_LE(c.at("traverse_texel_rejects"), c.at("traverse_fragments"));
+        EXPECT_LE(c.at("traverse_texel_rejects"), c.at("traverse_depth_passed"));
         EXPECT_GT(c.at("bytes_shadowed"), 0.0);
 
         ASSERT_EQ(r.debugImages.size(), 2u);

@@ -1,0 +1,103 @@
+// The report page's "Cost model" section: results.json's "cost_model" fits as tables (one per
+// technique, one row per pass), then the cost-duality plots.
+#include "apps/compare/report_html.h"
+#include "apps/compare/report_html_text.h"
+
+namespace shadowlab::compare {
+
+namespace {
+
+constexpr double kNsPerMs = 1e6;
+
+std::vector<std::string> featureNames(const Json& entry) {
+    std::vector<std::string> names;
+    if (const Json* features = findAt(entry, {"features"}); features && features->is_array()) {
+        for (const Json& f : *features) names.push_back(jsonText(f));
+    }
+    return names;
+}
+
+// "time = a*triangles_drawn + b*traverse_fragments + ..."
+std::string formula(const std::vector<std::string>& features) {
+    std::string text = "time = ";
+    for (size_t i = 0; i < features.size(); ++i) {
+        const char letter = char('a' + int(i % 26));
+        text += (i ? " + " : "") + std::string(1, letter) + "&middot;" + htmlEscape(features[i]);
+    }
+    return text;
+}
+
+std::string fitRow(const Json& fit, const std::vector<std::string>& features) {
+    const auto r2 = numberAt(fit, {"r2"});
+    std::string html = "<tr><td>" + htmlEscape(textAt(fit, {"pass"})) + "</td><td class=\"num\">" +
+                       (r2 ? formatFixed(*r2, 4) : std::string("&ndash;")) +
+                       "</td><td class=\"num\">" + htmlEscape(textAt(fit, {"runs"})) + "</td>";
+    const std::string status = textAt(fit, {"status"});
+    if (!status.empty()) {
+        return html + "<td colspan=\"" + std::to_string(features.size()) + "\" class=\"error\">" +
+               htmlEscape(status) + "</td></tr>\n";
+    }
+    for (const std::string& f : features) {
+        const auto ms = numberAt(fit, {"coefficients", f});
+        html += "<td class=\"num\">" +
+                (ms ? formatNumber(*ms * kNsPerMs, 4) : std::string("&ndash;")) + "</td>";
+    }
+    return html + "</tr>\n";
+}
+
+std::string techniqueTable(const Json& entry) {
+    const std::vector<std::string> features = featureNames(entry);
+    std::string title = textAt(entry, {"technique"});
+    const std::string device = textAt(entry, {"device"});
+    if (!device.empty()) title += " on " + device;
+    const auto width = numberAt(entry, {"subgroup_size"});
+    if (width) title += ", subgroup size " + formatNumber(*width, 6);
+    std::string html = "<h3>" + htmlEscape(title) + "</h3>\n<p>" + formula(features) +
+                       " (no constant term), fitted by non-negative least squares over this "
+                       "report's runs on this device; the coefficients below are in "
+                       "nanoseconds per unit.</p>\n";
+    html +=
+        "<div class=\"scroll\"><table class=\"cost-model\">\n<thead><tr><th>pass</th>"
+        "<th>R&sup2;</th><th>runs</th>";
+    for (const std::string& f : features) html += "<th>" + htmlEscape(f) + "<br>ns per unit</th>";
+    html += "</tr></thead>\n<tbody>\n";
+    if (const Json* fits = findAt(entry, {"fits"}); fits && fits->is_array()) {
+        for (const Json& fit : *fits) {
+            if (fit.is_object()) html += fitRow(fit, features);
+        }
+    }
+    return html + "</tbody></table></div>\n";
+}
+
+}  // namespace
+
+std::string costModelSectionHtml(const ReportIndex& index, const std::vector<ReportPlot>& plots) {
+    std::string tables;
+    if (const Json* model = findAt(*index.results, {"cost_model"}); model && model->is_array()) {
+        for (const Json& entry : *model) {
+            if (entry.is_object()) tables += techniqueTable(entry);
+        }
+    }
+    std::string figures;
+    for (const ReportPlot& p : plots) {
+        if (p.kind == PlotKind::CostDuality) figures += plotFigure(p);
+    }
+    if (tables.empty() && figures.empty()) return "";
+    std::string html = "<section id=\"cost-model\">\n<h2>Cost model</h2>\n";
+    if (!tables.empty()) {
+        html +=
+            "<p>Per technique, its median GPU time and each pass's as a linear function of "
+            "its exact work counters; R&sup2; is the share of the time's variation across "
+            "the runs that the model explains, and a fit that could not be made says why.</p>\n" +
+            tables;
+    }
+    if (!figures.empty()) {
+        html +=
+            "<h3>Cost duality</h3>\n<p>Per view, each IZB run's warp-model work "
+            "(simt_steps_w32) beside its measured time, both relative to the same run.</p>\n" +
+            figures;
+    }
+    return html + "</section>\n";
+}
+
+}  // namespace shadowlab::compare
