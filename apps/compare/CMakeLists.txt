@@ -8,6 +8,7 @@ add_library(shadowlab_report STATIC
     pareto.cpp
     report_data.cpp
     report_csv.cpp
+    layer_reduction.cpp
     gnuplot.cpp
     report_plots.cpp
     report_scaling.cpp

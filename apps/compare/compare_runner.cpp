@@ -174,7 +174,8 @@ json measureRun(gpu::Device& device, ViewContext& v, const RunSpec& spec, const 
     json counters = json::object();
     for (const auto& [k, c] : m.last.counters) counters[k] = c;
     // Exact work counters (a technique's `work` parameter) from untimed frames of their own.
-    for (const auto& [k, c] : shadow::measureWorkCounters(device, v.runner, v.view, spec.technique, p))
+    for (const auto& [k, c] :
+         shadow::measureWorkCounters(device, v.runner, v.view, spec.technique, p))
         counters[k] = c;
     rec["counters"] = counters;
     rec["memory_bytes"] = m.last.techniqueBytes;

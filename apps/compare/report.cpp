@@ -36,6 +36,9 @@ void writeReport(const nlohmann::json& results, const fs::path& directory,
             gnuplot.draw(plotFolder, plot.script, options.pngPlots);
     }
     metrics::writeTextFileAtomic(directory / "results.csv", resultsCsv(index));
+    // Always, header only when no run compares: a report made again into the same folder must
+    // not keep an older report's rows.
+    metrics::writeTextFileAtomic(directory / "layer_reduction.csv", layerReductionCsv(index));
     metrics::writeTextFileAtomic(directory / "index.html", reportHtml(index, plots, directory));
 }
 

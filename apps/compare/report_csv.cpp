@@ -2,6 +2,8 @@
 
 #include <array>
 
+#include "apps/compare/layer_reduction.h"
+
 namespace shadowlab::compare {
 
 namespace {
@@ -105,6 +107,37 @@ std::string resultsCsv(const ReportIndex& index) {
             fields.push_back(parameterValue(*run, name));
         }
         appendRow(out, fields);
+    }
+    return out;
+}
+
+std::string layerReductionCsv(const ReportIndex& index) {
+    std::string out;
+    appendRow(out, {"view_id", "samples_per_pixel", "baseline_id", "baseline_label", "id", "label",
+                    "izb_grid", "izb_fit", "izb_cascades", "izb_hotspot", "baseline_simt_steps_w32",
+                    "simt_steps_w32", "warp_steps_cut", "triangles_ratio", "fragments_ratio",
+                    "technique_ms_ratio"});
+    // Ratios to 10 digits (the page rounds to 2, scripts should not have to); counters, which
+    // runs write as doubles ("1000000.0"), to every digit a double holds, so they read as counts.
+    const auto number = [](const std::optional<double>& v, int digits = 10) {
+        return v ? formatNumber(*v, digits) : std::string();
+    };
+    const auto steps = [&](const Json& run) {
+        return number(numberAt(run, {"counters", "simt_steps_w32"}), 17);
+    };
+    for (const LayerReduction& group : layerReductions(index)) {
+        const Json& base = *group.baseline;
+        for (const LayerReductionRow& row : group.rows) {
+            const Json& run = *row.run;
+            appendRow(out,
+                      {textAt(*group.view, {"id"}), formatNumber(group.samplesPerPixel, 6),
+                       textAt(base, {"id"}), textAt(base, {"label"}), textAt(run, {"id"}),
+                       textAt(run, {"label"}), textAt(run, {"params", "izb.grid"}),
+                       textAt(run, {"params", "izb.fit"}), textAt(run, {"params", "izb.cascades"}),
+                       textAt(run, {"params", "izb.hotspot"}), steps(base), steps(run),
+                       number(row.stepsCut), number(row.triangles), number(row.fragments),
+                       number(row.time)});
+        }
     }
     return out;
 }

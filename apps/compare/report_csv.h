@@ -1,7 +1,7 @@
 #pragma once
 // results.csv: one row per run of results.json, failed runs included, for spreadsheets and
-// scripts. RFC 4180: CRLF line ends, fields holding a comma, quote or line break are quoted and
-// their quotes doubled.
+// scripts; layer_reduction.csv beside it. RFC 4180: CRLF line ends, fields holding a comma, quote
+// or line break are quoted and their quotes doubled.
 
 #include <string>
 #include <string_view>
@@ -16,5 +16,10 @@ std::string csvField(std::string_view text);
 // The fixed columns (see kCsvColumns in report_csv.cpp), then one column per swept parameter
 // name (index.sweptNames), holding the run's value of that parameter or nothing.
 std::string resultsCsv(const ReportIndex& index);
+
+// layer_reduction.csv: one row per row of layerReductions (layer_reduction.h), with its view,
+// samples per pixel, baseline, the parameters compared, both runs' simt_steps_w32 and the four
+// ratios (empty where a ratio is undefined). Only the header when there are no rows.
+std::string layerReductionCsv(const ReportIndex& index);
 
 }  // namespace shadowlab::compare

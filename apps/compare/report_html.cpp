@@ -1,5 +1,6 @@
 #include "apps/compare/report_html.h"
 
+#include "apps/compare/layer_reduction.h"
 #include "apps/compare/report_html_text.h"
 
 namespace shadowlab::compare {
@@ -163,10 +164,12 @@ std::string reportHtml(const ReportIndex& index, const std::vector<ReportPlot>& 
                          "shadow map's texel density at the same pixels, in density bins; where "
                          "both count the same thing the points follow the dashed y = x.");
     html += costModel;
-    html +=
-        "<footer><p>Data: <a href=\"results.csv\">results.csv</a>, "
-        "<a href=\"results.json\">results.json</a>; plot scripts and data in "
-        "<a href=\"plots/\">plots/</a>.</p></footer>\n";
+    // layer_reduction.csv is always written (report.cpp) but named only when it has rows.
+    const bool layers = !layerReductions(index).empty();
+    html += "<footer><p>Data: <a href=\"results.csv\">results.csv</a>, " +
+            std::string(layers ? "<a href=\"layer_reduction.csv\">layer_reduction.csv</a>, " : "") +
+            "<a href=\"results.json\">results.json</a>; plot scripts and data in "
+            "<a href=\"plots/\">plots/</a>.</p></footer>\n";
     html += std::string("<script>") + kScript + "</script>\n</body>\n</html>\n";
     return html;
 }

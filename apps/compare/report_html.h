@@ -25,7 +25,8 @@ std::string viewSectionHtml(const ReportIndex& index, const Json& view,
                             const std::filesystem::path& directory);
 
 // The "Cost model" section (id "cost-model", report_html_cost.cpp): a table per technique of
-// results.json's "cost_model" and the cost-duality plots; "" when there is neither.
+// results.json's "cost_model", a table per group of layerReductions (layer_reduction.h) and the
+// cost-duality plots; "" when there is none of them.
 std::string costModelSectionHtml(const ReportIndex& index, const std::vector<ReportPlot>& plots);
 
 // The section's anchor: "view-" + the view's id made safe for an id attribute.

@@ -1,5 +1,7 @@
 // The report page's "Cost model" section: results.json's "cost_model" fits as tables (one per
-// technique, one row per pass), then the cost-duality plots.
+// technique, one row per pass), the layers and hot spot against one fitted grid
+// (layer_reduction.h), then the cost-duality plots.
+#include "apps/compare/layer_reduction.h"
 #include "apps/compare/report_html.h"
 #include "apps/compare/report_html_text.h"
 
@@ -69,6 +71,47 @@ std::string techniqueTable(const Json& entry) {
     return html + "</tbody></table></div>\n";
 }
 
+std::string ratioCell(const std::optional<double>& ratio) {
+    return "<td class=\"num\">" + (ratio ? formatFixed(*ratio, 2) + "x" : std::string("&ndash;")) +
+           "</td>";
+}
+
+std::string layerTable(const LayerReduction& group) {
+    const Json& view = *group.view;
+    const double spp = group.samplesPerPixel;
+    const std::string grid = textAt(*group.baseline, {"params", "izb.grid"});
+    const std::string title = textAt(view, {"id"}) + " " + textAt(view, {"scene"}) + " " +
+                              textAt(view, {"width"}) + "x" + textAt(view, {"height"}) + ", " +
+                              formatNumber(spp, 6) + (spp == 1.0 ? " sample" : " samples") +
+                              " per pixel: against " + textAt(*group.baseline, {"label"}) +
+                              (grid.empty() ? "" : " (izb.grid=" + grid + ")");
+    std::string html = "<h4>" + htmlEscape(title) + "</h4>\n";
+    html +=
+        "<div class=\"scroll\"><table class=\"layer-reduction\">\n<thead><tr><th>run</th>"
+        "<th>warp steps cut<br>baseline / run</th><th>triangles<br>run / baseline</th>"
+        "<th>fragments<br>run / baseline</th><th>technique time<br>run / baseline</th>"
+        "</tr></thead>\n<tbody>\n";
+    for (const LayerReductionRow& row : group.rows) {
+        html += "<tr><td class=\"label\">" + htmlEscape(textAt(*row.run, {"label"})) + "</td>" +
+                ratioCell(row.stepsCut) + ratioCell(row.triangles) + ratioCell(row.fragments) +
+                ratioCell(row.time) + "</tr>\n";
+    }
+    return html + "</tbody></table></div>\n";
+}
+
+// Does the paper's claim hold on this report's runs: steps down, triangles and fragments
+// barely up? One table per view and samples per pixel, each with its own baseline.
+std::string layerTables(const ReportIndex& index) {
+    std::string tables;
+    for (const LayerReduction& group : layerReductions(index)) tables += layerTable(group);
+    if (tables.empty()) return "";
+    return "<h3 id=\"layer-reduction\">Layers and hot spot</h3>\n<p>Against one grid fitted to "
+           "the samples (izb.fit=samples): the paper's claim is that layers and the hot spot cut "
+           "the warp-model steps (simt_steps_w32) at a small cost in triangles and "
+           "fragments.</p>\n" +
+           tables;
+}
+
 }  // namespace
 
 std::string costModelSectionHtml(const ReportIndex& index, const std::vector<ReportPlot>& plots) {
@@ -78,11 +121,12 @@ std::string costModelSectionHtml(const ReportIndex& index, const std::vector<Rep
             if (entry.is_object()) tables += techniqueTable(entry);
         }
     }
+    const std::string layers = layerTables(index);
     std::string figures;
     for (const ReportPlot& p : plots) {
         if (p.kind == PlotKind::CostDuality) figures += plotFigure(p);
     }
-    if (tables.empty() && figures.empty()) return "";
+    if (tables.empty() && layers.empty() && figures.empty()) return "";
     std::string html = "<section id=\"cost-model\">\n<h2>Cost model</h2>\n";
     if (!tables.empty()) {
         html +=
@@ -91,6 +135,7 @@ std::string costModelSectionHtml(const ReportIndex& index, const std::vector<Rep
             "the runs that the model explains, and a fit that could not be made says why.</p>\n" +
             tables;
     }
+    html += layers;
     if (!figures.empty()) {
         html +=
             "<h3>Cost duality</h3>\n<p>Per view, each IZB run's warp-model work "

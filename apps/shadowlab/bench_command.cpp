@@ -181,7 +181,8 @@ std::string costTable(const nlohmann::json& model) {
         md << r2 << " |";
         for (const auto& f : model["features"]) {
             char v[32];
-            std::snprintf(v, sizeof v, " %.4g |", fit["coefficients"][f.get<std::string>()].get<double>() * 1e6);
+            std::snprintf(v, sizeof v, " %.4g |",
+                          fit["coefficients"][f.get<std::string>()].get<double>() * 1e6);
             md << v;
         }
         md << "\n";

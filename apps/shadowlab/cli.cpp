@@ -4,7 +4,8 @@
 //                    [--validation]
 //   shadowlab bench [--scene FILE ...] [--size WxH ...] [--technique NAME] [--set N=V ...]
 //                   [--sweep NAME=V1,V2,...] [--ablate NAME=VALUE ...] [--ablate-at V]
-//                   [--floor] [--fit-cost] [--frames N] [--warmup N] [--device NAME] [--out FILE.json]
+//                   [--floor] [--fit-cost] [--frames N] [--warmup N] [--device NAME] [--out
+//                   FILE.json]
 //   shadowlab compare [--sweep FILE] [--scene FILE ...] [--size WxH ...] [--out DIR]
 //                     [--shard K/N] [--retry-failed] [--device NAME] [--validation]
 //                     [--png-plots]

@@ -350,13 +350,14 @@ void Device::createDevice(bool presentation) {
     m_features.fragmentStoresAndAtomics = f2.features.fragmentStoresAndAtomics;
     m_features.vertexPipelineStoresAndAtomics = f2.features.vertexPipelineStoresAndAtomics;
     {
-        VkPhysicalDeviceSubgroupProperties sub{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
+        VkPhysicalDeviceSubgroupProperties sub{
+            VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
         VkPhysicalDeviceProperties2 p2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
         p2.pNext = &sub;
         vkGetPhysicalDeviceProperties2(m_physical, &p2);
-        constexpr VkSubgroupFeatureFlags kOps =
-            VK_SUBGROUP_FEATURE_BASIC_BIT | VK_SUBGROUP_FEATURE_BALLOT_BIT |
-            VK_SUBGROUP_FEATURE_ARITHMETIC_BIT;
+        constexpr VkSubgroupFeatureFlags kOps = VK_SUBGROUP_FEATURE_BASIC_BIT |
+                                                VK_SUBGROUP_FEATURE_BALLOT_BIT |
+                                                VK_SUBGROUP_FEATURE_ARITHMETIC_BIT;
         m_features.subgroupSize = sub.subgroupSize;
         m_features.fragmentSubgroupOps = (sub.supportedStages & VK_SHADER_STAGE_FRAGMENT_BIT) &&
                                          (sub.supportedOperations & kOps) == kOps;

@@ -51,8 +51,7 @@ Measurement measureFrames(FrameRunner& runner, const render::FrameView& view,
 
 std::map<std::string, double> measureWorkCounters(gpu::Device& device, FrameRunner& runner,
                                                   const render::FrameView& view,
-                                                  const std::string& technique,
-                                                  ParamSet params) {
+                                                  const std::string& technique, ParamSet params) {
     const TechniqueInfo& info = Registry::instance().get(technique);
     const bool declared = std::any_of(info.params.begin(), info.params.end(),
                                       [](const ParamDecl& d) { return d.name == "work"; });

@@ -39,7 +39,6 @@ Measurement measureFrames(FrameRunner& runner, const render::FrameView& view,
 // params already has it on (the timed frames then carry the counters).
 std::map<std::string, double> measureWorkCounters(gpu::Device& device, FrameRunner& runner,
                                                   const render::FrameView& view,
-                                                  const std::string& technique,
-                                                  ParamSet params);
+                                                  const std::string& technique, ParamSet params);
 
 }  // namespace shadowlab::shadow

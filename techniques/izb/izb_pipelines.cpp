@@ -56,7 +56,8 @@ Spv traverseFragment(const PipelineOptions& o) {
 }
 
 Spv traverseGeometry(const PipelineOptions& o) {
-    if (o.path == Path::Bbox) return o.work ? Spv(kIzbTraverseGeomWorkSpv) : Spv(kIzbTraverseGeomSpv);
+    if (o.path == Path::Bbox)
+        return o.work ? Spv(kIzbTraverseGeomWorkSpv) : Spv(kIzbTraverseGeomSpv);
     return o.work ? Spv(kIzbTraverseTriGeomWorkSpv) : Spv(kIzbTraverseTriGeomSpv);
 }
 }  // namespace

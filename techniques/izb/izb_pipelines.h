@@ -32,9 +32,9 @@ struct IzbPipelines {
     gpu::Pipeline build;                 // linked (1 or 32 spp)
     gpu::Pipeline count, scatter;        // compact (with render::PrefixSum between them)
     gpu::Pipeline traverse, resolve;
-    gpu::Pipeline stats, duality;              // izb.stats (duality: 1 spp)
-    gpu::Pipeline maskImage;                   // 32 spp: the masks as debug images
-    gpu::Pipeline hotspotCount, hotspotSetup;  // izb.hotspot (izb_hotspot.h)
+    gpu::Pipeline stats, duality;                       // izb.stats (duality: 1 spp)
+    gpu::Pipeline maskImage;                            // 32 spp: the masks as debug images
+    gpu::Pipeline hotspotCount, hotspotSetup;           // izb.hotspot (izb_hotspot.h)
     gpu::Pipeline workLengths, workReduce, workPixels;  // izb.work (izb_work_passes.h)
 };
 

@@ -128,9 +128,9 @@ class IzbTechnique final : public shadow::ShadowTechnique {
           m_approxInsert(m_spp32 && p.getEnum("insert") == "approx"),
           // Checked before any Vulkan object exists: a throwing constructor runs no destructor.
           m_path(choosePath(requireFeatures(device), p.getEnum("conservative"), m_approxInsert)),
-          m_pipes(device, {m_layout, m_path, m_stats, m_spp32, m_approxInsert,
-                           m_spp32 && m_lutCoverage, m_fitCascades || m_hotspot > 0.0f,
-                           m_hotspot > 0.0f, m_work}),
+          m_pipes(device,
+                  {m_layout, m_path, m_stats, m_spp32, m_approxInsert, m_spp32 && m_lutCoverage,
+                   m_fitCascades || m_hotspot > 0.0f, m_hotspot > 0.0f, m_work}),
           m_fragments(device),
           m_base(device, sizeof(LightXform), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                  gpu::MemoryUse::Upload),
@@ -175,9 +175,8 @@ class IzbTechnique final : public shadow::ShadowTechnique {
     uint64_t persistentBytes() const override {
         return m_base.size() + m_countersHost.size() + m_route.size() +
                (m_stats ? m_statsHost.size() : 0) + (m_work ? m_workHost.size() : 0) +
-               (m_hotspot > 0.0f ? m_foundHost.size() : 0) +
-               (m_spp32 ? m_lut.size() : 0) + (m_fitCascades ? m_set.size() : 0) +
-               (m_culling ? m_culling->persistentBytes() : 0);
+               (m_hotspot > 0.0f ? m_foundHost.size() : 0) + (m_spp32 ? m_lut.size() : 0) +
+               (m_fitCascades ? m_set.size() : 0) + (m_culling ? m_culling->persistentBytes() : 0);
     }
     std::map<std::string, double> counters() const override;
     int samplesPerPixel() const override { return m_spp32 ? 32 : 1; }
@@ -439,10 +438,10 @@ shadow::TechniqueOutput IzbTechnique::addPasses(shadow::FrameContext& ctx) {
     m_frameGroupSlots = m_groupSlots;
     if (m_work) work = addWorkLengths(f, m_pipes, lists, m_frameGroupSlots);
     graph::Handle lightDepth = addCullPrepass(f, lists, m_cull);
-    lists = addTraversal(f, m_pipes, m_layout, lists, lightDepth, ctx.scene, ctx.sceneBuffers,
-                         m_fragments.supported() ? &m_fragments : nullptr,
-                         draws && draws->indirect.valid() ? &*draws : nullptr,
-                         work ? &*work : nullptr);
+    lists =
+        addTraversal(f, m_pipes, m_layout, lists, lightDepth, ctx.scene, ctx.sceneBuffers,
+                     m_fragments.supported() ? &m_fragments : nullptr,
+                     draws && draws->indirect.valid() ? &*draws : nullptr, work ? &*work : nullptr);
     render::addBufferReadback(g, lists.counters, m_countersHost);
     if (work) {
         auto images = addWorkReduce(f, m_pipes, *work, m_frameGroupSlots, m_workHost);

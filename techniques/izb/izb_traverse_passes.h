@@ -32,8 +32,8 @@ struct LayerDraws {
                                  const Lists& lists, graph::Handle lightDepth,
                                  const render::GpuScene& scene,
                                  const render::SceneBuffers& sceneBuffers,
-                                 gpu::PipelineStatsQuery* fragments,
-                                 const LayerDraws* layerDraws, WorkBuffers* work);
+                                 gpu::PipelineStatsQuery* fragments, const LayerDraws* layerDraws,
+                                 WorkBuffers* work);
 
 // The visibility image (render::kVisibilityFormat, 1 = lit).
 graph::Handle addResolve(IzbFrame& frame, const IzbPipelines& pipes, graph::Handle shadowed);

@@ -35,14 +35,14 @@ IZB_CONST uint kIzbGroupProbes = 64u;
 IZB_CONST uint kIzbNoGroup = 0xffffffffu;
 
 struct IzbWorkCounters {
-    uint64_t fragments;  // fragments that reach the list walk
-    uint64_t listSteps;  // nodes in the walked lists, summed over those fragments (F * La)
-    uint64_t simtW32;    // sum over warp-model groups of (longest walk x fragments) (F * Lm)
-    uint64_t simtWN;     // the same over the device's own subgroups
-    uint trianglesDrawn;   // triangles entering the traversal's geometry stage (every layer)
-    uint groupsUsed;       // warp-model groups (table slots taken)
-    uint groupOverflows;   // fragments whose group found no slot (simtW32 then incomplete)
-    uint subgroupSize;     // the device's subgroup size seen by the fragment stage
+    uint64_t fragments;   // fragments that reach the list walk
+    uint64_t listSteps;   // nodes in the walked lists, summed over those fragments (F * La)
+    uint64_t simtW32;     // sum over warp-model groups of (longest walk x fragments) (F * Lm)
+    uint64_t simtWN;      // the same over the device's own subgroups
+    uint trianglesDrawn;  // triangles entering the traversal's geometry stage (every layer)
+    uint groupsUsed;      // warp-model groups (table slots taken)
+    uint groupOverflows;  // fragments whose group found no slot (simtW32 then incomplete)
+    uint subgroupSize;    // the device's subgroup size seen by the fragment stage
     uint pad0, pad1, pad2, pad3;
 };
 

@@ -132,7 +132,7 @@ std::vector<std::pair<std::string, graph::Handle>> addWorkReduce(IzbFrame& f,
                     Usage::Storage, true);
             },
             [&pipes, f, cost = reduced.tileCost, nodes = work.tileNodes](const PixelData& d,
-                                                                          graph::PassContext& c) {
+                                                                         graph::PassContext& c) {
                 VkCommandBuffer cmd = c.commandBuffer();
                 const gpu::Pipeline& p = pipes.workPixels;
                 p.bind(cmd);

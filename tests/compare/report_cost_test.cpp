@@ -1,12 +1,16 @@
 // The report's cost-model section and cost-duality plots (report_html_cost.cpp,
-// report_cost_plots.cpp) on the synthetic document with IZB work counters added.
+// report_cost_plots.cpp) on the synthetic document with IZB work counters added, and its layers
+// and hot spot tables (layer_reduction.cpp) on a small hand-made document.
 
+#include <algorithm>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include <gtest/gtest.h>
 
 #include "apps/compare/cost_model.h"
+#include "apps/compare/layer_reduction.h"
 #include "apps/compare/report.h"
 #include "apps/compare/report_data.h"
 #include "report_document.h"
@@ -94,6 +98,185 @@ TEST(Report, CostModelTableAndCostDualityPlots) {
     writeWithImages(testing::syntheticResults(true), plain.path());
     EXPECT_FALSE(contains(readFile(plain.path() / "index.html"), "cost-model"));
     EXPECT_FALSE(fs::exists(plain.path() / "plots" / "cost_duality_v0.svg"));
+}
+
+// An IZB run of the hand-made document: `params` over the IZB's defaults, the three counters
+// the comparison divides (a negative value leaves that counter out) and the cost model's others.
+nlohmann::json izbRun(const std::string& id, const std::string& view, const std::string& label,
+                      const std::map<std::string, std::string>& params, double steps,
+                      double triangles, double fragments, double ms, int spp = 1) {
+    nlohmann::json run = testing::detail::run(id, view, "izb", "izb", label,
+                                              nlohmann::json::object(), ms, 0.01, 1.0);
+    run["params"] = {{"izb.grid", "1024"},
+                     {"izb.fit", "samples"},
+                     {"izb.hotspot", "0"},
+                     {"izb.cascades", "1"},
+                     {"izb.stats", "false"}};
+    for (const auto& [name, value] : params) run["params"][name] = value;
+    run["samples_per_pixel"] = spp;
+    run["counters"] = nlohmann::json::object();
+    const std::pair<const char*, double> counters[] = {{"simt_steps_w32", steps},
+                                                       {"triangles_drawn", triangles},
+                                                       {"traverse_fragments", fragments}};
+    for (const auto& [name, value] : counters) {
+        if (value >= 0.0) run["counters"][name] = value;
+    }
+    // The cost model's other features, so the section also has its fits' table.
+    run["counters"]["simt_steps_wN"] = steps;
+    run["counters"]["samples_inserted"] = 3000.0 * ms;
+    return run;
+}
+
+// v0 at 1 spp: a first fit=samples run on another grid (not the baseline: most runs use 1024),
+// the baseline, a layered and a hot-spot run that compare, and runs that must not (other grid,
+// neither layers nor hot spot, a counter missing, failed, not the IZB). v0 at 32 spp: its own
+// baseline, one ratio undefined. v1: layers but no baseline, so no table.
+nlohmann::json layerDocument() {
+    using nlohmann::json;
+    json runs = json::array();
+    runs.push_back(izbRun("a-512", "v0", "izb-fit fit=samples grid=512", {{"izb.grid", "512"}}, 9e5,
+                          900, 4e4, 1.5));
+    runs.push_back(izbRun("b-base", "v0", "izb fit=samples", {}, 1e6, 1000, 5e4, 2.0));
+    runs.push_back(izbRun("c-layers", "v0", "izb-layers izb.cascades=2",
+                          {{"izb.fit", "cascades"}, {"izb.cascades", "2"}}, 4e5, 1100, 6e4, 1.5));
+    runs.push_back(izbRun("d-hot", "v0", "izb-hot izb.hotspot=2", {{"izb.hotspot", "2"}}, 8e5, 1000,
+                          5.1e4, 1.8));
+    runs.push_back(izbRun("e-layers512", "v0", "izb-layers grid=512",
+                          {{"izb.fit", "cascades"}, {"izb.grid", "512"}}, 3e5, 800, 3e4, 1.0));
+    runs.push_back(
+        izbRun("f-scene", "v0", "izb fit=scene", {{"izb.fit", "scene"}}, 7e5, 1000, 5e4, 1.7));
+    runs.push_back(izbRun("g-nofrag", "v0", "izb-hot no fragments", {{"izb.hotspot", "16"}}, 6e5,
+                          1000, -1.0, 1.6));
+    json failed = izbRun("h-failed", "v0", "izb-layers failed", {{"izb.fit", "cascades"}}, 1e5, 100,
+                         1e4, 1.0);
+    failed["failed"] = true;
+    runs.push_back(failed);
+    runs.push_back(testing::detail::run("i-sm", "v0", "shadowmap", "shadowmap", "shadowmap",
+                                        json::object(), 0.5, 0.03, 1.0));
+    runs.push_back(izbRun("j-base32", "v0", "izb32", {{"izb.spp", "32"}}, 2e6, 1000, 1e5, 4.0, 32));
+    runs.push_back(izbRun("k-layers32", "v0", "izb32-layers izb.cascades=4",
+                          {{"izb.spp", "32"}, {"izb.fit", "cascades"}, {"izb.cascades", "4"}}, 5e5,
+                          2000, 1e5, 3.0, 32));
+    runs.push_back(izbRun("l-hot32", "v0", "izb32-hot", {{"izb.spp", "32"}, {"izb.hotspot", "2"}},
+                          0, 1000, 1.5e5, 4.4, 32));
+    runs.push_back(izbRun("m-v1-layers", "v1", "izb-layers izb.cascades=2",
+                          {{"izb.fit", "cascades"}, {"izb.cascades", "2"}}, 4e5, 1100, 6e4, 1.5));
+    runs.push_back(izbRun("n-v1-hot", "v1", "izb-hot izb.hotspot=2", {{"izb.hotspot", "2"}}, 8e5,
+                          1000, 5.1e4, 1.8));
+    for (size_t i = 0; i < runs.size(); ++i) runs[i]["index"] = i;
+    return {{"format", "shadowlab-compare-1"},
+            {"header", {{"device", "Test GPU"}, {"sweep", "layers.json"}}},
+            {"total", runs.size()},
+            {"done", runs.size()},
+            {"failed", 1},
+            {"complete", true},
+            {"views", json::array({testing::detail::view("v0", "boxes", 64, 48, 1200),
+                                   testing::detail::view("v1", "city", 64, 48, 250000)})},
+            {"runs", runs}};
+}
+
+TEST(Report, LayerReductionRowsAndRatios) {
+    const nlohmann::json results = layerDocument();
+    const ReportIndex index = indexResults(results);
+    const std::vector<LayerReduction> groups = layerReductions(index);
+    ASSERT_EQ(groups.size(), 2u);
+
+    const LayerReduction& one = groups[0];
+    EXPECT_EQ(textAt(*one.view, {"id"}), "v0");
+    EXPECT_EQ(one.samplesPerPixel, 1.0);
+    EXPECT_EQ(textAt(*one.baseline, {"id"}), "b-base");
+    ASSERT_EQ(one.rows.size(), 2u);
+    EXPECT_EQ(textAt(*one.rows[0].run, {"id"}), "c-layers");
+    EXPECT_DOUBLE_EQ(*one.rows[0].stepsCut, 2.5);
+    EXPECT_DOUBLE_EQ(*one.rows[0].triangles, 1.1);
+    EXPECT_DOUBLE_EQ(*one.rows[0].fragments, 1.2);
+    EXPECT_DOUBLE_EQ(*one.rows[0].time, 0.75);
+    EXPECT_EQ(textAt(*one.rows[1].run, {"id"}), "d-hot");
+    EXPECT_DOUBLE_EQ(*one.rows[1].stepsCut, 1.25);
+    EXPECT_DOUBLE_EQ(*one.rows[1].triangles, 1.0);
+    EXPECT_DOUBLE_EQ(*one.rows[1].fragments, 1.02);
+    EXPECT_DOUBLE_EQ(*one.rows[1].time, 0.9);
+
+    const LayerReduction& many = groups[1];
+    EXPECT_EQ(many.samplesPerPixel, 32.0);
+    EXPECT_EQ(textAt(*many.baseline, {"id"}), "j-base32");
+    ASSERT_EQ(many.rows.size(), 2u);
+    EXPECT_DOUBLE_EQ(*many.rows[0].stepsCut, 4.0);
+    EXPECT_DOUBLE_EQ(*many.rows[0].triangles, 2.0);
+    EXPECT_DOUBLE_EQ(*many.rows[0].fragments, 1.0);
+    EXPECT_DOUBLE_EQ(*many.rows[0].time, 0.75);
+    EXPECT_FALSE(many.rows[1].stepsCut.has_value());  // no steps to divide by
+    EXPECT_DOUBLE_EQ(*many.rows[1].fragments, 1.5);
+}
+
+// The same rows on the page (2 decimals and "x", one table per view and spp, below the fits'
+// tables and above the cost-duality plots) and in layer_reduction.csv (full precision).
+TEST(Report, LayerReductionTablesAndCsv) {
+    nlohmann::json results = layerDocument();
+    results["cost_model"] = costModel(results);
+    TempDir dir;
+    writeWithImages(results, dir.path());
+
+    const std::string html = readFile(dir.path() / "index.html");
+    const size_t section = html.find("<section id=\"cost-model\">");
+    ASSERT_NE(section, std::string::npos);
+    const std::string part = html.substr(section);
+    const size_t layers = part.find("<h3 id=\"layer-reduction\">Layers and hot spot</h3>");
+    ASSERT_NE(layers, std::string::npos);
+    EXPECT_GT(layers, part.find("<table class=\"cost-model\">"));
+    EXPECT_LT(layers, part.find("<h3>Cost duality</h3>"));
+    EXPECT_TRUE(contains(part,
+                         "<p>Against one grid fitted to the samples (izb.fit=samples): the paper's "
+                         "claim is that layers and the hot spot cut the warp-model steps "
+                         "(simt_steps_w32) at a small cost in triangles and fragments.</p>"));
+    const std::string head1 =
+        "<h4>v0 boxes 64x48, 1 sample per pixel: against izb fit=samples (izb.grid=1024)</h4>";
+    const std::string head32 =
+        "<h4>v0 boxes 64x48, 32 samples per pixel: against izb32 (izb.grid=1024)</h4>";
+    ASSERT_TRUE(contains(part, head1)) << part;
+    ASSERT_TRUE(contains(part, head32)) << part;
+    EXPECT_LT(part.find(head1), part.find(head32));
+    EXPECT_FALSE(contains(part, "<h4>v1"));
+    const auto row = [](const std::string& label, const std::string& cells) {
+        return "<tr><td class=\"label\">" + label + "</td>" + cells + "</tr>";
+    };
+    const auto num = [](const char* v) { return std::string("<td class=\"num\">") + v + "</td>"; };
+    EXPECT_TRUE(contains(part, row("izb-layers izb.cascades=2",
+                                   num("2.50x") + num("1.10x") + num("1.20x") + num("0.75x"))));
+    EXPECT_TRUE(contains(part, row("izb-hot izb.hotspot=2",
+                                   num("1.25x") + num("1.00x") + num("1.02x") + num("0.90x"))));
+    EXPECT_TRUE(contains(part, row("izb32-layers izb.cascades=4",
+                                   num("4.00x") + num("2.00x") + num("1.00x") + num("0.75x"))));
+    EXPECT_TRUE(contains(
+        part, row("izb32-hot", num("&ndash;") + num("1.00x") + num("1.50x") + num("1.10x"))));
+    // Only the four rows: not the other grid, fit=scene, a missing counter, a failed run.
+    const std::string tables = part.substr(layers, part.find("<h3>Cost duality</h3>") - layers);
+    size_t rows = 0;
+    for (size_t at = tables.find("<tr><td"); at != std::string::npos;
+         at = tables.find("<tr><td", at + 1)) {
+        ++rows;
+    }
+    EXPECT_EQ(rows, 4u) << tables;
+    EXPECT_TRUE(contains(html, "<a href=\"layer_reduction.csv\">layer_reduction.csv</a>"));
+
+    const std::string csv = readFile(dir.path() / "layer_reduction.csv");
+    EXPECT_TRUE(csv.starts_with("view_id,samples_per_pixel,baseline_id,baseline_label,id,label,"))
+        << csv;
+    EXPECT_TRUE(contains(csv,
+                         "\r\nv0,1,b-base,izb fit=samples,c-layers,izb-layers izb.cascades=2,"
+                         "1024,cascades,2,0,1000000,400000,2.5,1.1,1.2,0.75\r\n"))
+        << csv;
+    EXPECT_TRUE(contains(csv,
+                         "\r\nv0,32,j-base32,izb32,l-hot32,izb32-hot,1024,samples,1,2,"
+                         "2000000,0,,1,1.5,1.1\r\n"))
+        << csv;
+    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);  // the header and four rows
+
+    // No IZB run to compare: no tables, no link, a header-only CSV (no stale rows).
+    writeWithImages(testing::syntheticResults(true), dir.path());
+    EXPECT_FALSE(contains(readFile(dir.path() / "index.html"), "layer-reduction"));
+    const std::string plainCsv = readFile(dir.path() / "layer_reduction.csv");
+    EXPECT_EQ(std::count(plainCsv.begin(), plainCsv.end(), '\n'), 1) << plainCsv;
 }
 
 }  // namespace
