@@ -201,6 +201,14 @@ json measureRun(gpu::Device& device, ViewContext& v, const RunSpec& spec, const 
             metrics::writeExr(dir / (stem + name + ".exr"), image, {name});
             data[name] = stem + name + ".exr";
         }
+        // The cost-duality plot's x: eye samples per shadow texel, over the pixels a map
+        // texel serves (density > 0).
+        if (name == "texel_density") {
+            double sum = 0.0, pixels = 0.0;
+            for (float d : image.data)
+                if (d > 0.0f) sum += d, pixels += 1.0;
+            rec["counters"]["mean_texel_density"] = pixels > 0.0 ? sum / pixels : 0.0;
+        }
     }
     rec["images"] = images;
     rec["inset"] = {{"x", win.x}, {"y", win.y}, {"size", win.size}};
