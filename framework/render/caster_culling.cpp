@@ -16,7 +16,7 @@ struct CullPush {  // mirrors caster_cull.comp
 };
 }  // namespace
 
-std::vector<CasterCluster> makeClusters(const render::GpuScene& gpuScene) {
+std::vector<CasterCluster> makeClusters(const render::GpuScene& gpuScene, uint32_t triangles) {
     std::vector<CasterCluster> out;
     const auto& draws = gpuScene.draws();
     size_t d = 0;
@@ -24,8 +24,8 @@ std::vector<CasterCluster> makeClusters(const render::GpuScene& gpuScene) {
     for (const scene::Mesh& m : gpuScene.scene().meshes) {
         if (m.indices.empty()) continue;
         const render::DrawRange& r = draws.at(d++);
-        for (uint32_t first = 0; first < r.indexCount; first += 3 * kClusterTriangles) {
-            const uint32_t count = std::min(3 * kClusterTriangles, r.indexCount - first);
+        for (uint32_t first = 0; first < r.indexCount; first += 3 * triangles) {
+            const uint32_t count = std::min(3 * triangles, r.indexCount - first);
             scene::Bounds b;
             for (uint32_t i = first; i < first + count; ++i) b.extend(m.positions[m.indices[i]]);
             CasterCluster c;
@@ -40,8 +40,9 @@ std::vector<CasterCluster> makeClusters(const render::GpuScene& gpuScene) {
     return out;
 }
 
-CasterCulling::CasterCulling(gpu::Device& device, const render::GpuScene& scene) {
-    const std::vector<CasterCluster> clusters = makeClusters(scene);
+CasterCulling::CasterCulling(gpu::Device& device, const render::GpuScene& scene,
+                             uint32_t clusterTriangles) {
+    const std::vector<CasterCluster> clusters = makeClusters(scene, clusterTriangles);
     m_count = uint32_t(clusters.size());
     m_clusters = gpu::Buffer(device, std::max<size_t>(clusters.size(), 1) * sizeof(CasterCluster),
                              VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, gpu::MemoryUse::Upload);

@@ -17,7 +17,7 @@
 
 namespace shadowlab::render {
 
-inline constexpr uint32_t kClusterTriangles = 2048;
+inline constexpr uint32_t kClusterTriangles = 2048;  // the default cluster size
 
 // One cluster as caster_cull.comp reads it (std430, 48 bytes): local-space bounds.
 struct CasterCluster {
@@ -27,8 +27,10 @@ struct CasterCluster {
     glm::vec4 lo{0.0f}, hi{0.0f};
 };
 
-// The clusters of a scene in GpuScene's index order (pure: tested without a device).
-std::vector<CasterCluster> makeClusters(const render::GpuScene& scene);
+// The clusters of a scene in GpuScene's index order, at most `triangles` each (pure: tested
+// without a device).
+std::vector<CasterCluster> makeClusters(const render::GpuScene& scene,
+                                        uint32_t triangles = kClusterTriangles);
 
 struct CullResult {
     graph::Handle indirect;  // views x clusters VkDrawIndexedIndirectCommand, view-major
@@ -37,7 +39,10 @@ struct CullResult {
 
 class CasterCulling {
   public:
-    CasterCulling(gpu::Device& device, const render::GpuScene& scene);
+    // clusterTriangles: smaller clusters cull closer to the frusta (fewer triangles drawn) for
+    // more cluster tests and indirect commands.
+    CasterCulling(gpu::Device& device, const render::GpuScene& scene,
+                  uint32_t clusterTriangles = kClusterTriangles);
 
     // xforms: `views` LightXform. active (optional): per view a uint, 0 = the view holds no
     // sample and draws nothing. frustumTest false: every cluster of an active view is drawn

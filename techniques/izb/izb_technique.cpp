@@ -69,12 +69,6 @@ bool requireLinkedFor32(const shadow::ParamSet& p) {
     return spp32;
 }
 
-render::SplitScheme parseSplits(const std::string& s) {
-    return s == "uniform" ? render::SplitScheme::Uniform
-           : s == "log"   ? render::SplitScheme::Logarithmic
-                          : render::SplitScheme::Practical;
-}
-
 const gpu::Device& requireFeatures(const gpu::Device& device) {
     const gpu::Features& f = device.features();
     if (!f.geometryShader || !f.fragmentStoresAndAtomics || !f.storageImageExtendedFormats ||
@@ -105,6 +99,12 @@ bool requireWork(const gpu::Device& device, bool work) {
 // that fills more than half grows the next one's (IzbTechnique::addWorkCounters).
 constexpr uint32_t kInitialGroupSlots = 1u << 20;
 
+// Clusters of the traversal's per-layer caster culling. A layer draws every cluster that
+// reaches into its frustum whole, so smaller clusters draw fewer triangles per layer (izb.work's
+// triangles_drawn; lavapipe pays about 0.7 us per triangle) for more cluster tests and draw
+// commands. docs/BENCHMARKS.md has the measurement.
+constexpr uint32_t kLayerClusterTriangles = 256;
+
 class IzbTechnique final : public shadow::ShadowTechnique {
   public:
     IzbTechnique(gpu::Device& device, const shadow::ParamSet& p)
@@ -114,7 +114,7 @@ class IzbTechnique final : public shadow::ShadowTechnique {
           m_fitSamples(p.getEnum("fit") == "samples"),
           m_fitCascades(p.getEnum("fit") == "cascades"),
           m_cascades(int(p.getInt("cascades"))),
-          m_splits(parseSplits(p.getEnum("splits"))),
+          m_splits(p.get<render::SplitScheme>("splits")),
           m_lambda(float(p.getFloat("lambda"))),
           m_hotspot(float(p.getFloat("hotspot"))),
           m_cull(p.getBool("cull")),
@@ -331,7 +331,7 @@ LayerDraws IzbTechnique::layerDraws(shadow::FrameContext& ctx, graph::Handle xfo
                                     graph::Handle active) {
     if (!m_device.features().drawIndirectFirstInstance) return {};
     if (!m_culling || m_cullingScene != &ctx.scene) {
-        m_culling.emplace(m_device, ctx.scene);
+        m_culling.emplace(m_device, ctx.scene, kLayerClusterTriangles);
         m_cullingScene = &ctx.scene;
     }
     render::CullResult cull = m_culling->add(ctx.graph, xforms, m_layers, active,
@@ -493,8 +493,10 @@ const shadow::TechniqueInfo kIzb{
                         "grid cropped to them (the threshold doubles until they fit half the "
                         "grid); 0 = off (fit=scene or samples, linked layout)",
                         true),
-        ParamDecl::choice("splits", "practical", {"uniform", "log", "practical"},
-                          "fit=cascades: view-depth split scheme (as cascades.splits)"),
+        ParamDecl::enumerationOf("splits", render::SplitScheme::Practical,
+                                 {render::SplitScheme::Uniform, render::SplitScheme::Logarithmic,
+                                  render::SplitScheme::Practical},
+                                 "fit=cascades: view-depth split scheme (as cascades.splits)"),
         ParamDecl::real("lambda", 0.7, 0.0, 1.0,
                         "fit=cascades, practical splits: weight of the logarithmic split"),
         ParamDecl::boolean("cull", true,
