@@ -13,7 +13,7 @@ jobs=$(nproc)
 
 # Sanitizers: the malformed-input corpus must load or be refused without crashes or leaks.
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHADOWLAB_SANITIZE=ON \
-      -DSHADOWLAB_TEST_DIRS="scene;graph" >/dev/null
+      -DSHADOWLAB_TEST_ONLY="scene;graph" >/dev/null
 cmake --build build-asan -j"$jobs" --target scene_tests graph_tests
 ctest --test-dir build-asan --output-on-failure -j"$jobs"
 

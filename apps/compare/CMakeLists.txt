@@ -28,6 +28,12 @@ target_include_directories(shadowlab_compare PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(shadowlab_compare PUBLIC shadowlab_report shadowlab_setup shadowlab_shadow)
 target_compile_definitions(shadowlab_compare PRIVATE
     SHADOWLAB_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets/scenes")
+# The built-in sweep is assets/sweeps/default.json, embedded (an edit re-runs CMake).
+set(default_sweep ${PROJECT_SOURCE_DIR}/assets/sweeps/default.json)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${default_sweep})
+file(READ ${default_sweep} SHADOWLAB_DEFAULT_SWEEP)
+configure_file(default_sweep.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/default_sweep.h @ONLY)
+target_include_directories(shadowlab_compare PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 # The build a report names: the commit at configure time (a clean checkout in CI) and the type.
 execute_process(COMMAND git describe --always --dirty WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                 OUTPUT_VARIABLE SHADOWLAB_GIT_ID OUTPUT_STRIP_TRAILING_WHITESPACE

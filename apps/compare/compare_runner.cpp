@@ -68,9 +68,9 @@ struct ViewContext {
 shadow::FrameResult runReference(gpu::Device& device, ViewContext& v,
                                  const std::vector<std::string>& sets,
                                  const shadow::FrameOutputs& outputs, double& hostMs) {
-    shadow::ParamSet p = shadow::Registry::instance().defaults("reference");
+    shadow::ParamSet p = shadow::Registry::instance().defaults(shadow::kJudgeTechnique);
     for (const std::string& s : sets) p.assign(s);
-    auto t = shadow::Registry::instance().get("reference").create(device, p);
+    auto t = shadow::Registry::instance().get(shadow::kJudgeTechnique).create(device, p);
     shadow::FrameResult r = v.runner.run(v.view, t.get(), outputs);
     auto c = r.counters.find("cache_hit");
     hostMs = c != r.counters.end() && c->second > 0.0 ? 0.0 : r.counters["host_ms"];

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "framework/shadow/registry.h"
+#include "generated/default_sweep.h"
 
 #ifndef SHADOWLAB_ASSET_DIR
 #define SHADOWLAB_ASSET_DIR ""
@@ -195,35 +196,27 @@ Sweep readSweepFile(const std::filesystem::path& path) {
 }
 
 Sweep defaultSweep() {
-    // Small sizes: the whole default report takes minutes on two CPU cores (lavapipe).
-    Json doc = Json::parse(R"({
-      "sizes": ["480x270"], "frames": 5, "warmup": 2, "truth_rays": 16,
-      "configurations": [
-        {"name": "izb", "technique": "izb", "sweep": {"izb.grid": [256, 512, 1024]}},
-        {"name": "izb-stats", "technique": "izb", "set": {"izb.grid": 512, "izb.stats": true},
-         "duality": "cascades-density"},
-        {"name": "izb32", "technique": "izb", "set": {"izb.spp": "32"}},
-        {"name": "izb-cascades", "technique": "izb", "set": {"izb.fit": "cascades"},
-         "sweep": {"izb.cascades": [2, 4]}},
-        {"name": "izb-hotspot", "technique": "izb", "sweep": {"izb.hotspot": [0, 2]}},
-        {"name": "shadowmap", "technique": "shadowmap",
-         "sweep": {"shadowmap.resolution": [512, 1024, 2048, 4096]}},
-        {"name": "shadowmap-filters", "technique": "shadowmap",
-         "sweep": {"shadowmap.filter": ["hard", "pcf2x2", "poisson", "evsm"]}},
-        {"name": "cascades", "technique": "cascades", "sweep": {"cascades.count": [1, 2, 4]}},
-        {"name": "cascades-density", "technique": "cascades",
-         "set": {"cascades.count": 1, "cascades.fit": "samples", "cascades.resolution": 512,
-                 "cascades.stats": true}}
-      ]})");
-    Json scenes = Json::array({Json{{"path", "default"}, {"sizes", {"480x270", "960x540"}}}});
-    const std::filesystem::path assets = SHADOWLAB_ASSET_DIR;
-    for (const char* view :
-         {"stress/default_dueling.json", "stress/default_grazing.json", "grass.json"}) {
-        if (!assets.empty() && std::filesystem::is_regular_file(assets / view))
-            scenes.push_back((assets / view).string());
+    // assets/sweeps/default.json, embedded at build time (the binary needs no file to run it).
+    Json doc = Json::parse(kDefaultSweepJson);
+    const std::filesystem::path sweeps =
+        std::filesystem::path(SHADOWLAB_ASSET_DIR).parent_path() / "sweeps";
+    // A view whose file is not there (a binary run away from its source tree) is left out.
+    Json scenes = Json::array();
+    for (const Json& j : doc["scenes"]) {
+        const std::string path = j.is_object() ? j.value("path", "") : j.get<std::string>();
+        if (path == "default" || std::filesystem::is_regular_file(sweeps / path))
+            scenes.push_back(j);
     }
     doc["scenes"] = scenes;
-    return parseSweep(doc, "built-in", ".");
+    // Every registered technique the file does not name runs at its defaults: a new technique
+    // folder is swept without an edit here or in the file. The judge is no contender.
+    std::set<std::string> named;
+    for (const Json& c : doc["configurations"]) named.insert(c.value("technique", ""));
+    for (const shadow::TechniqueInfo* t : shadow::Registry::instance().all()) {
+        if (named.count(t->name) || t->name == shadow::kJudgeTechnique) continue;
+        doc["configurations"].push_back({{"name", t->name}, {"technique", t->name}});
+    }
+    return parseSweep(doc, "built-in", sweeps);
 }
 
 std::vector<std::string> RunSpec::assignments() const {

@@ -40,6 +40,10 @@ class Registry {
     std::vector<TechniqueInfo> m_techniques;
 };
 
+// The technique every other is measured against (the comparison's same-samples reference and
+// truth): never a contender in a sweep or a Pareto front.
+inline constexpr const char* kJudgeTechnique = "reference";
+
 // Human-readable listing of every technique with its parameters, defaults and ranges.
 std::string describeTechniques();
 

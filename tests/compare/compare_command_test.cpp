@@ -16,6 +16,8 @@
 
 #include <gtest/gtest.h>
 
+#include "framework/shadow/registry.h"
+
 #include "apps/compare/results.h"
 #include "apps/compare/run_store.h"
 #include "tests/apps/cli_test_util.h"
@@ -303,7 +305,12 @@ TEST(CompareCommand, ScenesAndSizesReplaceTheSweeps) {
     EXPECT_EQ(doc["views"][0]["scene_path"], "default");
     std::set<std::string> techniques;
     for (const json& run : doc["runs"]) techniques.insert(run["technique"].get<std::string>());
-    EXPECT_EQ(techniques, (std::set<std::string>{"cascades", "izb", "shadowmap"}));
+    // Every registered technique but the judge: the built-in sweep names some, the rest run at
+    // their defaults.
+    std::set<std::string> registered;
+    for (const shadow::TechniqueInfo* t : shadow::Registry::instance().all())
+        if (t->name != shadow::kJudgeTechnique) registered.insert(t->name);
+    EXPECT_EQ(techniques, registered);
     EXPECT_EQ(doc["failed"], 0);
     const test::CommandResult bad = runCli("compare --scene /no/such.glb --out " + dir.string());
     EXPECT_NE(bad.exitCode, 0);

@@ -115,7 +115,7 @@ TEST(SweepFile, DefaultSweepCoversEveryTechnique) {
     std::set<std::string> techniques;
     for (const RunSpec& r : plan.runs) techniques.insert(r.technique);
     for (const shadow::TechniqueInfo* t : shadow::Registry::instance().all()) {
-        if (t->name == "reference") continue;  // every run is compared with it
+        if (t->name == shadow::kJudgeTechnique) continue;  // every run is compared with it
         EXPECT_TRUE(techniques.count(t->name)) << t->name;
     }
     EXPECT_GE(plan.views.size(), 1u);

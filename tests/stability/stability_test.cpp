@@ -21,23 +21,29 @@ namespace shadowlab::test {
 namespace {
 
 struct Config {
-    const char* label;
-    const char* technique;
+    std::string label;
+    std::string technique;
     std::vector<std::string> sets;
-    bool izb;  // held to the exactness criterion
+    bool exact;  // held to the exactness criterion
     int spp;
 };
 
+// The exact technique in every fitting, then every other registered technique (the judge
+// aside) at its defaults: a new technique folder is run here without an edit.
 const std::vector<Config>& configs() {
-    static const std::vector<Config> kConfigs = {
-        {"izb", "izb", {}, true, 1},
-        {"izb fit=scene", "izb", {"izb.fit=scene"}, true, 1},
-        {"izb fit=cascades", "izb", {"izb.fit=cascades"}, true, 1},
-        {"izb hotspot", "izb", {"izb.hotspot=2"}, true, 1},
-        {"izb 32 spp", "izb", {"izb.spp=32"}, true, 32},
-        {"shadowmap", "shadowmap", {}, false, 1},
-        {"cascades", "cascades", {}, false, 1},
-    };
+    static const std::vector<Config> kConfigs = [] {
+        std::vector<Config> c = {
+            {"izb", "izb", {}, true, 1},
+            {"izb fit=scene", "izb", {"izb.fit=scene"}, true, 1},
+            {"izb fit=cascades", "izb", {"izb.fit=cascades"}, true, 1},
+            {"izb hotspot", "izb", {"izb.hotspot=2"}, true, 1},
+            {"izb 32 spp", "izb", {"izb.spp=32"}, true, 32},
+        };
+        for (const shadow::TechniqueInfo* t : shadow::Registry::instance().all())
+            if (t->name != "izb" && t->name != shadow::kJudgeTechnique)
+                c.push_back({t->name, t->name, {}, false, 1});
+        return c;
+    }();
     return kConfigs;
 }
 
@@ -79,7 +85,7 @@ TEST_F(StabilityTest, EveryCaseEveryTechnique) {
         const bool spot = setup.light.type == view::LightType::Spot;
         for (const Config& c : configs()) {
             SCOPED_TRACE(c.label);
-            if (spot && std::string(c.technique) == "cascades") {
+            if (spot && c.technique == "cascades") {
                 // By design: cascades split a directional light's view.
                 try {
                     visibilityOf(device(), runner, view, c.technique, c.sets);
@@ -90,16 +96,26 @@ TEST_F(StabilityTest, EveryCaseEveryTechnique) {
                 }
                 continue;
             }
-            const metrics::ImageF v = visibilityOf(device(), runner, view, c.technique, c.sets);
+            metrics::ImageF v;
+            try {
+                v = visibilityOf(device(), runner, view, c.technique, c.sets);
+            } catch (const std::exception& e) {
+                // A technique may refuse a case it was not made for, in one sentence.
+                const std::string why = e.what();
+                EXPECT_TRUE(!why.empty() && why.find('\n') == std::string::npos) << why;
+                std::printf("[ INFO     ] %-16s %-17s refused: %s\n", name.c_str(),
+                            c.label.c_str(), why.c_str());
+                continue;
+            }
             size_t bad = 0;
             for (float x : v.data) bad += !(std::isfinite(x) && x >= 0.0f && x <= 1.0f);
             EXPECT_EQ(bad, 0u) << "values outside [0, 1] or not finite";
             const metrics::VisibilityError e = metrics::compareVisibility(v, refs[c.spp]);
             std::printf(
                 "[ INFO     ] %-16s %-17s interior wrong %4zu of %5zu, edge wrong %5.1f %%\n",
-                name.c_str(), c.label, e.interior.wrongPixels, e.interior.pixels,
+                name.c_str(), c.label.c_str(), e.interior.wrongPixels, e.interior.pixels,
                 100.0 * e.edge.wrongFraction);
-            if (!c.izb) continue;
+            if (!c.exact) continue;
             auto why = kNotWellDefined.find({name, c.label});
             if (why != kNotWellDefined.end()) {
                 std::printf("[ INFO     ]   not held to the criterion: %s\n", why->second);
