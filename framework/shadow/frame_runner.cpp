@@ -1,5 +1,8 @@
 #include "framework/shadow/frame_runner.h"
 
+#include <chrono>
+#include <optional>
+
 #include <glm/gtc/packing.hpp>
 
 #include "framework/gpu/device.h"
@@ -80,11 +83,15 @@ FrameResult FrameRunner::run(const render::FrameView& view, ShadowTechnique* tec
     }
     // Host techniques trace the same G-buffer the GPU frame below renders (rendering is
     // deterministic), before their passes upload the result.
+    std::optional<PassStat> hostStage;
     if (technique && technique->hostNeeds() != HostNeeds::None) {
         HostGBuffer host;
         bool withGBuffer = technique->hostNeeds() == HostNeeds::SceneAndGBuffer;
         if (withGBuffer) host = readHostGBuffer(view);
+        const auto start = std::chrono::steady_clock::now();
         technique->runOnHost(HostFrame{m_scene.scene(), view, withGBuffer ? &host : nullptr});
+        const std::chrono::duration<double, std::milli> ms = std::chrono::steady_clock::now() - start;
+        if (!technique->hostPass().empty()) hostStage = PassStat{technique->hostPass(), ms.count(), true};
     }
 
     graph::RenderGraph graph;
@@ -125,6 +132,7 @@ FrameResult FrameRunner::run(const render::FrameView& view, ShadowTechnique* tec
     submit(graph);
 
     FrameResult r;
+    if (hostStage) r.passes.push_back(*hostStage);  // before the GPU passes, as it runs
     std::vector<std::string> techniquePasses;
     for (size_t p = firstPass; p < lastPass; ++p)
         techniquePasses.push_back(graph.passName(uint32_t(p)));

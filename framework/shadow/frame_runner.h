@@ -27,7 +27,7 @@ struct FrameOutputs {
 
 struct PassStat {
     std::string name;
-    double gpuMs = 0.0;
+    double gpuMs = 0.0;  // GPU timestamps; a host pass (ShadowTechnique::hostPass): CPU wall time
     bool technique = false;  // added by the technique (counts towards its cost)
 };
 

@@ -61,6 +61,11 @@ class ShadowTechnique {
     // G-buffer and reads it back first. GPU techniques keep None and never pay for a readback.
     virtual HostNeeds hostNeeds() const { return HostNeeds::None; }
     virtual void runOnHost(const HostFrame& /*frame*/) {}
+    // The host stage as a pass of the technique's per-frame cost ("<technique>.<pass>"): the
+    // frame runner times runOnHost (wall clock, the G-buffer readback left out) and reports it
+    // among the GPU passes, so a CPU technique's time stands beside the raster ones. Empty:
+    // the host stage is not a frame cost (the reference: the judge, cached on disk).
+    virtual std::string hostPass() const { return {}; }
 
     virtual TechniqueOutput addPasses(FrameContext& ctx) = 0;
 

@@ -3,15 +3,10 @@
 // frame's graph so it is shaded and compared like any GPU technique.
 
 #include <chrono>
-#include <cstring>
-
-#include <glm/gtc/packing.hpp>
 
 #include "framework/gpu/device.h"
-#include "framework/gpu/resources.h"
-#include "framework/render/readback.h"
-#include "framework/render/shade_pass.h"
 #include "framework/shadow/registry.h"
+#include "techniques/reference/host_technique.h"
 #include "techniques/reference/reference_cache.h"
 #include "techniques/reference/reference_tracer.h"
 
@@ -88,17 +83,8 @@ class ReferenceTechnique final : public shadow::ShadowTechnique {
         if (m_visibility.width != w || m_visibility.height != h) {
             throw std::logic_error("reference: runOnHost did not run for this frame size");
         }
-        VkDeviceSize bytes = VkDeviceSize(w) * h * sizeof(uint16_t);
-        if (!m_staging.handle() || m_staging.size() != bytes) {
-            m_staging = gpu::Buffer(m_device, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                                    gpu::MemoryUse::Upload);
-        }
-        std::vector<uint16_t> half(size_t(w) * h);
-        for (size_t i = 0; i < half.size(); ++i)
-            half[i] = uint16_t(glm::packHalf1x16(m_visibility.data[i]));
-        m_staging.upload(half.data(), bytes);
-        graph::Handle vis = render::addImageUpload(ctx.graph, "visibility/reference",
-                                                   {w, h, 1, render::kVisibilityFormat}, m_staging);
+        graph::Handle vis =
+            uploadVisibility(m_device, ctx.graph, "visibility/reference", m_visibility, m_staging);
         return {vis, {}};
     }
 
@@ -114,18 +100,6 @@ class ReferenceTechnique final : public shadow::ShadowTechnique {
     static double msSince(std::chrono::steady_clock::time_point t) {
         return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t)
             .count();
-    }
-
-    // Into a buffer kept between frames: fresh multi-MiB vectors cost more in first-touch page
-    // faults than the 1-spp trace itself (measured: ~140 ms vs 38 ms at 1080p).
-    static void toTracer(const shadow::HostGBuffer& g, HostGBuffer& out) {
-        out.width = g.position.width;
-        out.height = g.position.height;
-        size_t n = g.position.pixelCount();
-        out.position.resize(n);
-        out.geoNormal.resize(n);
-        std::memcpy(out.position.data(), g.position.data.data(), n * sizeof(glm::vec4));
-        std::memcpy(out.geoNormal.data(), g.geoNormal.data.data(), n * sizeof(glm::vec3));
     }
 
     gpu::Device& m_device;
