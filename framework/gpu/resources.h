@@ -78,6 +78,7 @@ struct ImageCreate {
     uint32_t layers = 1;
     VkFormat format = VK_FORMAT_R8G8B8A8_UNORM;
     VkImageUsageFlags usage = 0;
+    bool array = false;  // an array view even with one layer (graph::ImageDesc::array)
 };
 
 class Image {
@@ -99,7 +100,7 @@ class Image {
     // A 2D view of one layer of an array image (render targets: one cascade per layer); for a
     // single-layer image, view(). Null for images without views.
     VkImageView layerView(uint32_t layer) const {
-        return m_desc.layers > 1
+        return !m_layerViews.empty()
                    ? (layer < m_layerViews.size() ? m_layerViews[layer] : VK_NULL_HANDLE)
                    : (layer == 0 ? m_view : VK_NULL_HANDLE);
     }
@@ -113,7 +114,7 @@ class Image {
     Device* m_device = nullptr;
     VkImage m_image = VK_NULL_HANDLE;
     VkImageView m_view = VK_NULL_HANDLE;
-    std::vector<VkImageView> m_layerViews;     // layers > 1 only
+    std::vector<VkImageView> m_layerViews;     // layers > 1 or array only
     VkDeviceMemory m_memory = VK_NULL_HANDLE;  // null when bound into a Heap
     ImageCreate m_desc;
 };

@@ -77,7 +77,8 @@ VkBufferCreateInfo bufferInfo(VkDeviceSize size, VkBufferUsageFlags usage) {
 
 gpu::ImageCreate imageCreate(const ImageDesc& d, VkImageUsageFlags usage) {
     // TRANSFER_SRC so any graph image can be read back by tests and reports.
-    return {d.width, d.height, d.layers, d.format, usage | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
+    return {d.width, d.height, d.layers, d.format, usage | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+            d.array};
 }
 
 }  // namespace
@@ -100,8 +101,8 @@ std::string GraphExecutor::planSignature(const RenderGraph& graph) const {
         s << a.resource << ':' << a.offset << ':' << a.size << ':';
         if (graph.resourceType(a.resource) == ResourceType::Image) {
             const ImageDesc& d = graph.imageDesc(a.resource);
-            s << d.width << 'x' << d.height << 'x' << d.layers << 'f' << d.format << 'u'
-              << c.imageUsage[a.resource];
+            s << d.width << 'x' << d.height << 'x' << d.layers << (d.array ? "a" : "") << 'f'
+              << d.format << 'u' << c.imageUsage[a.resource];
         } else {
             s << graph.bufferDesc(a.resource).size << 'u' << c.bufferUsage[a.resource];
         }

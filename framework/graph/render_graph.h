@@ -41,6 +41,9 @@ struct ImageDesc {
     uint32_t height = 1;
     uint32_t layers = 1;
     VkFormat format = VK_FORMAT_R8G8B8A8_UNORM;
+    // View it as an array even with one layer (a shader's sampler2DArray: a cascaded map of
+    // one cascade); more than one layer always is.
+    bool array = false;
 };
 
 struct BufferDesc {

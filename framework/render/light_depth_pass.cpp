@@ -162,7 +162,7 @@ graph::Handle LightDepthPass::addImpl(graph::RenderGraph& graph, const GpuScene&
     const gpu::Pipeline* pipe = &pipeline(options.format, options.depthClamp, fromBuffer);
     const uint32_t res = options.resolution;
     graph::Handle image =
-        graph.createImage(name + ".depth", {res, res, layerCount, options.format});
+        graph.createImage(name + ".depth", {res, res, layerCount, options.format, layers.array});
     LightDepthPush pc{viewProj, glm::vec4(sceneOffset, 0.0f), 0u};
     const bool bias = options.depthBiasConstant != 0.0f || options.depthBiasSlope != 0.0f;
     return graph::addTypedPass<LightDepthData>(

@@ -77,6 +77,7 @@ class LightDepthPass {
         uint32_t layers = 1;
         graph::Handle indirect;
         uint32_t drawsPerLayer = 0;
+        bool array = false;  // sampled as an array map even with one layer (cascades)
     };
     graph::Handle add(graph::RenderGraph& graph, const GpuScene& scene, const SceneBuffers& buffers,
                       const Layers& layers, const glm::vec3& sceneOffset,

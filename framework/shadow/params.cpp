@@ -280,7 +280,16 @@ void ParamSet::assign(const std::string& assignment) {
 }
 
 const ParamValue& ParamSet::value(const std::string& name) const {
-    return m_values.at(localName(name));
+    const std::string local = localName(name);
+    m_queried.insert(local);
+    return m_values.at(local);
+}
+
+std::vector<std::string> ParamSet::unqueried() const {
+    std::vector<std::string> out;
+    for (const ParamDecl& d : m_decls)
+        if (!m_queried.count(d.name)) out.push_back(d.name);
+    return out;
 }
 
 bool ParamSet::getBool(const std::string& name) const {
