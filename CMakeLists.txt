@@ -14,7 +14,9 @@ option(SHADOWLAB_TESTS "Build the test suite" ON)
 
 # -Wextra minus missing-field-initializers: `VkFooInfo x{VK_STRUCTURE_TYPE_FOO}` (zero the
 # rest) is the idiomatic Vulkan initialisation and would warn on every struct.
-add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
+# -Werror=switch: a value of an enum that a switch does not handle is a compile error (typed enum
+# parameters, framework/shadow/params.h).
+add_compile_options(-Wall -Wextra -Wno-missing-field-initializers -Werror=switch)
 option(SHADOWLAB_FUZZ "Build the libFuzzer targets of the scene parsers (clang; scripts/fuzz.sh)" OFF)
 if(SHADOWLAB_SANITIZE OR SHADOWLAB_FUZZ)
     add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

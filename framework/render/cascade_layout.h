@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -19,6 +20,17 @@ inline constexpr int kMaxCascades = 8;
 
 enum class SplitScheme { Uniform, Logarithmic, Practical, Sdsm };
 enum class CascadeFit { Stable, Tight, Samples };
+// Their parameter names (typed enums, framework/shadow/params.h).
+constexpr std::array<std::pair<SplitScheme, const char*>, 4> enumNames(SplitScheme) {
+    return {{{SplitScheme::Uniform, "uniform"},
+             {SplitScheme::Logarithmic, "log"},
+             {SplitScheme::Practical, "practical"},
+             {SplitScheme::Sdsm, "sdsm"}}};
+}
+constexpr std::array<std::pair<CascadeFit, const char*>, 3> enumNames(CascadeFit) {
+    return {{{CascadeFit::Stable, "stable"}, {CascadeFit::Tight, "tight"},
+             {CascadeFit::Samples, "samples"}}};
+}
 
 // count + 1 increasing view depths from near to far: uniform (near + (far - near) i / n),
 // logarithmic (near (far / near)^(i / n)), or practical (PSSM: lambda log + (1 - lambda)

@@ -3,8 +3,10 @@
 // command line (`--set izb.grid=2048`), scene/sweep files and report columns need, so no other
 // place repeats a parameter's name, type or range.
 
+#include <algorithm>
 #include <cstdint>
 #include <map>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <variant>
@@ -43,6 +45,15 @@ struct ParamDecl {
                           bool reallocates = false);
     static ParamDecl choice(std::string name, std::string def, std::vector<std::string> choices,
                             std::string help, bool reallocates = false);
+    // An enum parameter whose choices are the names of a C++ enum E, declared once beside it
+    // by `enumNames(E)` (found by argument-dependent lookup; see "Typed enums" below).
+    template <typename E>
+    static ParamDecl enumeration(std::string name, E def, std::string help,
+                                 bool reallocates = false);
+    // The same, offering only `values` of E (a technique that handles a subset).
+    template <typename E>
+    static ParamDecl enumerationOf(std::string name, E def, const std::vector<E>& values,
+                                   std::string help, bool reallocates = false);
     static ParamDecl resolution(std::string name, int64_t def, int64_t min, int64_t max,
                                 std::string help, bool reallocates = true);
 
@@ -77,6 +88,10 @@ class ParamSet {
     void assign(const std::string& assignment);
 
     bool getBool(const std::string& name) const;
+    // An enumeration<E> parameter as E. A choice with no value of E (a declaration made with
+    // choice() and names E does not have) throws std::logic_error: never a silent default.
+    template <typename E>
+    E get(const std::string& name) const;
     int64_t getInt(const std::string& name) const;  // Int and Resolution
     double getFloat(const std::string& name) const;
     const std::string& getEnum(const std::string& name) const;
@@ -85,11 +100,65 @@ class ParamSet {
     nlohmann::json toJson() const;  // {"grid": 2048, ...}, local names
     const ParamDecl& decl(const std::string& name) const;
 
+    // The declared parameters no get*/value call has read from this set (or a copy it was
+    // made from), in declaration order: Mitsuba's `unqueried`. The conformance suite fails a
+    // parameter that no configuration of its technique reads.
+    std::vector<std::string> unqueried() const;
+
   private:
     std::string localName(const std::string& name) const;
     std::string m_technique;
     std::vector<ParamDecl> m_decls;
     std::map<std::string, ParamValue> m_values;
+    mutable std::set<std::string> m_queried;  // local names read
 };
+
+// Declaration lists joined in order (a technique's own declarations around a shared block such
+// as the shadow maps' filter parameters).
+inline std::vector<ParamDecl> concatParams(std::vector<ParamDecl> a, const std::vector<ParamDecl>& b,
+                                           const std::vector<ParamDecl>& c = {}) {
+    a.insert(a.end(), b.begin(), b.end());
+    a.insert(a.end(), c.begin(), c.end());
+    return a;
+}
+
+// Typed enums. Beside the enum, in its namespace, one function gives every value its name:
+//   enum class Filter { Hard, Pcf };
+//   constexpr std::array<std::pair<Filter, const char*>, 2> enumNames(Filter) {
+//       return {{{Filter::Hard, "hard"}, {Filter::Pcf, "pcf"}}};
+//   }
+// ParamDecl::enumeration<Filter>("filter", Filter::Pcf, "help") declares the choices from it and
+// ParamSet::get<Filter>("filter") reads the value. Code that acts on the value switches over
+// the enum without a default, so a value nobody handles is a compile error (-Werror=switch).
+template <typename E>
+ParamDecl ParamDecl::enumeration(std::string name, E def, std::string help, bool reallocates) {
+    std::vector<std::string> choices;
+    std::string defName;
+    for (const auto& [value, text] : enumNames(E{})) {
+        choices.emplace_back(text);
+        if (value == def) defName = text;
+    }
+    return choice(std::move(name), defName, std::move(choices), std::move(help), reallocates);
+}
+
+template <typename E>
+ParamDecl ParamDecl::enumerationOf(std::string name, E def, const std::vector<E>& values,
+                                   std::string help, bool reallocates) {
+    ParamDecl d = enumeration<E>(std::move(name), def, std::move(help), reallocates);
+    d.choices.clear();
+    for (const auto& [value, text] : enumNames(E{}))
+        if (std::find(values.begin(), values.end(), value) != values.end())
+            d.choices.emplace_back(text);
+    return d;
+}
+
+template <typename E>
+E ParamSet::get(const std::string& name) const {
+    const std::string& text = getEnum(name);
+    for (const auto& [value, n] : enumNames(E{}))
+        if (text == n) return value;
+    throw std::logic_error("parameter '" + m_technique + "." + name + "' holds '" + text +
+                           "', which its enum has no value for");
+}
 
 }  // namespace shadowlab::shadow

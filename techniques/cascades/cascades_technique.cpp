@@ -23,6 +23,7 @@
 #include "shaders/cascades_apply_comp_pcf.h"
 #include "shaders/cascades_apply_comp_pcf2x2.h"
 #include "shaders/cascades_apply_comp_poisson.h"
+#include "techniques/shadowmap/map_filter.h"
 #include "techniques/shadowmap/map_samplers.h"
 #include "techniques/shadowmap/texel_density.h"
 
@@ -44,25 +45,21 @@ constexpr auto kCompute = VK_SHADER_STAGE_COMPUTE_BIT;
 constexpr VkFormat kDebugFormat = VK_FORMAT_R32_SFLOAT;
 constexpr auto kRead = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
 
-SplitScheme parseSplits(const std::string& s) {
-    if (s == "uniform") return SplitScheme::Uniform;
-    if (s == "log") return SplitScheme::Logarithmic;
-    if (s == "practical") return SplitScheme::Practical;
-    return SplitScheme::Sdsm;
-}
-
-CascadeFit parseFit(const std::string& s) {
-    if (s == "stable") return CascadeFit::Stable;
-    if (s == "tight") return CascadeFit::Tight;
-    return CascadeFit::Samples;
-}
-
-// Values of shadow_filter.glsl's SM_FILTER_* (no EVSM for cascades).
-uint32_t parseFilter(const std::string& s) {
-    if (s == "hard") return 0;
-    if (s == "pcf2x2") return 1;
-    if (s == "pcf") return 2;
-    return 3;
+// One pipeline per filter (cascades_apply.comp); no EVSM for cascades (not declared).
+std::span<const uint32_t> applySpirv(shadowmap::FilterKind f) {
+    switch (f) {
+        case shadowmap::FilterKind::Hard:
+            return kCascadesApplyCompHardSpv;
+        case shadowmap::FilterKind::Pcf2x2:
+            return kCascadesApplyCompPcf2x2Spv;
+        case shadowmap::FilterKind::Pcf:
+            return kCascadesApplyCompPcfSpv;
+        case shadowmap::FilterKind::Poisson:
+            return kCascadesApplyCompPoissonSpv;
+        case shadowmap::FilterKind::Evsm:
+            break;
+    }
+    throw std::logic_error("cascades: filter evsm is not declared");
 }
 
 struct ApplyPush {  // mirrors cascades_apply.comp
@@ -83,15 +80,11 @@ class CascadesTechnique final : public shadow::ShadowTechnique {
         : m_device(device),
           m_count(int(p.getInt("count"))),
           m_resolution(uint32_t(p.getInt("resolution"))),
-          m_splits(parseSplits(p.getEnum("splits"))),
+          m_splits(p.get<SplitScheme>("splits")),
           m_lambda(float(p.getFloat("lambda"))),
-          m_fit(parseFit(p.getEnum("fit"))),
+          m_fit(p.get<CascadeFit>("fit")),
           m_blend(float(p.getFloat("blend"))),
-          m_filter(parseFilter(p.getEnum("filter"))),
-          m_kernel(int(p.getInt("kernel"))),
-          m_radius(float(p.getFloat("radius"))),
-          m_normalOffset(float(p.getFloat("normal_offset"))),
-          m_receiverPlane(p.getBool("receiver_plane")),
+          m_filter(shadowmap::MapFilter::read(p)),
           m_cull(p.getBool("cull")),
           m_stats(p.getBool("stats")),
           m_depth(device),
@@ -105,13 +98,10 @@ class CascadesTechnique final : public shadow::ShadowTechnique {
                          gpu::MemoryUse::Readback),
           m_samplers(device) {
         render::checkCascadeLayout(layoutOptions(2048));  // refused at creation
-        m_depthOptions.depthBiasConstant = float(p.getFloat("bias_constant"));
-        m_depthOptions.depthBiasSlope = float(p.getFloat("bias_slope"));
+        m_depthOptions.depthBiasConstant = m_filter.biasConstant;
+        m_depthOptions.depthBiasSlope = m_filter.biasSlope;
         m_depthOptions.depthClamp = device.features().depthClamp;
-        const std::span<const uint32_t> applySpirv[] = {
-            kCascadesApplyCompHardSpv, kCascadesApplyCompPcf2x2Spv, kCascadesApplyCompPcfSpv,
-            kCascadesApplyCompPoissonSpv};  // one pipeline per filter (cascades_apply.comp)
-        m_apply = compute(device, applySpirv[m_filter],
+        m_apply = compute(device, applySpirv(m_filter.kind),
                           {kSsbo, kTex, kTex, kTex, kTex, kImage, kImage}, sizeof(ApplyPush));
         if (m_stats) m_density.emplace(device, shadowmap::TexelDensityPass::Source::CascadeSet);
     }
@@ -133,10 +123,8 @@ class CascadesTechnique final : public shadow::ShadowTechnique {
     float m_lambda;
     CascadeFit m_fit;
     float m_blend;
-    uint32_t m_filter;
-    int m_kernel;
-    float m_radius, m_normalOffset;
-    bool m_receiverPlane, m_cull, m_stats;
+    shadowmap::MapFilter m_filter;
+    bool m_cull, m_stats;
     render::LightDepthPass m_depth;
     render::LightDepthOptions m_depthOptions;
     render::CascadePartitionPass m_layout;
@@ -159,10 +147,7 @@ render::CascadeLayoutOptions CascadesTechnique::layoutOptions(uint32_t res) cons
     o.blend = m_blend;
     o.resolution = res;
     // The margin holds the filter footprint and the normal offset.
-    o.marginTexels = 2.0f + std::ceil(m_normalOffset * std::max(1.0f, m_radius)) +
-                     (m_filter == 2   ? 0.5f * float(m_kernel)
-                      : m_filter == 3 ? m_radius
-                                      : 1.0f);
+    o.marginTexels = m_filter.marginTexels();
     return o;
 }
 
@@ -207,18 +192,16 @@ shadow::TechniqueOutput CascadesTechnique::addPasses(shadow::FrameContext& ctx) 
     render::CullResult cull = m_culling->add(g, set, uint32_t(m_count), active,
                                              ctx.view.sceneOffset, "cascades.cull", m_cull);
     render::addBufferReadback(g, cull.stats, m_cullReadback);
+    // An array map even with one cascade: the apply pass samples a sampler2DArray.
     render::LightDepthPass::Layers layers{set, uint32_t(m_count), cull.indirect,
-                                          m_culling->clusterCount()};
+                                          m_culling->clusterCount(), true};
     graph::Handle maps = m_depth.add(g, ctx.scene, ctx.sceneBuffers, layers, ctx.view.sceneOffset,
                                      m_depthOptions, "cascades.depth");
 
-    ApplyPush pc{
-        glm::uvec4(w, h, res, m_filter),
-        // As shadowmap: the normal offset grows with the filter's reach.
-        glm::vec4(m_normalOffset * std::max(1.0f, m_filter == 3   ? m_radius
-                                                  : m_filter == 2 ? 0.5f * float(m_kernel - 1)
-                                                                  : 1.0f),
-                  m_filter == 3 ? m_radius : float(m_kernel), m_receiverPlane ? 1.0f : 0.0f, 0.0f)};
+    ApplyPush pc{glm::uvec4(w, h, res, uint32_t(m_filter.kind)),
+                 // As shadowmap: the normal offset grows with the filter's reach.
+                 glm::vec4(m_filter.normalOffset * m_filter.reach(), m_filter.tapParameter(),
+                           m_filter.receiverPlane ? 1.0f : 0.0f, 0.0f)};
     struct Data {
         graph::Handle visibility, index;
     };
@@ -290,42 +273,37 @@ const shadow::TechniqueInfo kCascades{
     "cascades",
     "cascaded shadow maps (directional lights): uniform, logarithmic, practical or SDSM splits; "
     "stable, tight or per-partition fits; blended cascades; techniques/shadowmap's filters",
-    {
-        ParamDecl::integer("count", 4, 1, kMaxCascades, "number of cascades", true),
-        ParamDecl::resolution("resolution", 2048, 256, 8192,
-                              "texels per side of each cascade's map; auto = 2048"),
-        ParamDecl::choice("splits", "practical", {"uniform", "log", "practical", "sdsm"},
-                          "split scheme over the view depth: uniform, logarithmic, practical "
-                          "(PSSM: lambda log + (1 - lambda) uniform), or sdsm (practical over the "
-                          "visible samples' depth range, on the GPU; needs fit=samples)"),
-        ParamDecl::real("lambda", 0.7, 0.0, 1.0,
-                        "practical / sdsm: weight of the logarithmic split"),
-        ParamDecl::choice("fit", "stable", {"stable", "tight", "samples"},
-                          "per-cascade light frustum: stable (bounding sphere, texel-snapped: no "
-                          "shimmer), tight (the slice's light-space box: sharper, shimmers), "
-                          "samples (each partition's visible samples, on the GPU)"),
-        ParamDecl::real("blend", 0.1, 0.0, 0.5,
-                        "blend band at the far end of each cascade, as a fraction of it"),
-        ParamDecl::choice("filter", "pcf", {"hard", "pcf2x2", "pcf", "poisson"},
-                          "the shadowmap technique's filters (no EVSM for cascades)"),
-        ParamDecl::integer("kernel", 3, 2, 9, "pcf: taps per axis (n x n)"),
-        ParamDecl::real("radius", 1.5, 0.5, 8.0, "poisson: disc radius, texels"),
-        ParamDecl::real("bias_constant", 4.0, 0.0, 1e6,
-                        "rasteriser constant depth bias (depth format units)"),
-        ParamDecl::real("bias_slope", 1.5, 0.0, 16.0, "rasteriser slope-scaled depth bias"),
-        ParamDecl::real("normal_offset", 1.0, 0.0, 8.0,
-                        "receiver moved along its normal, in world sizes of one texel of its "
-                        "cascade, times the filter's reach in texels (at least 1)"),
-        ParamDecl::boolean("receiver_plane", false,
-                           "receiver-plane depth bias (off by default, as shadowmap's)"),
-        ParamDecl::boolean("cull", true,
-                           "draw only the caster clusters inside each cascade's light volume "
-                           "(cascades without samples draw nothing either way)"),
-        ParamDecl::boolean("stats", false,
-                           "the texel_density debug image: eye samples per shadow texel, per "
-                           "pixel (the IZB list length's twin)",
-                           true),
-    },
+    shadow::concatParams(
+        {
+            ParamDecl::integer("count", 4, 1, kMaxCascades, "number of cascades", true),
+            ParamDecl::resolution("resolution", 2048, 256, 8192,
+                                  "texels per side of each cascade's map; auto = 2048"),
+            ParamDecl::enumeration(
+                "splits", SplitScheme::Practical,
+                "split scheme over the view depth: uniform, logarithmic, practical "
+                "(PSSM: lambda log + (1 - lambda) uniform), or sdsm (practical over the "
+                "visible samples' depth range, on the GPU; needs fit=samples)"),
+            ParamDecl::real("lambda", 0.7, 0.0, 1.0,
+                            "practical / sdsm: weight of the logarithmic split"),
+            ParamDecl::enumeration(
+                "fit", CascadeFit::Stable,
+                "per-cascade light frustum: stable (bounding sphere, texel-snapped: no "
+                "shimmer), tight (the slice's light-space box: sharper, shimmers), "
+                "samples (each partition's visible samples, on the GPU)"),
+            ParamDecl::real("blend", 0.1, 0.0, 0.5,
+                            "blend band at the far end of each cascade, as a fraction of it"),
+        },
+        shadowmap::mapFilterParams({shadowmap::FilterKind::Hard, shadowmap::FilterKind::Pcf2x2,
+                                    shadowmap::FilterKind::Pcf, shadowmap::FilterKind::Poisson}),
+        {
+            ParamDecl::boolean("cull", true,
+                               "draw only the caster clusters inside each cascade's light volume "
+                               "(cascades without samples draw nothing either way)"),
+            ParamDecl::boolean("stats", false,
+                               "the texel_density debug image: eye samples per shadow texel, per "
+                               "pixel (the IZB list length's twin)",
+                               true),
+        }),
     [](gpu::Device& device, const shadow::ParamSet& p) {
         return std::make_unique<CascadesTechnique>(device, p);
     }};

@@ -4,6 +4,7 @@
 add_library(shadowlab_shadowmap_core STATIC
     shadow_map_renderer.cpp
     map_samplers.cpp
+    map_filter.cpp
     texel_density.cpp)
 # The density debug image, for one map (a LightXform) or a CascadeSet's maps.
 shadowlab_add_shader_variants(shadowlab_shadowmap_core texel_density.comp DENSITY_CASCADES

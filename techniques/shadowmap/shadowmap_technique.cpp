@@ -21,6 +21,7 @@
 #include "shaders/shadowmap_apply_comp_pcf.h"
 #include "shaders/shadowmap_apply_comp_pcf2x2.h"
 #include "shaders/shadowmap_apply_comp_poisson.h"
+#include "techniques/shadowmap/map_filter.h"
 #include "techniques/shadowmap/map_samplers.h"
 #include "techniques/shadowmap/shadow_map_renderer.h"
 #include "techniques/shadowmap/texel_density.h"
@@ -50,8 +51,7 @@ uint64_t maxMapBytes(const gpu::Device& device) {
     return largest / 4 * 3;
 }
 
-// Values of shadow_filter.glsl's SM_FILTER_*.
-enum class Filter : uint32_t { Hard = 0, Pcf2x2 = 1, Pcf = 2, Poisson = 3, Evsm = 4 };
+using Filter = FilterKind;  // map_filter.h
 
 // The apply pass compiled for one filter (a pipeline per filter: see shadowmap_apply.comp).
 std::span<const uint32_t> applySpirv(Filter f) {
@@ -70,14 +70,6 @@ std::span<const uint32_t> applySpirv(Filter f) {
     return kShadowmapApplyCompPcfSpv;
 }
 
-Filter parseFilter(const std::string& s) {
-    if (s == "hard") return Filter::Hard;
-    if (s == "pcf2x2") return Filter::Pcf2x2;
-    if (s == "pcf") return Filter::Pcf;
-    if (s == "poisson") return Filter::Poisson;
-    return Filter::Evsm;
-}
-
 struct ApplyPush {  // mirrors shadowmap_apply.comp
     glm::uvec4 size;
     glm::vec4 params;
@@ -94,11 +86,7 @@ class ShadowMapTechnique final : public shadow::ShadowTechnique {
     ShadowMapTechnique(gpu::Device& device, const shadow::ParamSet& p)
         : m_device(device),
           m_resolution(uint32_t(p.getInt("resolution"))),
-          m_filter(parseFilter(p.getEnum("filter"))),
-          m_kernel(int(p.getInt("kernel"))),
-          m_radius(float(p.getFloat("radius"))),
-          m_normalOffset(float(p.getFloat("normal_offset"))),
-          m_receiverPlane(p.getBool("receiver_plane")),
+          m_filter(MapFilter::read(p)),
           m_blur(int(p.getInt("evsm_blur"))),
           m_bleed(float(p.getFloat("evsm_bleed"))),
           m_exponents(float(p.getFloat("evsm_positive")), float(p.getFloat("evsm_negative"))),
@@ -106,21 +94,16 @@ class ShadowMapTechnique final : public shadow::ShadowTechnique {
           m_samplers(device) {
         m_options.fitSamples = p.getEnum("fit") == "samples";
         m_options.cullCasters = p.getBool("cull");
-        m_options.depth.depthBiasConstant = float(p.getFloat("bias_constant"));
-        m_options.depth.depthBiasSlope = float(p.getFloat("bias_slope"));
+        m_options.depth.depthBiasConstant = m_filter.biasConstant;
+        m_options.depth.depthBiasSlope = m_filter.biasSlope;
         m_options.depth.depthClamp = device.features().depthClamp;
-        // The margin holds the widest filter footprint plus the normal offset.
-        m_options.marginTexels = 2.0f + std::ceil(m_normalOffset * std::max(1.0f, m_radius)) +
-                                 (m_filter == Filter::Pcf       ? 0.5f * float(m_kernel)
-                                  : m_filter == Filter::Poisson ? m_radius
-                                  : m_filter == Filter::Evsm    ? float(m_blur)
-                                                                : 1.0f);
+        m_options.marginTexels = m_filter.marginTexels(m_blur);
         const gpu::Binding apply[] = {
             {0, kSsbo, kCompute}, {1, kTex, kCompute}, {2, kTex, kCompute},  {3, kTex, kCompute},
             {4, kTex, kCompute},  {5, kTex, kCompute}, {6, kImage, kCompute}};
         m_apply =
-            gpu::createComputePipeline(device, applySpirv(m_filter), apply, sizeof(ApplyPush));
-        if (m_filter == Filter::Evsm) {
+            gpu::createComputePipeline(device, applySpirv(m_filter.kind), apply, sizeof(ApplyPush));
+        if (m_filter.kind == Filter::Evsm) {
             const gpu::Binding two[] = {{0, kTex, kCompute}, {1, kImage, kCompute}};
             m_moments =
                 gpu::createComputePipeline(device, kEvsmMomentsCompSpv, two, sizeof(MomentsPush));
@@ -144,13 +127,13 @@ class ShadowMapTechnique final : public shadow::ShadowTechnique {
 
   private:
     int taps() const {
-        switch (m_filter) {
+        switch (m_filter.kind) {
             case Filter::Hard:
                 return 1;
             case Filter::Pcf2x2:
                 return 4;
             case Filter::Pcf:
-                return m_kernel * m_kernel;
+                return m_filter.kernel * m_filter.kernel;
             case Filter::Poisson:
                 return 16;
             case Filter::Evsm:
@@ -162,10 +145,7 @@ class ShadowMapTechnique final : public shadow::ShadowTechnique {
 
     gpu::Device& m_device;
     uint32_t m_resolution;
-    Filter m_filter;
-    int m_kernel;
-    float m_radius, m_normalOffset;
-    bool m_receiverPlane;
+    MapFilter m_filter;
     int m_blur;
     float m_bleed;
     glm::vec2 m_exponents;
@@ -222,7 +202,7 @@ shadow::TechniqueOutput ShadowMapTechnique::addPasses(shadow::FrameContext& ctx)
                                            8192.0));
     const uint64_t texels = uint64_t(res) * res;
     m_depthBytes = texels * 4;
-    m_momentBytes = m_filter == Filter::Evsm ? texels * 16 * (m_blur > 0 ? 3 : 1) : 0;
+    m_momentBytes = m_filter.kind == Filter::Evsm ? texels * 16 * (m_blur > 0 ? 3 : 1) : 0;
     const uint64_t limit = maxMapBytes(m_device);
     if (m_depthBytes + m_momentBytes > limit) {
         throw std::runtime_error("shadowmap.resolution=" + std::to_string(res) + " needs " +
@@ -239,19 +219,13 @@ shadow::TechniqueOutput ShadowMapTechnique::addPasses(shadow::FrameContext& ctx)
     m_options.depth.resolution = res;
     ShadowMap map = m_renderer.add(ctx, m_options, "shadowmap");
     graph::RenderGraph& g = ctx.graph;
-    graph::Handle moments = m_filter == Filter::Evsm ? addMoments(g, map.depth, res) : map.depth;
+    graph::Handle moments =
+        m_filter.kind == Filter::Evsm ? addMoments(g, map.depth, res) : map.depth;
 
     ApplyPush pc{};
-    pc.size = glm::uvec4(w, h, res, uint32_t(m_filter));
-    // The offset grows with the filter's reach: a tap r texels out samples the receiver's own
-    // surface r texels away, so the receiver must clear it by as much (measured: Poisson
-    // r = 1.5 with a 1-texel offset darkened 3.9 % of a grazed face's pixels).
-    const float reach = m_filter == Filter::Poisson ? m_radius
-                        : m_filter == Filter::Pcf   ? 0.5f * float(m_kernel - 1)
-                                                    : 1.0f;
-    pc.params = glm::vec4(m_normalOffset * std::max(1.0f, reach),
-                          m_filter == Filter::Poisson ? m_radius : float(m_kernel),
-                          m_receiverPlane ? 1.0f : 0.0f, m_bleed);
+    pc.size = glm::uvec4(w, h, res, uint32_t(m_filter.kind));
+    pc.params = glm::vec4(m_filter.normalOffset * m_filter.reach(), m_filter.tapParameter(),
+                          m_filter.receiverPlane ? 1.0f : 0.0f, m_bleed);
     pc.evsm = glm::vec4(m_exponents, 0.0f, 0.0f);
     struct Data {
         graph::Handle visibility;
@@ -303,51 +277,32 @@ const shadow::TechniqueInfo kShadowMap{
     "shadowmap",
     "one filtered shadow map: constant, slope, normal-offset and receiver-plane biases; hard, "
     "2x2 hardware PCF, n x n PCF, Poisson-disc PCF or EVSM",
-    {
-        ParamDecl::resolution("resolution", 2048, 256, 16384,
-                              "depth map texels per side (the device's limit applies); auto = "
-                              "about one texel per eye pixel"),
-        ParamDecl::choice("fit", "samples", {"scene", "samples"},
-                          "light frustum fitted to the scene bounds, or on the GPU to the "
-                          "visible samples (directional lights; spot lights use their cone)"),
-        ParamDecl::boolean("cull", true,
-                           "draw only the caster clusters inside the light's volume (GPU "
-                           "culling against the fitted frustum, indirect draws)"),
-        ParamDecl::choice("filter", "pcf", {"hard", "pcf2x2", "pcf", "poisson", "evsm"},
-                          "hard compare; pcf2x2: hardware bilinear comparison; pcf: n x n "
-                          "texels (shadowmap.kernel); poisson: 16-tap disc rotated per pixel "
-                          "(shadowmap.radius); evsm: exponential variance shadow map, 4 "
-                          "moments, separable blur",
-                          true),
-        ParamDecl::integer("kernel", 3, 2, 9, "pcf: taps per axis (n x n)"),
-        ParamDecl::real("radius", 1.5, 0.5, 8.0, "poisson: disc radius, texels"),
-        ParamDecl::real("bias_constant", 4.0, 0.0, 1e6,
-                        "rasteriser constant depth bias, in the depth format's minimum "
-                        "resolvable difference"),
-        ParamDecl::real("bias_slope", 1.5, 0.0, 16.0,
-                        "rasteriser slope-scaled depth bias (times the triangle's depth slope)"),
-        ParamDecl::real("normal_offset", 1.0, 0.0, 8.0,
-                        "receiver moved along its geometric normal before the lookup, in world "
-                        "sizes of one texel at the receiver, times the filter's reach in texels "
-                        "(at least 1)"),
-        // Off by default: measured on Sponza (tests/shadowmap), extending the receiver's plane
-        // 1-1.5 texels out to a PCF or Poisson tap crosses concave creases onto the next facet
-        // and shadows lit roof tiles (up to 0.9 % of interior pixels at 512^2; 0.01 % without).
-        ParamDecl::boolean("receiver_plane", false,
-                           "receiver-plane depth bias: each tap compares against the receiver "
-                           "plane's depth under it (hard, pcf, poisson); off by default, since "
-                           "the plane extended to a tap crosses creases"),
-        ParamDecl::integer("evsm_blur", 2, 0, 8,
-                           "evsm: box blur radius, texels (2 r + 1 taps per axis)", true),
-        ParamDecl::real("evsm_bleed", 0.2, 0.0, 0.9, "evsm: light-bleeding reduction"),
-        ParamDecl::real("evsm_positive", 40.0, 1.0, 42.0,
-                        "evsm: positive exponent (42 is the fp32 limit)"),
-        ParamDecl::real("evsm_negative", 5.0, 1.0, 42.0, "evsm: negative exponent"),
-        ParamDecl::boolean("stats", false,
-                           "the texel_density debug image: eye samples per shadow texel, per "
-                           "pixel (the IZB list length's twin)",
-                           true),
-    },
+    shadow::concatParams(
+        {
+            ParamDecl::resolution("resolution", 2048, 256, 16384,
+                                  "depth map texels per side (the device's limit applies); auto = "
+                                  "about one texel per eye pixel"),
+            ParamDecl::choice("fit", "samples", {"scene", "samples"},
+                              "light frustum fitted to the scene bounds, or on the GPU to the "
+                              "visible samples (directional lights; spot lights use their cone)"),
+            ParamDecl::boolean("cull", true,
+                               "draw only the caster clusters inside the light's volume (GPU "
+                               "culling against the fitted frustum, indirect draws)"),
+        },
+        mapFilterParams({FilterKind::Hard, FilterKind::Pcf2x2, FilterKind::Pcf, FilterKind::Poisson,
+                         FilterKind::Evsm}),
+        {
+            ParamDecl::integer("evsm_blur", 2, 0, 8,
+                               "evsm: box blur radius, texels (2 r + 1 taps per axis)", true),
+            ParamDecl::real("evsm_bleed", 0.2, 0.0, 0.9, "evsm: light-bleeding reduction"),
+            ParamDecl::real("evsm_positive", 40.0, 1.0, 42.0,
+                            "evsm: positive exponent (42 is the fp32 limit)"),
+            ParamDecl::real("evsm_negative", 5.0, 1.0, 42.0, "evsm: negative exponent"),
+            ParamDecl::boolean("stats", false,
+                               "the texel_density debug image: eye samples per shadow texel, per "
+                               "pixel (the IZB list length's twin)",
+                               true),
+        }),
     [](gpu::Device& device, const shadow::ParamSet& p) {
         return std::make_unique<ShadowMapTechnique>(device, p);
     }};

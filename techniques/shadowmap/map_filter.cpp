@@ -1,0 +1,81 @@
+#include "techniques/shadowmap/map_filter.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace shadowlab::shadowmap {
+
+using shadow::ParamDecl;
+
+std::vector<ParamDecl> mapFilterParams(const std::vector<FilterKind>& kinds) {
+    std::vector<std::string> names;
+    for (FilterKind k : kinds)
+        for (const auto& [value, name] : enumNames(FilterKind{}))
+            if (value == k) names.emplace_back(name);
+    return {
+        ParamDecl::choice("filter", "pcf", names,
+                          "hard compare; pcf2x2: hardware bilinear comparison; pcf: n x n "
+                          "texels (kernel); poisson: 16-tap disc rotated per pixel (radius); "
+                          "evsm: exponential variance shadow map, 4 moments, separable blur",
+                          true),
+        ParamDecl::integer("kernel", 3, 2, 9, "pcf: taps per axis (n x n)"),
+        ParamDecl::real("radius", 1.5, 0.5, 8.0, "poisson: disc radius, texels"),
+        ParamDecl::real("bias_constant", 4.0, 0.0, 1e6,
+                        "rasteriser constant depth bias, in the depth format's minimum "
+                        "resolvable difference"),
+        ParamDecl::real("bias_slope", 1.5, 0.0, 16.0,
+                        "rasteriser slope-scaled depth bias (times the triangle's depth slope)"),
+        ParamDecl::real("normal_offset", 1.0, 0.0, 8.0,
+                        "receiver moved along its geometric normal before the lookup, in world "
+                        "sizes of one texel (of its map) at the receiver, times the filter's "
+                        "reach in texels (at least 1)"),
+        // Off by default: measured on Sponza (tests/shadowmap), extending the receiver's plane
+        // 1-1.5 texels out to a PCF or Poisson tap crosses concave creases onto the next facet
+        // and shadows lit roof tiles (up to 0.9 % of interior pixels at 512^2; 0.01 % without).
+        ParamDecl::boolean("receiver_plane", false,
+                           "receiver-plane depth bias: each tap compares against the receiver "
+                           "plane's depth under it (hard, pcf, poisson); off by default, since "
+                           "the plane extended to a tap crosses creases"),
+    };
+}
+
+MapFilter MapFilter::read(const shadow::ParamSet& p) {
+    MapFilter f;
+    f.kind = p.get<FilterKind>("filter");
+    f.kernel = int(p.getInt("kernel"));
+    f.radius = float(p.getFloat("radius"));
+    f.biasConstant = float(p.getFloat("bias_constant"));
+    f.biasSlope = float(p.getFloat("bias_slope"));
+    f.normalOffset = float(p.getFloat("normal_offset"));
+    f.receiverPlane = p.getBool("receiver_plane");
+    return f;
+}
+
+float MapFilter::reach() const {
+    switch (kind) {
+        case FilterKind::Poisson: return std::max(1.0f, radius);
+        case FilterKind::Pcf: return std::max(1.0f, 0.5f * float(kernel - 1));
+        case FilterKind::Hard:
+        case FilterKind::Pcf2x2:
+        case FilterKind::Evsm: return 1.0f;
+    }
+    return 1.0f;
+}
+
+float MapFilter::tapParameter() const {
+    return kind == FilterKind::Poisson ? radius : float(kernel);
+}
+
+float MapFilter::marginTexels(int evsmBlur) const {
+    float footprint = 1.0f;
+    switch (kind) {
+        case FilterKind::Pcf: footprint = 0.5f * float(kernel); break;
+        case FilterKind::Poisson: footprint = radius; break;
+        case FilterKind::Evsm: footprint = float(evsmBlur); break;
+        case FilterKind::Hard:
+        case FilterKind::Pcf2x2: break;
+    }
+    return 2.0f + std::ceil(normalOffset * std::max(1.0f, radius)) + footprint;
+}
+
+}  // namespace shadowlab::shadowmap
