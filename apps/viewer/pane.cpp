@@ -66,22 +66,9 @@ bool Pane::render(const render::FrameView& view, bool interactive) {
     return rendered;
 }
 
-namespace {
-
-// Everything the reference of a frame depends on, as text.
-std::string keyOf(const render::FrameView& v, int spp, const std::string& technique) {
-    char text[512];
-    std::snprintf(
-        text, sizeof text,
-        "%ux%u spp%d %s cam %.9g %.9g %.9g %.9g %.9g %.9g light %.9g %.9g %.9g %.9g %.9g %.9g",
-        v.width, v.height, spp, technique.c_str(), v.camera.position.x, v.camera.position.y,
-        v.camera.position.z, v.camera.forward.x, v.camera.forward.y, v.camera.forward.z,
-        v.light.direction.x, v.light.direction.y, v.light.direction.z, v.light.position.x,
-        v.light.position.y, v.light.position.z);
-    return text;
+ReferenceKey referenceKeyOf(const render::FrameView& view, int spp) {
+    return {view.camera, view.light, view.width, view.height, spp};
 }
-
-}  // namespace
 
 void Pane::updateReference(const render::FrameView& view, bool interactive) {
     if (auto traced = m_reference.take()) {
@@ -95,11 +82,11 @@ void Pane::updateReference(const render::FrameView& view, bool interactive) {
     }
     if (show != "error" || m_last.visibility.empty()) return;
     const int spp = m_instance ? m_instance->samplesPerPixel() : 1;
-    const std::string key = keyOf(view, spp, m_technique);
+    const ReferenceKey key = referenceKeyOf(view, spp);
     if (key == m_refKey) return;
     if (interactive) {  // the view is moving: a trace now would be stale before it ended
         m_reference.cancel();
-        m_jobKey.clear();
+        m_jobKey.reset();
         return;
     }
     if (m_reference.running() && key == m_jobKey) return;

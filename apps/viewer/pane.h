@@ -21,6 +21,17 @@
 
 namespace shadowlab::viewer {
 
+// Everything a pane's reference depends on, compared whole: a field added to the camera or to
+// the light (of any type) is part of it without an edit here.
+struct ReferenceKey {
+    view::Camera camera;
+    view::Light light;
+    uint32_t width = 0, height = 0;
+    int spp = 1;
+    bool operator==(const ReferenceKey&) const = default;
+};
+ReferenceKey referenceKeyOf(const render::FrameView& view, int spp);
+
 class Pane {
   public:
     // technique: a registered name or "none" (no shadows). Throws for an unknown one. `scene`
@@ -84,7 +95,7 @@ class Pane {
     // The reference of the frame last rendered: its key (camera, light, size, samples), the
     // traced visibility, the pixels that hold a sample, and the error numbers.
     ReferenceJob m_reference;
-    std::string m_refKey, m_jobKey;
+    std::optional<ReferenceKey> m_refKey, m_jobKey;  // of the reference shown, and traced
     metrics::ImageF m_refVisibility;
     metrics::PixelMask m_valid;
     std::optional<metrics::VisibilityError> m_refError;

@@ -19,6 +19,8 @@ struct Camera {
     // Reversed-Z is not used: depth 0 = near, 1 = far (Vulkan clip space).
     glm::mat4 projection(float aspect) const;
     glm::vec3 toCameraRelative(const glm::dvec3& world) const;
+
+    bool operator==(const Camera&) const = default;
 };
 
 }  // namespace shadowlab::view

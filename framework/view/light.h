@@ -16,6 +16,8 @@ struct Light {
     float coneAngle = 0.6f;               // spot only: half-angle in radians, (0, pi/2)
     glm::vec3 color{1.0f, 1.0f, 1.0f};
     float intensity = 3.0f;
+
+    bool operator==(const Light&) const = default;
 };
 
 }  // namespace shadowlab::view

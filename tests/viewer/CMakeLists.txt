@@ -6,6 +6,11 @@ target_link_libraries(viewer_tests PRIVATE shadowlab_viewer_ui shadowlab_techniq
     GTest::gtest_main)
 gtest_discover_tests(viewer_tests DISCOVERY_TIMEOUT 60)
 
+# The pane's reference key (no window, no device).
+add_executable(viewer_pane_tests reference_key_test.cpp)
+target_link_libraries(viewer_pane_tests PRIVATE shadowlab_viewer GTest::gtest_main)
+gtest_discover_tests(viewer_pane_tests DISCOVERY_TIMEOUT 60)
+
 # The viewer itself, under Xvfb on lavapipe (one process: each case starts the viewer).
 add_executable(viewer_app_tests viewer_app_test.cpp)
 target_link_libraries(viewer_app_tests PRIVATE shadowlab_metrics GTest::gtest_main)
