@@ -11,9 +11,7 @@ layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 1) uniform sampler2D gPosition;
 layout(set = 0, binding = 2) uniform sampler2D gGeoNormal;
 layout(std430, set = 0, binding = 3) buffer Route {
-    uvec4 info;
-    vec4 splits[3];
-    uvec4 hot;
+    IZB_ROUTE_HEADER_MEMBERS
     uint tileLongest[];
 } route;  // izb_layers.glsl's Route, cleared to 0 before this pass
 layout(std430, set = 0, binding = 4) buffer TexelCount { uint texelCount[]; };  // cleared to 0

@@ -11,9 +11,7 @@
 layout(local_size_x = 256) in;
 layout(std430, set = 0, binding = 0) readonly buffer Base { LightXform base; };
 layout(std430, set = 0, binding = 1) buffer Route {
-    uvec4 info;
-    vec4 splits[3];
-    uvec4 hot;
+    IZB_ROUTE_HEADER_MEMBERS
     uint tileLongest[];
 } route;
 layout(std430, set = 0, binding = 2) writeonly buffer Layers { LightXform layers[2]; };
@@ -21,7 +19,6 @@ layout(std430, set = 0, binding = 2) writeonly buffer Layers { LightXform layers
 // bits): layer 0's texel size over layer 1's.
 layout(std430, set = 0, binding = 3) writeonly buffer Found { uint found[4]; };
 
-#define IZB_ROUTE_HOTSPOT 2u
 // Thresholds tried: pc.layer.z samples in one list times 1, 2, 4 .. 128. The lowest whose hot
 // tiles fit in a square at most 1/IZB_MIN_ZOOM of the grid's side wins: where hot tiles are
 // everywhere (a sun grazing the whole view), a crop of all of them would be no tighter, but

@@ -33,11 +33,6 @@ uint izbTexelBase() {
 #endif
 }
 
-// Routing modes (IzbRoute.info.x)
-#define IZB_ROUTE_SINGLE 0u   // one grid
-#define IZB_ROUTE_DEPTH 1u    // fit = cascades: by view depth against the split depths
-#define IZB_ROUTE_HOTSPOT 2u  // hot-spot reprojection: layer 1 for samples in hot tiles
-
 // Hot-spot reprojection: the tile of layer 0's grid (tiles of info.z texels, info.w per row)
 // holding the shadow-ray origin o, or -1 outside the grid. Unclamped, so that every sample
 // routed to layer 1 lies inside the hot tiles' box that layer 1 is fitted to.
@@ -53,9 +48,7 @@ int izbHotTile(vec3 o, uint tileSide, uint tilesPerRow) {
 
 #ifdef IZB_ROUTE_BINDING
 layout(std430, set = 0, binding = IZB_ROUTE_BINDING) readonly buffer Route {
-    uvec4 info;      // x: mode (IZB_ROUTE_*), y: layers, z: tile side (texels), w: tiles per row
-    vec4 splits[3];  // depth: view depths d0 .. dN (render::CascadeSet's)
-    uvec4 hot;       // hot spot: x: the list length that makes a tile hot, y: hot tiles
+    IZB_ROUTE_HEADER_MEMBERS
     uint tileLongest[];  // hot spot: the longest list per tile of layer 0
 } route;
 

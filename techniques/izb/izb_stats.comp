@@ -11,11 +11,7 @@ layout(local_size_x = 64) in;
 layout(std430, set = 0, binding = 0) readonly buffer Heads { uint head[]; };
 layout(std430, set = 0, binding = 1) readonly buffer Nodes { uint next[]; };
 layout(std430, set = 0, binding = 2) buffer Stats {
-    uint samples;      // nodes in all lists = samples inserted
-    uint nonEmpty;     // texels with a list
-    uint maxLength;
-    uint pad;
-    uint histogram[16];  // bin b: lengths in [2^b, 2^(b+1)), bin 15 open-ended
+    IZB_LIST_STATS_MEMBERS
 } stats;
 layout(set = 0, binding = 3, r32f) uniform writeonly image2D listLength;
 

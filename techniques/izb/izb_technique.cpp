@@ -356,7 +356,7 @@ LayerDraws IzbTechnique::addLayers(shadow::FrameContext& ctx, IzbFrame& f) {
     m_set.upload(&host, sizeof host);
     m_layers = uint32_t(m_cascades);
     f.layers = m_layers;
-    IzbRouteHeader route;
+    IzbRouteHeader route = singleRoute();
     route.info = glm::uvec4(kRouteDepth, m_layers, 0, 0);
     for (int i = 0; i < 3; ++i) route.splits[i] = host.splits[i];
     m_route.upload(&route, sizeof route);
@@ -394,6 +394,7 @@ shadow::TechniqueOutput IzbTechnique::addPasses(shadow::FrameContext& ctx) {
 
     graph::RenderGraph& g = ctx.graph;
     IzbFrame f{g, {}, {}, ctx.gbuffer};
+    f.pc.layer = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);  // one layer unless addLayers says more
     f.pc.sceneOffset = glm::vec4(ctx.view.sceneOffset, 0.0f);
     f.pc.size = glm::uvec4(
         m_grid, w, h,
@@ -423,7 +424,7 @@ shadow::TechniqueOutput IzbTechnique::addPasses(shadow::FrameContext& ctx) {
     } else if (hotspot) {
         draws = addHotspot(ctx, f);
     } else {
-        const IzbRouteHeader single;
+        const IzbRouteHeader single = singleRoute();
         m_route.upload(&single, sizeof single);
         f.route =
             g.importBuffer("izb.route", {m_route.size()}, {m_route.handle(), m_route.usage()});

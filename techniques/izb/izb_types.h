@@ -1,6 +1,6 @@
 #pragma once
-// Host mirrors of the IZB shader interface (izb_common.glsl, std430) and the technique's
-// configuration, shared by the files that add the technique's passes.
+// The IZB shader interface on the host (izb_interface.h, one source with the shaders) and the
+// technique's configuration, shared by the files that add the technique's passes.
 
 #include <cstdint>
 #include <string>
@@ -10,24 +10,25 @@
 #include <glm/glm.hpp>
 
 #include "framework/render/light_xform.h"
+#include "techniques/izb/izb_interface.h"
 
 #include "framework/graph/render_graph.h"
 #include "framework/render/gbuffer_pass.h"
 
 namespace shadowlab::izb {
 
-// Flags in IzbPush::size.w, mirroring izb_common.glsl.
-constexpr uint32_t kFlagNlCull = 1u;
-constexpr uint32_t kFlagEarlyOut = 2u;
-constexpr uint32_t kFlagExpand = 4u;
-constexpr uint32_t kFlagExactTexel = 8u;
-constexpr uint32_t kFlagCount = 16u;
-constexpr uint32_t kFlagCompact = 32u;
-constexpr uint32_t kFlagSpp32 = 64u;
-constexpr uint32_t kFlagLut = 128u;
-constexpr uint32_t kFlagApprox = 256u;
-constexpr uint32_t kFlagWork = 512u;
-constexpr uint32_t kPoolPerPixel = 4u;  // 32 spp: node pool size per pixel (IZB_POOL_PER_PIXEL)
+// Flags in IzbPush::size.w (izb_interface.h's IZB_FLAG_*).
+constexpr uint32_t kFlagNlCull = IZB_FLAG_NL_CULL;
+constexpr uint32_t kFlagEarlyOut = IZB_FLAG_EARLY_OUT;
+constexpr uint32_t kFlagExpand = IZB_FLAG_EXPAND;
+constexpr uint32_t kFlagExactTexel = IZB_FLAG_EXACT_TEXEL;
+constexpr uint32_t kFlagCount = IZB_FLAG_COUNT;
+constexpr uint32_t kFlagCompact = IZB_FLAG_COMPACT;
+constexpr uint32_t kFlagSpp32 = IZB_FLAG_SPP32;
+constexpr uint32_t kFlagLut = IZB_FLAG_LUT;
+constexpr uint32_t kFlagApprox = IZB_FLAG_APPROX;
+constexpr uint32_t kFlagWork = IZB_FLAG_WORK;
+constexpr uint32_t kPoolPerPixel = IZB_POOL_PER_PIXEL;
 
 constexpr VkFormat kLightDepthFormat = VK_FORMAT_D32_SFLOAT;
 constexpr VkFormat kDebugFormat = VK_FORMAT_R32_SFLOAT;
@@ -40,33 +41,47 @@ inline constexpr auto kTex = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
 inline constexpr auto kImage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
 inline constexpr auto kRead = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
 
+// The GLSL spellings izb_interface.h's members use.
+namespace glsl {
+using uint = uint32_t;
+using vec4 = glm::vec4;
+using uvec4 = glm::uvec4;
+using mat4 = glm::mat4;
+}  // namespace glsl
+
 struct IzbPush {
-    glm::vec4 sceneOffset;
-    glm::uvec4 size;        // grid, width, height, flags
-    glm::vec4 misc;         // scene radius, relative epsilon
-    glm::mat4 invViewProj;  // camera clip -> camera-relative world (32 spp footprints)
-    glm::vec4 layer{0.0f, 0.0f, 0.0f, 1.0f};  // view-depth range, layer, layer count
+    using vec4 = glsl::vec4;
+    using uvec4 = glsl::uvec4;
+    using mat4 = glsl::mat4;
+    IZB_PUSH_MEMBERS
 };
 static_assert(sizeof(IzbPush) <= 128, "push constants are limited to 128 bytes");
 
 // The routing of pixels to layers (izb_layers.glsl's Route block, std430): a header, then
 // (hot-spot reprojection) the samples per tile of layer 0's grid.
-constexpr uint32_t kRouteSingle = 0, kRouteDepth = 1, kRouteHotspot = 2;  // IZB_ROUTE_*
+constexpr uint32_t kRouteSingle = IZB_ROUTE_SINGLE, kRouteDepth = IZB_ROUTE_DEPTH,
+                   kRouteHotspot = IZB_ROUTE_HOTSPOT;
 struct IzbRouteHeader {
-    glm::uvec4 info{kRouteSingle, 1, 0, 0};  // mode, layers, tile side (texels), tiles per row
-    glm::vec4 splits[3]{};                   // depth: view depths d0 .. dN
-    glm::uvec4 hot{0};                       // hot spot: samples that make a tile hot, hot tiles
+    using vec4 = glsl::vec4;
+    using uvec4 = glsl::uvec4;
+    IZB_ROUTE_HEADER_MEMBERS
 };
+// One grid: mode single, one layer.
+inline IzbRouteHeader singleRoute() {
+    IzbRouteHeader r{};
+    r.info = glm::uvec4(kRouteSingle, 1, 0, 0);
+    return r;
+}
 static_assert(sizeof(IzbRouteHeader) == 80, "std430 layout of izb_layers.glsl's Route");
 
 struct IzbCounters {
-    uint32_t samplesInserted, fragments, texelRejects, nodeTests, unlinked, overflows,
-        approxFallbacks, buildAtomics;
+    using uint = glsl::uint;
+    IZB_COUNTERS_MEMBERS
 };
 
-struct ListStats {  // mirrors izb_stats.comp
-    uint32_t samples, nonEmpty, maxLength, pad;
-    uint32_t histogram[16];
+struct ListStats {
+    using uint = glsl::uint;
+    IZB_LIST_STATS_MEMBERS
 };
 
 enum class Layout { Linked, Compact };
