@@ -149,7 +149,8 @@ Handle PassBuilder::read(Handle h, Usage usage) {
     return m_graph.m_impl->declareRead(m_pass, h, usage);
 }
 
-Handle PassBuilder::write(Handle h, Usage usage, bool discard) {
+Handle PassBuilder::write(Handle h, Usage usage, Contents contents) {
+    const bool discard = contents == Contents::Discard;
     return m_graph.m_impl->declareWrite(m_pass, h, usage, discard);
 }
 

@@ -110,13 +110,17 @@ struct PassUse {
 
 class RenderGraph;
 
+// What a write does with the contents it consumes: keeps them (the pass reads or adds to what
+// was there), or discards them (the pass overwrites everything: a new transient, a clear).
+enum class Contents { Keep, Discard };
+
 class PassBuilder {
   public:
     // Declares a read of exactly this version. Returns h.
-    Handle read(Handle h, Usage usage);
-    // Declares a write: the pass consumes version h (its contents are kept unless discard is
-    // true) and produces version h.version + 1, which it returns.
-    Handle write(Handle h, Usage usage, bool discard = false);
+    Handle read(Handle h, Usage usage);  // (the result may be ignored: it is h)
+    // Declares a write: the pass consumes version h (its contents kept or discarded) and
+    // produces version h.version + 1, which it returns.
+    [[nodiscard]] Handle write(Handle h, Usage usage, Contents contents = Contents::Keep);
     // The pass is never culled (readback, presentation, counters read by the host).
     void sideEffect();
 

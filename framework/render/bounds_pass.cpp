@@ -52,7 +52,9 @@ graph::Handle BoundsPass::add(graph::RenderGraph& graph, graph::Handle position,
     graph::Handle cleared =
         graph::addTypedPass<Data>(
             graph, name + ".clear", graph::PassKind::Transfer,
-            [&](graph::PassBuilder& b, Data& d) { d.out = b.write(buf, Usage::TransferDst, true); },
+            [&](graph::PassBuilder& b, Data& d) {
+                d.out = b.write(buf, Usage::TransferDst, graph::Contents::Discard);
+            },
             [](const Data& d, graph::PassContext& ctx) {
                 graph::Handle cleared = d.out;
                 // min fields start at the largest ordered value, max and count at 0.

@@ -135,7 +135,7 @@ CascadePartitionPass::Result CascadePartitionPass::add(graph::RenderGraph& g, co
         g, name + ".setup", graph::PassKind::Compute,
         [&](graph::PassBuilder& b, SetupData& d) {
             d.set = b.write(set, Usage::Storage);
-            d.active = b.write(activeBuf, Usage::Storage, true);
+            d.active = b.write(activeBuf, Usage::Storage, graph::Contents::Discard);
         },
         [this](const SetupData& d, graph::PassContext& c) {
             VkCommandBuffer cmd = c.commandBuffer();

@@ -73,7 +73,7 @@ CullResult CasterCulling::add(graph::RenderGraph& g, graph::Handle xforms, uint3
     stats = graph::addTypedPass<Cleared>(
                 g, name + ".clear", graph::PassKind::Transfer,
                 [&](graph::PassBuilder& b, Cleared& d) {
-                    d.stats = b.write(stats, Usage::TransferDst, true);
+                    d.stats = b.write(stats, Usage::TransferDst, graph::Contents::Discard);
                 },
                 [](const Cleared& d, graph::PassContext& c) {
                     vkCmdFillBuffer(c.commandBuffer(), c.buffer(d.stats), 0, VK_WHOLE_SIZE, 0u);
@@ -89,7 +89,7 @@ CullResult CasterCulling::add(graph::RenderGraph& g, graph::Handle xforms, uint3
             b.read(clusters, Usage::Storage);
             b.read(xforms, Usage::Storage);
             if (active.valid()) b.read(active, Usage::Storage);
-            d.commands = b.write(commands, Usage::Storage, true);
+            d.commands = b.write(commands, Usage::Storage, graph::Contents::Discard);
             d.stats = b.write(stats, Usage::Storage);
         },
         [this, clusters, xforms, active, pc](const Data& d, graph::PassContext& c) {

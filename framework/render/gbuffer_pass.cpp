@@ -75,11 +75,11 @@ GBuffer GBufferPass::add(graph::RenderGraph& graph, const GpuScene& scene,
             b.read(buffers.indices, Usage::Index);
             b.read(buffers.vertices, Usage::Storage);
             b.read(buffers.indices, Usage::Storage);
-            out.depth = b.write(g.depth, Usage::DepthAttachment, true);
-            out.position = b.write(g.position, Usage::ColorAttachment, true);
-            out.normal = b.write(g.normal, Usage::ColorAttachment, true);
-            out.geoNormal = b.write(g.geoNormal, Usage::ColorAttachment, true);
-            out.albedo = b.write(g.albedo, Usage::ColorAttachment, true);
+            out.depth = b.write(g.depth, Usage::DepthAttachment, graph::Contents::Discard);
+            out.position = b.write(g.position, Usage::ColorAttachment, graph::Contents::Discard);
+            out.normal = b.write(g.normal, Usage::ColorAttachment, graph::Contents::Discard);
+            out.geoNormal = b.write(g.geoNormal, Usage::ColorAttachment, graph::Contents::Discard);
+            out.albedo = b.write(g.albedo, Usage::ColorAttachment, graph::Contents::Discard);
         },
         [this, &scene, view, buffers](const GBuffer& out, graph::PassContext& ctx) {
             VkCommandBuffer cmd = ctx.commandBuffer();

@@ -172,7 +172,7 @@ graph::Handle LightDepthPass::addImpl(graph::RenderGraph& graph, const GpuScene&
                    b.read(buffers.indices, Usage::Index);
                    if (fromBuffer) b.read(xform, Usage::Storage);
                    if (indirect.valid()) b.read(indirect, Usage::Indirect);
-                   d.depth = b.write(image, Usage::DepthAttachment, true);
+                   d.depth = b.write(image, Usage::DepthAttachment, graph::Contents::Discard);
                },
                [=, &scene](const LightDepthData& d, graph::PassContext& ctx) mutable {
                    VkCommandBuffer cmd = ctx.commandBuffer();

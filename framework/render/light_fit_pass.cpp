@@ -55,7 +55,7 @@ graph::Handle LightFitPass::add(graph::RenderGraph& graph, graph::Handle positio
                [&](graph::PassBuilder& b, FitData& d) {
                    b.read(bounds, Usage::Storage);
                    b.read(base, Usage::Storage);
-                   d.xform = b.write(fitted, Usage::Storage, true);
+                   d.xform = b.write(fitted, Usage::Storage, graph::Contents::Discard);
                },
                [this, bounds, base, pc](const FitData& d, graph::PassContext& c) {
                    VkCommandBuffer cmd = c.commandBuffer();

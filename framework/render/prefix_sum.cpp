@@ -96,8 +96,8 @@ graph::Handle PrefixSum::addLevel(graph::RenderGraph& graph, graph::Handle input
         graph, name + ".block" + lv, graph::PassKind::Compute,
         [&](graph::PassBuilder& b, BlockData& d) {
             b.read(input, Usage::Storage);
-            d.out = b.write(out, Usage::Storage, true);
-            if (!last) d.sums = b.write(sums, Usage::Storage, true);
+            d.out = b.write(out, Usage::Storage, graph::Contents::Discard);
+            if (!last) d.sums = b.write(sums, Usage::Storage, graph::Contents::Discard);
         },
         [this, input, count, blocks, last](const BlockData& d, graph::PassContext& ctx) {
             VkBuffer in = ctx.buffer(input);

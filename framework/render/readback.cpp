@@ -28,7 +28,7 @@ void addImageReadback(graph::RenderGraph& graph, graph::Handle image, const gpu:
         graph, name, graph::PassKind::Transfer,
         [&](graph::PassBuilder& b, Data& d) {
             b.read(image, Usage::TransferSrc);
-            d.out = b.write(target, Usage::TransferDst, true);
+            d.out = b.write(target, Usage::TransferDst, graph::Contents::Discard);
             b.sideEffect();
         },
         [image, layer](const Data& data, graph::PassContext& ctx) {
@@ -61,7 +61,7 @@ graph::Handle addImageUpload(graph::RenderGraph& graph, const std::string& name,
                graph, "upload." + name, graph::PassKind::Transfer,
                [&](graph::PassBuilder& b, Data& d) {
                    b.read(source, Usage::TransferSrc);
-                   d.out = b.write(image, Usage::TransferDst, true);
+                   d.out = b.write(image, Usage::TransferDst, graph::Contents::Discard);
                },
                [source](const Data& d, graph::PassContext& ctx) {
                    const graph::ImageDesc& id = ctx.imageDesc(d.out);
@@ -83,7 +83,7 @@ void addBufferReadback(graph::RenderGraph& graph, graph::Handle buffer, const gp
         graph, name, graph::PassKind::Transfer,
         [&](graph::PassBuilder& b, Data& d) {
             b.read(buffer, Usage::TransferSrc);
-            d.out = b.write(target, Usage::TransferDst, true);
+            d.out = b.write(target, Usage::TransferDst, graph::Contents::Discard);
             b.sideEffect();
         },
         [buffer](const Data& data, graph::PassContext& ctx) {

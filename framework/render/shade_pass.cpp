@@ -25,7 +25,7 @@ graph::Handle addConstantVisibility(graph::RenderGraph& graph, uint32_t width, u
     return graph::addTypedPass<Data>(
                graph, "visibility.constant", graph::PassKind::Transfer,
                [&](graph::PassBuilder& b, Data& d) {
-                   d.out = b.write(vis, graph::Usage::TransferDst, true);
+                   d.out = b.write(vis, graph::Usage::TransferDst, graph::Contents::Discard);
                },
                [value](const Data& d, graph::PassContext& ctx) {
                    graph::Handle out = d.out;
@@ -78,7 +78,7 @@ graph::Handle ShadePass::add(graph::RenderGraph& graph, const GBuffer& gbuffer,
                    b.read(gbuffer.normal, Usage::Sampled);
                    b.read(gbuffer.albedo, Usage::Sampled);
                    b.read(visibility, Usage::Sampled);
-                   d.out = b.write(lit, Usage::Storage, true);
+                   d.out = b.write(lit, Usage::Storage, graph::Contents::Discard);
                },
                [this, pc, gbuffer, visibility](const Data& d, graph::PassContext& ctx) {
                    graph::Handle out = d.out;

@@ -215,8 +215,8 @@ shadow::TechniqueOutput CascadesTechnique::addPasses(shadow::FrameContext& ctx) 
             b.read(gb.position, Usage::Sampled);
             b.read(gb.geoNormal, Usage::Sampled);
             b.read(maps, Usage::Sampled);
-            d.visibility = b.write(vis, Usage::Storage, true);
-            d.index = b.write(index, Usage::Storage, true);
+            d.visibility = b.write(vis, Usage::Storage, graph::Contents::Discard);
+            d.index = b.write(index, Usage::Storage, graph::Contents::Discard);
         },
         [this, set, gb, maps, pc](const Data& d, graph::PassContext& c) {
             VkCommandBuffer cmd = c.commandBuffer();

@@ -24,9 +24,10 @@ HotspotLayers addHotspot(IzbFrame& f, const IzbPipelines& pipes, float threshold
     const Counted cleared = graph::addTypedPass<Counted>(
         g, "izb.hotspot.clear", graph::PassKind::Transfer,
         [&](graph::PassBuilder& b, Counted& d) {
-            d.route = b.write(g.createBuffer("izb.route", {routeBytes}), Usage::TransferDst, true);
+            d.route = b.write(g.createBuffer("izb.route", {routeBytes}), Usage::TransferDst,
+                              graph::Contents::Discard);
             d.texels = b.write(g.createBuffer("izb.hotspot.texelCount", {f.texelBytes()}),
-                               Usage::TransferDst, true);
+                               Usage::TransferDst, graph::Contents::Discard);
         },
         [](const Counted& d, graph::PassContext& c) {
             for (graph::Handle h : {d.route, d.texels})
@@ -66,8 +67,9 @@ HotspotLayers addHotspot(IzbFrame& f, const IzbPipelines& pipes, float threshold
             b.read(f.xform, Usage::Storage);
             d.route = b.write(counted, Usage::Storage);
             d.xforms = b.write(g.createBuffer("izb.hotspot.xforms", {2 * sizeof(LightXform)}),
-                               Usage::Storage, true);
-            d.found = b.write(g.createBuffer("izb.hotspot.found", {16}), Usage::Storage, true);
+                               Usage::Storage, graph::Contents::Discard);
+            d.found = b.write(g.createBuffer("izb.hotspot.found", {16}), Usage::Storage,
+                              graph::Contents::Discard);
         },
         [&pipes, xform = f.xform, pc](const Setup& d, graph::PassContext& c) {
             VkCommandBuffer cmd = c.commandBuffer();

@@ -47,12 +47,12 @@ Cleared addClear(IzbFrame& f, const char* perTexelName, VkDeviceSize texelBytes)
     return graph::addTypedPass<Cleared>(
         g, "izb.clear", graph::PassKind::Transfer,
         [&](graph::PassBuilder& b, Cleared& d) {
-            d.perTexel =
-                b.write(g.createBuffer(perTexelName, {texelBytes}), Usage::TransferDst, true);
-            d.maxDepth =
-                b.write(g.createBuffer("izb.maxDepth", {texelBytes}), Usage::TransferDst, true);
+            d.perTexel = b.write(g.createBuffer(perTexelName, {texelBytes}), Usage::TransferDst,
+                                 graph::Contents::Discard);
+            d.maxDepth = b.write(g.createBuffer("izb.maxDepth", {texelBytes}), Usage::TransferDst,
+                                 graph::Contents::Discard);
             d.counters = b.write(g.createBuffer("izb.counters", {sizeof(IzbCounters)}),
-                                 Usage::TransferDst, true);
+                                 Usage::TransferDst, graph::Contents::Discard);
         },
         [](const Cleared& d, graph::PassContext& c) {
             for (graph::Handle h : {d.perTexel, d.maxDepth, d.counters})
@@ -98,9 +98,10 @@ Lists addLinkedBuild(IzbFrame& f, const IzbPipelines& pipes) {
             d.head = b.write(cleared.perTexel, Usage::Storage);
             d.maxDepth = b.write(cleared.maxDepth, Usage::Storage);
             d.counters = b.write(cleared.counters, Usage::Storage);
-            d.nodes = b.write(g.createBuffer("izb.next", {bytes.nodes}), Usage::Storage, true);
-            d.shadowed =
-                b.write(g.createBuffer("izb.shadowed", {bytes.shadowed}), Usage::Storage, true);
+            d.nodes = b.write(g.createBuffer("izb.next", {bytes.nodes}), Usage::Storage,
+                              graph::Contents::Discard);
+            d.shadowed = b.write(g.createBuffer("izb.shadowed", {bytes.shadowed}), Usage::Storage,
+                                 graph::Contents::Discard);
         },
         [f, &pipes](const Lists& d, graph::PassContext& c) {
             dispatchPerPixel(pipes.build, c, f, pipes,
@@ -122,9 +123,10 @@ Lists addCompactBuild(IzbFrame& f, const IzbPipelines& pipes, const render::Pref
             d.counts = b.write(cleared.perTexel, Usage::Storage);
             d.maxDepth = b.write(cleared.maxDepth, Usage::Storage);
             d.counters = b.write(cleared.counters, Usage::Storage);
-            d.slots = b.write(g.createBuffer("izb.slots", {bytes.slots}), Usage::Storage, true);
-            d.shadowed =
-                b.write(g.createBuffer("izb.shadowed", {bytes.shadowed}), Usage::Storage, true);
+            d.slots = b.write(g.createBuffer("izb.slots", {bytes.slots}), Usage::Storage,
+                              graph::Contents::Discard);
+            d.shadowed = b.write(g.createBuffer("izb.shadowed", {bytes.shadowed}), Usage::Storage,
+                                 graph::Contents::Discard);
         },
         [f, &pipes](const Counted& d, graph::PassContext& c) {
             dispatchPerPixel(pipes.count, c, f, pipes,
@@ -142,7 +144,8 @@ Lists addCompactBuild(IzbFrame& f, const IzbPipelines& pipes, const render::Pref
                 readSamples(b, f);
                 b.read(offsets, Usage::Storage);
                 b.read(slots, Usage::Storage);
-                d.nodes = b.write(g.createBuffer("izb.nodes", {bytes.nodes}), Usage::Storage, true);
+                d.nodes = b.write(g.createBuffer("izb.nodes", {bytes.nodes}), Usage::Storage,
+                                  graph::Contents::Discard);
             },
             [f, &pipes, offsets, slots](const Scattered& d, graph::PassContext& c) {
                 dispatchPerPixel(pipes.scatter, c, f, pipes, {offsets, slots, d.nodes});

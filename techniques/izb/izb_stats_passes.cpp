@@ -20,7 +20,7 @@ std::vector<std::pair<std::string, graph::Handle>> addStatistics(IzbFrame& f,
         graph::addTypedPass<StatsData>(
             g, "izb.stats.clear", graph::PassKind::Transfer,
             [&](graph::PassBuilder& b, StatsData& d) {
-                d.stats = b.write(statsBuf, Usage::TransferDst, true);
+                d.stats = b.write(statsBuf, Usage::TransferDst, graph::Contents::Discard);
             },
             [](const StatsData& d, graph::PassContext& c) {
                 vkCmdFillBuffer(c.commandBuffer(), c.buffer(d.stats), 0, VK_WHOLE_SIZE, 0u);
@@ -35,7 +35,7 @@ std::vector<std::pair<std::string, graph::Handle>> addStatistics(IzbFrame& f,
             d.stats = b.write(zeroed, Usage::Storage);
             d.lengths =
                 b.write(g.createImage("izb.listLength", {f.grid(), f.grid(), 1, kDebugFormat}),
-                        Usage::Storage, true);
+                        Usage::Storage, graph::Contents::Discard);
         },
         [&pipes, compact, lists, f](const StatsData& d, graph::PassContext& c) {
             VkCommandBuffer cmd = c.commandBuffer();
@@ -79,7 +79,7 @@ std::vector<std::pair<std::string, graph::Handle>> addStatistics(IzbFrame& f,
                 if (!compact) b.read(lists.nodes, Usage::Storage);
                 d.image = b.write(
                     g.createImage("izb.pixelListLength", {f.width(), f.height(), 1, kDebugFormat}),
-                    Usage::Storage, true);
+                    Usage::Storage, graph::Contents::Discard);
             },
             [&pipes, f, lists, compact](const DualityData& d, graph::PassContext& c) {
                 VkCommandBuffer cmd = c.commandBuffer();
@@ -114,8 +114,10 @@ std::vector<std::pair<std::string, graph::Handle>> addMaskImages(IzbFrame& f,
         [&](graph::PassBuilder& b, MaskData& d) {
             b.read(masks, Usage::Storage);
             graph::ImageDesc desc{f.width(), f.height(), 1, kDebugFormat};
-            d.low = b.write(g.createImage("izb.maskLow", desc), Usage::Storage, true);
-            d.high = b.write(g.createImage("izb.maskHigh", desc), Usage::Storage, true);
+            d.low = b.write(g.createImage("izb.maskLow", desc), Usage::Storage,
+                            graph::Contents::Discard);
+            d.high = b.write(g.createImage("izb.maskHigh", desc), Usage::Storage,
+                             graph::Contents::Discard);
         },
         [&pipes, masks, pc = f.pc](const MaskData& d, graph::PassContext& c) {
             VkCommandBuffer cmd = c.commandBuffer();

@@ -22,7 +22,7 @@ graph::Handle addCullPrepass(IzbFrame& f, const Lists& lists, bool cull) {
                    if (cull) b.read(lists.maxDepth, Usage::TransferSrc);
                    d.depth = b.write(
                        g.createImage("izb.lightDepth", {grid, grid, layers, kLightDepthFormat}),
-                       Usage::TransferDst, true);
+                       Usage::TransferDst, graph::Contents::Discard);
                },
                [cull, maxDepth = lists.maxDepth, grid, layers](const DepthData& d,
                                                                graph::PassContext& c) {
@@ -166,7 +166,7 @@ graph::Handle addResolve(IzbFrame& f, const IzbPipelines& pipes, graph::Handle s
                    b.read(shadowed, Usage::Storage);
                    d.vis = b.write(g.createImage("visibility/izb", {f.width(), f.height(), 1,
                                                                     render::kVisibilityFormat}),
-                                   Usage::Storage, true);
+                                   Usage::Storage, graph::Contents::Discard);
                },
                [&pipes, shadowed, pc = f.pc](const VisData& d, graph::PassContext& c) {
                    VkCommandBuffer cmd = c.commandBuffer();

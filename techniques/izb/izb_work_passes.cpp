@@ -31,7 +31,8 @@ WorkBuffers addWorkLengths(IzbFrame& f, const IzbPipelines& pipes, const Lists& 
         g, "izb.work.clear", graph::PassKind::Transfer,
         [&](graph::PassBuilder& b, WorkBuffers& d) {
             auto zeroed = [&](const char* name, VkDeviceSize bytes) {
-                return b.write(g.createBuffer(name, {bytes}), Usage::TransferDst, true);
+                return b.write(g.createBuffer(name, {bytes}), Usage::TransferDst,
+                               graph::Contents::Discard);
             };
             d.counters = zeroed("izb.work.counters", sizeof(IzbWorkCounters));
             d.groups = zeroed("izb.work.groups", workGroupBytes(capacity));
@@ -61,8 +62,8 @@ WorkBuffers addWorkLengths(IzbFrame& f, const IzbPipelines& pipes, const Lists& 
         [&](graph::PassBuilder& b, LengthData& d) {
             b.read(lists.head, Usage::Storage);
             if (!compact) b.read(lists.nodes, Usage::Storage);
-            d.lengths =
-                b.write(g.createBuffer("izb.work.lengths", {lengthBytes}), Usage::Storage, true);
+            d.lengths = b.write(g.createBuffer("izb.work.lengths", {lengthBytes}), Usage::Storage,
+                                graph::Contents::Discard);
             d.tileNodes = b.write(w.tileNodes, Usage::Storage);
         },
         [&pipes, lists, compact, f](const LengthData& d, graph::PassContext& c) {
@@ -129,7 +130,7 @@ std::vector<std::pair<std::string, graph::Handle>> addWorkReduce(IzbFrame& f,
                 b.read(work.tileNodes, Usage::Storage);
                 d.image = b.write(
                     g.createImage("izb.pixelWarpSteps", {f.width(), f.height(), 1, kDebugFormat}),
-                    Usage::Storage, true);
+                    Usage::Storage, graph::Contents::Discard);
             },
             [&pipes, f, cost = reduced.tileCost, nodes = work.tileNodes](const PixelData& d,
                                                                          graph::PassContext& c) {

@@ -173,7 +173,7 @@ graph::Handle ShadowMapTechnique::addMoments(graph::RenderGraph& g, graph::Handl
                    g, name, graph::PassKind::Compute,
                    [&](graph::PassBuilder& b, Data& d) {
                        b.read(src, Usage::Sampled);
-                       d.out = b.write(dst, Usage::Storage, true);
+                       d.out = b.write(dst, Usage::Storage, graph::Contents::Discard);
                    },
                    [&pipe, src, pc, groups, sampler](const Data& d, graph::PassContext& c) {
                        VkCommandBuffer cmd = c.commandBuffer();
@@ -241,7 +241,7 @@ shadow::TechniqueOutput ShadowMapTechnique::addPasses(shadow::FrameContext& ctx)
                              b.read(gb.geoNormal, Usage::Sampled);
                              b.read(map.depth, Usage::Sampled);
                              if (moments != map.depth) b.read(moments, Usage::Sampled);
-                             d.visibility = b.write(vis, Usage::Storage, true);
+                             d.visibility = b.write(vis, Usage::Storage, graph::Contents::Discard);
                          },
                          [this, map, moments, gb, pc, w, h](const Data& d, graph::PassContext& c) {
                              VkCommandBuffer cmd = c.commandBuffer();

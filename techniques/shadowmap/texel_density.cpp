@@ -41,7 +41,7 @@ graph::Handle TexelDensityPass::add(shadow::FrameContext& ctx, graph::Handle xfo
     counts = graph::addTypedPass<Cleared>(
                  g, prefix + ".density.clear", graph::PassKind::Transfer,
                  [&](graph::PassBuilder& b, Cleared& d) {
-                     d.counts = b.write(counts, Usage::TransferDst, true);
+                     d.counts = b.write(counts, Usage::TransferDst, graph::Contents::Discard);
                  },
                  [](const Cleared& d, graph::PassContext& c) {
                      vkCmdFillBuffer(c.commandBuffer(), c.buffer(d.counts), 0, VK_WHOLE_SIZE, 0u);
@@ -58,7 +58,8 @@ graph::Handle TexelDensityPass::add(shadow::FrameContext& ctx, graph::Handle xfo
                 b.read(xforms, Usage::Storage);
                 b.read(gb.position, Usage::Sampled);
                 d.counts = b.write(counts, Usage::Storage);
-                d.image = b.write(image, Usage::Storage, mode == 0);
+                d.image = b.write(image, Usage::Storage,
+                                  mode == 0 ? graph::Contents::Discard : graph::Contents::Keep);
             },
             [this, xforms, gb, pc, nearest](const Data& d, graph::PassContext& c) {
                 VkCommandBuffer cmd = c.commandBuffer();

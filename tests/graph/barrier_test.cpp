@@ -23,16 +23,19 @@ TEST(Barriers, ColorAttachmentThenSampledTransitionsLayouts) {
         "backbuffer", colorDesc(),
         ImportedImage{VK_NULL_HANDLE, VK_NULL_HANDLE, VK_IMAGE_LAYOUT_UNDEFINED,
                       VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT});
-    const PassId shade = graph.addPass(
-        "shade", PassKind::Graphics,
-        [&](PassBuilder& b) { lit = b.write(lit, Usage::ColorAttachment, true); }, {});
-    const PassId tonemap = graph.addPass("tonemap", PassKind::Graphics,
-                                         [&](PassBuilder& b) {
-                                             b.read(lit, Usage::Sampled);
-                                             backbuffer =
-                                                 b.write(backbuffer, Usage::ColorAttachment, true);
-                                         },
-                                         {});
+    const PassId shade =
+        graph.addPass("shade", PassKind::Graphics,
+                      [&](PassBuilder& b) {
+                          lit = b.write(lit, Usage::ColorAttachment, graph::Contents::Discard);
+                      },
+                      {});
+    const PassId tonemap = graph.addPass(
+        "tonemap", PassKind::Graphics,
+        [&](PassBuilder& b) {
+            b.read(lit, Usage::Sampled);
+            backbuffer = b.write(backbuffer, Usage::ColorAttachment, graph::Contents::Discard);
+        },
+        {});
     graph.requestOutput(backbuffer);
     const CompiledGraph& compiled = graph.compile();
     ASSERT_EQ(executionOrder(compiled), (std::vector<PassId>{shade, tonemap}));
@@ -85,15 +88,17 @@ TEST(Barriers, StorageBufferReadAfterWriteBetweenComputePasses) {
     Handle tiles = graph.createBuffer("tiles", BufferDesc{4096});
     Handle result = graph.importBuffer("result", BufferDesc{64},
                                        ImportedBuffer{VK_NULL_HANDLE, kAllBufferUsage});
-    const PassId produce =
-        graph.addPass("produce", PassKind::Compute,
-                      [&](PassBuilder& b) { tiles = b.write(tiles, Usage::Storage, true); }, {});
-    const PassId consume = graph.addPass("consume", PassKind::Compute,
-                                         [&](PassBuilder& b) {
-                                             b.read(tiles, Usage::Storage);
-                                             result = b.write(result, Usage::Storage, true);
-                                         },
-                                         {});
+    const PassId produce = graph.addPass(
+        "produce", PassKind::Compute,
+        [&](PassBuilder& b) { tiles = b.write(tiles, Usage::Storage, graph::Contents::Discard); },
+        {});
+    const PassId consume =
+        graph.addPass("consume", PassKind::Compute,
+                      [&](PassBuilder& b) {
+                          b.read(tiles, Usage::Storage);
+                          result = b.write(result, Usage::Storage, graph::Contents::Discard);
+                      },
+                      {});
     graph.requestOutput(result);
     const CompiledGraph& compiled = graph.compile();
 
@@ -126,9 +131,12 @@ TEST(Barriers, StorageBufferReadAfterWriteBetweenComputePasses) {
 TEST(Barriers, NoBarrierForReadAfterReadInTheSameScope) {
     RenderGraph graph;
     Handle shadow = graph.createImage("shadow", colorDesc());
-    const PassId render = graph.addPass(
-        "render", PassKind::Graphics,
-        [&](PassBuilder& b) { shadow = b.write(shadow, Usage::ColorAttachment, true); }, {});
+    const PassId render = graph.addPass("render", PassKind::Graphics,
+                                        [&](PassBuilder& b) {
+                                            shadow = b.write(shadow, Usage::ColorAttachment,
+                                                             graph::Contents::Discard);
+                                        },
+                                        {});
     std::vector<PassId> readers;
     for (const char* name : {"light0", "light1", "light2"}) {
         readers.push_back(graph.addPass(name, PassKind::Graphics,
@@ -219,7 +227,9 @@ TEST(Barriers, ImportedImageAlreadyInFinalLayoutNeedsNoFinalBarrier) {
                           ImportedImage{VK_NULL_HANDLE, VK_NULL_HANDLE, VK_IMAGE_LAYOUT_UNDEFINED,
                                         VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kAllImageUsage});
     graph.addPass("draw", PassKind::Graphics,
-                  [&](PassBuilder& b) { target = b.write(target, Usage::ColorAttachment, true); },
+                  [&](PassBuilder& b) {
+                      target = b.write(target, Usage::ColorAttachment, graph::Contents::Discard);
+                  },
                   {});
     graph.requestOutput(target);
     EXPECT_TRUE(graph.compile().finalBarriers.empty());
@@ -228,9 +238,12 @@ TEST(Barriers, ImportedImageAlreadyInFinalLayoutNeedsNoFinalBarrier) {
 TEST(Barriers, WriteAfterReadWaitsForEveryReader) {
     RenderGraph graph;
     Handle vertices = graph.createBuffer("vertices", BufferDesc{1024});
-    const PassId fill = graph.addPass(
-        "fill", PassKind::Compute,
-        [&](PassBuilder& b) { vertices = b.write(vertices, Usage::Storage, true); }, {});
+    const PassId fill =
+        graph.addPass("fill", PassKind::Compute,
+                      [&](PassBuilder& b) {
+                          vertices = b.write(vertices, Usage::Storage, graph::Contents::Discard);
+                      },
+                      {});
     const PassId draw = graph.addPass("draw", PassKind::Graphics,
                                       [&](PassBuilder& b) {
                                           b.read(vertices, Usage::Vertex);
@@ -274,22 +287,23 @@ TEST(Barriers, UsesOfOneResourceInOnePassMergeIntoOneBarrier) {
     Handle feedback = graph.createImage("feedback", colorDesc());
     Handle depth = graph.createImage("depth", depthDesc());
     Handle out = graph.createImage("out", colorDesc());
-    const PassId prepass = graph.addPass("prepass", PassKind::Graphics,
-                                         [&](PassBuilder& b) {
-                                             feedback =
-                                                 b.write(feedback, Usage::ColorAttachment, true);
-                                             depth = b.write(depth, Usage::DepthAttachment, true);
-                                         },
-                                         {});
-    const PassId blend = graph.addPass("blend", PassKind::Graphics,
-                                       [&](PassBuilder& b) {
-                                           b.read(feedback, Usage::Sampled);
-                                           feedback = b.write(feedback, Usage::ColorAttachment);
-                                           b.read(depth, Usage::DepthAttachment);
-                                           b.read(depth, Usage::Sampled);
-                                           out = b.write(out, Usage::ColorAttachment, true);
-                                       },
-                                       {});
+    const PassId prepass = graph.addPass(
+        "prepass", PassKind::Graphics,
+        [&](PassBuilder& b) {
+            feedback = b.write(feedback, Usage::ColorAttachment, graph::Contents::Discard);
+            depth = b.write(depth, Usage::DepthAttachment, graph::Contents::Discard);
+        },
+        {});
+    const PassId blend =
+        graph.addPass("blend", PassKind::Graphics,
+                      [&](PassBuilder& b) {
+                          b.read(feedback, Usage::Sampled);
+                          feedback = b.write(feedback, Usage::ColorAttachment);
+                          b.read(depth, Usage::DepthAttachment);
+                          b.read(depth, Usage::Sampled);
+                          out = b.write(out, Usage::ColorAttachment, graph::Contents::Discard);
+                      },
+                      {});
     graph.requestOutput(feedback);
     graph.requestOutput(out);
     const CompiledGraph& compiled = graph.compile();
@@ -327,13 +341,13 @@ TEST(Barriers, UsageFlagsAreTheUnionOfSurvivingUses) {
     graph.addPass("build", PassKind::Compute,
                   [&](PassBuilder& b) {
                       b.read(ubo, Usage::Uniform);
-                      args = b.write(args, Usage::Storage, true);
+                      args = b.write(args, Usage::Storage, graph::Contents::Discard);
                   },
                   {});
     graph.addPass("draw", PassKind::Graphics,
                   [&](PassBuilder& b) {
                       b.read(args, Usage::Indirect);
-                      color = b.write(color, Usage::ColorAttachment, true);
+                      color = b.write(color, Usage::ColorAttachment, graph::Contents::Discard);
                   },
                   {});
     graph.addPass("copy", PassKind::Transfer,

@@ -11,11 +11,15 @@ TEST(Culling, UnrequestedPassIsCulledAndNeverExecuted) {
     int debugRuns = 0;
     const PassId mainPass = graph.addPass(
         "main", PassKind::Graphics,
-        [&](PassBuilder& b) { color = b.write(color, Usage::ColorAttachment, true); },
+        [&](PassBuilder& b) {
+            color = b.write(color, Usage::ColorAttachment, graph::Contents::Discard);
+        },
         [&](PassContext&) { ++mainRuns; });
     const PassId debugPass = graph.addPass(
         "debug", PassKind::Graphics,
-        [&](PassBuilder& b) { debug = b.write(debug, Usage::ColorAttachment, true); },
+        [&](PassBuilder& b) {
+            debug = b.write(debug, Usage::ColorAttachment, graph::Contents::Discard);
+        },
         [&](PassContext&) { ++debugRuns; });
     graph.requestOutput(color);
 
@@ -68,26 +72,27 @@ TEST(Culling, TransitiveDependenciesAreKept) {
     };
     const PassId pa = graph.addPass(
         "pa", PassKind::Graphics,
-        [&](PassBuilder& pb) { a = pb.write(a, Usage::ColorAttachment, true); }, record("pa"));
+        [&](PassBuilder& pb) { a = pb.write(a, Usage::ColorAttachment, graph::Contents::Discard); },
+        record("pa"));
     const PassId side = graph.addPass(
         "side", PassKind::Graphics,
         [&](PassBuilder& pb) {
             pb.read(a, Usage::Sampled);
-            unused = pb.write(unused, Usage::ColorAttachment, true);
+            unused = pb.write(unused, Usage::ColorAttachment, graph::Contents::Discard);
         },
         record("side"));
     const PassId pb = graph.addPass(
         "pb", PassKind::Graphics,
         [&](PassBuilder& builder) {
             builder.read(a, Usage::Sampled);
-            b = builder.write(b, Usage::ColorAttachment, true);
+            b = builder.write(b, Usage::ColorAttachment, graph::Contents::Discard);
         },
         record("pb"));
     const PassId pc = graph.addPass(
         "pc", PassKind::Compute,
         [&](PassBuilder& builder) {
             builder.read(b, Usage::Sampled);
-            c = builder.write(c, Usage::Storage, true);
+            c = builder.write(c, Usage::Storage, graph::Contents::Discard);
         },
         record("pc"));
     graph.requestOutput(c);
@@ -102,8 +107,10 @@ TEST(Culling, TransitiveDependenciesAreKept) {
 TEST(Culling, NothingRequestedCullsEverything) {
     RenderGraph graph;
     Handle a = graph.createImage("a", colorDesc());
-    graph.addPass("p0", PassKind::Graphics,
-                  [&](PassBuilder& b) { a = b.write(a, Usage::ColorAttachment, true); }, {});
+    graph.addPass(
+        "p0", PassKind::Graphics,
+        [&](PassBuilder& b) { a = b.write(a, Usage::ColorAttachment, graph::Contents::Discard); },
+        {});
     graph.addPass("p1", PassKind::Graphics, [&](PassBuilder& b) { b.read(a, Usage::Sampled); }, {});
     const CompiledGraph& compiled = graph.compile();
     EXPECT_TRUE(compiled.passes.empty());
@@ -122,7 +129,7 @@ TEST(Culling, RequestingImportedVersionZeroKeepsNothing) {
     graph.addPass("reader", PassKind::Graphics,
                   [&](PassBuilder& b) {
                       b.read(history, Usage::Sampled);
-                      out = b.write(out, Usage::ColorAttachment, true);
+                      out = b.write(out, Usage::ColorAttachment, graph::Contents::Discard);
                   },
                   {});
     graph.requestOutput(history);
@@ -132,16 +139,20 @@ TEST(Culling, RequestingImportedVersionZeroKeepsNothing) {
 }
 
 TEST(Culling, DiscardingWriteDoesNotKeepThePreviousWriter) {
-    for (bool discard : {true, false}) {
+    for (Contents contents : {Contents::Discard, Contents::Keep}) {
+        const bool discard = contents == Contents::Discard;
         SCOPED_TRACE(discard ? "discard" : "keep contents");
         RenderGraph graph;
         Handle r = graph.createImage("r", colorDesc());
-        const PassId first = graph.addPass(
-            "first", PassKind::Graphics,
-            [&](PassBuilder& b) { r = b.write(r, Usage::ColorAttachment, true); }, {});
+        const PassId first =
+            graph.addPass("first", PassKind::Graphics,
+                          [&](PassBuilder& b) {
+                              r = b.write(r, Usage::ColorAttachment, graph::Contents::Discard);
+                          },
+                          {});
         const PassId second = graph.addPass(
             "second", PassKind::Graphics,
-            [&](PassBuilder& b) { r = b.write(r, Usage::ColorAttachment, discard); }, {});
+            [&](PassBuilder& b) { r = b.write(r, Usage::ColorAttachment, contents); }, {});
         graph.requestOutput(r);
         const CompiledGraph& compiled = graph.compile();
         if (discard) {
@@ -157,15 +168,17 @@ TEST(Culling, ReaderOfAnOverwrittenVersionDoesNotContribute) {
     RenderGraph graph;
     Handle r = graph.createImage("r", colorDesc());
     Handle peek = graph.createImage("peek", colorDesc());
-    const PassId writer =
-        graph.addPass("writer", PassKind::Graphics,
-                      [&](PassBuilder& b) { r = b.write(r, Usage::ColorAttachment, true); }, {});
-    const PassId reader = graph.addPass("reader", PassKind::Graphics,
-                                        [&](PassBuilder& b) {
-                                            b.read(r, Usage::Sampled);
-                                            peek = b.write(peek, Usage::ColorAttachment, true);
-                                        },
-                                        {});
+    const PassId writer = graph.addPass(
+        "writer", PassKind::Graphics,
+        [&](PassBuilder& b) { r = b.write(r, Usage::ColorAttachment, graph::Contents::Discard); },
+        {});
+    const PassId reader =
+        graph.addPass("reader", PassKind::Graphics,
+                      [&](PassBuilder& b) {
+                          b.read(r, Usage::Sampled);
+                          peek = b.write(peek, Usage::ColorAttachment, graph::Contents::Discard);
+                      },
+                      {});
     const PassId overwrite =
         graph.addPass("overwrite", PassKind::Graphics,
                       [&](PassBuilder& b) { r = b.write(r, Usage::ColorAttachment); }, {});
@@ -180,9 +193,10 @@ TEST(Culling, ExplicitDependencyKeepsItsSource) {
     Handle a = graph.createImage("a", colorDesc());
     const PassId setup = graph.addPass("setup", PassKind::Transfer, {}, {});
     const PassId unrelated = graph.addPass("unrelated", PassKind::Transfer, {}, {});
-    const PassId draw =
-        graph.addPass("draw", PassKind::Graphics,
-                      [&](PassBuilder& b) { a = b.write(a, Usage::ColorAttachment, true); }, {});
+    const PassId draw = graph.addPass(
+        "draw", PassKind::Graphics,
+        [&](PassBuilder& b) { a = b.write(a, Usage::ColorAttachment, graph::Contents::Discard); },
+        {});
     graph.addDependency(setup, draw);
     graph.requestOutput(a);
     const CompiledGraph& compiled = graph.compile();

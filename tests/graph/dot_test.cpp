@@ -33,19 +33,24 @@ struct SmallGraph {
             "backbuffer", colorDesc(),
             ImportedImage{VK_NULL_HANDLE, VK_NULL_HANDLE, VK_IMAGE_LAYOUT_UNDEFINED,
                           VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, kAllImageUsage});
-        shade = graph.addPass(
-            "shade", PassKind::Graphics,
-            [&](PassBuilder& b) { lit = b.write(lit, Usage::ColorAttachment, true); }, {});
+        shade =
+            graph.addPass("shade", PassKind::Graphics,
+                          [&](PassBuilder& b) {
+                              lit = b.write(lit, Usage::ColorAttachment, graph::Contents::Discard);
+                          },
+                          {});
         debugPass = graph.addPass("debug", PassKind::Graphics,
                                   [&](PassBuilder& b) {
                                       b.read(lit, Usage::Sampled);
-                                      debug = b.write(debug, Usage::ColorAttachment, true);
+                                      debug = b.write(debug, Usage::ColorAttachment,
+                                                      graph::Contents::Discard);
                                   },
                                   {});
         present = graph.addPass("present", PassKind::Graphics,
                                 [&](PassBuilder& b) {
                                     b.read(lit, Usage::Sampled);
-                                    backbuffer = b.write(backbuffer, Usage::ColorAttachment, true);
+                                    backbuffer = b.write(backbuffer, Usage::ColorAttachment,
+                                                         graph::Contents::Discard);
                                 },
                                 {});
         graph.requestOutput(backbuffer);
@@ -94,7 +99,7 @@ TEST(Recompile, AddingPassesRecomputesEverything) {
         "readback", PassKind::Transfer,
         [&](PassBuilder& b) {
             b.read(g.debug, Usage::TransferSrc);
-            copy = b.write(copy, Usage::TransferDst, true);
+            copy = b.write(copy, Usage::TransferDst, graph::Contents::Discard);
             b.sideEffect();
         },
         [&](PassContext&) { ++readbackRuns; });

@@ -12,7 +12,7 @@ TEST(Errors, ReadOfATransientNoPassWrites) {
     graph.addPass("shade", PassKind::Graphics,
                   [&](PassBuilder& b) {
                       b.read(visibility, Usage::Sampled);
-                      out = b.write(out, Usage::ColorAttachment, true);
+                      out = b.write(out, Usage::ColorAttachment, graph::Contents::Discard);
                   },
                   {});
     graph.requestOutput(out);
@@ -50,12 +50,18 @@ TEST(Errors, TwoWritersOfTheSameVersion) {
     RenderGraph graph;
     const Handle shadow = graph.createImage("shadow", depthDesc());
     Handle afterFirst;
-    graph.addPass(
-        "cascade0", PassKind::Graphics,
-        [&](PassBuilder& b) { afterFirst = b.write(shadow, Usage::DepthAttachment, true); }, {});
+    graph.addPass("cascade0", PassKind::Graphics,
+                  [&](PassBuilder& b) {
+                      afterFirst =
+                          b.write(shadow, Usage::DepthAttachment, graph::Contents::Discard);
+                  },
+                  {});
     const std::string message = errorOf([&] {
         graph.addPass("cascade1", PassKind::Graphics,
-                      [&](PassBuilder& b) { b.write(shadow, Usage::DepthAttachment, true); }, {});
+                      [&](PassBuilder& b) {
+                          (void)b.write(shadow, Usage::DepthAttachment, graph::Contents::Discard);
+                      },
+                      {});
     });
     EXPECT_THAT(message, HasSubstr("'cascade0'"));
     EXPECT_THAT(message, HasSubstr("'cascade1'"));
@@ -80,8 +86,9 @@ TEST(Errors, FailedSetupRollsBackEveryWrite) {
     Handle b = graph.createBuffer("b", BufferDesc{64});
     EXPECT_THROW(graph.addPass("broken", PassKind::Graphics,
                                [&](PassBuilder& builder) {
-                                   builder.write(a, Usage::ColorAttachment, true);
-                                   builder.write(b, Usage::Storage, true);
+                                   (void)builder.write(a, Usage::ColorAttachment,
+                                                       graph::Contents::Discard);
+                                   (void)builder.write(b, Usage::Storage, graph::Contents::Discard);
                                    builder.read(a, Usage::Uniform);  // mismatch: image as Uniform
                                },
                                {}),
@@ -97,12 +104,14 @@ TEST(Errors, StaleRead) {
     const Handle v1 = [&] {
         Handle h;
         graph.addPass("prepass", PassKind::Graphics,
-                      [&](PassBuilder& b) { h = b.write(depth, Usage::DepthAttachment, true); },
+                      [&](PassBuilder& b) {
+                          h = b.write(depth, Usage::DepthAttachment, graph::Contents::Discard);
+                      },
                       {});
         return h;
     }();
     graph.addPass("opaque", PassKind::Graphics,
-                  [&](PassBuilder& b) { b.write(v1, Usage::DepthAttachment); }, {});
+                  [&](PassBuilder& b) { (void)b.write(v1, Usage::DepthAttachment); }, {});
     const std::string message = errorOf([&] {
         graph.addPass("ssao", PassKind::Compute,
                       [&](PassBuilder& b) { b.read(v1, Usage::Sampled); }, {});
@@ -116,9 +125,10 @@ TEST(Errors, StaleRead) {
 TEST(Errors, CycleThroughAddDependency) {
     RenderGraph graph;
     Handle a = graph.createImage("a", colorDesc());
-    const PassId producer =
-        graph.addPass("producer", PassKind::Graphics,
-                      [&](PassBuilder& b) { a = b.write(a, Usage::ColorAttachment, true); }, {});
+    const PassId producer = graph.addPass(
+        "producer", PassKind::Graphics,
+        [&](PassBuilder& b) { a = b.write(a, Usage::ColorAttachment, graph::Contents::Discard); },
+        {});
     const PassId consumer = graph.addPass("consumer", PassKind::Graphics,
                                           [&](PassBuilder& b) {
                                               b.read(a, Usage::Sampled);
@@ -174,7 +184,7 @@ TEST_P(UsageMismatch, IsRejectedNamingPassResourceAndUsage) {
         graph.addPass("user", c.kind,
                       [&](PassBuilder& b) {
                           if (c.write) {
-                              b.write(h, c.usage, true);
+                              (void)b.write(h, c.usage, graph::Contents::Discard);
                           } else {
                               b.read(h, c.usage);
                           }
@@ -244,7 +254,7 @@ TEST(Errors, ImportedResourceWithinItsAllowedUsageIsAccepted) {
     EXPECT_NO_THROW(graph.addPass("user", PassKind::Compute,
                                   [&](PassBuilder& b) {
                                       b.read(buffer, Usage::Indirect);
-                                      b.write(image, Usage::Storage);
+                                      (void)b.write(image, Usage::Storage);
                                   },
                                   {}));
 }
@@ -266,7 +276,8 @@ TEST(Errors, InvalidHandles) {
     EXPECT_THAT(errorOf([&] {
                     graph.addPass("writer", PassKind::Graphics,
                                   [&](PassBuilder& b) {
-                                      b.write(Handle{a.resource, 1}, Usage::ColorAttachment, true);
+                                      (void)b.write(Handle{a.resource, 1}, Usage::ColorAttachment,
+                                                    graph::Contents::Discard);
                                   },
                                   {});
                 }),
@@ -306,7 +317,8 @@ TEST(Errors, BuilderUsedOutsideItsSetup) {
     Handle a = graph.createImage("a", colorDesc());
     std::optional<PassBuilder> kept;
     graph.addPass("p", PassKind::Graphics, [&](PassBuilder& b) { kept.emplace(b); }, {});
-    EXPECT_THROW(kept->write(a, Usage::ColorAttachment, true), GraphError);
+    EXPECT_THROW((void)kept->write(a, Usage::ColorAttachment, graph::Contents::Discard),
+                 GraphError);
     EXPECT_THROW(kept->sideEffect(), GraphError);
     EXPECT_EQ(graph.latest(a.resource).version, 0u);
 }

@@ -22,24 +22,27 @@ struct Chain {
             ImportedImage{VK_NULL_HANDLE, VK_NULL_HANDLE, VK_IMAGE_LAYOUT_UNDEFINED,
                           VK_IMAGE_LAYOUT_UNDEFINED, kAllImageUsage});
         p0 = graph.addPass("p0", PassKind::Graphics,
-                           [&](PassBuilder& pb) { a = pb.write(a, Usage::ColorAttachment, true); },
+                           [&](PassBuilder& pb) {
+                               a = pb.write(a, Usage::ColorAttachment, graph::Contents::Discard);
+                           },
                            {});
         p1 = graph.addPass("p1", PassKind::Graphics,
                            [&](PassBuilder& pb) {
                                pb.read(a, Usage::Sampled);
-                               b = pb.write(b, Usage::ColorAttachment, true);
+                               b = pb.write(b, Usage::ColorAttachment, graph::Contents::Discard);
                            },
                            {});
         p2 = graph.addPass("p2", PassKind::Graphics,
                            [&](PassBuilder& pb) {
                                pb.read(b, Usage::Sampled);
-                               c = pb.write(c, Usage::ColorAttachment, true);
+                               c = pb.write(c, Usage::ColorAttachment, graph::Contents::Discard);
                            },
                            {});
         p3 = graph.addPass("p3", PassKind::Graphics,
                            [&](PassBuilder& pb) {
                                pb.read(c, Usage::Sampled);
-                               out = pb.write(out, Usage::ColorAttachment, true);
+                               out =
+                                   pb.write(out, Usage::ColorAttachment, graph::Contents::Discard);
                            },
                            {});
         graph.requestOutput(out);
@@ -80,13 +83,14 @@ TEST(Memory, ResourcesAliveTogetherNeverShare) {
     Handle out = graph.createImage("out", colorDesc());
     graph.addPass("gbuffer", PassKind::Graphics,
                   [&](PassBuilder& b) {
-                      for (Handle& t : targets) t = b.write(t, Usage::ColorAttachment, true);
+                      for (Handle& t : targets)
+                          t = b.write(t, Usage::ColorAttachment, graph::Contents::Discard);
                   },
                   {});
     graph.addPass("resolve", PassKind::Graphics,
                   [&](PassBuilder& b) {
                       for (Handle& t : targets) b.read(t, Usage::Sampled);
-                      out = b.write(out, Usage::ColorAttachment, true);
+                      out = b.write(out, Usage::ColorAttachment, graph::Contents::Discard);
                   },
                   {});
     graph.requestOutput(out);
@@ -152,8 +156,9 @@ TEST(Memory, EstimatesFromDescriptions) {
             c.desc.format >= VK_FORMAT_D16_UNORM && c.desc.format <= VK_FORMAT_D32_SFLOAT_S8_UINT;
         graph.addPass("write", PassKind::Graphics,
                       [&](PassBuilder& b) {
-                          image = b.write(
-                              image, depth ? Usage::DepthAttachment : Usage::ColorAttachment, true);
+                          image = b.write(image,
+                                          depth ? Usage::DepthAttachment : Usage::ColorAttachment,
+                                          graph::Contents::Discard);
                       },
                       {});
         graph.requestOutput(image);
@@ -164,7 +169,10 @@ TEST(Memory, EstimatesFromDescriptions) {
     RenderGraph graph;
     Handle buffer = graph.createBuffer("buffer", BufferDesc{12345});
     graph.addPass("fill", PassKind::Transfer,
-                  [&](PassBuilder& b) { buffer = b.write(buffer, Usage::TransferDst, true); }, {});
+                  [&](PassBuilder& b) {
+                      buffer = b.write(buffer, Usage::TransferDst, graph::Contents::Discard);
+                  },
+                  {});
     graph.requestOutput(buffer);
     ASSERT_EQ(graph.compile().allocations.size(), 1u);
     EXPECT_EQ(graph.compiled().allocations[0].size, 12345u);

@@ -29,9 +29,10 @@ TEST(Ordering, ExplicitDependencyMovesOnlyWhatItMust) {
 TEST(Ordering, ReadAfterWriteIsRespected) {
     RenderGraph graph;
     Handle a = graph.createImage("a", colorDesc());
-    const PassId writer =
-        graph.addPass("writer", PassKind::Graphics,
-                      [&](PassBuilder& b) { a = b.write(a, Usage::ColorAttachment, true); }, {});
+    const PassId writer = graph.addPass(
+        "writer", PassKind::Graphics,
+        [&](PassBuilder& b) { a = b.write(a, Usage::ColorAttachment, graph::Contents::Discard); },
+        {});
     const PassId reader = graph.addPass("reader", PassKind::Graphics,
                                         [&](PassBuilder& b) {
                                             b.read(a, Usage::Sampled);
@@ -47,9 +48,9 @@ TEST(Ordering, ReadAfterWriteIsRespected) {
 TEST(Ordering, WriteAfterReadIsRespected) {
     RenderGraph graph;
     Handle r = graph.createBuffer("r", BufferDesc{256});
-    const PassId writer =
-        graph.addPass("writer", PassKind::Compute,
-                      [&](PassBuilder& b) { r = b.write(r, Usage::Storage, true); }, {});
+    const PassId writer = graph.addPass(
+        "writer", PassKind::Compute,
+        [&](PassBuilder& b) { r = b.write(r, Usage::Storage, graph::Contents::Discard); }, {});
     const PassId reader = graph.addPass("reader", PassKind::Compute,
                                         [&](PassBuilder& b) {
                                             b.read(r, Usage::Storage);
@@ -72,13 +73,13 @@ TEST(Ordering, WriteAfterWriteIsRespectedEvenWhenDiscarding) {
     Handle r = graph.createBuffer("r", BufferDesc{256});
     const PassId first = graph.addPass("first", PassKind::Compute,
                                        [&](PassBuilder& b) {
-                                           r = b.write(r, Usage::Storage, true);
+                                           r = b.write(r, Usage::Storage, graph::Contents::Discard);
                                            b.sideEffect();
                                        },
                                        {});
-    const PassId second =
-        graph.addPass("second", PassKind::Compute,
-                      [&](PassBuilder& b) { r = b.write(r, Usage::Storage, true); }, {});
+    const PassId second = graph.addPass(
+        "second", PassKind::Compute,
+        [&](PassBuilder& b) { r = b.write(r, Usage::Storage, graph::Contents::Discard); }, {});
     const PassId late = sideEffectPass(graph, "late");
     graph.addDependency(late, first);
     graph.requestOutput(r);
@@ -92,26 +93,32 @@ TEST(Ordering, EveryEdgeOfALargerGraphIsRespected) {
     Handle b = graph.createImage("b", colorDesc());
     Handle c = graph.createImage("c", colorDesc());
     Handle out = graph.createImage("out", colorDesc());
-    const PassId pa = graph.addPass(
-        "pa", PassKind::Graphics,
-        [&](PassBuilder& builder) { a = builder.write(a, Usage::ColorAttachment, true); }, {});
-    const PassId pb = graph.addPass("pb", PassKind::Graphics,
-                                    [&](PassBuilder& builder) {
-                                        builder.read(a, Usage::Sampled);
-                                        b = builder.write(b, Usage::ColorAttachment, true);
-                                    },
-                                    {});
-    const PassId pc = graph.addPass("pc", PassKind::Graphics,
-                                    [&](PassBuilder& builder) {
-                                        builder.read(a, Usage::Sampled);
-                                        c = builder.write(c, Usage::ColorAttachment, true);
-                                    },
-                                    {});
+    const PassId pa =
+        graph.addPass("pa", PassKind::Graphics,
+                      [&](PassBuilder& builder) {
+                          a = builder.write(a, Usage::ColorAttachment, graph::Contents::Discard);
+                      },
+                      {});
+    const PassId pb =
+        graph.addPass("pb", PassKind::Graphics,
+                      [&](PassBuilder& builder) {
+                          builder.read(a, Usage::Sampled);
+                          b = builder.write(b, Usage::ColorAttachment, graph::Contents::Discard);
+                      },
+                      {});
+    const PassId pc =
+        graph.addPass("pc", PassKind::Graphics,
+                      [&](PassBuilder& builder) {
+                          builder.read(a, Usage::Sampled);
+                          c = builder.write(c, Usage::ColorAttachment, graph::Contents::Discard);
+                      },
+                      {});
     const PassId pd = graph.addPass("pd", PassKind::Graphics,
                                     [&](PassBuilder& builder) {
                                         builder.read(b, Usage::Sampled);
                                         builder.read(c, Usage::Sampled);
-                                        out = builder.write(out, Usage::ColorAttachment, true);
+                                        out = builder.write(out, Usage::ColorAttachment,
+                                                            graph::Contents::Discard);
                                     },
                                     {});
     graph.addDependency(pc, pb);

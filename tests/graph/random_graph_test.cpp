@@ -90,7 +90,10 @@ void buildRandom(RandomGraph& out, uint32_t seed) {
                               auto [usage, write] = uses[pick(static_cast<uint32_t>(uses.size()))];
                               if (!write && !initialised) continue;
                               if (write) {
-                                  b.write(h, usage, !initialised || pick(2) == 0);
+                                  (void)b.write(h, usage,
+                                                !initialised || pick(2) == 0
+                                                    ? Contents::Discard
+                                                    : Contents::Keep);
                               } else {
                                   b.read(h, usage);
                               }

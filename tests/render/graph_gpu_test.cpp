@@ -21,7 +21,7 @@ graph::Handle fillPass(graph::RenderGraph& g, const std::string& name, graph::Ha
     return graph::addTypedPass<Data>(
                g, name, graph::PassKind::Transfer,
                [&](graph::PassBuilder& b, Data& d) {
-                   d.out = b.write(target, Usage::TransferDst, true);
+                   d.out = b.write(target, Usage::TransferDst, graph::Contents::Discard);
                },
                [value, calls](const Data& d, graph::PassContext& ctx) {
                    graph::Handle out = d.out;
@@ -40,7 +40,7 @@ graph::Handle copyPass(graph::RenderGraph& g, const std::string& name, graph::Ha
                g, name, graph::PassKind::Transfer,
                [&](graph::PassBuilder& b, Data& d) {
                    b.read(src, Usage::TransferSrc);
-                   d.out = b.write(dst, Usage::TransferDst, true);
+                   d.out = b.write(dst, Usage::TransferDst, graph::Contents::Discard);
                },
                [src](const Data& d, graph::PassContext& ctx) {
                    graph::Handle out = d.out;

@@ -31,7 +31,7 @@ class DummyTechnique final : public ShadowTechnique {
         const Data& d = graph::addTypedPass<Data>(
             ctx.graph, "dummy.fill", graph::PassKind::Transfer,
             [&](graph::PassBuilder& b, Data& data) {
-                data.out = b.write(vis, graph::Usage::TransferDst, true);
+                data.out = b.write(vis, graph::Usage::TransferDst, graph::Contents::Discard);
             },
             [level](const Data& data, graph::PassContext& pc) {
                 VkClearColorValue c{};
