@@ -50,6 +50,18 @@ void Registry::remove(const std::string& name) {
                        m_techniques.end());
 }
 
+bool OutputDecl::matches(const std::string& produced) const {
+    const size_t star = name.find('*');
+    if (star != std::string::npos) {
+        // A family: the part before '*' is a prefix, the part after it a suffix.
+        const std::string prefix = name.substr(0, star), suffix = name.substr(star + 1);
+        return produced.size() >= prefix.size() + suffix.size() &&
+               produced.compare(0, prefix.size(), prefix) == 0 &&
+               produced.compare(produced.size() - suffix.size(), suffix.size(), suffix) == 0;
+    }
+    return produced == name;
+}
+
 std::string describeTechniques() {
     std::ostringstream s;
     for (const TechniqueInfo* t : Registry::instance().all()) {
@@ -58,6 +70,15 @@ std::string describeTechniques() {
             s << "  --set " << t->name << "." << p.name << "=<" << toString(p.type) << ">  default "
               << p.valueText(p.defaultValue) << ", " << p.rangeText()
               << (p.reallocates ? ", reallocates" : "") << "\n      " << p.help << "\n";
+        }
+        for (const OutputDecl& o : t->outputs) {
+            s << "  " << (o.kind == OutputDecl::Kind::Counter ? "counter " : "debug image ")
+              << o.name << (o.unit.empty() ? "" : " (" + o.unit + ")");
+            if (!o.when.empty()) {
+                s << ", with";
+                for (const std::string& w : o.when) s << " " << w;
+            }
+            s << "\n      " << o.help << "\n";
         }
     }
     return s.str();

@@ -15,11 +15,35 @@
 
 namespace shadowlab::shadow {
 
+// One output a technique declares: a counter (ShadowTechnique::counters) or a debug image
+// (TechniqueOutput::debugImages). A name with a '*' is a family (lists_len_*, cascade*_far).
+// `when`: the assignments under which it is produced ("izb.stats=true"); empty: always. The
+// conformance suite checks that each appears under its `when` and that nothing undeclared does.
+struct OutputDecl {
+    enum class Kind { Counter, DebugImage };
+    Kind kind = Kind::Counter;
+    std::string name, unit, help;
+    std::vector<std::string> when;
+
+    static OutputDecl counter(std::string name, std::string unit, std::string help,
+                              std::vector<std::string> when = {}) {
+        return {Kind::Counter, std::move(name), std::move(unit), std::move(help), std::move(when)};
+    }
+    static OutputDecl image(std::string name, std::string unit, std::string help,
+                            std::vector<std::string> when = {}) {
+        return {Kind::DebugImage, std::move(name), std::move(unit), std::move(help),
+                std::move(when)};
+    }
+    // Does `produced` (a counter's or an image's name) fall under this declaration?
+    bool matches(const std::string& produced) const;
+};
+
 struct TechniqueInfo {
     std::string name;  // lower-case, no dots: the prefix of its qualified parameter names
     std::string description;
     std::vector<ParamDecl> params;
     std::function<std::unique_ptr<ShadowTechnique>(gpu::Device&, const ParamSet&)> create;
+    std::vector<OutputDecl> outputs;  // its counters and debug images
 };
 
 class Registry {

@@ -37,6 +37,7 @@ using render::CascadeSet;
 using render::kMaxCascades;
 using render::SplitScheme;
 using shadow::ParamDecl;
+using Out = shadow::OutputDecl;
 
 constexpr auto kSsbo = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 constexpr auto kTex = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
@@ -306,6 +307,22 @@ const shadow::TechniqueInfo kCascades{
         }),
     [](gpu::Device& device, const shadow::ParamSet& p) {
         return std::make_unique<CascadesTechnique>(device, p);
+    },
+    {
+        Out::counter("cascades", "", "cascades declared"),
+        Out::counter("cascades_active", "", "cascades holding samples"),
+        Out::counter("cascades_skipped", "", "cascades without samples (draw nothing)"),
+        Out::counter("resolution", "texels", "texels per side of each cascade's map"),
+        Out::counter("split_near", "world units", "view depth the first cascade starts at"),
+        Out::counter("cascade*_far", "world units", "view depth cascade k ends at"),
+        Out::counter("cascade*_samples", "pixels", "samples in cascade k"),
+        Out::counter("cascade*_clusters_drawn", "clusters", "caster clusters cascade k draws"),
+        Out::counter("cascade*_triangles_drawn", "triangles", "their triangles"),
+        Out::counter("caster_clusters", "clusters", "the scene's caster clusters"),
+        Out::counter("bytes_depth", "bytes", "the array of cascade maps"),
+        Out::image("cascade_index", "cascade", "cascade per pixel, fractional in blend bands"),
+        Out::image("texel_density", "samples per texel",
+                   "eye samples per shadow texel of the pixel's cascade", {"cascades.stats=true"}),
     }};
 SHADOWLAB_REGISTER_TECHNIQUE(kCascades);
 

@@ -36,9 +36,9 @@ class RaytracedTechnique final : public shadow::ShadowTechnique {
             const auto start = std::chrono::steady_clock::now();
             m_embree = std::make_unique<reference::EmbreeScene>(frame.scene);
             m_scene = &frame.scene;
-            m_buildMs = std::chrono::duration<double, std::milli>(
-                            std::chrono::steady_clock::now() - start)
-                            .count();
+            m_buildMs =
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                    .count();
         }
         reference::toTracer(*frame.gbuffer, m_gbuffer);
         m_visibility =
@@ -85,6 +85,11 @@ const shadow::TechniqueInfo kRaytraced{
     },
     [](gpu::Device& device, const shadow::ParamSet& p) {
         return std::make_unique<RaytracedTechnique>(device, p);
+    },
+    {
+        shadow::OutputDecl::counter("shadow_rays", "rays", "shadow rays traced this frame"),
+        shadow::OutputDecl::counter("bvh_build_ms", "ms",
+                                    "the BVH build when the scene came in (not a frame cost)"),
     }};
 SHADOWLAB_REGISTER_TECHNIQUE(kRaytraced);
 

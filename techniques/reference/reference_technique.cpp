@@ -140,6 +140,14 @@ const shadow::TechniqueInfo kReference{
     },
     [](gpu::Device& device, const shadow::ParamSet& p) {
         return std::make_unique<ReferenceTechnique>(device, p);
+    },
+    {
+        shadow::OutputDecl::counter("host_ms", "ms", "the host stage: trace, conversion, cache"),
+        shadow::OutputDecl::counter("trace_ms", "ms", "Embree alone (0 on a cache hit)"),
+        shadow::OutputDecl::counter("bvh_build_ms", "ms", "the BVH build when a scene came in"),
+        shadow::OutputDecl::counter("primary_rays", "rays", "truth: primary rays"),
+        shadow::OutputDecl::counter("shadow_rays", "rays", "shadow rays traced"),
+        shadow::OutputDecl::counter("cache_hit", "0 or 1", "1: read from the disk cache"),
     }};
 SHADOWLAB_REGISTER_TECHNIQUE(kReference);
 

@@ -32,6 +32,7 @@ namespace {
 
 using graph::Usage;
 using shadow::ParamDecl;
+using Out = shadow::OutputDecl;
 
 constexpr auto kSsbo = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 constexpr auto kTex = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
@@ -305,6 +306,19 @@ const shadow::TechniqueInfo kShadowMap{
         }),
     [](gpu::Device& device, const shadow::ParamSet& p) {
         return std::make_unique<ShadowMapTechnique>(device, p);
+    },
+    {
+        Out::counter("resolution", "texels", "map texels per side (auto resolved)"),
+        Out::counter("taps", "texels", "depth texels one lookup reads"),
+        Out::counter("bytes_depth", "bytes", "the depth map"),
+        Out::counter("bytes_moments", "bytes", "EVSM moments (and blur targets)",
+                     {"shadowmap.filter=evsm"}),
+        Out::counter("caster_clusters", "clusters", "the scene's caster clusters"),
+        Out::counter("caster_clusters_drawn", "clusters", "clusters inside the light's volume"),
+        Out::counter("caster_triangles_drawn", "triangles", "their triangles"),
+        Out::image("texel_density", "samples per texel",
+                   "eye samples per shadow texel, per pixel (the IZB list length's twin)",
+                   {"shadowmap.stats=true"}),
     }};
 SHADOWLAB_REGISTER_TECHNIQUE(kShadowMap);
 

@@ -5,7 +5,9 @@
 //   - the technique is created and renders a frame whose visibility is finite and in [0, 1],
 //     or refuses the value in one sentence;
 //   - every declared parameter is read by at least one of those configurations (an unused
-//     declaration fails, as Mitsuba's unqueried parameters do).
+//     declaration fails, as Mitsuba's unqueried parameters do);
+//   - every counter and debug image it produces is declared (TechniqueInfo::outputs), and
+//     every declared one is produced under its `when`.
 
 #include <algorithm>
 #include <cmath>
@@ -31,10 +33,14 @@ using shadow::ParamValue;
 // The values a declaration is exercised with, as values.
 std::vector<ParamValue> valuesOf(const ParamDecl& d) {
     switch (d.type) {
-        case ParamType::Bool: return {true, false};
-        case ParamType::Int: return {d.defaultValue, int64_t(d.min), int64_t(d.max)};
-        case ParamType::Resolution: return {int64_t(0), int64_t(d.min), int64_t(d.max)};
-        case ParamType::Float: return {d.defaultValue, d.min, d.max};
+        case ParamType::Bool:
+            return {true, false};
+        case ParamType::Int:
+            return {d.defaultValue, int64_t(d.min), int64_t(d.max)};
+        case ParamType::Resolution:
+            return {int64_t(0), int64_t(d.min), int64_t(d.max)};
+        case ParamType::Float:
+            return {d.defaultValue, d.min, d.max};
         case ParamType::Enum: {
             std::vector<ParamValue> v;
             for (const std::string& c : d.choices) v.push_back(c);
@@ -72,13 +78,39 @@ void expectRoundTrips(const std::string& technique, const ParamDecl& d, const Pa
     EXPECT_EQ(plan.runs[0].params.at(name), text) << "sweep file";
 
     const nlohmann::json config = {
-        {"layout", "one"}, {"panes", {{{"technique", technique}, {"set", {{name, jsonOf(d, v)}}}}}}};
+        {"layout", "one"},
+        {"panes", {{{"technique", technique}, {"set", {{name, jsonOf(d, v)}}}}}}};
     const viewer::ViewerConfig c = viewer::parseViewerConfig(config, "conformance");
     ASSERT_EQ(c.panes.size(), 1u);
     const auto& sets = c.panes[0].sets;
-    auto it = std::find_if(sets.begin(), sets.end(), [&](const auto& s) { return s.first == name; });
+    auto it =
+        std::find_if(sets.begin(), sets.end(), [&](const auto& s) { return s.first == name; });
     ASSERT_NE(it, sets.end()) << "viewer config";
     EXPECT_EQ(it->second, text) << "viewer config";
+}
+
+// The names a frame produced, counters and debug images apart.
+struct Produced {
+    std::set<std::string> counters, images;
+};
+
+Produced producedBy(const shadow::FrameResult& r) {
+    Produced p;
+    for (const auto& [name, value] : r.counters) p.counters.insert(name);
+    for (const auto& [name, image] : r.debugImages) p.images.insert(name);
+    return p;
+}
+
+void expectDeclared(const shadow::TechniqueInfo& info, const Produced& p) {
+    using Kind = shadow::OutputDecl::Kind;
+    auto declared = [&](const std::string& name, Kind kind) {
+        return std::any_of(info.outputs.begin(), info.outputs.end(),
+                           [&](const auto& o) { return o.kind == kind && o.matches(name); });
+    };
+    for (const std::string& c : p.counters)
+        EXPECT_TRUE(declared(c, Kind::Counter)) << "counter " << c << " is not declared";
+    for (const std::string& i : p.images)
+        EXPECT_TRUE(declared(i, Kind::DebugImage)) << "debug image " << i << " is not declared";
 }
 
 class ConformanceTest : public GpuTest {};
@@ -114,8 +146,10 @@ TEST_F(ConformanceTest, EveryParameterOfEveryTechnique) {
             try {
                 auto technique = info->create(device(), p);
                 shadow::FrameOutputs out;
-                out.visibility = true;
-                vis = f.runner.run(view, technique.get(), out).visibility;
+                out.visibility = out.debug = true;
+                const shadow::FrameResult r = f.runner.run(view, technique.get(), out);
+                vis = r.visibility;
+                expectDeclared(*info, producedBy(r));
             } catch (const std::exception& e) {
                 const std::string why = e.what();
                 EXPECT_TRUE(!why.empty() && why.find('\n') == std::string::npos)
@@ -135,6 +169,21 @@ TEST_F(ConformanceTest, EveryParameterOfEveryTechnique) {
         EXPECT_GT(rendered, 0u) << "not even the defaults render";
         for (const ParamDecl& d : info->params)
             EXPECT_TRUE(read.count(d.name)) << d.name << " is declared but never read";
+        // Every declared output appears under its `when`.
+        for (const shadow::OutputDecl& o : info->outputs) {
+            SCOPED_TRACE(o.name);
+            shadow::ParamSet p = shadow::Registry::instance().defaults(info->name);
+            for (const std::string& a : o.when) p.assign(a);
+            auto technique = info->create(device(), p);
+            shadow::FrameOutputs out;
+            out.debug = true;
+            const Produced produced = producedBy(f.runner.run(view, technique.get(), out));
+            const auto& names =
+                o.kind == shadow::OutputDecl::Kind::Counter ? produced.counters : produced.images;
+            EXPECT_TRUE(std::any_of(names.begin(), names.end(), [&](const std::string& n) {
+                return o.matches(n);
+            })) << "declared but not produced";
+        }
     }
 }
 

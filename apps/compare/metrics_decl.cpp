@@ -1,0 +1,215 @@
+#include "apps/compare/metrics_decl.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+namespace shadowlab::compare {
+
+namespace {
+
+constexpr const char* kMetricsFormat = "shadowlab-metrics-1";
+
+std::vector<MetricDecl> makeDecls() {
+    using enum MetricFormat;
+    std::vector<MetricDecl> decls = {
+        {.name = "truth_mae",
+         .unit = "visibility",
+         .help = "visibility MAE against the truth",
+         .source = "error_truth",
+         .field = "mae",
+         .splits = {"all", "edge", "interior"},
+         .tableTitle = "truth MAE",
+         .format = Number,
+         .digits = 3},
+        {.name = "same_wrong_fraction",
+         .unit = "fraction of pixels",
+         .help = "share of pixels more than 1/64 off the same-samples reference",
+         .source = "error_same",
+         .field = "wrong_fraction",
+         .splits = {"interior", "edge"},
+         .tableTitle = "same-samples wrong",
+         .format = Percent,
+         .digits = 3},
+        {.name = "same_mae",
+         .unit = "visibility",
+         .help = "visibility MAE against the same-samples reference",
+         .source = "error_same",
+         .field = "mae",
+         .splits = {"all"}},
+        {.name = "truth_rmse",
+         .unit = "visibility",
+         .help = "visibility RMSE against the truth",
+         .source = "error_truth",
+         .field = "rmse",
+         .splits = {"all"}},
+        // metrics::flicker along a camera path: the frame-to-frame change the truth does not
+        // have. No runner writes it yet (results.h: error_sequence), so it stays out of sight.
+        {.name = "flicker_excess",
+         .unit = "visibility per frame",
+         .help = "frame-to-frame visibility change beyond the truth's",
+         .source = "error_sequence",
+         .field = "flicker.excess",
+         .scope = MetricScope::PerSequence,
+         .tableTitle = "flicker excess",
+         .format = Number,
+         .digits = 3,
+         .onlyWhenPresent = true},
+    };
+    checkMetricDecls(decls);
+    return decls;
+}
+
+std::vector<std::string> splitKeys(const std::string& dotted) {
+    std::vector<std::string> keys;
+    size_t from = 0;
+    for (size_t dot = dotted.find('.'); dot != std::string::npos; dot = dotted.find('.', from)) {
+        keys.push_back(dotted.substr(from, dot - from));
+        from = dot + 1;
+    }
+    keys.push_back(dotted.substr(from));
+    return keys;
+}
+
+MetricColumn makeColumn(const MetricDecl& decl, const std::string& split) {
+    MetricColumn column{&decl, split, decl.name, splitKeys(decl.source)};
+    if (!split.empty()) {
+        const size_t word = decl.name.find('_');
+        column.name = decl.name.substr(0, word) + "_" + split + decl.name.substr(word);
+        column.path.push_back(split);
+    }
+    for (std::string& key : splitKeys(decl.field)) column.path.push_back(std::move(key));
+    return column;
+}
+
+[[noreturn]] void fail(const MetricDecl& decl, const std::string& why) {
+    throw std::logic_error("metric declaration '" + decl.name + "' " + why + ".");
+}
+
+void checkDecl(const MetricDecl& decl) {
+    if (decl.name.empty() || decl.source.empty() || decl.field.empty()) {
+        fail(decl, "needs a name, a source and a field");
+    }
+    if (decl.digits < 1 || decl.digits > 17) fail(decl, "needs 1 to 17 digits");
+    if (decl.scope == MetricScope::PerSequence) {
+        if (!decl.splits.empty()) fail(decl, "is per sequence and so has no splits");
+        return;
+    }
+    if (decl.splits.empty()) fail(decl, "is per frame and needs at least one split");
+    const size_t word = decl.name.find('_');
+    if (word == 0 || word == std::string::npos || word + 1 == decl.name.size()) {
+        fail(decl, "needs a name of two words (the split goes between them)");
+    }
+    std::set<std::string> seen;
+    for (const std::string& split : decl.splits) {
+        if (split != "all" && split != "edge" && split != "interior") {
+            fail(decl, "has the unknown split '" + split + "'");
+        }
+        if (!seen.insert(split).second) fail(decl, "names the split '" + split + "' twice");
+    }
+}
+
+}  // namespace
+
+const std::vector<MetricDecl>& metricDecls() {
+    static const std::vector<MetricDecl> kDecls = makeDecls();
+    return kDecls;
+}
+
+const MetricColumn& errorTimeMetric() {
+    static const MetricColumn kColumn = [] {
+        const std::vector<MetricColumn> columns = metricColumns(metricDecls());
+        const MetricColumn* found = findColumn(columns, kErrorTimeMetric);
+        if (!found) {
+            throw std::logic_error("the error-time metric '" + std::string(kErrorTimeMetric) +
+                                   "' is not declared in metricDecls().");
+        }
+        return *found;
+    }();
+    return kColumn;
+}
+
+std::vector<MetricColumn> metricColumns(const std::vector<MetricDecl>& decls) {
+    std::vector<MetricColumn> columns;
+    for (const MetricDecl& decl : decls) {
+        if (decl.scope == MetricScope::PerSequence) {
+            columns.push_back(makeColumn(decl, ""));
+            continue;
+        }
+        for (const std::string& split : decl.splits) columns.push_back(makeColumn(decl, split));
+    }
+    return columns;
+}
+
+std::vector<MetricColumn> presentColumns(const std::vector<MetricDecl>& decls,
+                                         const std::vector<const Json*>& runs) {
+    std::vector<MetricColumn> present;
+    for (MetricColumn& column : metricColumns(decls)) {
+        const bool shown = !column.decl->onlyWhenPresent ||
+                           std::any_of(runs.begin(), runs.end(), [&](const Json* run) {
+                               return metricValue(*run, column) != nullptr;
+                           });
+        if (shown) present.push_back(std::move(column));
+    }
+    return present;
+}
+
+const MetricColumn* findColumn(const std::vector<MetricColumn>& columns, std::string_view name) {
+    const auto it = std::find_if(columns.begin(), columns.end(),
+                                 [&](const MetricColumn& c) { return c.name == name; });
+    return it == columns.end() ? nullptr : &*it;
+}
+
+const Json* metricValue(const Json& run, const MetricColumn& column) {
+    const Json* node = &run;
+    for (const std::string& key : column.path) {
+        node = findAt(*node, {key});
+        if (!node) return nullptr;
+    }
+    return node->is_null() ? nullptr : node;
+}
+
+std::optional<double> metricNumber(const Json& run, const MetricColumn& column) {
+    const Json* node = metricValue(run, column);
+    if (!node || !node->is_number()) return std::nullopt;
+    const double value = node->get<double>();
+    if (!std::isfinite(value)) return std::nullopt;
+    return value;
+}
+
+void checkMetricDecls(const std::vector<MetricDecl>& decls) {
+    for (const MetricDecl& decl : decls) checkDecl(decl);
+    std::set<std::string> names;
+    for (const MetricColumn& column : metricColumns(decls)) {
+        if (!names.insert(column.name).second) {
+            fail(*column.decl, "gives the column '" + column.name + "', which is already taken");
+        }
+    }
+}
+
+nlohmann::json metricsJson(const std::vector<MetricDecl>& decls,
+                           const std::vector<const Json*>& runs) {
+    const std::vector<MetricColumn> present = presentColumns(decls, runs);
+    nlohmann::json list = nlohmann::json::array();
+    for (const MetricDecl& decl : decls) {
+        nlohmann::json columns = nlohmann::json::array();
+        for (const MetricColumn& column : present) {
+            if (column.decl == &decl) columns.push_back(column.name);
+        }
+        if (columns.empty()) continue;
+        list.push_back(
+            {{"name", decl.name},
+             {"unit", decl.unit},
+             {"lower_is_better", decl.lowerIsBetter},
+             {"help", decl.help},
+             {"source", decl.source},
+             {"field", decl.field},
+             {"splits", decl.splits},
+             {"scope", decl.scope == MetricScope::PerFrame ? "per_frame" : "per_sequence"},
+             {"columns", columns}});
+    }
+    return {{"format", kMetricsFormat}, {"metrics", list}};
+}
+
+}  // namespace shadowlab::compare
