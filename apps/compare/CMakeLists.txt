@@ -7,6 +7,7 @@ add_library(shadowlab_report STATIC
     report.cpp
     pareto.cpp
     report_data.cpp
+    metrics_decl.cpp
     report_csv.cpp
     layer_reduction.cpp
     gnuplot.cpp

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "apps/compare/gnuplot.h"
+#include "apps/compare/metrics_decl.h"
 #include "apps/compare/report_csv.h"
 #include "apps/compare/report_data.h"
 #include "apps/compare/report_html.h"
@@ -39,6 +40,9 @@ void writeReport(const nlohmann::json& results, const fs::path& directory,
     // Always, header only when no run compares: a report made again into the same folder must
     // not keep an older report's rows.
     metrics::writeTextFileAtomic(directory / "layer_reduction.csv", layerReductionCsv(index));
+    // Beside results.csv: what each of its metric columns is (unit, direction, meaning).
+    metrics::writeTextFileAtomic(directory / "metrics.json",
+                                 metricsJson(metricDecls(), index.runs).dump(1) + "\n");
     metrics::writeTextFileAtomic(directory / "index.html", reportHtml(index, plots, directory));
 }
 

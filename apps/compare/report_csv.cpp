@@ -1,5 +1,6 @@
 #include "apps/compare/report_csv.h"
 
+#include <algorithm>
 #include <array>
 
 #include "apps/compare/layer_reduction.h"
@@ -15,7 +16,8 @@ struct Column {
     std::string_view path;  // object keys joined by '.' (no key of the schema has a dot)
 };
 
-const std::array<Column, 25> kCsvColumns = {{
+// The columns before the metrics, then the metrics (metricDecls()), then kTrailingColumns.
+const std::array<Column, 17> kLeadingColumns = {{
     {"id", false, "id"},
     {"view_id", false, "view"},
     {"scene", true, "scene"},
@@ -33,15 +35,41 @@ const std::array<Column, 25> kCsvColumns = {{
     {"technique_min_ms", false, "timing.technique_min_ms"},
     {"technique_max_ms", false, "timing.technique_max_ms"},
     {"frame_ms", false, "timing.frame_ms"},
-    {"same_all_mae", false, "error_same.all.mae"},
-    {"same_interior_wrong_fraction", false, "error_same.interior.wrong_fraction"},
-    {"same_edge_wrong_fraction", false, "error_same.edge.wrong_fraction"},
-    {"truth_all_mae", false, "error_truth.all.mae"},
-    {"truth_all_rmse", false, "error_truth.all.rmse"},
-    {"truth_edge_mae", false, "error_truth.edge.mae"},
-    {"truth_interior_mae", false, "error_truth.interior.mae"},
+}};
+constexpr size_t kFailedColumn = 10;  // kLeadingColumns' "failed"
+
+const std::array<Column, 1> kTrailingColumns = {{
     {"memory_bytes", false, "memory_bytes"},
 }};
+
+// The metric columns results.csv had before the declarations, in their order then, which
+// differs from the results table's: they keep their positions, since scripts read the file by
+// position too. Every other declared column follows them in declaration order. Frozen: a new
+// metric is declared in metricDecls() only.
+constexpr std::array<std::string_view, 7> kFormat1MetricColumns = {"same_all_mae",
+                                                                   "same_interior_wrong_fraction",
+                                                                   "same_edge_wrong_fraction",
+                                                                   "truth_all_mae",
+                                                                   "truth_all_rmse",
+                                                                   "truth_edge_mae",
+                                                                   "truth_interior_mae"};
+
+// The metric columns of a CSV of `runs`: kFormat1MetricColumns first (those `decls` has),
+// then the rest of presentColumns in declaration order.
+std::vector<MetricColumn> csvMetricColumns(const std::vector<MetricDecl>& decls,
+                                           const std::vector<const Json*>& runs) {
+    const std::vector<MetricColumn> present = presentColumns(decls, runs);
+    std::vector<MetricColumn> ordered;
+    for (std::string_view name : kFormat1MetricColumns) {
+        if (const MetricColumn* column = findColumn(present, name)) ordered.push_back(*column);
+    }
+    for (const MetricColumn& column : present) {
+        const bool format1 = std::find(kFormat1MetricColumns.begin(), kFormat1MetricColumns.end(),
+                                       column.name) != kFormat1MetricColumns.end();
+        if (!format1) ordered.push_back(column);
+    }
+    return ordered;
+}
 
 std::string textAtPath(const Json& j, std::string_view path) {
     const Json* node = &j;
@@ -87,22 +115,31 @@ std::string csvField(std::string_view text) {
     return quoted;
 }
 
-std::string resultsCsv(const ReportIndex& index) {
+std::string resultsCsv(const ReportIndex& index, const std::vector<MetricDecl>& decls) {
+    const std::vector<MetricColumn> metrics = csvMetricColumns(decls, index.runs);
     std::string out;
     std::vector<std::string> fields;
-    for (const Column& column : kCsvColumns) fields.emplace_back(column.header);
+    for (const Column& column : kLeadingColumns) fields.emplace_back(column.header);
+    for (const MetricColumn& column : metrics) fields.push_back(column.name);
+    for (const Column& column : kTrailingColumns) fields.emplace_back(column.header);
     for (const std::string& name : index.sweptNames) fields.push_back(name);
     appendRow(out, fields);
 
     static const Json kNoView = Json::object();
+    const auto fixed = [&](const Column& column, const Json& run, const Json* view) {
+        return textAtPath(column.fromView ? (view ? *view : kNoView) : run, column.path);
+    };
     for (const Json* run : index.runs) {
         const Json* view = index.view(textAt(*run, {"view"}));
         fields.clear();
-        for (const Column& column : kCsvColumns) {
-            const Json& source = column.fromView ? (view ? *view : kNoView) : *run;
-            fields.push_back(textAtPath(source, column.path));
+        for (const Column& column : kLeadingColumns) fields.push_back(fixed(column, *run, view));
+        // "failed" is only written when true
+        if (fields[kFailedColumn].empty()) fields[kFailedColumn] = "false";
+        for (const MetricColumn& column : metrics) {
+            const Json* value = metricValue(*run, column);
+            fields.push_back(value ? jsonText(*value) : std::string());
         }
-        if (fields[10].empty()) fields[10] = "false";  // "failed" is only written when true
+        for (const Column& column : kTrailingColumns) fields.push_back(fixed(column, *run, view));
         for (const std::string& name : index.sweptNames) {
             fields.push_back(parameterValue(*run, name));
         }

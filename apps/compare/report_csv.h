@@ -6,6 +6,7 @@
 #include <string>
 #include <string_view>
 
+#include "apps/compare/metrics_decl.h"
 #include "apps/compare/report_data.h"
 
 namespace shadowlab::compare {
@@ -13,9 +14,13 @@ namespace shadowlab::compare {
 // One field, quoted when it needs to be.
 std::string csvField(std::string_view text);
 
-// The fixed columns (see kCsvColumns in report_csv.cpp), then one column per swept parameter
-// name (index.sweptNames), holding the run's value of that parameter or nothing.
-std::string resultsCsv(const ReportIndex& index);
+// The fixed columns (kLeadingColumns in report_csv.cpp: id to frame_ms), a column per metric
+// column of `decls` the runs have (presentColumns, metrics_decl.h; the metric columns of format
+// 1 first, in their historic order, then the others in declaration order), memory_bytes, then
+// one column per swept parameter name (index.sweptNames), holding the run's value of that
+// parameter or nothing. A metric's field is its JSON value as results.json writes it.
+std::string resultsCsv(const ReportIndex& index,
+                       const std::vector<MetricDecl>& decls = metricDecls());
 
 // layer_reduction.csv: one row per row of layerReductions (layer_reduction.h), with its view,
 // samples per pixel, baseline, the parameters compared, both runs' simt_steps_w32 and the four

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "apps/compare/metrics_decl.h"
+
 namespace shadowlab::compare {
 
 const Json* findAt(const Json& j, std::initializer_list<std::string_view> path) {
@@ -119,10 +121,11 @@ ReportIndex indexResults(const Json& results) {
 
 std::vector<CostRun> costRuns(const std::vector<const Json*>& runs) {
     std::vector<CostRun> out;
+    const MetricColumn& metric = errorTimeMetric();
     for (const Json* run : runs) {
         if (runFailed(*run)) continue;
         const auto time = numberAt(*run, {"timing", "technique_ms"});
-        const auto error = numberAt(*run, {"error_truth", "all", "mae"});
+        const auto error = metricNumber(*run, metric);
         if (!time || !error || *time <= 0.0) continue;
         out.push_back({run, {*time, *error}});
     }

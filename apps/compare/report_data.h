@@ -57,7 +57,8 @@ struct ReportIndex {
 ReportIndex indexResults(const Json& results);
 
 // One measured run of a view placed on the error-against-time plane: technique_ms (> 0, the
-// plot's x axis is logarithmic) and the MAE against the truth over all pixels.
+// plot's x axis is logarithmic) and the error-time metric (metrics_decl.h: errorTimeMetric(),
+// the MAE against the truth over all pixels).
 struct CostRun {
     const Json* run = nullptr;
     CostPoint cost;

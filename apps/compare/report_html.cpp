@@ -168,7 +168,8 @@ std::string reportHtml(const ReportIndex& index, const std::vector<ReportPlot>& 
     const bool layers = !layerReductions(index).empty();
     html += "<footer><p>Data: <a href=\"results.csv\">results.csv</a>, " +
             std::string(layers ? "<a href=\"layer_reduction.csv\">layer_reduction.csv</a>, " : "") +
-            "<a href=\"results.json\">results.json</a>; plot scripts and data in "
+            "<a href=\"results.json\">results.json</a>, <a href=\"metrics.json\">metrics.json</a> "
+            "(what each metric column means); plot scripts and data in "
             "<a href=\"plots/\">plots/</a>.</p></footer>\n";
     html += std::string("<script>") + kScript + "</script>\n</body>\n</html>\n";
     return html;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "apps/compare/metrics_decl.h"
 #include "apps/compare/report_data.h"
 #include "apps/compare/report_plots.h"
 
@@ -23,6 +24,14 @@ std::string reportHtml(const ReportIndex& index, const std::vector<ReportPlot>& 
 std::string viewSectionHtml(const ReportIndex& index, const Json& view,
                             const std::vector<ReportPlot>& plots,
                             const std::filesystem::path& directory);
+
+// One view's results table (report_html_view.cpp): a row per run of `runs` (the view's, in
+// document order) with its label (marked when on the Pareto front of errorTimeMetric() against
+// time), samples per pixel, times, a column per metric column of `decls` that has a tableTitle
+// and is present (presentColumns), memory and counters; a failed run's error spans every
+// column after its label.
+std::string resultsTableHtml(const std::vector<const Json*>& runs,
+                             const std::vector<MetricDecl>& decls = metricDecls());
 
 // The "Cost model" section (id "cost-model", report_html_cost.cpp): a table per technique of
 // results.json's "cost_model", a table per group of layerReductions (layer_reduction.h) and the

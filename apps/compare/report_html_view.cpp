@@ -33,11 +33,6 @@ std::string numberCell(std::optional<double> value, int digits = 4) {
     return value ? cell(formatNumber(*value, digits), "num") : cell("&ndash;", "num");
 }
 
-std::string percentCell(std::optional<double> fraction) {
-    return fraction ? cell(formatNumber(*fraction * 100.0, 3) + "&nbsp;%", "num")
-                    : cell("&ndash;", "num");
-}
-
 std::string timeCell(const Json& run) {
     const auto median = numberAt(run, {"timing", "technique_ms"});
     if (!median) return cell("&ndash;", "num");
@@ -91,42 +86,29 @@ std::string factsHtml(const Json& view) {
     return html + "</p>\n";
 }
 
-std::string resultsTable(const std::vector<const Json*>& runs) {
-    const std::vector<CostRun> costs = costRuns(runs);
-    std::set<const Json*> front;
-    for (size_t i : costFront(costs)) front.insert(costs[i].run);
+// The results table's columns after the run's label: kLeadingHeaders, a column per metric
+// column of the declarations that have a tableTitle, kTrailingHeaders.
+constexpr std::array<const char*, 3> kLeadingHeaders = {
+    "spp", "technique ms<br>median [min&ndash;max]", "frame ms"};
+constexpr std::array<const char*, 2> kTrailingHeaders = {"memory MiB", "counters"};
 
-    std::string html =
-        "<div class=\"scroll\"><table class=\"results\">\n<thead><tr><th>run</th><th>spp</th>"
-        "<th>technique ms<br>median [min&ndash;max]</th><th>frame ms</th>"
-        "<th>truth MAE<br>all</th><th>truth MAE<br>edge</th><th>truth MAE<br>interior</th>"
-        "<th>same-samples wrong<br>interior</th><th>same-samples wrong<br>edge</th>"
-        "<th>memory MiB</th><th>counters</th></tr></thead>\n<tbody>\n";
-    for (const Json* run : runs) {
-        std::string label = htmlEscape(textAt(*run, {"label"}));
-        if (front.count(run)) {
-            label +=
-                " <span class=\"front\" title=\"on the Pareto front of error and time\">"
-                "Pareto</span>";
-        }
-        html += "<tr>" + cell(label, "label");
-        if (runFailed(*run)) {
-            html += "<td colspan=\"10\" class=\"error\">failed: " +
-                    htmlEscape(textAt(*run, {"error"})) + "</td></tr>\n";
-            continue;
-        }
-        const auto memory = numberAt(*run, {"memory_bytes"});
-        html += numberCell(numberAt(*run, {"samples_per_pixel"})) + timeCell(*run) +
-                numberCell(numberAt(*run, {"timing", "frame_ms"})) +
-                numberCell(numberAt(*run, {"error_truth", "all", "mae"}), 3) +
-                numberCell(numberAt(*run, {"error_truth", "edge", "mae"}), 3) +
-                numberCell(numberAt(*run, {"error_truth", "interior", "mae"}), 3) +
-                percentCell(numberAt(*run, {"error_same", "interior", "wrong_fraction"})) +
-                percentCell(numberAt(*run, {"error_same", "edge", "wrong_fraction"})) +
-                (memory ? cell(formatFixed(*memory / kMiB, 2), "num") : cell("&ndash;", "num")) +
-                cell(countersText(*run), "counters") + "</tr>\n";
+std::string metricHeader(const MetricColumn& column) {
+    std::string text = htmlEscape(column.decl->tableTitle);
+    if (!column.split.empty()) text += "<br>" + htmlEscape(column.split);
+    return "<th>" + text + "</th>";
+}
+
+std::string metricCell(const Json& run, const MetricColumn& column) {
+    const std::optional<double> value = metricNumber(run, column);
+    if (!value) return cell("&ndash;", "num");
+    const int digits = column.decl->digits;
+    switch (column.decl->format) {
+        case MetricFormat::Number:
+            return cell(formatNumber(*value, digits), "num");
+        case MetricFormat::Percent:
+            return cell(formatNumber(*value * 100.0, digits) + "&nbsp;%", "num");
     }
-    return html + "</tbody></table></div>\n";
+    return cell("&ndash;", "num");  // not reached: the switch handles every format
 }
 
 std::string imagePath(const Json& owner, const std::string& key) {
@@ -185,6 +167,45 @@ const ReportPlot* findPlot(const std::vector<ReportPlot>& plots, PlotKind kind,
 
 }  // namespace
 
+std::string resultsTableHtml(const std::vector<const Json*>& runs,
+                             const std::vector<MetricDecl>& decls) {
+    std::vector<MetricColumn> metrics = presentColumns(decls, runs);
+    std::erase_if(metrics, [](const MetricColumn& c) { return c.decl->tableTitle.empty(); });
+    const std::vector<CostRun> costs = costRuns(runs);
+    std::set<const Json*> front;
+    for (size_t i : costFront(costs)) front.insert(costs[i].run);
+
+    std::string html = "<div class=\"scroll\"><table class=\"results\">\n<thead><tr><th>run</th>";
+    for (const char* header : kLeadingHeaders) html += "<th>" + std::string(header) + "</th>";
+    for (const MetricColumn& column : metrics) html += metricHeader(column);
+    for (const char* header : kTrailingHeaders) html += "<th>" + std::string(header) + "</th>";
+    html += "</tr></thead>\n<tbody>\n";
+    const size_t cellsAfterLabel =
+        kLeadingHeaders.size() + metrics.size() + kTrailingHeaders.size();
+    for (const Json* run : runs) {
+        std::string label = htmlEscape(textAt(*run, {"label"}));
+        if (front.count(run)) {
+            label +=
+                " <span class=\"front\" title=\"on the Pareto front of error and time\">"
+                "Pareto</span>";
+        }
+        html += "<tr>" + cell(label, "label");
+        if (runFailed(*run)) {
+            html += "<td colspan=\"" + std::to_string(cellsAfterLabel) +
+                    "\" class=\"error\">failed: " + htmlEscape(textAt(*run, {"error"})) +
+                    "</td></tr>\n";
+            continue;
+        }
+        html += numberCell(numberAt(*run, {"samples_per_pixel"})) + timeCell(*run) +
+                numberCell(numberAt(*run, {"timing", "frame_ms"}));
+        for (const MetricColumn& column : metrics) html += metricCell(*run, column);
+        const auto memory = numberAt(*run, {"memory_bytes"});
+        html += (memory ? cell(formatFixed(*memory / kMiB, 2), "num") : cell("&ndash;", "num")) +
+                cell(countersText(*run), "counters") + "</tr>\n";
+    }
+    return html + "</tbody></table></div>\n";
+}
+
 std::string viewAnchor(const Json& view) {
     return "view-" + safeFileName(textAt(view, {"id"}));
 }
@@ -207,7 +228,7 @@ std::string viewSectionHtml(const ReportIndex& index, const Json& view,
         } else {
             html += "<p class=\"empty\">No successful run with a time and an error to plot.</p>\n";
         }
-        html += "<h3>Results</h3>\n" + resultsTable(runs);
+        html += "<h3>Results</h3>\n" + resultsTableHtml(runs);
         if (const ReportPlot* p = findPlot(plots, PlotKind::Passes, id)) {
             html += "<h3>GPU time per pass</h3>\n" + plotFigure(*p);
         }

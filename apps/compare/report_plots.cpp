@@ -5,6 +5,8 @@
 #include <cmath>
 #include <map>
 
+#include "apps/compare/metrics_decl.h"
+
 namespace shadowlab::compare {
 
 namespace {
@@ -85,7 +87,8 @@ bool errorTimePlot(const Json& view, const std::vector<const Json*>& runs,
             configurations.push_back(c);
         }
     }
-    s.data = "# " + s.name + ": technique_ms truth_all_mae; one block per configuration (" +
+    const MetricColumn& metric = errorTimeMetric();  // what costRuns put on the y axis
+    s.data = "# " + s.name + ": technique_ms " + metric.name + "; one block per configuration (" +
              std::to_string(configurations.size()) + "), then the Pareto front\n";
     std::vector<std::string> plots;
     for (size_t b = 0; b < configurations.size(); ++b) {
@@ -117,7 +120,8 @@ bool errorTimePlot(const Json& view, const std::vector<const Json*>& runs,
     }
     s.settings = "set title " + gnuplotString(viewTitle(view) + ": error against time") + "\n";
     s.settings += "set xlabel 'technique GPU time, median (ms, log scale)'\n";
-    s.settings += "set ylabel 'visibility MAE against the truth (all pixels)'\n";
+    const std::string pixels = metric.split.empty() ? "" : " (" + metric.split + " pixels)";
+    s.settings += "set ylabel " + gnuplotString(metric.decl->help + pixels) + "\n";
     s.settings += "set grid\nset key outside right top\n";
     // Log x always (times span orders of magnitude between techniques); the error is linear so
     // an exact technique's zero stays on the plot.
@@ -136,6 +140,7 @@ bool errorTimePlot(const Json& view, const std::vector<const Json*>& runs,
 
     out.kind = PlotKind::ErrorTime;
     out.viewId = id;
+    // kErrorTimeMetric is measured against the truth, as the caption says.
     out.caption = viewTitle(view) +
                   ": visibility error against the truth over technique time; "
                   "the dashed staircase is the Pareto front.";

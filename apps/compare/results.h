@@ -49,6 +49,11 @@
 //       "error_truth": against the supersampled truth; both as metrics::toJson(VisibilityError):
 //                  {"all"|"edge"|"interior": {"mae", "rmse", "max", "wrong_fraction",
 //                   "false_lit_fraction", "false_shadowed_fraction", "pixels", "wrong_pixels"}},
+//       "error_sequence": optional, written by no runner yet (a later change will): the
+//                  temporal metrics of the run along a camera path (metrics/temporal.h), over
+//                  the valid pixels of every frame: {"flicker": {"technique", "reference",
+//                  "excess"}} (metrics::FlickerStats, visibility per frame). The report shows
+//                  flicker_excess (metrics_decl.h) only when some run has it,
 //       "counters": {name: number} (the IZB's work counters, when it has them:
 //                  "triangles_drawn", "traverse_fragments", "list_steps", "simt_steps_w32",
 //                  "simt_steps_wN" at "subgroup_size" N, "samples_inserted", "node_tests",

@@ -19,6 +19,7 @@
 #include "apps/shadowlab/scene_setup.h"
 #include "apps/viewer/layout.h"
 #include "apps/viewer/pane.h"
+#include "apps/viewer/presenter.h"
 #include "apps/viewer/swapchain.h"
 #include "apps/viewer/viewer_ui.h"
 #include "framework/gpu/device.h"
@@ -100,26 +101,21 @@ struct Gui {
     VkDescriptorPool pool = VK_NULL_HANDLE;
 };
 
-void barrier(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayout to,
-             VkPipelineStageFlags src, VkAccessFlags srcAccess, VkPipelineStageFlags dst,
-             VkAccessFlags dstAccess) {
-    VkImageMemoryBarrier b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
-    b.oldLayout = from;
-    b.newLayout = to;
-    b.srcAccessMask = srcAccess;
-    b.dstAccessMask = dstAccess;
-    b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    b.image = image;
-    b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    vkCmdPipelineBarrier(cmd, src, dst, 0, 0, nullptr, 0, nullptr, 1, &b);
-}
-
 // This frame's scripted events. A scripted mouse replaces the real one in ImGui's input (set
 // after the backend's NewFrame read the window's), so it is handled like a real drag.
+// The input a script holds across frames: its mouse (position, button down), held keys, and
+// the clicks it has queued by frame.
+struct ScriptInput {
+    std::optional<std::pair<std::pair<float, float>, bool>> mouse;
+    std::set<int> keys;
+    std::map<int, std::pair<std::pair<float, float>, bool>> clicks;
+};
+
 void applyScript(const std::vector<ScriptEvent>& script, int frame, ViewerState& state,
-                 GLFWwindow* window, std::optional<std::pair<std::pair<float, float>, bool>>& mouse,
-                 std::set<int>& keys,
-                 std::map<int, std::pair<std::pair<float, float>, bool>>& clicks) {
+                 GLFWwindow* window, ScriptInput& input) {
+    auto& mouse = input.mouse;
+    auto& keys = input.keys;
+    auto& clicks = input.clicks;
     for (const ScriptEvent& e : script) {
         if (e.frame != frame) continue;
         if (e.pane) {
@@ -186,10 +182,87 @@ void applyScript(const std::vector<ScriptEvent>& script, int frame, ViewerState&
     for (int k : keys) io.KeysDown[k] = true;  // held keys, as the backend's callback sets them
 }
 
+// ImGui's new frame with this frame's scripted input. A run of N frames (tests, screenshots)
+// ignores the real pointer: where Xvfb put it must not show up as hover highlights or tooltips.
+void beginGuiFrame(const ViewerOptions& options, int frame, ViewerState& state, GLFWwindow* window,
+                   ScriptInput& script) {
+    ImGui_ImplVulkan_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    applyScript(options.script, frame, state, window, script);
+    if (options.frames > 0 && !script.mouse) {
+        ImGuiIO& io = ImGui::GetIO();
+        io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
+        for (bool& down : io.MouseDown) down = false;
+    }
+}
+
+// The viewer's state for the configured scene, camera, light and panes.
+void initState(ViewerState& state, gpu::Device& device, const ViewerOptions& options) {
+    const ViewerConfig& config = options.config;
+    state.device = &device;
+    state.config = config;
+    state.configPath = options.configPath;
+    state.exportDir = options.exportDir;
+    state.setup = std::make_unique<app::SceneSetup>(
+        app::loadSceneSetup(config.scene, float(config.width) / float(config.height)));
+    state.gpuScene = std::make_unique<render::GpuScene>(device, state.setup->scene);
+    state.lens = config.camera ? *config.camera : state.setup->camera;
+    state.orbit = orbitFor(state.lens, state.setup->scene);
+    state.light = state.setup->light;
+    if (hasMovingObject(state.setup->scene))
+        state.baseScene = std::make_unique<scene::Scene>(state.setup->scene);
+    makePanes(state, config.panes);
+}
+
+// This frame's panes, rendered, and what the composed window depends on.
+struct Composition {
+    std::vector<Rect> rects;
+    std::vector<const metrics::ImageF*> images;
+    std::string key;  // equal keys: the composed window is unchanged (re-use the upload)
+};
+
+// Each pane at its rectangle's size, halved while the camera is dragged so a slow technique
+// on a CPU device keeps up; the full size follows when the drag ends.
+Composition renderPanes(ViewerState& state, int w, int h) {
+    Composition c;
+    c.rects = paneRects(state.config.layout, state.config.split, w, h);
+    const view::Camera camera = currentCamera(state);
+    const view::Light light = currentLight(state);
+    c.key = std::to_string(w) + "x" + std::to_string(h) +
+            std::to_string(state.config.layout == Layout::Two) +
+            std::to_string(splitX(state.config.split, w));
+    for (size_t i = 0; i < state.panes.size() && i < c.rects.size(); ++i) {
+        const int div = state.dragging ? 2 : 1;
+        const uint32_t pw = uint32_t(std::max(1, c.rects[i].width / div));
+        const uint32_t ph = uint32_t(std::max(1, c.rects[i].height / div));
+        state.panes[i]->render(
+            render::FrameView::make(camera, light, state.setup->scene.origin, pw, ph),
+            state.dragging);
+        c.images.push_back(&state.panes[i]->image());
+        c.key += " " + std::to_string(uintptr_t(state.panes[i].get())) + ":" +
+                 std::to_string(state.panes[i]->imageVersion());
+    }
+    c.key += " " + std::to_string(int(state.config.layout));
+    return c;
+}
+
+// The presented image to `path`; `quietly`: a failure goes to the status line (the panel's
+// button), else it throws (a test's screenshot must not fail quietly).
+void writeScreenshot(const Presenter& presenter, const std::filesystem::path& path,
+                     ViewerState& state, bool quietly) {
+    try {
+        presenter.writeScreenshot(path);
+        state.status = "wrote " + path.string();
+    } catch (const std::exception& e) {
+        if (!quietly) throw;
+        state.status = e.what();
+    }
+}
+
 }  // namespace
 
 uint32_t runViewer(const ViewerOptions& options) {
-    ViewerConfig config = options.config;
+    const ViewerConfig& config = options.config;
     Window window(int(config.width), int(config.height));
     gpu::DeviceOptions deviceOptions;
     deviceOptions.validation = options.validation;
@@ -213,47 +286,18 @@ uint32_t runViewer(const ViewerOptions& options) {
     Gui gui(device, window.handle, *swapchain);
 
     ViewerState state;
-    state.device = &device;
-    state.config = config;
-    state.configPath = options.configPath;
-    state.exportDir = options.exportDir;
-    state.setup = std::make_unique<app::SceneSetup>(
-        app::loadSceneSetup(config.scene, float(config.width) / float(config.height)));
-    state.gpuScene = std::make_unique<render::GpuScene>(device, state.setup->scene);
-    state.lens = config.camera ? *config.camera : state.setup->camera;
-    state.orbit = orbitFor(state.lens, state.setup->scene);
-    state.light = state.setup->light;
-    if (hasMovingObject(state.setup->scene))
-        state.baseScene = std::make_unique<scene::Scene>(state.setup->scene);
-    makePanes(state, config.panes);
+    initState(state, device, options);
 
-    VkSemaphoreCreateInfo si{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-    VkSemaphore acquired = VK_NULL_HANDLE, rendered = VK_NULL_HANDLE;
-    SL_VK_CHECK(vkCreateSemaphore(device.handle(), &si, nullptr, &acquired));
-    SL_VK_CHECK(vkCreateSemaphore(device.handle(), &si, nullptr, &rendered));
-    struct SyncGuard {
-        VkDevice d;
-        VkSemaphore a, b;
-        ~SyncGuard() {
-            vkDeviceWaitIdle(d);
-            vkDestroySemaphore(d, a, nullptr);
-            vkDestroySemaphore(d, b, nullptr);
-        }
-    } syncGuard{device.handle(), acquired, rendered};
-
-    gpu::Buffer staging, readback;
+    Presenter presenter(device);
     std::string lastComposeKey;
     int frame = 0;
-    std::optional<std::pair<std::pair<float, float>, bool>> scriptMouse;
-    std::set<int> scriptKeys;
-    std::map<int, std::pair<std::pair<float, float>, bool>> scriptClicks;  // by frame
+    ScriptInput script;
     while (!glfwWindowShouldClose(window.handle)) {
         glfwPollEvents();
         glfwGetFramebufferSize(window.handle, &fbw, &fbh);
         if (fbw <= 0 || fbh <= 0) {  // minimised: nothing to draw into, frames still count
             glfwWaitEventsTimeout(0.05);
-            applyScript(options.script, frame, state, window.handle, scriptMouse, scriptKeys,
-                        scriptClicks);
+            applyScript(options.script, frame, state, window.handle, script);
             if (options.frames > 0 && ++frame >= options.frames) break;
             continue;
         }
@@ -264,54 +308,22 @@ uint32_t runViewer(const ViewerOptions& options) {
         }
         const int w = int(swapchain->extent().width), h = int(swapchain->extent().height);
 
-        ImGui_ImplVulkan_NewFrame();
-        ImGui_ImplGlfw_NewFrame();
-        applyScript(options.script, frame, state, window.handle, scriptMouse, scriptKeys,
-                    scriptClicks);
-        if (options.frames > 0 && !scriptMouse) {
-            // A run of N frames (tests, screenshots) ignores the real pointer: where Xvfb put
-            // it must not show up as hover highlights or tooltips in the image.
-            ImGuiIO& io = ImGui::GetIO();
-            io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
-            for (bool& down : io.MouseDown) down = false;
-        }
+        beginGuiFrame(options, frame, state, window.handle, script);
         ImGui::NewFrame();
         handleInput(state, w);
         drawPanel(state, w, h);
 
-        // Panes: each at its rectangle's size, halved while the camera is dragged so a slow
-        // technique on a CPU device keeps up; the full size follows when the drag ends.
-        const std::vector<Rect> rects = paneRects(state.config.layout, state.config.split, w, h);
         advance(state, ImGui::GetIO().DeltaTime);
-        const view::Camera camera = currentCamera(state);
-        const view::Light light = currentLight(state);
-        std::vector<const metrics::ImageF*> images;
-        // What the composed window depends on: a still frame re-uses the staging buffer.
-        std::string composeKey = std::to_string(w) + "x" + std::to_string(h) +
-                                 std::to_string(state.config.layout == Layout::Two) +
-                                 std::to_string(splitX(state.config.split, w));
-        for (size_t i = 0; i < state.panes.size() && i < rects.size(); ++i) {
-            const int div = state.dragging ? 2 : 1;
-            const uint32_t pw = uint32_t(std::max(1, rects[i].width / div));
-            const uint32_t ph = uint32_t(std::max(1, rects[i].height / div));
-            state.panes[i]->render(
-                render::FrameView::make(camera, light, state.setup->scene.origin, pw, ph),
-                state.dragging);
-            images.push_back(&state.panes[i]->image());
-            composeKey += " " + std::to_string(uintptr_t(state.panes[i].get())) + ":" +
-                          std::to_string(state.panes[i]->imageVersion());
-        }
-        composeKey += " " + std::to_string(int(state.config.layout));
+        const Composition composed = renderPanes(state, w, h);
+        const std::vector<Rect>& rects = composed.rects;
+        const std::string& composeKey = composed.key;
+        const std::vector<const metrics::ImageF*>& images = composed.images;
         drawPaneLabels(state, rects);
         ImGui::Render();
 
-        const size_t bytes = size_t(w) * size_t(h) * 4;
-        if (composeKey != lastComposeKey || staging.size() != bytes) {
-            const std::vector<uint8_t> pixels = compose(images, rects, w, h, swapchain->bgra());
-            if (staging.size() != bytes)
-                staging = gpu::Buffer(device, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                                      gpu::MemoryUse::Upload);
-            staging.upload(pixels.data(), bytes);
+        if (composeKey != lastComposeKey || !presenter.uploaded(uint32_t(w), uint32_t(h))) {
+            presenter.upload(compose(images, rects, w, h, swapchain->bgra()), uint32_t(w),
+                             uint32_t(h));
             lastComposeKey = composeKey;
         }
         // The last frame of --frames, or the panel's button.
@@ -319,91 +331,13 @@ uint32_t runViewer(const ViewerOptions& options) {
         if (options.frames > 0 && frame + 1 == options.frames) shotPath = options.screenshot;
         if (!state.screenshotRequest.empty()) shotPath = state.screenshotRequest;
         state.screenshotRequest.clear();
-        const bool shoot = !shotPath.empty();
-        if (shoot && readback.size() != bytes)
-            readback = gpu::Buffer(device, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                                   gpu::MemoryUse::Readback);
-
-        uint32_t index = 0;
-        VkResult ar = vkAcquireNextImageKHR(device.handle(), swapchain->handle(), UINT64_MAX,
-                                            acquired, VK_NULL_HANDLE, &index);
-        if (ar == VK_ERROR_OUT_OF_DATE_KHR) {
+        const Presenter::Outcome outcome =
+            presenter.present(*swapchain, ImGui::GetDrawData(), !shotPath.empty());
+        if (outcome != Presenter::Outcome::Presented)
             swapchain->recreate(uint32_t(fbw), uint32_t(fbh));
-            continue;
-        }
-        if (ar != VK_SUBOPTIMAL_KHR) SL_VK_CHECK(ar);
-        const VkImage image = swapchain->image(index);
-        VkCommandBuffer cmd = device.beginOneShot();
-        barrier(cmd, image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                VK_PIPELINE_STAGE_TRANSFER_BIT, 0, VK_PIPELINE_STAGE_TRANSFER_BIT,
-                VK_ACCESS_TRANSFER_WRITE_BIT);
-        VkBufferImageCopy region{};
-        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-        region.imageExtent = {uint32_t(w), uint32_t(h), 1};
-        vkCmdCopyBufferToImage(cmd, staging.handle(), image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                               1, &region);
-        barrier(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_TRANSFER_BIT,
-                VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
-                VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT);
-        VkRenderPassBeginInfo rb{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
-        rb.renderPass = swapchain->renderPass();
-        rb.framebuffer = swapchain->framebuffer(index);
-        rb.renderArea = {{0, 0}, swapchain->extent()};
-        vkCmdBeginRenderPass(cmd, &rb, VK_SUBPASS_CONTENTS_INLINE);
-        ImGui_ImplVulkan_RenderDrawData(ImGui::GetDrawData(), cmd);
-        vkCmdEndRenderPass(cmd);  // leaves TRANSFER_SRC_OPTIMAL
-        if (shoot)
-            vkCmdCopyImageToBuffer(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                                   readback.handle(), 1, &region);
-        barrier(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR,
-                VK_PIPELINE_STAGE_TRANSFER_BIT | VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
-                VK_ACCESS_TRANSFER_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
-                VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, 0);
-        SL_VK_CHECK(vkEndCommandBuffer(cmd));
-        VkPipelineStageFlags waitStage = VK_PIPELINE_STAGE_TRANSFER_BIT;
-        VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
-        submit.waitSemaphoreCount = 1;
-        submit.pWaitSemaphores = &acquired;
-        submit.pWaitDstStageMask = &waitStage;
-        submit.commandBufferCount = 1;
-        submit.pCommandBuffers = &cmd;
-        submit.signalSemaphoreCount = 1;
-        submit.pSignalSemaphores = &rendered;
-        SL_VK_CHECK(device.submit(submit, VK_NULL_HANDLE));
-        VkPresentInfoKHR present{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
-        present.waitSemaphoreCount = 1;
-        present.pWaitSemaphores = &rendered;
-        present.swapchainCount = 1;
-        VkSwapchainKHR sc = swapchain->handle();
-        present.pSwapchains = &sc;
-        present.pImageIndices = &index;
-        const VkResult pr = vkQueuePresentKHR(device.queue(), &present);
-        // One frame in flight: the CPU-side panes dominate anyway, and this keeps every buffer
-        // (staging, readback, the command buffer) free to reuse at the next frame.
-        vkQueueWaitIdle(device.queue());
-        vkFreeCommandBuffers(device.handle(), device.commandPool(), 1, &cmd);
-        if (pr == VK_ERROR_OUT_OF_DATE_KHR || pr == VK_SUBOPTIMAL_KHR)
-            swapchain->recreate(uint32_t(fbw), uint32_t(fbh));
-        else
-            SL_VK_CHECK(pr);
-
-        if (shoot) {
-            std::vector<uint8_t> raw(bytes);
-            readback.download(raw.data(), raw.size());
-            metrics::ImageF png(uint32_t(w), uint32_t(h), 3);
-            for (size_t i = 0; i < png.pixelCount(); ++i)
-                for (int c = 0; c < 3; ++c)
-                    png.data[i * 3 + c] =
-                        float(raw[i * 4 + (swapchain->bgra() ? 2 - c : c)]) / 255.0f;
-            try {
-                metrics::writePng8(shotPath, png);
-                state.status = "wrote " + shotPath.string();
-            } catch (const std::exception& e) {
-                if (options.frames > 0) throw;  // the test's screenshot must not fail quietly
-                state.status = e.what();
-            }
-        }
+        if (outcome == Presenter::Outcome::Skipped) continue;
+        if (!shotPath.empty())
+            writeScreenshot(presenter, shotPath, state, /*quietly=*/options.frames == 0);
         if (options.frames > 0 && ++frame >= options.frames) break;
     }
     return device.validationErrors();

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "csv_parse.h"
 #include "framework/metrics/image_io.h"
 #include "report_document.h"
 
@@ -62,44 +63,6 @@ std::vector<std::string> imageSources(const std::string& html) {
         sources.push_back((*it)[1]);
     }
     return sources;
-}
-
-// RFC 4180, strictly: CRLF records, quoted fields with doubled quotes.
-std::vector<std::vector<std::string>> parseCsv(const std::string& text) {
-    std::vector<std::vector<std::string>> rows(1);
-    std::string field;
-    bool quoted = false;
-    for (size_t i = 0; i < text.size(); ++i) {
-        const char c = text[i];
-        if (quoted) {
-            if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') {
-                field += '"';
-                ++i;
-            } else if (c == '"') {
-                quoted = false;
-            } else {
-                field += c;
-            }
-        } else if (c == '"') {
-            EXPECT_TRUE(field.empty()) << "quote inside an unquoted field at byte " << i;
-            quoted = true;
-        } else if (c == ',') {
-            rows.back().push_back(field);
-            field.clear();
-        } else if (c == '\r' && i + 1 < text.size() && text[i + 1] == '\n') {
-            rows.back().push_back(field);
-            field.clear();
-            rows.emplace_back();
-            ++i;
-        } else {
-            EXPECT_NE(c, '\n') << "bare LF at byte " << i;
-            field += c;
-        }
-    }
-    EXPECT_FALSE(quoted) << "unterminated quoted field";
-    EXPECT_TRUE(rows.back().empty() && field.empty()) << "the last record must end in CRLF";
-    rows.pop_back();
-    return rows;
 }
 
 std::set<std::string> filesUnder(const fs::path& dir) {
@@ -205,7 +168,7 @@ TEST(Report, CsvHasOneQuotedRowPerRun) {
     const std::string text = readFile(dir.path() / "results.csv");
     EXPECT_TRUE(contains(text, "\"sm \"\"pcf\"\", 3x3 it's \\ok_1\""));
 
-    const auto rows = parseCsv(text);
+    const auto rows = testing::parseCsv(text);
     ASSERT_EQ(rows.size(), results["runs"].size() + 1);
     const std::vector<std::string>& header = rows[0];
     const std::vector<std::string> fixed = {"id",
