@@ -30,9 +30,9 @@ layout(set = 0, binding = 6, r32f) uniform writeonly image2D cascadeIndex;
 #error "compile with -DSM_APPLY_FILTER=<filter>"
 #endif
 
-layout(push_constant) uniform Push {  // mirrors ApplyPush in cascades_technique.cpp
-    uvec4 size;   // width, height, map resolution, 0
-    vec4 params;  // normal offset (texels), kernel n / Poisson radius (texels), plane bias on
+#include "techniques/shadowmap/map_interface.h"
+layout(push_constant) uniform Push {
+    SM_APPLY_PUSH_MEMBERS
 } pc;
 
 bool insideMap(int c, vec3 p) {

@@ -24,6 +24,7 @@
 #include "shaders/cascades_apply_comp_pcf2x2.h"
 #include "shaders/cascades_apply_comp_poisson.h"
 #include "techniques/shadowmap/map_filter.h"
+#include "techniques/shadowmap/map_interface.h"
 #include "techniques/shadowmap/map_samplers.h"
 #include "techniques/shadowmap/texel_density.h"
 
@@ -63,10 +64,7 @@ std::span<const uint32_t> applySpirv(shadowmap::FilterKind f) {
     throw std::logic_error("cascades: filter evsm is not declared");
 }
 
-struct ApplyPush {  // mirrors cascades_apply.comp
-    glm::uvec4 size;
-    glm::vec4 params;
-};
+using shadowmap::ApplyPush;  // map_interface.h
 
 gpu::Pipeline compute(gpu::Device& device, std::span<const uint32_t> spirv,
                       std::initializer_list<VkDescriptorType> types, uint32_t pushBytes) {

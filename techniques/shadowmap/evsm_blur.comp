@@ -1,4 +1,5 @@
 #version 450
+#extension GL_GOOGLE_include_directive : require
 // One axis of the separable box blur of the EVSM moments: each texel averages the 2 r + 1
 // texels along the axis (clamped at the borders), so a blur of the moments is a filter of the
 // shadow (what makes the map filterable).
@@ -6,9 +7,9 @@ layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 0) uniform sampler2D src;
 layout(set = 0, binding = 1, rgba32f) uniform writeonly image2D dst;
 
+#include "techniques/shadowmap/map_interface.h"
 layout(push_constant) uniform Push {
-    uvec4 size;  // resolution, radius r, direction (0 = x, 1 = y), 0
-    vec4 evsm;   // unused
+    SM_MOMENTS_PUSH_MEMBERS
 } pc;
 
 void main() {

@@ -9,9 +9,9 @@ layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 0) uniform sampler2D depthMap;
 layout(set = 0, binding = 1, rgba32f) uniform writeonly image2D moments;
 
+#include "techniques/shadowmap/map_interface.h"
 layout(push_constant) uniform Push {
-    uvec4 size;  // resolution, blur radius, direction (unused here), 0
-    vec4 evsm;   // positive and negative exponents
+    SM_MOMENTS_PUSH_MEMBERS
 } pc;
 
 void main() {

@@ -24,10 +24,9 @@ layout(set = 0, binding = 6, r16f) uniform writeonly image2D visibility;
 #error "compile with -DSM_APPLY_FILTER=<filter>"
 #endif
 
-layout(push_constant) uniform Push {  // mirrors ApplyPush in shadowmap_technique.cpp
-    uvec4 size;    // width, height, map resolution, 0
-    vec4 params;   // normal offset (texels), kernel n / Poisson radius (texels), plane bias on, bleed
-    vec4 evsm;     // positive and negative exponents
+#include "techniques/shadowmap/map_interface.h"
+layout(push_constant) uniform Push {
+    SM_APPLY_PUSH_MEMBERS
 } pc;
 
 void main() {

@@ -22,6 +22,7 @@
 #include "shaders/shadowmap_apply_comp_pcf2x2.h"
 #include "shaders/shadowmap_apply_comp_poisson.h"
 #include "techniques/shadowmap/map_filter.h"
+#include "techniques/shadowmap/map_interface.h"
 #include "techniques/shadowmap/map_samplers.h"
 #include "techniques/shadowmap/shadow_map_renderer.h"
 #include "techniques/shadowmap/texel_density.h"
@@ -70,17 +71,6 @@ std::span<const uint32_t> applySpirv(Filter f) {
     }
     return kShadowmapApplyCompPcfSpv;
 }
-
-struct ApplyPush {  // mirrors shadowmap_apply.comp
-    glm::uvec4 size;
-    glm::vec4 params;
-    glm::vec4 evsm;
-};
-
-struct MomentsPush {  // mirrors evsm_moments.comp and evsm_blur.comp
-    glm::uvec4 size;
-    glm::vec4 evsm;
-};
 
 class ShadowMapTechnique final : public shadow::ShadowTechnique {
   public:

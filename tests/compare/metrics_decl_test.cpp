@@ -89,7 +89,8 @@ TEST(MetricDecls, DeclareTheReportsColumns) {
     const MetricColumn& plotted = errorTimeMetric();
     EXPECT_EQ(plotted.name, "truth_all_mae");
     EXPECT_EQ(plotted.path, (std::vector<std::string>{"error_truth", "all", "mae"}));
-    const MetricColumn* flicker = findColumn(metricColumns(metricDecls()), "flicker_excess");
+    const std::vector<MetricColumn> columns = metricColumns(metricDecls());
+    const MetricColumn* flicker = findColumn(columns, "flicker_excess");
     ASSERT_NE(flicker, nullptr);
     EXPECT_EQ(flicker->decl->scope, MetricScope::PerSequence);
     EXPECT_EQ(flicker->path, (std::vector<std::string>{"error_sequence", "flicker", "excess"}));
