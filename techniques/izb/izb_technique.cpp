@@ -41,29 +41,40 @@ uint32_t autoGrid(uint32_t width, uint32_t height) {
 
 // approx: the 32 spp approximate insertion, whose one-texel dilation the hardware
 // rasteriser cannot give (its overestimation is at most a fraction of a texel).
-Path choosePath(const gpu::Device& device, const std::string& name, bool approx) {
+Path choosePath(const gpu::Device& device, Conservative asked, bool approx) {
     const bool hw = device.features().conservativeRasterization && !approx;
-    if (name == "auto") return hw ? Path::Hardware : Path::Geometry;
-    if (name == "hardware" && approx)
-        throw std::invalid_argument(
-            "izb.insert=approx needs a one-texel dilation: use izb.conservative=geometry or bbox");
-    if (name == "hardware" && !hw) {
-        throw std::runtime_error(
-            "izb.conservative=hardware needs VK_EXT_conservative_rasterization, which device '" +
-            device.info().name + "' lacks (use auto, geometry or bbox)");
+    switch (asked) {
+        case Conservative::Auto:
+            return hw ? Path::Hardware : Path::Geometry;
+        case Conservative::Hardware:
+            if (approx)
+                throw std::invalid_argument(
+                    "izb.insert=approx needs a one-texel dilation: use "
+                    "izb.conservative=geometry or bbox");
+            if (!hw)
+                throw std::runtime_error(
+                    "izb.conservative=hardware needs VK_EXT_conservative_rasterization, which "
+                    "device '" +
+                    device.info().name + "' lacks (use auto, geometry or bbox)");
+            return Path::Hardware;
+        case Conservative::Geometry:
+            return Path::Geometry;
+        case Conservative::Bbox:
+            return Path::Bbox;
     }
-    return name == "hardware" ? Path::Hardware : name == "geometry" ? Path::Geometry : Path::Bbox;
+    throw std::logic_error("izb.conservative: unhandled value");
 }
 
 bool requireLinkedFor32(const shadow::ParamSet& p) {
     const bool spp32 = p.getEnum("spp") == "32";
-    if (spp32 && p.getEnum("layout") == "compact")
-        throw std::invalid_argument("izb.spp=32 supports izb.layout=linked only");
-    if (p.getEnum("fit") == "cascades" && p.getEnum("layout") == "compact")
+    const bool compact = p.get<Layout>("layout") == Layout::Compact;
+    const bool cascades = p.get<Fit>("fit") == Fit::Cascades;
+    if (spp32 && compact) throw std::invalid_argument("izb.spp=32 supports izb.layout=linked only");
+    if (cascades && compact)
         throw std::invalid_argument("izb.fit=cascades supports izb.layout=linked only");
-    if (p.getFloat("hotspot") > 0.0 && p.getEnum("layout") == "compact")
+    if (p.getFloat("hotspot") > 0.0 && compact)
         throw std::invalid_argument("izb.hotspot supports izb.layout=linked only");
-    if (p.getFloat("hotspot") > 0.0 && p.getEnum("fit") == "cascades")
+    if (p.getFloat("hotspot") > 0.0 && cascades)
         throw std::invalid_argument(
             "izb.hotspot reprojects one fitted grid: use it with izb.fit=scene or samples, not "
             "cascades");
@@ -111,9 +122,9 @@ class IzbTechnique final : public shadow::ShadowTechnique {
     IzbTechnique(gpu::Device& device, const shadow::ParamSet& p)
         : m_device(device),
           m_gridParam(uint32_t(p.getInt("grid"))),
-          m_layout(p.getEnum("layout") == "compact" ? Layout::Compact : Layout::Linked),
-          m_fitSamples(p.getEnum("fit") == "samples"),
-          m_fitCascades(p.getEnum("fit") == "cascades"),
+          m_layout(p.get<Layout>("layout")),
+          m_fitSamples(p.get<Fit>("fit") == Fit::Samples),
+          m_fitCascades(p.get<Fit>("fit") == Fit::Cascades),
           m_cascades(int(p.getInt("cascades"))),
           m_splits(p.get<render::SplitScheme>("splits")),
           m_lambda(float(p.getFloat("lambda"))),
@@ -125,10 +136,11 @@ class IzbTechnique final : public shadow::ShadowTechnique {
           m_work(requireWork(device, p.getBool("work"))),
           m_epsilon(float(p.getFloat("epsilon"))),
           m_spp32(requireLinkedFor32(p)),
-          m_lutCoverage(p.getEnum("coverage") == "lut"),
-          m_approxInsert(m_spp32 && p.getEnum("insert") == "approx"),
+          m_lutCoverage(p.get<Coverage>("coverage") == Coverage::Lut),
+          m_approxInsert(m_spp32 && p.get<Insertion>("insert") == Insertion::Approx),
           // Checked before any Vulkan object exists: a throwing constructor runs no destructor.
-          m_path(choosePath(requireFeatures(device), p.getEnum("conservative"), m_approxInsert)),
+          m_path(choosePath(requireFeatures(device), p.get<Conservative>("conservative"),
+                            m_approxInsert)),
           m_pipes(device,
                   {m_layout, m_path, m_stats, m_spp32, m_approxInsert, m_spp32 && m_lutCoverage,
                    m_fitCascades || m_hotspot > 0.0f, m_hotspot > 0.0f, m_work}),
@@ -467,22 +479,23 @@ const shadow::TechniqueInfo kIzb{
                           true),
         ParamDecl::resolution("grid", 0, 64, 8192,
                               "light-space grid resolution; auto = about one texel per eye pixel"),
-        ParamDecl::choice("insert", "exact", {"exact", "approx"},
-                          "32 spp insertion: exact (every texel a sample falls in) or approx (the "
-                          "paper's 1-8 points along the footprint, traversal dilated by a texel; "
-                          "directional lights, exact where a footprint is too wide)"),
-        ParamDecl::choice(
-            "coverage", "exact", {"exact", "lut"},
+        ParamDecl::enumeration(
+            "insert", Insertion::Exact,
+            "32 spp insertion: exact (every texel a sample falls in) or approx (the "
+            "paper's 1-8 points along the footprint, traversal dilated by a texel; "
+            "directional lights, exact where a footprint is too wide)"),
+        ParamDecl::enumeration(
+            "coverage", Coverage::Exact,
             "32 spp coverage: exact (every sample tested against the triangle) or "
             "lut (the paper's 32x32 table of line masks: approximate; no faster on lavapipe)"),
-        ParamDecl::choice(
-            "layout", "linked", {"linked", "compact"},
+        ParamDecl::enumeration(
+            "layout", Layout::Linked,
             "list layout: linked (the paper: atomic head exchange, node index = pixel) or "
             "compact (count, prefix sum, scatter: each texel's samples contiguous, shadow-ray "
             "origins inline)",
             true),
-        ParamDecl::choice(
-            "fit", "samples", {"scene", "samples", "cascades"},
+        ParamDecl::enumeration(
+            "fit", Fit::Samples,
             "light frustum fitted to the scene bounds, on the GPU to the visible samples, or "
             "cascades: the samples split by view depth (izb.splits) into izb.cascades grids, "
             "each fitted to its partition (directional lights; spot lights use their cone; "
@@ -507,8 +520,8 @@ const shadow::TechniqueInfo kIzb{
         ParamDecl::boolean("earlyout", true,
                            "stop testing a sample once it is shadowed (linked: unlinked from its "
                            "list; compact: marked)"),
-        ParamDecl::choice(
-            "conservative", "auto", {"auto", "hardware", "geometry", "bbox"},
+        ParamDecl::enumeration(
+            "conservative", Conservative::Auto,
             "conservative light-space raster: hardware (VK_EXT_conservative_rasterization), "
             "geometry (triangles expanded in a geometry shader), bbox (texel bounding box); all "
             "with an exact texel-overlap test; auto = hardware when the device has it (geometry "

@@ -2,8 +2,10 @@
 // The IZB shader interface on the host (izb_interface.h, one source with the shaders) and the
 // technique's configuration, shared by the files that add the technique's passes.
 
+#include <array>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <vulkan/vulkan.h>
@@ -84,7 +86,31 @@ struct ListStats {
     IZB_LIST_STATS_MEMBERS
 };
 
+// The parameters' enums, with their names (typed enums, framework/shadow/params.h).
 enum class Layout { Linked, Compact };
+constexpr std::array<std::pair<Layout, const char*>, 2> enumNames(Layout) {
+    return {{{Layout::Linked, "linked"}, {Layout::Compact, "compact"}}};
+}
+enum class Fit { Scene, Samples, Cascades };
+constexpr std::array<std::pair<Fit, const char*>, 3> enumNames(Fit) {
+    return {{{Fit::Scene, "scene"}, {Fit::Samples, "samples"}, {Fit::Cascades, "cascades"}}};
+}
+enum class Coverage { Exact, Lut };
+constexpr std::array<std::pair<Coverage, const char*>, 2> enumNames(Coverage) {
+    return {{{Coverage::Exact, "exact"}, {Coverage::Lut, "lut"}}};
+}
+enum class Insertion { Exact, Approx };
+constexpr std::array<std::pair<Insertion, const char*>, 2> enumNames(Insertion) {
+    return {{{Insertion::Exact, "exact"}, {Insertion::Approx, "approx"}}};
+}
+// izb.conservative: what was asked for; Path: what runs (auto resolved by the device).
+enum class Conservative { Auto, Hardware, Geometry, Bbox };
+constexpr std::array<std::pair<Conservative, const char*>, 4> enumNames(Conservative) {
+    return {{{Conservative::Auto, "auto"},
+             {Conservative::Hardware, "hardware"},
+             {Conservative::Geometry, "geometry"},
+             {Conservative::Bbox, "bbox"}}};
+}
 enum class Path { Hardware, Geometry, Bbox };
 
 // One frame's shared inputs to the pass builders.

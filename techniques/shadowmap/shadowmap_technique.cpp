@@ -5,6 +5,7 @@
 // maps, 4 moments, separable blur). See docs/ARCHITECTURE.md, "Shadow maps".
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
@@ -55,6 +56,12 @@ uint64_t maxMapBytes(const gpu::Device& device) {
 
 using Filter = FilterKind;  // map_filter.h
 
+// shadowmap.fit: the light frustum fitted to the scene's bounds or to the visible samples.
+enum class MapFit { Scene, Samples };
+constexpr std::array<std::pair<MapFit, const char*>, 2> enumNames(MapFit) {
+    return {{{MapFit::Scene, "scene"}, {MapFit::Samples, "samples"}}};
+}
+
 // The apply pass compiled for one filter (a pipeline per filter: see shadowmap_apply.comp).
 std::span<const uint32_t> applySpirv(Filter f) {
     switch (f) {
@@ -81,9 +88,9 @@ class ShadowMapTechnique final : public shadow::ShadowTechnique {
           m_blur(int(p.getInt("evsm_blur"))),
           m_bleed(float(p.getFloat("evsm_bleed"))),
           m_exponents(float(p.getFloat("evsm_positive")), float(p.getFloat("evsm_negative"))),
-          m_renderer(device, p.getEnum("fit") == "samples"),
+          m_renderer(device, p.get<MapFit>("fit") == MapFit::Samples),
           m_samplers(device) {
-        m_options.fitSamples = p.getEnum("fit") == "samples";
+        m_options.fitSamples = p.get<MapFit>("fit") == MapFit::Samples;
         m_options.cullCasters = p.getBool("cull");
         m_options.depth.depthBiasConstant = m_filter.biasConstant;
         m_options.depth.depthBiasSlope = m_filter.biasSlope;
@@ -273,9 +280,10 @@ const shadow::TechniqueInfo kShadowMap{
             ParamDecl::resolution("resolution", 2048, 256, 16384,
                                   "depth map texels per side (the device's limit applies); auto = "
                                   "about one texel per eye pixel"),
-            ParamDecl::choice("fit", "samples", {"scene", "samples"},
-                              "light frustum fitted to the scene bounds, or on the GPU to the "
-                              "visible samples (directional lights; spot lights use their cone)"),
+            ParamDecl::enumeration(
+                "fit", MapFit::Samples,
+                "light frustum fitted to the scene bounds, or on the GPU to the "
+                "visible samples (directional lights; spot lights use their cone)"),
             ParamDecl::boolean("cull", true,
                                "draw only the caster clusters inside the light's volume (GPU "
                                "culling against the fitted frustum, indirect draws)"),
