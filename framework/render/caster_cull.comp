@@ -24,9 +24,9 @@ layout(std430, set = 0, binding = 4) buffer Stats { uint stats[]; };  // 2 per v
 #define CULL_ACTIVE 1u         // viewActive is bound and gates each view
 #define CULL_VIEW_INSTANCE 2u  // firstInstance = the view (one instanced draw routes all views)
 
+#include "framework/render/render_interface.h"
 layout(push_constant) uniform Push {
-    vec4 sceneOffset;  // scene-local -> camera-relative
-    uvec4 counts;      // clusters, views, flags (CULL_*), frustum test off (0 / 1)
+    CULL_PUSH_MEMBERS
 } pc;
 
 bool visible(Cluster c, mat4 m) {

@@ -1,4 +1,5 @@
 #include "framework/render/caster_culling.h"
+#include "framework/render/render_interface.h"
 
 #include <algorithm>
 
@@ -10,10 +11,6 @@ namespace shadowlab::render {
 
 namespace {
 constexpr auto kSsbo = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-struct CullPush {  // mirrors caster_cull.comp
-    glm::vec4 sceneOffset;
-    glm::uvec4 counts;
-};
 }  // namespace
 
 std::vector<CasterCluster> makeClusters(const render::GpuScene& gpuScene, uint32_t triangles) {

@@ -1,4 +1,5 @@
 #include "framework/render/gbuffer_pass.h"
+#include "framework/render/render_interface.h"
 
 #include <array>
 
@@ -10,16 +11,6 @@
 namespace shadowlab::render {
 
 namespace {
-
-struct GBufferPush {  // mirrors gbuffer_common.glsl
-    glm::mat4 viewProj;
-    glm::vec4 sceneOffset;
-    glm::vec4 forward;
-    glm::vec4 baseColor;
-    uint32_t firstIndex;
-    int32_t vertexOffset;
-};
-static_assert(sizeof(GBufferPush) <= 128, "push constants are limited to 128 bytes");
 
 VkRenderingAttachmentInfo colorAttachment(VkImageView view) {
     VkRenderingAttachmentInfo a{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};

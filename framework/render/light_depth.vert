@@ -1,10 +1,11 @@
 #version 450
+#extension GL_GOOGLE_include_directive : require
 // Light-space depth raster (shadow map): positions only. The pipeline has no fragment stage, so
 // the rasteriser writes the interpolated clip depth directly.
 
-layout(push_constant) uniform Push {  // mirrors LightDepthPush in light_depth_pass.cpp
-    mat4 viewProj;     // camera-relative world -> light clip space
-    vec4 sceneOffset;  // scene-local -> camera-relative, formed in double on the CPU
+#include "framework/render/render_interface.h"
+layout(push_constant) uniform Push {
+    LIGHT_DEPTH_PUSH_MEMBERS
 } pc;
 
 layout(location = 0) in vec3 inPosition;

@@ -1,4 +1,5 @@
 #include "framework/render/light_depth_pass.h"
+#include "framework/render/render_interface.h"
 
 #include <algorithm>
 #include <cmath>
@@ -37,13 +38,6 @@ void beginSquareDepthRendering(VkCommandBuffer cmd, VkImageView view, uint32_t r
 }
 
 namespace {
-
-struct LightDepthPush {  // mirrors light_depth.vert and light_depth_xform.vert
-    glm::mat4 viewProj;
-    glm::vec4 sceneOffset;
-    uint32_t layer;
-};
-static_assert(sizeof(LightDepthPush) <= 128, "push constants are limited to 128 bytes");
 
 bool isDepthOnlyFormat(VkFormat format) {
     // Stencil formats would need a stencil attachment and aspect handling nobody here wants.

@@ -5,10 +5,9 @@
 #include "framework/render/light_xform.glsl"
 
 layout(std430, set = 0, binding = 0) readonly buffer Xforms { LightXform xforms[]; };
-layout(push_constant) uniform Push {  // mirrors LightDepthPush in light_depth_pass.cpp
-    mat4 unused;       // the push-constant transform of light_depth.vert, not read here
-    vec4 sceneOffset;  // scene-local -> camera-relative, formed in double on the CPU
-    uint layer;        // the layer being rendered: its transform
+#include "framework/render/render_interface.h"
+layout(push_constant) uniform Push {
+    LIGHT_DEPTH_PUSH_MEMBERS
 } pc;
 
 layout(location = 0) in vec3 inPosition;

@@ -17,9 +17,9 @@ layout(std430, set = 0, binding = 1) writeonly buffer Xform { LightXform xform; 
 // viewProj holds the light's view matrix (hostLightXform with viewOnly).
 layout(std430, set = 0, binding = 2) readonly buffer Base { LightXform base; };
 
+#include "framework/render/render_interface.h"
 layout(push_constant) uniform Push {
-    uint resolution;     // texels per side of the map or grid the fit is for
-    float marginTexels;  // added on every side in x and y
+    FIT_PUSH_MEMBERS
 } pc;
 
 float decodeOrdered(uint bits) {

@@ -1,4 +1,5 @@
 #include "framework/render/light_fit_pass.h"
+#include "framework/render/render_interface.h"
 
 #include "framework/gpu/device.h"
 #include "framework/graph/typed_pass.h"
@@ -8,10 +9,6 @@
 namespace shadowlab::render {
 
 namespace {
-struct FitPush {  // mirrors light_fit.comp
-    uint32_t resolution;
-    float marginTexels;
-};
 constexpr auto kSsbo = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 }  // namespace
 

@@ -11,11 +11,9 @@ layout(set = 0, binding = 2) uniform sampler2D gAlbedo;
 layout(set = 0, binding = 3) uniform sampler2D visibility;
 layout(set = 0, binding = 4, rgba8) uniform writeonly image2D lit;
 
+#include "framework/render/render_interface.h"
 layout(push_constant) uniform ShadePush {
-    vec4 light;      // xyz: direction of travel (directional) or camera-relative position (spot); w: 0 directional, 1 spot
-    vec4 spotAxis;   // xyz: spot axis; w: cos(cone half-angle)
-    vec4 radiance;   // rgb: colour * intensity
-    uvec4 size;      // xy: image size
+    SHADE_PUSH_MEMBERS
 } pc;
 
 float srgb(float c) {

@@ -1,4 +1,5 @@
 #include "framework/render/shade_pass.h"
+#include "framework/render/render_interface.h"
 
 #include "framework/gpu/device.h"
 #include "framework/gpu/vk_check.h"
@@ -7,14 +8,7 @@
 
 namespace shadowlab::render {
 
-namespace {
-struct ShadePush {  // mirrors shade.comp
-    glm::vec4 light;
-    glm::vec4 spotAxis;
-    glm::vec4 radiance;
-    glm::uvec4 size;
-};
-}  // namespace
+namespace {}  // namespace
 
 graph::Handle addConstantVisibility(graph::RenderGraph& graph, uint32_t width, uint32_t height,
                                     float value) {
