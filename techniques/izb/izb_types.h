@@ -12,6 +12,7 @@
 #include <glm/glm.hpp>
 
 #include "framework/render/light_xform.h"
+#include "framework/render/render_interface.h"
 #include "techniques/izb/izb_interface.h"
 
 #include "framework/graph/render_graph.h"
@@ -43,13 +44,8 @@ inline constexpr auto kTex = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
 inline constexpr auto kImage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
 inline constexpr auto kRead = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
 
-// The GLSL spellings izb_interface.h's members use.
-namespace glsl {
-using uint = uint32_t;
-using vec4 = glm::vec4;
-using uvec4 = glm::uvec4;
-using mat4 = glm::mat4;
-}  // namespace glsl
+// The GLSL spellings izb_interface.h's members use (render_interface.h's).
+namespace glsl = render::glsl;
 
 struct IzbPush {
     using vec4 = glsl::vec4;

@@ -21,16 +21,8 @@ namespace {
 namespace fs = std::filesystem;
 using testing::TempDir;
 
-std::string readFile(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-bool contains(const std::string& text, const std::string& part) {
-    return text.find(part) != std::string::npos;
-}
+using testing::contains;
+using testing::readFile;
 
 void writeWithImages(const nlohmann::json& results, const fs::path& dir) {
     testing::writeReferencedImages(results, dir);

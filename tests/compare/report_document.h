@@ -10,6 +10,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -18,6 +20,18 @@
 #include "framework/metrics/image_io.h"
 
 namespace shadowlab::compare::testing {
+
+// A report file's bytes.
+inline std::string readFile(const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+inline bool contains(const std::string& text, const std::string& part) {
+    return text.find(part) != std::string::npos;
+}
 
 // Needs CSV quoting (comma and quote) and survives gnuplot's string rules.
 inline constexpr const char* kCommaQuoteLabel = "sm \"pcf\", 3x3 it's \\ok_1";

@@ -20,16 +20,8 @@ namespace {
 namespace fs = std::filesystem;
 using testing::TempDir;
 
-std::string readFile(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-bool contains(const std::string& text, const std::string& part) {
-    return text.find(part) != std::string::npos;
-}
+using testing::contains;
+using testing::readFile;
 
 // The file an <img src> names: HTML entities, then percent-encoding undone.
 std::string srcToPath(std::string src) {
