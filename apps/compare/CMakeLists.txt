@@ -9,7 +9,7 @@ add_library(shadowlab_report STATIC
     report_data.cpp
     metrics_decl.cpp
     report_csv.cpp
-    layer_reduction.cpp
+    studies.cpp
     gnuplot.cpp
     report_plots.cpp
     report_scaling.cpp
@@ -20,7 +20,7 @@ add_library(shadowlab_report STATIC
     report_cost_plots.cpp
 )
 target_include_directories(shadowlab_report PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(shadowlab_report PUBLIC shadowlab_metrics nlohmann_json::nlohmann_json)
+target_link_libraries(shadowlab_report PUBLIC shadowlab_metrics shadowlab_study nlohmann_json::nlohmann_json)
 
 # The runner: sweep files, measuring each run, the run store (resume, shards, merge).
 add_library(shadowlab_compare STATIC sweep_file.cpp run_store.cpp duality.cpp run_images.cpp compare_runner.cpp)

@@ -159,6 +159,7 @@ json measureRun(gpu::Device& device, ViewContext& v, const RunSpec& spec, const 
     json rec = baseRecord(spec, plan);
     shadow::ParamSet p = shadow::Registry::instance().defaults(spec.technique);
     for (const std::string& a : spec.assignments()) p.assign(a);
+    shadow::Registry::instance().check(p);  // a refused combination costs no GPU work
     auto technique = shadow::Registry::instance().get(spec.technique).create(device, p);
     shadow::FrameOutputs out;
     out.lit = out.visibility = out.debug = true;

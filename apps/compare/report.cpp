@@ -8,6 +8,7 @@
 #include "apps/compare/report_data.h"
 #include "apps/compare/report_html.h"
 #include "apps/compare/report_plots.h"
+#include "apps/compare/studies.h"
 #include "framework/metrics/atomic_file.h"
 
 namespace shadowlab::compare {
@@ -37,9 +38,10 @@ void writeReport(const nlohmann::json& results, const fs::path& directory,
             gnuplot.draw(plotFolder, plot.script, options.pngPlots);
     }
     metrics::writeTextFileAtomic(directory / "results.csv", resultsCsv(index));
-    // Always, header only when no run compares: a report made again into the same folder must
-    // not keep an older report's rows.
-    metrics::writeTextFileAtomic(directory / "layer_reduction.csv", layerReductionCsv(index));
+    // Every declared study, header only when no run compares: a report made again into the same
+    // folder must not keep an older report's rows.
+    for (const Study& study : studies(index))
+        metrics::writeTextFileAtomic(directory / (study.decl.name + ".csv"), studyCsv(study));
     // Beside results.csv: what each of its metric columns is (unit, direction, meaning).
     metrics::writeTextFileAtomic(directory / "metrics.json",
                                  metricsJson(metricDecls(), index.runs).dump(1) + "\n");

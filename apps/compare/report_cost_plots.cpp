@@ -27,7 +27,7 @@ std::string num(double v) {
 std::vector<CostEntry> costEntries(const ReportIndex& index, const std::vector<const Json*>& runs) {
     std::vector<CostEntry> entries;
     for (const Json* run : runs) {
-        if (runFailed(*run) || textAt(*run, {"technique"}) != "izb") continue;
+        if (runFailed(*run)) continue;  // runs that count warp-model steps take part
         const auto steps = numberAt(*run, {"counters", "simt_steps_w32"});
         const auto ms = numberAt(*run, {"timing", "technique_ms"});
         if (!steps || !ms || *ms <= 0.0 || *steps < 0.0) continue;

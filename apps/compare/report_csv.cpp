@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <array>
 
-#include "apps/compare/layer_reduction.h"
+#include "apps/compare/studies.h"
 
 namespace shadowlab::compare {
 
@@ -148,32 +148,56 @@ std::string resultsCsv(const ReportIndex& index, const std::vector<MetricDecl>& 
     return out;
 }
 
-std::string layerReductionCsv(const ReportIndex& index) {
+namespace {
+
+// "izb.grid" -> "izb_grid": a CSV column name.
+std::string columnName(const std::string& param) {
+    std::string out = param;
+    std::replace(out.begin(), out.end(), '.', '_');
+    return out;
+}
+
+}  // namespace
+
+std::string studyCsv(const Study& study) {
+    const shadow::StudyDecl& s = study.decl;
+    std::vector<std::string> header = {
+        "view_id", "samples_per_pixel", "baseline_id", "baseline_label", "id", "label"};
+    for (const auto* names : {&s.held, &s.varied}) {
+        for (const std::string& p : *names) header.push_back(columnName(p));
+    }
+    header.push_back("baseline_" + s.cut.counter);
+    header.push_back(s.cut.counter);
+    header.push_back(s.cut.label + "_cut");
+    for (const shadow::StudyCounter& c : s.ratios) header.push_back(c.label + "_ratio");
+    header.push_back("technique_ms_ratio");
     std::string out;
-    appendRow(out, {"view_id", "samples_per_pixel", "baseline_id", "baseline_label", "id", "label",
-                    "izb_grid", "izb_fit", "izb_cascades", "izb_hotspot", "baseline_simt_steps_w32",
-                    "simt_steps_w32", "warp_steps_cut", "triangles_ratio", "fragments_ratio",
-                    "technique_ms_ratio"});
+    appendRow(out, header);
     // Ratios to 10 digits (the page rounds to 2, scripts should not have to); counters, which
     // runs write as doubles ("1000000.0"), to every digit a double holds, so they read as counts.
     const auto number = [](const std::optional<double>& v, int digits = 10) {
         return v ? formatNumber(*v, digits) : std::string();
     };
-    const auto steps = [&](const Json& run) {
-        return number(numberAt(run, {"counters", "simt_steps_w32"}), 17);
+    const auto cutCounter = [&](const Json& run) {
+        return number(numberAt(run, {"counters", s.cut.counter}), 17);
     };
-    for (const LayerReduction& group : layerReductions(index)) {
+    for (const StudyGroup& group : study.groups) {
         const Json& base = *group.baseline;
-        for (const LayerReductionRow& row : group.rows) {
+        for (const StudyRow& row : group.rows) {
             const Json& run = *row.run;
-            appendRow(out,
-                      {textAt(*group.view, {"id"}), formatNumber(group.samplesPerPixel, 6),
-                       textAt(base, {"id"}), textAt(base, {"label"}), textAt(run, {"id"}),
-                       textAt(run, {"label"}), textAt(run, {"params", "izb.grid"}),
-                       textAt(run, {"params", "izb.fit"}), textAt(run, {"params", "izb.cascades"}),
-                       textAt(run, {"params", "izb.hotspot"}), steps(base), steps(run),
-                       number(row.stepsCut), number(row.triangles), number(row.fragments),
-                       number(row.time)});
+            std::vector<std::string> fields = {
+                textAt(*group.view, {"id"}), formatNumber(group.samplesPerPixel, 6),
+                textAt(base, {"id"}),        textAt(base, {"label"}),
+                textAt(run, {"id"}),         textAt(run, {"label"})};
+            for (const auto* names : {&s.held, &s.varied}) {
+                for (const std::string& p : *names) fields.push_back(textAt(run, {"params", p}));
+            }
+            fields.push_back(cutCounter(base));
+            fields.push_back(cutCounter(run));
+            fields.push_back(number(row.cut));
+            for (const std::optional<double>& r : row.ratios) fields.push_back(number(r));
+            fields.push_back(number(row.time));
+            appendRow(out, fields);
         }
     }
     return out;

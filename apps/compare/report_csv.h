@@ -1,6 +1,6 @@
 #pragma once
 // results.csv: one row per run of results.json, failed runs included, for spreadsheets and
-// scripts; layer_reduction.csv beside it. RFC 4180: CRLF line ends, fields holding a comma, quote
+// scripts; a <study>.csv per study beside it. RFC 4180: CRLF line ends, fields holding a comma, quote
 // or line break are quoted and their quotes doubled.
 
 #include <string>
@@ -22,9 +22,11 @@ std::string csvField(std::string_view text);
 std::string resultsCsv(const ReportIndex& index,
                        const std::vector<MetricDecl>& decls = metricDecls());
 
-// layer_reduction.csv: one row per row of layerReductions (layer_reduction.h), with its view,
-// samples per pixel, baseline, the parameters compared, both runs' simt_steps_w32 and the four
-// ratios (empty where a ratio is undefined). Only the header when there are no rows.
-std::string layerReductionCsv(const ReportIndex& index);
+// <study name>.csv: one row per row of the study's groups (studies.h), with its view, samples
+// per pixel, baseline, the held and varied parameters (dots as underscores: izb_grid), both
+// runs' cut counter, the cut, the run / baseline ratios and the time ratio (empty where a ratio
+// is undefined). Only the header when there are no rows.
+struct Study;
+std::string studyCsv(const Study& study);
 
 }  // namespace shadowlab::compare

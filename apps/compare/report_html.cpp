@@ -1,7 +1,7 @@
 #include "apps/compare/report_html.h"
 
-#include "apps/compare/layer_reduction.h"
 #include "apps/compare/report_html_text.h"
+#include "apps/compare/studies.h"
 
 namespace shadowlab::compare {
 
@@ -164,10 +164,13 @@ std::string reportHtml(const ReportIndex& index, const std::vector<ReportPlot>& 
                          "shadow map's texel density at the same pixels, in density bins; where "
                          "both count the same thing the points follow the dashed y = x.");
     html += costModel;
-    // layer_reduction.csv is always written (report.cpp) but named only when it has rows.
-    const bool layers = !layerReductions(index).empty();
-    html += "<footer><p>Data: <a href=\"results.csv\">results.csv</a>, " +
-            std::string(layers ? "<a href=\"layer_reduction.csv\">layer_reduction.csv</a>, " : "") +
+    // A study's CSV is always written (report.cpp) but named only when it has rows.
+    std::string studyLinks;
+    for (const Study& study : studies(index)) {
+        const std::string file = htmlEscape(study.decl.name) + ".csv";
+        if (!study.groups.empty()) studyLinks += "<a href=\"" + file + "\">" + file + "</a>, ";
+    }
+    html += "<footer><p>Data: <a href=\"results.csv\">results.csv</a>, " + studyLinks +
             "<a href=\"results.json\">results.json</a>, <a href=\"metrics.json\">metrics.json</a> "
             "(what each metric column means); plot scripts and data in "
             "<a href=\"plots/\">plots/</a>.</p></footer>\n";

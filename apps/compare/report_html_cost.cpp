@@ -1,9 +1,11 @@
 // The report page's "Cost model" section: results.json's "cost_model" fits as tables (one per
-// technique, one row per pass), the layers and hot spot against one fitted grid
-// (layer_reduction.h), then the cost-duality plots.
-#include "apps/compare/layer_reduction.h"
+// technique, one row per pass), the techniques' declared studies (studies.h: the IZB's layers
+// and hot spot against one fitted grid), then the cost-duality plots.
+#include <algorithm>
+
 #include "apps/compare/report_html.h"
 #include "apps/compare/report_html_text.h"
+#include "apps/compare/studies.h"
 
 namespace shadowlab::compare {
 
@@ -76,40 +78,55 @@ std::string ratioCell(const std::optional<double>& ratio) {
            "</td>";
 }
 
-std::string layerTable(const LayerReduction& group) {
+// "warp_steps" -> "warp steps"; with '-', "layer_reduction" -> "layer-reduction" (an HTML id).
+std::string words(std::string label, char space = ' ') {
+    std::replace(label.begin(), label.end(), '_', space);
+    return label;
+}
+
+std::string studyTable(const Study& study, const StudyGroup& group) {
+    const shadow::StudyDecl& s = study.decl;
     const Json& view = *group.view;
     const double spp = group.samplesPerPixel;
-    const std::string grid = textAt(*group.baseline, {"params", "izb.grid"});
+    std::string held;
+    for (const std::string& p : s.held) {
+        const std::string value = textAt(*group.baseline, {"params", p});
+        if (!value.empty()) held += (held.empty() ? "" : ", ") + p + "=" + value;
+    }
     const std::string title = textAt(view, {"id"}) + " " + textAt(view, {"scene"}) + " " +
                               textAt(view, {"width"}) + "x" + textAt(view, {"height"}) + ", " +
                               formatNumber(spp, 6) + (spp == 1.0 ? " sample" : " samples") +
                               " per pixel: against " + textAt(*group.baseline, {"label"}) +
-                              (grid.empty() ? "" : " (izb.grid=" + grid + ")");
+                              (held.empty() ? "" : " (" + held + ")");
     std::string html = "<h4>" + htmlEscape(title) + "</h4>\n";
-    html +=
-        "<div class=\"scroll\"><table class=\"layer-reduction\">\n<thead><tr><th>run</th>"
-        "<th>warp steps cut<br>baseline / run</th><th>triangles<br>run / baseline</th>"
-        "<th>fragments<br>run / baseline</th><th>technique time<br>run / baseline</th>"
-        "</tr></thead>\n<tbody>\n";
-    for (const LayerReductionRow& row : group.rows) {
+    html += "<div class=\"scroll\"><table class=\"" + htmlEscape(words(s.name, '-')) +
+            "\">\n<thead><tr><th>run</th><th>" + htmlEscape(words(s.cut.label)) +
+            " cut<br>baseline / run</th>";
+    for (const shadow::StudyCounter& c : s.ratios)
+        html += "<th>" + htmlEscape(words(c.label)) + "<br>run / baseline</th>";
+    html += "<th>technique time<br>run / baseline</th></tr></thead>\n<tbody>\n";
+    for (const StudyRow& row : group.rows) {
         html += "<tr><td class=\"label\">" + htmlEscape(textAt(*row.run, {"label"})) + "</td>" +
-                ratioCell(row.stepsCut) + ratioCell(row.triangles) + ratioCell(row.fragments) +
-                ratioCell(row.time) + "</tr>\n";
+                ratioCell(row.cut);
+        for (const std::optional<double>& r : row.ratios) html += ratioCell(r);
+        html += ratioCell(row.time) + "</tr>\n";
     }
     return html + "</tbody></table></div>\n";
 }
 
-// Does the paper's claim hold on this report's runs: steps down, triangles and fragments
-// barely up? One table per view and samples per pixel, each with its own baseline.
-std::string layerTables(const ReportIndex& index) {
-    std::string tables;
-    for (const LayerReduction& group : layerReductions(index)) tables += layerTable(group);
-    if (tables.empty()) return "";
-    return "<h3 id=\"layer-reduction\">Layers and hot spot</h3>\n<p>Against one grid fitted to "
-           "the samples (izb.fit=samples): the paper's claim is that layers and the hot spot cut "
-           "the warp-model steps (simt_steps_w32) at a small cost in triangles and "
-           "fragments.</p>\n" +
-           tables;
+// Does each declared claim hold on this report's runs? One table per view and samples per
+// pixel, each with its own baseline.
+std::string studyTables(const ReportIndex& index) {
+    std::string html;
+    for (const Study& study : studies(index)) {
+        std::string tables;
+        for (const StudyGroup& group : study.groups) tables += studyTable(study, group);
+        if (tables.empty()) continue;
+        html += "<h3 id=\"" + htmlEscape(words(study.decl.name, '-')) + "\">" +
+                htmlEscape(study.decl.title) + "</h3>\n<p>" + htmlEscape(study.decl.claim) +
+                "</p>\n" + tables;
+    }
+    return html;
 }
 
 }  // namespace
@@ -121,7 +138,7 @@ std::string costModelSectionHtml(const ReportIndex& index, const std::vector<Rep
             if (entry.is_object()) tables += techniqueTable(entry);
         }
     }
-    const std::string layers = layerTables(index);
+    const std::string layers = studyTables(index);
     std::string figures;
     for (const ReportPlot& p : plots) {
         if (p.kind == PlotKind::CostDuality) figures += plotFigure(p);

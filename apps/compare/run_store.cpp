@@ -8,6 +8,7 @@
 #include "apps/compare/duality.h"
 #include "apps/compare/results.h"
 #include "framework/metrics/atomic_file.h"
+#include "framework/shadow/registry.h"
 
 namespace shadowlab::compare {
 
@@ -18,6 +19,21 @@ namespace {
 
 size_t viewNumber(const std::string& id) {
     return std::stoul(id.substr(1));
+}
+
+// The studies (framework/shadow/study.h) of the techniques that ran, in the registry's order,
+// so that the report draws them from results.json alone.
+json declaredStudies(const json& runs) {
+    json out = json::array();
+    for (const shadow::TechniqueInfo* info : shadow::Registry::instance().all()) {
+        const bool ran = std::any_of(runs.begin(), runs.end(), [&](const json& run) {
+            return run.value("technique", "") == info->name;
+        });
+        if (!ran) continue;
+        for (const shadow::StudyDecl& study : info->studies)
+            out.push_back(shadow::toJson(info->name, study));
+    }
+    return out;
 }
 
 // results.json from the records: views by number, runs by index (the sweep's order, however
@@ -49,6 +65,8 @@ json assemble(json header, const std::map<std::string, json>& views,
     doc["failed"] = failed;
     // Derived from the runs alone, so a resumed, sharded or merged document gets the same one.
     if (json model = costModel(doc); !model.empty()) doc["cost_model"] = std::move(model);
+    if (json studies = declaredStudies(doc["runs"]); !studies.empty())
+        doc["studies"] = std::move(studies);
     return doc;
 }
 

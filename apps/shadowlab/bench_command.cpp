@@ -110,6 +110,7 @@ std::vector<Config> makeConfigs(const BenchOptions& opt) {
     for (const Config& c : configs) {
         shadow::ParamSet p = shadow::Registry::instance().defaults(opt.technique);
         for (const std::string& s : c.sets) p.assign(s);
+        if (!c.floor) shadow::Registry::instance().check(p);
     }
     return configs;
 }
@@ -192,7 +193,34 @@ std::string costTable(const nlohmann::json& model) {
 
 }  // namespace
 
-void runBench(const BenchOptions& opt) {
+// The technique named, else the one the qualified parameters given (--set, --sweep, --ablate)
+// belong to, which must be one.
+BenchOptions withTechnique(BenchOptions opt) {
+    if (!opt.technique.empty()) return opt;
+    std::vector<std::string> names = opt.sets;
+    names.insert(names.end(), opt.ablations.begin(), opt.ablations.end());
+    if (!opt.sweepParam.empty()) names.push_back(opt.sweepParam);
+    for (const std::string& n : names) {
+        const std::string technique = n.substr(0, n.find('.'));
+        if (n.find('.') == std::string::npos) continue;  // ParamSet::assign says what is wrong
+        if (opt.technique.empty()) opt.technique = technique;
+        if (technique != opt.technique)
+            throw std::invalid_argument(
+                "bench times one technique, but the parameters given name " + opt.technique +
+                " and " + technique + ": give --technique NAME");
+    }
+    if (opt.technique.empty()) {
+        std::string known;
+        for (const shadow::TechniqueInfo* info : shadow::Registry::instance().all())
+            known += (known.empty() ? "" : ", ") + info->name;
+        throw std::invalid_argument("bench needs a technique: give --technique NAME (" + known +
+                                    ") or a parameter of one (--sweep TECHNIQUE.PARAM=V1,V2)");
+    }
+    return opt;
+}
+
+void runBench(const BenchOptions& options) {
+    const BenchOptions opt = withTechnique(options);
     if (opt.frames < 1) throw std::invalid_argument("--frames must be at least 1");
     const std::vector<Config> configs = makeConfigs(opt);
     // Before any GPU work (the results file is written after each configuration).

@@ -14,7 +14,8 @@ namespace shadowlab::app {
 struct BenchOptions {
     std::vector<std::filesystem::path> scenes;         // empty: the default scene
     std::vector<std::pair<uint32_t, uint32_t>> sizes;  // empty: 1280x720
-    std::string technique = "izb";
+    // Empty: the technique the qualified parameters below name (--sweep izb.grid=...).
+    std::string technique;
     std::vector<std::string> sets;         // applied to every configuration
     std::string sweepParam;                // "izb.grid"; empty: no sweep
     std::vector<std::string> sweepValues;  // "1024", "2048", ...

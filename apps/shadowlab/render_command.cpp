@@ -33,6 +33,7 @@ shadow::ParamSet resolveParams(const RenderOptions& opt) {
     }
     shadow::ParamSet params = shadow::Registry::instance().defaults(opt.technique);
     for (const std::string& s : opt.sets) params.assign(s);
+    shadow::Registry::instance().check(params);  // a combination the technique never runs
     return params;
 }
 

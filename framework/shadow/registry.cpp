@@ -37,6 +37,11 @@ const TechniqueInfo& Registry::get(const std::string& name) const {
     throw std::invalid_argument("unknown technique '" + name + "' (known: " + known + ")");
 }
 
+void Registry::check(const ParamSet& params) const {
+    const TechniqueInfo& info = get(params.technique());
+    if (info.check) info.check(params);
+}
+
 std::vector<const TechniqueInfo*> Registry::all() const {
     std::vector<const TechniqueInfo*> out;
     for (const TechniqueInfo& t : m_techniques) out.push_back(&t);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "framework/shadow/params.h"
+#include "framework/shadow/study.h"
 #include "framework/shadow/technique.h"
 
 namespace shadowlab::shadow {
@@ -44,6 +45,12 @@ struct TechniqueInfo {
     std::vector<ParamDecl> params;
     std::function<std::unique_ptr<ShadowTechnique>(gpu::Device&, const ParamSet&)> create;
     std::vector<OutputDecl> outputs;  // its counters and debug images
+    std::vector<StudyDecl> studies;   // the report's checks of its claims (study.h)
+    // Refuses, with std::invalid_argument and one sentence, a combination of parameters the
+    // technique never runs on any device, so that commands refuse it before any GPU work
+    // (Registry::check). `create` refuses the same (and what a device lacks, with
+    // std::runtime_error); the conformance suite checks that the two agree. Empty: none.
+    std::function<void(const ParamSet&)> check;
 };
 
 class Registry {
@@ -59,6 +66,8 @@ class Registry {
     void remove(const std::string& name);           // tests only
 
     ParamSet defaults(const std::string& name) const { return ParamSet(name, get(name).params); }
+    // The technique's own check (TechniqueInfo::check) of `params`, which needs no device.
+    void check(const ParamSet& params) const;
 
   private:
     std::vector<TechniqueInfo> m_techniques;

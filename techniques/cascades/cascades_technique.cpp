@@ -73,11 +73,23 @@ gpu::Pipeline compute(gpu::Device& device, std::span<const uint32_t> spirv,
     return gpu::createComputePipeline(device, spirv, bindings, pushBytes);
 }
 
+// The parameters' own refusals (TechniqueInfo::check): the split scheme, fit, count, lambda
+// and blend as one cascade layout, before any device exists.
+void checkCascades(const shadow::ParamSet& p) {
+    render::CascadeLayoutOptions o;
+    o.count = int(p.getInt("count"));
+    o.splits = p.get<SplitScheme>("splits");
+    o.lambda = float(p.getFloat("lambda"));
+    o.fit = p.get<CascadeFit>("fit");
+    o.blend = float(p.getFloat("blend"));
+    render::checkCascadeLayout(o);
+}
+
 class CascadesTechnique final : public shadow::ShadowTechnique {
   public:
     CascadesTechnique(gpu::Device& device, const shadow::ParamSet& p)
         : m_device(device),
-          m_count(int(p.getInt("count"))),
+          m_count((checkCascades(p), int(p.getInt("count")))),  // before any Vulkan object
           m_resolution(uint32_t(p.getInt("resolution"))),
           m_splits(p.get<SplitScheme>("splits")),
           m_lambda(float(p.getFloat("lambda"))),
@@ -96,7 +108,6 @@ class CascadesTechnique final : public shadow::ShadowTechnique {
           m_cullReadback(device, 8 * kMaxCascades, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                          gpu::MemoryUse::Readback),
           m_samplers(device) {
-        render::checkCascadeLayout(layoutOptions(2048));  // refused at creation
         m_depthOptions.depthBiasConstant = m_filter.biasConstant;
         m_depthOptions.depthBiasSlope = m_filter.biasSlope;
         m_depthOptions.depthClamp = device.features().depthClamp;
@@ -321,7 +332,9 @@ const shadow::TechniqueInfo kCascades{
         Out::image("cascade_index", "cascade", "cascade per pixel, fractional in blend bands"),
         Out::image("texel_density", "samples per texel",
                    "eye samples per shadow texel of the pixel's cascade", {"cascades.stats=true"}),
-    }};
+    },
+    {},
+    checkCascades};
 SHADOWLAB_REGISTER_TECHNIQUE(kCascades);
 
 }  // namespace

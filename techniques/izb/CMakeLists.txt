@@ -1,6 +1,7 @@
 # Frustum-traced irregular z-buffer.
 add_library(shadowlab_technique_izb STATIC
     izb_technique.cpp
+    izb_info.cpp
     izb_pipelines.cpp
     izb_lists.cpp
     izb_traverse_passes.cpp

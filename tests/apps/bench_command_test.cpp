@@ -47,28 +47,30 @@ TEST(BenchCommand, SweepAblationsAndFloorEachGetARun) {
     EXPECT_TRUE(floorPass);
 }
 
-// SDSM splits with the host's stable fit are refused (its splits exist only on the GPU): that
-// run fails with its reason, the fit=samples run is measured, the file is complete, and the
-// exit code says something failed.
+// A configuration the device refuses (8 grids of 8192^2 texels exceed a storage buffer on a
+// device with lavapipe's 128 MiB limit): that run fails with its reason, the other is measured,
+// the file is complete, and the exit code says something failed. A device with room for it
+// measures both.
 TEST(BenchCommand, AFailingConfigurationIsRecordedAndTheOthersGoOn) {
     std::filesystem::path dir = freshDir("bench_failing");
     std::filesystem::create_directories(dir);
     std::filesystem::path out = dir / "bench.json";
     CommandResult r = runCli(
-        "bench --technique cascades --size 96x54 --set cascades.splits=sdsm "
-        "--sweep cascades.fit=stable,samples --frames 1 --warmup 0 --out " +
+        "bench --size 96x54 --set izb.fit=cascades --set izb.cascades=8 "
+        "--sweep izb.grid=8192,64 --frames 1 --warmup 0 --out " +
         out.string());
-    EXPECT_NE(r.exitCode, 0);
-    EXPECT_NE(r.err.find("cascades.splits=sdsm"), std::string::npos) << r.err;
     nlohmann::json doc = nlohmann::json::parse(readFile(out));
+    EXPECT_EQ(doc["technique"], "izb");  // from the parameters' names
     EXPECT_TRUE(doc["complete"].get<bool>());
-    EXPECT_EQ(doc["failed"].get<int>(), 1);
     const auto& runs = doc["runs"];
     ASSERT_EQ(runs.size(), 2u);
-    EXPECT_TRUE(runs[0]["failed"].get<bool>());
-    EXPECT_NE(runs[0]["error"].get<std::string>().find("fit=samples"), std::string::npos);
     EXPECT_FALSE(runs[1].contains("failed"));
     EXPECT_GT(runs[1]["technique_ms"].get<double>(), 0.0);
+    if (!runs[0].contains("failed")) return;  // a device with room for it
+    EXPECT_NE(r.exitCode, 0);
+    EXPECT_EQ(doc["failed"].get<int>(), 1);
+    EXPECT_NE(runs[0]["error"].get<std::string>().find("storage-buffer limit"), std::string::npos);
+    EXPECT_NE(r.err.find("izb.grid=8192"), std::string::npos) << r.err;
 }
 
 TEST(BenchCommand, BadInputIsRefusedBeforeAnythingIsWritten) {
@@ -79,7 +81,12 @@ TEST(BenchCommand, BadInputIsRefusedBeforeAnythingIsWritten) {
          {"bench --sweep izb.grid=64,0x", "bench --sweep izb.nosuch=1", "bench --sweep izb.grid=",
           "bench --sweep izb.grid=64 --ablate-at 128 --ablate izb.cull=false",
           "bench --ablate izb.cull=maybe", "bench --size 0x10", "bench --size 64",
-          "bench --technique nosuch", "bench --scene /nonexistent/scene.gltf"}) {
+          "bench --technique nosuch", "bench --scene /nonexistent/scene.gltf",
+          // what a technique refuses of its parameters alone, before the device (check)
+          "bench --technique cascades --set cascades.splits=sdsm --sweep "
+          "cascades.fit=stable,samples",
+          // one technique per bench, named or given by the parameters' names
+          "bench --sweep izb.grid=64 --set shadowmap.resolution=512", "bench"}) {
         CommandResult r =
             runCli(std::string(args) + " --frames 1 --warmup 0 --out " + out.string());
         EXPECT_NE(r.exitCode, 0) << args;

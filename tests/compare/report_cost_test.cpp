@@ -1,6 +1,6 @@
 // The report's cost-model section and cost-duality plots (report_html_cost.cpp,
-// report_cost_plots.cpp) on the synthetic document with IZB work counters added, and its layers
-// and hot spot tables (layer_reduction.cpp) on a small hand-made document.
+// report_cost_plots.cpp) on the synthetic document with IZB work counters added, and a declared
+// study's tables (studies.cpp: the IZB's layers and hot spot) on a small hand-made document.
 
 #include <algorithm>
 #include <fstream>
@@ -10,9 +10,9 @@
 #include <gtest/gtest.h>
 
 #include "apps/compare/cost_model.h"
-#include "apps/compare/layer_reduction.h"
 #include "apps/compare/report.h"
 #include "apps/compare/report_data.h"
+#include "apps/compare/studies.h"
 #include "report_document.h"
 
 namespace shadowlab::compare {
@@ -119,6 +119,23 @@ nlohmann::json izbRun(const std::string& id, const std::string& view, const std:
     return run;
 }
 
+// A study as the IZB declares its layers and hot spot (techniques/izb/izb_info.cpp), written
+// here so that the report's tests need no technique.
+nlohmann::json layerStudy() {
+    using Op = shadow::ParamTest::Op;
+    const shadow::StudyDecl study{
+        "layer_reduction",
+        "Layers and hot spot",
+        "Against one grid fitted to the samples (izb.fit=samples): the claim.",
+        {{"fit", Op::Equal, "samples"}, {"hotspot", Op::Equal, "0"}},
+        {{"fit", Op::Equal, "cascades"}, {"hotspot", Op::NotEqual, "0"}},
+        {"grid"},
+        {"fit", "cascades", "hotspot"},
+        {"simt_steps_w32", "warp_steps"},
+        {{"triangles_drawn", "triangles"}, {"traverse_fragments", "fragments"}}};
+    return nlohmann::json::array({shadow::toJson("izb", study)});
+}
+
 // v0 at 1 spp: a first fit=samples run on another grid (not the baseline: most runs use 1024),
 // the baseline, a layered and a hot-spot run that compare, and runs that must not (other grid,
 // neither layers nor hot spot, a counter missing, failed, not the IZB). v0 at 32 spp: its own
@@ -164,46 +181,50 @@ nlohmann::json layerDocument() {
             {"complete", true},
             {"views", json::array({testing::detail::view("v0", "boxes", 64, 48, 1200),
                                    testing::detail::view("v1", "city", 64, 48, 250000)})},
-            {"runs", runs}};
+            {"runs", runs},
+            {"studies", layerStudy()}};
 }
 
-TEST(Report, LayerReductionRowsAndRatios) {
+TEST(Report, StudyRowsAndRatios) {
     const nlohmann::json results = layerDocument();
     const ReportIndex index = indexResults(results);
-    const std::vector<LayerReduction> groups = layerReductions(index);
+    const std::vector<Study> all = studies(index);
+    ASSERT_EQ(all.size(), 1u);
+    EXPECT_EQ(all[0].technique, "izb");
+    const std::vector<StudyGroup>& groups = all[0].groups;
     ASSERT_EQ(groups.size(), 2u);
 
-    const LayerReduction& one = groups[0];
+    const StudyGroup& one = groups[0];
     EXPECT_EQ(textAt(*one.view, {"id"}), "v0");
     EXPECT_EQ(one.samplesPerPixel, 1.0);
     EXPECT_EQ(textAt(*one.baseline, {"id"}), "b-base");
     ASSERT_EQ(one.rows.size(), 2u);
     EXPECT_EQ(textAt(*one.rows[0].run, {"id"}), "c-layers");
-    EXPECT_DOUBLE_EQ(*one.rows[0].stepsCut, 2.5);
-    EXPECT_DOUBLE_EQ(*one.rows[0].triangles, 1.1);
-    EXPECT_DOUBLE_EQ(*one.rows[0].fragments, 1.2);
+    EXPECT_DOUBLE_EQ(*one.rows[0].cut, 2.5);
+    EXPECT_DOUBLE_EQ(*one.rows[0].ratios[0], 1.1);
+    EXPECT_DOUBLE_EQ(*one.rows[0].ratios[1], 1.2);
     EXPECT_DOUBLE_EQ(*one.rows[0].time, 0.75);
     EXPECT_EQ(textAt(*one.rows[1].run, {"id"}), "d-hot");
-    EXPECT_DOUBLE_EQ(*one.rows[1].stepsCut, 1.25);
-    EXPECT_DOUBLE_EQ(*one.rows[1].triangles, 1.0);
-    EXPECT_DOUBLE_EQ(*one.rows[1].fragments, 1.02);
+    EXPECT_DOUBLE_EQ(*one.rows[1].cut, 1.25);
+    EXPECT_DOUBLE_EQ(*one.rows[1].ratios[0], 1.0);
+    EXPECT_DOUBLE_EQ(*one.rows[1].ratios[1], 1.02);
     EXPECT_DOUBLE_EQ(*one.rows[1].time, 0.9);
 
-    const LayerReduction& many = groups[1];
+    const StudyGroup& many = groups[1];
     EXPECT_EQ(many.samplesPerPixel, 32.0);
     EXPECT_EQ(textAt(*many.baseline, {"id"}), "j-base32");
     ASSERT_EQ(many.rows.size(), 2u);
-    EXPECT_DOUBLE_EQ(*many.rows[0].stepsCut, 4.0);
-    EXPECT_DOUBLE_EQ(*many.rows[0].triangles, 2.0);
-    EXPECT_DOUBLE_EQ(*many.rows[0].fragments, 1.0);
+    EXPECT_DOUBLE_EQ(*many.rows[0].cut, 4.0);
+    EXPECT_DOUBLE_EQ(*many.rows[0].ratios[0], 2.0);
+    EXPECT_DOUBLE_EQ(*many.rows[0].ratios[1], 1.0);
     EXPECT_DOUBLE_EQ(*many.rows[0].time, 0.75);
-    EXPECT_FALSE(many.rows[1].stepsCut.has_value());  // no steps to divide by
-    EXPECT_DOUBLE_EQ(*many.rows[1].fragments, 1.5);
+    EXPECT_FALSE(many.rows[1].cut.has_value());  // no steps to divide by
+    EXPECT_DOUBLE_EQ(*many.rows[1].ratios[1], 1.5);
 }
 
 // The same rows on the page (2 decimals and "x", one table per view and spp, below the fits'
 // tables and above the cost-duality plots) and in layer_reduction.csv (full precision).
-TEST(Report, LayerReductionTablesAndCsv) {
+TEST(Report, StudyTablesAndCsv) {
     nlohmann::json results = layerDocument();
     results["cost_model"] = costModel(results);
     TempDir dir;
@@ -217,10 +238,11 @@ TEST(Report, LayerReductionTablesAndCsv) {
     ASSERT_NE(layers, std::string::npos);
     EXPECT_GT(layers, part.find("<table class=\"cost-model\">"));
     EXPECT_LT(layers, part.find("<h3>Cost duality</h3>"));
+    EXPECT_TRUE(contains(
+        part, "<p>Against one grid fitted to the samples (izb.fit=samples): the claim.</p>"));
     EXPECT_TRUE(contains(part,
-                         "<p>Against one grid fitted to the samples (izb.fit=samples): the paper's "
-                         "claim is that layers and the hot spot cut the warp-model steps "
-                         "(simt_steps_w32) at a small cost in triangles and fragments.</p>"));
+                         "<th>warp steps cut<br>baseline / run</th><th>triangles<br>run / "
+                         "baseline</th><th>fragments<br>run / baseline</th>"));
     const std::string head1 =
         "<h4>v0 boxes 64x48, 1 sample per pixel: against izb fit=samples (izb.grid=1024)</h4>";
     const std::string head32 =
@@ -265,7 +287,9 @@ TEST(Report, LayerReductionTablesAndCsv) {
     EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);  // the header and four rows
 
     // No IZB run to compare: no tables, no link, a header-only CSV (no stale rows).
-    writeWithImages(testing::syntheticResults(true), dir.path());
+    nlohmann::json plain = testing::syntheticResults(true);
+    plain["studies"] = layerStudy();
+    writeWithImages(plain, dir.path());
     EXPECT_FALSE(contains(readFile(dir.path() / "index.html"), "layer-reduction"));
     const std::string plainCsv = readFile(dir.path() / "layer_reduction.csv");
     EXPECT_EQ(std::count(plainCsv.begin(), plainCsv.end(), '\n'), 1) << plainCsv;

@@ -14,6 +14,7 @@
 #include "apps/compare/results.h"
 #include "apps/compare/run_images.h"
 #include "framework/metrics/image_io.h"
+#include "framework/shadow/registry.h"
 
 namespace shadowlab::compare {
 namespace {
@@ -165,6 +166,13 @@ TEST_F(RunStoreTest, CostModelComesFromTheRecordsAndLeavesWithTheTimes) {
     EXPECT_EQ(full["cost_model"][0]["fits"][0]["status"], "");
     EXPECT_EQ(RunStore(m_root / "full", m_plan, header(m_plan)).document()["cost_model"],
               full["cost_model"]);
+    // The IZB ran, so its declared studies travel with the document (study.h), whole.
+    ASSERT_TRUE(full.contains("studies"));
+    const auto& declared = shadow::Registry::instance().get("izb").studies;
+    ASSERT_EQ(full["studies"].size(), declared.size());
+    EXPECT_EQ(full["studies"][0], shadow::toJson("izb", declared[0]));
+    EXPECT_EQ(full["studies"][0]["name"], "layer_reduction");
+    EXPECT_EQ(shadow::studyFromJson(full["studies"][0]).held, std::vector<std::string>{"izb.grid"});
 
     for (size_t k = 1; k <= 2; ++k) {
         json h = header(m_plan);
@@ -176,6 +184,7 @@ TEST_F(RunStoreTest, CostModelComesFromTheRecordsAndLeavesWithTheTimes) {
     }
     const json merged = mergeReports({m_root / "s1", m_root / "s2"}, m_root / "m", "merge");
     EXPECT_EQ(merged["cost_model"], full["cost_model"]);
+    EXPECT_EQ(merged["studies"], full["studies"]);
     EXPECT_FALSE(withoutTimings(full).contains("cost_model"));
     EXPECT_EQ(withoutTimings(full)["runs"], withoutTimings(merged)["runs"]);
 }

@@ -3,7 +3,8 @@
 // choice), alone:
 //   - the value round-trips as the same text through --set, a sweep file and a viewer config;
 //   - the technique is created and renders a frame whose visibility is finite and in [0, 1],
-//     or refuses the value in one sentence;
+//     or refuses the value in one sentence; a refusal of the parameters alone
+//     (std::invalid_argument) is also TechniqueInfo::check's, which needs no device;
 //   - every declared parameter is read by at least one of those configurations (an unused
 //     declaration fails, as Mitsuba's unqueried parameters do);
 //   - every counter and debug image it produces is declared (TechniqueInfo::outputs), and
@@ -143,6 +144,13 @@ TEST_F(ConformanceTest, EveryParameterOfEveryTechnique) {
             shadow::ParamSet p = shadow::Registry::instance().defaults(info->name);
             if (!name.empty()) p.set(name, text);
             metrics::ImageF vis;
+            // What the technique refuses of its parameters alone, it refuses without a device.
+            std::string checked;
+            try {
+                shadow::Registry::instance().check(p);
+            } catch (const std::invalid_argument& e) {
+                checked = e.what();
+            }
             try {
                 auto technique = info->create(device(), p);
                 shadow::FrameOutputs out;
@@ -152,6 +160,9 @@ TEST_F(ConformanceTest, EveryParameterOfEveryTechnique) {
                 expectDeclared(*info, producedBy(r));
             } catch (const std::exception& e) {
                 const std::string why = e.what();
+                // std::runtime_error: what the device lacks, which no check can know.
+                if (dynamic_cast<const std::invalid_argument*>(&e))
+                    EXPECT_EQ(checked, why) << "refused only once a device exists";
                 EXPECT_TRUE(!why.empty() && why.find('\n') == std::string::npos)
                     << "a refusal is one sentence: " << why;
                 if (name.empty()) ADD_FAILURE() << "the defaults are refused: " << why;
@@ -159,6 +170,7 @@ TEST_F(ConformanceTest, EveryParameterOfEveryTechnique) {
                 continue;
             }
             ++rendered;
+            EXPECT_EQ(checked, "") << "refused by the check but rendered";
             size_t bad = 0;
             for (float x : vis.data) bad += !(std::isfinite(x) && x >= 0.0f && x <= 1.0f);
             EXPECT_EQ(bad, 0u) << "visibility outside [0, 1] or not finite";
