@@ -7,19 +7,15 @@
 #include <imgui.h>
 
 #include <cfloat>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <map>
-#include <optional>
-#include <set>
 #include <stdexcept>
-#include <thread>
 
 #include "apps/shadowlab/scene_setup.h"
 #include "apps/viewer/layout.h"
 #include "apps/viewer/pane.h"
 #include "apps/viewer/presenter.h"
+#include "apps/viewer/script_player.h"
 #include "apps/viewer/swapchain.h"
 #include "apps/viewer/viewer_ui.h"
 #include "framework/gpu/device.h"
@@ -101,95 +97,14 @@ struct Gui {
     VkDescriptorPool pool = VK_NULL_HANDLE;
 };
 
-// This frame's scripted events. A scripted mouse replaces the real one in ImGui's input (set
-// after the backend's NewFrame read the window's), so it is handled like a real drag.
-// The input a script holds across frames: its mouse (position, button down), held keys, and
-// the clicks it has queued by frame.
-struct ScriptInput {
-    std::optional<std::pair<std::pair<float, float>, bool>> mouse;
-    std::set<int> keys;
-    std::map<int, std::pair<std::pair<float, float>, bool>> clicks;
-};
-
-void applyScript(const std::vector<ScriptEvent>& script, int frame, ViewerState& state,
-                 GLFWwindow* window, ScriptInput& input) {
-    auto& mouse = input.mouse;
-    auto& keys = input.keys;
-    auto& clicks = input.clicks;
-    for (const ScriptEvent& e : script) {
-        if (e.frame != frame) continue;
-        if (e.pane) {
-            if (*e.pane >= state.panes.size())
-                throw std::invalid_argument("the script sets pane " + std::to_string(*e.pane) +
-                                            ", which the layout does not have");
-            Pane& pane = *state.panes[*e.pane];
-            pane.params().set(e.name, e.value);
-            pane.changed();
-        } else if (e.mouse) {
-            mouse = std::pair{*e.mouse, e.down};
-        } else if (!e.save.empty()) {
-            writeViewerConfig(e.save, currentConfig(state));
-        } else if (!e.scene.empty()) {
-            switchScene(state, e.scene);
-        } else if (e.resize) {
-            glfwSetWindowSize(window, e.resize->first, e.resize->second);
-        } else if (e.window == "iconify") {
-            glfwIconifyWindow(window);
-        } else if (e.window == "restore") {
-            glfwRestoreWindow(window);
-        } else if (e.window == "close") {
-            glfwSetWindowShouldClose(window, GLFW_TRUE);
-        } else if (!e.click.empty()) {
-            auto it = state.widgetRects.find(e.click);
-            if (it == state.widgetRects.end())
-                throw std::invalid_argument("the script clicks '" + e.click +
-                                            "', which the panel did not draw");
-            const WidgetRect& r = it->second;
-            // Inside the widget by a pixel at either end, on its middle line.
-            const float x = r.x0 + 1.0f + e.at * std::max(0.0f, r.x1 - r.x0 - 2.0f);
-            const float y = 0.5f * (r.y0 + r.y1);
-            clicks[frame] = {{x, y}, false};
-            clicks[frame + 1] = {{x, y}, true};
-            clicks[frame + 2] = {{x, y}, false};
-        } else if (!e.animation.empty()) {
-            if (e.time) {
-                // Jump there: the next advance() applies it to the moving object too.
-                state.animationTime = std::max(0.0, *e.time - 1e-3);
-            }
-            setPlaying(state, e.animation == "play");
-        } else if (!e.camera.empty()) {
-            setFly(state, e.camera == "fly");
-        } else if (e.key >= 0) {
-            if (e.down) {
-                keys.insert(e.key);
-            } else {
-                keys.erase(e.key);
-                ImGui::GetIO().KeysDown[e.key] = false;
-            }
-        } else if (e.waitReference) {
-            const auto until = std::chrono::steady_clock::now() + std::chrono::minutes(1);
-            for (const auto& p : state.panes)
-                while (p->referenceRunning() && std::chrono::steady_clock::now() < until)
-                    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-        }
-    }
-    if (auto c = clicks.find(frame); c != clicks.end()) mouse = c->second;
-    ImGuiIO& io = ImGui::GetIO();
-    if (mouse) {
-        io.MousePos = ImVec2(mouse->first.first, mouse->first.second);
-        io.MouseDown[0] = mouse->second;
-    }
-    for (int k : keys) io.KeysDown[k] = true;  // held keys, as the backend's callback sets them
-}
-
 // ImGui's new frame with this frame's scripted input. A run of N frames (tests, screenshots)
 // ignores the real pointer: where Xvfb put it must not show up as hover highlights or tooltips.
 void beginGuiFrame(const ViewerOptions& options, int frame, ViewerState& state, GLFWwindow* window,
-                   ScriptInput& script) {
+                   ScriptPlayer& script) {
     ImGui_ImplVulkan_NewFrame();
     ImGui_ImplGlfw_NewFrame();
-    applyScript(options.script, frame, state, window, script);
-    if (options.frames > 0 && !script.mouse) {
+    script.play(frame, state, window);
+    if (options.frames > 0 && !script.holdsMouse()) {
         ImGuiIO& io = ImGui::GetIO();
         io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
         for (bool& down : io.MouseDown) down = false;
@@ -291,13 +206,13 @@ uint32_t runViewer(const ViewerOptions& options) {
     Presenter presenter(device);
     std::string lastComposeKey;
     int frame = 0;
-    ScriptInput script;
+    ScriptPlayer script(options.script);
     while (!glfwWindowShouldClose(window.handle)) {
         glfwPollEvents();
         glfwGetFramebufferSize(window.handle, &fbw, &fbh);
         if (fbw <= 0 || fbh <= 0) {  // minimised: nothing to draw into, frames still count
             glfwWaitEventsTimeout(0.05);
-            applyScript(options.script, frame, state, window.handle, script);
+            script.play(frame, state, window.handle);
             if (options.frames > 0 && ++frame >= options.frames) break;
             continue;
         }

@@ -1,7 +1,8 @@
-# The viewer's GPU-free pieces: saved layouts and the generated parameter panel (headless ImGui).
+# The viewer's GPU-free pieces: saved layouts, scripts and the generated parameter panel
+# (headless ImGui).
 # shadowlab_techniques: the registry holds the real techniques, whose declarations the tests
 # validate against and draw; nothing here creates a device.
-add_executable(viewer_tests viewer_config_test.cpp param_panel_test.cpp)
+add_executable(viewer_tests viewer_config_test.cpp viewer_script_test.cpp param_panel_test.cpp)
 target_link_libraries(viewer_tests PRIVATE shadowlab_viewer_ui shadowlab_techniques
     GTest::gtest_main)
 gtest_discover_tests(viewer_tests DISCOVERY_TIMEOUT 60)
