@@ -6,7 +6,7 @@ find_library(SHADOWLAB_IMGUI_LIBRARY imgui REQUIRED)
 # Config files, scripts and the parameter panel: no window, no GPU (tested in tests/viewer).
 include(${CMAKE_CURRENT_SOURCE_DIR}/ui.cmake)
 
-add_library(shadowlab_viewer STATIC viewer_app.cpp presenter.cpp viewer_ui.cpp script_player.cpp pane.cpp layout.cpp
+add_library(shadowlab_viewer STATIC viewer_app.cpp presenter.cpp viewer_state.cpp viewer_ui.cpp script_player.cpp pane.cpp layout.cpp
     swapchain.cpp reference_job.cpp)
 target_include_directories(shadowlab_viewer PUBLIC ${PROJECT_SOURCE_DIR} /usr/include/imgui)
 # The error view traces with the reference's library directly (on a worker thread) and draws

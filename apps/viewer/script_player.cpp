@@ -20,10 +20,10 @@ struct ScriptPlayer::Apply {
     int frame;
 
     void operator()(const SetParam& e) const {
-        if (e.pane >= state.panes.size())
+        if (e.pane >= state.panes.all.size())
             throw std::invalid_argument("the script sets pane " + std::to_string(e.pane) +
                                         ", which the layout does not have");
-        Pane& pane = *state.panes[e.pane];
+        Pane& pane = *state.panes.all[e.pane];
         pane.params().set(e.name, e.value);
         pane.changed();
     }
@@ -31,7 +31,7 @@ struct ScriptPlayer::Apply {
     void operator()(const Save& e) const { writeViewerConfig(e.file, currentConfig(state)); }
     void operator()(const WaitReference&) const {
         const auto until = std::chrono::steady_clock::now() + std::chrono::minutes(1);
-        for (const auto& p : state.panes)
+        for (const auto& p : state.panes.all)
             while (p->referenceRunning() && std::chrono::steady_clock::now() < until)
                 std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
@@ -61,12 +61,12 @@ struct ScriptPlayer::Apply {
     }
     void operator()(const Animation& e) const {
         // Jump there: the next advance() applies it to the moving object too.
-        if (e.time) state.animationTime = std::max(0.0, *e.time - 1e-3);
+        if (e.time) state.nav.animationTime = std::max(0.0, *e.time - 1e-3);
         setPlaying(state, e.playback == Playback::Play);
     }
     void operator()(const Click& e) const {
-        auto it = state.widgetRects.find(e.target);
-        if (it == state.widgetRects.end())
+        auto it = state.ui.widgetRects.find(e.target);
+        if (it == state.ui.widgetRects.end())
             throw std::invalid_argument("the script clicks '" + e.target +
                                         "', which the panel did not draw");
         const WidgetRect& r = it->second;

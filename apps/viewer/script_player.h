@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "apps/viewer/viewer_script.h"
-#include "apps/viewer/viewer_ui.h"
+#include "apps/viewer/viewer_state.h"
 
 struct GLFWwindow;
 

@@ -17,6 +17,7 @@
 #include "apps/viewer/presenter.h"
 #include "apps/viewer/script_player.h"
 #include "apps/viewer/swapchain.h"
+#include "apps/viewer/viewer_state.h"
 #include "apps/viewer/viewer_ui.h"
 #include "framework/gpu/device.h"
 #include "framework/gpu/resources.h"
@@ -111,24 +112,6 @@ void beginGuiFrame(const ViewerOptions& options, int frame, ViewerState& state, 
     }
 }
 
-// The viewer's state for the configured scene, camera, light and panes.
-void initState(ViewerState& state, gpu::Device& device, const ViewerOptions& options) {
-    const ViewerConfig& config = options.config;
-    state.device = &device;
-    state.config = config;
-    state.configPath = options.configPath;
-    state.exportDir = options.exportDir;
-    state.setup = std::make_unique<app::SceneSetup>(
-        app::loadSceneSetup(config.scene, float(config.width) / float(config.height)));
-    state.gpuScene = std::make_unique<render::GpuScene>(device, state.setup->scene);
-    state.lens = config.camera ? *config.camera : state.setup->camera;
-    state.orbit = orbitFor(state.lens, state.setup->scene);
-    state.light = state.setup->light;
-    if (hasMovingObject(state.setup->scene))
-        state.baseScene = std::make_unique<scene::Scene>(state.setup->scene);
-    makePanes(state, config.panes);
-}
-
 // This frame's panes, rendered, and what the composed window depends on.
 struct Composition {
     std::vector<Rect> rects;
@@ -138,26 +121,25 @@ struct Composition {
 
 // Each pane at its rectangle's size, halved while the camera is dragged so a slow technique
 // on a CPU device keeps up; the full size follows when the drag ends.
-Composition renderPanes(ViewerState& state, int w, int h) {
+Composition renderPanes(ViewerState& s, int w, int h) {
     Composition c;
-    c.rects = paneRects(state.config.layout, state.config.split, w, h);
-    const view::Camera camera = currentCamera(state);
-    const view::Light light = currentLight(state);
+    const PaneSet& panes = s.panes;
+    c.rects = paneRects(panes.layout, panes.split, w, h);
+    const scene::Scene& scene = s.scene.setup->scene;
+    const view::Camera camera = currentCamera(s.nav, scene);
+    const view::Light light = currentLight(s.nav, scene);
     c.key = std::to_string(w) + "x" + std::to_string(h) +
-            std::to_string(state.config.layout == Layout::Two) +
-            std::to_string(splitX(state.config.split, w));
-    for (size_t i = 0; i < state.panes.size() && i < c.rects.size(); ++i) {
-        const int div = state.dragging ? 2 : 1;
+            std::to_string(panes.layout == Layout::Two) + std::to_string(splitX(panes.split, w));
+    const int div = s.ui.dragging ? 2 : 1;
+    for (size_t i = 0; i < panes.all.size() && i < c.rects.size(); ++i) {
+        Pane& pane = *panes.all[i];
         const uint32_t pw = uint32_t(std::max(1, c.rects[i].width / div));
         const uint32_t ph = uint32_t(std::max(1, c.rects[i].height / div));
-        state.panes[i]->render(
-            render::FrameView::make(camera, light, state.setup->scene.origin, pw, ph),
-            state.dragging);
-        c.images.push_back(&state.panes[i]->image());
-        c.key += " " + std::to_string(uintptr_t(state.panes[i].get())) + ":" +
-                 std::to_string(state.panes[i]->imageVersion());
+        pane.render(render::FrameView::make(camera, light, scene.origin, pw, ph), s.ui.dragging);
+        c.images.push_back(&pane.image());
+        c.key += " " + std::to_string(uintptr_t(&pane)) + ":" + std::to_string(pane.imageVersion());
     }
-    c.key += " " + std::to_string(int(state.config.layout));
+    c.key += " " + std::to_string(int(panes.layout));
     return c;
 }
 
@@ -167,10 +149,10 @@ void writeScreenshot(const Presenter& presenter, const std::filesystem::path& pa
                      ViewerState& state, bool quietly) {
     try {
         presenter.writeScreenshot(path);
-        state.status = "wrote " + path.string();
+        state.ui.status = "wrote " + path.string();
     } catch (const std::exception& e) {
         if (!quietly) throw;
-        state.status = e.what();
+        state.ui.status = e.what();
     }
 }
 
@@ -201,7 +183,9 @@ uint32_t runViewer(const ViewerOptions& options) {
     Gui gui(device, window.handle, *swapchain);
 
     ViewerState state;
-    initState(state, device, options);
+    initState(state, device, config);
+    state.ui.configPath = options.configPath;
+    state.ui.exportDir = options.exportDir;
 
     Presenter presenter(device);
     std::string lastComposeKey;
@@ -233,7 +217,7 @@ uint32_t runViewer(const ViewerOptions& options) {
         const std::vector<Rect>& rects = composed.rects;
         const std::string& composeKey = composed.key;
         const std::vector<const metrics::ImageF*>& images = composed.images;
-        drawPaneLabels(state, rects);
+        drawPaneLabels(state.panes, rects);
         ImGui::Render();
 
         if (composeKey != lastComposeKey || !presenter.uploaded(uint32_t(w), uint32_t(h))) {
@@ -244,8 +228,8 @@ uint32_t runViewer(const ViewerOptions& options) {
         // The last frame of --frames, or the panel's button.
         std::filesystem::path shotPath;
         if (options.frames > 0 && frame + 1 == options.frames) shotPath = options.screenshot;
-        if (!state.screenshotRequest.empty()) shotPath = state.screenshotRequest;
-        state.screenshotRequest.clear();
+        if (!state.ui.screenshotRequest.empty()) shotPath = state.ui.screenshotRequest;
+        state.ui.screenshotRequest.clear();
         const Presenter::Outcome outcome =
             presenter.present(*swapchain, ImGui::GetDrawData(), !shotPath.empty());
         if (outcome != Presenter::Outcome::Presented)
