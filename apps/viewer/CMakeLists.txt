@@ -6,8 +6,12 @@ find_library(SHADOWLAB_IMGUI_LIBRARY imgui REQUIRED)
 # Config files, scripts and the parameter panel: no window, no GPU (tested in tests/viewer).
 include(${CMAKE_CURRENT_SOURCE_DIR}/ui.cmake)
 
-add_library(shadowlab_viewer STATIC viewer_app.cpp presenter.cpp viewer_state.cpp viewer_ui.cpp script_player.cpp pane.cpp layout.cpp
-    swapchain.cpp reference_job.cpp)
+# One job a file: the window (window), the frame loop (viewer_app), the state (viewer_state),
+# the panel and camera input (viewer_ui), the script player, the panes and their composition,
+# the presenter and the swapchain.
+add_library(shadowlab_viewer STATIC viewer_app.cpp window.cpp viewer_state.cpp viewer_ui.cpp
+    script_player.cpp pane.cpp composition.cpp layout.cpp presenter.cpp swapchain.cpp
+    reference_job.cpp)
 target_include_directories(shadowlab_viewer PUBLIC ${PROJECT_SOURCE_DIR} /usr/include/imgui)
 # The error view traces with the reference's library directly (on a worker thread) and draws
 # the compare report's signed-error image.
