@@ -63,10 +63,11 @@ class FrameLoop {
     int m_frame = 0;
 };
 
-// Counts a frame; returns false when that was the last of --frames.
+// Counts a frame (a script's frames count without --frames too); returns false when that was
+// the last of --frames.
 bool FrameLoop::nextFrame() {
-    if (m_options.frames <= 0) return true;
-    return ++m_frame < m_options.frames;
+    ++m_frame;
+    return m_options.frames <= 0 || m_frame < m_options.frames;
 }
 
 // ImGui's new frame with this frame's scripted input. A run of N frames (tests, screenshots)

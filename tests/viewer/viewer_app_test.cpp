@@ -363,6 +363,19 @@ TEST_F(ViewerTest, ResizeIconifySceneSwitchAndCloseRunClean) {
     EXPECT_EQ(r.err.find("error"), std::string::npos) << r.err;
 }
 
+// Without --frames the script still runs frame by frame: its close at frame 3 ends the viewer.
+TEST_F(ViewerTest, AScriptRunsWithoutAFrameCount) {
+    const fs::path config = writeConfig("open.json", R"({"layout": "one", "window": [320, 200],
+        "panes": [{"technique": "none"}]})");
+    const fs::path saved = root() / "open_layout.json";
+    const fs::path script = writeConfig("open_script.json", R"([
+        {"frame": 2, "save": ")" + saved.string() + R"("}, {"frame": 3, "window": "close"}])");
+    const Result r =
+        runViewer("--config " + config.string() + " --script " + script.string() + " --validation");
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(fs::exists(saved));
+}
+
 TEST_F(ViewerTest, BadLayoutFileIsRefusedWithOneSentence) {
     const fs::path bad = writeConfig("bad.json", R"({"layout": "three"})");
     const Result r = runViewer("--config " + bad.string() + " --frames 1");
