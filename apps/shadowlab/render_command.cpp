@@ -26,7 +26,7 @@ namespace {
 
 // Parameters are validated before anything expensive (scene load, device) happens.
 shadow::ParamSet resolveParams(const RenderOptions& opt) {
-    if (opt.technique == "none") {
+    if (opt.technique == shadow::kUnshadowed) {
         if (!opt.sets.empty())
             throw std::invalid_argument("--set needs a --technique other than 'none'");
         return {};
@@ -64,7 +64,7 @@ RenderResult runRender(const RenderOptions& opt) {
     render::FrameView view =
         render::FrameView::make(setup.camera, setup.light, scene.origin, opt.width, opt.height);
     std::unique_ptr<shadow::ShadowTechnique> technique;
-    if (opt.technique != "none")
+    if (opt.technique != shadow::kUnshadowed)
         technique = shadow::Registry::instance().get(opt.technique).create(device, params);
     shadow::FrameRunner runner(device, gpuScene, opt.width, opt.height);
 
@@ -98,7 +98,7 @@ RenderResult runRender(const RenderOptions& opt) {
     stats["frames"] = opt.frames;
     stats["warmup"] = opt.warmup;
     stats["technique"] = opt.technique;
-    stats["params"] = opt.technique == "none" ? nlohmann::json::object() : params.toJson();
+    stats["params"] = opt.technique == shadow::kUnshadowed ? nlohmann::json::object() : params.toJson();
     stats["passes"] = nlohmann::json::array();
     for (const auto& p : result.passes)
         stats["passes"].push_back(

@@ -7,6 +7,8 @@
 
 #include <vulkan/vulkan.h>
 
+#include "framework/shadow/registry.h"
+
 namespace shadowlab::app {
 
 struct RenderOptions {
@@ -16,10 +18,11 @@ struct RenderOptions {
     uint32_t height = 720;
     std::string deviceName;
     bool validation = false;
-    int warmup = 1;                       // frames rendered before timing starts
-    int frames = 3;                       // timed frames; per-pass medians over these
-    std::string technique = "reference";  // a registered technique, or "none" (unshadowed)
-    std::vector<std::string> sets;        // "technique.param=value"
+    int warmup = 1;  // frames rendered before timing starts
+    int frames = 3;  // timed frames; per-pass medians over these
+    // A registered technique, or shadow::kUnshadowed; by default the judge, the reference.
+    std::string technique = shadow::kJudgeTechnique;
+    std::vector<std::string> sets;  // "technique.param=value"
 };
 
 struct PassTime {

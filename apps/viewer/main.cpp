@@ -70,8 +70,7 @@ int run(const std::vector<std::string>& args) {
     if (!opt.screenshot.empty() && opt.frames == 0)
         throw std::invalid_argument("--screenshot needs --frames N");
     if (!haveConfig) {
-        opt.config.panes = {PaneConfig{}, PaneConfig{}};
-        opt.config.panes[1].technique = "shadowmap";
+        opt.config.panes = {defaultPane(0), defaultPane(1)};
     }
     if (!scene.empty()) opt.config.scene = scene;
     if (opt.configPath.empty()) opt.configPath = "viewer_layout.json";

@@ -35,8 +35,8 @@ Pane::Pane(gpu::Device& device, const render::GpuScene& gpuScene, const scene::S
 }
 
 void Pane::setTechnique(const std::string& technique) {
-    m_params =
-        technique == "none" ? shadow::ParamSet{} : shadow::Registry::instance().defaults(technique);
+    m_params = technique == shadow::kUnshadowed ? shadow::ParamSet{}
+                                                : shadow::Registry::instance().defaults(technique);
     m_technique = technique;
     m_history.clear();
     changed();
@@ -112,9 +112,11 @@ bool Pane::renderFrame(const render::FrameView& view) {
     try {
         if (m_recreate) {
             m_instance.reset();
-            if (m_technique != "none")
+            if (m_technique != shadow::kUnshadowed) {
+                shadow::Registry::instance().check(m_params);  // refused before any GPU work
                 m_instance =
                     shadow::Registry::instance().get(m_technique).create(m_device, m_params);
+            }
         }
         shadow::FrameOutputs out;
         out.lit = out.visibility = out.debug = true;

@@ -17,3 +17,10 @@ target_include_directories(shadowlab_viewer_ui SYSTEM PUBLIC /usr/include/imgui)
 target_link_libraries(shadowlab_viewer_ui PUBLIC
     shadowlab_shadow shadowlab_view shadowlab_metrics shadowlab_scene
     nlohmann_json::nlohmann_json imgui stb m)
+# The built-in panes are assets/viewer/default_panes.json, embedded (an edit re-runs CMake).
+set(default_panes ${PROJECT_SOURCE_DIR}/assets/viewer/default_panes.json)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${default_panes})
+file(READ ${default_panes} SHADOWLAB_DEFAULT_PANES)
+configure_file(${CMAKE_CURRENT_LIST_DIR}/default_panes.h.in
+               ${CMAKE_CURRENT_BINARY_DIR}/generated/default_panes.h @ONLY)
+target_include_directories(shadowlab_viewer_ui PRIVATE ${CMAKE_CURRENT_BINARY_DIR})

@@ -10,6 +10,7 @@
 
 #include "framework/metrics/atomic_file.h"
 #include "framework/shadow/registry.h"
+#include "generated/default_panes.h"
 
 namespace shadowlab::viewer {
 
@@ -23,7 +24,6 @@ constexpr double kMinSplit = 0.05, kMaxSplit = 0.95;
 // A written forward/up is unit and orthogonal to float precision; within this it is kept as
 // written, so that a saved camera reloads bit for bit instead of drifting by an ulp per save.
 constexpr double kUnitTolerance = 1e-6;
-const PaneConfig kDefaultPane{};
 
 // Refusals name the file and the JSON path of the value ("panes[1].set"), as scene files do.
 class Reader {
@@ -77,7 +77,8 @@ class Reader {
     }
 
     view::Camera camera(const json& o, const std::string& where) const;
-    PaneConfig pane(const json& o, const std::string& where) const;
+    // Each key given replaces `base`'s (a technique named clears base's parameters).
+    PaneConfig pane(const json& o, const std::string& where, PaneConfig base) const;
 
   private:
     std::string m_source;
@@ -123,11 +124,15 @@ bool validShow(const std::string& show) {
                prefix.size()) == std::string::npos;
 }
 
-PaneConfig Reader::pane(const json& o, const std::string& where) const {
+PaneConfig Reader::pane(const json& o, const std::string& where, PaneConfig base) const {
     object(o, where, {"technique", "set", "show"});
-    PaneConfig p;
-    if (o.contains("technique")) p.technique = string(o["technique"], at(where, "technique"));
-    if (p.technique != "none") {
+    PaneConfig p = std::move(base);
+    if (o.contains("technique")) {
+        p.technique = string(o["technique"], at(where, "technique"));
+        p.sets.clear();
+    }
+    if (o.contains("set")) p.sets.clear();
+    if (p.technique != shadow::kUnshadowed) {
         try {
             shadow::Registry::instance().get(p.technique);
         } catch (const std::exception& e) {
@@ -138,8 +143,9 @@ PaneConfig Reader::pane(const json& o, const std::string& where) const {
         const std::string sw = at(where, "set");
         const json& set = o["set"];
         if (!set.is_object()) fail(sw, "expected an object, got " + set.dump());
-        if (p.technique == "none" && !set.empty()) fail(sw, "technique 'none' has no parameters");
-        shadow::ParamSet params = p.technique == "none"
+        if (p.technique == shadow::kUnshadowed && !set.empty())
+            fail(sw, "technique '" + p.technique + "' has no parameters");
+        shadow::ParamSet params = p.technique == shadow::kUnshadowed
                                       ? shadow::ParamSet{}
                                       : shadow::Registry::instance().defaults(p.technique);
         for (const auto& [name, value] : set.items()) {
@@ -256,6 +262,25 @@ bool ViewerConfig::operator==(const ViewerConfig& o) const {
            height == o.height;
 }
 
+const std::vector<PaneConfig>& defaultPanes() {
+    static const std::vector<PaneConfig> panes = [] {
+        const std::string source = "the built-in panes (assets/viewer/default_panes.json)";
+        const json j = json::parse(kDefaultPanesJson);
+        const Reader r(source);
+        std::vector<PaneConfig> out;
+        for (const json& o : j.at("panes"))
+            out.push_back(r.pane(o, "panes[" + std::to_string(out.size()) + "]", PaneConfig{}));
+        if (out.empty()) throw std::logic_error(source + " name no pane");
+        return out;
+    }();
+    return panes;
+}
+
+PaneConfig defaultPane(size_t index) {
+    const std::vector<PaneConfig>& panes = defaultPanes();
+    return panes[index % panes.size()];
+}
+
 ViewerConfig parseViewerConfig(const json& j, const std::string& source) {
     const Reader r(source);
     r.object(j, "", {"scene", "camera", "light", "layout", "split", "panes", "window"});
@@ -311,9 +336,9 @@ ViewerConfig parseViewerConfig(const json& j, const std::string& source) {
                                 std::to_string(paneCount(c.layout)) + " pane(s), got " +
                                 std::to_string(panes.size()));
         for (size_t i = 0; i < panes.size(); ++i)
-            c.panes.push_back(r.pane(panes[i], "panes[" + std::to_string(i) + "]"));
+            c.panes.push_back(r.pane(panes[i], "panes[" + std::to_string(i) + "]", defaultPane(i)));
     }
-    c.panes.resize(paneCount(c.layout), kDefaultPane);
+    while (c.panes.size() < paneCount(c.layout)) c.panes.push_back(defaultPane(c.panes.size()));
     if (j.contains("window")) {
         const json& w = j["window"];
         auto side = [&](size_t i) {

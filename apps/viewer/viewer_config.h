@@ -19,7 +19,8 @@
 //     "layout": "two",                   one | two (a split line) | grid (2x2)
 //     "split": 0.5,                      two: the split line's x as a fraction of the width,
 //                                        in [0.05, 0.95]
-//     "panes": [                         at most paneCount(layout); missing ones are defaults
+//     "panes": [                         at most paneCount(layout); pane k starts as
+//                                        defaultPane(k) and each key given replaces its
 //       { "technique": "izb",            a registered technique, or "none" (no shadows)
 //         "set": { "izb.grid": 1024 },   parameter values: qualified or local names; numbers,
 //                                        booleans or strings ("auto"), validated against the
@@ -61,7 +62,9 @@ size_t paneCount(Layout l);      // 1, 2, 4
 const char* toString(Layout l);  // "one", "two", "grid" (the file's names)
 
 struct PaneConfig {
-    std::string technique = "izb";  // a registered technique (shadow::Registry) or "none"
+    // A registered technique (shadow::Registry) or shadow::kUnshadowed; a pane read from a
+    // file or made without one is defaultPane(k), never this empty name.
+    std::string technique;
     std::vector<std::pair<std::string, std::string>> sets;  // qualified "izb.grid" -> "1024"
     std::string show = "lit";  // "lit", "visibility", "error" or "debug:<name>"
 
@@ -81,6 +84,10 @@ struct ViewerConfig {
     // Field by field; cameras compare every member exactly (view::Camera has no operator==).
     bool operator==(const ViewerConfig& o) const;
 };
+
+// Pane k where nobody named a technique: entry k (modulo their count) of the built-in panes,
+// assets/viewer/default_panes.json, embedded at build time.
+PaneConfig defaultPane(size_t index);
 
 // Throws std::invalid_argument with one sentence naming the file and the problem: unreadable,
 // not JSON, unknown key, bad value, unknown technique, invalid parameter value (with its range),

@@ -4,6 +4,7 @@
 
 #include "framework/metrics/image_io.h"
 #include "framework/scene/animation.h"
+#include "framework/shadow/registry.h"
 
 namespace shadowlab::viewer {
 
@@ -33,7 +34,7 @@ std::vector<PaneConfig> paneConfigs(const PaneSet& panes) {
         PaneConfig p;
         p.technique = pane.technique();
         p.show = pane.show;
-        if (p.technique != "none") {
+        if (p.technique != shadow::kUnshadowed) {
             const shadow::ParamSet& params = pane.params();
             for (const shadow::ParamDecl& d : params.decls())
                 p.sets.emplace_back(p.technique + "." + d.name, d.valueText(params.value(d.name)));

@@ -21,7 +21,7 @@ namespace shadowlab::viewer {
 namespace {
 
 std::vector<std::string> techniqueNames() {
-    std::vector<std::string> names = {"none"};
+    std::vector<std::string> names = {shadow::kUnshadowed};
     for (const shadow::TechniqueInfo* t : shadow::Registry::instance().all())
         names.push_back(t->name);
     return names;
@@ -97,7 +97,7 @@ void paneSection(Pane& pane, size_t i, Interaction& ui) {
                 ImGui::TextUnformatted("red: too bright, blue: too dark");
             }
         }
-        if (pane.technique() != "none") {
+        if (pane.technique() != shadow::kUnshadowed) {
             std::map<std::string, WidgetRect> rects;
             const std::vector<std::string> changed = drawParamPanel(pane.params(), &rects);
             for (const auto& [name, r] : rects)

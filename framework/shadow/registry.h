@@ -77,6 +77,10 @@ class Registry {
 // truth): never a contender in a sweep or a Pareto front.
 inline constexpr const char* kJudgeTechnique = "reference";
 
+// Not a technique: the frame without shadows (visibility 1 everywhere), which the command line
+// and the viewer accept where they take a technique's name. It has no parameters.
+inline constexpr const char* kUnshadowed = "none";
+
 // Human-readable listing of every technique with its parameters, defaults and ranges.
 std::string describeTechniques();
 

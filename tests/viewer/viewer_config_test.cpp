@@ -12,6 +12,7 @@
 #include <glm/glm.hpp>
 
 #include "framework/metrics/atomic_file.h"
+#include "framework/shadow/registry.h"
 
 namespace shadowlab::viewer {
 namespace {
@@ -180,9 +181,8 @@ TEST(ViewerConfig, Defaults) {
     EXPECT_EQ(c.layout, Layout::Two);
     EXPECT_EQ(c.split, 0.5f);
     ASSERT_EQ(c.panes.size(), 2u);
-    for (const PaneConfig& p : c.panes) EXPECT_EQ(p, PaneConfig{});
-    EXPECT_EQ(PaneConfig{}.technique, "izb");
-    EXPECT_EQ(PaneConfig{}.show, "lit");
+    for (size_t k = 0; k < c.panes.size(); ++k) EXPECT_EQ(c.panes[k], defaultPane(k));
+    EXPECT_EQ(defaultPane(0).show, "lit");
     EXPECT_EQ(c.width, 1280u);
     EXPECT_EQ(c.height, 720u);
     const json j = toJson(c);
@@ -196,7 +196,29 @@ TEST(ViewerConfig, MissingPanesArePaddedWithDefaults) {
         json::parse(R"({"layout": "grid", "panes": [{"technique": "shadowmap"}]})"), "memory");
     ASSERT_EQ(c.panes.size(), 4u);
     EXPECT_EQ(c.panes[0].technique, "shadowmap");
-    for (size_t i = 1; i < 4; ++i) EXPECT_EQ(c.panes[i], PaneConfig{});
+    EXPECT_TRUE(c.panes[0].sets.empty());
+    for (size_t i = 1; i < 4; ++i) EXPECT_EQ(c.panes[i], defaultPane(i));
+}
+
+// The built-in panes (assets/viewer/default_panes.json) are registered techniques with valid
+// parameters, and a pane entry replaces only the keys it gives.
+TEST(ViewerConfig, BuiltInPanesAreValidAndEntriesReplaceTheirKeys) {
+    for (size_t k = 0; k < 8; ++k) {
+        const PaneConfig p = defaultPane(k);
+        EXPECT_FALSE(p.technique.empty()) << k;
+        if (p.technique != shadow::kUnshadowed)
+            EXPECT_NE(shadow::Registry::instance().find(p.technique), nullptr) << p.technique;
+    }
+    const ViewerConfig c = parseViewerConfig(
+        json::parse(
+            R"({"layout": "grid", "panes": [{"show": "visibility"}, {}, {}, {"set": {}}]})"),
+        "memory");
+    PaneConfig shown = defaultPane(0);
+    shown.show = "visibility";
+    EXPECT_EQ(c.panes[0], shown);
+    EXPECT_EQ(c.panes[1], defaultPane(1));
+    EXPECT_EQ(c.panes[3].technique, defaultPane(3).technique);
+    EXPECT_TRUE(c.panes[3].sets.empty());
 }
 
 TEST(ViewerConfig, SetNamesAreQualifiedAndValuesCanonical) {
