@@ -6,6 +6,8 @@ packages=(
   build-essential cmake ninja-build pkg-config
   # Vulkan: loader, headers, Mesa lavapipe (CPU) driver, validation layers, GLSL compiler
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools glslang-tools spirv-tools
+  # shader interfaces reflected from SPIR-V (descriptor layouts, push-constant sizes)
+  libspirv-cross-c-shared-dev
   # scenes
   libtinygltf-dev nlohmann-json3-dev libstb-dev libtinyobjloader-dev libmeshoptimizer-dev
   # maths, images, reference ray tracer, tests

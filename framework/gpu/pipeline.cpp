@@ -1,5 +1,8 @@
 #include "framework/gpu/pipeline.h"
 
+#include <algorithm>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "framework/gpu/device.h"
@@ -48,15 +51,35 @@ Pipeline& Pipeline::operator=(Pipeline&& other) noexcept {
         m_layout = std::exchange(other.m_layout, VK_NULL_HANDLE);
         m_pipeline = std::exchange(other.m_pipeline, VK_NULL_HANDLE);
         m_bindPoint = other.m_bindPoint;
+        m_bindings = std::move(other.m_bindings);
     }
     return *this;
 }
 
-void Pipeline::createLayout(Device& device, std::span<const Binding> bindings,
-                            uint32_t pushConstantBytes) {
+void Pipeline::checkPush(uint32_t binding, VkDescriptorType type) const {
+    const auto it = std::find_if(m_bindings.begin(), m_bindings.end(),
+                                 [&](const ReflectedBinding& b) { return b.binding == binding; });
+    if (it == m_bindings.end())
+        throw std::logic_error("a pass pushes binding " + std::to_string(binding) +
+                               ", which its shaders do not declare");
+    if (it->type != type)
+        throw std::logic_error("a pass pushes a " + std::string(toString(type)) + " at binding " +
+                               std::to_string(binding) + ", which its shaders declare as a " +
+                               toString(it->type));
+}
+
+void Pipeline::createLayout(Device& device, const ShaderInterface& shaders,
+                            uint32_t pushConstantBytes, const std::string& what) {
+    if (shaders.pushConstantBytes != pushConstantBytes) {
+        throw std::logic_error(what + " declares " + std::to_string(shaders.pushConstantBytes) +
+                               " bytes of push constants, but its pass pushes " +
+                               std::to_string(pushConstantBytes));
+    }
     m_device = &device;
+    m_bindings = shaders.bindings;
     std::vector<VkDescriptorSetLayoutBinding> b;
-    for (const Binding& x : bindings) b.push_back({x.binding, x.type, 1, x.stages, nullptr});
+    for (const ReflectedBinding& x : shaders.bindings)
+        b.push_back({x.binding, x.type, 1, x.stages, nullptr});
     VkDescriptorSetLayoutCreateInfo sci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     sci.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
     sci.bindingCount = static_cast<uint32_t>(b.size());
@@ -77,6 +100,7 @@ void Pipeline::pushConstants(VkCommandBuffer cmd, const void* data, uint32_t siz
 
 void Pipeline::pushBuffer(VkCommandBuffer cmd, uint32_t binding, VkDescriptorType type,
                           VkBuffer buffer, VkDeviceSize offset, VkDeviceSize range) const {
+    checkPush(binding, type);
     VkDescriptorBufferInfo info{buffer, offset, range};
     VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     w.dstBinding = binding;
@@ -88,6 +112,7 @@ void Pipeline::pushBuffer(VkCommandBuffer cmd, uint32_t binding, VkDescriptorTyp
 
 void Pipeline::pushImage(VkCommandBuffer cmd, uint32_t binding, VkDescriptorType type,
                          VkImageView view, VkImageLayout layout, VkSampler sampler) const {
+    checkPush(binding, type);
     VkDescriptorImageInfo info{sampler, view, layout};
     VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     w.dstBinding = binding;
@@ -98,10 +123,11 @@ void Pipeline::pushImage(VkCommandBuffer cmd, uint32_t binding, VkDescriptorType
 }
 
 Pipeline createComputePipeline(Device& device, std::span<const uint32_t> spirv,
-                               std::span<const Binding> bindings, uint32_t pushConstantBytes) {
+                               uint32_t pushConstantBytes) {
     Pipeline p;
     p.m_bindPoint = VK_PIPELINE_BIND_POINT_COMPUTE;
-    p.createLayout(device, bindings, pushConstantBytes);
+    p.createLayout(device, reflectShader(spirv, VK_SHADER_STAGE_COMPUTE_BIT), pushConstantBytes,
+                   "a compute shader");
     VkShaderModule module = createShaderModule(device, spirv);
     VkComputePipelineCreateInfo ci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
     ci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
@@ -164,10 +190,6 @@ GraphicsPipelineBuilder& GraphicsPipelineBuilder::conservative(bool enable) {
     m_conservative = enable;
     return *this;
 }
-GraphicsPipelineBuilder& GraphicsPipelineBuilder::bindings(std::vector<Binding> bindings) {
-    m_bindings = std::move(bindings);
-    return *this;
-}
 GraphicsPipelineBuilder& GraphicsPipelineBuilder::pushConstantBytes(uint32_t bytes) {
     m_pushBytes = bytes;
     return *this;
@@ -176,7 +198,9 @@ GraphicsPipelineBuilder& GraphicsPipelineBuilder::pushConstantBytes(uint32_t byt
 Pipeline GraphicsPipelineBuilder::build() {
     Pipeline p;
     p.m_bindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
-    p.createLayout(m_device, m_bindings, m_pushBytes);
+    ShaderInterface shaders;
+    for (const auto& [stage, code] : m_stages) shaders.merge(reflectShader(code, stage));
+    p.createLayout(m_device, shaders, m_pushBytes, "a graphics pipeline's shaders");
 
     std::vector<VkShaderModule> modules;
     std::vector<VkPipelineShaderStageCreateInfo> stages;

@@ -1,22 +1,22 @@
 #pragma once
 // Shader modules and pipelines. Resources are bound with push descriptors (one set, set 0):
-// no descriptor pools, and a pass states its bindings where it records.
+// no descriptor pools, and a pass states its bindings where it records. A pipeline's
+// descriptor layout is read from its shaders' SPIR-V (spirv_reflect.h), so a binding's number
+// and type are written once, in the GLSL; pushing a descriptor the shader does not declare, or
+// of another type, throws std::logic_error.
 
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
 #include <vulkan/vulkan.h>
 
+#include "framework/gpu/spirv_reflect.h"
+
 namespace shadowlab::gpu {
 
 class Device;
-
-struct Binding {
-    uint32_t binding = 0;
-    VkDescriptorType type = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    VkShaderStageFlags stages = VK_SHADER_STAGE_ALL;
-};
 
 // Owns a pipeline, its layout and its push-descriptor set layout.
 class Pipeline {
@@ -38,12 +38,15 @@ class Pipeline {
                    VkImageLayout layout, VkSampler sampler = VK_NULL_HANDLE) const;
 
   private:
-    friend Pipeline createComputePipeline(Device&, std::span<const uint32_t>,
-                                          std::span<const Binding>, uint32_t);
+    friend Pipeline createComputePipeline(Device&, std::span<const uint32_t>, uint32_t);
     friend class GraphicsPipelineBuilder;
-    void createLayout(Device& device, std::span<const Binding> bindings,
-                      uint32_t pushConstantBytes);
+    // pushConstantBytes: what the C++ side pushes (sizeof its struct), which must be the
+    // shaders' declared block size; `what` names the shader in a refusal.
+    void createLayout(Device& device, const ShaderInterface& shaders, uint32_t pushConstantBytes,
+                      const std::string& what);
+    void checkPush(uint32_t binding, VkDescriptorType type) const;
     void destroy();
+    std::vector<ReflectedBinding> m_bindings;
     Device* m_device = nullptr;
     VkDescriptorSetLayout m_setLayout = VK_NULL_HANDLE;
     VkPipelineLayout m_layout = VK_NULL_HANDLE;
@@ -57,8 +60,9 @@ VkShaderModule createShaderModule(Device& device, std::span<const uint32_t> spir
 // The caller destroys it (vkDestroySampler).
 VkSampler createNearestSampler(Device& device);
 
+// The layout from the shader's SPIR-V; pushConstantBytes must equal its push block's size.
 Pipeline createComputePipeline(Device& device, std::span<const uint32_t> spirv,
-                               std::span<const Binding> bindings, uint32_t pushConstantBytes);
+                               uint32_t pushConstantBytes);
 
 // Graphics pipelines for dynamic rendering. Defaults: triangle list, back faces not culled,
 // depth test LESS with writes, no blending.
@@ -85,7 +89,6 @@ class GraphicsPipelineBuilder {
     // Over-estimating conservative rasterisation (VK_EXT_conservative_rasterization; the
     // device must have it: Features::conservativeRasterization).
     GraphicsPipelineBuilder& conservative(bool enable);
-    GraphicsPipelineBuilder& bindings(std::vector<Binding> bindings);
     GraphicsPipelineBuilder& pushConstantBytes(uint32_t bytes);
     Pipeline build();
 
@@ -103,7 +106,6 @@ class GraphicsPipelineBuilder {
     bool m_depthClamp = false;
     bool m_dynamicDepthBias = false;
     bool m_conservative = false;
-    std::vector<Binding> m_bindings;
     uint32_t m_pushBytes = 0;
 };
 

@@ -208,8 +208,8 @@ void Image::createView() {
     if (!(m_desc.usage & kViewUsage)) return;
     VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     vi.image = m_image;
-    vi.viewType = m_desc.layers > 1 || m_desc.array ? VK_IMAGE_VIEW_TYPE_2D_ARRAY
-                                                    : VK_IMAGE_VIEW_TYPE_2D;
+    vi.viewType =
+        m_desc.layers > 1 || m_desc.array ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D;
     vi.format = m_desc.format;
     vi.subresourceRange = {aspect(), 0, 1, 0, m_desc.layers};
     SL_VK_CHECK(vkCreateImageView(m_device->handle(), &vi, nullptr, &m_view));

@@ -31,11 +31,7 @@ float decodeOrderedBits(uint32_t bits) {
 
 BoundsPass::BoundsPass(gpu::Device& device) : m_device(device) {
     m_sampler = gpu::createNearestSampler(device);
-    gpu::Binding bindings[] = {
-        {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
-        {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
-    };
-    m_pipeline = gpu::createComputePipeline(device, kBoundsCompSpv, bindings, sizeof(BoundsPush));
+    m_pipeline = gpu::createComputePipeline(device, kBoundsCompSpv, sizeof(BoundsPush));
 }
 
 BoundsPass::~BoundsPass() {

@@ -67,13 +67,9 @@ CascadePartitionPass::CascadePartitionPass(gpu::Device& device, bool sdsm)
     : m_device(device), m_sdsm(sdsm) {
     if (sdsm) m_bounds.emplace(device);
     m_sampler = gpu::createNearestSampler(device);
-    const gpu::Binding two[] = {{0, kSsbo, VK_SHADER_STAGE_COMPUTE_BIT},
-                                {1, kSsbo, VK_SHADER_STAGE_COMPUTE_BIT}};
-    const gpu::Binding setAndImage[] = {{0, kSsbo, VK_SHADER_STAGE_COMPUTE_BIT},
-                                        {1, kTex, VK_SHADER_STAGE_COMPUTE_BIT}};
-    m_splits = gpu::createComputePipeline(device, kCascadeSplitsCompSpv, two, 0);
-    m_partition = gpu::createComputePipeline(device, kCascadePartitionCompSpv, setAndImage, 16);
-    m_setup = gpu::createComputePipeline(device, kCascadeSetupCompSpv, two, 0);
+    m_splits = gpu::createComputePipeline(device, kCascadeSplitsCompSpv, 0);
+    m_partition = gpu::createComputePipeline(device, kCascadePartitionCompSpv, 16);
+    m_setup = gpu::createComputePipeline(device, kCascadeSetupCompSpv, 0);
 }
 
 CascadePartitionPass::~CascadePartitionPass() {

@@ -45,9 +45,7 @@ CasterCulling::CasterCulling(gpu::Device& device, const render::GpuScene& scene,
                              VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, gpu::MemoryUse::Upload);
     if (!clusters.empty())
         m_clusters.upload(clusters.data(), clusters.size() * sizeof(CasterCluster));
-    gpu::Binding bindings[5];
-    for (uint32_t i = 0; i < 5; ++i) bindings[i] = {i, kSsbo, VK_SHADER_STAGE_COMPUTE_BIT};
-    m_pipeline = gpu::createComputePipeline(device, kCasterCullCompSpv, bindings, sizeof(CullPush));
+    m_pipeline = gpu::createComputePipeline(device, kCasterCullCompSpv, sizeof(CullPush));
 }
 
 CullResult CasterCulling::add(graph::RenderGraph& g, graph::Handle xforms, uint32_t views,

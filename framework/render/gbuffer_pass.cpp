@@ -34,19 +34,16 @@ SceneBuffers importScene(graph::RenderGraph& graph, const GpuScene& scene) {
 }
 
 GBufferPass::GBufferPass(gpu::Device& device) {
-    m_pipeline =
-        gpu::GraphicsPipelineBuilder(device)
-            .vertex(kGbufferVertSpv)
-            .fragment(kGbufferFragSpv)
-            .vertexInput(sizeof(Vertex), {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0},
-                                          {1, 0, VK_FORMAT_R32G32B32_SFLOAT, 12}})
-            .colorFormats({kPositionFormat, kNormalFormat, kNormalFormat, kAlbedoFormat})
-            .depthFormat(kDepthFormat)
-            .depthTest(true, true, VK_COMPARE_OP_LESS)
-            .bindings({{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT},
-                       {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT}})
-            .pushConstantBytes(sizeof(GBufferPush))
-            .build();
+    m_pipeline = gpu::GraphicsPipelineBuilder(device)
+                     .vertex(kGbufferVertSpv)
+                     .fragment(kGbufferFragSpv)
+                     .vertexInput(sizeof(Vertex), {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0},
+                                                   {1, 0, VK_FORMAT_R32G32B32_SFLOAT, 12}})
+                     .colorFormats({kPositionFormat, kNormalFormat, kNormalFormat, kAlbedoFormat})
+                     .depthFormat(kDepthFormat)
+                     .depthTest(true, true, VK_COMPARE_OP_LESS)
+                     .pushConstantBytes(sizeof(GBufferPush))
+                     .build();
 }
 
 GBuffer GBufferPass::add(graph::RenderGraph& graph, const GpuScene& scene,

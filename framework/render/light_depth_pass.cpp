@@ -86,13 +86,9 @@ const gpu::Pipeline& LightDepthPass::pipeline(VkFormat format, bool clamp, bool 
     // Positions only (location 0 of the 24-byte Vertex); no fragment stage and no colour
     // attachment. Bias is dynamic so biased and unbiased maps share one pipeline; clamp cannot
     // be dynamic without VK_EXT_extended_dynamic_state3, hence one pipeline per setting.
-    std::vector<gpu::Binding> bindings;
-    if (fromBuffer)
-        bindings.push_back({0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT});
     gpu::Pipeline p = gpu::GraphicsPipelineBuilder(m_device)
                           .vertex(fromBuffer ? std::span<const uint32_t>(kLightDepthXformVertSpv)
                                              : std::span<const uint32_t>(kLightDepthVertSpv))
-                          .bindings(bindings)
                           .vertexInput(sizeof(Vertex), {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}})
                           .depthFormat(format)
                           .depthTest(true, true, VK_COMPARE_OP_LESS)

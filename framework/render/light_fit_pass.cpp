@@ -31,10 +31,7 @@ LightXform hostLightXform(const FrameView& view, const scene::Bounds& localBound
 }
 
 LightFitPass::LightFitPass(gpu::Device& device) : m_bounds(device) {
-    gpu::Binding bindings[] = {{0, kSsbo, VK_SHADER_STAGE_COMPUTE_BIT},
-                               {1, kSsbo, VK_SHADER_STAGE_COMPUTE_BIT},
-                               {2, kSsbo, VK_SHADER_STAGE_COMPUTE_BIT}};
-    m_fit = gpu::createComputePipeline(device, kLightFitCompSpv, bindings, sizeof(FitPush));
+    m_fit = gpu::createComputePipeline(device, kLightFitCompSpv, sizeof(FitPush));
 }
 
 graph::Handle LightFitPass::add(graph::RenderGraph& graph, graph::Handle position,

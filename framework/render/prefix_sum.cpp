@@ -54,18 +54,8 @@ PrefixSum::PrefixSum(gpu::Device& device, uint32_t maxGroupsPerDispatch) {
         1, std::min<VkDeviceSize>({maxGroupsPerDispatch, groups, windowBlocks})));
     // Bindings as in the shaders: the block pass sees its input and output twice (uvec4 and
     // uint views), the add pass its data.
-    gpu::Binding block[] = {
-        {0, kStorage, VK_SHADER_STAGE_COMPUTE_BIT}, {1, kStorage, VK_SHADER_STAGE_COMPUTE_BIT},
-        {2, kStorage, VK_SHADER_STAGE_COMPUTE_BIT}, {3, kStorage, VK_SHADER_STAGE_COMPUTE_BIT},
-        {4, kStorage, VK_SHADER_STAGE_COMPUTE_BIT},
-    };
-    m_block = gpu::createComputePipeline(device, kPrefixSumBlockCompSpv, block, sizeof(ScanPush));
-    gpu::Binding add[] = {
-        {0, kStorage, VK_SHADER_STAGE_COMPUTE_BIT},
-        {1, kStorage, VK_SHADER_STAGE_COMPUTE_BIT},
-        {2, kStorage, VK_SHADER_STAGE_COMPUTE_BIT},
-    };
-    m_add = gpu::createComputePipeline(device, kPrefixSumAddCompSpv, add, sizeof(ScanPush));
+    m_block = gpu::createComputePipeline(device, kPrefixSumBlockCompSpv, sizeof(ScanPush));
+    m_add = gpu::createComputePipeline(device, kPrefixSumAddCompSpv, sizeof(ScanPush));
 }
 
 graph::Handle PrefixSum::add(graph::RenderGraph& graph, graph::Handle input, uint32_t count,

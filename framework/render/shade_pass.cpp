@@ -34,14 +34,7 @@ graph::Handle addConstantVisibility(graph::RenderGraph& graph, uint32_t width, u
 
 ShadePass::ShadePass(gpu::Device& device) : m_device(device) {
     m_sampler = gpu::createNearestSampler(device);
-    gpu::Binding bindings[] = {
-        {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
-        {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
-        {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
-        {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
-        {4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
-    };
-    m_pipeline = gpu::createComputePipeline(device, kShadeCompSpv, bindings, sizeof(ShadePush));
+    m_pipeline = gpu::createComputePipeline(device, kShadeCompSpv, sizeof(ShadePush));
 }
 
 ShadePass::~ShadePass() {

@@ -66,11 +66,8 @@ std::span<const uint32_t> applySpirv(shadowmap::FilterKind f) {
 
 using shadowmap::ApplyPush;  // map_interface.h
 
-gpu::Pipeline compute(gpu::Device& device, std::span<const uint32_t> spirv,
-                      std::initializer_list<VkDescriptorType> types, uint32_t pushBytes) {
-    std::vector<gpu::Binding> bindings;
-    for (VkDescriptorType t : types) bindings.push_back({uint32_t(bindings.size()), t, kCompute});
-    return gpu::createComputePipeline(device, spirv, bindings, pushBytes);
+gpu::Pipeline compute(gpu::Device& device, std::span<const uint32_t> spirv, uint32_t pushBytes) {
+    return gpu::createComputePipeline(device, spirv, pushBytes);
 }
 
 // The parameters' own refusals (TechniqueInfo::check): the split scheme, fit, count, lambda
@@ -111,8 +108,7 @@ class CascadesTechnique final : public shadow::ShadowTechnique {
         m_depthOptions.depthBiasConstant = m_filter.biasConstant;
         m_depthOptions.depthBiasSlope = m_filter.biasSlope;
         m_depthOptions.depthClamp = device.features().depthClamp;
-        m_apply = compute(device, applySpirv(m_filter.kind),
-                          {kSsbo, kTex, kTex, kTex, kTex, kImage, kImage}, sizeof(ApplyPush));
+        m_apply = compute(device, applySpirv(m_filter.kind), sizeof(ApplyPush));
         if (m_stats) m_density.emplace(device, shadowmap::TexelDensityPass::Source::CascadeSet);
     }
 

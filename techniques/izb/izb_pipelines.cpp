@@ -36,13 +36,10 @@
 namespace shadowlab::izb {
 
 namespace {
-constexpr auto kAll = VK_SHADER_STAGE_ALL;
 
-gpu::Pipeline compute(gpu::Device& device, std::span<const uint32_t> spirv,
-                      std::initializer_list<VkDescriptorType> types) {
-    std::vector<gpu::Binding> bindings;
-    for (VkDescriptorType t : types) bindings.push_back({uint32_t(bindings.size()), t, kAll});
-    return gpu::createComputePipeline(device, spirv, bindings, sizeof(IzbPush));
+// Every IZB compute shader takes IzbPush (izb_interface.h); its bindings come from its SPIR-V.
+gpu::Pipeline compute(gpu::Device& device, std::span<const uint32_t> spirv) {
+    return gpu::createComputePipeline(device, spirv, sizeof(IzbPush));
 }
 
 using Spv = std::span<const uint32_t>;
@@ -73,49 +70,25 @@ IzbPipelines::IzbPipelines(gpu::Device& dev, const PipelineOptions& o) : device(
             : approx
                 ? (layered ? Spv(kIzbBuild32CompApproxLayeredSpv) : Spv(kIzbBuild32CompApproxSpv))
                 : (layered ? Spv(kIzbBuild32CompExactLayeredSpv) : Spv(kIzbBuild32CompExactSpv));
-        build = compute(device, spv, {kSsbo, kTex, kTex, kSsbo, kSsbo, kSsbo, kSsbo, kSsbo, kSsbo});
+        build = compute(device, spv);
     } else {
-        count = compute(device, kIzbCountCompSpv,
-                        {kSsbo, kTex, kTex, kSsbo, kSsbo, kSsbo, kSsbo, kSsbo});
-        scatter = compute(device, kIzbScatterCompSpv, {kSsbo, kTex, kTex, kSsbo, kSsbo, kSsbo});
+        count = compute(device, kIzbCountCompSpv);
+        scatter = compute(device, kIzbScatterCompSpv);
     }
-    resolve = compute(device, kIzbResolveCompSpv, {kSsbo, kImage});
+    resolve = compute(device, kIzbResolveCompSpv);
     if (o.stats) {
-        stats = compute(device, kIzbStatsCompSpv, {kSsbo, kSsbo, kSsbo, kImage});
-        if (!spp32)
-            duality = compute(device, kIzbDualityCompSpv,
-                              {kSsbo, kTex, kTex, kSsbo, kSsbo, kImage, kSsbo});
+        stats = compute(device, kIzbStatsCompSpv);
+        if (!spp32) duality = compute(device, kIzbDualityCompSpv);
     }
-    if (spp32) maskImage = compute(device, kIzbMaskImageCompSpv, {kSsbo, kImage, kImage});
+    if (spp32) maskImage = compute(device, kIzbMaskImageCompSpv);
     if (o.work) {
-        workLengths = compute(device, kIzbWorkLengthsCompSpv, {kSsbo, kSsbo, kSsbo, kSsbo});
-        workReduce = compute(device, kIzbWorkReduceCompSpv, {kSsbo, kSsbo, kSsbo});
-        if (!spp32)
-            workPixels = compute(device, kIzbWorkPixelsCompSpv,
-                                 {kSsbo, kTex, kTex, kSsbo, kSsbo, kImage, kSsbo});
+        workLengths = compute(device, kIzbWorkLengthsCompSpv);
+        workReduce = compute(device, kIzbWorkReduceCompSpv);
+        if (!spp32) workPixels = compute(device, kIzbWorkPixelsCompSpv);
     }
     if (o.hotspot) {
-        hotspotCount = compute(device, kIzbHotspotCountCompSpv, {kSsbo, kTex, kTex, kSsbo, kSsbo});
-        hotspotSetup = compute(device, kIzbHotspotSetupCompSpv, {kSsbo, kSsbo, kSsbo, kSsbo});
-    }
-    std::vector<gpu::Binding> traverseBindings;
-    if (layout == Layout::Linked) {
-        traverseBindings = {{0, kSsbo, kAll}, {1, kTex, kAll}, {2, kSsbo, kAll}, {3, kSsbo, kAll},
-                            {4, kSsbo, kAll}, {5, kTex, kAll}, {6, kSsbo, kAll}};
-        if (spp32) traverseBindings.push_back({7, kSsbo, kAll});  // coverage table
-    } else {
-        traverseBindings = {{0, kSsbo, kAll},
-                            {1, kSsbo, kAll},
-                            {2, kSsbo, kAll},
-                            {3, kSsbo, kAll},
-                            {4, kSsbo, kAll}};
-    }
-    if (o.work) {
-        // izb_work.glsl: the counters and the group slots (geometry and fragment stages), the
-        // lists' lengths as built (linked; the compact offsets give them).
-        traverseBindings.push_back({8, kSsbo, kAll});
-        traverseBindings.push_back({9, kSsbo, kAll});
-        if (layout == Layout::Linked) traverseBindings.push_back({10, kSsbo, kAll});
+        hotspotCount = compute(device, kIzbHotspotCountCompSpv);
+        hotspotSetup = compute(device, kIzbHotspotSetupCompSpv);
     }
     // Test only (no writes): a fragment survives when the triangle's nearest depth is less
     // than the texel's farthest sample depth (empty texels hold 0: never).
@@ -128,7 +101,6 @@ IzbPipelines::IzbPipelines(gpu::Device& dev, const PipelineOptions& o) : device(
                    .depthTest(true, false, VK_COMPARE_OP_LESS)
                    .depthClamp(true)
                    .conservative(o.path == Path::Hardware)
-                   .bindings(traverseBindings)
                    .pushConstantBytes(sizeof(IzbPush))
                    .build();
 }

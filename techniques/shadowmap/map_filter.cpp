@@ -53,11 +53,14 @@ MapFilter MapFilter::read(const shadow::ParamSet& p) {
 
 float MapFilter::reach() const {
     switch (kind) {
-        case FilterKind::Poisson: return std::max(1.0f, radius);
-        case FilterKind::Pcf: return std::max(1.0f, 0.5f * float(kernel - 1));
+        case FilterKind::Poisson:
+            return std::max(1.0f, radius);
+        case FilterKind::Pcf:
+            return std::max(1.0f, 0.5f * float(kernel - 1));
         case FilterKind::Hard:
         case FilterKind::Pcf2x2:
-        case FilterKind::Evsm: return 1.0f;
+        case FilterKind::Evsm:
+            return 1.0f;
     }
     return 1.0f;
 }
@@ -69,11 +72,18 @@ float MapFilter::tapParameter() const {
 float MapFilter::marginTexels(int evsmBlur) const {
     float footprint = 1.0f;
     switch (kind) {
-        case FilterKind::Pcf: footprint = 0.5f * float(kernel); break;
-        case FilterKind::Poisson: footprint = radius; break;
-        case FilterKind::Evsm: footprint = float(evsmBlur); break;
+        case FilterKind::Pcf:
+            footprint = 0.5f * float(kernel);
+            break;
+        case FilterKind::Poisson:
+            footprint = radius;
+            break;
+        case FilterKind::Evsm:
+            footprint = float(evsmBlur);
+            break;
         case FilterKind::Hard:
-        case FilterKind::Pcf2x2: break;
+        case FilterKind::Pcf2x2:
+            break;
     }
     return 2.0f + std::ceil(normalOffset * std::max(1.0f, radius)) + footprint;
 }

@@ -96,17 +96,11 @@ class ShadowMapTechnique final : public shadow::ShadowTechnique {
         m_options.depth.depthBiasSlope = m_filter.biasSlope;
         m_options.depth.depthClamp = device.features().depthClamp;
         m_options.marginTexels = m_filter.marginTexels(m_blur);
-        const gpu::Binding apply[] = {
-            {0, kSsbo, kCompute}, {1, kTex, kCompute}, {2, kTex, kCompute},  {3, kTex, kCompute},
-            {4, kTex, kCompute},  {5, kTex, kCompute}, {6, kImage, kCompute}};
-        m_apply =
-            gpu::createComputePipeline(device, applySpirv(m_filter.kind), apply, sizeof(ApplyPush));
+        m_apply = gpu::createComputePipeline(device, applySpirv(m_filter.kind), sizeof(ApplyPush));
         if (m_filter.kind == Filter::Evsm) {
-            const gpu::Binding two[] = {{0, kTex, kCompute}, {1, kImage, kCompute}};
             m_moments =
-                gpu::createComputePipeline(device, kEvsmMomentsCompSpv, two, sizeof(MomentsPush));
-            m_blurPipe =
-                gpu::createComputePipeline(device, kEvsmBlurCompSpv, two, sizeof(MomentsPush));
+                gpu::createComputePipeline(device, kEvsmMomentsCompSpv, sizeof(MomentsPush));
+            m_blurPipe = gpu::createComputePipeline(device, kEvsmBlurCompSpv, sizeof(MomentsPush));
         }
         if (p.getBool("stats")) m_density.emplace(device, TexelDensityPass::Source::LightXform);
     }

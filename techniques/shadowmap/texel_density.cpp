@@ -15,8 +15,6 @@ constexpr auto kTex = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
 constexpr auto kImage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
 constexpr auto kCompute = VK_SHADER_STAGE_COMPUTE_BIT;
 constexpr VkFormat kDebugFormat = VK_FORMAT_R32_SFLOAT;
-constexpr gpu::Binding kBindings[] = {
-    {0, kSsbo, kCompute}, {1, kTex, kCompute}, {2, kSsbo, kCompute}, {3, kImage, kCompute}};
 }  // namespace
 
 TexelDensityPass::TexelDensityPass(gpu::Device& device, Source source)
@@ -24,7 +22,7 @@ TexelDensityPass::TexelDensityPass(gpu::Device& device, Source source)
           device,
           source == Source::CascadeSet ? std::span<const uint32_t>(kTexelDensityCompCascadesSpv)
                                        : std::span<const uint32_t>(kTexelDensityCompSingleSpv),
-          kBindings, sizeof(glm::uvec4))) {}
+          sizeof(glm::uvec4))) {}
 
 graph::Handle TexelDensityPass::add(shadow::FrameContext& ctx, graph::Handle xforms, uint32_t res,
                                     uint32_t maps, VkSampler nearest,

@@ -161,8 +161,9 @@ TEST_F(ConformanceTest, EveryParameterOfEveryTechnique) {
             } catch (const std::exception& e) {
                 const std::string why = e.what();
                 // std::runtime_error: what the device lacks, which no check can know.
-                if (dynamic_cast<const std::invalid_argument*>(&e))
+                if (dynamic_cast<const std::invalid_argument*>(&e)) {
                     EXPECT_EQ(checked, why) << "refused only once a device exists";
+                }
                 EXPECT_TRUE(!why.empty() && why.find('\n') == std::string::npos)
                     << "a refusal is one sentence: " << why;
                 if (name.empty()) ADD_FAILURE() << "the defaults are refused: " << why;

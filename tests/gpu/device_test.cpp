@@ -178,8 +178,7 @@ TEST_F(DeviceTest, FrameSubmitterRunsFramesInFlight) {
 
 TEST_F(DeviceTest, ComputePipelineWithPushDescriptorsAndStatistics) {
     constexpr uint32_t kCount = 1000;
-    gpu::Binding bindings[] = {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}};
-    gpu::Pipeline p = gpu::createComputePipeline(device(), kFillCompSpv, bindings, 8);
+    gpu::Pipeline p = gpu::createComputePipeline(device(), kFillCompSpv, 8);
     gpu::Buffer buf(device(), kCount * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
     gpu::PipelineStatsQuery stats(device());
     device().oneShot([&](VkCommandBuffer cmd) {

@@ -259,15 +259,11 @@ TEST_F(SamplingGpuTest, GlslCompilationMatchesCpp) {
     gpu::Buffer samples(device(), 32 * sizeof(glm::vec2), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                         gpu::MemoryUse::Readback);
     in.upload(cases.data(), in.size());
-    gpu::Binding bindings[] = {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
-                               {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
-                               {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}};
     struct Push {
         glm::mat4 inv;
         uint32_t count;
     } push{inv, count};
-    gpu::Pipeline pipe =
-        gpu::createComputePipeline(device(), kSamplingCheckCompSpv, bindings, sizeof(Push));
+    gpu::Pipeline pipe = gpu::createComputePipeline(device(), kSamplingCheckCompSpv, sizeof(Push));
     device().oneShot([&](VkCommandBuffer cmd) {
         pipe.bind(cmd);
         pipe.pushBuffer(cmd, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, in.handle());

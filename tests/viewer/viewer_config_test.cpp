@@ -206,8 +206,9 @@ TEST(ViewerConfig, BuiltInPanesAreValidAndEntriesReplaceTheirKeys) {
     for (size_t k = 0; k < 8; ++k) {
         const PaneConfig p = defaultPane(k);
         EXPECT_FALSE(p.technique.empty()) << k;
-        if (p.technique != shadow::kUnshadowed)
+        if (p.technique != shadow::kUnshadowed) {
             EXPECT_NE(shadow::Registry::instance().find(p.technique), nullptr) << p.technique;
+        }
     }
     const ViewerConfig c = parseViewerConfig(
         json::parse(
