@@ -49,21 +49,78 @@ double meanFrameChange(const std::vector<ImageF>& frames, const PixelMask* valid
     return unchecked(frames, valid);
 }
 
-FlickerStats flicker(const std::vector<ImageF>& techniqueFrames,
-                     const std::vector<ImageF>& referenceFrames, const PixelMask* valid) {
-    constexpr const char* kFn = "flicker";
+namespace {
+
+void requirePair(const char* fn, const std::vector<ImageF>& techniqueFrames,
+                 const std::vector<ImageF>& referenceFrames, const PixelMask* valid) {
     if (techniqueFrames.size() != referenceFrames.size()) {
-        throw std::invalid_argument(std::string(kFn) + ": " +
+        throw std::invalid_argument(std::string(fn) + ": " +
                                     std::to_string(techniqueFrames.size()) +
                                     " technique frames but " +
                                     std::to_string(referenceFrames.size()) + " reference frames.");
     }
-    requireFrames(kFn, techniqueFrames, valid);
-    requireFrames(kFn, referenceFrames, valid);
+    requireFrames(fn, techniqueFrames, valid);
+    requireFrames(fn, referenceFrames, valid);
     if (!techniqueFrames.empty()) {
-        detail::requireSameSize(kFn, "technique", techniqueFrames.front(), "reference",
+        detail::requireSameSize(fn, "technique", techniqueFrames.front(), "reference",
                                 referenceFrames.front());
     }
+}
+
+// |x| for finite x, else 1 (as compareVisibility counts a non-finite value).
+double changeBeyond(float a0, float a1, float r0, float r1) {
+    const double d = (double(a1) - double(a0)) - (double(r1) - double(r0));
+    return std::isfinite(d) ? std::fabs(d) : 1.0;
+}
+
+}  // namespace
+
+ExcessFlicker excessFlicker(const std::vector<ImageF>& techniqueFrames,
+                            const std::vector<ImageF>& referenceFrames, const PixelMask* valid) {
+    requirePair("excessFlicker", techniqueFrames, referenceFrames, valid);
+    ExcessFlicker out;
+    if (techniqueFrames.empty()) return out;
+    const ImageF& first = techniqueFrames.front();
+    out.perPixel = ImageF(first.width, first.height, 1, 0.0f);
+    if (techniqueFrames.size() < 2) return out;
+    const size_t n = first.pixelCount();
+    PixelMask edge(n, 0);
+    for (const ImageF& r : referenceFrames) {
+        const PixelMask e = edgeMask(r);
+        for (size_t i = 0; i < n; ++i) edge[i] |= e[i];
+    }
+    for (size_t t = 1; t < techniqueFrames.size(); ++t) {
+        const std::vector<float>& a0 = techniqueFrames[t - 1].data;
+        const std::vector<float>& a1 = techniqueFrames[t].data;
+        const std::vector<float>& r0 = referenceFrames[t - 1].data;
+        const std::vector<float>& r1 = referenceFrames[t].data;
+        for (size_t i = 0; i < n; ++i)
+            out.perPixel.data[i] += float(changeBeyond(a0[i], a1[i], r0[i], r1[i]));
+    }
+    const double pairs = double(techniqueFrames.size() - 1);
+    double sumEdge = 0.0, sumInterior = 0.0;
+    size_t flickering = 0;
+    for (size_t i = 0; i < n; ++i) {
+        if (valid && !(*valid)[i]) continue;
+        const double v = out.perPixel.data[i];
+        (edge[i] ? sumEdge : sumInterior) += v;
+        (edge[i] ? out.edgePixels : out.interiorPixels) += 1;
+        flickering += v > kWrongThreshold ? 1 : 0;
+    }
+    const size_t included = out.edgePixels + out.interiorPixels;
+    const auto mean = [&](double sum, size_t count) {
+        return count ? sum / double(count) / pairs : 0.0;
+    };
+    out.all = mean(sumEdge + sumInterior, included);
+    out.edge = mean(sumEdge, out.edgePixels);
+    out.interior = mean(sumInterior, out.interiorPixels);
+    out.flickering = included ? double(flickering) / double(included) : 0.0;
+    return out;
+}
+
+FlickerStats flicker(const std::vector<ImageF>& techniqueFrames,
+                     const std::vector<ImageF>& referenceFrames, const PixelMask* valid) {
+    requirePair("flicker", techniqueFrames, referenceFrames, valid);
     FlickerStats s;
     s.technique = unchecked(techniqueFrames, valid);
     s.reference = unchecked(referenceFrames, valid);

@@ -33,4 +33,25 @@ struct FlickerStats {
 FlickerStats flicker(const std::vector<ImageF>& techniqueFrames,
                      const std::vector<ImageF>& referenceFrames, const PixelMask* valid = nullptr);
 
+// Excess flicker per pixel: the technique's frame-to-frame change beyond the reference's own
+// change at that pixel, sum over t = 1..n-1 of |(v_t - v_t-1) - (r_t - r_t-1)|, in visibility
+// units. Unlike flicker(), nothing cancels between pixels: a technique equal to the reference
+// in every frame, or off it by the same amount in every frame (a constant bias), scores 0 at
+// every pixel, and any shimmer scores above 0 where it happens. A pair where a value is not
+// finite counts 1. Edge pixels are those of edgeMask() of any reference frame (a moving
+// shadow's edge sweeps across them); the rest are interior.
+struct ExcessFlicker {
+    ImageF perPixel;          // the sum over the sequence, 1 channel
+    double all = 0.0;         // mean over the valid pixels of perPixel / (n - 1): per frame pair
+    double edge = 0.0;        // the same over edge pixels (0 without any)
+    double interior = 0.0;    // the same over interior pixels
+    double flickering = 0.0;  // share of valid pixels whose perPixel > kWrongThreshold
+    size_t edgePixels = 0, interiorPixels = 0;
+};
+// Frame counts and sizes as for flicker() (else std::invalid_argument); fewer than 2 frames
+// gives zeros (perPixel of the frames' size, or empty without frames).
+ExcessFlicker excessFlicker(const std::vector<ImageF>& techniqueFrames,
+                            const std::vector<ImageF>& referenceFrames,
+                            const PixelMask* valid = nullptr);
+
 }  // namespace shadowlab::metrics

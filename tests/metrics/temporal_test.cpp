@@ -82,5 +82,47 @@ TEST(Temporal, MismatchesThrow) {
     EXPECT_THROW(flicker(cycle(1, {0.0f}), {}), std::invalid_argument);
 }
 
+// A technique equal to the reference, or off it by a constant bias, has no excess flicker at
+// any pixel, whatever the reference does; a still sequence has none either.
+TEST(Temporal, ExcessFlickerIsZeroForTheReferenceAndAConstantBias) {
+    std::vector<ImageF> reference = cycle(5, {0.0f, 1.0f, 0.25f}, 6, 4);
+    for (size_t t = 0; t < reference.size(); ++t) reference[t].at(t % 6, 1) = 0.5f;
+    EXPECT_EQ(excessFlicker(reference, reference).all, 0.0);
+    std::vector<ImageF> biased = reference;
+    for (ImageF& f : biased)
+        for (float& v : f.data) v += 0.125f;
+    const ExcessFlicker e = excessFlicker(biased, reference);
+    EXPECT_EQ(e.all, 0.0);
+    EXPECT_EQ(e.flickering, 0.0);
+    for (float v : e.perPixel.data) EXPECT_EQ(v, 0.0f);
+    const std::vector<ImageF> still = cycle(4, {0.5f});
+    EXPECT_EQ(excessFlicker(still, still).all, 0.0);
+}
+
+// One pixel that the technique toggles every frame while the reference stays: the sum over the
+// 3 pairs is 3 at that pixel, it is an edge pixel of nobody (the reference is flat), so all and
+// interior are 3 / 12 pixels / 3 pairs, and 1 pixel of 12 flickers. Unlike flicker(), a change
+// elsewhere in the reference does not hide it.
+TEST(Temporal, ExcessFlickerCountsEachPixelsOwnChange) {
+    std::vector<ImageF> reference = cycle(4, {0.0f}, 4, 3);
+    std::vector<ImageF> technique = reference;
+    for (size_t t = 0; t < technique.size(); ++t) technique[t].at(2, 1) = float(t % 2);
+    ExcessFlicker e = excessFlicker(technique, reference);
+    EXPECT_FLOAT_EQ(e.perPixel.at(2, 1), 3.0f);
+    EXPECT_DOUBLE_EQ(e.all, 3.0 / 12.0 / 3.0);
+    EXPECT_DOUBLE_EQ(e.interior, e.all);
+    EXPECT_EQ(e.edgePixels, 0u);
+    EXPECT_DOUBLE_EQ(e.flickering, 1.0 / 12.0);
+    // The reference flickers at another pixel by the same amount: flicker() sees no excess.
+    for (size_t t = 0; t < reference.size(); ++t) reference[t].at(0, 0) = float(t % 2);
+    for (size_t t = 0; t < technique.size(); ++t) technique[t].at(0, 0) = 0.0f;
+    EXPECT_EQ(flicker(technique, reference).excess, 0.0);
+    e = excessFlicker(technique, reference);
+    EXPECT_FLOAT_EQ(e.perPixel.at(0, 0), 3.0f);
+    EXPECT_FLOAT_EQ(e.perPixel.at(2, 1), 3.0f);
+    EXPECT_GT(e.edge, 0.0);  // (0, 0) and its neighbours are edge pixels of frames 1 and 3
+    EXPECT_THROW(excessFlicker(cycle(3, {0.0f}), cycle(2, {0.0f})), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace shadowlab::metrics
