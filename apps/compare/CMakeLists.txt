@@ -23,7 +23,8 @@ target_include_directories(shadowlab_report PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(shadowlab_report PUBLIC shadowlab_metrics shadowlab_study nlohmann_json::nlohmann_json)
 
 # The runner: sweep files, measuring each run, the run store (resume, shards, merge).
-add_library(shadowlab_compare STATIC sweep_file.cpp run_store.cpp duality.cpp run_images.cpp compare_runner.cpp)
+add_library(shadowlab_compare STATIC sweep_file.cpp run_store.cpp duality.cpp run_images.cpp
+    sequence_runner.cpp compare_runner.cpp)
 target_include_directories(shadowlab_compare PUBLIC ${PROJECT_SOURCE_DIR})
 # Techniques come through the registry only: the executables link shadowlab_techniques.
 target_link_libraries(shadowlab_compare PUBLIC shadowlab_report shadowlab_setup shadowlab_shadow)

@@ -11,6 +11,7 @@
 #include "apps/compare/report.h"
 #include "apps/compare/run_images.h"
 #include "apps/compare/run_store.h"
+#include "apps/compare/sequence_runner.h"
 #include "apps/shadowlab/scene_setup.h"
 #include "framework/gpu/device.h"
 #include "framework/gpu/vk_check.h"
@@ -54,7 +55,10 @@ struct ViewContext {
           gpuScene(device, setup.scene),
           runner(device, gpuScene, spec.width, spec.height),
           view(render::FrameView::make(setup.camera, setup.light, setup.scene.origin, spec.width,
-                                       spec.height)) {}
+                                       spec.height)) {
+        if (spec.sequence.frames > 0)
+            sequence = std::make_unique<SequenceContext>(device, setup, runner, spec);
+    }
     app::SceneSetup setup;
     render::GpuScene gpuScene;
     shadow::FrameRunner runner;
@@ -63,6 +67,7 @@ struct ViewContext {
     metrics::PixelMask valid;
     std::map<int, metrics::ImageF> same;  // by samples per pixel
     json referenceMs = json::object();
+    std::unique_ptr<SequenceContext> sequence;  // a view in motion
 };
 
 shadow::FrameResult runReference(gpu::Device& device, ViewContext& v,
@@ -109,15 +114,21 @@ json viewRecord(const ViewSpec& spec, const ViewContext& v, const fs::path& dir)
     const std::string truth = "images/" + spec.id + "_truth.png";
     metrics::writePng8(dir / lit, v.lit);
     metrics::writePng8(dir / truth, v.truth);
-    return {{"id", spec.id},
-            {"scene", v.setup.scene.name},
-            {"view", spec.scene == "default" ? "default" : spec.scene.stem().string()},
-            {"scene_path", spec.scene.string()},
-            {"triangles", v.setup.scene.triangleCount()},
-            {"width", spec.width},
-            {"height", spec.height},
-            {"reference_ms", v.referenceMs},
-            {"images", {{"lit", lit}, {"truth", truth}}}};
+    json rec = {{"id", spec.id},
+                {"scene", v.setup.scene.name},
+                {"view", spec.scene == "default" ? "default" : spec.scene.stem().string()},
+                {"scene_path", spec.scene.string()},
+                {"triangles", v.setup.scene.triangleCount()},
+                {"width", spec.width},
+                {"height", spec.height},
+                {"reference_ms", v.referenceMs},
+                {"images", {{"lit", lit}, {"truth", truth}}}};
+    if (spec.sequence.frames > 0) {
+        rec["sequence"] = {{"frames", spec.sequence.frames},
+                           {"fps", spec.sequence.fps},
+                           {"sun_degrees_per_second", spec.sequence.sunDegreesPerSecond}};
+    }
+    return rec;
 }
 
 json baseRecord(const RunSpec& r, const Plan& plan) {
@@ -180,6 +191,9 @@ json measureRun(gpu::Device& device, ViewContext& v, const RunSpec& spec, const 
         counters[k] = c;
     rec["counters"] = counters;
     rec["memory_bytes"] = m.last.techniqueBytes;
+    // The same instance plays the sequence: what it keeps between frames counts.
+    if (v.sequence)
+        rec["error_sequence"] = v.sequence->measure(technique.get(), spp, plan.sweep.warmup);
 
     const std::string stem = "images/" + spec.id + "_";
     json images = json::object(), data = json::object();

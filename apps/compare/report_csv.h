@@ -1,7 +1,7 @@
 #pragma once
 // results.csv: one row per run of results.json, failed runs included, for spreadsheets and
-// scripts; a <study>.csv per study beside it. RFC 4180: CRLF line ends, fields holding a comma, quote
-// or line break are quoted and their quotes doubled.
+// scripts; a <study>.csv per study beside it. RFC 4180: CRLF line ends, fields holding a comma,
+// quote or line break are quoted and their quotes doubled.
 
 #include <string>
 #include <string_view>

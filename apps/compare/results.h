@@ -21,6 +21,8 @@
 //       "reference_ms": {"same": ms, "same32": ms (only if a 32 spp run needed it), "truth": ms}
 //                       (Embree on the CPU, 0 when the disk cache had it),
 //       "error": one sentence, only when the view could not be opened (its runs failed too),
+//       "sequence": {"frames", "fps", "sun_degrees_per_second"}, only on a view in motion
+//                   (the sweep's "sequence"); its still metrics are frame 0's,
 //       "images": {"lit": "images/v0_lit.png" (shaded with the truth's visibility),
 //                  "truth": "images/v0_truth.png" (the truth's visibility)},
 //       "duality": [ {                   only when an IZB run has `pixel_list_length` and
@@ -49,11 +51,14 @@
 //       "error_truth": against the supersampled truth; both as metrics::toJson(VisibilityError):
 //                  {"all"|"edge"|"interior": {"mae", "rmse", "max", "wrong_fraction",
 //                   "false_lit_fraction", "false_shadowed_fraction", "pixels", "wrong_pixels"}},
-//       "error_sequence": optional, written by no runner yet (a later change will): the
-//                  temporal metrics of the run along a camera path (metrics/temporal.h), over
-//                  the valid pixels of every frame: {"flicker": {"technique", "reference",
-//                  "excess"}} (metrics::FlickerStats, visibility per frame). The report shows
-//                  flicker_excess (metrics_decl.h) only when some run has it,
+//       "error_sequence": on a view with a "sequence" only (sequence_runner.h): the run
+//                  played over every frame by one instance, each frame timed once and judged
+//                  against its own same-samples reference: {"frames", "fps", "time_ms":
+//                  {"median", "p95", "p99", "max", "cv", "per_frame"}, "error_same":
+//                  {"mean_wrong_fraction", "worst_wrong_fraction", "worst_frame",
+//                  "per_frame"}, "flicker": {"excess", "edge", "interior", "flickering"}}
+//                  (metrics::ExcessFlicker over the pixels with geometry in every frame). The
+//                  report shows its metrics (metrics_decl.h) only when some run has them,
 //       "counters": {name: number} (the IZB's work counters, when it has them:
 //                  "triangles_drawn", "traverse_fragments", "list_steps", "simt_steps_w32",
 //                  "simt_steps_wN" at "subgroup_size" N, "samples_inserted", "node_tests",

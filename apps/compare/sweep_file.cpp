@@ -1,6 +1,7 @@
 #include "apps/compare/sweep_file.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <set>
@@ -57,6 +58,33 @@ void requireKeys(const std::string& source, const Json& j, const std::set<std::s
     if (!j.is_object()) refuse(source, where + " must be an object");
     for (const auto& [k, v] : j.items())
         if (!known.count(k)) refuse(source, "unknown key \"" + k + "\" in " + where);
+}
+
+// {"frames": 2..600, "fps": (0, 240], "sun_degrees_per_second": finite, at most 3600}.
+SequenceSpec parseSequence(const std::string& source, const Json& j) {
+    if (!j.is_object()) refuse(source, "a scene's \"sequence\" must be an object, got " + j.dump());
+    requireKeys(source, j, {"frames", "fps", "sun_degrees_per_second"}, "a sequence");
+    if (!j.contains("frames")) refuse(source, "a sequence needs \"frames\" (2 to 600)");
+    SequenceSpec s;
+    const Json& frames = j["frames"];
+    if (!frames.is_number_integer() || frames.get<int64_t>() < 2 || frames.get<int64_t>() > 600)
+        refuse(source,
+               "a sequence's \"frames\" must be an integer in 2..600, got " + frames.dump());
+    s.frames = frames.get<int>();
+    const auto real = [&](const char* key, double def, bool (*ok)(double), const char* range) {
+        if (!j.contains(key)) return def;
+        const Json& v = j[key];
+        if (!v.is_number() || !std::isfinite(v.get<double>()) || !ok(v.get<double>()))
+            refuse(source, std::string("a sequence's \"") + key + "\" must be " + range + ", got " +
+                               v.dump());
+        return v.get<double>();
+    };
+    s.fps = real(
+        "fps", s.fps, [](double v) { return v > 0.0 && v <= 240.0; }, "a number in (0, 240]");
+    s.sunDegreesPerSecond = real(
+        "sun_degrees_per_second", 0.0, [](double v) { return std::fabs(v) <= 3600.0; },
+        "a number in [-3600, 3600]");
+    return s;
 }
 
 // The canonical text of a value (as `--set` takes it), checked against the declaration.
@@ -120,10 +148,11 @@ Sweep parseSweep(const Json& doc, const std::string& source, const std::filesyst
         Sweep::Scene scene;
         const Json* path = &j;
         if (j.is_object()) {
-            requireKeys(source, j, {"path", "sizes"}, "a scene");
+            requireKeys(source, j, {"path", "sizes", "sequence"}, "a scene");
             if (!j.contains("path")) refuse(source, "a scene object needs a \"path\"");
             path = &j["path"];
             if (j.contains("sizes")) scene.sizes = parseSizes(source, j["sizes"]);
+            if (j.contains("sequence")) scene.sequence = parseSequence(source, j["sequence"]);
         }
         if (!path->is_string() || path->get<std::string>().empty())
             refuse(source, "a scene must be a file path or \"default\", got " + path->dump());
@@ -219,6 +248,14 @@ Sweep defaultSweep() {
     return parseSweep(doc, "built-in", sweeps);
 }
 
+std::string SequenceSpec::key() const {
+    if (frames == 0) return "";
+    char text[96];
+    std::snprintf(text, sizeof text, " sequence=%d@%.17g sun=%.17g", frames, fps,
+                  sunDegreesPerSecond);
+    return text;
+}
+
 std::vector<std::string> RunSpec::assignments() const {
     std::vector<std::string> out;
     for (const auto& [k, v] : params) out.push_back(k + "=" + v);
@@ -251,9 +288,10 @@ Plan expandSweep(const Sweep& sweep) {
     uint64_t hash = protocol;
     for (const Sweep::Scene& scene : sweep.scenes) {
         for (auto [w, h] : scene.sizes.empty() ? sweep.sizes : scene.sizes) {
-            ViewSpec v{"v" + std::to_string(plan.views.size()), scene.path, w, h};
-            const std::string viewKey =
-                v.scene.string() + " " + std::to_string(w) + "x" + std::to_string(h);
+            ViewSpec v{"v" + std::to_string(plan.views.size()), scene.path, w, h, scene.sequence};
+            // A still view's key is what it always was, so its runs keep their ids.
+            const std::string viewKey = v.scene.string() + " " + std::to_string(w) + "x" +
+                                        std::to_string(h) + scene.sequence.key();
             std::map<std::string, std::vector<size_t>> runsOf;  // this view's, per configuration
             for (const SweepEntry& e : sweep.entries) {
                 // The Cartesian product of the ranges, the last range varying fastest.

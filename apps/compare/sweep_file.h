@@ -45,11 +45,23 @@ struct SweepEntry {
     std::string duality;  // the configuration whose k-th combination pairs with this one's k-th
 };
 
+// A view in motion: the scene file's own animation (camera path, light rotation, moving object)
+// played at `fps` for `frames` frames from t = 0, with the sun turned a further
+// sunDegreesPerSecond about world +Y. frames == 0: a still view (frame 0 only).
+struct SequenceSpec {
+    int frames = 0;
+    double fps = 30.0;
+    double sunDegreesPerSecond = 0.0;
+    bool operator==(const SequenceSpec&) const = default;
+    std::string key() const;  // "" for a still view, else what identifies it in hashes
+};
+
 struct Sweep {
     std::string source = "built-in";  // the file, for messages and the report header
     struct Scene {
         std::filesystem::path path;  // resolved; "default" = the built-in scene
         std::vector<std::pair<uint32_t, uint32_t>> sizes;  // empty: the sweep's
+        SequenceSpec sequence;
     };
     std::vector<Scene> scenes;
     std::vector<std::pair<uint32_t, uint32_t>> sizes;
@@ -73,6 +85,7 @@ struct ViewSpec {
     std::string id;  // "v0", "v1", ... in sweep order
     std::filesystem::path scene;
     uint32_t width = 0, height = 0;
+    SequenceSpec sequence;  // frames > 0: every run also plays the sequence
 };
 
 // One technique configuration on one view.
@@ -84,7 +97,7 @@ struct RunSpec {
     std::map<std::string, std::string> params;               // every parameter, qualified
     std::vector<std::pair<std::string, std::string>> swept;  // the ranges' values
     std::string dualityWith;  // id of the run on the same view whose density pairs with it
-    std::vector<std::string> assignments() const;            // "izb.grid=1024", ...
+    std::vector<std::string> assignments() const;  // "izb.grid=1024", ...
 };
 
 struct Plan {

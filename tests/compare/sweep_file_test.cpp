@@ -110,6 +110,30 @@ TEST(SweepFile, RefusesBadInputNamingTheFileAndTheProblem) {
     EXPECT_THROW(readSweepFile("/no/such/sweep.json"), std::invalid_argument);
 }
 
+// A scene may be a sequence: its views carry it, it enters the run ids (a still view's ids are
+// what they were without the key), and bad values are refused with the file named.
+TEST(SweepFile, SequencesParseIntoTheirViewsAndBadOnesAreRefused) {
+    const Plan plan = expandSweep(parse(R"({"scenes": ["default",
+        {"path": "default", "sequence": {"frames": 12, "fps": 24, "sun_degrees_per_second": -3}}],
+        "configurations": [{"technique": "izb"}]})"));
+    ASSERT_EQ(plan.views.size(), 2u);
+    EXPECT_EQ(plan.views[0].sequence.frames, 0);
+    EXPECT_EQ(plan.views[1].sequence, (SequenceSpec{12, 24.0, -3.0}));
+    EXPECT_NE(plan.runs[0].id.substr(6), plan.runs[1].id.substr(6));
+    const Plan still =
+        expandSweep(parse(R"({"scenes": ["default"], "configurations": [{"technique": "izb"}]})"));
+    EXPECT_EQ(still.runs[0].id, plan.runs[0].id);
+    for (const char* bad : {R"({"frames": 1})", R"({"fps": 30})", R"({"frames": 4, "fps": 0})",
+                            R"({"frames": 4, "fps": "30"})", R"({"frames": 4, "speed": 1})",
+                            R"({"frames": 4, "sun_degrees_per_second": 1e9})", R"(12)"}) {
+        const std::string why =
+            refusal(std::string(R"({"scenes": [{"path": "default", "sequence": )") + bad +
+                    R"(}], "configurations": [{"technique": "izb"}]})");
+        EXPECT_NE(why.find("test.json"), std::string::npos) << bad << ": " << why;
+        EXPECT_NE(why.find("sequence"), std::string::npos) << bad << ": " << why;
+    }
+}
+
 TEST(SweepFile, DefaultSweepCoversEveryTechnique) {
     const Plan plan = expandSweep(defaultSweep());
     std::set<std::string> techniques;
