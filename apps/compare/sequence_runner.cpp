@@ -53,8 +53,10 @@ SequenceContext::SequenceContext(gpu::Device& device, const app::SceneSetup& set
         m_views.push_back(
             render::FrameView::make(camera, light, setup.scene.origin, spec.width, spec.height));
         if (moves(setup.scene)) {
-            m_scenes.push_back(
-                std::make_unique<render::GpuScene>(device, scene::animatedScene(setup.scene, t)));
+            // The GPU scene and the host techniques keep referring to the scene: it lives here.
+            m_hostScenes.push_back(
+                std::make_unique<scene::Scene>(scene::animatedScene(setup.scene, t)));
+            m_scenes.push_back(std::make_unique<render::GpuScene>(device, *m_hostScenes.back()));
             m_runners.push_back(std::make_unique<shadow::FrameRunner>(device, *m_scenes.back(),
                                                                       spec.width, spec.height));
         }

@@ -45,7 +45,8 @@ class SequenceContext {
     SequenceSpec m_spec;
     std::vector<render::FrameView> m_views;
     std::vector<metrics::PixelMask> m_valid;  // per frame: pixels with geometry
-    // Only when an object moves: a GPU scene and a runner per frame.
+    // Only when an object moves: the scene, its GPU copy and a runner per frame.
+    std::vector<std::unique_ptr<scene::Scene>> m_hostScenes;
     std::vector<std::unique_ptr<render::GpuScene>> m_scenes;
     std::vector<std::unique_ptr<shadow::FrameRunner>> m_runners;
     std::map<int, std::vector<metrics::ImageF>> m_same;  // by samples per pixel

@@ -7,9 +7,12 @@
 //
 //   {
 //     "scenes": ["default", "stress/default_dueling.json",   relative to the sweep file;
-//                { "path": "default", "sizes": ["960x540"] }],  "default" is the built-in
+//                { "path": "default", "sizes": ["960x540"] },  "default" is the built-in
 //                                                            scene; an object's sizes replace
 //                                                            the sweep's for that scene
+//                { "path": "animated.json",                  a view in motion (SequenceSpec):
+//                  "sequence": { "frames": 60, "fps": 30,    frames 2..600, fps (0, 240],
+//                                "sun_degrees_per_second": 6 } }],  sun turn |d| <= 3600
 //     "sizes": ["480x270"],                                  default ["480x270"]
 //     "frames": 5, "warmup": 2,                              timed and untimed frames per run
 //     "truth_rays": 16,                                      rays per pixel of the truth
