@@ -35,8 +35,8 @@ class DepthFloor final : public shadow::ShadowTechnique {
         box.extend(local.min + ctx.view.sceneOffset);
         box.extend(local.max + ctx.view.sceneOffset);
         view::LightSpace ls = view::fitLight(ctx.view.light, ctx.view.camera.position, box);
-        graph::Handle depth = m_pass.add(ctx.graph, ctx.scene, ctx.sceneBuffers, ls.viewProj,
-                                         ctx.view.sceneOffset, m_options, "floor.lightdepth");
+        graph::ImageHandle depth = m_pass.add(ctx.graph, ctx.scene, ctx.sceneBuffers, ls.viewProj,
+                                              ctx.view.sceneOffset, m_options, "floor.lightdepth");
         ctx.graph.requestOutput(depth);  // nothing reads it; keep the pass from being culled
         return {render::addConstantVisibility(ctx.graph, ctx.view.width, ctx.view.height, 1.0f),
                 {}};

@@ -33,18 +33,24 @@ class Context final : public PassContext {
     Context(const RenderGraph& graph, const GraphExecutor& exec, VkCommandBuffer cmd)
         : m_graph(graph), m_exec(exec), m_cmd(cmd) {}
     VkCommandBuffer commandBuffer() const override { return m_cmd; }
-    VkImage image(Handle h) const override { return check(m_exec.image(h.resource), h, "image"); }
-    VkImageView imageView(Handle h) const override {
+    VkImage image(ImageHandle h) const override {
+        return check(m_exec.image(h.resource), h, "image");
+    }
+    VkImageView imageView(ImageHandle h) const override {
         return check(m_exec.imageView(h.resource), h, "image view");
     }
-    VkImageView imageLayerView(Handle h, uint32_t layer) const override {
+    VkImageView imageLayerView(ImageHandle h, uint32_t layer) const override {
         return check(m_exec.imageLayerView(h.resource, layer), h, "layer view");
     }
-    VkBuffer buffer(Handle h) const override {
+    VkBuffer buffer(BufferHandle h) const override {
         return check(m_exec.buffer(h.resource), h, "buffer");
     }
-    const ImageDesc& imageDesc(Handle h) const override { return m_graph.imageDesc(h.resource); }
-    const BufferDesc& bufferDesc(Handle h) const override { return m_graph.bufferDesc(h.resource); }
+    const ImageDesc& imageDesc(ImageHandle h) const override {
+        return m_graph.imageDesc(h.resource);
+    }
+    const BufferDesc& bufferDesc(BufferHandle h) const override {
+        return m_graph.bufferDesc(h.resource);
+    }
 
   private:
     // A pass may only touch what it declared; anything else has no physical object here.

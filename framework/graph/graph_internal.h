@@ -84,10 +84,11 @@ struct RenderGraph::Impl {
 
     // render_graph.cpp: declaration-time checks, throwing before any state changes.
     void checkInSetup(PassId pass) const;
-    void checkHandle(PassId pass, Handle h) const;
+    // type is the handle's static type (ImageHandle or BufferHandle).
+    void checkHandle(PassId pass, Handle h, ResourceType type) const;
     void checkUsage(PassId pass, Handle h, Usage usage, bool write) const;
-    Handle declareRead(PassId pass, Handle h, Usage usage);
-    Handle declareWrite(PassId pass, Handle h, Usage usage, bool discard);
+    Handle declareRead(PassId pass, Handle h, ResourceType type, Usage usage);
+    Handle declareWrite(PassId pass, Handle h, ResourceType type, Usage usage, bool discard);
 
     // graph_compile.cpp
     void compile(const MemoryQuery& memory);

@@ -50,7 +50,7 @@ void RenderGraph::Impl::checkInSetup(PassId passId) const {
     }
 }
 
-void RenderGraph::Impl::checkHandle(PassId passId, Handle h) const {
+void RenderGraph::Impl::checkHandle(PassId passId, Handle h, ResourceType type) const {
     checkInSetup(passId);
     const std::string who = "pass " + quoted(m_passes[passId].name);
     if (!h.valid()) throw GraphError(who + " uses an invalid (default-constructed) handle");
@@ -63,6 +63,14 @@ void RenderGraph::Impl::checkHandle(PassId passId, Handle h) const {
     if (h.version > r.latestVersion()) {
         throw GraphError(who + " uses " + handleName(h) + ", which does not exist (latest is v" +
                          std::to_string(r.latestVersion()) + ")");
+    }
+    // A typed handle matches its resource unless it was edited by hand or is of another graph.
+    if (r.type != type) {
+        throw GraphError(who + " uses " + handleName(h) + " through " +
+                         (type == ResourceType::Image ? "an image" : "a buffer") +
+                         " handle, but it is " +
+                         (r.type == ResourceType::Image ? "an image" : "a buffer") +
+                         " (a handle of another graph?)");
     }
 }
 
@@ -109,8 +117,8 @@ void RenderGraph::Impl::checkUsage(PassId passId, Handle h, Usage usage, bool wr
     }
 }
 
-Handle RenderGraph::Impl::declareRead(PassId passId, Handle h, Usage usage) {
-    checkHandle(passId, h);
+Handle RenderGraph::Impl::declareRead(PassId passId, Handle h, ResourceType type, Usage usage) {
+    checkHandle(passId, h, type);
     checkUsage(passId, h, usage, false);
     const detail::ResourceNode& r = m_resources[h.resource];
     if (h.version < r.latestVersion()) {
@@ -123,8 +131,9 @@ Handle RenderGraph::Impl::declareRead(PassId passId, Handle h, Usage usage) {
     return h;
 }
 
-Handle RenderGraph::Impl::declareWrite(PassId passId, Handle h, Usage usage, bool discard) {
-    checkHandle(passId, h);
+Handle RenderGraph::Impl::declareWrite(PassId passId, Handle h, ResourceType type, Usage usage,
+                                       bool discard) {
+    checkHandle(passId, h, type);
     checkUsage(passId, h, usage, true);
     detail::ResourceNode& r = m_resources[h.resource];
     if (h.version < r.latestVersion()) {
@@ -145,13 +154,24 @@ Handle RenderGraph::Impl::declareWrite(PassId passId, Handle h, Usage usage, boo
 
 // ---- PassBuilder --------------------------------------------------------------------------------
 
-Handle PassBuilder::read(Handle h, Usage usage) {
-    return m_graph.m_impl->declareRead(m_pass, h, usage);
+ImageHandle PassBuilder::read(ImageHandle h, Usage usage) {
+    return ImageHandle(m_graph.m_impl->declareRead(m_pass, h, ResourceType::Image, usage));
 }
 
-Handle PassBuilder::write(Handle h, Usage usage, Contents contents) {
+BufferHandle PassBuilder::read(BufferHandle h, Usage usage) {
+    return BufferHandle(m_graph.m_impl->declareRead(m_pass, h, ResourceType::Buffer, usage));
+}
+
+ImageHandle PassBuilder::write(ImageHandle h, Usage usage, Contents contents) {
     const bool discard = contents == Contents::Discard;
-    return m_graph.m_impl->declareWrite(m_pass, h, usage, discard);
+    return ImageHandle(
+        m_graph.m_impl->declareWrite(m_pass, h, ResourceType::Image, usage, discard));
+}
+
+BufferHandle PassBuilder::write(BufferHandle h, Usage usage, Contents contents) {
+    const bool discard = contents == Contents::Discard;
+    return BufferHandle(
+        m_graph.m_impl->declareWrite(m_pass, h, ResourceType::Buffer, usage, discard));
 }
 
 void PassBuilder::sideEffect() {
@@ -164,42 +184,42 @@ void PassBuilder::sideEffect() {
 RenderGraph::RenderGraph() : m_impl(std::make_unique<Impl>()) {}
 RenderGraph::~RenderGraph() = default;
 
-Handle RenderGraph::createImage(std::string name, const ImageDesc& desc) {
+ImageHandle RenderGraph::createImage(std::string name, const ImageDesc& desc) {
     detail::ResourceNode node;
     node.name = std::move(name);
     node.type = ResourceType::Image;
     node.image = desc;
-    return m_impl->addResource(std::move(node));
+    return ImageHandle(m_impl->addResource(std::move(node)));
 }
 
-Handle RenderGraph::createBuffer(std::string name, const BufferDesc& desc) {
+BufferHandle RenderGraph::createBuffer(std::string name, const BufferDesc& desc) {
     detail::ResourceNode node;
     node.name = std::move(name);
     node.type = ResourceType::Buffer;
     node.buffer = desc;
-    return m_impl->addResource(std::move(node));
+    return BufferHandle(m_impl->addResource(std::move(node)));
 }
 
-Handle RenderGraph::importImage(std::string name, const ImageDesc& desc,
-                                const ImportedImage& image) {
+ImageHandle RenderGraph::importImage(std::string name, const ImageDesc& desc,
+                                     const ImportedImage& image) {
     detail::ResourceNode node;
     node.name = std::move(name);
     node.type = ResourceType::Image;
     node.imported = true;
     node.image = desc;
     node.importedImage = image;
-    return m_impl->addResource(std::move(node));
+    return ImageHandle(m_impl->addResource(std::move(node)));
 }
 
-Handle RenderGraph::importBuffer(std::string name, const BufferDesc& desc,
-                                 const ImportedBuffer& buffer) {
+BufferHandle RenderGraph::importBuffer(std::string name, const BufferDesc& desc,
+                                       const ImportedBuffer& buffer) {
     detail::ResourceNode node;
     node.name = std::move(name);
     node.type = ResourceType::Buffer;
     node.imported = true;
     node.buffer = desc;
     node.importedBuffer = buffer;
-    return m_impl->addResource(std::move(node));
+    return BufferHandle(m_impl->addResource(std::move(node)));
 }
 
 PassId RenderGraph::addPass(std::string name, PassKind kind,

@@ -50,8 +50,10 @@ struct BufferDesc {
     VkDeviceSize size = 0;
 };
 
-// A resource at one version. Every write produces a new version; a read names the version it
-// depends on. Default-constructed handles are invalid.
+// A resource at one version, of either type. Every write produces a new version; a read names
+// the version it depends on. Default-constructed handles are invalid. This untyped form is what
+// introspection speaks (requestOutput, PassUse, latest, the dumps); passes hold the typed
+// ImageHandle and BufferHandle below, which convert to it.
 struct Handle {
     static constexpr uint32_t kInvalid = ~0u;
     uint32_t resource = kInvalid;
@@ -59,6 +61,31 @@ struct Handle {
     bool valid() const { return resource != kInvalid; }
     bool operator==(const Handle&) const = default;
 };
+
+// A handle that knows its resource's type, so that handing a buffer to what needs an image is a
+// compile error rather than a GraphError at run time (or none). It converts implicitly to
+// Handle; nothing converts to it (only RenderGraph and PassBuilder make one), and an ImageHandle
+// never becomes a BufferHandle. Default-constructed ones are invalid, like Handle. The fields
+// stay public, so the graph still checks a declared handle against its resource (one edited by
+// hand, or taken from another graph, throws GraphError).
+template <ResourceType Type>
+class TypedHandle : public Handle {
+  public:
+    static constexpr ResourceType kType = Type;
+    TypedHandle() = default;
+
+  private:
+    friend class RenderGraph;
+    friend class PassBuilder;
+    explicit TypedHandle(Handle h) : Handle(h) {}
+};
+
+using ImageHandle = TypedHandle<ResourceType::Image>;
+using BufferHandle = TypedHandle<ResourceType::Buffer>;
+
+// Handles of different types never name the same resource; comparing them is a mistake.
+template <ResourceType A, ResourceType B>
+requires(A != B) bool operator==(const TypedHandle<A>&, const TypedHandle<B>&) = delete;
 
 // Imported resources live outside the graph. The graph transitions an imported image from
 // initialLayout and leaves it in finalLayout (VK_IMAGE_LAYOUT_UNDEFINED: the last use's layout).
@@ -87,20 +114,20 @@ class PassContext {
   public:
     virtual ~PassContext() = default;
     virtual VkCommandBuffer commandBuffer() const = 0;
-    virtual VkImage image(Handle h) const = 0;
-    virtual VkImageView imageView(Handle h) const = 0;
+    virtual VkImage image(ImageHandle h) const = 0;
+    virtual VkImageView imageView(ImageHandle h) const = 0;
     // A 2D view of one layer (rendering into one layer of an array image).
-    virtual VkImageView imageLayerView(Handle h, uint32_t layer) const = 0;
-    virtual VkBuffer buffer(Handle h) const = 0;
-    virtual const ImageDesc& imageDesc(Handle h) const = 0;
-    virtual const BufferDesc& bufferDesc(Handle h) const = 0;
+    virtual VkImageView imageLayerView(ImageHandle h, uint32_t layer) const = 0;
+    virtual VkBuffer buffer(BufferHandle h) const = 0;
+    virtual const ImageDesc& imageDesc(ImageHandle h) const = 0;
+    virtual const BufferDesc& bufferDesc(BufferHandle h) const = 0;
 };
 
 using PassId = uint32_t;
 using ExecuteFn = std::function<void(PassContext&)>;
 
 // One use a pass declared. handle is the version read, or for a write the version consumed (the
-// pass produces handle.version + 1).
+// pass produces handle.version + 1). Untyped: the resource's type is resourceType(resource).
 struct PassUse {
     Handle handle;
     Usage usage = Usage::Sampled;
@@ -116,11 +143,15 @@ enum class Contents { Keep, Discard };
 
 class PassBuilder {
   public:
-    // Declares a read of exactly this version. Returns h.
-    Handle read(Handle h, Usage usage);  // (the result may be ignored: it is h)
+    // Declares a read of exactly this version. Returns h (the result may be ignored).
+    ImageHandle read(ImageHandle h, Usage usage);
+    BufferHandle read(BufferHandle h, Usage usage);
     // Declares a write: the pass consumes version h (its contents kept or discarded) and
-    // produces version h.version + 1, which it returns.
-    [[nodiscard]] Handle write(Handle h, Usage usage, Contents contents = Contents::Keep);
+    // produces version h.version + 1, which it returns with h's type. Later uses must name the
+    // returned handle, hence nodiscard.
+    [[nodiscard]] ImageHandle write(ImageHandle h, Usage usage, Contents contents = Contents::Keep);
+    [[nodiscard]] BufferHandle write(BufferHandle h, Usage usage,
+                                     Contents contents = Contents::Keep);
     // The pass is never culled (readback, presentation, counters read by the host).
     void sideEffect();
 
@@ -195,14 +226,19 @@ class RenderGraph {
     RenderGraph(const RenderGraph&) = delete;
     RenderGraph& operator=(const RenderGraph&) = delete;
 
-    Handle createImage(std::string name, const ImageDesc& desc);
-    Handle createBuffer(std::string name, const BufferDesc& desc);
-    Handle importImage(std::string name, const ImageDesc& desc, const ImportedImage& image);
-    Handle importBuffer(std::string name, const BufferDesc& desc, const ImportedBuffer& buffer);
+    // The handle is version 0 of the new resource; dropping it leaves a resource nothing can
+    // name, hence nodiscard.
+    [[nodiscard]] ImageHandle createImage(std::string name, const ImageDesc& desc);
+    [[nodiscard]] BufferHandle createBuffer(std::string name, const BufferDesc& desc);
+    [[nodiscard]] ImageHandle importImage(std::string name, const ImageDesc& desc,
+                                          const ImportedImage& image);
+    [[nodiscard]] BufferHandle importBuffer(std::string name, const BufferDesc& desc,
+                                            const ImportedBuffer& buffer);
 
     // setup runs immediately and declares the pass's resources; execute runs at execution time.
     // A declaration error (invalid or stale handle, second writer of a version, usage mismatch)
-    // throws GraphError from addPass, and the pass is not added.
+    // throws GraphError from addPass, and the pass is not added. The PassId is only needed for
+    // addDependency and introspection, so it may be ignored.
     PassId addPass(std::string name, PassKind kind, const std::function<void(PassBuilder&)>& setup,
                    ExecuteFn execute);
     // Orders `before` ahead of `after` without a resource between them.

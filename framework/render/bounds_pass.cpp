@@ -42,21 +42,21 @@ BoundsPass::~BoundsPass() {
     vkDestroySampler(m_device.handle(), m_sampler, nullptr);
 }
 
-graph::Handle BoundsPass::add(graph::RenderGraph& graph, graph::Handle position,
-                              const glm::mat4& transform, const std::string& name) const {
+graph::BufferHandle BoundsPass::add(graph::RenderGraph& graph, graph::ImageHandle position,
+                                    const glm::mat4& transform, const std::string& name) const {
     using graph::Usage;
-    graph::Handle buf = graph.createBuffer(name, {kSampleBoundsBytes});
+    graph::BufferHandle buf = graph.createBuffer(name, {kSampleBoundsBytes});
     struct Data {
-        graph::Handle out;
+        graph::BufferHandle out;
     };
-    graph::Handle cleared =
+    graph::BufferHandle cleared =
         graph::addTypedPass<Data>(
             graph, name + ".clear", graph::PassKind::Transfer,
             [&](graph::PassBuilder& b, Data& d) {
                 d.out = b.write(buf, Usage::TransferDst, graph::Contents::Discard);
             },
             [](const Data& d, graph::PassContext& ctx) {
-                graph::Handle cleared = d.out;
+                graph::BufferHandle cleared = d.out;
                 // min fields start at the largest ordered value, max and count at 0.
                 vkCmdFillBuffer(ctx.commandBuffer(), ctx.buffer(cleared), 0, 12, 0xffffffffu);
                 vkCmdFillBuffer(ctx.commandBuffer(), ctx.buffer(cleared), 12, 20, 0u);
@@ -70,7 +70,7 @@ graph::Handle BoundsPass::add(graph::RenderGraph& graph, graph::Handle position,
                    d.out = b.write(cleared, Usage::Storage);
                },
                [this, pc, position](const Data& data, graph::PassContext& ctx) mutable {
-                   graph::Handle out = data.out;
+                   graph::BufferHandle out = data.out;
                    const graph::ImageDesc& d = ctx.imageDesc(position);
                    pc.size = glm::uvec4(d.width, d.height, 0, 0);
                    VkCommandBuffer cmd = ctx.commandBuffer();

@@ -31,8 +31,8 @@ class BoundsPass {
     BoundsPass& operator=(const BoundsPass&) = delete;
     // Returns a buffer handle holding one SampleBounds of transform * position over all
     // covered pixels. `name` distinguishes several reductions in one frame.
-    graph::Handle add(graph::RenderGraph& graph, graph::Handle position, const glm::mat4& transform,
-                      const std::string& name = "bounds") const;
+    graph::BufferHandle add(graph::RenderGraph& graph, graph::ImageHandle position,
+                            const glm::mat4& transform, const std::string& name = "bounds") const;
 
   private:
     gpu::Device& m_device;

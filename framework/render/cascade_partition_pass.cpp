@@ -81,10 +81,11 @@ CascadePartitionPass::~CascadePartitionPass() {
 }
 
 CascadePartitionPass::Result CascadePartitionPass::add(graph::RenderGraph& g, const FrameView& view,
-                                                       graph::Handle position, graph::Handle set,
+                                                       graph::ImageHandle position,
+                                                       graph::BufferHandle set,
                                                        const std::string& name) const {
     struct SetData {
-        graph::Handle set;
+        graph::BufferHandle set;
     };
     if (m_sdsm) {
         // BoundsPass's x = dot(p, forward): the visible view-depth range.
@@ -93,7 +94,7 @@ CascadePartitionPass::Result CascadePartitionPass::add(graph::RenderGraph& g, co
         t[0][0] = f.x;
         t[1][0] = f.y;
         t[2][0] = f.z;
-        graph::Handle range = m_bounds->add(g, position, t, name + ".depth_range");
+        graph::BufferHandle range = m_bounds->add(g, position, t, name + ".depth_range");
         set = graph::addTypedPass<SetData>(
                   g, name + ".splits", graph::PassKind::Compute,
                   [&](graph::PassBuilder& b, SetData& d) {
@@ -128,9 +129,9 @@ CascadePartitionPass::Result CascadePartitionPass::add(graph::RenderGraph& g, co
               })
               .set;
     struct SetupData {
-        graph::Handle set, active;
+        graph::BufferHandle set, active;
     };
-    graph::Handle activeBuf = g.createBuffer(name + ".active", {4 * kMaxCascades});
+    graph::BufferHandle activeBuf = g.createBuffer(name + ".active", {4 * kMaxCascades});
     SetupData out = graph::addTypedPass<SetupData>(
         g, name + ".setup", graph::PassKind::Compute,
         [&](graph::PassBuilder& b, SetupData& d) {

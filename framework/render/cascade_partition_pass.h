@@ -45,13 +45,13 @@ class CascadePartitionPass {
     CascadePartitionPass& operator=(const CascadePartitionPass&) = delete;
 
     struct Result {
-        graph::Handle set;     // the CascadeSet, completed on the GPU
-        graph::Handle active;  // kMaxCascades uints: 1 = the cascade holds samples
+        graph::BufferHandle set;     // the CascadeSet, completed on the GPU
+        graph::BufferHandle active;  // kMaxCascades uints: 1 = the cascade holds samples
     };
     // `set` holds hostCascadeSet's result (uploaded). Passes `<name>.depth_range` and
     // `<name>.splits` (SDSM), `<name>.partition`, `<name>.setup`.
-    Result add(graph::RenderGraph& graph, const FrameView& view, graph::Handle position,
-               graph::Handle set, const std::string& name) const;
+    Result add(graph::RenderGraph& graph, const FrameView& view, graph::ImageHandle position,
+               graph::BufferHandle set, const std::string& name) const;
 
   private:
     gpu::Device& m_device;

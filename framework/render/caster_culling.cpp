@@ -50,22 +50,22 @@ CasterCulling::CasterCulling(gpu::Device& device, const render::GpuScene& scene,
     m_pipeline = gpu::createComputePipeline(device, kCasterCullCompSpv, bindings, sizeof(CullPush));
 }
 
-CullResult CasterCulling::add(graph::RenderGraph& g, graph::Handle xforms, uint32_t views,
-                              graph::Handle active, const glm::vec3& sceneOffset,
+CullResult CasterCulling::add(graph::RenderGraph& g, graph::BufferHandle xforms, uint32_t views,
+                              graph::BufferHandle active, const glm::vec3& sceneOffset,
                               const std::string& name, bool frustumTest,
                               bool viewAsInstance) const {
     using graph::Usage;
     struct Data {
-        graph::Handle commands, stats;
+        graph::BufferHandle commands, stats;
     };
-    graph::Handle clusters = g.importBuffer(name + ".clusters", {m_clusters.size()},
-                                            {m_clusters.handle(), m_clusters.usage()});
-    graph::Handle commands = g.createBuffer(
+    graph::BufferHandle clusters = g.importBuffer(name + ".clusters", {m_clusters.size()},
+                                                  {m_clusters.handle(), m_clusters.usage()});
+    graph::BufferHandle commands = g.createBuffer(
         name + ".commands",
         {std::max<VkDeviceSize>(VkDeviceSize(views) * m_count, 1) * 5 * sizeof(uint32_t)});
-    graph::Handle stats = g.createBuffer(name + ".stats", {VkDeviceSize(views) * 8});
+    graph::BufferHandle stats = g.createBuffer(name + ".stats", {VkDeviceSize(views) * 8});
     struct Cleared {
-        graph::Handle stats;
+        graph::BufferHandle stats;
     };
     stats = graph::addTypedPass<Cleared>(
                 g, name + ".clear", graph::PassKind::Transfer,

@@ -33,8 +33,8 @@ std::vector<CasterCluster> makeClusters(const render::GpuScene& scene,
                                         uint32_t triangles = kClusterTriangles);
 
 struct CullResult {
-    graph::Handle indirect;  // views x clusters VkDrawIndexedIndirectCommand, view-major
-    graph::Handle stats;     // per view: {clusters drawn, triangles drawn}
+    graph::BufferHandle indirect;  // views x clusters VkDrawIndexedIndirectCommand, view-major
+    graph::BufferHandle stats;     // per view: {clusters drawn, triangles drawn}
 };
 
 class CasterCulling {
@@ -49,9 +49,10 @@ class CasterCulling {
     // (culling off, the views' gating kept). viewAsInstance: each command's firstInstance is its
     // view (needs drawIndirectFirstInstance), so one multi-draw can route every view's draws by
     // gl_InstanceIndex (the IZB's layers); otherwise 0. The pass is `<name>`.
-    CullResult add(graph::RenderGraph& graph, graph::Handle xforms, uint32_t views,
-                   graph::Handle active, const glm::vec3& sceneOffset, const std::string& name,
-                   bool frustumTest = true, bool viewAsInstance = false) const;
+    CullResult add(graph::RenderGraph& graph, graph::BufferHandle xforms, uint32_t views,
+                   graph::BufferHandle active, const glm::vec3& sceneOffset,
+                   const std::string& name, bool frustumTest = true,
+                   bool viewAsInstance = false) const;
 
     uint32_t clusterCount() const { return m_count; }
     uint64_t persistentBytes() const { return m_clusters.size(); }

@@ -16,17 +16,18 @@ constexpr VkFormat kNormalFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
 constexpr VkFormat kAlbedoFormat = VK_FORMAT_R8G8B8A8_UNORM;
 
 struct GBuffer {
-    graph::Handle depth;      // D32, 0 = near, 1 = far/empty
-    graph::Handle position;   // camera-relative position; w = linear view depth, 0 where empty
-    graph::Handle normal;     // shading normal, facing the viewer
-    graph::Handle geoNormal;  // exact geometric normal of the visible triangle, facing the viewer
-    graph::Handle albedo;
+    graph::ImageHandle depth;     // D32, 0 = near, 1 = far/empty
+    graph::ImageHandle position;  // camera-relative position; w = linear view depth, 0 where empty
+    graph::ImageHandle normal;    // shading normal, facing the viewer
+    // The exact geometric normal of the visible triangle, facing the viewer.
+    graph::ImageHandle geoNormal;
+    graph::ImageHandle albedo;
 };
 
 // The scene's device buffers imported into one frame's graph.
 struct SceneBuffers {
-    graph::Handle vertices;
-    graph::Handle indices;
+    graph::BufferHandle vertices;
+    graph::BufferHandle indices;
 };
 SceneBuffers importScene(graph::RenderGraph& graph, const GpuScene& scene);
 

@@ -46,7 +46,7 @@ bool isDepthOnlyFormat(VkFormat format) {
 }
 
 struct LightDepthData {
-    graph::Handle depth;
+    graph::ImageHandle depth;
 };
 
 }  // namespace
@@ -104,25 +104,28 @@ const gpu::Pipeline& LightDepthPass::pipeline(VkFormat format, bool clamp, bool 
         .first->second;
 }
 
-graph::Handle LightDepthPass::add(graph::RenderGraph& graph, const GpuScene& scene,
-                                  const SceneBuffers& buffers, const glm::mat4& viewProj,
-                                  const glm::vec3& sceneOffset, const LightDepthOptions& options,
-                                  const std::string& name) const {
+graph::ImageHandle LightDepthPass::add(graph::RenderGraph& graph, const GpuScene& scene,
+                                       const SceneBuffers& buffers, const glm::mat4& viewProj,
+                                       const glm::vec3& sceneOffset,
+                                       const LightDepthOptions& options,
+                                       const std::string& name) const {
     return addImpl(graph, scene, buffers, viewProj, Layers{}, sceneOffset, options, name);
 }
 
-graph::Handle LightDepthPass::add(graph::RenderGraph& graph, const GpuScene& scene,
-                                  const SceneBuffers& buffers, graph::Handle xform,
-                                  const glm::vec3& sceneOffset, const LightDepthOptions& options,
-                                  const std::string& name) const {
+graph::ImageHandle LightDepthPass::add(graph::RenderGraph& graph, const GpuScene& scene,
+                                       const SceneBuffers& buffers, graph::BufferHandle xform,
+                                       const glm::vec3& sceneOffset,
+                                       const LightDepthOptions& options,
+                                       const std::string& name) const {
     if (!xform.valid()) throw std::invalid_argument("light depth: the transform buffer is unset");
     return add(graph, scene, buffers, Layers{xform, 1, {}, 0}, sceneOffset, options, name);
 }
 
-graph::Handle LightDepthPass::add(graph::RenderGraph& graph, const GpuScene& scene,
-                                  const SceneBuffers& buffers, const Layers& layers,
-                                  const glm::vec3& sceneOffset, const LightDepthOptions& options,
-                                  const std::string& name) const {
+graph::ImageHandle LightDepthPass::add(graph::RenderGraph& graph, const GpuScene& scene,
+                                       const SceneBuffers& buffers, const Layers& layers,
+                                       const glm::vec3& sceneOffset,
+                                       const LightDepthOptions& options,
+                                       const std::string& name) const {
     if (!layers.xforms.valid())
         throw std::invalid_argument("light depth: the transform buffer is unset");
     if (layers.layers == 0 || (m_device.features().maxImageArrayLayers &&
@@ -134,11 +137,11 @@ graph::Handle LightDepthPass::add(graph::RenderGraph& graph, const GpuScene& sce
     return addImpl(graph, scene, buffers, glm::mat4(1.0f), layers, sceneOffset, options, name);
 }
 
-graph::Handle LightDepthPass::addImpl(graph::RenderGraph& graph, const GpuScene& scene,
-                                      const SceneBuffers& buffers, const glm::mat4& viewProj,
-                                      const Layers& layers, const glm::vec3& sceneOffset,
-                                      const LightDepthOptions& options,
-                                      const std::string& name) const {
+graph::ImageHandle LightDepthPass::addImpl(graph::RenderGraph& graph, const GpuScene& scene,
+                                           const SceneBuffers& buffers, const glm::mat4& viewProj,
+                                           const Layers& layers, const glm::vec3& sceneOffset,
+                                           const LightDepthOptions& options,
+                                           const std::string& name) const {
     using graph::Usage;
     checkOptions(m_device.features(), options);
     VkFormatProperties fp{};
@@ -150,12 +153,12 @@ graph::Handle LightDepthPass::addImpl(graph::RenderGraph& graph, const GpuScene&
     }
     // Resolved here, at graph-building time: the exec callback must not build pipelines.
     const bool fromBuffer = layers.xforms.valid();
-    const graph::Handle xform = layers.xforms, indirect = layers.indirect;
+    const graph::BufferHandle xform = layers.xforms, indirect = layers.indirect;
     const uint32_t layerCount = std::max(layers.layers, 1u), perLayer = layers.drawsPerLayer;
     const bool multiDraw = m_device.features().multiDrawIndirect;
     const gpu::Pipeline* pipe = &pipeline(options.format, options.depthClamp, fromBuffer);
     const uint32_t res = options.resolution;
-    graph::Handle image =
+    graph::ImageHandle image =
         graph.createImage(name + ".depth", {res, res, layerCount, options.format, layers.array});
     LightDepthPush pc{viewProj, glm::vec4(sceneOffset, 0.0f), 0u};
     const bool bias = options.depthBiasConstant != 0.0f || options.depthBiasSlope != 0.0f;

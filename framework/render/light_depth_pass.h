@@ -56,33 +56,33 @@ class LightDepthPass {
     // new options.resolution^2 depth image of options.format, cleared to 1, LESS test. Throws
     // std::runtime_error for options the device cannot honour (see checkOptions, and formats
     // the device cannot use as a depth attachment).
-    graph::Handle add(graph::RenderGraph& graph, const GpuScene& scene, const SceneBuffers& buffers,
-                      const glm::mat4& viewProj, const glm::vec3& sceneOffset,
-                      const LightDepthOptions& options,
-                      const std::string& name = "lightdepth") const;
+    graph::ImageHandle add(graph::RenderGraph& graph, const GpuScene& scene,
+                           const SceneBuffers& buffers, const glm::mat4& viewProj,
+                           const glm::vec3& sceneOffset, const LightDepthOptions& options,
+                           const std::string& name = "lightdepth") const;
 
     // The same with the transform read on the GPU from `xform`, a render::LightXform buffer
     // (light_xform.h), e.g. fitted to the visible samples the same frame (LightFitPass).
-    graph::Handle add(graph::RenderGraph& graph, const GpuScene& scene, const SceneBuffers& buffers,
-                      graph::Handle xform, const glm::vec3& sceneOffset,
-                      const LightDepthOptions& options,
-                      const std::string& name = "lightdepth") const;
+    graph::ImageHandle add(graph::RenderGraph& graph, const GpuScene& scene,
+                           const SceneBuffers& buffers, graph::BufferHandle xform,
+                           const glm::vec3& sceneOffset, const LightDepthOptions& options,
+                           const std::string& name = "lightdepth") const;
 
     // A map of `layers` layers (cascades): layer k rendered with xforms[k] (a buffer of
     // `layers` LightXform). With `indirect` set, layer k draws the drawsPerLayer
     // VkDrawIndexedIndirectCommand at [k * drawsPerLayer, (k + 1) * drawsPerLayer) of it
     // (caster culling writes them; culled draws have instanceCount 0) instead of every draw.
     struct Layers {
-        graph::Handle xforms;
+        graph::BufferHandle xforms;
         uint32_t layers = 1;
-        graph::Handle indirect;
+        graph::BufferHandle indirect;
         uint32_t drawsPerLayer = 0;
         bool array = false;  // sampled as an array map even with one layer (cascades)
     };
-    graph::Handle add(graph::RenderGraph& graph, const GpuScene& scene, const SceneBuffers& buffers,
-                      const Layers& layers, const glm::vec3& sceneOffset,
-                      const LightDepthOptions& options,
-                      const std::string& name = "lightdepth") const;
+    graph::ImageHandle add(graph::RenderGraph& graph, const GpuScene& scene,
+                           const SceneBuffers& buffers, const Layers& layers,
+                           const glm::vec3& sceneOffset, const LightDepthOptions& options,
+                           const std::string& name = "lightdepth") const;
 
     // The device-independent part of add()'s validation, separate so the messages can be tested
     // against made-up feature sets: resolution in [1, maxImageDimension2D], a depth-only format,
@@ -93,10 +93,10 @@ class LightDepthPass {
     // The pipeline for (format, clamp, transform from a buffer), built on first use. Pipelines
     // are never erased, so the returned reference stays valid for the lifetime of the pass.
     const gpu::Pipeline& pipeline(VkFormat format, bool clamp, bool fromBuffer) const;
-    graph::Handle addImpl(graph::RenderGraph& graph, const GpuScene& scene,
-                          const SceneBuffers& buffers, const glm::mat4& viewProj,
-                          const Layers& layers, const glm::vec3& sceneOffset,
-                          const LightDepthOptions& options, const std::string& name) const;
+    graph::ImageHandle addImpl(graph::RenderGraph& graph, const GpuScene& scene,
+                               const SceneBuffers& buffers, const glm::mat4& viewProj,
+                               const Layers& layers, const glm::vec3& sceneOffset,
+                               const LightDepthOptions& options, const std::string& name) const;
 
     gpu::Device& m_device;
     // Lazily filled from the const add(); the mutex makes concurrent graph building safe.

@@ -37,15 +37,16 @@ LightFitPass::LightFitPass(gpu::Device& device) : m_bounds(device) {
     m_fit = gpu::createComputePipeline(device, kLightFitCompSpv, bindings, sizeof(FitPush));
 }
 
-graph::Handle LightFitPass::add(graph::RenderGraph& graph, graph::Handle position,
-                                graph::Handle base, const glm::mat4& lightView, uint32_t resolution,
-                                float marginTexels, const std::string& name) const {
+graph::BufferHandle LightFitPass::add(graph::RenderGraph& graph, graph::ImageHandle position,
+                                      graph::BufferHandle base, const glm::mat4& lightView,
+                                      uint32_t resolution, float marginTexels,
+                                      const std::string& name) const {
     using graph::Usage;
-    graph::Handle bounds = m_bounds.add(graph, position, lightView, name + ".bounds");
+    graph::BufferHandle bounds = m_bounds.add(graph, position, lightView, name + ".bounds");
     struct FitData {
-        graph::Handle xform;
+        graph::BufferHandle xform;
     };
-    graph::Handle fitted = graph.createBuffer(name + ".xform", {sizeof(LightXform)});
+    graph::BufferHandle fitted = graph.createBuffer(name + ".xform", {sizeof(LightXform)});
     const FitPush pc{resolution, marginTexels};
     return graph::addTypedPass<FitData>(
                graph, name + ".fit", graph::PassKind::Compute,

@@ -22,9 +22,9 @@ class LightFitPass {
     // visible sample the result is base unchanged. resolution and marginTexels: the map the
     // fit is for and the whole texels of margin on every side. Passes are named
     // `<name>.bounds`, `<name>.fit`.
-    graph::Handle add(graph::RenderGraph& graph, graph::Handle position, graph::Handle base,
-                      const glm::mat4& lightView, uint32_t resolution, float marginTexels,
-                      const std::string& name) const;
+    graph::BufferHandle add(graph::RenderGraph& graph, graph::ImageHandle position,
+                            graph::BufferHandle base, const glm::mat4& lightView,
+                            uint32_t resolution, float marginTexels, const std::string& name) const;
 
   private:
     BoundsPass m_bounds;

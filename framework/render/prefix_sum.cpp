@@ -68,29 +68,30 @@ PrefixSum::PrefixSum(gpu::Device& device, uint32_t maxGroupsPerDispatch) {
     m_add = gpu::createComputePipeline(device, kPrefixSumAddCompSpv, add, sizeof(ScanPush));
 }
 
-graph::Handle PrefixSum::add(graph::RenderGraph& graph, graph::Handle input, uint32_t count,
-                             const std::string& name) const {
+graph::BufferHandle PrefixSum::add(graph::RenderGraph& graph, graph::BufferHandle input,
+                                   uint32_t count, const std::string& name) const {
     if (count > kPrefixSumMaxCount)
         throw std::invalid_argument("PrefixSum '" + name + "': " + std::to_string(count) +
                                     " values, more than " + std::to_string(kPrefixSumMaxCount));
     return addLevel(graph, input, count, name, 0);
 }
 
-graph::Handle PrefixSum::addLevel(graph::RenderGraph& graph, graph::Handle input, uint32_t count,
-                                  const std::string& name, uint32_t level) const {
+graph::BufferHandle PrefixSum::addLevel(graph::RenderGraph& graph, graph::BufferHandle input,
+                                        uint32_t count, const std::string& name,
+                                        uint32_t level) const {
     using graph::Usage;
     const std::string lv = std::to_string(level);
     const uint32_t blocks = blocksFor(count);
     const bool last = blocks == 1;
-    graph::Handle out =
+    graph::BufferHandle out =
         graph.createBuffer(level == 0 ? name : name + ".scan" + lv, {words(uint64_t(count) + 1)});
-    graph::Handle sums;
+    graph::BufferHandle sums;
     if (!last)
         sums = graph.createBuffer(name + ".sums" + std::to_string(level + 1), {words(blocks)});
 
     struct BlockData {
-        graph::Handle out;
-        graph::Handle sums;
+        graph::BufferHandle out;
+        graph::BufferHandle sums;
     };
     const BlockData scanned = graph::addTypedPass<BlockData>(
         graph, name + ".block" + lv, graph::PassKind::Compute,
@@ -129,11 +130,11 @@ graph::Handle PrefixSum::addLevel(graph::RenderGraph& graph, graph::Handle input
     if (last) return scanned.out;
 
     // The scanned block sums: element b is the offset of block b (element [blocks] the total).
-    graph::Handle offsets = addLevel(graph, scanned.sums, blocks, name, level + 1);
-    graph::Handle partial = scanned.out;
+    graph::BufferHandle offsets = addLevel(graph, scanned.sums, blocks, name, level + 1);
+    graph::BufferHandle partial = scanned.out;
 
     struct AddData {
-        graph::Handle out;
+        graph::BufferHandle out;
     };
     return graph::addTypedPass<AddData>(
                graph, name + ".add" + lv, graph::PassKind::Compute,

@@ -41,12 +41,12 @@ class PrefixSum {
     // and resources ("<name>.block0", "<name>.sums1", "<name>.add0", ...; the result is
     // "<name>"). Sums wrap modulo 2^32. count 0 gives one value, 0. Throws
     // std::invalid_argument above kPrefixSumMaxCount.
-    graph::Handle add(graph::RenderGraph& graph, graph::Handle input, uint32_t count,
-                      const std::string& name = "scan") const;
+    graph::BufferHandle add(graph::RenderGraph& graph, graph::BufferHandle input, uint32_t count,
+                            const std::string& name = "scan") const;
 
   private:
-    graph::Handle addLevel(graph::RenderGraph& graph, graph::Handle input, uint32_t count,
-                           const std::string& name, uint32_t level) const;
+    graph::BufferHandle addLevel(graph::RenderGraph& graph, graph::BufferHandle input,
+                                 uint32_t count, const std::string& name, uint32_t level) const;
 
     gpu::Pipeline m_block;
     gpu::Pipeline m_add;

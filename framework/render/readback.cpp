@@ -5,8 +5,11 @@
 
 namespace shadowlab::render {
 namespace {
-struct Data {
-    graph::Handle out;
+struct ImageData {
+    graph::ImageHandle out;
+};
+struct BufferData {
+    graph::BufferHandle out;
 };
 }  // namespace
 }  // namespace shadowlab::render
@@ -18,21 +21,21 @@ gpu::Buffer makeReadbackBuffer(gpu::Device& device, const graph::ImageDesc& desc
     return gpu::Buffer(device, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryUse::Readback);
 }
 
-void addImageReadback(graph::RenderGraph& graph, graph::Handle image, const gpu::Buffer& dst,
+void addImageReadback(graph::RenderGraph& graph, graph::ImageHandle image, const gpu::Buffer& dst,
                       uint32_t layer) {
     using graph::Usage;
     std::string name = "readback." + graph.resourceName(image.resource);
-    graph::Handle target = graph.importBuffer(
+    graph::BufferHandle target = graph.importBuffer(
         name, {dst.size()}, {dst.handle(), dst.usage() | VK_BUFFER_USAGE_TRANSFER_DST_BIT});
-    graph::addTypedPass<Data>(
+    graph::addTypedPass<BufferData>(
         graph, name, graph::PassKind::Transfer,
-        [&](graph::PassBuilder& b, Data& d) {
+        [&](graph::PassBuilder& b, BufferData& d) {
             b.read(image, Usage::TransferSrc);
             d.out = b.write(target, Usage::TransferDst, graph::Contents::Discard);
             b.sideEffect();
         },
-        [image, layer](const Data& data, graph::PassContext& ctx) {
-            graph::Handle out = data.out;
+        [image, layer](const BufferData& data, graph::PassContext& ctx) {
+            graph::BufferHandle out = data.out;
             const graph::ImageDesc& d = ctx.imageDesc(image);
             VkBufferImageCopy copy{};
             VkImageAspectFlags aspect = gpu::isDepthFormat(d.format) ? VK_IMAGE_ASPECT_DEPTH_BIT
@@ -50,20 +53,20 @@ void addImageReadback(graph::RenderGraph& graph, graph::Handle image, const gpu:
         });
 }
 
-graph::Handle addImageUpload(graph::RenderGraph& graph, const std::string& name,
-                             const graph::ImageDesc& desc, const gpu::Buffer& src) {
+graph::ImageHandle addImageUpload(graph::RenderGraph& graph, const std::string& name,
+                                  const graph::ImageDesc& desc, const gpu::Buffer& src) {
     using graph::Usage;
-    graph::Handle source =
+    graph::BufferHandle source =
         graph.importBuffer("upload." + name, {src.size()},
                            {src.handle(), src.usage() | VK_BUFFER_USAGE_TRANSFER_SRC_BIT});
-    graph::Handle image = graph.createImage(name, desc);
-    return graph::addTypedPass<Data>(
+    graph::ImageHandle image = graph.createImage(name, desc);
+    return graph::addTypedPass<ImageData>(
                graph, "upload." + name, graph::PassKind::Transfer,
-               [&](graph::PassBuilder& b, Data& d) {
+               [&](graph::PassBuilder& b, ImageData& d) {
                    b.read(source, Usage::TransferSrc);
                    d.out = b.write(image, Usage::TransferDst, graph::Contents::Discard);
                },
-               [source](const Data& d, graph::PassContext& ctx) {
+               [source](const ImageData& d, graph::PassContext& ctx) {
                    const graph::ImageDesc& id = ctx.imageDesc(d.out);
                    VkBufferImageCopy copy{};
                    copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
@@ -74,20 +77,21 @@ graph::Handle addImageUpload(graph::RenderGraph& graph, const std::string& name,
         .out;
 }
 
-void addBufferReadback(graph::RenderGraph& graph, graph::Handle buffer, const gpu::Buffer& dst) {
+void addBufferReadback(graph::RenderGraph& graph, graph::BufferHandle buffer,
+                       const gpu::Buffer& dst) {
     using graph::Usage;
     std::string name = "readback." + graph.resourceName(buffer.resource);
-    graph::Handle target = graph.importBuffer(
+    graph::BufferHandle target = graph.importBuffer(
         name, {dst.size()}, {dst.handle(), dst.usage() | VK_BUFFER_USAGE_TRANSFER_DST_BIT});
-    graph::addTypedPass<Data>(
+    graph::addTypedPass<BufferData>(
         graph, name, graph::PassKind::Transfer,
-        [&](graph::PassBuilder& b, Data& d) {
+        [&](graph::PassBuilder& b, BufferData& d) {
             b.read(buffer, Usage::TransferSrc);
             d.out = b.write(target, Usage::TransferDst, graph::Contents::Discard);
             b.sideEffect();
         },
-        [buffer](const Data& data, graph::PassContext& ctx) {
-            graph::Handle out = data.out;
+        [buffer](const BufferData& data, graph::PassContext& ctx) {
+            graph::BufferHandle out = data.out;
             VkBufferCopy copy{0, 0,
                               std::min(ctx.bufferDesc(buffer).size, ctx.bufferDesc(out).size)};
             vkCmdCopyBuffer(ctx.commandBuffer(), ctx.buffer(buffer), ctx.buffer(out), 1, &copy);

@@ -10,14 +10,15 @@ namespace shadowlab::render {
 
 // dst must be host-visible and at least width*height*texel bytes (one layer). Returns nothing:
 // dst holds the data once the frame's submission completed.
-void addImageReadback(graph::RenderGraph& graph, graph::Handle image, const gpu::Buffer& dst,
+void addImageReadback(graph::RenderGraph& graph, graph::ImageHandle image, const gpu::Buffer& dst,
                       uint32_t layer = 0);
-void addBufferReadback(graph::RenderGraph& graph, graph::Handle buffer, const gpu::Buffer& dst);
+void addBufferReadback(graph::RenderGraph& graph, graph::BufferHandle buffer,
+                       const gpu::Buffer& dst);
 
 // The reverse, for host-computed images (the CPU reference): creates image `name` of `desc`
 // and fills it from `src` (tightly packed texels, host-visible, written before submission).
-graph::Handle addImageUpload(graph::RenderGraph& graph, const std::string& name,
-                             const graph::ImageDesc& desc, const gpu::Buffer& src);
+graph::ImageHandle addImageUpload(graph::RenderGraph& graph, const std::string& name,
+                                  const graph::ImageDesc& desc, const gpu::Buffer& src);
 
 // Host buffer sized for one layer of an image of this description.
 gpu::Buffer makeReadbackBuffer(gpu::Device& device, const graph::ImageDesc& desc);

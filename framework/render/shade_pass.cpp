@@ -10,11 +10,12 @@ namespace shadowlab::render {
 
 namespace {}  // namespace
 
-graph::Handle addConstantVisibility(graph::RenderGraph& graph, uint32_t width, uint32_t height,
-                                    float value) {
-    graph::Handle vis = graph.createImage("visibility/none", {width, height, 1, kVisibilityFormat});
+graph::ImageHandle addConstantVisibility(graph::RenderGraph& graph, uint32_t width, uint32_t height,
+                                         float value) {
+    graph::ImageHandle vis =
+        graph.createImage("visibility/none", {width, height, 1, kVisibilityFormat});
     struct Data {
-        graph::Handle out;
+        graph::ImageHandle out;
     };
     return graph::addTypedPass<Data>(
                graph, "visibility.constant", graph::PassKind::Transfer,
@@ -22,7 +23,7 @@ graph::Handle addConstantVisibility(graph::RenderGraph& graph, uint32_t width, u
                    d.out = b.write(vis, graph::Usage::TransferDst, graph::Contents::Discard);
                },
                [value](const Data& d, graph::PassContext& ctx) {
-                   graph::Handle out = d.out;
+                   graph::ImageHandle out = d.out;
                    VkClearColorValue c{};
                    c.float32[0] = value;
                    VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
@@ -48,12 +49,12 @@ ShadePass::~ShadePass() {
     vkDestroySampler(m_device.handle(), m_sampler, nullptr);
 }
 
-graph::Handle ShadePass::add(graph::RenderGraph& graph, const GBuffer& gbuffer,
-                             graph::Handle visibility, const FrameView& view) const {
+graph::ImageHandle ShadePass::add(graph::RenderGraph& graph, const GBuffer& gbuffer,
+                                  graph::ImageHandle visibility, const FrameView& view) const {
     using graph::Usage;
-    graph::Handle lit = graph.createImage("lit", {view.width, view.height, 1, kLitFormat});
+    graph::ImageHandle lit = graph.createImage("lit", {view.width, view.height, 1, kLitFormat});
     struct Data {
-        graph::Handle out;
+        graph::ImageHandle out;
     };
     ShadePush pc{};
     const view::Light& L = view.light;
@@ -75,7 +76,7 @@ graph::Handle ShadePass::add(graph::RenderGraph& graph, const GBuffer& gbuffer,
                    d.out = b.write(lit, Usage::Storage, graph::Contents::Discard);
                },
                [this, pc, gbuffer, visibility](const Data& d, graph::PassContext& ctx) {
-                   graph::Handle out = d.out;
+                   graph::ImageHandle out = d.out;
                    VkCommandBuffer cmd = ctx.commandBuffer();
                    constexpr VkImageLayout kRead = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
                    constexpr VkDescriptorType kSampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;

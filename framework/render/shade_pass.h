@@ -13,8 +13,8 @@ constexpr VkFormat kVisibilityFormat =
 constexpr VkFormat kLitFormat = VK_FORMAT_R8G8B8A8_UNORM;  // sRGB-encoded values
 
 // A visibility image filled with one value (1 = fully lit), for runs without a technique.
-graph::Handle addConstantVisibility(graph::RenderGraph& graph, uint32_t width, uint32_t height,
-                                    float value);
+graph::ImageHandle addConstantVisibility(graph::RenderGraph& graph, uint32_t width, uint32_t height,
+                                         float value);
 
 class ShadePass {
   public:
@@ -23,8 +23,8 @@ class ShadePass {
     ShadePass(const ShadePass&) = delete;
     ShadePass& operator=(const ShadePass&) = delete;
     // Returns the lit image.
-    graph::Handle add(graph::RenderGraph& graph, const GBuffer& gbuffer, graph::Handle visibility,
-                      const FrameView& view) const;
+    graph::ImageHandle add(graph::RenderGraph& graph, const GBuffer& gbuffer,
+                           graph::ImageHandle visibility, const FrameView& view) const;
 
   private:
     gpu::Device& m_device;

@@ -90,15 +90,17 @@ FrameResult FrameRunner::run(const render::FrameView& view, ShadowTechnique* tec
         if (withGBuffer) host = readHostGBuffer(view);
         const auto start = std::chrono::steady_clock::now();
         technique->runOnHost(HostFrame{m_scene.scene(), view, withGBuffer ? &host : nullptr});
-        const std::chrono::duration<double, std::milli> ms = std::chrono::steady_clock::now() - start;
-        if (!technique->hostPass().empty()) hostStage = PassStat{technique->hostPass(), ms.count(), true};
+        const std::chrono::duration<double, std::milli> ms =
+            std::chrono::steady_clock::now() - start;
+        if (!technique->hostPass().empty())
+            hostStage = PassStat{technique->hostPass(), ms.count(), true};
     }
 
     graph::RenderGraph graph;
     render::SceneBuffers buffers = render::importScene(graph, m_scene);
     render::GBuffer gb = m_gbuffer.add(graph, m_scene, buffers, view);
     size_t firstPass = graph.passCount(), firstResource = graph.resourceCount();
-    graph::Handle vis;
+    graph::ImageHandle vis;
     // Host buffers for the debug images live until the submission below completed.
     std::vector<std::pair<std::string, gpu::Buffer>> debugHost;
     std::vector<graph::ImageDesc> debugDescs;
@@ -120,7 +122,7 @@ FrameResult FrameRunner::run(const render::FrameView& view, ShadowTechnique* tec
         vis = render::addConstantVisibility(graph, m_width, m_height, 1.0f);
     }
     size_t lastPass = graph.passCount(), lastResource = graph.resourceCount();
-    graph::Handle lit = m_shade.add(graph, gb, vis, view);
+    graph::ImageHandle lit = m_shade.add(graph, gb, vis, view);
     graph.requestOutput(lit);
     if (outputs.lit) render::addImageReadback(graph, lit, m_litHost);
     if (outputs.visibility) render::addImageReadback(graph, vis, m_visHost);

@@ -48,9 +48,9 @@ struct HostFrame {
 };
 
 struct TechniqueOutput {
-    graph::Handle visibility;
+    graph::ImageHandle visibility;
     // Technique-specific images (list lengths, cascade index, ...), by name.
-    std::vector<std::pair<std::string, graph::Handle>> debugImages;
+    std::vector<std::pair<std::string, graph::ImageHandle>> debugImages;
 };
 
 class ShadowTechnique {

@@ -178,12 +178,12 @@ shadow::TechniqueOutput CascadesTechnique::addPasses(shadow::FrameContext& ctx) 
         render::hostCascadeSet(ctx.view, ctx.scene.scene().bounds(), layoutOptions(res));
     m_setHost.upload(&host, sizeof host);
     graph::RenderGraph& g = ctx.graph;
-    graph::Handle set =
+    graph::BufferHandle set =
         g.importBuffer("cascades.set", {m_setHost.size()}, {m_setHost.handle(), m_setHost.usage()});
     const render::CascadePartitionPass::Result layout =
         m_layout.add(g, ctx.view, ctx.gbuffer.position, set, "cascades");
     set = layout.set;
-    const graph::Handle active = layout.active;
+    const graph::BufferHandle active = layout.active;
     if (!m_culling || m_cullingScene != &ctx.scene) {
         m_culling.emplace(m_device, ctx.scene);
         m_cullingScene = &ctx.scene;
@@ -194,18 +194,19 @@ shadow::TechniqueOutput CascadesTechnique::addPasses(shadow::FrameContext& ctx) 
     // An array map even with one cascade: the apply pass samples a sampler2DArray.
     render::LightDepthPass::Layers layers{set, uint32_t(m_count), cull.indirect,
                                           m_culling->clusterCount(), true};
-    graph::Handle maps = m_depth.add(g, ctx.scene, ctx.sceneBuffers, layers, ctx.view.sceneOffset,
-                                     m_depthOptions, "cascades.depth");
+    graph::ImageHandle maps = m_depth.add(g, ctx.scene, ctx.sceneBuffers, layers,
+                                          ctx.view.sceneOffset, m_depthOptions, "cascades.depth");
 
     ApplyPush pc{glm::uvec4(w, h, res, uint32_t(m_filter.kind)),
                  // As shadowmap: the normal offset grows with the filter's reach.
                  glm::vec4(m_filter.normalOffset * m_filter.reach(), m_filter.tapParameter(),
                            m_filter.receiverPlane ? 1.0f : 0.0f, 0.0f)};
     struct Data {
-        graph::Handle visibility, index;
+        graph::ImageHandle visibility, index;
     };
-    graph::Handle vis = g.createImage("visibility/cascades", {w, h, 1, render::kVisibilityFormat});
-    graph::Handle index = g.createImage("cascades.cascade_index", {w, h, 1, kDebugFormat});
+    graph::ImageHandle vis =
+        g.createImage("visibility/cascades", {w, h, 1, render::kVisibilityFormat});
+    graph::ImageHandle index = g.createImage("cascades.cascade_index", {w, h, 1, kDebugFormat});
     const render::GBuffer gb = ctx.gbuffer;
     Data out = graph::addTypedPass<Data>(
         g, "cascades.apply", graph::PassKind::Compute,

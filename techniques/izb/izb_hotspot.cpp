@@ -18,7 +18,7 @@ HotspotLayers addHotspot(IzbFrame& f, const IzbPipelines& pipes, float threshold
     IzbPush pc = f.pc;
     pc.layer = glm::vec4(float(tiles.x), float(tiles.y), threshold, kHotspotMarginTexels);
     struct Counted {
-        graph::Handle route, texels;
+        graph::BufferHandle route, texels;
     };
     const VkDeviceSize routeBytes = sizeof(IzbRouteHeader) + VkDeviceSize(tiles.y) * tiles.y * 4;
     const Counted cleared = graph::addTypedPass<Counted>(
@@ -30,10 +30,10 @@ HotspotLayers addHotspot(IzbFrame& f, const IzbPipelines& pipes, float threshold
                                Usage::TransferDst, graph::Contents::Discard);
         },
         [](const Counted& d, graph::PassContext& c) {
-            for (graph::Handle h : {d.route, d.texels})
+            for (graph::BufferHandle h : {d.route, d.texels})
                 vkCmdFillBuffer(c.commandBuffer(), c.buffer(h), 0, VK_WHOLE_SIZE, 0u);
         });
-    const graph::Handle counted =
+    const graph::BufferHandle counted =
         graph::addTypedPass<Counted>(
             g, "izb.hotspot.count", graph::PassKind::Compute,
             [&](graph::PassBuilder& b, Counted& d) {
@@ -59,7 +59,7 @@ HotspotLayers addHotspot(IzbFrame& f, const IzbPipelines& pipes, float threshold
             .route;
     HotspotLayers out;
     struct Setup {
-        graph::Handle route, xforms, found;
+        graph::BufferHandle route, xforms, found;
     };
     const Setup s = graph::addTypedPass<Setup>(
         g, "izb.hotspot.setup", graph::PassKind::Compute,

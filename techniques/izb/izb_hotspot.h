@@ -16,9 +16,9 @@ inline constexpr uint32_t kHotspotTilesPerRow = 64;
 inline constexpr float kHotspotMarginTexels = 2.0f;
 
 struct HotspotLayers {
-    graph::Handle xforms;  // 2 LightXform: the fitted grid and the cropped one
-    graph::Handle route;   // IzbRouteHeader + the longest list per tile
-    graph::Handle found;   // uint[4]: layer activity (2), hot tiles, zoom (float bits)
+    graph::BufferHandle xforms;  // 2 LightXform: the fitted grid and the cropped one
+    graph::BufferHandle route;   // IzbRouteHeader + the longest list per tile
+    graph::BufferHandle found;   // uint[4]: layer activity (2), hot tiles, zoom (float bits)
 };
 
 // threshold: the list length that makes a tile hot. f.xform: layer 0's transform; pipes:

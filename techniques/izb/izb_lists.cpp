@@ -14,7 +14,7 @@ using graph::Usage;
 // invocation per pixel. The linked build also takes the routing (f.route) after `buffers`:
 // every pixel goes into its own layer's lists in the same dispatch.
 void dispatchPerPixel(const gpu::Pipeline& p, graph::PassContext& c, const IzbFrame& f,
-                      const IzbPipelines& pipes, std::initializer_list<graph::Handle> buffers,
+                      const IzbPipelines& pipes, std::initializer_list<graph::BufferHandle> buffers,
                       bool routed = false) {
     VkCommandBuffer cmd = c.commandBuffer();
     p.bind(cmd);
@@ -22,7 +22,7 @@ void dispatchPerPixel(const gpu::Pipeline& p, graph::PassContext& c, const IzbFr
     p.pushImage(cmd, 1, kTex, c.imageView(f.gbuffer.position), kRead, pipes.sampler);
     p.pushImage(cmd, 2, kTex, c.imageView(f.gbuffer.geoNormal), kRead, pipes.sampler);
     uint32_t binding = 3;
-    for (graph::Handle h : buffers) p.pushBuffer(cmd, binding++, kSsbo, c.buffer(h));
+    for (graph::BufferHandle h : buffers) p.pushBuffer(cmd, binding++, kSsbo, c.buffer(h));
     if (routed) p.pushBuffer(cmd, binding, kSsbo, c.buffer(f.route));
     const IzbPush pc = f.layerPush(0);
     p.pushConstants(cmd, &pc, sizeof pc);
@@ -37,7 +37,7 @@ void readSamples(graph::PassBuilder& b, const IzbFrame& f) {
 }
 
 struct Cleared {
-    graph::Handle perTexel, maxDepth, counters;
+    graph::BufferHandle perTexel, maxDepth, counters;
 };
 
 // Zeroes the per-texel buffer (linked heads or compact counts), the farthest depths and the
@@ -55,7 +55,7 @@ Cleared addClear(IzbFrame& f, const char* perTexelName, VkDeviceSize texelBytes)
                                  Usage::TransferDst, graph::Contents::Discard);
         },
         [](const Cleared& d, graph::PassContext& c) {
-            for (graph::Handle h : {d.perTexel, d.maxDepth, d.counters})
+            for (graph::BufferHandle h : {d.perTexel, d.maxDepth, d.counters})
                 vkCmdFillBuffer(c.commandBuffer(), c.buffer(h), 0, VK_WHOLE_SIZE, 0u);
         });
 }
@@ -114,7 +114,7 @@ Lists addCompactBuild(IzbFrame& f, const IzbPipelines& pipes, const render::Pref
     const ListBytes bytes = listBytes(Layout::Compact, f.grid(), f.width(), f.height(), false, 1);
     Cleared cleared = addClear(f, "izb.count", bytes.counts);
     struct Counted {
-        graph::Handle counts, slots, maxDepth, shadowed, counters;
+        graph::BufferHandle counts, slots, maxDepth, shadowed, counters;
     };
     const Counted counted = graph::addTypedPass<Counted>(
         g, "izb.build.count", graph::PassKind::Compute,
@@ -132,12 +132,13 @@ Lists addCompactBuild(IzbFrame& f, const IzbPipelines& pipes, const render::Pref
             dispatchPerPixel(pipes.count, c, f, pipes,
                              {d.counts, d.slots, d.maxDepth, d.shadowed, d.counters});
         });
-    graph::Handle offsets = scan.add(g, counted.counts, f.grid() * f.grid(), "izb.build.scan");
+    graph::BufferHandle offsets =
+        scan.add(g, counted.counts, f.grid() * f.grid(), "izb.build.scan");
     struct Scattered {
-        graph::Handle nodes;
+        graph::BufferHandle nodes;
     };
-    graph::Handle slots = counted.slots;
-    graph::Handle nodes =
+    graph::BufferHandle slots = counted.slots;
+    graph::BufferHandle nodes =
         graph::addTypedPass<Scattered>(
             g, "izb.build.scatter", graph::PassKind::Compute,
             [&](graph::PassBuilder& b, Scattered& d) {

@@ -7,16 +7,15 @@ namespace shadowlab::izb {
 
 using graph::Usage;
 
-std::vector<std::pair<std::string, graph::Handle>> addStatistics(IzbFrame& f,
-                                                                 const IzbPipelines& pipes,
-                                                                 const Lists& lists,
-                                                                 const gpu::Buffer& statsHost) {
+std::vector<std::pair<std::string, graph::ImageHandle>> addStatistics(
+    IzbFrame& f, const IzbPipelines& pipes, const Lists& lists, const gpu::Buffer& statsHost) {
     graph::RenderGraph& g = f.graph;
     struct StatsData {
-        graph::Handle stats, lengths;
+        graph::BufferHandle stats;
+        graph::ImageHandle lengths;
     };
-    graph::Handle statsBuf = g.createBuffer("izb.stats", {sizeof(ListStats)});
-    graph::Handle zeroed =
+    graph::BufferHandle statsBuf = g.createBuffer("izb.stats", {sizeof(ListStats)});
+    graph::BufferHandle zeroed =
         graph::addTypedPass<StatsData>(
             g, "izb.stats.clear", graph::PassKind::Transfer,
             [&](graph::PassBuilder& b, StatsData& d) {
@@ -62,11 +61,11 @@ std::vector<std::pair<std::string, graph::Handle>> addStatistics(IzbFrame& f,
 
     if ((f.pc.size.w & kFlagSpp32) != 0) return {{"list_length", counted.lengths}};
     struct DualityData {
-        graph::Handle image;
+        graph::ImageHandle image;
     };
     // The per-pixel view of a 32 spp pixel would need one length per sample: left out.
-    graph::Handle lengths = counted.lengths;
-    graph::Handle perPixel =
+    graph::ImageHandle lengths = counted.lengths;
+    graph::ImageHandle perPixel =
         graph::addTypedPass<DualityData>(
             g, "izb.stats.duality", graph::PassKind::Compute,
             [&](graph::PassBuilder& b, DualityData& d) {
@@ -102,12 +101,12 @@ std::vector<std::pair<std::string, graph::Handle>> addStatistics(IzbFrame& f,
     return {{"list_length", lengths}, {"pixel_list_length", perPixel}};
 }
 
-std::vector<std::pair<std::string, graph::Handle>> addMaskImages(IzbFrame& f,
-                                                                 const IzbPipelines& pipes,
-                                                                 graph::Handle masks) {
+std::vector<std::pair<std::string, graph::ImageHandle>> addMaskImages(IzbFrame& f,
+                                                                      const IzbPipelines& pipes,
+                                                                      graph::BufferHandle masks) {
     graph::RenderGraph& g = f.graph;
     struct MaskData {
-        graph::Handle low, high;
+        graph::ImageHandle low, high;
     };
     const MaskData out = graph::addTypedPass<MaskData>(
         g, "izb.mask", graph::PassKind::Compute,

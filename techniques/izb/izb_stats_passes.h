@@ -10,15 +10,15 @@ namespace shadowlab::izb {
 
 // 32 spp masks (the resolve's input) as the debug images mask_low / mask_high (bits 0-15 and
 // 16-31 as exact integers in float images).
-std::vector<std::pair<std::string, graph::Handle>> addMaskImages(IzbFrame& frame,
-                                                                 const IzbPipelines& pipes,
-                                                                 graph::Handle masks);
+std::vector<std::pair<std::string, graph::ImageHandle>> addMaskImages(IzbFrame& frame,
+                                                                      const IzbPipelines& pipes,
+                                                                      graph::BufferHandle masks);
 
 // Adds the passes; `statsHost` (host-visible, sizeof(ListStats)) holds the statistics once the
 // frame completed. Returns the debug images.
-std::vector<std::pair<std::string, graph::Handle>> addStatistics(IzbFrame& frame,
-                                                                 const IzbPipelines& pipes,
-                                                                 const Lists& lists,
-                                                                 const gpu::Buffer& statsHost);
+std::vector<std::pair<std::string, graph::ImageHandle>> addStatistics(IzbFrame& frame,
+                                                                      const IzbPipelines& pipes,
+                                                                      const Lists& lists,
+                                                                      const gpu::Buffer& statsHost);
 
 }  // namespace shadowlab::izb

@@ -183,7 +183,8 @@ class IzbTechnique final : public shadow::ShadowTechnique {
     shadow::TechniqueOutput addPasses(shadow::FrameContext& ctx) override;
     LayerDraws addLayers(shadow::FrameContext& ctx, IzbFrame& f);
     LayerDraws addHotspot(shadow::FrameContext& ctx, IzbFrame& f);
-    LayerDraws layerDraws(shadow::FrameContext& ctx, graph::Handle xforms, graph::Handle active);
+    LayerDraws layerDraws(shadow::FrameContext& ctx, graph::BufferHandle xforms,
+                          graph::BufferHandle active);
 
     uint64_t persistentBytes() const override {
         return m_base.size() + m_countersHost.size() + m_route.size() +
@@ -340,8 +341,8 @@ void IzbTechnique::addWorkCounters(std::map<std::string, double>& c) const {
 // frustum (none for an inactive layer), each command's first instance its layer, so one
 // instanced multi-draw covers all layers. A device without first-instance indirect draws gets
 // every draw instanced per layer instead (the geometry stage drops what misses a grid).
-LayerDraws IzbTechnique::layerDraws(shadow::FrameContext& ctx, graph::Handle xforms,
-                                    graph::Handle active) {
+LayerDraws IzbTechnique::layerDraws(shadow::FrameContext& ctx, graph::BufferHandle xforms,
+                                    graph::BufferHandle active) {
     if (!m_device.features().drawIndirectFirstInstance) return {};
     if (!m_culling || m_cullingScene != &ctx.scene) {
         m_culling.emplace(m_device, ctx.scene, kLayerClusterTriangles);
@@ -374,7 +375,7 @@ LayerDraws IzbTechnique::addLayers(shadow::FrameContext& ctx, IzbFrame& f) {
     for (int i = 0; i < 3; ++i) route.splits[i] = host.splits[i];
     m_route.upload(&route, sizeof route);
     f.route = g.importBuffer("izb.route", {m_route.size()}, {m_route.handle(), m_route.usage()});
-    graph::Handle set =
+    graph::BufferHandle set =
         g.importBuffer("izb.cascades", {m_set.size()}, {m_set.handle(), m_set.usage()});
     const render::CascadePartitionPass::Result layout =
         m_partition->add(g, ctx.view, ctx.gbuffer.position, set, "izb.layers");
@@ -423,7 +424,7 @@ shadow::TechniqueOutput IzbTechnique::addPasses(shadow::FrameContext& ctx) {
     f.pc.invViewProj = glm::inverse(ctx.view.viewProj);
 
     if (m_spp32) f.lut = g.importBuffer("izb.lut", {m_lut.size()}, {m_lut.handle(), m_lut.usage()});
-    graph::Handle baseH =
+    graph::BufferHandle baseH =
         g.importBuffer("izb.base", {m_base.size()}, {m_base.handle(), m_base.usage()});
     f.xform = baseH;
     // One texel of margin: the traversal tests shadow-ray origins, lifted off the samples by
@@ -451,7 +452,7 @@ shadow::TechniqueOutput IzbTechnique::addPasses(shadow::FrameContext& ctx) {
     std::optional<WorkBuffers> work;
     m_frameGroupSlots = m_groupSlots;
     if (m_work) work = addWorkLengths(f, m_pipes, lists, m_frameGroupSlots);
-    graph::Handle lightDepth = addCullPrepass(f, lists, m_cull);
+    graph::ImageHandle lightDepth = addCullPrepass(f, lists, m_cull);
     lists =
         addTraversal(f, m_pipes, m_layout, lists, lightDepth, ctx.scene, ctx.sceneBuffers,
                      m_fragments.supported() ? &m_fragments : nullptr,

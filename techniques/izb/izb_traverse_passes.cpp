@@ -10,10 +10,10 @@ namespace shadowlab::izb {
 
 using graph::Usage;
 
-graph::Handle addCullPrepass(IzbFrame& f, const Lists& lists, bool cull) {
+graph::ImageHandle addCullPrepass(IzbFrame& f, const Lists& lists, bool cull) {
     graph::RenderGraph& g = f.graph;
     struct DepthData {
-        graph::Handle depth;
+        graph::ImageHandle depth;
     };
     const uint32_t grid = f.grid(), layers = f.layers;
     return graph::addTypedPass<DepthData>(
@@ -51,7 +51,7 @@ graph::Handle addCullPrepass(IzbFrame& f, const Lists& lists, bool cull) {
 }
 
 Lists addTraversal(IzbFrame& f, const IzbPipelines& pipes, Layout layout, const Lists& lists,
-                   graph::Handle lightDepth, const render::GpuScene& scene,
+                   graph::ImageHandle lightDepth, const render::GpuScene& scene,
                    const render::SceneBuffers& sb, gpu::PipelineStatsQuery* fragments,
                    const LayerDraws* layerDraws, WorkBuffers* work) {
     graph::RenderGraph& g = f.graph;
@@ -155,10 +155,11 @@ Lists addTraversal(IzbFrame& f, const IzbPipelines& pipes, Layout layout, const 
     return out.lists;
 }
 
-graph::Handle addResolve(IzbFrame& f, const IzbPipelines& pipes, graph::Handle shadowed) {
+graph::ImageHandle addResolve(IzbFrame& f, const IzbPipelines& pipes,
+                              graph::BufferHandle shadowed) {
     graph::RenderGraph& g = f.graph;
     struct VisData {
-        graph::Handle vis;
+        graph::ImageHandle vis;
     };
     return graph::addTypedPass<VisData>(
                g, "izb.resolve", graph::PassKind::Compute,

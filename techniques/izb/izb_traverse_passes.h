@@ -12,7 +12,7 @@ namespace shadowlab::izb {
 // The light depth buffer the traversal tests against: each texel's farthest sample depth, 0
 // where the list is empty. Switched off (cull = false) it is cleared to 1, so every traversal
 // fragment passes: same visibility, more work.
-graph::Handle addCullPrepass(IzbFrame& frame, const Lists& lists, bool cull);
+graph::ImageHandle addCullPrepass(IzbFrame& frame, const Lists& lists, bool cull);
 
 // Returns the lists after the traversal (shadowed flags set, shadowed samples unlinked or
 // marked). `fragments`, when supported, counts the traversal's fragment-shader invocations.
@@ -20,7 +20,7 @@ graph::Handle addCullPrepass(IzbFrame& frame, const Lists& lists, bool cull);
 // each command's first instance (the clusters inside each layer's frustum; none for a layer
 // without samples).
 struct LayerDraws {
-    graph::Handle indirect;  // layers x perLayer VkDrawIndexedIndirectCommand
+    graph::BufferHandle indirect;  // layers x perLayer VkDrawIndexedIndirectCommand
     uint32_t perLayer = 0;
     bool multiDraw = false;  // the device draws them with one call
 };
@@ -29,13 +29,14 @@ struct LayerDraws {
 // the traversal's counting variants add to its counters and groups (their new versions are
 // written back into *work).
 [[nodiscard]] Lists addTraversal(IzbFrame& frame, const IzbPipelines& pipes, Layout layout,
-                                 const Lists& lists, graph::Handle lightDepth,
+                                 const Lists& lists, graph::ImageHandle lightDepth,
                                  const render::GpuScene& scene,
                                  const render::SceneBuffers& sceneBuffers,
                                  gpu::PipelineStatsQuery* fragments, const LayerDraws* layerDraws,
                                  WorkBuffers* work);
 
 // The visibility image (render::kVisibilityFormat, 1 = lit).
-graph::Handle addResolve(IzbFrame& frame, const IzbPipelines& pipes, graph::Handle shadowed);
+graph::ImageHandle addResolve(IzbFrame& frame, const IzbPipelines& pipes,
+                              graph::BufferHandle shadowed);
 
 }  // namespace shadowlab::izb

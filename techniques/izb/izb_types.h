@@ -113,14 +113,14 @@ enum class Path { Hardware, Geometry, Bbox };
 struct IzbFrame {
     graph::RenderGraph& graph;
     IzbPush pc;
-    graph::Handle xform;  // LightXform buffer (host-written or fitted on the GPU)
+    graph::BufferHandle xform;  // LightXform buffer (host-written or fitted on the GPU)
     render::GBuffer gbuffer;
-    graph::Handle lut;  // 32 spp: the coverage table (izb_coverage_lut.h); invalid at 1 spp
+    graph::BufferHandle lut;  // 32 spp: the coverage table (izb_coverage_lut.h); invalid at 1 spp
     // Layers (fit = cascades, hot-spot reprojection): one grid each, xform holding `layers`
     // consecutive LightXform and each per-texel buffer `layers` grids; route says which layer
     // each pixel belongs to (IzbRouteHeader; with one grid: mode single).
     uint32_t layers = 1;
-    graph::Handle route;
+    graph::BufferHandle route;
     // The push constants of a pass over layer l's texels (the statistics).
     IzbPush layerPush(uint32_t l) const {
         IzbPush p = pc;
@@ -136,7 +136,7 @@ struct IzbFrame {
 // The lists after the build. linked: head = list heads, nodes = next pointers;
 // compact: head = offsets (grid^2 + 1, exclusive prefix sum), nodes = IzbNode array.
 struct Lists {
-    graph::Handle head, nodes, maxDepth, shadowed, counters;
+    graph::BufferHandle head, nodes, maxDepth, shadowed, counters;
 };
 
 }  // namespace shadowlab::izb

@@ -41,7 +41,7 @@ WorkBuffers addWorkLengths(IzbFrame& f, const IzbPipelines& pipes, const Lists& 
         },
         [capacity](const WorkBuffers& d, graph::PassContext& c) {
             VkCommandBuffer cmd = c.commandBuffer();
-            for (graph::Handle h : {d.counters, d.groups, d.tileNodes, d.tileCost})
+            for (graph::BufferHandle h : {d.counters, d.groups, d.tileNodes, d.tileCost})
                 vkCmdFillBuffer(cmd, c.buffer(h), 0, VK_WHOLE_SIZE, 0u);
             // The group buffer's header: its capacity (one fill of one word after the zeroes).
             VkMemoryBarrier2 order{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
@@ -55,7 +55,7 @@ WorkBuffers addWorkLengths(IzbFrame& f, const IzbPipelines& pipes, const Lists& 
         });
     const VkDeviceSize lengthBytes = f.texelBytes() * f.layers;
     struct LengthData {
-        graph::Handle lengths, tileNodes;
+        graph::BufferHandle lengths, tileNodes;
     };
     const LengthData len = graph::addTypedPass<LengthData>(
         g, "izb.work.lengths", graph::PassKind::Compute,
@@ -83,14 +83,14 @@ WorkBuffers addWorkLengths(IzbFrame& f, const IzbPipelines& pipes, const Lists& 
     return w;
 }
 
-std::vector<std::pair<std::string, graph::Handle>> addWorkReduce(IzbFrame& f,
-                                                                 const IzbPipelines& pipes,
-                                                                 const WorkBuffers& work,
-                                                                 uint32_t capacity,
-                                                                 const gpu::Buffer& host) {
+std::vector<std::pair<std::string, graph::ImageHandle>> addWorkReduce(IzbFrame& f,
+                                                                      const IzbPipelines& pipes,
+                                                                      const WorkBuffers& work,
+                                                                      uint32_t capacity,
+                                                                      const gpu::Buffer& host) {
     graph::RenderGraph& g = f.graph;
     struct ReduceData {
-        graph::Handle counters, tileCost;
+        graph::BufferHandle counters, tileCost;
     };
     const ReduceData reduced = graph::addTypedPass<ReduceData>(
         g, "izb.work.reduce", graph::PassKind::Compute,
@@ -116,9 +116,9 @@ std::vector<std::pair<std::string, graph::Handle>> addWorkReduce(IzbFrame& f,
     render::addBufferReadback(g, reduced.counters, host);
     if ((f.pc.size.w & kFlagSpp32) != 0) return {};  // one share per sample would be needed
     struct PixelData {
-        graph::Handle image;
+        graph::ImageHandle image;
     };
-    const graph::Handle image =
+    const graph::ImageHandle image =
         graph::addTypedPass<PixelData>(
             g, "izb.work.pixels", graph::PassKind::Compute,
             [&](graph::PassBuilder& b, PixelData& d) {

@@ -16,11 +16,11 @@ namespace shadowlab::izb {
 
 // The frame's work buffers; the traversal binds counters and groups (8, 9) and lengths (10).
 struct WorkBuffers {
-    graph::Handle counters;   // IzbWorkCounters
-    graph::Handle groups;     // the capacity, then the warp-model groups' table (IzbGroupSlot)
-    graph::Handle lengths;    // linked: list length per texel (every layer), as built
-    graph::Handle tileNodes;  // nodes per warp tile (every layer)
-    graph::Handle tileCost;   // warp-model cost per warp tile
+    graph::BufferHandle counters;  // IzbWorkCounters
+    graph::BufferHandle groups;    // the capacity, then the warp-model groups' table (IzbGroupSlot)
+    graph::BufferHandle lengths;   // linked: list length per texel (every layer), as built
+    graph::BufferHandle tileNodes;  // nodes per warp tile (every layer)
+    graph::BufferHandle tileCost;   // warp-model cost per warp tile
 };
 
 // Bytes of the group table for `capacity` slots (a power of two).
@@ -32,7 +32,7 @@ VkDeviceSize workGroupBytes(uint32_t capacity);
 
 // After the traversal: the groups' costs summed, the counters read back into `host`; at 1 spp
 // the per-pixel view as a debug image.
-[[nodiscard]] std::vector<std::pair<std::string, graph::Handle>> addWorkReduce(
+[[nodiscard]] std::vector<std::pair<std::string, graph::ImageHandle>> addWorkReduce(
     IzbFrame& frame, const IzbPipelines& pipes, const WorkBuffers& work, uint32_t capacity,
     const gpu::Buffer& host);
 

@@ -30,14 +30,15 @@ inline void toTracer(const shadow::HostGBuffer& g, HostGBuffer& out) {
 
 // The visibility as the frame's `name` image (render::kVisibilityFormat), through `staging`
 // (kept by the caller between frames, resized when the frame size changes).
-inline graph::Handle uploadVisibility(gpu::Device& device, graph::RenderGraph& graph,
-                                      const std::string& name, const metrics::ImageF& visibility,
-                                      gpu::Buffer& staging) {
+inline graph::ImageHandle uploadVisibility(gpu::Device& device, graph::RenderGraph& graph,
+                                           const std::string& name,
+                                           const metrics::ImageF& visibility,
+                                           gpu::Buffer& staging) {
     const uint32_t w = visibility.width, h = visibility.height;
     const VkDeviceSize bytes = VkDeviceSize(w) * h * sizeof(uint16_t);
     if (!staging.handle() || staging.size() != bytes)
-        staging = gpu::Buffer(device, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                              gpu::MemoryUse::Upload);
+        staging =
+            gpu::Buffer(device, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, gpu::MemoryUse::Upload);
     std::vector<uint16_t> half(size_t(w) * h);
     for (size_t i = 0; i < half.size(); ++i)
         half[i] = uint16_t(glm::packHalf1x16(visibility.data[i]));

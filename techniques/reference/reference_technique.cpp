@@ -83,7 +83,7 @@ class ReferenceTechnique final : public shadow::ShadowTechnique {
         if (m_visibility.width != w || m_visibility.height != h) {
             throw std::logic_error("reference: runOnHost did not run for this frame size");
         }
-        graph::Handle vis =
+        graph::ImageHandle vis =
             uploadVisibility(m_device, ctx.graph, "visibility/reference", m_visibility, m_staging);
         return {vis, {}};
     }

@@ -34,8 +34,8 @@ struct ShadowMapOptions {
 // One rendered map: the depth image (options.depth.resolution^2) and the LightXform buffer that
 // maps camera-relative positions to it.
 struct ShadowMap {
-    graph::Handle depth;
-    graph::Handle xform;
+    graph::ImageHandle depth;
+    graph::BufferHandle xform;
     uint32_t resolution = 0;
 };
 

@@ -139,7 +139,7 @@ class ShadowMapTechnique final : public shadow::ShadowTechnique {
         }
         return 0;
     }
-    graph::Handle addMoments(graph::RenderGraph& g, graph::Handle depth, uint32_t res);
+    graph::ImageHandle addMoments(graph::RenderGraph& g, graph::ImageHandle depth, uint32_t res);
 
     gpu::Device& m_device;
     uint32_t m_resolution;
@@ -156,15 +156,15 @@ class ShadowMapTechnique final : public shadow::ShadowTechnique {
     uint64_t m_depthBytes = 0, m_momentBytes = 0;
 };
 
-graph::Handle ShadowMapTechnique::addMoments(graph::RenderGraph& g, graph::Handle depth,
-                                             uint32_t res) {
+graph::ImageHandle ShadowMapTechnique::addMoments(graph::RenderGraph& g, graph::ImageHandle depth,
+                                                  uint32_t res) {
     struct Data {
-        graph::Handle out;
+        graph::ImageHandle out;
     };
     const uint32_t groups = gpu::groupCount(res, 8);
-    auto pass = [&](const std::string& name, graph::Handle src, const gpu::Pipeline& pipe,
+    auto pass = [&](const std::string& name, graph::ImageHandle src, const gpu::Pipeline& pipe,
                     uint32_t direction, VkSampler sampler) {
-        graph::Handle dst = g.createImage(name, {res, res, 1, kMomentsFormat});
+        graph::ImageHandle dst = g.createImage(name, {res, res, 1, kMomentsFormat});
         MomentsPush pc{glm::uvec4(res, uint32_t(m_blur), direction, 0),
                        glm::vec4(m_exponents, 0, 0)};
         return graph::addTypedPass<Data>(
@@ -185,7 +185,7 @@ graph::Handle ShadowMapTechnique::addMoments(graph::RenderGraph& g, graph::Handl
                    })
             .out;
     };
-    graph::Handle m = pass("shadowmap.moments", depth, m_moments, 0, m_samplers.nearest());
+    graph::ImageHandle m = pass("shadowmap.moments", depth, m_moments, 0, m_samplers.nearest());
     if (m_blur == 0) return m;
     m = pass("shadowmap.blur_x", m, m_blurPipe, 0, m_samplers.nearest());
     return pass("shadowmap.blur_y", m, m_blurPipe, 1, m_samplers.nearest());
@@ -217,7 +217,7 @@ shadow::TechniqueOutput ShadowMapTechnique::addPasses(shadow::FrameContext& ctx)
     m_options.depth.resolution = res;
     ShadowMap map = m_renderer.add(ctx, m_options, "shadowmap");
     graph::RenderGraph& g = ctx.graph;
-    graph::Handle moments =
+    graph::ImageHandle moments =
         m_filter.kind == Filter::Evsm ? addMoments(g, map.depth, res) : map.depth;
 
     ApplyPush pc{};
@@ -226,9 +226,10 @@ shadow::TechniqueOutput ShadowMapTechnique::addPasses(shadow::FrameContext& ctx)
                           m_filter.receiverPlane ? 1.0f : 0.0f, m_bleed);
     pc.evsm = glm::vec4(m_exponents, 0.0f, 0.0f);
     struct Data {
-        graph::Handle visibility;
+        graph::ImageHandle visibility;
     };
-    graph::Handle vis = g.createImage("visibility/shadowmap", {w, h, 1, render::kVisibilityFormat});
+    graph::ImageHandle vis =
+        g.createImage("visibility/shadowmap", {w, h, 1, render::kVisibilityFormat});
     const render::GBuffer gb = ctx.gbuffer;
     shadow::TechniqueOutput out;
     out.visibility = graph::addTypedPass<Data>(

@@ -26,17 +26,17 @@ TexelDensityPass::TexelDensityPass(gpu::Device& device, Source source)
                                        : std::span<const uint32_t>(kTexelDensityCompSingleSpv),
           kBindings, sizeof(glm::uvec4))) {}
 
-graph::Handle TexelDensityPass::add(shadow::FrameContext& ctx, graph::Handle xforms, uint32_t res,
-                                    uint32_t maps, VkSampler nearest,
-                                    const std::string& prefix) const {
+graph::ImageHandle TexelDensityPass::add(shadow::FrameContext& ctx, graph::BufferHandle xforms,
+                                         uint32_t res, uint32_t maps, VkSampler nearest,
+                                         const std::string& prefix) const {
     graph::RenderGraph& g = ctx.graph;
     const uint32_t w = ctx.view.width, h = ctx.view.height;
     const render::GBuffer gb = ctx.gbuffer;
-    graph::Handle counts =
+    graph::BufferHandle counts =
         g.createBuffer(prefix + ".density_counts", {VkDeviceSize(maps) * res * res * 4});
-    graph::Handle image = g.createImage(prefix + ".texel_density", {w, h, 1, kDebugFormat});
+    graph::ImageHandle image = g.createImage(prefix + ".texel_density", {w, h, 1, kDebugFormat});
     struct Cleared {
-        graph::Handle counts;
+        graph::BufferHandle counts;
     };
     counts = graph::addTypedPass<Cleared>(
                  g, prefix + ".density.clear", graph::PassKind::Transfer,
@@ -48,7 +48,8 @@ graph::Handle TexelDensityPass::add(shadow::FrameContext& ctx, graph::Handle xfo
                  })
                  .counts;
     struct Data {
-        graph::Handle counts, image;
+        graph::BufferHandle counts;
+        graph::ImageHandle image;
     };
     for (uint32_t mode = 0; mode < 2; ++mode) {
         const glm::uvec4 pc(w, h, res, mode);

@@ -20,8 +20,8 @@ class TexelDensityPass {
 
     // Two passes after a clear: count the samples per texel of `maps` maps of res^2, then read
     // each pixel's count. `xforms` is read as Source says. Names start with `prefix`.
-    graph::Handle add(shadow::FrameContext& ctx, graph::Handle xforms, uint32_t res, uint32_t maps,
-                      VkSampler nearest, const std::string& prefix) const;
+    graph::ImageHandle add(shadow::FrameContext& ctx, graph::BufferHandle xforms, uint32_t res,
+                           uint32_t maps, VkSampler nearest, const std::string& prefix) const;
 
   private:
     gpu::Pipeline m_pipe;

@@ -7,6 +7,7 @@ add_executable(graph_tests
     error_test.cpp
     random_graph_test.cpp
     dot_test.cpp
+    handle_types_test.cpp
 )
 target_link_libraries(graph_tests PRIVATE shadowlab_graph GTest::gmock GTest::gtest_main)
 gtest_discover_tests(graph_tests)

@@ -18,8 +18,8 @@ VkImageLayout layoutIn(const CompiledGraph& compiled, PassId pass, uint32_t reso
 
 TEST(Barriers, ColorAttachmentThenSampledTransitionsLayouts) {
     RenderGraph graph;
-    Handle lit = graph.createImage("lit", colorDesc());
-    Handle backbuffer = graph.importImage(
+    ImageHandle lit = graph.createImage("lit", colorDesc());
+    ImageHandle backbuffer = graph.importImage(
         "backbuffer", colorDesc(),
         ImportedImage{VK_NULL_HANDLE, VK_NULL_HANDLE, VK_IMAGE_LAYOUT_UNDEFINED,
                       VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT});
@@ -85,9 +85,9 @@ TEST(Barriers, ColorAttachmentThenSampledTransitionsLayouts) {
 
 TEST(Barriers, StorageBufferReadAfterWriteBetweenComputePasses) {
     RenderGraph graph;
-    Handle tiles = graph.createBuffer("tiles", BufferDesc{4096});
-    Handle result = graph.importBuffer("result", BufferDesc{64},
-                                       ImportedBuffer{VK_NULL_HANDLE, kAllBufferUsage});
+    BufferHandle tiles = graph.createBuffer("tiles", BufferDesc{4096});
+    BufferHandle result = graph.importBuffer("result", BufferDesc{64},
+                                             ImportedBuffer{VK_NULL_HANDLE, kAllBufferUsage});
     const PassId produce = graph.addPass(
         "produce", PassKind::Compute,
         [&](PassBuilder& b) { tiles = b.write(tiles, Usage::Storage, graph::Contents::Discard); },
@@ -130,7 +130,7 @@ TEST(Barriers, StorageBufferReadAfterWriteBetweenComputePasses) {
 
 TEST(Barriers, NoBarrierForReadAfterReadInTheSameScope) {
     RenderGraph graph;
-    Handle shadow = graph.createImage("shadow", colorDesc());
+    ImageHandle shadow = graph.createImage("shadow", colorDesc());
     const PassId render = graph.addPass("render", PassKind::Graphics,
                                         [&](PassBuilder& b) {
                                             shadow = b.write(shadow, Usage::ColorAttachment,
@@ -175,10 +175,10 @@ TEST(Barriers, ImportedImageInitialAndFinalLayouts) {
     const ImportedImage imported{VK_NULL_HANDLE, VK_NULL_HANDLE,
                                  VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                                  VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kAllImageUsage};
-    Handle history = graph.importImage("history", colorDesc(), imported);
+    ImageHandle history = graph.importImage("history", colorDesc(), imported);
     ImportedImage untouched = imported;
     untouched.finalLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-    Handle keepLast = graph.importImage("keepLast", colorDesc(), untouched);
+    ImageHandle keepLast = graph.importImage("keepLast", colorDesc(), untouched);
     const PassId sample = graph.addPass("sample", PassKind::Compute,
                                         [&](PassBuilder& b) {
                                             b.read(history, Usage::Sampled);
@@ -222,7 +222,7 @@ TEST(Barriers, ImportedImageInitialAndFinalLayouts) {
 
 TEST(Barriers, ImportedImageAlreadyInFinalLayoutNeedsNoFinalBarrier) {
     RenderGraph graph;
-    Handle target =
+    ImageHandle target =
         graph.importImage("target", colorDesc(),
                           ImportedImage{VK_NULL_HANDLE, VK_NULL_HANDLE, VK_IMAGE_LAYOUT_UNDEFINED,
                                         VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kAllImageUsage});
@@ -237,7 +237,7 @@ TEST(Barriers, ImportedImageAlreadyInFinalLayoutNeedsNoFinalBarrier) {
 
 TEST(Barriers, WriteAfterReadWaitsForEveryReader) {
     RenderGraph graph;
-    Handle vertices = graph.createBuffer("vertices", BufferDesc{1024});
+    BufferHandle vertices = graph.createBuffer("vertices", BufferDesc{1024});
     const PassId fill =
         graph.addPass("fill", PassKind::Compute,
                       [&](PassBuilder& b) {
@@ -284,9 +284,9 @@ TEST(Barriers, WriteAfterReadWaitsForEveryReader) {
 
 TEST(Barriers, UsesOfOneResourceInOnePassMergeIntoOneBarrier) {
     RenderGraph graph;
-    Handle feedback = graph.createImage("feedback", colorDesc());
-    Handle depth = graph.createImage("depth", depthDesc());
-    Handle out = graph.createImage("out", colorDesc());
+    ImageHandle feedback = graph.createImage("feedback", colorDesc());
+    ImageHandle depth = graph.createImage("depth", depthDesc());
+    ImageHandle out = graph.createImage("out", colorDesc());
     const PassId prepass = graph.addPass(
         "prepass", PassKind::Graphics,
         [&](PassBuilder& b) {
@@ -334,9 +334,9 @@ TEST(Barriers, UsesOfOneResourceInOnePassMergeIntoOneBarrier) {
 
 TEST(Barriers, UsageFlagsAreTheUnionOfSurvivingUses) {
     RenderGraph graph;
-    Handle color = graph.createImage("color", colorDesc());
-    Handle args = graph.createBuffer("args", BufferDesc{64});
-    Handle ubo =
+    ImageHandle color = graph.createImage("color", colorDesc());
+    BufferHandle args = graph.createBuffer("args", BufferDesc{64});
+    BufferHandle ubo =
         graph.importBuffer("ubo", BufferDesc{256}, ImportedBuffer{VK_NULL_HANDLE, kAllBufferUsage});
     graph.addPass("build", PassKind::Compute,
                   [&](PassBuilder& b) {

@@ -5,8 +5,8 @@ namespace {
 
 TEST(Culling, UnrequestedPassIsCulledAndNeverExecuted) {
     RenderGraph graph;
-    Handle color = graph.createImage("color", colorDesc());
-    Handle debug = graph.createImage("debug", colorDesc());
+    ImageHandle color = graph.createImage("color", colorDesc());
+    ImageHandle debug = graph.createImage("debug", colorDesc());
     int mainRuns = 0;
     int debugRuns = 0;
     const PassId mainPass = graph.addPass(
@@ -41,8 +41,8 @@ TEST(Culling, UnrequestedPassIsCulledAndNeverExecuted) {
 
 TEST(Culling, SideEffectPassIsKept) {
     RenderGraph graph;
-    Handle counters = graph.importBuffer("counters", BufferDesc{64},
-                                         ImportedBuffer{VK_NULL_HANDLE, kAllBufferUsage});
+    BufferHandle counters = graph.importBuffer("counters", BufferDesc{64},
+                                               ImportedBuffer{VK_NULL_HANDLE, kAllBufferUsage});
     const PassId plain =
         graph.addPass("plain", PassKind::Compute,
                       [&](PassBuilder& b) { counters = b.write(counters, Usage::Storage); }, {});
@@ -62,10 +62,10 @@ TEST(Culling, SideEffectPassIsKept) {
 
 TEST(Culling, TransitiveDependenciesAreKept) {
     RenderGraph graph;
-    Handle a = graph.createImage("a", colorDesc());
-    Handle b = graph.createImage("b", colorDesc());
-    Handle c = graph.createImage("c", colorDesc());
-    Handle unused = graph.createImage("unused", colorDesc());
+    ImageHandle a = graph.createImage("a", colorDesc());
+    ImageHandle b = graph.createImage("b", colorDesc());
+    ImageHandle c = graph.createImage("c", colorDesc());
+    ImageHandle unused = graph.createImage("unused", colorDesc());
     std::vector<std::string> ran;
     auto record = [&](const std::string& name) {
         return [&ran, name](PassContext&) { ran.push_back(name); };
@@ -106,7 +106,7 @@ TEST(Culling, TransitiveDependenciesAreKept) {
 
 TEST(Culling, NothingRequestedCullsEverything) {
     RenderGraph graph;
-    Handle a = graph.createImage("a", colorDesc());
+    ImageHandle a = graph.createImage("a", colorDesc());
     graph.addPass(
         "p0", PassKind::Graphics,
         [&](PassBuilder& b) { a = b.write(a, Usage::ColorAttachment, graph::Contents::Discard); },
@@ -121,11 +121,11 @@ TEST(Culling, NothingRequestedCullsEverything) {
 
 TEST(Culling, RequestingImportedVersionZeroKeepsNothing) {
     RenderGraph graph;
-    Handle history = graph.importImage(
+    ImageHandle history = graph.importImage(
         "history", colorDesc(),
         ImportedImage{VK_NULL_HANDLE, VK_NULL_HANDLE, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                       VK_IMAGE_LAYOUT_UNDEFINED, kAllImageUsage});
-    Handle out = graph.createImage("out", colorDesc());
+    ImageHandle out = graph.createImage("out", colorDesc());
     graph.addPass("reader", PassKind::Graphics,
                   [&](PassBuilder& b) {
                       b.read(history, Usage::Sampled);
@@ -143,7 +143,7 @@ TEST(Culling, DiscardingWriteDoesNotKeepThePreviousWriter) {
         const bool discard = contents == Contents::Discard;
         SCOPED_TRACE(discard ? "discard" : "keep contents");
         RenderGraph graph;
-        Handle r = graph.createImage("r", colorDesc());
+        ImageHandle r = graph.createImage("r", colorDesc());
         const PassId first =
             graph.addPass("first", PassKind::Graphics,
                           [&](PassBuilder& b) {
@@ -166,8 +166,8 @@ TEST(Culling, DiscardingWriteDoesNotKeepThePreviousWriter) {
 
 TEST(Culling, ReaderOfAnOverwrittenVersionDoesNotContribute) {
     RenderGraph graph;
-    Handle r = graph.createImage("r", colorDesc());
-    Handle peek = graph.createImage("peek", colorDesc());
+    ImageHandle r = graph.createImage("r", colorDesc());
+    ImageHandle peek = graph.createImage("peek", colorDesc());
     const PassId writer = graph.addPass(
         "writer", PassKind::Graphics,
         [&](PassBuilder& b) { r = b.write(r, Usage::ColorAttachment, graph::Contents::Discard); },
@@ -190,7 +190,7 @@ TEST(Culling, ReaderOfAnOverwrittenVersionDoesNotContribute) {
 
 TEST(Culling, ExplicitDependencyKeepsItsSource) {
     RenderGraph graph;
-    Handle a = graph.createImage("a", colorDesc());
+    ImageHandle a = graph.createImage("a", colorDesc());
     const PassId setup = graph.addPass("setup", PassKind::Transfer, {}, {});
     const PassId unrelated = graph.addPass("unrelated", PassKind::Transfer, {}, {});
     const PassId draw = graph.addPass(

@@ -23,7 +23,7 @@ std::string nodeLine(const std::string& dot, const std::string& id) {
 
 struct SmallGraph {
     RenderGraph graph;
-    Handle lit, debug, backbuffer;
+    ImageHandle lit, debug, backbuffer;
     PassId shade = 0, debugPass = 0, present = 0;
 
     SmallGraph() {
@@ -93,7 +93,7 @@ TEST(Recompile, AddingPassesRecomputesEverything) {
     ASSERT_EQ(first.passes.size(), 2u);
 
     // A later pass that consumes the debug view brings the debug pass back.
-    Handle copy = g.graph.createBuffer("copy", BufferDesc{64 * 64 * 4});
+    BufferHandle copy = g.graph.createBuffer("copy", BufferDesc{64 * 64 * 4});
     int readbackRuns = 0;
     const PassId readback = g.graph.addPass(
         "readback", PassKind::Transfer,

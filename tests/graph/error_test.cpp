@@ -7,8 +7,8 @@ using ::testing::HasSubstr;
 
 TEST(Errors, ReadOfATransientNoPassWrites) {
     RenderGraph graph;
-    Handle visibility = graph.createImage("visibility", colorDesc());
-    Handle out = graph.createImage("out", colorDesc());
+    ImageHandle visibility = graph.createImage("visibility", colorDesc());
+    ImageHandle out = graph.createImage("out", colorDesc());
     graph.addPass("shade", PassKind::Graphics,
                   [&](PassBuilder& b) {
                       b.read(visibility, Usage::Sampled);
@@ -24,7 +24,7 @@ TEST(Errors, ReadOfATransientNoPassWrites) {
 
 TEST(Errors, KeepingContentsOfAFreshTransient) {
     RenderGraph graph;
-    Handle accum = graph.createImage("accum", colorDesc());
+    ImageHandle accum = graph.createImage("accum", colorDesc());
     graph.addPass("accumulate", PassKind::Graphics,
                   [&](PassBuilder& b) { accum = b.write(accum, Usage::ColorAttachment); }, {});
     graph.requestOutput(accum);
@@ -35,7 +35,7 @@ TEST(Errors, KeepingContentsOfAFreshTransient) {
 
     // Imported version 0 has contents, so the same write is fine there.
     RenderGraph imported;
-    Handle history =
+    ImageHandle history =
         imported.importImage("history", colorDesc(),
                              ImportedImage{VK_NULL_HANDLE, VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL,
                                            VK_IMAGE_LAYOUT_UNDEFINED, kAllImageUsage});
@@ -48,8 +48,8 @@ TEST(Errors, KeepingContentsOfAFreshTransient) {
 
 TEST(Errors, TwoWritersOfTheSameVersion) {
     RenderGraph graph;
-    const Handle shadow = graph.createImage("shadow", depthDesc());
-    Handle afterFirst;
+    const ImageHandle shadow = graph.createImage("shadow", depthDesc());
+    ImageHandle afterFirst;
     graph.addPass("cascade0", PassKind::Graphics,
                   [&](PassBuilder& b) {
                       afterFirst =
@@ -71,7 +71,7 @@ TEST(Errors, TwoWritersOfTheSameVersion) {
     // The failed pass left nothing behind: writing the latest version still works.
     EXPECT_EQ(graph.passCount(), 1u);
     EXPECT_EQ(graph.latest(shadow.resource), afterFirst);
-    Handle afterSecond;
+    ImageHandle afterSecond;
     graph.addPass(
         "cascade1", PassKind::Graphics,
         [&](PassBuilder& b) { afterSecond = b.write(afterFirst, Usage::DepthAttachment); }, {});
@@ -82,8 +82,8 @@ TEST(Errors, TwoWritersOfTheSameVersion) {
 
 TEST(Errors, FailedSetupRollsBackEveryWrite) {
     RenderGraph graph;
-    Handle a = graph.createImage("a", colorDesc());
-    Handle b = graph.createBuffer("b", BufferDesc{64});
+    ImageHandle a = graph.createImage("a", colorDesc());
+    BufferHandle b = graph.createBuffer("b", BufferDesc{64});
     EXPECT_THROW(graph.addPass("broken", PassKind::Graphics,
                                [&](PassBuilder& builder) {
                                    (void)builder.write(a, Usage::ColorAttachment,
@@ -100,9 +100,9 @@ TEST(Errors, FailedSetupRollsBackEveryWrite) {
 
 TEST(Errors, StaleRead) {
     RenderGraph graph;
-    Handle depth = graph.createImage("depth", depthDesc());
-    const Handle v1 = [&] {
-        Handle h;
+    ImageHandle depth = graph.createImage("depth", depthDesc());
+    const ImageHandle v1 = [&] {
+        ImageHandle h;
         graph.addPass("prepass", PassKind::Graphics,
                       [&](PassBuilder& b) {
                           h = b.write(depth, Usage::DepthAttachment, graph::Contents::Discard);
@@ -124,7 +124,7 @@ TEST(Errors, StaleRead) {
 
 TEST(Errors, CycleThroughAddDependency) {
     RenderGraph graph;
-    Handle a = graph.createImage("a", colorDesc());
+    ImageHandle a = graph.createImage("a", colorDesc());
     const PassId producer = graph.addPass(
         "producer", PassKind::Graphics,
         [&](PassBuilder& b) { a = b.write(a, Usage::ColorAttachment, graph::Contents::Discard); },
@@ -167,26 +167,37 @@ class UsageMismatch : public ::testing::TestWithParam<MismatchCase> {};
 TEST_P(UsageMismatch, IsRejectedNamingPassResourceAndUsage) {
     const MismatchCase& c = GetParam();
     RenderGraph graph;
-    Handle h;
+    ImageHandle image;
+    BufferHandle buffer;
     const ImageDesc desc{16, 16, 1, c.format};
     if (c.image && c.imported) {
-        h = graph.importImage("thing", desc,
+        image =
+            graph.importImage("thing", desc,
                               ImportedImage{VK_NULL_HANDLE, VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL,
                                             VK_IMAGE_LAYOUT_UNDEFINED, c.allowed});
     } else if (c.image) {
-        h = graph.createImage("thing", desc);
+        image = graph.createImage("thing", desc);
     } else if (c.imported) {
-        h = graph.importBuffer("thing", BufferDesc{64}, ImportedBuffer{VK_NULL_HANDLE, c.allowed});
+        buffer =
+            graph.importBuffer("thing", BufferDesc{64}, ImportedBuffer{VK_NULL_HANDLE, c.allowed});
     } else {
-        h = graph.createBuffer("thing", BufferDesc{64});
+        buffer = graph.createBuffer("thing", BufferDesc{64});
     }
+    // The usage is a run-time value here, so the graph's own checks are what reject it.
+    auto use = [&](PassBuilder& b, auto h) {
+        if (c.write) {
+            (void)b.write(h, c.usage, graph::Contents::Discard);
+        } else {
+            b.read(h, c.usage);
+        }
+    };
     const std::string message = errorOf([&] {
         graph.addPass("user", c.kind,
                       [&](PassBuilder& b) {
-                          if (c.write) {
-                              (void)b.write(h, c.usage, graph::Contents::Discard);
+                          if (c.image) {
+                              use(b, image);
                           } else {
-                              b.read(h, c.usage);
+                              use(b, buffer);
                           }
                       },
                       {});
@@ -244,11 +255,11 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(Errors, ImportedResourceWithinItsAllowedUsageIsAccepted) {
     // The control for the imported mismatch cases above: the same uses, allowed.
     RenderGraph graph;
-    Handle image =
+    ImageHandle image =
         graph.importImage("image", colorDesc(),
                           ImportedImage{VK_NULL_HANDLE, VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL,
                                         VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_USAGE_STORAGE_BIT});
-    Handle buffer =
+    BufferHandle buffer =
         graph.importBuffer("buffer", BufferDesc{64},
                            ImportedBuffer{VK_NULL_HANDLE, VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT});
     EXPECT_NO_THROW(graph.addPass("user", PassKind::Compute,
@@ -261,22 +272,29 @@ TEST(Errors, ImportedResourceWithinItsAllowedUsageIsAccepted) {
 
 TEST(Errors, InvalidHandles) {
     RenderGraph graph;
-    Handle a = graph.createImage("a", colorDesc());
-    auto declare = [&](Handle h) {
+    ImageHandle a = graph.createImage("a", colorDesc());
+    auto declare = [&](ImageHandle h) {
         return errorOf([&] {
             graph.addPass("user", PassKind::Graphics,
                           [&](PassBuilder& b) { b.read(h, Usage::Sampled); }, {});
         });
     };
-    EXPECT_THAT(declare(Handle{}), HasSubstr("invalid"));
-    EXPECT_THAT(declare(Handle{7, 0}), HasSubstr("resource 7"));
-    const std::string future = declare(Handle{a.resource, 3});
+    // Only the graph makes typed handles; a bad one is a valid one with its fields changed.
+    auto forged = [&](uint32_t resource, uint32_t version) {
+        ImageHandle h = a;
+        h.resource = resource;
+        h.version = version;
+        return h;
+    };
+    EXPECT_THAT(declare(ImageHandle{}), HasSubstr("invalid"));
+    EXPECT_THAT(declare(forged(7, 0)), HasSubstr("resource 7"));
+    const std::string future = declare(forged(a.resource, 3));
     EXPECT_THAT(future, HasSubstr("'a' v3"));
     EXPECT_THAT(future, HasSubstr("'user'"));
     EXPECT_THAT(errorOf([&] {
                     graph.addPass("writer", PassKind::Graphics,
                                   [&](PassBuilder& b) {
-                                      (void)b.write(Handle{a.resource, 1}, Usage::ColorAttachment,
+                                      (void)b.write(forged(a.resource, 1), Usage::ColorAttachment,
                                                     graph::Contents::Discard);
                                   },
                                   {});
@@ -292,6 +310,23 @@ TEST(Errors, InvalidHandles) {
     EXPECT_THROW(graph.resourceName(5), GraphError);
     EXPECT_THROW(graph.bufferDesc(a.resource), GraphError);
     EXPECT_THROW(graph.importedImage(a.resource), GraphError);
+}
+
+TEST(Errors, TypedHandleOfAnotherGraph) {
+    // Resource 0 is an image in one graph and a buffer in the other: the handle's type is
+    // checked against the resource, not trusted.
+    RenderGraph images, buffers;
+    const ImageHandle image = images.createImage("image", colorDesc());
+    const BufferHandle buffer = buffers.createBuffer("buffer", BufferDesc{64});
+    ASSERT_EQ(image.resource, buffer.resource);
+    const std::string message = errorOf([&] {
+        buffers.addPass("user", PassKind::Compute,
+                        [&](PassBuilder& b) { b.read(image, Usage::Storage); }, {});
+    });
+    EXPECT_THAT(message, HasSubstr("'user'"));
+    EXPECT_THAT(message, HasSubstr("'buffer' v0"));
+    EXPECT_THAT(message, HasSubstr("an image handle, but it is a buffer"));
+    EXPECT_EQ(buffers.passCount(), 0u);
 }
 
 TEST(Errors, ExecutingBeforeCompileOrAfterAChange) {
@@ -314,7 +349,7 @@ TEST(Errors, ExecutingBeforeCompileOrAfterAChange) {
 
 TEST(Errors, BuilderUsedOutsideItsSetup) {
     RenderGraph graph;
-    Handle a = graph.createImage("a", colorDesc());
+    ImageHandle a = graph.createImage("a", colorDesc());
     std::optional<PassBuilder> kept;
     graph.addPass("p", PassKind::Graphics, [&](PassBuilder& b) { kept.emplace(b); }, {});
     EXPECT_THROW((void)kept->write(a, Usage::ColorAttachment, graph::Contents::Discard),

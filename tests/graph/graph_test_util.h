@@ -18,12 +18,12 @@ namespace shadowlab::graph::test {
 class FakeContext : public PassContext {
   public:
     VkCommandBuffer commandBuffer() const override { return VK_NULL_HANDLE; }
-    VkImage image(Handle) const override { return VK_NULL_HANDLE; }
-    VkImageView imageView(Handle) const override { return VK_NULL_HANDLE; }
-    VkImageView imageLayerView(Handle, uint32_t) const override { return VK_NULL_HANDLE; }
-    VkBuffer buffer(Handle) const override { return VK_NULL_HANDLE; }
-    const ImageDesc& imageDesc(Handle) const override { return m_image; }
-    const BufferDesc& bufferDesc(Handle) const override { return m_buffer; }
+    VkImage image(ImageHandle) const override { return VK_NULL_HANDLE; }
+    VkImageView imageView(ImageHandle) const override { return VK_NULL_HANDLE; }
+    VkImageView imageLayerView(ImageHandle, uint32_t) const override { return VK_NULL_HANDLE; }
+    VkBuffer buffer(BufferHandle) const override { return VK_NULL_HANDLE; }
+    const ImageDesc& imageDesc(ImageHandle) const override { return m_image; }
+    const BufferDesc& bufferDesc(BufferHandle) const override { return m_buffer; }
 
   private:
     ImageDesc m_image;

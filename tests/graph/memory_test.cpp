@@ -10,7 +10,7 @@ bool rangesOverlap(const Allocation& a, const Allocation& b) {
 // a -> b -> c -> imported output, one pass each step, so a and c never live at the same time.
 struct Chain {
     RenderGraph graph;
-    Handle a, b, c, out;
+    ImageHandle a, b, c, out;
     PassId p0 = 0, p1 = 0, p2 = 0, p3 = 0;
 
     Chain() {
@@ -76,20 +76,20 @@ TEST(Memory, ResourcesWithDisjointLifetimesShareMemory) {
 
 TEST(Memory, ResourcesAliveTogetherNeverShare) {
     RenderGraph graph;
-    std::vector<Handle> targets;
+    std::vector<ImageHandle> targets;
     for (int i = 0; i < 4; ++i) {
         targets.push_back(graph.createImage("mrt" + std::to_string(i), colorDesc(100 + i, 50)));
     }
-    Handle out = graph.createImage("out", colorDesc());
+    ImageHandle out = graph.createImage("out", colorDesc());
     graph.addPass("gbuffer", PassKind::Graphics,
                   [&](PassBuilder& b) {
-                      for (Handle& t : targets)
+                      for (ImageHandle& t : targets)
                           t = b.write(t, Usage::ColorAttachment, graph::Contents::Discard);
                   },
                   {});
     graph.addPass("resolve", PassKind::Graphics,
                   [&](PassBuilder& b) {
-                      for (Handle& t : targets) b.read(t, Usage::Sampled);
+                      for (ImageHandle& t : targets) b.read(t, Usage::Sampled);
                       out = b.write(out, Usage::ColorAttachment, graph::Contents::Discard);
                   },
                   {});
@@ -151,7 +151,7 @@ TEST(Memory, EstimatesFromDescriptions) {
     for (const Case& c : cases) {
         SCOPED_TRACE(static_cast<int>(c.desc.format));
         RenderGraph graph;
-        Handle image = graph.createImage("image", c.desc);
+        ImageHandle image = graph.createImage("image", c.desc);
         const bool depth =
             c.desc.format >= VK_FORMAT_D16_UNORM && c.desc.format <= VK_FORMAT_D32_SFLOAT_S8_UINT;
         graph.addPass("write", PassKind::Graphics,
@@ -167,7 +167,7 @@ TEST(Memory, EstimatesFromDescriptions) {
         EXPECT_EQ(compiled.allocations[0].size, c.bytes);
     }
     RenderGraph graph;
-    Handle buffer = graph.createBuffer("buffer", BufferDesc{12345});
+    BufferHandle buffer = graph.createBuffer("buffer", BufferDesc{12345});
     graph.addPass("fill", PassKind::Transfer,
                   [&](PassBuilder& b) {
                       buffer = b.write(buffer, Usage::TransferDst, graph::Contents::Discard);

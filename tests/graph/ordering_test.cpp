@@ -28,7 +28,7 @@ TEST(Ordering, ExplicitDependencyMovesOnlyWhatItMust) {
 
 TEST(Ordering, ReadAfterWriteIsRespected) {
     RenderGraph graph;
-    Handle a = graph.createImage("a", colorDesc());
+    ImageHandle a = graph.createImage("a", colorDesc());
     const PassId writer = graph.addPass(
         "writer", PassKind::Graphics,
         [&](PassBuilder& b) { a = b.write(a, Usage::ColorAttachment, graph::Contents::Discard); },
@@ -47,7 +47,7 @@ TEST(Ordering, ReadAfterWriteIsRespected) {
 
 TEST(Ordering, WriteAfterReadIsRespected) {
     RenderGraph graph;
-    Handle r = graph.createBuffer("r", BufferDesc{256});
+    BufferHandle r = graph.createBuffer("r", BufferDesc{256});
     const PassId writer = graph.addPass(
         "writer", PassKind::Compute,
         [&](PassBuilder& b) { r = b.write(r, Usage::Storage, graph::Contents::Discard); }, {});
@@ -70,7 +70,7 @@ TEST(Ordering, WriteAfterReadIsRespected) {
 
 TEST(Ordering, WriteAfterWriteIsRespectedEvenWhenDiscarding) {
     RenderGraph graph;
-    Handle r = graph.createBuffer("r", BufferDesc{256});
+    BufferHandle r = graph.createBuffer("r", BufferDesc{256});
     const PassId first = graph.addPass("first", PassKind::Compute,
                                        [&](PassBuilder& b) {
                                            r = b.write(r, Usage::Storage, graph::Contents::Discard);
@@ -89,10 +89,10 @@ TEST(Ordering, WriteAfterWriteIsRespectedEvenWhenDiscarding) {
 TEST(Ordering, EveryEdgeOfALargerGraphIsRespected) {
     // A diamond plus explicit edges against declaration order.
     RenderGraph graph;
-    Handle a = graph.createImage("a", colorDesc());
-    Handle b = graph.createImage("b", colorDesc());
-    Handle c = graph.createImage("c", colorDesc());
-    Handle out = graph.createImage("out", colorDesc());
+    ImageHandle a = graph.createImage("a", colorDesc());
+    ImageHandle b = graph.createImage("b", colorDesc());
+    ImageHandle c = graph.createImage("c", colorDesc());
+    ImageHandle out = graph.createImage("out", colorDesc());
     const PassId pa =
         graph.addPass("pa", PassKind::Graphics,
                       [&](PassBuilder& builder) {

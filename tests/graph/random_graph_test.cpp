@@ -2,6 +2,7 @@
 
 #include <map>
 #include <random>
+#include <variant>
 
 #include "tests/graph/graph_test_util.h"
 
@@ -11,6 +12,8 @@ namespace {
 struct RandomGraph {
     RenderGraph graph;
     std::map<uint32_t, MemoryRequirement> requirements;
+    // The latest version of each resource, by resource.
+    std::vector<std::variant<ImageHandle, BufferHandle>> latest;
 };
 
 // Usages valid for this resource in this kind of pass, with whether each is read or written.
@@ -56,21 +59,21 @@ void buildRandom(RandomGraph& out, uint32_t seed) {
         const std::string name = "res" + std::to_string(r);
         const uint32_t kind = pick(8);
         if (kind == 0) {
-            graph.importImage(
+            out.latest.push_back(graph.importImage(
                 name, colorDesc(),
                 ImportedImage{VK_NULL_HANDLE, VK_NULL_HANDLE,
                               VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                               pick(2) ? VK_IMAGE_LAYOUT_PRESENT_SRC_KHR : VK_IMAGE_LAYOUT_UNDEFINED,
-                              kAllImageUsage});
+                              kAllImageUsage}));
         } else if (kind == 1) {
-            graph.importBuffer(name, BufferDesc{256},
-                               ImportedBuffer{VK_NULL_HANDLE, kAllBufferUsage});
+            out.latest.push_back(graph.importBuffer(
+                name, BufferDesc{256}, ImportedBuffer{VK_NULL_HANDLE, kAllBufferUsage}));
         } else if (kind <= 4) {
-            graph.createImage(name, colorDesc(8 + pick(64), 8 + pick(64)));
+            out.latest.push_back(graph.createImage(name, colorDesc(8 + pick(64), 8 + pick(64))));
         } else if (kind == 5) {
-            graph.createImage(name, depthDesc(8 + pick(64), 8 + pick(64)));
+            out.latest.push_back(graph.createImage(name, depthDesc(8 + pick(64), 8 + pick(64))));
         } else {
-            graph.createBuffer(name, BufferDesc{1 + pick(100000)});
+            out.latest.push_back(graph.createBuffer(name, BufferDesc{1 + pick(100000)}));
         }
         if (!graph.isImported(r)) {
             out.requirements[r] = MemoryRequirement{1 + pick(1 << 20), VkDeviceSize{1} << pick(13)};
@@ -84,19 +87,27 @@ void buildRandom(RandomGraph& out, uint32_t seed) {
                           const uint32_t useCount = 1 + pick(3);
                           for (uint32_t u = 0; u < useCount; ++u) {
                               const uint32_t r = pick(resourceCount);
-                              const Handle h = graph.latest(r);
-                              const bool initialised = h.version > 0 || graph.isImported(r);
+                              const Handle latest = graph.latest(r);
+                              const bool initialised = latest.version > 0 || graph.isImported(r);
                               auto uses = validUses(graph, r, kind);
-                              auto [usage, write] = uses[pick(static_cast<uint32_t>(uses.size()))];
-                              if (!write && !initialised) continue;
-                              if (write) {
-                                  (void)b.write(h, usage,
-                                                !initialised || pick(2) == 0
-                                                    ? Contents::Discard
-                                                    : Contents::Keep);
-                              } else {
-                                  b.read(h, usage);
-                              }
+                              const std::pair<Usage, bool> chosen =
+                                  uses[pick(static_cast<uint32_t>(uses.size()))];
+                              const Usage use = chosen.first;
+                              const bool writes = chosen.second;
+                              if (!writes && !initialised) continue;
+                              std::visit(
+                                  [&](auto& h) {
+                                      EXPECT_EQ(h, latest);
+                                      if (writes) {
+                                          h = b.write(h, use,
+                                                      !initialised || pick(2) == 0
+                                                          ? Contents::Discard
+                                                          : Contents::Keep);
+                                      } else {
+                                          b.read(h, use);
+                                      }
+                                  },
+                                  out.latest[r]);
                           }
                           if (pick(6) == 0) b.sideEffect();
                       },

@@ -43,7 +43,7 @@ TEST_F(BoundsTest, MatchesCpuReductionUnderATransform) {
     graph::RenderGraph g;
     auto buffers = render::importScene(g, gpuScene);
     render::GBuffer gb = gbuffer.add(g, gpuScene, buffers, view);
-    graph::Handle b = bounds.add(g, gb.position, transform);
+    graph::BufferHandle b = bounds.add(g, gb.position, transform);
     render::addImageReadback(g, gb.position, pos);
     render::addBufferReadback(g, b, result);
     gpu::FrameSubmitter frames(device(), 1);

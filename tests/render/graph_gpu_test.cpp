@@ -13,10 +13,10 @@ using GraphGpuTest = GpuTest;
 using graph::Usage;
 
 namespace {
-graph::Handle fillPass(graph::RenderGraph& g, const std::string& name, graph::Handle target,
-                       uint32_t value, int* calls = nullptr) {
+graph::BufferHandle fillPass(graph::RenderGraph& g, const std::string& name,
+                             graph::BufferHandle target, uint32_t value, int* calls = nullptr) {
     struct Data {
-        graph::Handle out;
+        graph::BufferHandle out;
     };
     return graph::addTypedPass<Data>(
                g, name, graph::PassKind::Transfer,
@@ -24,17 +24,17 @@ graph::Handle fillPass(graph::RenderGraph& g, const std::string& name, graph::Ha
                    d.out = b.write(target, Usage::TransferDst, graph::Contents::Discard);
                },
                [value, calls](const Data& d, graph::PassContext& ctx) {
-                   graph::Handle out = d.out;
+                   graph::BufferHandle out = d.out;
                    if (calls) ++*calls;
                    vkCmdFillBuffer(ctx.commandBuffer(), ctx.buffer(out), 0, VK_WHOLE_SIZE, value);
                })
         .out;
 }
 
-graph::Handle copyPass(graph::RenderGraph& g, const std::string& name, graph::Handle src,
-                       graph::Handle dst) {
+graph::BufferHandle copyPass(graph::RenderGraph& g, const std::string& name,
+                             graph::BufferHandle src, graph::BufferHandle dst) {
     struct Data {
-        graph::Handle out;
+        graph::BufferHandle out;
     };
     return graph::addTypedPass<Data>(
                g, name, graph::PassKind::Transfer,
@@ -43,7 +43,7 @@ graph::Handle copyPass(graph::RenderGraph& g, const std::string& name, graph::Ha
                    d.out = b.write(dst, Usage::TransferDst, graph::Contents::Discard);
                },
                [src](const Data& d, graph::PassContext& ctx) {
-                   graph::Handle out = d.out;
+                   graph::BufferHandle out = d.out;
                    VkBufferCopy c{0, 0, ctx.bufferDesc(src).size};
                    vkCmdCopyBuffer(ctx.commandBuffer(), ctx.buffer(src), ctx.buffer(out), 1, &c);
                })
@@ -59,9 +59,9 @@ TEST_F(GraphGpuTest, ExecutesChainCullsUnrequestedAndAliasesSafely) {
     int unusedCalls = 0;
     graph::RenderGraph g;
     // t1 -> t2 (t1 dies), then t3 is born and may take t1's bytes; t2 and t3 both survive.
-    graph::Handle t1 = fillPass(g, "fill1", g.createBuffer("t1", {kBytes}), 0x11111111u);
-    graph::Handle t2 = copyPass(g, "copy12", t1, g.createBuffer("t2", {kBytes}));
-    graph::Handle t3 = fillPass(g, "fill3", g.createBuffer("t3", {kBytes}), 0x33333333u);
+    graph::BufferHandle t1 = fillPass(g, "fill1", g.createBuffer("t1", {kBytes}), 0x11111111u);
+    graph::BufferHandle t2 = copyPass(g, "copy12", t1, g.createBuffer("t2", {kBytes}));
+    graph::BufferHandle t3 = fillPass(g, "fill3", g.createBuffer("t3", {kBytes}), 0x33333333u);
     fillPass(g, "unused", g.createBuffer("unused", {kBytes * 4}), 0xdeadbeefu, &unusedCalls);
     render::addBufferReadback(g, t2, outA);
     render::addBufferReadback(g, t3, outB);

@@ -103,7 +103,7 @@ std::vector<float> renderMap(gpu::Device& device, const scene::Scene& s, const g
     {
         graph::RenderGraph g;
         auto buffers = render::importScene(g, gpuScene);
-        graph::Handle depth = pass.add(g, gpuScene, buffers, viewProj, sceneOffset, o);
+        graph::ImageHandle depth = pass.add(g, gpuScene, buffers, viewProj, sceneOffset, o);
         render::addImageReadback(g, depth, dst);
         gpu::FrameSubmitter frames(device, 1);
         exec.record(g, frames.begin());

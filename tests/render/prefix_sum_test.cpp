@@ -74,8 +74,8 @@ ScanRun runScan(gpu::Device& device, const render::PrefixSum& scan, uint32_t cou
     for (uint32_t i = 0; i < count; ++i) in[i] = value(i);
 
     graph::RenderGraph g;
-    graph::Handle src = g.importBuffer("values", {inBytes}, {input.handle(), input.usage()});
-    graph::Handle dst = scan.add(g, src, count, name);
+    graph::BufferHandle src = g.importBuffer("values", {inBytes}, {input.handle(), input.usage()});
+    graph::BufferHandle dst = scan.add(g, src, count, name);
     EXPECT_EQ(g.bufferDesc(dst.resource).size, result.size());
     render::addBufferReadback(g, dst, result);
 
@@ -194,7 +194,7 @@ TEST_F(PrefixSumTest, NamesPassesAndResourcesAfterThePrefix) {
 TEST_F(PrefixSumTest, RejectsCountsPastTheIndexRange) {
     render::PrefixSum scan(device());
     graph::RenderGraph g;
-    graph::Handle in = g.createBuffer("values", {16});
+    graph::BufferHandle in = g.createBuffer("values", {16});
     EXPECT_THROW(scan.add(g, in, render::kPrefixSumMaxCount + 1), std::invalid_argument);
 }
 

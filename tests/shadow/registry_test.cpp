@@ -22,10 +22,10 @@ class DummyTechnique final : public ShadowTechnique {
   public:
     explicit DummyTechnique(const ParamSet& params) : m_level(float(params.getFloat("level"))) {}
     TechniqueOutput addPasses(FrameContext& ctx) override {
-        graph::Handle vis = ctx.graph.createImage(
+        graph::ImageHandle vis = ctx.graph.createImage(
             "visibility/dummy", {ctx.view.width, ctx.view.height, 1, render::kVisibilityFormat});
         struct Data {
-            graph::Handle out;
+            graph::ImageHandle out;
         };
         float level = m_level;
         const Data& d = graph::addTypedPass<Data>(
