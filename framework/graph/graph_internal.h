@@ -42,9 +42,7 @@ inline constexpr VkAccessFlags kWriteAccessMask =
     VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT |
     VK_ACCESS_HOST_WRITE_BIT | VK_ACCESS_MEMORY_WRITE_BIT;
 
-// usage.cpp: the Usage tables.
-bool isImageOnly(Usage usage);
-bool isBufferOnly(Usage usage);
+// usage.cpp: the Usage tables (which resource type supports a usage: render_graph.h).
 bool isReadOnly(Usage usage);
 // Empty when the usage is allowed in this kind of pass, otherwise why not.
 const char* kindMismatch(Usage usage, PassKind kind);

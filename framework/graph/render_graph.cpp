@@ -79,10 +79,11 @@ void RenderGraph::Impl::checkUsage(PassId passId, Handle h, Usage usage, bool wr
     const detail::ResourceNode& r = m_resources[h.resource];
     const std::string who = "pass " + quoted(p.name);
     const std::string what = quoted(r.name) + " as " + toString(usage);
-    if (r.type == ResourceType::Buffer && detail::isImageOnly(usage)) {
+    // UsageFor rejects a constant usage of the other type at compile time; dynamic() ones get here.
+    if (r.type == ResourceType::Buffer && isImageOnly(usage)) {
         throw GraphError(who + " uses buffer " + what + ", which only images support");
     }
-    if (r.type == ResourceType::Image && detail::isBufferOnly(usage)) {
+    if (r.type == ResourceType::Image && isBufferOnly(usage)) {
         throw GraphError(who + " uses image " + what + ", which only buffers support");
     }
     if (write && detail::isReadOnly(usage)) {
@@ -154,24 +155,25 @@ Handle RenderGraph::Impl::declareWrite(PassId passId, Handle h, ResourceType typ
 
 // ---- PassBuilder --------------------------------------------------------------------------------
 
-ImageHandle PassBuilder::read(ImageHandle h, Usage usage) {
-    return ImageHandle(m_graph.m_impl->declareRead(m_pass, h, ResourceType::Image, usage));
+ImageHandle PassBuilder::read(ImageHandle h, ImageUsage usage) {
+    return ImageHandle(m_graph.m_impl->declareRead(m_pass, h, ResourceType::Image, usage.value()));
 }
 
-BufferHandle PassBuilder::read(BufferHandle h, Usage usage) {
-    return BufferHandle(m_graph.m_impl->declareRead(m_pass, h, ResourceType::Buffer, usage));
+BufferHandle PassBuilder::read(BufferHandle h, BufferUsage usage) {
+    return BufferHandle(
+        m_graph.m_impl->declareRead(m_pass, h, ResourceType::Buffer, usage.value()));
 }
 
-ImageHandle PassBuilder::write(ImageHandle h, Usage usage, Contents contents) {
+ImageHandle PassBuilder::write(ImageHandle h, ImageUsage usage, Contents contents) {
     const bool discard = contents == Contents::Discard;
     return ImageHandle(
-        m_graph.m_impl->declareWrite(m_pass, h, ResourceType::Image, usage, discard));
+        m_graph.m_impl->declareWrite(m_pass, h, ResourceType::Image, usage.value(), discard));
 }
 
-BufferHandle PassBuilder::write(BufferHandle h, Usage usage, Contents contents) {
+BufferHandle PassBuilder::write(BufferHandle h, BufferUsage usage, Contents contents) {
     const bool discard = contents == Contents::Discard;
     return BufferHandle(
-        m_graph.m_impl->declareWrite(m_pass, h, ResourceType::Buffer, usage, discard));
+        m_graph.m_impl->declareWrite(m_pass, h, ResourceType::Buffer, usage.value(), discard));
 }
 
 void PassBuilder::sideEffect() {

@@ -36,6 +36,49 @@ enum class PassKind { Graphics, Compute, Transfer };
 
 enum class ResourceType { Image, Buffer };
 
+// The resource-type half of the Usage table, constexpr so that UsageFor checks it at compile time.
+constexpr bool isImageOnly(Usage usage) {
+    return usage == Usage::Sampled || usage == Usage::ColorAttachment ||
+           usage == Usage::DepthAttachment;
+}
+constexpr bool isBufferOnly(Usage usage) {
+    return usage == Usage::Uniform || usage == Usage::Vertex || usage == Usage::Index ||
+           usage == Usage::Indirect;
+}
+constexpr bool supportsUsage(ResourceType type, Usage usage) {
+    return type == ResourceType::Image ? !isBufferOnly(usage) : !isImageOnly(usage);
+}
+
+namespace detail {
+// Not constexpr: UsageFor's compile-time constructor calls it for a usage of the other resource
+// type, which is what makes that a compile error, and its name is what the compiler reports.
+inline void usageIsForTheOtherResourceType() {}
+}  // namespace detail
+
+// A Usage a resource of Type supports, as PassBuilder takes it. Converting a constant Usage (the
+// usual `Usage::Sampled` argument) is checked at compile time: an image-only usage on a buffer,
+// or a buffer-only one on an image, does not compile. A usage known only at run time goes
+// through dynamic(); the graph checks it when the pass is added, as it checks every use (pass
+// kind, format, read/write, imported allowedUsage), and throws GraphError. A choice between
+// constants made at run time converts each: `c ? ImageUsage(Usage::A) : ImageUsage(Usage::B)`.
+template <ResourceType Type>
+class UsageFor {
+  public:
+    consteval UsageFor(Usage usage) : m_usage(usage) {
+        if (!supportsUsage(Type, usage)) detail::usageIsForTheOtherResourceType();
+    }
+    static constexpr UsageFor dynamic(Usage usage) { return UsageFor(usage, Dynamic{}); }
+    constexpr Usage value() const { return m_usage; }
+
+  private:
+    struct Dynamic {};
+    constexpr UsageFor(Usage usage, Dynamic) : m_usage(usage) {}
+    Usage m_usage;
+};
+
+using ImageUsage = UsageFor<ResourceType::Image>;
+using BufferUsage = UsageFor<ResourceType::Buffer>;
+
 struct ImageDesc {
     uint32_t width = 1;
     uint32_t height = 1;
@@ -143,14 +186,16 @@ enum class Contents { Keep, Discard };
 
 class PassBuilder {
   public:
-    // Declares a read of exactly this version. Returns h (the result may be ignored).
-    ImageHandle read(ImageHandle h, Usage usage);
-    BufferHandle read(BufferHandle h, Usage usage);
+    // Declares a read of exactly this version. Returns h (the result may be ignored). The usage
+    // must be one h's type supports (UsageFor: checked at compile time for a constant).
+    ImageHandle read(ImageHandle h, ImageUsage usage);
+    BufferHandle read(BufferHandle h, BufferUsage usage);
     // Declares a write: the pass consumes version h (its contents kept or discarded) and
     // produces version h.version + 1, which it returns with h's type. Later uses must name the
     // returned handle, hence nodiscard.
-    [[nodiscard]] ImageHandle write(ImageHandle h, Usage usage, Contents contents = Contents::Keep);
-    [[nodiscard]] BufferHandle write(BufferHandle h, Usage usage,
+    [[nodiscard]] ImageHandle write(ImageHandle h, ImageUsage usage,
+                                    Contents contents = Contents::Keep);
+    [[nodiscard]] BufferHandle write(BufferHandle h, BufferUsage usage,
                                      Contents contents = Contents::Keep);
     // The pass is never culled (readback, presentation, counters read by the host).
     void sideEffect();

@@ -1,5 +1,5 @@
-// The Usage tables: what each usage means for resource types, pass kinds, synchronisation scopes,
-// layouts and creation flags.
+// The Usage tables: what each usage means for pass kinds, synchronisation scopes, layouts and
+// creation flags (which resource type supports it is constexpr, in render_graph.h).
 
 #include <algorithm>
 
@@ -47,16 +47,6 @@ const char* toString(PassKind kind) {
             return "transfer";
     }
     return "unknown";
-}
-
-bool isImageOnly(Usage usage) {
-    return usage == Usage::Sampled || usage == Usage::ColorAttachment ||
-           usage == Usage::DepthAttachment;
-}
-
-bool isBufferOnly(Usage usage) {
-    return usage == Usage::Uniform || usage == Usage::Vertex || usage == Usage::Index ||
-           usage == Usage::Indirect;
 }
 
 bool isReadOnly(Usage usage) {

@@ -89,7 +89,8 @@ TEST(Errors, FailedSetupRollsBackEveryWrite) {
                                    (void)builder.write(a, Usage::ColorAttachment,
                                                        graph::Contents::Discard);
                                    (void)builder.write(b, Usage::Storage, graph::Contents::Discard);
-                                   builder.read(a, Usage::Uniform);  // mismatch: image as Uniform
+                                   // An image as Uniform: only a run-time usage gets this far.
+                                   builder.read(a, ImageUsage::dynamic(Usage::Uniform));
                                },
                                {}),
                  GraphError);
@@ -183,12 +184,14 @@ TEST_P(UsageMismatch, IsRejectedNamingPassResourceAndUsage) {
     } else {
         buffer = graph.createBuffer("thing", BufferDesc{64});
     }
-    // The usage is a run-time value here, so the graph's own checks are what reject it.
+    // The usage is a run-time value here (a constant image-only usage on a buffer would not
+    // compile: usage_compile_check.cpp), so the graph's own checks are what reject it.
     auto use = [&](PassBuilder& b, auto h) {
+        const auto usage = UsageFor<decltype(h)::kType>::dynamic(c.usage);
         if (c.write) {
-            (void)b.write(h, c.usage, graph::Contents::Discard);
+            (void)b.write(h, usage, graph::Contents::Discard);
         } else {
-            b.read(h, c.usage);
+            b.read(h, usage);
         }
     };
     const std::string message = errorOf([&] {

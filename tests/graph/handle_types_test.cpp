@@ -37,6 +37,33 @@ static_assert(Comparable<ImageHandle, Handle> && Comparable<Handle, BufferHandle
 static_assert(Comparable<ImageHandle, ImageHandle> && Comparable<BufferHandle, BufferHandle>);
 static_assert(!Comparable<ImageHandle, BufferHandle> && !Comparable<BufferHandle, ImageHandle>);
 
+// The usages each type supports (the table UsageFor checks a constant against at compile time;
+// that a rejected one does not compile is usage_compile_check.cpp's, since a failed immediate
+// invocation is an error, not a false requires-expression).
+static_assert(supportsUsage(ResourceType::Image, Usage::Sampled) &&
+              supportsUsage(ResourceType::Image, Usage::ColorAttachment) &&
+              supportsUsage(ResourceType::Image, Usage::DepthAttachment) &&
+              !supportsUsage(ResourceType::Image, Usage::Uniform) &&
+              !supportsUsage(ResourceType::Image, Usage::Vertex) &&
+              !supportsUsage(ResourceType::Image, Usage::Index) &&
+              !supportsUsage(ResourceType::Image, Usage::Indirect));
+static_assert(!supportsUsage(ResourceType::Buffer, Usage::Sampled) &&
+              !supportsUsage(ResourceType::Buffer, Usage::ColorAttachment) &&
+              !supportsUsage(ResourceType::Buffer, Usage::DepthAttachment) &&
+              supportsUsage(ResourceType::Buffer, Usage::Uniform) &&
+              supportsUsage(ResourceType::Buffer, Usage::Indirect));
+static_assert(supportsUsage(ResourceType::Image, Usage::Storage) &&
+              supportsUsage(ResourceType::Buffer, Usage::Storage) &&
+              supportsUsage(ResourceType::Image, Usage::TransferSrc) &&
+              supportsUsage(ResourceType::Buffer, Usage::TransferDst));
+static_assert(ImageUsage(Usage::Sampled).value() == Usage::Sampled);
+static_assert(BufferUsage(Usage::Indirect).value() == Usage::Indirect);
+// dynamic() does not check, so that the graph can (and report the pass and resource).
+static_assert(BufferUsage::dynamic(Usage::Sampled).value() == Usage::Sampled);
+static_assert(std::is_convertible_v<Usage, ImageUsage> &&
+              std::is_convertible_v<Usage, BufferUsage>);
+static_assert(!std::is_convertible_v<ImageUsage, BufferUsage>);
+
 // The creators return the typed handle of their resource.
 static_assert(
     std::same_as<decltype(std::declval<RenderGraph&>().createImage("", {})), ImageHandle>);
@@ -129,6 +156,18 @@ TEST(HandleTypes, ReadAndWriteReturnTheTypedVersions) {
     EXPECT_EQ(graph.passUses(1)[0].handle, image);
     EXPECT_FALSE(ImageHandle{}.valid());
     EXPECT_FALSE(BufferHandle{}.valid());
+}
+
+TEST(HandleTypes, DynamicUsageIsCheckedWhenThePassIsAdded) {
+    RenderGraph graph;
+    const BufferHandle buffer = graph.createBuffer("buffer", BufferDesc{64});
+    const std::string message = errorOf([&] {
+        graph.addPass("user", PassKind::Graphics,
+                      [&](PassBuilder& b) { b.read(buffer, BufferUsage::dynamic(Usage::Sampled)); },
+                      {});
+    });
+    EXPECT_THAT(message, ::testing::HasSubstr("pass 'user' uses buffer 'buffer' as Sampled"));
+    EXPECT_EQ(graph.passCount(), 0u);
 }
 
 }  // namespace

@@ -157,7 +157,8 @@ TEST(Memory, EstimatesFromDescriptions) {
         graph.addPass("write", PassKind::Graphics,
                       [&](PassBuilder& b) {
                           image = b.write(image,
-                                          depth ? Usage::DepthAttachment : Usage::ColorAttachment,
+                                          depth ? ImageUsage(Usage::DepthAttachment)
+                                                : ImageUsage(Usage::ColorAttachment),
                                           graph::Contents::Discard);
                       },
                       {});

@@ -2,6 +2,7 @@
 
 #include <map>
 #include <random>
+#include <type_traits>
 #include <variant>
 
 #include "tests/graph/graph_test_util.h"
@@ -98,13 +99,15 @@ void buildRandom(RandomGraph& out, uint32_t seed) {
                               std::visit(
                                   [&](auto& h) {
                                       EXPECT_EQ(h, latest);
+                                      using Typed = std::remove_reference_t<decltype(h)>;
+                                      const auto usage = UsageFor<Typed::kType>::dynamic(use);
                                       if (writes) {
-                                          h = b.write(h, use,
+                                          h = b.write(h, usage,
                                                       !initialised || pick(2) == 0
                                                           ? Contents::Discard
                                                           : Contents::Keep);
                                       } else {
-                                          b.read(h, use);
+                                          b.read(h, usage);
                                       }
                                   },
                                   out.latest[r]);
