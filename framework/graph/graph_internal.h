@@ -42,9 +42,7 @@ inline constexpr VkAccessFlags kWriteAccessMask =
     VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT |
     VK_ACCESS_HOST_WRITE_BIT | VK_ACCESS_MEMORY_WRITE_BIT;
 
-// usage.cpp: the Usage tables.
-bool isImageOnly(Usage usage);
-bool isBufferOnly(Usage usage);
+// usage.cpp: the Usage tables (which resource type supports a usage: render_graph.h).
 bool isReadOnly(Usage usage);
 // Empty when the usage is allowed in this kind of pass, otherwise why not.
 const char* kindMismatch(Usage usage, PassKind kind);
@@ -84,10 +82,11 @@ struct RenderGraph::Impl {
 
     // render_graph.cpp: declaration-time checks, throwing before any state changes.
     void checkInSetup(PassId pass) const;
-    void checkHandle(PassId pass, Handle h) const;
+    // type is the handle's static type (ImageHandle or BufferHandle).
+    void checkHandle(PassId pass, Handle h, ResourceType type) const;
     void checkUsage(PassId pass, Handle h, Usage usage, bool write) const;
-    Handle declareRead(PassId pass, Handle h, Usage usage);
-    Handle declareWrite(PassId pass, Handle h, Usage usage, bool discard);
+    Handle declareRead(PassId pass, Handle h, ResourceType type, Usage usage);
+    Handle declareWrite(PassId pass, Handle h, ResourceType type, Usage usage, bool discard);
 
     // graph_compile.cpp
     void compile(const MemoryQuery& memory);
