@@ -4,6 +4,7 @@
 // see the light, 1 = lit, format render::kVisibilityFormat). Name its passes "<technique>.<pass>"
 // so timings and reports group them.
 
+#include <array>
 #include <map>
 #include <memory>
 #include <string>
@@ -40,6 +41,13 @@ struct HostGBuffer {
 
 // What a host (CPU) stage of a technique needs before its GPU passes are added.
 enum class HostNeeds { None, Scene, SceneAndGBuffer };
+
+// Samples per pixel a technique evaluates: the G-buffer's one, or the pixel's 32 footprint
+// samples (sampling.h). A parameter of this type is written "1" or "32"; the value is the count.
+enum class Spp { One = 1, ThirtyTwo = 32 };
+constexpr std::array<std::pair<Spp, const char*>, 2> enumNames(Spp) {
+    return {{{Spp::One, "1"}, {Spp::ThirtyTwo, "32"}}};
+}
 
 struct HostFrame {
     const scene::Scene& scene;

@@ -34,10 +34,11 @@ const shadow::TechniqueInfo kIzb{
     "izb",
     "frustum-traced irregular z-buffer, 1 or 32 samples per pixel (Wyman et al. 2015/2016)",
     {
-        ParamDecl::choice("spp", "1", {"1", "32"},
-                          "samples per pixel: 1 (the G-buffer sample) or 32 (the pixel's "
-                          "footprint, antialiased: visibility = lit samples / 32; linked layout)",
-                          true),
+        ParamDecl::enumeration("spp", shadow::Spp::One,
+                               "samples per pixel: 1 (the G-buffer sample) or 32 (the pixel's "
+                               "footprint, antialiased: visibility = lit samples / 32; linked "
+                               "layout)",
+                               true),
         ParamDecl::resolution("grid", 0, 64, 8192,
                               "light-space grid resolution; auto = about one texel per eye pixel"),
         ParamDecl::enumeration(

@@ -67,7 +67,7 @@ Path choosePath(const gpu::Device& device, Conservative asked, bool approx) {
 }  // namespace
 
 bool requireLinkedFor32(const shadow::ParamSet& p) {
-    const bool spp32 = p.getEnum("spp") == "32";
+    const bool spp32 = p.get<shadow::Spp>("spp") == shadow::Spp::ThirtyTwo;
     const bool compact = p.get<Layout>("layout") == Layout::Compact;
     const bool cascades = p.get<Fit>("fit") == Fit::Cascades;
     if (spp32 && compact) throw std::invalid_argument("izb.spp=32 supports izb.layout=linked only");
@@ -84,7 +84,8 @@ bool requireLinkedFor32(const shadow::ParamSet& p) {
 
 void checkIzb(const shadow::ParamSet& p) {
     requireLinkedFor32(p);
-    const bool approx = p.getEnum("spp") == "32" && p.get<Insertion>("insert") == Insertion::Approx;
+    const bool approx = p.get<shadow::Spp>("spp") == shadow::Spp::ThirtyTwo &&
+                        p.get<Insertion>("insert") == Insertion::Approx;
     if (approx && p.get<Conservative>("conservative") == Conservative::Hardware) {
         throw std::invalid_argument(
             "izb.insert=approx needs a one-texel dilation: use izb.conservative=geometry or bbox");

@@ -20,7 +20,7 @@ using shadow::ParamDecl;
 class RaytracedTechnique final : public shadow::ShadowTechnique {
   public:
     RaytracedTechnique(gpu::Device& device, const shadow::ParamSet& params)
-        : m_device(device), m_spp(std::stoi(params.getEnum("spp"))) {
+        : m_device(device), m_spp(int(params.get<shadow::Spp>("spp"))) {
         m_options.threads = unsigned(params.getInt("threads"));
         m_options.stats = &m_stats;
     }
@@ -78,9 +78,9 @@ const shadow::TechniqueInfo kRaytraced{
     "Embree shadow rays on the CPU every frame, timed (a ray tracer as a contender; the "
     "reference's tracer without its cache)",
     {
-        ParamDecl::choice("spp", "1", {"1", "32"},
-                          "1 ray per G-buffer sample, or one per footprint sample (as izb.spp)",
-                          true),
+        ParamDecl::enumeration(
+            "spp", shadow::Spp::One,
+            "1 ray per G-buffer sample, or one per footprint sample (as izb.spp)", true),
         ParamDecl::integer("threads", 0, 0, 256, "worker threads, 0 = all cores"),
     },
     [](gpu::Device& device, const shadow::ParamSet& p) {

@@ -2,6 +2,7 @@
 // as the G-buffer, or the independent antialiased truth), cached on disk, and uploaded into the
 // frame's graph so it is shaded and compared like any GPU technique.
 
+#include <array>
 #include <chrono>
 
 #include "framework/gpu/device.h"
@@ -16,12 +17,18 @@ namespace {
 
 using shadow::ParamDecl;
 
+// What the reference traces: the G-buffer's own samples, or the antialiased truth.
+enum class Mode { SameSamples, Truth };
+constexpr std::array<std::pair<Mode, const char*>, 2> enumNames(Mode) {
+    return {{{Mode::SameSamples, "same-samples"}, {Mode::Truth, "truth"}}};
+}
+
 class ReferenceTechnique final : public shadow::ShadowTechnique {
   public:
     ReferenceTechnique(gpu::Device& device, const shadow::ParamSet& params)
         : m_device(device),
-          m_mode(params.getEnum("mode")),
-          m_spp(std::stoi(params.getEnum("spp"))),
+          m_mode(params.get<Mode>("mode")),
+          m_spp(int(params.get<shadow::Spp>("spp"))),
           m_rays(int(params.getInt("rays"))),
           m_useCache(params.getBool("cache")) {
         m_options.threads = unsigned(params.getInt("threads"));
@@ -31,7 +38,8 @@ class ReferenceTechnique final : public shadow::ShadowTechnique {
     }
 
     shadow::HostNeeds hostNeeds() const override {
-        return m_mode == "truth" ? shadow::HostNeeds::Scene : shadow::HostNeeds::SceneAndGBuffer;
+        return m_mode == Mode::Truth ? shadow::HostNeeds::Scene
+                                     : shadow::HostNeeds::SceneAndGBuffer;
     }
 
     void runOnHost(const shadow::HostFrame& frame) override {
@@ -43,10 +51,10 @@ class ReferenceTechnique final : public shadow::ShadowTechnique {
             m_scenePtr = &frame.scene;
             m_buildMs = msSince(start);
         }
-        int samples = m_mode == "truth" ? m_rays : m_spp;
+        int samples = m_mode == Mode::Truth ? m_rays : m_spp;
         // Mode names in the key are [a-z0-9_] only.
         std::string key = ReferenceCache::key(m_embree->contentHash(), frame.view,
-                                              m_mode == "truth" ? "truth" : "same", samples);
+                                              m_mode == Mode::Truth ? "truth" : "same", samples);
         m_cacheHit = false;
         m_stats = {};
         m_pureTraceMs = 0.0;
@@ -59,7 +67,7 @@ class ReferenceTechnique final : public shadow::ShadowTechnique {
         if (!m_cacheHit) {
             // trace_ms covers Embree alone; host_ms adds the G-buffer conversion (large
             // first-touch allocations) and the cache.
-            if (m_mode == "truth") {
+            if (m_mode == Mode::Truth) {
                 auto traceStart = std::chrono::steady_clock::now();
                 m_visibility = traceTruth(*m_embree, frame.view, m_rays, m_options);
                 m_pureTraceMs = msSince(traceStart);
@@ -88,7 +96,7 @@ class ReferenceTechnique final : public shadow::ShadowTechnique {
         return {vis, {}};
     }
 
-    int samplesPerPixel() const override { return m_mode == "truth" ? m_rays : m_spp; }
+    int samplesPerPixel() const override { return m_mode == Mode::Truth ? m_rays : m_spp; }
     std::map<std::string, double> counters() const override {
         return {{"host_ms", m_traceMs},        {"trace_ms", m_pureTraceMs},
                 {"bvh_build_ms", m_buildMs},   {"primary_rays", m_primaryRays},
@@ -103,7 +111,7 @@ class ReferenceTechnique final : public shadow::ShadowTechnique {
     }
 
     gpu::Device& m_device;
-    std::string m_mode;
+    Mode m_mode;
     int m_spp;
     int m_rays;
     bool m_useCache;
@@ -126,12 +134,12 @@ const shadow::TechniqueInfo kReference{
     "exact visibility by Embree ray tracing on the CPU (the ground truth every technique is judged "
     "against)",
     {
-        ParamDecl::choice(
-            "mode", "same-samples", {"same-samples", "truth"},
+        ParamDecl::enumeration(
+            "mode", Mode::SameSamples,
             "same-samples: the G-buffer's own samples; truth: N primary rays per pixel, each "
             "with its shadow ray (antialiased ground truth)"),
-        ParamDecl::choice(
-            "spp", "1", {"1", "32"},
+        ParamDecl::enumeration(
+            "spp", shadow::Spp::One,
             "same-samples: 1 ray per pixel, or the 32 footprint samples the 32-spp IZB tests"),
         ParamDecl::integer("rays", 32, 1, 256, "truth: primary rays per pixel"),
         ParamDecl::boolean("cache", true,
