@@ -10,7 +10,9 @@ add_library(shadowlab_report STATIC
     metrics_decl.cpp
     report_csv.cpp
     studies.cpp
+    process.cpp
     gnuplot.cpp
+    video.cpp
     report_plots.cpp
     report_scaling.cpp
     report_html.cpp
