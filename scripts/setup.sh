@@ -14,8 +14,9 @@ packages=(
   libglm-dev libopenexr-dev libpng-dev libembree-dev libtbb-dev libgtest-dev
   # viewer
   libglfw3-dev libimgui-dev xvfb xauth
-  # comparison reports: plots; the report's browser test
-  gnuplot-nox chromium
+  # comparison reports: plots; videos of sequences (VP9/WebM) and the font of their labels;
+  # the report's browser test
+  gnuplot-nox ffmpeg fonts-dejavu-core chromium
   # malformed-glTF corpus used by the loader tests
   assimp-testmodels
   # the parsers' fuzzers (scripts/fuzz.sh): clang and its libFuzzer runtime
