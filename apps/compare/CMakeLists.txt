@@ -20,6 +20,8 @@ add_library(shadowlab_report STATIC
     report_html_text.cpp
     report_html_cost.cpp
     report_cost_plots.cpp
+    report_motion.cpp
+    report_html_motion.cpp
 )
 target_include_directories(shadowlab_report PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(shadowlab_report PUBLIC shadowlab_metrics shadowlab_study nlohmann_json::nlohmann_json)

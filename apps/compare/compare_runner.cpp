@@ -1,5 +1,6 @@
 #include "apps/compare/compare_runner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -12,6 +13,7 @@
 #include "apps/compare/run_images.h"
 #include "apps/compare/run_store.h"
 #include "apps/compare/sequence_runner.h"
+#include "apps/compare/video.h"
 #include "apps/shadowlab/scene_setup.h"
 #include "framework/gpu/device.h"
 #include "framework/gpu/vk_check.h"
@@ -32,6 +34,9 @@ using nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
 constexpr uint32_t kInsetScale = 3;
+// The flicker heat map saturates where a pixel flipped there and back (two full changes more
+// than the reference's over the sequence).
+constexpr float kFlickerSaturate = 2.0f;
 
 std::string utcNow() {
     std::time_t t = std::time(nullptr);
@@ -50,15 +55,17 @@ std::string clock(double seconds) {
 // One view on the device: the scene, its frame runner and the references every run of the view
 // is compared with (traced once; the disk cache keeps them between calls).
 struct ViewContext {
-    ViewContext(gpu::Device& device, const ViewSpec& spec)
-        : setup(app::loadSceneSetup(spec.scene, float(spec.width) / float(spec.height))),
+    ViewContext(gpu::Device& device, const ViewSpec& spec, int truthRays, const Ffmpeg* ffmpeg)
+        : ffmpeg(ffmpeg),
+          setup(app::loadSceneSetup(spec.scene, float(spec.width) / float(spec.height))),
           gpuScene(device, setup.scene),
           runner(device, gpuScene, spec.width, spec.height),
           view(render::FrameView::make(setup.camera, setup.light, setup.scene.origin, spec.width,
                                        spec.height)) {
         if (spec.sequence.frames > 0)
-            sequence = std::make_unique<SequenceContext>(device, setup, runner, spec);
+            sequence = std::make_unique<SequenceContext>(device, setup, runner, spec, truthRays);
     }
+    const Ffmpeg* ffmpeg;  // encodes a sequence's videos; set when the plan has sequences
     app::SceneSetup setup;
     render::GpuScene gpuScene;
     shadow::FrameRunner runner;
@@ -68,6 +75,7 @@ struct ViewContext {
     std::map<int, metrics::ImageF> same;  // by samples per pixel
     json referenceMs = json::object();
     std::unique_ptr<SequenceContext> sequence;  // a view in motion
+    std::string truthVideo;                     // its truth's lit frames, once encoded
 };
 
 shadow::FrameResult runReference(gpu::Device& device, ViewContext& v,
@@ -109,7 +117,7 @@ const metrics::ImageF& sameSamples(gpu::Device& device, ViewContext& v, int spp)
     return v.same[spp] = std::move(r.visibility);
 }
 
-json viewRecord(const ViewSpec& spec, const ViewContext& v, const fs::path& dir) {
+json viewRecord(const ViewSpec& spec, ViewContext& v, const fs::path& dir) {
     const std::string lit = "images/" + spec.id + "_lit.png";
     const std::string truth = "images/" + spec.id + "_truth.png";
     metrics::writePng8(dir / lit, v.lit);
@@ -127,6 +135,12 @@ json viewRecord(const ViewSpec& spec, const ViewContext& v, const fs::path& dir)
         rec["sequence"] = {{"frames", spec.sequence.frames},
                            {"fps", spec.sequence.fps},
                            {"sun_degrees_per_second", spec.sequence.sunDegreesPerSecond}};
+        if (v.truthVideo.empty()) {
+            const std::string path = "images/" + spec.id + "_truth.webm";
+            v.ffmpeg->encode(v.sequence->truthVideo(), dir / path);
+            v.truthVideo = path;
+        }
+        rec["videos"] = {{"truth", v.truthVideo}};
     }
     return rec;
 }
@@ -191,16 +205,24 @@ json measureRun(gpu::Device& device, ViewContext& v, const RunSpec& spec, const 
         counters[k] = c;
     rec["counters"] = counters;
     rec["memory_bytes"] = m.last.techniqueBytes;
-    // The same instance plays the sequence: what it keeps between frames counts.
-    if (v.sequence)
-        rec["error_sequence"] = v.sequence->measure(technique.get(), spp, plan.sweep.warmup);
-
     const std::string stem = "images/" + spec.id + "_";
     json images = json::object(), data = json::object();
     auto put = [&](const std::string& key, const metrics::ImageF& image) {
         metrics::writePng8(dir / (stem + key + ".png"), image);
         images[key] = stem + key + ".png";
     };
+    // The same instance plays the sequence: what it keeps between frames counts.
+    if (v.sequence) {
+        const double fps = plan.views[spec.view].sequence.fps;
+        SequencePictures pictures{
+            {v.view.width, v.view.height, fps}, {v.view.width, v.view.height, fps}, {}};
+        rec["error_sequence"] =
+            v.sequence->measure(technique.get(), spp, plan.sweep.warmup, &pictures);
+        v.ffmpeg->encode(pictures.lit, dir / (stem + "lit.webm"));
+        v.ffmpeg->encode(pictures.error, dir / (stem + "error.webm"));
+        rec["videos"] = {{"lit", stem + "lit.webm"}, {"error", stem + "error.webm"}};
+        put("flicker", heatMap(pictures.flicker, kFlickerSaturate));
+    }
     const metrics::ImageF error = signedErrorImage(vis, v.truth, v.valid);
     const Window win = worstEdgeWindow(vis, v.truth, v.valid,
                                        std::max(16u, std::min(v.view.width, v.view.height) / 5));
@@ -271,6 +293,11 @@ CompareSummary runCompare(const CompareOptions& opt) {
         for (Sweep::Scene& s : sweep.scenes) s.sizes.clear();
     }
     const Plan plan = expandSweep(sweep);
+    // A sequence's videos need ffmpeg: refused before any GPU work when it is missing.
+    std::optional<Ffmpeg> ffmpeg;
+    if (std::any_of(plan.views.begin(), plan.views.end(),
+                    [](const ViewSpec& v) { return v.sequence.frames > 0; }))
+        ffmpeg.emplace();
     const std::pair<size_t, size_t> shard =
         opt.shard.empty() ? std::pair<size_t, size_t>{1, 1} : parseShard(opt.shard);
     gpu::DeviceOptions deviceOptions;
@@ -312,7 +339,8 @@ CompareSummary runCompare(const CompareOptions& opt) {
         std::unique_ptr<ViewContext> ctx;
         std::string viewError;
         try {
-            ctx = std::make_unique<ViewContext>(device, spec);
+            ctx = std::make_unique<ViewContext>(device, spec, plan.sweep.truthRays,
+                                                ffmpeg ? &*ffmpeg : nullptr);
             traceTruth(device, *ctx, plan.sweep.truthRays);
             sameSamples(device, *ctx, 1);
             store.putView(viewRecord(spec, *ctx, store.dir()));

@@ -7,6 +7,7 @@
 #include "apps/compare/report_csv.h"
 #include "apps/compare/report_data.h"
 #include "apps/compare/report_html.h"
+#include "apps/compare/report_motion.h"
 #include "apps/compare/report_plots.h"
 #include "apps/compare/studies.h"
 #include "framework/metrics/atomic_file.h"
@@ -37,6 +38,8 @@ void writeReport(const nlohmann::json& results, const fs::path& directory,
         for (const ReportPlot& plot : plots)
             gnuplot.draw(plotFolder, plot.script, options.pngPlots);
     }
+    // Videos before the page too: it embeds only the ones on disk.
+    writeGridVideos(index, directory);
     metrics::writeTextFileAtomic(directory / "results.csv", resultsCsv(index));
     // Every declared study, header only when no run compares: a report made again into the same
     // folder must not keep an older report's rows.

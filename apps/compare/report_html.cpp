@@ -29,14 +29,17 @@ figure.thumb { display: inline-block; margin: 0 4px 4px 0; }
 figure.thumb img { width: 128px; height: auto; display: block; }
 figure.inset img { image-rendering: pixelated; }
 figcaption { font-size: 0.8em; color: #555; max-width: 128px; }
-figure.plot figcaption { max-width: none; }
+figure.plot figcaption, figure.video figcaption { max-width: none; }
+figure.video { margin: 0.5em 0 1em; }
+figure.video video { max-width: 100%; height: auto; border: 1px solid #e0e0e0; }
 .missing { width: 128px; padding: 1em 0; text-align: center; background: #f6f6f6;
            color: #a00000; font-size: 0.8em; word-break: break-all; }
 p.empty { color: #666; font-style: italic; }
 nav a { margin-right: 0.8em; }
 )css";
 
-// Counts the page's images once everything has loaded; the browser test reads the result.
+// Counts the page's images once everything has loaded, and its videos as each one has a
+// decoded frame and as it plays; the browser test reads the result.
 constexpr const char* kScript = R"js(
 window.addEventListener('load', function () {
   var images = document.images, loaded = 0;
@@ -46,6 +49,31 @@ window.addEventListener('load', function () {
   document.body.setAttribute('data-images-total', String(images.length));
   document.body.setAttribute('data-images-loaded', String(loaded));
 });
+(function () {
+  var videos = document.getElementsByTagName('video'), loaded = 0, played = 0;
+  document.body.setAttribute('data-videos-total', String(videos.length));
+  function count(name, n) { document.body.setAttribute(name, String(n)); }
+  count('data-videos-loaded', 0);
+  count('data-videos-played', 0);
+  for (var i = 0; i < videos.length; ++i) {
+    (function (v) {
+      var sawData = false, sawPlay = false;
+      /* Browsers pause a muted autoplay video while it is off screen; these start anyway. */
+      function onData() {
+        if (sawData) return;
+        sawData = true;
+        count('data-videos-loaded', ++loaded);
+        var p = v.play();
+        if (p && p.catch) p.catch(function () {});
+      }
+      if (v.readyState >= 2) onData();
+      v.addEventListener('loadeddata', onData);
+      v.addEventListener('timeupdate', function () {
+        if (!sawPlay && v.currentTime > 0) { sawPlay = true; count('data-videos-played', ++played); }
+      });
+    })(videos[i]);
+  }
+})();
 )js";
 
 std::string headerRow(const std::string& name, const std::string& value) {

@@ -2,7 +2,8 @@
 // index.html: the report page. Self-contained (inline style and script, no URL outside the
 // report directory), every text escaped, images and plots by relative path. An inline script
 // records on <body> how many images the browser loaded (data-images-total,
-// data-images-loaded), which the browser test checks.
+// data-images-loaded) and how many videos have a frame and play (data-videos-total,
+// data-videos-loaded, data-videos-played), which the browser tests check.
 
 #include <filesystem>
 #include <string>

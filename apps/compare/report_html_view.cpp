@@ -7,6 +7,7 @@
 #include "apps/compare/gnuplot.h"
 #include "apps/compare/report_html.h"
 #include "apps/compare/report_html_text.h"
+#include "apps/compare/report_motion.h"
 
 namespace shadowlab::compare {
 
@@ -232,6 +233,7 @@ std::string viewSectionHtml(const ReportIndex& index, const Json& view,
         if (const ReportPlot* p = findPlot(plots, PlotKind::Passes, id)) {
             html += "<h3>GPU time per pass</h3>\n" + plotFigure(*p);
         }
+        html += motionSectionHtml(index, view, plots, directory);
     }
     html += "<h3>Images</h3>\n" + imageGrid(view, runs, directory);
     return html + "</section>\n";

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "apps/compare/metrics_decl.h"
+#include "apps/compare/report_motion.h"
 
 namespace shadowlab::compare {
 
@@ -376,6 +377,7 @@ std::vector<ReportPlot> reportPlots(const ReportIndex& index) {
     for (ReportPlot& plot : scalingPlots(index, names)) plots.push_back(std::move(plot));
     for (const Json* view : index.views) dualityPlots(index, *view, names, plots);
     for (ReportPlot& plot : costDualityPlots(index, names)) plots.push_back(std::move(plot));
+    for (ReportPlot& plot : sequencePlots(index, names)) plots.push_back(std::move(plot));
     return plots;
 }
 

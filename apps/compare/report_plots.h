@@ -2,7 +2,8 @@
 // The report's plots, as gnuplot scripts and data (gnuplot.h draws them): per view the error
 // against time with its Pareto front and the per-pass GPU times; across views and sweeps the
 // scaling of technique time; per IZB duality entry the list length against texel density; per
-// view with IZB work counters the warp-model work beside the time (the cost duality).
+// view with IZB work counters the warp-model work beside the time (the cost duality); per view
+// in motion the time and error of every frame and the temporal Pareto plot (report_motion.h).
 
 #include <string>
 #include <utility>
@@ -13,7 +14,16 @@
 
 namespace shadowlab::compare {
 
-enum class PlotKind { ErrorTime, Passes, Scaling, Duality, CostDuality };
+enum class PlotKind {
+    ErrorTime,
+    Passes,
+    Scaling,
+    Duality,
+    CostDuality,
+    FrameTime,       // per frame of a sequence (report_motion.h)
+    FrameError,      // per frame of a sequence
+    TemporalPareto,  // excess flicker against p95 frame time
+};
 
 struct ReportPlot {
     PlotScript script;
@@ -23,7 +33,7 @@ struct ReportPlot {
 };
 
 // Every plot the document supports, views in document order, then scaling, then duality, then
-// cost duality.
+// cost duality, then the sequences' plots.
 // A plot without data (a view without successful runs, a sweep of one value) is left out.
 std::vector<ReportPlot> reportPlots(const ReportIndex& index);
 

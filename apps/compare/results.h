@@ -25,6 +25,7 @@
 //                   (the sweep's "sequence"); its still metrics are frame 0's,
 //       "images": {"lit": "images/v0_lit.png" (shaded with the truth's visibility),
 //                  "truth": "images/v0_truth.png" (the truth's visibility)},
+//       "videos": {"truth": WebM of the truth's lit frames}, only on a view in motion,
 //       "duality": [ {                   only when an IZB run has `pixel_list_length` and
 //           "list_run": run id,          another run of the view has `texel_density`
 //           "density_run": run id,
@@ -53,11 +54,14 @@
 //                   "false_lit_fraction", "false_shadowed_fraction", "pixels", "wrong_pixels"}},
 //       "error_sequence": on a view with a "sequence" only (sequence_runner.h): the run
 //                  played over every frame by one instance, each frame timed once and judged
-//                  against its own same-samples reference: {"frames", "fps", "time_ms":
-//                  {"median", "p95", "p99", "max", "cv", "per_frame"}, "error_same":
-//                  {"mean_wrong_fraction", "worst_wrong_fraction", "worst_frame",
-//                  "per_frame"}, "flicker": {"excess", "edge", "interior", "flickering"}}
-//                  (metrics::ExcessFlicker over the pixels with geometry in every frame). The
+//                  against its own same-samples reference and truth: {"frames", "fps",
+//                  "time_ms": {"median", "p95", "p99", "max", "cv", "per_frame"},
+//                  "error_same": {"mean_wrong_fraction", "worst_wrong_fraction",
+//                  "worst_frame", "per_frame"}, "error_truth": {"mean_mae", "worst_mae",
+//                  "worst_frame", "per_frame"}, "flicker": {"excess", "edge", "interior",
+//                  "flickering"} (metrics::ExcessFlicker over the pixels with geometry in every
+//                  frame), "counters": {name: per_frame} (the counters that change between
+//                  frames), "time_drivers": {name: correlation with the frame time}}. The
 //                  report shows its metrics (metrics_decl.h) only when some run has them,
 //       "counters": {name: number} (the IZB's work counters, when it has them:
 //                  "triangles_drawn", "traverse_fragments", "list_steps", "simt_steps_w32",
@@ -65,8 +69,11 @@
 //                  "build_atomics"), "memory_bytes",
 //       "images": {"lit", "visibility", "error" (signed error against the truth: red = too
 //                  bright, blue = too dark), "inset_lit", "inset_visibility", "inset_error"
-//                  (the inset window, enlarged), "debug_<name>" (each debug image, scaled)}
-//                  paths relative to the report directory,
+//                  (the inset window, enlarged), "debug_<name>" (each debug image, scaled),
+//                  "flicker" (on a sequence: run_images.h's heatMap of the per-pixel excess
+//                  flicker)} paths relative to the report directory,
+//       "videos": on a sequence, {"lit", "error"}: WebM files (video.h) of every frame,
+//                  lit and signed error against the frame's truth,
 //       "inset": {"x", "y", "size"} (the window of the worst edge error, full-image pixels) } ],
 //   "cost_model": [ {                    only when a technique's runs have the work counters
 //       "technique",                     (cost_model.h): one entry per such technique, in the

@@ -31,6 +31,19 @@ ImageF signedErrorImage(const ImageF& technique, const ImageF& truth,
     return out;
 }
 
+ImageF heatMap(const ImageF& values, float saturate) {
+    if (values.channels != 1 || !(saturate > 0.0f))
+        throw std::invalid_argument("heatMap: needs 1 channel and a saturation above 0");
+    ImageF out(values.width, values.height, 3);
+    for (size_t i = 0; i < values.pixelCount(); ++i) {
+        const float v = values.data[i];
+        // Red rises over the first third, green over the second, blue over the last.
+        const float t = std::isfinite(v) ? std::clamp(v / saturate, 0.0f, 1.0f) * 3.0f : 3.0f;
+        for (int c = 0; c < 3; ++c) out.data[i * 3 + c] = std::clamp(t - float(c), 0.0f, 1.0f);
+    }
+    return out;
+}
+
 Window worstEdgeWindow(const ImageF& technique, const ImageF& truth,
                        const metrics::PixelMask& valid, uint32_t size) {
     const uint32_t w = truth.width, h = truth.height;

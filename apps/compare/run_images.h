@@ -28,6 +28,10 @@ Window worstEdgeWindow(const metrics::ImageF& technique, const metrics::ImageF& 
 // The window's pixels, each repeated `scale` times in x and y (nearest: pixels stay visible).
 metrics::ImageF enlargedCrop(const metrics::ImageF& image, Window window, uint32_t scale);
 
+// A 1-channel image of values >= 0 as RGB: black at 0, then red, orange and yellow to white at
+// `saturate` and above (non-finite values white). For per-pixel sums such as excess flicker.
+metrics::ImageF heatMap(const metrics::ImageF& values, float saturate);
+
 // A debug image (1 channel, raw values) as grey 0..1, divided by its largest finite value.
 metrics::ImageF normalised(const metrics::ImageF& image);
 

@@ -1,7 +1,8 @@
 #pragma once
 // Opens a report page in headless Chromium the way a reader would (file://, no network) and
 // reports what the browser saw: how many of the page's images loaded (the page's own script
-// writes data-images-total / data-images-loaded on <body> at window load), how many tables
+// writes data-images-total / data-images-loaded on <body> at window load), how many of its
+// videos have a decoded frame and play (data-videos-total / -loaded / -played), how many tables
 // the rendered DOM holds, and a full-page screenshot. Shared by the report writer's test and
 // the end-to-end compare test.
 
@@ -28,6 +29,9 @@ struct BrowserCheck {
     bool ok = false;       // every check below passed
     int imagesTotal = -1;  // -1: the attribute was not there (the script did not run)
     int imagesLoaded = -1;
+    int videosTotal = -1;  // -1: the attributes were not there
+    int videosLoaded = -1;
+    int videosPlayed = -1;
     int tables = 0;                   // <table> elements in the rendered DOM
     double screenshotVariance = 0.0;  // of the screenshot's luminance; 0 for a blank page
     std::string dom;                  // the rendered DOM (--dump-dom)
@@ -105,8 +109,9 @@ inline double luminanceVariance(const metrics::ImageF& image) {
 }  // namespace detail
 
 // Renders `indexHtml` (absolute or relative) and writes a 1280x4000 screenshot to
-// `screenshot`. ok needs: images counted (> 0) and all loaded, at least one table, and a
-// screenshot that is not one flat colour.
+// `screenshot`. ok needs: images counted (> 0) and all loaded, every video loaded and playing
+// (its time advanced within the virtual time budget), at least one table, and a screenshot
+// that is not one flat colour.
 inline BrowserCheck checkReportInBrowser(const std::filesystem::path& indexHtml,
                                          const std::filesystem::path& screenshot) {
     BrowserCheck check;
@@ -134,6 +139,9 @@ inline BrowserCheck checkReportInBrowser(const std::filesystem::path& indexHtml,
     if (std::regex_search(check.dom, body, std::regex("<body[^>]*>"))) {
         check.imagesTotal = detail::bodyAttribute(body[0], "data-images-total");
         check.imagesLoaded = detail::bodyAttribute(body[0], "data-images-loaded");
+        check.videosTotal = detail::bodyAttribute(body[0], "data-videos-total");
+        check.videosLoaded = detail::bodyAttribute(body[0], "data-videos-loaded");
+        check.videosPlayed = detail::bodyAttribute(body[0], "data-videos-played");
     }
     for (size_t at = check.dom.find("<table"); at != std::string::npos;
          at = check.dom.find("<table", at + 1)) {
@@ -165,6 +173,12 @@ inline BrowserCheck checkReportInBrowser(const std::filesystem::path& indexHtml,
     if (check.imagesLoaded != check.imagesTotal) {
         check.errors += std::to_string(check.imagesLoaded) + " of " +
                         std::to_string(check.imagesTotal) + " images loaded.\n";
+    }
+    if (check.videosTotal < 0) check.errors += "the page did not count its videos.\n";
+    if (check.videosLoaded != check.videosTotal || check.videosPlayed != check.videosTotal) {
+        check.errors += "of " + std::to_string(check.videosTotal) + " videos " +
+                        std::to_string(check.videosLoaded) + " loaded and " +
+                        std::to_string(check.videosPlayed) + " played.\n";
     }
     if (check.tables == 0) check.errors += "the rendered page has no table.\n";
     if (check.screenshotVariance <= 1e-4) check.errors += "the screenshot is blank.\n";

@@ -74,13 +74,13 @@ const char* const kTableFailedRow =
 
 TEST(MetricDecls, DeclareTheReportsColumns) {
     EXPECT_NO_THROW(checkMetricDecls(metricDecls()));
-    EXPECT_EQ(columnNames(metricColumns(metricDecls())),
-              (std::vector<std::string>{"truth_all_mae", "truth_edge_mae", "truth_interior_mae",
-                                        "same_interior_wrong_fraction", "same_edge_wrong_fraction",
-                                        "same_all_mae", "truth_all_rmse", "flicker_excess",
-                                        "flicker_edge", "flicker_interior", "flicker_pixels",
-                                        "sequence_worst_wrong", "frame_p95_ms", "frame_max_ms",
-                                        "frame_cv"}));
+    EXPECT_EQ(
+        columnNames(metricColumns(metricDecls())),
+        (std::vector<std::string>{
+            "truth_all_mae", "truth_edge_mae", "truth_interior_mae", "same_interior_wrong_fraction",
+            "same_edge_wrong_fraction", "same_all_mae", "truth_all_rmse", "flicker_excess",
+            "flicker_edge", "flicker_interior", "flicker_pixels", "sequence_worst_wrong",
+            "sequence_truth_mae", "frame_p95_ms", "frame_max_ms", "frame_cv"}));
     const MetricColumn& plotted = errorTimeMetric();
     EXPECT_EQ(plotted.name, "truth_all_mae");
     EXPECT_EQ(plotted.path, (std::vector<std::string>{"error_truth", "all", "mae"}));

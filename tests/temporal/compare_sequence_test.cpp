@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/compare/compare_runner.h"
+#include "browser_check.h"
 
 namespace shadowlab::test {
 namespace {
@@ -72,6 +73,29 @@ TEST(CompareSequence, RunsOfASequenceViewCarryTheirTemporalMetrics) {
     for (const char* column : {"flicker_excess", "flicker_pixels", "frame_p95_ms", "frame_cv"})
         EXPECT_NE(header.find(column), std::string::npos) << column;
     EXPECT_NE(readText(o.out / "index.html").find("flicker excess"), std::string::npos);
+
+    // The motion on disk: the truth's and every run's videos, the view's two grids and plots.
+    EXPECT_TRUE(fs::is_regular_file(o.out / doc["views"][1]["videos"]["truth"].get<std::string>()));
+    for (const nlohmann::json& run : doc["runs"]) {
+        if (run["view"] != "v1") continue;
+        EXPECT_EQ(run["error_sequence"]["error_truth"]["per_frame"].size(), 4u);
+        for (const char* kind : {"lit", "error"})
+            EXPECT_TRUE(fs::is_regular_file(o.out / run["videos"][kind].get<std::string>()));
+        EXPECT_TRUE(fs::is_regular_file(o.out / run["images"]["flicker"].get<std::string>()));
+    }
+    for (const char* file :
+         {"videos/v1_lit.webm", "videos/v1_error.webm", "plots/frame_time_v1.svg",
+          "plots/frame_error_v1.svg", "plots/temporal_pareto_v1.svg"})
+        EXPECT_TRUE(fs::is_regular_file(o.out / file)) << file;
+    EXPECT_FALSE(fs::exists(o.out / "videos/v0_lit.webm"));  // a still view has none
+
+    // And in a browser, offline: both grid videos load and play.
+    if (!compare::browser::browserAvailable()) GTEST_FAIL() << "chromium is not installed.";
+    const compare::browser::BrowserCheck check =
+        compare::browser::checkReportInBrowser(o.out / "index.html", dir / "report_screenshot.png");
+    EXPECT_TRUE(check.ok) << check.errors;
+    EXPECT_EQ(check.videosTotal, 2);
+    EXPECT_EQ(check.videosPlayed, 2);
 }
 
 }  // namespace
