@@ -41,7 +41,7 @@ struct Sequence {
 constexpr Sequence kSequences[] = {
     {"animated", "animated.json", 0.0f},
     {"grass, turning sun", "grass.json", 6.0f},
-    {"wires, turning sun", "wires.json", 6.0f},
+    {"wires, turning sun", "wires_sun.json", 6.0f},
 };
 
 // Every frame of a sequence, rendered by one technique instance (or the unshadowed frame).
