@@ -73,29 +73,43 @@ double changeBeyond(float a0, float a1, float r0, float r1) {
     return std::isfinite(d) ? std::fabs(d) : 1.0;
 }
 
-}  // namespace
-
-ExcessFlicker excessFlicker(const std::vector<ImageF>& techniqueFrames,
-                            const std::vector<ImageF>& referenceFrames, const PixelMask* valid) {
-    requirePair("excessFlicker", techniqueFrames, referenceFrames, valid);
-    ExcessFlicker out;
-    if (techniqueFrames.empty()) return out;
+// The per-pixel sum of changeBeyond over the consecutive pairs; the frames are checked.
+ImageF uncheckedMap(const std::vector<ImageF>& techniqueFrames,
+                    const std::vector<ImageF>& referenceFrames) {
+    if (techniqueFrames.empty()) return {};
     const ImageF& first = techniqueFrames.front();
-    out.perPixel = ImageF(first.width, first.height, 1, 0.0f);
-    if (techniqueFrames.size() < 2) return out;
+    ImageF map(first.width, first.height, 1, 0.0f);
     const size_t n = first.pixelCount();
-    PixelMask edge(n, 0);
-    for (const ImageF& r : referenceFrames) {
-        const PixelMask e = edgeMask(r);
-        for (size_t i = 0; i < n; ++i) edge[i] |= e[i];
-    }
     for (size_t t = 1; t < techniqueFrames.size(); ++t) {
         const std::vector<float>& a0 = techniqueFrames[t - 1].data;
         const std::vector<float>& a1 = techniqueFrames[t].data;
         const std::vector<float>& r0 = referenceFrames[t - 1].data;
         const std::vector<float>& r1 = referenceFrames[t].data;
         for (size_t i = 0; i < n; ++i)
-            out.perPixel.data[i] += float(changeBeyond(a0[i], a1[i], r0[i], r1[i]));
+            map.data[i] += float(changeBeyond(a0[i], a1[i], r0[i], r1[i]));
+    }
+    return map;
+}
+
+}  // namespace
+
+ImageF excessFlickerMap(const std::vector<ImageF>& techniqueFrames,
+                        const std::vector<ImageF>& referenceFrames) {
+    requirePair("excessFlickerMap", techniqueFrames, referenceFrames, nullptr);
+    return uncheckedMap(techniqueFrames, referenceFrames);
+}
+
+ExcessFlicker excessFlicker(const std::vector<ImageF>& techniqueFrames,
+                            const std::vector<ImageF>& referenceFrames, const PixelMask* valid) {
+    requirePair("excessFlicker", techniqueFrames, referenceFrames, valid);
+    ExcessFlicker out;
+    out.perPixel = uncheckedMap(techniqueFrames, referenceFrames);
+    if (techniqueFrames.size() < 2) return out;
+    const size_t n = out.perPixel.pixelCount();
+    PixelMask edge(n, 0);
+    for (const ImageF& r : referenceFrames) {
+        const PixelMask e = edgeMask(r);
+        for (size_t i = 0; i < n; ++i) edge[i] |= e[i];
     }
     const double pairs = double(techniqueFrames.size() - 1);
     double sumEdge = 0.0, sumInterior = 0.0;

@@ -54,4 +54,10 @@ ExcessFlicker excessFlicker(const std::vector<ImageF>& techniqueFrames,
                             const std::vector<ImageF>& referenceFrames,
                             const PixelMask* valid = nullptr);
 
+// ExcessFlicker::perPixel alone (no edge masks, no means), with the same checks. A sum over
+// the consecutive pairs, so the map of frames 0..n is the map of 0..m plus the map of m..n: a
+// viewer keeps the map of each new pair and sums the last ones (apps/viewer/flicker_window.h).
+ImageF excessFlickerMap(const std::vector<ImageF>& techniqueFrames,
+                        const std::vector<ImageF>& referenceFrames);
+
 }  // namespace shadowlab::metrics

@@ -124,5 +124,32 @@ TEST(Temporal, ExcessFlickerCountsEachPixelsOwnChange) {
     EXPECT_THROW(excessFlicker(cycle(3, {0.0f}), cycle(2, {0.0f})), std::invalid_argument);
 }
 
+// The map alone is excessFlicker's perPixel, and it adds up over the pairs: the map of frames
+// 0..4 is that of 0..2 plus that of 2..4 at every pixel (what the viewer's flicker window sums).
+TEST(Temporal, ExcessFlickerMapIsPerPixelAndAddsUpOverPairs) {
+    std::vector<ImageF> reference = cycle(5, {0.0f, 1.0f}, 5, 3);
+    std::vector<ImageF> technique = cycle(5, {0.25f}, 5, 3);
+    for (size_t t = 0; t < technique.size(); ++t) technique[t].at(t % 5, 2) = 0.75f;
+    const ImageF map = excessFlickerMap(technique, reference);
+    EXPECT_EQ(map.data, excessFlicker(technique, reference).perPixel.data);
+    const auto part = [](const std::vector<ImageF>& v, size_t from, size_t to) {
+        return std::vector<ImageF>(v.begin() + long(from), v.begin() + long(to));
+    };
+    const ImageF a = excessFlickerMap(part(technique, 0, 3), part(reference, 0, 3));
+    const ImageF b = excessFlickerMap(part(technique, 2, 5), part(reference, 2, 5));
+    for (size_t i = 0; i < map.pixelCount(); ++i)
+        EXPECT_FLOAT_EQ(map.data[i], a.data[i] + b.data[i]) << "pixel " << i;
+    // A static technique against a reference that flips 4 times: 4. At (1, 2) the technique's
+    // own +0.5, -0.5 goes with the flips (0.5 + 0.5 + 1 + 1); at (2, 2) against them (1 + 1.5
+    // + 1.5 + 1).
+    EXPECT_FLOAT_EQ(map.at(0, 0), 4.0f);
+    EXPECT_FLOAT_EQ(map.at(1, 2), 3.0f);
+    EXPECT_FLOAT_EQ(map.at(2, 2), 5.0f);
+    EXPECT_TRUE(excessFlickerMap({}, {}).empty());
+    EXPECT_EQ(excessFlickerMap(cycle(1, {0.0f}), cycle(1, {1.0f})).data,
+              std::vector<float>(12, 0.0f));
+    EXPECT_THROW(excessFlickerMap(cycle(2, {0.0f}), cycle(2, {0.0f}, 3, 3)), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace shadowlab::metrics
