@@ -24,21 +24,13 @@ json timeStats(const std::vector<double>& ms) {
     double var = 0.0;
     for (double x : ms) var += (x - mean) * (x - mean);
     const double sd = std::sqrt(var / double(ms.size()));
-    return {{"median", percentile(ms, 50.0)},     {"p95", percentile(ms, 95.0)},
-            {"p99", percentile(ms, 99.0)},        {"max", *std::max_element(ms.begin(), ms.end())},
-            {"cv", mean > 0.0 ? sd / mean : 0.0}, {"per_frame", ms}};
+    return {
+        {"median", shadow::percentile(ms, 50.0)}, {"p95", shadow::percentile(ms, 95.0)},
+        {"p99", shadow::percentile(ms, 99.0)},    {"max", *std::max_element(ms.begin(), ms.end())},
+        {"cv", mean > 0.0 ? sd / mean : 0.0},     {"per_frame", ms}};
 }
 
 }  // namespace
-
-double percentile(std::vector<double> values, double p) {
-    if (values.empty()) return 0.0;
-    std::sort(values.begin(), values.end());
-    const double at = std::clamp(p, 0.0, 100.0) / 100.0 * double(values.size() - 1);
-    const size_t lo = size_t(std::floor(at));
-    const size_t hi = std::min(lo + 1, values.size() - 1);
-    return values[lo] + (values[hi] - values[lo]) * (at - double(lo));
-}
 
 SequenceContext::SequenceContext(gpu::Device& device, const app::SceneSetup& setup,
                                  shadow::FrameRunner& stillRunner, const ViewSpec& spec)

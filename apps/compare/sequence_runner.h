@@ -52,7 +52,4 @@ class SequenceContext {
     std::map<int, std::vector<metrics::ImageF>> m_same;  // by samples per pixel
 };
 
-// The percentile p in [0, 100] of `values` (linear between order statistics); 0 when empty.
-double percentile(std::vector<double> values, double p);
-
 }  // namespace shadowlab::compare

@@ -1,6 +1,7 @@
 #include "framework/shadow/measure.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <stdexcept>
 
@@ -13,6 +14,15 @@ double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     size_t n = v.size();
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+double percentile(std::vector<double> values, double p) {
+    if (values.empty()) return 0.0;
+    std::sort(values.begin(), values.end());
+    const double at = std::clamp(p, 0.0, 100.0) / 100.0 * double(values.size() - 1);
+    const size_t lo = size_t(std::floor(at));
+    const size_t hi = std::min(lo + 1, values.size() - 1);
+    return values[lo] + (values[hi] - values[lo]) * (at - double(lo));
 }
 
 Measurement measureFrames(FrameRunner& runner, const render::FrameView& view,

@@ -25,6 +25,9 @@ struct Measurement {
 };
 
 double median(std::vector<double> values);
+// The percentile p in [0, 100] of `values` (linear between order statistics); 0 when empty.
+// The sequences' time statistics (apps/compare) and the viewer's timing history use it.
+double percentile(std::vector<double> values, double p);
 
 // frames >= 1, warmup >= 0.
 Measurement measureFrames(FrameRunner& runner, const render::FrameView& view,
