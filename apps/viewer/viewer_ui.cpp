@@ -9,6 +9,7 @@
 #include <map>
 #include <string>
 
+#include "apps/viewer/history_stats.h"
 #include "apps/viewer/param_panel.h"
 #include "framework/shadow/registry.h"
 
@@ -47,6 +48,27 @@ void recordButton(Interaction& ui, const std::string& name) {
     ui.widgetRects[name] = {a.x, a.y, b.x, b.y};
 }
 
+// The technique's time over the last renders, with its median, 95th percentile and maximum
+// beside the graph (over an animation a median alone hides the frames that hitch).
+void historyPlot(const Pane& pane) {
+    const std::vector<float> h(pane.history().begin(), pane.history().end());
+    if (h.empty()) return;
+    constexpr float kStatsWidth = 120.0f;  // pixels right of the graph: "median 123.45 ms"
+    // A width in pixels: ImGui 1.86's PlotLines takes a negative width as is (an empty frame)
+    // where other widgets count it from the right edge.
+    const float width = std::max(40.0f, ImGui::GetContentRegionAvail().x - kStatsWidth);
+    ImGui::PlotLines("##history", h.data(), int(h.size()), 0, "GPU ms per render", 0.0f, FLT_MAX,
+                     ImVec2(width, 48));
+    const HistoryStats s = historyStats(pane.history());
+    ImGui::SameLine();
+    ImGui::BeginGroup();
+    ImGui::Text("median %.2f ms", s.medianMs);
+    ImGui::Text("p95    %.2f ms", s.p95Ms);
+    ImGui::Text("max    %.2f ms", s.maxMs);
+    ImGui::EndGroup();
+    ImGui::TextDisabled("over the last %zu renders", s.renders);
+}
+
 void timingTable(const Pane& pane) {
     if (!ImGui::BeginTable("passes", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp))
         return;
@@ -62,10 +84,7 @@ void timingTable(const Pane& pane) {
     for (const shadow::PassStat& p : pane.passes()) frameMs += p.gpuMs;
     ImGui::Text("technique %.2f ms of a %.2f ms frame, %.1f MiB", pane.techniqueMs(), frameMs,
                 double(pane.memoryBytes()) / 1048576.0);
-    std::vector<float> h(pane.history().begin(), pane.history().end());
-    if (!h.empty())
-        ImGui::PlotLines("##history", h.data(), int(h.size()), 0, "GPU ms per render", 0.0f,
-                         FLT_MAX, ImVec2(-1, 40));
+    historyPlot(pane);
     if (ImGui::TreeNode("counters")) {
         for (const auto& [name, value] : pane.counters())
             ImGui::Text("%s %.6g", name.c_str(), value);

@@ -1,8 +1,9 @@
-# The viewer's GPU-free pieces: saved layouts, scripts and the generated parameter panel
-# (headless ImGui).
+# The viewer's GPU-free pieces: saved layouts, scripts, the generated parameter panel
+# (headless ImGui) and the timing history's statistics.
 # shadowlab_techniques: the registry holds the real techniques, whose declarations the tests
 # validate against and draw; nothing here creates a device.
-add_executable(viewer_tests viewer_config_test.cpp viewer_script_test.cpp param_panel_test.cpp)
+add_executable(viewer_tests viewer_config_test.cpp viewer_script_test.cpp param_panel_test.cpp
+    history_stats_test.cpp)
 target_link_libraries(viewer_tests PRIVATE shadowlab_viewer_ui shadowlab_techniques
     GTest::gtest_main)
 gtest_discover_tests(viewer_tests DISCOVERY_TIMEOUT 60)
@@ -21,3 +22,4 @@ add_dependencies(viewer_app_tests shadowlab-viewer)
 gtest_discover_tests(viewer_app_tests PROPERTIES ENVIRONMENT
     "XDG_RUNTIME_DIR=/tmp;SHADOWLAB_CACHE=${CMAKE_BINARY_DIR}/test-cache" LABELS gpu
     DISCOVERY_TIMEOUT 60)
+
