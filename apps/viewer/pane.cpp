@@ -26,6 +26,28 @@ glm::vec3 heat(float v) {
     const int i = std::min(3, int(x));
     return glm::mix(kStops[i], kStops[i + 1], x - float(i));
 }
+
+// src's first channel times `scale` through heat() into out (RGB, src's size); pixels outside
+// `mask` (when given) keep out's background. A non-finite value shows as the top.
+void paintHeat(metrics::ImageF& out, const metrics::ImageF& src, float scale,
+               const metrics::PixelMask* mask) {
+    for (size_t i = 0; i < out.pixelCount(); ++i) {
+        if (mask && (i >= mask->size() || !(*mask)[i])) continue;
+        const float v = src.data[i * src.channels] * scale;
+        const glm::vec3 rgb = heat(std::isfinite(v) ? v : 1.0f);
+        for (uint32_t c = 0; c < 3; ++c) out.data[i * 3 + c] = rgb[c];
+    }
+}
+
+// src's channels (the first repeated when fewer than 3) clamped to 0..1 into out (RGB).
+void paintDirect(metrics::ImageF& out, const metrics::ImageF& src) {
+    for (size_t i = 0; i < out.pixelCount(); ++i) {
+        for (uint32_t c = 0; c < 3; ++c) {
+            const float v = src.data[i * src.channels + std::min(c, src.channels - 1)];
+            out.data[i * 3 + c] = std::isfinite(v) ? std::clamp(v, 0.0f, 1.0f) : 1.0f;
+        }
+    }
+}
 }  // namespace
 
 Pane::Pane(gpu::Device& device, const render::GpuScene& gpuScene, const scene::Scene& scene,
@@ -45,6 +67,19 @@ void Pane::setTechnique(const std::string& technique) {
 void Pane::changed() {
     m_dirty = true;
     m_recreate = true;
+    m_flicker.restart();
+}
+
+PaneRecord Pane::takeRecord() {
+    PaneRecord r{std::move(m_history), std::move(m_flicker)};
+    m_history.clear();
+    m_flicker.restart();
+    return r;
+}
+
+void Pane::restoreRecord(PaneRecord record) {
+    m_history = std::move(record.history);
+    m_flicker = std::move(record.flicker);
 }
 
 double Pane::techniqueMs() const {
@@ -61,9 +96,50 @@ std::vector<std::string> Pane::debugNames() const {
 }
 
 bool Pane::render(const render::FrameView& view, bool interactive) {
+    // The flicker view needs a first frame: on a still view it would wait for the next change.
+    if (show == "flicker" && m_flicker.frames() == 0 && m_error.empty()) m_dirty = true;
     const bool rendered = renderFrame(view);
+    if (rendered) updateFlicker(view);
     updateReference(view, interactive);
     return rendered;
+}
+
+shadow::ShadowTechnique& Pane::judge(int spp) {
+    if (!m_judge || m_judgeSpp != spp) {
+        const shadow::Registry& registry = shadow::Registry::instance();
+        shadow::ParamSet p = registry.defaults(shadow::kJudgeTechnique);
+        const std::string prefix = std::string(shadow::kJudgeTechnique) + ".";
+        p.assign(prefix + "mode=same-samples");
+        p.assign(prefix + "spp=" + std::to_string(spp));
+        // A trace per frame of a moving view: cached, they would fill the disk cache with
+        // frames nobody asks for again.
+        p.assign(prefix + "cache=false");
+        m_judge = registry.get(shadow::kJudgeTechnique).create(m_device, p);
+        m_judgeSpp = spp;
+    }
+    return *m_judge;
+}
+
+void Pane::updateFlicker(const render::FrameView& view) {
+    if (show != "flicker" || !m_error.empty() || m_last.visibility.empty()) {
+        m_flicker.restart();  // a frame not judged: the window's frames would not be consecutive
+        return;
+    }
+    try {
+        shadow::FrameOutputs out;
+        out.visibility = out.gbuffer = true;
+        const shadow::FrameResult ref =
+            m_runner->run(view, &judge(m_instance ? m_instance->samplesPerPixel() : 1), out);
+        // The G-buffer's view depth (channel 3) is 0 where nothing was drawn.
+        m_flickerValid.assign(ref.gbuffer.pixelCount(), 0);
+        for (size_t i = 0; i < m_flickerValid.size(); ++i)
+            m_flickerValid[i] = ref.gbuffer.data[i * ref.gbuffer.channels + 3] > 0.0f;
+        m_flicker.add(m_last.visibility, ref.visibility);
+    } catch (const std::exception& e) {
+        m_error = std::string("flicker reference: ") + e.what();
+        m_flicker.restart();
+    }
+    rebuildImage();
 }
 
 ReferenceKey referenceKeyOf(const render::FrameView& view, int spp) {
@@ -142,44 +218,36 @@ void Pane::rebuildImage() {
     m_shown = show;
     ++m_imageVersion;
     m_image = metrics::ImageF(m_width, m_height, 3, 0.15f);
+    const auto fits = [&](const metrics::ImageF& im) {
+        return !im.empty() && im.width == m_width && im.height == m_height;
+    };
+    if (show == "flicker") {
+        // A fixed scale: the same colour is the same flicker in every pane and every frame.
+        if (fits(m_flicker.map()))
+            paintHeat(m_image, m_flicker.map(), 1.0f / kFlickerSaturation, &m_flickerValid);
+        return;
+    }
+    if (show == "error" && m_refError && fits(m_refVisibility)) {
+        m_image = compare::signedErrorImage(m_last.visibility, m_refVisibility, m_valid);
+        return;
+    }
     const metrics::ImageF* src = nullptr;
-    bool normalise = false;
     if (show == "lit") {
         src = &m_last.lit;
-    } else if (show == "visibility") {
-        src = &m_last.visibility;
-    } else if (show == "error") {
-        // The signed error once the reference of this frame is known; the visibility until.
-        if (m_refError && m_refVisibility.width == m_width && m_refVisibility.height == m_height) {
-            m_image = compare::signedErrorImage(m_last.visibility, m_refVisibility, m_valid);
-            return;
-        }
-        src = &m_last.visibility;
+    } else if (show == "visibility" || show == "error") {
+        src = &m_last.visibility;  // the error view until the reference of this frame is known
     } else if (show.rfind("debug:", 0) == 0) {
         for (const auto& [name, image] : m_last.debugImages)
             if (name == show.substr(6)) src = &image;
-        normalise = true;
-    }
-    if (!src || src->empty() || src->width != m_width || src->height != m_height) return;
-    float scale = 1.0f;
-    if (normalise) {
+        if (!src || !fits(*src)) return;
+        // Scaled to the image's maximum: list lengths and densities have no fixed top.
         float top = 0.0f;
         for (float v : src->data)
             if (std::isfinite(v)) top = std::max(top, v);
-        scale = top > 0.0f ? 1.0f / top : 1.0f;
+        paintHeat(m_image, *src, top > 0.0f ? 1.0f / top : 1.0f, nullptr);
+        return;
     }
-    for (size_t i = 0; i < m_image.pixelCount(); ++i) {
-        if (normalise) {
-            const float v = src->data[i * src->channels] * scale;
-            const glm::vec3 rgb = heat(std::isfinite(v) ? v : 1.0f);
-            for (uint32_t c = 0; c < 3; ++c) m_image.data[i * 3 + c] = rgb[c];
-            continue;
-        }
-        for (uint32_t c = 0; c < 3; ++c) {
-            const float v = src->data[i * src->channels + std::min(c, src->channels - 1)] * scale;
-            m_image.data[i * 3 + c] = std::isfinite(v) ? std::clamp(v, 0.0f, 1.0f) : 1.0f;
-        }
-    }
+    if (src && fits(*src)) paintDirect(m_image, *src);
 }
 
 }  // namespace shadowlab::viewer

@@ -1,8 +1,9 @@
 #pragma once
 // One pane of the viewer: a technique configuration rendered on the shared scene and camera,
-// what it shows (lit image, visibility or a debug image), and its GPU times and counters. A
-// pane renders only when something it depends on changed (camera, light, parameters, size), so
-// a slow technique on a CPU device costs nothing while the user looks at a still image.
+// what it shows (lit image, visibility, error, flicker or a debug image), and its GPU times and
+// counters. A pane renders only when something it depends on changed (camera, light,
+// parameters, size), so a slow technique on a CPU device costs nothing while the user looks at
+// a still image.
 
 #include <deque>
 #include <map>
@@ -11,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "apps/viewer/flicker_window.h"
 #include "apps/viewer/reference_job.h"
 #include "framework/metrics/visibility_error.h"
 #include "framework/render/frame_view.h"
@@ -32,6 +34,14 @@ struct ReferenceKey {
 };
 ReferenceKey referenceKeyOf(const render::FrameView& view, int spp);
 
+// What a pane recorded over its renders. The viewer makes its panes again for every frame in
+// which the animation moves an object (viewer_state.h's advance); the new pane takes the old
+// one's record, so the timing history and the flicker window follow the animation.
+struct PaneRecord {
+    std::deque<float> history;
+    FlickerWindow flicker;
+};
+
 class Pane {
   public:
     // technique: a registered name or "none" (no shadows). Throws for an unknown one. `scene`
@@ -44,17 +54,31 @@ class Pane {
     // Switches technique (its parameters start at the defaults).
     void setTechnique(const std::string& technique);
     // After a parameter change. Techniques read their parameters when they are created, so the
-    // pane re-creates its technique (a camera or light change, invalidate(), only re-renders).
+    // pane re-creates its technique (a camera or light change, invalidate(), only re-renders),
+    // and the flicker window starts again (its frames were another configuration's).
     void changed();
     void invalidate() { m_dirty = true; }
 
-    std::string show = "lit";  // "lit", "visibility", "error" or "debug:<name>"
+    std::string show = "lit";  // "lit", "visibility", "error", "flicker" or "debug:<name>"
 
     // Renders `view` (its size is the pane's) when dirty or resized; returns whether it did.
     // A technique that throws leaves the pane showing its error instead. With show == "error"
     // the reference for the rendered frame is traced in the background once the view is still
-    // (not `interactive`); until it is there the pane shows its visibility.
+    // (not `interactive`); until it is there the pane shows its visibility. With show ==
+    // "flicker" every rendered frame is judged at once against its own same-samples reference
+    // (shadow::kJudgeTechnique, traced here, synchronously) and goes into the flicker window;
+    // a frame rendered while the pane shows something else restarts the window (the frames in
+    // it must be consecutive), as does a size or parameter change; a new camera or light, such
+    // as the animation's next frame, is a new frame. Switched to "flicker" on a still view, the
+    // pane renders once to have a first frame.
     bool render(const render::FrameView& view, bool interactive = false);
+
+    // The flicker view: the window (its map, frames) and the pixels with a sample in the last
+    // frame judged (the map outside them shows the background).
+    const FlickerWindow& flicker() const { return m_flicker; }
+    const metrics::PixelMask& flickerValid() const { return m_flickerValid; }
+    PaneRecord takeRecord();
+    void restoreRecord(PaneRecord record);
 
     // The error against the reference: tracing (progress 0..1), or its numbers once known.
     bool referenceRunning() const { return m_reference.running(); }
@@ -77,6 +101,8 @@ class Pane {
     bool renderFrame(const render::FrameView& view);
     void rebuildImage();
     void updateReference(const render::FrameView& view, bool interactive);
+    void updateFlicker(const render::FrameView& view);
+    shadow::ShadowTechnique& judge(int spp);
 
     gpu::Device& m_device;
     const render::GpuScene& m_gpuScene;
@@ -99,6 +125,12 @@ class Pane {
     metrics::ImageF m_refVisibility;
     metrics::PixelMask m_valid;
     std::optional<metrics::VisibilityError> m_refError;
+    // The flicker view: the reference technique at the pane technique's samples per pixel (made
+    // when first needed, again when that changes), the window and the last judged frame's mask.
+    std::unique_ptr<shadow::ShadowTechnique> m_judge;
+    int m_judgeSpp = 0;
+    FlickerWindow m_flicker;
+    metrics::PixelMask m_flickerValid;
 };
 
 }  // namespace shadowlab::viewer

@@ -1,6 +1,7 @@
 # The viewer's GPU-free pieces: the saved layout (viewer_config), the script parser
-# (viewer_script; its player is in shadowlab_viewer), the parameter panel (param_panel) and the
-# timing history's statistics (history_stats). A library of their own so tests/viewer builds them without a window or device.
+# (viewer_script; its player is in shadowlab_viewer), the parameter panel (param_panel), the
+# timing history's statistics (history_stats) and the flicker view's window (flicker_window). A
+# library of their own so tests/viewer builds them without a window or device.
 # Included from apps/viewer/CMakeLists.txt; paths are relative to this file so that any
 # CMakeLists may include it.
 add_library(shadowlab_viewer_ui STATIC
@@ -8,6 +9,7 @@ add_library(shadowlab_viewer_ui STATIC
     ${CMAKE_CURRENT_LIST_DIR}/viewer_script.cpp
     ${CMAKE_CURRENT_LIST_DIR}/param_panel.cpp
     ${CMAKE_CURRENT_LIST_DIR}/history_stats.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/flicker_window.cpp
 )
 target_include_directories(shadowlab_viewer_ui PUBLIC ${PROJECT_SOURCE_DIR})
 # Debian's libimgui-dev 1.86. SYSTEM: -Wall -Wextra stays about our code. The core of the .a

@@ -116,7 +116,7 @@ view::Camera Reader::camera(const json& o, const std::string& where) const {
 }
 
 bool validShow(const std::string& show) {
-    if (show == "lit" || show == "visibility" || show == "error") return true;
+    if (show == "lit" || show == "visibility" || show == "error" || show == "flicker") return true;
     const std::string prefix = "debug:";
     if (show.rfind(prefix, 0) != 0 || show.size() == prefix.size()) return false;
     return show.find_first_not_of(
@@ -170,7 +170,7 @@ PaneConfig Reader::pane(const json& o, const std::string& where, PaneConfig base
         p.show = string(o["show"], at(where, "show"));
         if (!validShow(p.show))
             fail(at(where, "show"),
-                 "'" + p.show + "' is not one of lit, visibility, error, debug:<name>");
+                 "'" + p.show + "' is not one of lit, visibility, error, flicker, debug:<name>");
     }
     return p;
 }

@@ -26,7 +26,8 @@
 //                                        booleans or strings ("auto"), validated against the
 //                                        technique's declarations
 //         "show": "lit" }                lit | visibility | error (against the reference) |
-//     ],                                 debug:<name> (a technique's debug image)
+//     ],                                 flicker (against a reference of every frame) |
+//                                        debug:<name> (a technique's debug image)
 //     "window": [1280, 720]              window size in pixels, each in 1..16384
 //   }
 //
@@ -66,7 +67,7 @@ struct PaneConfig {
     // file or made without one is defaultPane(k), never this empty name.
     std::string technique;
     std::vector<std::pair<std::string, std::string>> sets;  // qualified "izb.grid" -> "1024"
-    std::string show = "lit";  // "lit", "visibility", "error" or "debug:<name>"
+    std::string show = "lit";  // "lit", "visibility", "error", "flicker" or "debug:<name>"
 
     bool operator==(const PaneConfig&) const = default;
 };

@@ -169,11 +169,16 @@ void advance(ViewerState& s, float dt) {
     if (!s.scene.baseScene) return;
     // The moving object: a displaced copy of the scene, uploaded again. Its caster clusters,
     // bounds and BVH all follow, so every technique and the reference see the same geometry.
+    // The panes are made again on it and keep what they recorded over the animation.
     const std::vector<PaneConfig> panes = paneConfigs(s.panes);
+    std::vector<PaneRecord> records;
+    for (size_t i = 0; i < panes.size(); ++i) records.push_back(s.panes.all[i]->takeRecord());
     s.panes.all.clear();
     s.scene.setup->scene = scene::animatedScene(*s.scene.baseScene, s.nav.animationTime);
     s.scene.gpuScene = std::make_unique<render::GpuScene>(*s.scene.device, s.scene.setup->scene);
     makePanes(s.panes, s.scene, panes);
+    for (size_t i = 0; i < records.size(); ++i)
+        s.panes.all[i]->restoreRecord(std::move(records[i]));
 }
 
 ViewerConfig currentConfig(const ViewerState& s) {

@@ -69,6 +69,17 @@ void historyPlot(const Pane& pane) {
     ImGui::TextDisabled("over the last %zu renders", s.renders);
 }
 
+// The flicker view's numbers and legend: what the colours mean and what it costs.
+void flickerLegend(const Pane& pane) {
+    const FlickerWindow& f = pane.flicker();
+    ImGui::Text("%zu of %zu frames, %.2f %% of pixels flicker", f.frames(), kFlickerFrames,
+                100.0 * f.flickeringShare(&pane.flickerValid()));
+    ImGui::TextWrapped(
+        "Traces a reference per frame (slow). Sum of |dv - dv_ref| over the frames: black 0, "
+        "purple, red, yellow >= %.0f; grey: no geometry.",
+        double(kFlickerSaturation));
+}
+
 void timingTable(const Pane& pane) {
     if (!ImGui::BeginTable("passes", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp))
         return;
@@ -100,10 +111,11 @@ void paneSection(Pane& pane, size_t i, Interaction& ui) {
     if (ImGui::CollapsingHeader(title, ImGuiTreeNodeFlags_DefaultOpen)) {
         std::string technique = pane.technique();
         if (combo("technique", technique, techniqueNames())) pane.setTechnique(technique);
-        std::vector<std::string> shows = {"lit", "visibility", "error"};
+        std::vector<std::string> shows = {"lit", "visibility", "error", "flicker"};
         for (const std::string& d : pane.debugNames()) shows.push_back("debug:" + d);
         combo("show", pane.show, shows);
         if (!pane.error().empty()) ImGui::TextWrapped("error: %s", pane.error().c_str());
+        if (pane.show == "flicker") flickerLegend(pane);
         if (pane.show == "error") {
             // The reference traces on worker threads: the interface keeps drawing meanwhile.
             if (pane.referenceRunning()) {

@@ -1,9 +1,9 @@
 # The viewer's GPU-free pieces: saved layouts, scripts, the generated parameter panel
-# (headless ImGui) and the timing history's statistics.
+# (headless ImGui), the timing history's statistics and the flicker window.
 # shadowlab_techniques: the registry holds the real techniques, whose declarations the tests
 # validate against and draw; nothing here creates a device.
 add_executable(viewer_tests viewer_config_test.cpp viewer_script_test.cpp param_panel_test.cpp
-    history_stats_test.cpp)
+    history_stats_test.cpp flicker_window_test.cpp)
 target_link_libraries(viewer_tests PRIVATE shadowlab_viewer_ui shadowlab_techniques
     GTest::gtest_main)
 gtest_discover_tests(viewer_tests DISCOVERY_TIMEOUT 60)
@@ -23,3 +23,12 @@ gtest_discover_tests(viewer_app_tests PROPERTIES ENVIRONMENT
     "XDG_RUNTIME_DIR=/tmp;SHADOWLAB_CACHE=${CMAKE_BINARY_DIR}/test-cache" LABELS gpu
     DISCOVERY_TIMEOUT 60)
 
+# A pane's flicker view on lavapipe: a reference traced per frame over a turning sun and the
+# animated scene (a device, no window).
+add_executable(viewer_pane_gpu_tests pane_flicker_test.cpp)
+target_compile_definitions(viewer_pane_gpu_tests PRIVATE SHADOWLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(viewer_pane_gpu_tests PRIVATE shadowlab_viewer shadowlab_techniques
+    shadowlab_gpu_test_env GTest::gtest_main)
+gtest_discover_tests(viewer_pane_gpu_tests PROPERTIES ENVIRONMENT
+    "XDG_RUNTIME_DIR=/tmp;SHADOWLAB_CACHE=${CMAKE_BINARY_DIR}/test-cache" LABELS gpu
+    DISCOVERY_TIMEOUT 60)

@@ -5,7 +5,9 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -257,6 +259,43 @@ TEST_F(ViewerTest, AnimationPlaysTheCameraPathLightAndMovingObject) {
         for (uint32_t x = 0; x < 120; ++x)
             differing += std::fabs(a.at(x, y, 1) - b.at(x, y, 1)) > 0.05f;
     EXPECT_GT(differing, 1000u);
+}
+
+// The flicker view while the animation plays: every frame judged against its own reference.
+// The IZB's pane stays black (and grey where there is no geometry); a coarse hard map's pane
+// shows the heat ramp's colours where its shadow edges step.
+TEST_F(ViewerTest, FlickerViewIsBlackForTheIzbAndColouredForACoarseMap) {
+    const std::string animated = std::string(SHADOWLAB_SOURCE_DIR) + "/assets/scenes/animated.json";
+    const fs::path config = writeConfig("flicker.json", R"({"scene": ")" + animated + R"(",
+        "layout": "two", "window": [800, 300],
+        "panes": [{"technique": "izb", "show": "flicker"},
+                  {"technique": "shadowmap", "show": "flicker",
+                   "set": {"shadowmap.resolution": 256, "shadowmap.filter": "hard"}}]})");
+    const fs::path script = writeConfig("flicker_script.json", R"([
+        {"frame": 1, "animation": "play"}])");
+    const fs::path shot = root() / "flicker.png";
+    const Result r = runViewer("--config " + config.string() + " --script " + script.string() +
+                               " --frames 12 --validation --screenshot " + shot.string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const metrics::ImageF im = metrics::readPng(shot);
+    // Heat colours are far from grey (black and the background are grey); below the labels.
+    const auto coloured = [&](uint32_t x0, uint32_t x1) {
+        size_t n = 0;
+        for (uint32_t y = 24; y < im.height; ++y)
+            for (uint32_t x = x0; x < x1; ++x) {
+                const float a = im.at(x, y, 0), g = im.at(x, y, 1), b = im.at(x, y, 2);
+                n += std::max({a, g, b}) - std::min({a, g, b}) > 0.1f;
+            }
+        return n;
+    };
+    size_t black = 0;  // the IZB's pane shows its map, not only the background
+    for (uint32_t y = 24; y < im.height; ++y)
+        for (uint32_t x = 0; x < 215; ++x) black += im.at(x, y, 0) + im.at(x, y, 1) < 0.01f;
+    EXPECT_GT(black, 10000u);
+    const size_t izb = coloured(0, 215), map = coloured(225, 435);
+    std::printf("[ INFO     ] coloured pixels: izb %zu, shadowmap 256 hard %zu\n", izb, map);
+    EXPECT_EQ(izb, 0u);
+    EXPECT_GT(map, 50u);
 }
 
 // A real click on the panel's generated slider: the map resolution slider's left end is its

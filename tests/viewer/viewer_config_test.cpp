@@ -222,6 +222,17 @@ TEST(ViewerConfig, BuiltInPanesAreValidAndEntriesReplaceTheirKeys) {
     EXPECT_TRUE(c.panes[3].sets.empty());
 }
 
+// Every view a pane offers can be saved and opened again, the flicker view included.
+TEST(ViewerConfig, EveryShowModeIsAccepted) {
+    for (const std::string show : {"lit", "visibility", "error", "flicker", "debug:list_length"}) {
+        const ViewerConfig c = parseViewerConfig(
+            json::parse(R"({"layout": "one", "panes": [{"show": ")" + show + R"("}]})"), "memory");
+        EXPECT_EQ(c.panes[0].show, show);
+    }
+    EXPECT_THROW(parseViewerConfig(json::parse(R"({"panes": [{"show": "flickers"}]})"), "memory"),
+                 std::invalid_argument);
+}
+
 TEST(ViewerConfig, SetNamesAreQualifiedAndValuesCanonical) {
     const ViewerConfig c = parseViewerConfig(json::parse(R"({"layout": "one", "panes": [
         {"technique": "izb", "set": {"grid": "2048", "izb.cull": "off", "spp": "32",
