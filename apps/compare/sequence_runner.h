@@ -72,9 +72,6 @@ class SequenceContext {
     std::map<int, std::vector<metrics::ImageF>> m_same;  // by samples per pixel
 };
 
-// The percentile p in [0, 100] of `values` (linear between order statistics); 0 when empty.
-double percentile(std::vector<double> values, double p);
-
 // Pearson's correlation of x and y (one size); 0 when either is constant or fewer than 2.
 double correlation(const std::vector<double>& x, const std::vector<double>& y);
 
