@@ -65,8 +65,11 @@ TEST(CompareSequence, RunsOfASequenceViewCarryTheirTemporalMetrics) {
         EXPECT_EQ(e["error_same"]["per_frame"].size(), 4u);
         const double excess = e["flicker"]["excess"].get<double>();
         // The IZB: 0 on the grass (tests/temporal/sequence_test.cpp); the map: 0.26 measured.
-        if (run["configuration"] == "izb") EXPECT_EQ(excess, 0.0);
-        if (run["configuration"] == "map") EXPECT_GT(excess, 0.05);
+        if (run["configuration"] == "izb") {
+            EXPECT_EQ(excess, 0.0);
+        } else {
+            EXPECT_GT(excess, 0.05);
+        }
     }
     const std::string csv = readText(o.out / "results.csv");
     const std::string header = csv.substr(0, csv.find('\r'));
