@@ -15,6 +15,7 @@
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
 #include <ImfOutputFile.h>
+#include <ImfStringAttribute.h>
 #include <ImfStringVectorAttribute.h>
 
 #include "framework/metrics/atomic_file.h"
@@ -145,7 +146,7 @@ float srgbToLinear(float encoded) {
 // EXR
 
 void writeExr(const fs::path& path, const ImageF& image,
-              const std::vector<std::string>& channelNames) {
+              const std::vector<std::string>& channelNames, const ExrAttributes& attributes) {
     constexpr const char* kWhat = "EXR image";
     if (const std::string p = shapeProblem(image); !p.empty()) fail("write", kWhat, path, p);
     std::vector<std::string> names =
@@ -168,6 +169,8 @@ void writeExr(const fs::path& path, const ImageF& image,
         header.compression() = Imf::ZIP_COMPRESSION;  // lossless, good on smooth float data
         for (const std::string& n : names) header.channels().insert(n, Imf::Channel(Imf::FLOAT));
         header.insert(kChannelOrderAttribute, Imf::StringVectorAttribute(names));
+        for (const auto& [name, value] : attributes)
+            header.insert(name, Imf::StringAttribute(value));
 
         const size_t xStride = sizeof(float) * image.channels;
         const size_t yStride = xStride * image.width;
@@ -183,7 +186,8 @@ void writeExr(const fs::path& path, const ImageF& image,
     });
 }
 
-ImageF readExr(const fs::path& path, std::vector<std::string>* channelNames) {
+ImageF readExr(const fs::path& path, std::vector<std::string>* channelNames,
+               ExrAttributes* attributes) {
     constexpr const char* kWhat = "EXR image";
     requireReadable(path, kWhat);
     try {
@@ -220,6 +224,13 @@ ImageF readExr(const fs::path& path, std::vector<std::string>* channelNames) {
         file.setFrameBuffer(frame);
         file.readPixels(dw.min.y, dw.max.y);
         if (channelNames) *channelNames = names;
+        if (attributes) {
+            attributes->clear();
+            for (auto it = header.begin(); it != header.end(); ++it) {
+                if (const auto* a = dynamic_cast<const Imf::StringAttribute*>(&it.attribute()))
+                    (*attributes)[it.name()] = a->value();
+            }
+        }
         return image;
     } catch (const std::exception& e) {
         // Our own fail() messages pass through; OpenEXR's (Iex) become one sentence about the file.

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -13,22 +14,29 @@
 
 namespace shadowlab::metrics {
 
+// String attributes of an EXR header beyond the ones the format and readExr use, by name (e.g.
+// what a cached image was computed from: techniques/reference/reference_cache.h).
+using ExrAttributes = std::map<std::string, std::string>;
+
 // Writes all channels as 32-bit float (ZIP compression, lossless: values including NaN/Inf
 // round-trip bit for bit). Channel names, when empty, default by channel count: 1 -> "Y",
 // 2 -> "Y","A", 3 -> "R","G","B", 4 -> "R","G","B","A"; otherwise channelNames.size() must equal
 // image.channels and the names must be unique and non-empty (e.g. {"visibility"} or
 // {"X","Y","Z"} for a position dump). Any channel count >= 1 is allowed with explicit names.
 // EXR stores channels sorted by name, so the given order is also saved in a string attribute
-// ("shadowlab.channelOrder") that readExr uses to restore it.
+// ("shadowlab.channelOrder") that readExr uses to restore it. `attributes` are stored as string
+// attributes of the header.
 void writeExr(const std::filesystem::path& path, const ImageF& image,
-              const std::vector<std::string>& channelNames = {});
+              const std::vector<std::string>& channelNames = {},
+              const ExrAttributes& attributes = {});
 
 // Reads every channel as 32-bit float (half and uint channels are converted). Channel order:
 // the saved shadowlab order if present, else R,G,B,A order when the channels are a subset of
 // those (Y before A likewise), else the file's (alphabetical) order. Pixels outside the data
 // window are not represented: the image is the data window. channelNames (optional) receives
-// the names in the returned order.
-ImageF readExr(const std::filesystem::path& path, std::vector<std::string>* channelNames = nullptr);
+// the names in the returned order; attributes (optional) every string attribute of the header.
+ImageF readExr(const std::filesystem::path& path, std::vector<std::string>* channelNames = nullptr,
+               ExrAttributes* attributes = nullptr);
 
 // 8-bit PNG from 1 (grey), 2 (grey+alpha), 3 (RGB) or 4 (RGBA) channels holding 0..1: each value
 // is clamped to [0,1] and rounded to v * 255; NaN and +-Inf are written as 0. With srgbEncode,

@@ -92,6 +92,18 @@ TEST_F(ImageIo, ExrNamedChannelsKeepTheirOrder) {
     EXPECT_EQ(listFiles(), (std::vector<std::string>{"g.exr", "many.exr", "pos.exr", "vis.exr"}));
 }
 
+TEST_F(ImageIo, ExrStringAttributesRoundTrip) {
+    const ImageF vis = randomImage(4, 3, 1, 11);
+    const ExrAttributes attributes{{"shadowlab.test", "a;b=0x1.8p+0,"}, {"shadowlab.empty", ""}};
+    writeExr(m_dir / "a.exr", vis, {"visibility"}, attributes);
+    ExrAttributes back{{"stale", "cleared by readExr"}};
+    EXPECT_TRUE(bitEqual(vis, readExr(m_dir / "a.exr", nullptr, &back)));
+    EXPECT_EQ(back, attributes);  // only string attributes: the channel order is a vector
+    writeExr(m_dir / "none.exr", vis, {"visibility"});
+    readExr(m_dir / "none.exr", nullptr, &back);
+    EXPECT_TRUE(back.empty());
+}
+
 TEST_F(ImageIo, ExrRejectsBadInput) {
     const auto path = m_dir / "bad.exr";
     EXPECT_NE(messageOf([&] { writeExr(path, ImageF(2, 2, 5)); }).find(path.string()),
