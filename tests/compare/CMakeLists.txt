@@ -6,7 +6,7 @@ target_link_libraries(compare_report_tests PRIVATE shadowlab_report GTest::gtest
 # The browser test keeps its screenshot of the page as an artefact for people to look at.
 target_compile_definitions(compare_report_tests PRIVATE
     SHADOWLAB_REPORT_SCREENSHOT="${CMAKE_BINARY_DIR}/test-artifacts/report_screenshot.png")
-gtest_discover_tests(compare_report_tests DISCOVERY_TIMEOUT 60)
+shadowlab_gtest(compare_report_tests)
 
 # The runner: sweep files, the run store, and `shadowlab compare` end to end.
 add_executable(compare_tests sweep_file_test.cpp run_store_test.cpp compare_command_test.cpp)
@@ -18,5 +18,5 @@ add_dependencies(compare_tests shadowlab)
 # One process for the whole suite: the end-to-end cases share one full run (resume, shards and
 # merge are compared with it), which a process per case would repeat.
 add_test(NAME compare_tests COMMAND compare_tests)
-set_tests_properties(compare_tests PROPERTIES ENVIRONMENT
-    "XDG_RUNTIME_DIR=/tmp;SHADOWLAB_CACHE=${CMAKE_BINARY_DIR}/test-cache" LABELS gpu TIMEOUT 1200)
+shadowlab_test_environment(compare_tests compare_tests)
+set_tests_properties(compare_tests PROPERTIES LABELS gpu TIMEOUT 1200)

@@ -5,6 +5,4 @@ add_executable(conformance_tests conformance_test.cpp)
 target_compile_definitions(conformance_tests PRIVATE SHADOWLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(conformance_tests PRIVATE shadowlab_app shadowlab_viewer_ui
     shadowlab_test_scenes shadowlab_gpu_test_env GTest::gtest_main)
-gtest_discover_tests(conformance_tests PROPERTIES ENVIRONMENT
-    "XDG_RUNTIME_DIR=/tmp;SHADOWLAB_CACHE=${CMAKE_BINARY_DIR}/test-cache" LABELS gpu
-    DISCOVERY_TIMEOUT 60)
+shadowlab_gtest(conformance_tests LABELS gpu)

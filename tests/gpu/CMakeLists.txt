@@ -4,5 +4,5 @@ target_link_libraries(shadowlab_gpu_test_env PUBLIC shadowlab_gpu GTest::gtest)
 
 add_executable(gpu_tests device_test.cpp spirv_reflect_test.cpp)
 target_link_libraries(gpu_tests PRIVATE shadowlab_gpu_test_env GTest::gtest_main)
-gtest_discover_tests(gpu_tests PROPERTIES ENVIRONMENT "XDG_RUNTIME_DIR=/tmp" LABELS gpu DISCOVERY_TIMEOUT 60)
+shadowlab_gtest(gpu_tests LABELS gpu)
 shadowlab_add_shaders(gpu_tests fill.comp reflect.comp)

@@ -10,7 +10,7 @@ add_executable(graph_tests
     handle_types_test.cpp
 )
 target_link_libraries(graph_tests PRIVATE shadowlab_graph GTest::gmock GTest::gtest_main)
-gtest_discover_tests(graph_tests)
+shadowlab_gtest(graph_tests)
 
 # UsageFor's compile-time check: usage_compile_check.cpp with CASE 0 must compile, and every other
 # case must fail with UsageFor's diagnostic (naming usageIsForTheOtherResourceType), not merely
@@ -26,6 +26,7 @@ foreach(check_case RANGE 7)
     add_test(NAME graph_usage_compile_check_${check_case}
              COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only ${graph_check_includes}
                      -DCASE=${check_case} ${CMAKE_CURRENT_SOURCE_DIR}/usage_compile_check.cpp)
+    shadowlab_test_environment(graph_usage_compile_check_${check_case} graph_usage_compile_check)
     if(check_case GREATER 0)
         set_tests_properties(graph_usage_compile_check_${check_case} PROPERTIES
                              PASS_REGULAR_EXPRESSION "usageIsForTheOtherResourceType")

@@ -2,10 +2,10 @@ add_executable(izb_tests izb_test.cpp izb_spp32_test.cpp izb_coverage_lut_test.c
     izb_stress_view_test.cpp izb_work_test.cpp)
 target_compile_definitions(izb_tests PRIVATE SHADOWLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(izb_tests PRIVATE shadowlab_app shadowlab_test_scenes shadowlab_gpu_test_env GTest::gtest_main)
-gtest_discover_tests(izb_tests PROPERTIES ENVIRONMENT "XDG_RUNTIME_DIR=/tmp" LABELS gpu DISCOVERY_TIMEOUT 60)
+shadowlab_gtest(izb_tests LABELS gpu)
 # scripts/device_check.sh --dry: the NVIDIA check's every step on this build and lavapipe.
 add_test(NAME device_check_dry
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/device_check.sh --dry)
-set_tests_properties(device_check_dry PROPERTIES
-    ENVIRONMENT "XDG_RUNTIME_DIR=/tmp;SHADOWLAB_BUILD=${CMAKE_BINARY_DIR};OUT=${CMAKE_BINARY_DIR}/device-check-dry"
-    LABELS gpu TIMEOUT 300)
+shadowlab_test_environment(device_check_dry device_check_dry SHADOWLAB_BUILD=${CMAKE_BINARY_DIR}
+    OUT=${CMAKE_BINARY_DIR}/device-check-dry)
+set_tests_properties(device_check_dry PROPERTIES LABELS gpu TIMEOUT 300)

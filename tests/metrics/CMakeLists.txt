@@ -7,4 +7,4 @@ add_executable(metrics_tests
     temporal_test.cpp
 )
 target_link_libraries(metrics_tests PRIVATE shadowlab_metrics GTest::gtest_main)
-gtest_discover_tests(metrics_tests)
+shadowlab_gtest(metrics_tests)

@@ -4,9 +4,13 @@ add_executable(reference_tests
     sampling_test.cpp
     gbuffer_match_test.cpp
     cache_test.cpp
+    test_isolation_test.cpp
     timing_test.cpp
     reference_scenes.cpp)
 shadowlab_add_shaders(reference_tests sampling_check.comp)
 target_link_libraries(reference_tests PRIVATE shadowlab_test_scenes shadowlab_reference_core shadowlab_render
-    shadowlab_gpu_test_env GTest::gtest_main)
-gtest_discover_tests(reference_tests PROPERTIES ENVIRONMENT "XDG_RUNTIME_DIR=/tmp" DISCOVERY_TIMEOUT 60)
+    shadowlab_gpu_test_env nlohmann_json::nlohmann_json GTest::gtest_main)
+# TestIsolation reads this build tree's test listing.
+target_compile_definitions(reference_tests PRIVATE SHADOWLAB_CTEST="${CMAKE_CTEST_COMMAND}"
+    SHADOWLAB_BUILD_DIR="${CMAKE_BINARY_DIR}")
+shadowlab_gtest(reference_tests)

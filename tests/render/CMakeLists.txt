@@ -6,4 +6,4 @@ target_link_libraries(shadowlab_test_scenes PUBLIC shadowlab_scene)
 add_executable(render_tests gbuffer_test.cpp bounds_test.cpp graph_gpu_test.cpp light_depth_test.cpp prefix_sum_test.cpp
     cascade_layout_test.cpp caster_culling_test.cpp)
 target_link_libraries(render_tests PRIVATE shadowlab_test_scenes shadowlab_render shadowlab_gpu_test_env GTest::gtest_main)
-gtest_discover_tests(render_tests PROPERTIES ENVIRONMENT "XDG_RUNTIME_DIR=/tmp" LABELS gpu DISCOVERY_TIMEOUT 60)
+shadowlab_gtest(render_tests LABELS gpu)

@@ -12,4 +12,4 @@ add_executable(scene_tests
 target_link_libraries(scene_tests PRIVATE shadowlab_scene GTest::gtest_main)
 target_compile_definitions(scene_tests PRIVATE
     SHADOWLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(scene_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+shadowlab_gtest(scene_tests TIMEOUT 300)

@@ -3,6 +3,4 @@
 add_executable(temporal_tests sequence_test.cpp compare_sequence_test.cpp)
 target_compile_definitions(temporal_tests PRIVATE SHADOWLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(temporal_tests PRIVATE shadowlab_app shadowlab_gpu_test_env GTest::gtest_main)
-gtest_discover_tests(temporal_tests PROPERTIES ENVIRONMENT
-    "XDG_RUNTIME_DIR=/tmp;SHADOWLAB_CACHE=${CMAKE_BINARY_DIR}/test-cache" LABELS gpu
-    DISCOVERY_TIMEOUT 60 TIMEOUT 900)
+shadowlab_gtest(temporal_tests LABELS gpu TIMEOUT 900)

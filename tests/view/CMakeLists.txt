@@ -5,4 +5,4 @@ add_executable(view_tests
     light_space_test.cpp
 )
 target_link_libraries(view_tests PRIVATE shadowlab_view GTest::gtest_main)
-gtest_discover_tests(view_tests)
+shadowlab_gtest(view_tests)

@@ -5,12 +5,12 @@
 add_executable(viewer_tests viewer_config_test.cpp viewer_script_test.cpp param_panel_test.cpp)
 target_link_libraries(viewer_tests PRIVATE shadowlab_viewer_ui shadowlab_techniques
     GTest::gtest_main)
-gtest_discover_tests(viewer_tests DISCOVERY_TIMEOUT 60)
+shadowlab_gtest(viewer_tests)
 
 # The pane's reference key (no window, no device).
 add_executable(viewer_pane_tests reference_key_test.cpp)
 target_link_libraries(viewer_pane_tests PRIVATE shadowlab_viewer GTest::gtest_main)
-gtest_discover_tests(viewer_pane_tests DISCOVERY_TIMEOUT 60)
+shadowlab_gtest(viewer_pane_tests)
 
 # The viewer itself, under Xvfb on lavapipe (one process: each case starts the viewer).
 add_executable(viewer_app_tests viewer_app_test.cpp)
@@ -18,6 +18,4 @@ target_link_libraries(viewer_app_tests PRIVATE shadowlab_metrics GTest::gtest_ma
 target_compile_definitions(viewer_app_tests PRIVATE SHADOWLAB_VIEWER="$<TARGET_FILE:shadowlab-viewer>"
     SHADOWLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(viewer_app_tests shadowlab-viewer)
-gtest_discover_tests(viewer_app_tests PROPERTIES ENVIRONMENT
-    "XDG_RUNTIME_DIR=/tmp;SHADOWLAB_CACHE=${CMAKE_BINARY_DIR}/test-cache" LABELS gpu
-    DISCOVERY_TIMEOUT 60)
+shadowlab_gtest(viewer_app_tests LABELS gpu)
