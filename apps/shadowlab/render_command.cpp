@@ -53,6 +53,8 @@ RenderResult runRender(const RenderOptions& opt) {
     const scene::Scene& scene = setup.scene;
 
     gpu::Device device({opt.validation, opt.deviceName});
+    // Before the scene is uploaded: a frame the device cannot hold is one sentence with the sizes.
+    shadow::FrameRunner::checkFrameSize(device.allocationLimits(), opt.width, opt.height);
     std::printf("device: %s (%s, driver %s)\n", device.info().name.c_str(),
                 device.info().type.c_str(), device.info().driver.c_str());
     std::printf("scene: %s, %zu triangles (%zu degenerate and %zu non-finite dropped)\n",
@@ -98,7 +100,8 @@ RenderResult runRender(const RenderOptions& opt) {
     stats["frames"] = opt.frames;
     stats["warmup"] = opt.warmup;
     stats["technique"] = opt.technique;
-    stats["params"] = opt.technique == shadow::kUnshadowed ? nlohmann::json::object() : params.toJson();
+    stats["params"] =
+        opt.technique == shadow::kUnshadowed ? nlohmann::json::object() : params.toJson();
     stats["passes"] = nlohmann::json::array();
     for (const auto& p : result.passes)
         stats["passes"].push_back(

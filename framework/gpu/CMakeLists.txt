@@ -11,6 +11,7 @@ target_include_directories(shadowlab_spirv PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(shadowlab_spirv PUBLIC Vulkan::Headers PRIVATE PkgConfig::SPIRV_CROSS)
 
 add_library(shadowlab_gpu STATIC
+    allocation_check.cpp
     device.cpp
     device_memory.cpp
     vk_check.cpp

@@ -241,9 +241,12 @@ void Device::createDevice(bool presentation) {
     }
     VkPhysicalDeviceMaintenance3Properties maintenance3{
         VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES};
+    VkPhysicalDeviceMaintenance4Properties maintenance4{
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_4_PROPERTIES};
     VkPhysicalDeviceProperties2 props2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
     props2.pNext = &maintenance3;
-    maintenance3.pNext = &driver;
+    maintenance3.pNext = &maintenance4;
+    maintenance4.pNext = &driver;
     if (hasConservative) driver.pNext = &conservative;
     vkGetPhysicalDeviceProperties2(m_physical, &props2);
     m_maxAllocation = maintenance3.maxMemoryAllocationSize;
@@ -375,6 +378,20 @@ void Device::createDevice(bool presentation) {
     m_features.maxStorageBufferRange = props.limits.maxStorageBufferRange;
     for (int i = 0; i < 3; ++i)
         m_features.maxComputeWorkGroupCount[i] = props.limits.maxComputeWorkGroupCount[i];
+
+    m_limits.deviceName = m_info.name;
+    m_limits.maxBufferSize = maintenance4.maxBufferSize;
+    m_limits.maxMemoryAllocationSize = m_maxAllocation;
+    m_limits.maxImageDimension2D = props.limits.maxImageDimension2D;
+    m_limits.maxImageArrayLayers = props.limits.maxImageArrayLayers;
+    for (uint32_t t = 0; t < m_memory.memoryTypeCount; ++t) {
+        const VkMemoryType& type = m_memory.memoryTypes[t];
+        const VkDeviceSize heap = m_memory.memoryHeaps[type.heapIndex].size;
+        if (type.propertyFlags & VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT)
+            m_limits.deviceLocalHeap = std::max(m_limits.deviceLocalHeap, heap);
+        if (type.propertyFlags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT)
+            m_limits.hostVisibleHeap = std::max(m_limits.hostVisibleHeap, heap);
+    }
 }
 
 VkResult Device::submit(const VkSubmitInfo& info, VkFence fence) {

@@ -12,6 +12,8 @@
 
 #include <vulkan/vulkan.h>
 
+#include "framework/gpu/allocation_check.h"
+
 namespace shadowlab::gpu {
 
 struct DeviceOptions {
@@ -76,6 +78,9 @@ class Device {
     const Features& features() const { return m_features; }
     const DeviceInfo& info() const { return m_info; }
     const VkPhysicalDeviceMemoryProperties& memoryProperties() const { return m_memory; }
+    // What every buffer and image is checked against before it is created (checkBuffer,
+    // checkImage); resources.cpp and the graph executor check each one.
+    const AllocationLimits& allocationLimits() const { return m_limits; }
 
     // Index of a memory type allowed by typeBits with all of `required`; throws if none.
     uint32_t memoryType(uint32_t typeBits, VkMemoryPropertyFlags required) const;
@@ -130,7 +135,8 @@ class Device {
     Features m_features;
     DeviceInfo m_info;
     VkPhysicalDeviceMemoryProperties m_memory{};
-    VkDeviceSize m_maxAllocation = 0;             // maxMemoryAllocationSize (0: not reported)
+    VkDeviceSize m_maxAllocation = 0;  // maxMemoryAllocationSize (0: not reported)
+    AllocationLimits m_limits;
     uint64_t m_loseAfter = 0, m_submissions = 0;  // fault injection (submit())
     mutable std::mutex m_allocMutex;
     std::vector<VkDeviceSize> m_heapUsed;  // per heap

@@ -54,9 +54,10 @@ Heap& Heap::operator=(Heap&& other) noexcept {
 
 // ---- Buffer -----------------------------------------------------------------------------------
 
-Buffer::Buffer(Device& device, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUse use)
+Buffer::Buffer(Device& device, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUse use,
+               std::string_view what)
     : m_device(&device), m_size(size), m_usage(usage) {
-    if (size == 0) throw GpuError("cannot create a buffer of size 0");
+    checkBuffer(device.allocationLimits(), what, size, use != MemoryUse::DeviceLocal);
     VkBufferCreateInfo ci{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
     ci.size = size;
     // Transfer both ways so any buffer can be filled, cleared and read back.
@@ -114,7 +115,8 @@ void Buffer::upload(const void* data, VkDeviceSize bytes, VkDeviceSize offset) {
         std::memcpy(static_cast<uint8_t*>(m_mapped) + offset, data, bytes);
         return;
     }
-    Buffer staging(*m_device, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::Upload);
+    Buffer staging(*m_device, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::Upload,
+                   "the staging buffer of an upload");
     std::memcpy(staging.mapped(), data, bytes);
     m_device->oneShot([&](VkCommandBuffer cmd) {
         VkBufferCopy copy{0, offset, bytes};
@@ -129,7 +131,8 @@ void Buffer::download(void* data, VkDeviceSize bytes, VkDeviceSize offset) const
         std::memcpy(data, static_cast<const uint8_t*>(m_mapped) + offset, bytes);
         return;
     }
-    Buffer staging(*m_device, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
+    Buffer staging(*m_device, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback,
+                   "the staging buffer of a download");
     m_device->oneShot([&](VkCommandBuffer cmd) {
         VkBufferCopy copy{offset, 0, bytes};
         vkCmdCopyBuffer(cmd, m_buffer, staging.handle(), 1, &copy);
@@ -164,16 +167,8 @@ VkMemoryRequirements Image::requirements(Device& device, const ImageCreate& desc
 }
 
 void Image::create(Device& device, const ImageCreate& desc) {
-    if (desc.width == 0 || desc.height == 0 || desc.layers == 0) {
-        throw GpuError("cannot create an image of size " + std::to_string(desc.width) + "x" +
-                       std::to_string(desc.height) + "x" + std::to_string(desc.layers));
-    }
-    uint32_t maxDim = device.features().maxImageDimension2D;
-    if (desc.width > maxDim || desc.height > maxDim) {
-        throw GpuError("image size " + std::to_string(desc.width) + "x" +
-                       std::to_string(desc.height) + " exceeds the device limit of " +
-                       std::to_string(maxDim));
-    }
+    checkImage(device.allocationLimits(), desc.name.empty() ? "an image" : desc.name, desc.width,
+               desc.height, desc.layers, desc.format);
     m_device = &device;
     m_desc = desc;
     VkImageCreateInfo ci = imageInfo(desc);
@@ -259,7 +254,8 @@ std::vector<uint8_t> readImage(Device& device, const Image& image, VkImageLayout
     if (texel == 0)
         throw GpuError("cannot read back an image of format " + std::to_string(d.format));
     VkDeviceSize bytes = VkDeviceSize(d.width) * d.height * texel;
-    Buffer staging(device, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
+    Buffer staging(device, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback,
+                   d.name.empty() ? "an image readback" : "the readback of " + d.name);
     device.oneShot([&](VkCommandBuffer cmd) {
         VkImageMemoryBarrier toSrc{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
         toSrc.srcAccessMask = VK_ACCESS_MEMORY_WRITE_BIT;

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <cstring>
 #include <span>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include <vulkan/vulkan.h>
@@ -41,8 +43,10 @@ class Heap {
 class Buffer {
   public:
     Buffer() = default;
+    // `what` names it in the sentence that refuses a size the device cannot hold (checkBuffer,
+    // before any Vulkan call): "the G-buffer position readback".
     Buffer(Device& device, VkDeviceSize size, VkBufferUsageFlags usage,
-           MemoryUse use = MemoryUse::DeviceLocal);
+           MemoryUse use = MemoryUse::DeviceLocal, std::string_view what = "a buffer");
     ~Buffer();
     Buffer(Buffer&& other) noexcept { *this = std::move(other); }
     Buffer& operator=(Buffer&& other) noexcept;
@@ -79,6 +83,9 @@ struct ImageCreate {
     VkFormat format = VK_FORMAT_R8G8B8A8_UNORM;
     VkImageUsageFlags usage = 0;
     bool array = false;  // an array view even with one layer (graph::ImageDesc::array)
+    // Names it in the sentence that refuses a size the device cannot hold (checkImage, before
+    // any Vulkan call); empty: "an image".
+    std::string name;
 };
 
 class Image {

@@ -87,6 +87,23 @@ gpu::ImageCreate imageCreate(const ImageDesc& d, VkImageUsageFlags usage) {
             d.array};
 }
 
+// Every transient against the device's limits before Vulkan sees its description (the memory
+// requirement queries of the second compile included), named as the graph names it.
+void checkTransients(const gpu::AllocationLimits& limits, const RenderGraph& graph,
+                     const CompiledGraph& c) {
+    for (const Allocation& a : c.allocations) {
+        const std::string& name = graph.resourceName(a.resource);
+        if (graph.resourceType(a.resource) == ResourceType::Image) {
+            const ImageDesc& d = graph.imageDesc(a.resource);
+            gpu::checkImage(limits, "the frame's image '" + name + "'", d.width, d.height, d.layers,
+                            d.format);
+        } else {
+            gpu::checkBuffer(limits, "the frame's buffer '" + name + "'",
+                             bufferInfo(graph.bufferDesc(a.resource).size, 0).size);
+        }
+    }
+}
+
 }  // namespace
 
 GraphExecutor::GraphExecutor(gpu::Device& device)
@@ -159,9 +176,10 @@ void GraphExecutor::allocate(const RenderGraph& graph) {
     for (const Allocation& a : c.allocations) {
         Physical& p = *m_physical[a.resource];
         if (graph.resourceType(a.resource) == ResourceType::Image) {
-            p.image = gpu::Image(m_device,
-                                 imageCreate(graph.imageDesc(a.resource), c.imageUsage[a.resource]),
-                                 *m_heap, a.offset);
+            gpu::ImageCreate ci =
+                imageCreate(graph.imageDesc(a.resource), c.imageUsage[a.resource]);
+            ci.name = "the frame's image '" + graph.resourceName(a.resource) + "'";
+            p.image = gpu::Image(m_device, ci, *m_heap, a.offset);
             p.vkImage = p.image.handle();
             p.vkView = p.image.view();
         } else {
@@ -185,6 +203,7 @@ void GraphExecutor::record(RenderGraph& graph, VkCommandBuffer cmd) {
     const CompiledGraph& first = graph.compiled();
     std::vector<VkImageUsageFlags> imageUsage = first.imageUsage;
     std::vector<VkBufferUsageFlags> bufferUsage = first.bufferUsage;
+    checkTransients(m_device.allocationLimits(), graph, first);
     graph.compile([&](uint32_t r) -> MemoryRequirement {
         VkMemoryRequirements req;
         if (graph.resourceType(r) == ResourceType::Image) {

@@ -38,9 +38,11 @@ GpuScene::GpuScene(gpu::Device& device, const scene::Scene& scene) : m_scene(sce
     m_triangles = static_cast<uint32_t>(indices.size() / 3);
     VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
     m_vertices = gpu::Buffer(device, vertices.size() * sizeof(Vertex),
-                             usage | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+                             usage | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, gpu::MemoryUse::DeviceLocal,
+                             "the scene's vertex buffer");
     m_indices = gpu::Buffer(device, indices.size() * sizeof(uint32_t),
-                            usage | VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+                            usage | VK_BUFFER_USAGE_INDEX_BUFFER_BIT, gpu::MemoryUse::DeviceLocal,
+                            "the scene's index buffer");
     m_vertices.upload(vertices.data(), m_vertices.size());
     m_indices.upload(indices.data(), m_indices.size());
 }

@@ -16,9 +16,11 @@ struct BufferData {
 
 namespace shadowlab::render {
 
-gpu::Buffer makeReadbackBuffer(gpu::Device& device, const graph::ImageDesc& desc) {
+gpu::Buffer makeReadbackBuffer(gpu::Device& device, const graph::ImageDesc& desc,
+                               std::string_view what) {
     VkDeviceSize bytes = VkDeviceSize(desc.width) * desc.height * gpu::bytesPerTexel(desc.format);
-    return gpu::Buffer(device, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryUse::Readback);
+    return gpu::Buffer(device, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryUse::Readback,
+                       what);
 }
 
 void addImageReadback(graph::RenderGraph& graph, graph::ImageHandle image, const gpu::Buffer& dst,

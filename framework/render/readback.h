@@ -3,6 +3,8 @@
 // caller owns. The pass has a side effect, so it is never culled, and it makes its source a
 // contributing output.
 
+#include <string_view>
+
 #include "framework/gpu/resources.h"
 #include "framework/graph/render_graph.h"
 
@@ -20,7 +22,9 @@ void addBufferReadback(graph::RenderGraph& graph, graph::BufferHandle buffer,
 graph::ImageHandle addImageUpload(graph::RenderGraph& graph, const std::string& name,
                                   const graph::ImageDesc& desc, const gpu::Buffer& src);
 
-// Host buffer sized for one layer of an image of this description.
-gpu::Buffer makeReadbackBuffer(gpu::Device& device, const graph::ImageDesc& desc);
+// Host buffer sized for one layer of an image of this description; `what` names it in a refusal
+// (gpu::checkBuffer).
+gpu::Buffer makeReadbackBuffer(gpu::Device& device, const graph::ImageDesc& desc,
+                               std::string_view what = "an image readback");
 
 }  // namespace shadowlab::render

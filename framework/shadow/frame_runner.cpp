@@ -29,11 +29,17 @@ metrics::ImageF floatImage(const gpu::Buffer& b, uint32_t w, uint32_t h, uint32_
     return img;
 }
 
+// The frame size is checked before any member creates a GPU object.
+gpu::Device& checkedFor(gpu::Device& device, uint32_t width, uint32_t height) {
+    FrameRunner::checkFrameSize(device.allocationLimits(), width, height);
+    return device;
+}
+
 }  // namespace
 
 FrameRunner::FrameRunner(gpu::Device& device, const render::GpuScene& scene, uint32_t width,
                          uint32_t height)
-    : m_device(device),
+    : m_device(checkedFor(device, width, height)),
       m_scene(scene),
       m_width(width),
       m_height(height),
@@ -41,15 +47,47 @@ FrameRunner::FrameRunner(gpu::Device& device, const render::GpuScene& scene, uin
       m_shade(device),
       m_executor(device),
       m_submitter(device, 1) {
-    auto host = [&](VkFormat f) {
-        return render::makeReadbackBuffer(device, {width, height, 1, f});
+    auto host = [&](VkFormat f, const char* what) {
+        return render::makeReadbackBuffer(device, {width, height, 1, f}, what);
     };
-    m_litHost = host(render::kLitFormat);
-    m_visHost = host(render::kVisibilityFormat);
-    m_posHost = host(render::kPositionFormat);
-    m_normalHost = host(render::kNormalFormat);
-    m_geoHost = host(render::kNormalFormat);
-    m_depthHost = host(render::kDepthFormat);
+    m_litHost = host(render::kLitFormat, "the lit image's readback");
+    m_visHost = host(render::kVisibilityFormat, "the visibility image's readback");
+    m_posHost = host(render::kPositionFormat, "the G-buffer position readback");
+    m_normalHost = host(render::kNormalFormat, "the G-buffer normal readback");
+    m_geoHost = host(render::kNormalFormat, "the G-buffer geometric normal readback");
+    m_depthHost = host(render::kDepthFormat, "the G-buffer depth readback");
+}
+
+void FrameRunner::checkFrameSize(const gpu::AllocationLimits& limits, uint32_t width,
+                                 uint32_t height) {
+    struct FrameImage {
+        const char* name;
+        VkFormat format;
+        bool gbuffer;   // an attachment of the G-buffer pass: alive with the other four
+        bool readBack;  // has a host buffer of its own (the constructor's)
+    };
+    // The names are render::GBufferPass's and ShadePass's images, as a refusal names them.
+    constexpr FrameImage kImages[] = {
+        {"the G-buffer position image", render::kPositionFormat, true, true},
+        {"the G-buffer normal image", render::kNormalFormat, true, true},
+        {"the G-buffer geometric normal image", render::kNormalFormat, true, true},
+        {"the G-buffer depth image", render::kDepthFormat, true, true},
+        {"the G-buffer albedo image", render::kAlbedoFormat, true, false},
+        {"the visibility image", render::kVisibilityFormat, false, true},
+        {"the lit image", render::kLitFormat, false, true},
+    };
+    const std::string size = std::to_string(width) + "x" + std::to_string(height);
+    VkDeviceSize gbufferBytes = 0, readbackBytes = 0;
+    for (const FrameImage& i : kImages) {
+        gpu::checkImage(limits, i.name, width, height, 1, i.format);
+        const VkDeviceSize bytes = VkDeviceSize(width) * height * gpu::bytesPerTexel(i.format);
+        if (i.gbuffer) gbufferBytes += bytes;
+        if (!i.readBack) continue;
+        gpu::checkBuffer(limits, std::string(i.name) + "'s readback at " + size, bytes, true);
+        readbackBytes += bytes;
+    }
+    gpu::checkTogether(limits, "the G-buffer's five images at " + size, gbufferBytes);
+    gpu::checkTogether(limits, "the frame's six readback buffers at " + size, readbackBytes, true);
 }
 
 FrameRunner::~FrameRunner() = default;
@@ -114,7 +152,9 @@ FrameResult FrameRunner::run(const render::FrameView& view, ShadowTechnique* tec
             const graph::ImageDesc& desc = graph.imageDesc(handle.resource);
             if (desc.format != VK_FORMAT_R32_SFLOAT)
                 throw std::logic_error("debug image '" + name + "' is not R32_SFLOAT");
-            debugHost.emplace_back(name, render::makeReadbackBuffer(m_device, desc));
+            debugHost.emplace_back(
+                name, render::makeReadbackBuffer(m_device, desc,
+                                                 "the readback of debug image '" + name + "'"));
             debugDescs.push_back(desc);
             render::addImageReadback(graph, handle, debugHost.back().second);
         }

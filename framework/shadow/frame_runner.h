@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "framework/gpu/allocation_check.h"
 #include "framework/gpu/frame_submitter.h"
 #include "framework/gpu/resources.h"
 #include "framework/graph/executor.h"
@@ -44,6 +45,8 @@ struct FrameResult {
 
 class FrameRunner {
   public:
+    // Refuses (gpu::AllocationRefused) a frame size the device cannot hold before anything is
+    // allocated: checkFrameSize first.
     FrameRunner(gpu::Device& device, const render::GpuScene& scene, uint32_t width,
                 uint32_t height);
     ~FrameRunner();
@@ -54,6 +57,14 @@ class FrameRunner {
 
     // The G-buffer of a view on the host (what host techniques receive).
     HostGBuffer readHostGBuffer(const render::FrameView& view);
+
+    // What every frame of width x height allocates whatever the technique: the G-buffer, the
+    // visibility and lit images (each against the image limits, together against the
+    // device-local heap, as the graph places them in one heap) and the host readback buffers.
+    // Throws gpu::AllocationRefused with one sentence naming the first that does not fit. Needs
+    // no GPU work: callers check a size before loading a scene.
+    static void checkFrameSize(const gpu::AllocationLimits& limits, uint32_t width,
+                               uint32_t height);
 
   private:
     void submit(graph::RenderGraph& graph);

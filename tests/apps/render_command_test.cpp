@@ -110,6 +110,25 @@ TEST(RenderCommand, BadArgumentsFailCleanly) {
     }
 }
 
+// A frame the device cannot hold (16384^2: its G-buffer alone is 10 GiB, over lavapipe's 2 GiB
+// allocations) is refused before the scene is uploaded, whatever the technique: exit code 1,
+// one sentence with the sizes, no Vulkan call or source path, nothing written.
+TEST(RenderCommand, OversizedFrameIsRefusedWithTheSizes) {
+    fs::path out = freshDir("oversized");
+    for (const char* technique : {"izb", "shadowmap", "reference", "none"}) {
+        CommandResult r = runCli(std::string("render --width 16384 --height 16384 --technique ") +
+                                 technique + " --out " + out.string());
+        EXPECT_EQ(r.exitCode, 1) << technique << ": " << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << technique << ": " << r.err;
+        EXPECT_NE(r.err.find("16384x16384"), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find(" MiB"), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("allows at most"), std::string::npos) << r.err;
+        EXPECT_EQ(r.err.find("Vulkan call"), std::string::npos) << r.err;
+        EXPECT_EQ(r.err.find(".cpp"), std::string::npos) << r.err;
+        EXPECT_FALSE(fs::exists(out / "stats.json")) << technique;
+    }
+}
+
 // An output folder that cannot be made is refused before any GPU work, with one sentence,
 // and nothing is left behind (/proc refuses new entries even to root).
 TEST(RenderCommand, UnwritableOutputFolderIsRefusedFirst) {
