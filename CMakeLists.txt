@@ -39,6 +39,7 @@ find_package(nlohmann_json REQUIRED)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
 include(cmake/shaders.cmake)
+include(cmake/source_hash.cmake)
 
 add_subdirectory(framework)
 add_subdirectory(techniques)

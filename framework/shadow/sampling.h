@@ -45,9 +45,9 @@ using glm::normalize;
 #define SL_INOUT(T) inout T
 #endif
 
-// Bump whenever a constant or a construction below changes: it is part of the reference cache
-// key (techniques/reference/reference_cache.h), so stale reference images are never reused.
-SL_CONST int kSamplingVersion = 2;
+// This file is among the sources hashed into the reference cache's key at build time
+// (kTracerSourceHash, techniques/reference/reference_cache.h): any edit here makes every cached
+// reference image stale, with no version number to bump.
 
 // ---- 1. Self-shadowing epsilon -------------------------------------------------------------
 // A receiver sample lies on its own triangle; its shadow ray starts at p + ng * eps (ng the unit

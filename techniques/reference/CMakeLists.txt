@@ -10,6 +10,21 @@ target_compile_features(shadowlab_reference_core PUBLIC cxx_std_20)
 target_link_libraries(shadowlab_reference_core
     PUBLIC embree shadowlab_scene shadowlab_metrics shadowlab_view glm::glm
     PRIVATE Threads::Threads)
+# kTracerSourceHash (reference_cache.h's key): every source a traced result depends on apart from
+# its inputs (scene, view, G-buffer, which the key holds). This folder (globbed: a new file
+# re-runs CMake), the sampling rules, and the camera maths the truth's primary rays use.
+file(GLOB tracer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+list(APPEND tracer_sources
+    ${PROJECT_SOURCE_DIR}/framework/shadow/sampling.h
+    ${PROJECT_SOURCE_DIR}/framework/render/frame_view.h
+    ${PROJECT_SOURCE_DIR}/framework/view/camera.h
+    ${PROJECT_SOURCE_DIR}/framework/view/camera.cpp
+    ${PROJECT_SOURCE_DIR}/framework/view/light.h
+    ${PROJECT_SOURCE_DIR}/framework/view/view_math.h
+    ${PROJECT_SOURCE_DIR}/framework/view/view_math.cpp)
+shadowlab_source_hash(TARGET shadowlab_reference_core HEADER generated/tracer_source_hash.h
+    NAMESPACE shadowlab::reference VARIABLE kTracerSourceHash SOURCES ${tracer_sources})
 
 # The reference as a registered shadow technique (apps link it through shadowlab_techniques).
 add_library(shadowlab_technique_reference STATIC reference_technique.cpp)

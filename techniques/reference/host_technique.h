@@ -37,8 +37,8 @@ inline graph::ImageHandle uploadVisibility(gpu::Device& device, graph::RenderGra
     const uint32_t w = visibility.width, h = visibility.height;
     const VkDeviceSize bytes = VkDeviceSize(w) * h * sizeof(uint16_t);
     if (!staging.handle() || staging.size() != bytes)
-        staging =
-            gpu::Buffer(device, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, gpu::MemoryUse::Upload);
+        staging = gpu::Buffer(device, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                              gpu::MemoryUse::Upload, "the traced visibility's upload buffer");
     std::vector<uint16_t> half(size_t(w) * h);
     for (size_t i = 0; i < half.size(); ++i)
         half[i] = uint16_t(glm::packHalf1x16(visibility.data[i]));

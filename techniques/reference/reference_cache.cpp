@@ -2,14 +2,21 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <stdexcept>
+#include <string_view>
+
+#include <embree3/rtcore_config.h>
 
 #include "framework/metrics/image_io.h"
-#include "framework/shadow/sampling.h"
+#include "generated/tracer_source_hash.h"
 
 namespace shadowlab::reference {
 
 namespace {
+
+// The entry's header attribute holding its key text.
+constexpr const char* kKeyAttribute = "shadowlab.referenceKey";
 
 std::filesystem::path envPath(const char* name) {
     const char* v = std::getenv(name);
@@ -29,13 +36,74 @@ void put(std::string& s, const glm::dvec3& v) {
     for (int i = 0; i < 3; ++i) put(s, v[i]);
 }
 
+std::string hex64(uint64_t v) {
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(v));
+    return hex;
+}
+
 uint64_t fnv1a(std::string_view text) {
     uint64_t h = 1469598103934665603ull;
     for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
     return h;
 }
 
+// Bulk data (tens of MiB a frame) in four lanes of 8-byte words: lane = rotl((lane ^ word) *
+// odd, 31). Each step is a bijection of the lane for a given word, and so is the final fold, so
+// changing any one word changes the result; four lanes keep the multiply's latency off the
+// critical path (1080p's 56 MiB of samples: see docs/ARCHITECTURE.md, "The reference cache").
+class WordHash {
+  public:
+    void add(const void* data, size_t bytes) {
+        const auto* p = static_cast<const unsigned char*>(data);
+        size_t i = 0;
+        for (; i + 32 <= bytes; i += 32) {
+            for (int k = 0; k < 4; ++k) {
+                uint64_t w;
+                std::memcpy(&w, p + i + 8 * k, 8);
+                m_lane[k] = step(m_lane[k], w);
+            }
+        }
+        for (; i < bytes; ++i) m_lane[0] = step(m_lane[0], p[i]);
+        m_bytes += bytes;
+    }
+    uint64_t value() const {
+        uint64_t h = step(kMul, m_bytes);
+        for (uint64_t lane : m_lane) h = step(h, lane);
+        return h;
+    }
+
+  private:
+    static constexpr uint64_t kMul = 0x9e3779b97f4a7c15ull;  // odd: multiplying is a bijection
+    static uint64_t step(uint64_t lane, uint64_t word) {
+        const uint64_t x = (lane ^ word) * kMul;
+        return (x << 31) | (x >> 33);
+    }
+    uint64_t m_lane[4] = {1, 2, 3, 4};
+    uint64_t m_bytes = 0;
+};
+
+void checkMode(std::string_view mode) {
+    if (mode.empty()) throw std::invalid_argument("a reference cache mode must not be empty.");
+    for (char c : mode) {
+        bool ok = (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+        if (!ok)
+            throw std::invalid_argument("reference cache mode '" + std::string(mode) +
+                                        "' may only contain a-z, 0-9 and '_'.");
+    }
+}
+
 }  // namespace
+
+uint64_t gbufferHash(uint32_t width, uint32_t height, std::span<const float> position,
+                     std::span<const float> geoNormal) {
+    WordHash h;
+    const uint32_t size[2] = {width, height};
+    h.add(size, sizeof size);
+    h.add(position.data(), position.size_bytes());
+    h.add(geoNormal.data(), geoNormal.size_bytes());
+    return h.value();
+}
 
 ReferenceCache::ReferenceCache(std::filesystem::path directory) : m_dir(std::move(directory)) {}
 
@@ -46,20 +114,14 @@ std::filesystem::path ReferenceCache::defaultDirectory() {
     return ".shadowlab-cache";
 }
 
-std::string ReferenceCache::key(uint64_t sceneHash, const render::FrameView& view,
-                                std::string_view mode, int samples) {
-    if (mode.empty()) throw std::invalid_argument("a reference cache mode must not be empty.");
-    for (char c : mode) {
-        bool ok = (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
-        if (!ok)
-            throw std::invalid_argument("reference cache mode '" + std::string(mode) +
-                                        "' may only contain a-z, 0-9 and '_'.");
-    }
-    std::string s = "shadowlab-reference;sampling=" + std::to_string(shadow::kSamplingVersion) +
-                    ";tracer=" + std::to_string(kTracerVersion) +
-                    ";scene=" + std::to_string(sceneHash) + ";mode=" + std::string(mode) +
-                    ";samples=" + std::to_string(samples) + ";size=" + std::to_string(view.width) +
-                    "x" + std::to_string(view.height) + ";camera=";
+CacheKey ReferenceCache::key(const KeyInputs& in, const render::FrameView& view) {
+    checkMode(in.mode);
+    const std::string size = std::to_string(view.width) + "x" + std::to_string(view.height);
+    std::string s =
+        std::string("shadowlab-reference;tracer=") + kTracerSourceHash +
+        ";embree=" RTC_VERSION_STRING ";device=" + in.device + ";scene=" + hex64(in.sceneHash) +
+        ";gbuffer=" + (in.gbuffer ? hex64(*in.gbuffer) : std::string("none")) + ";mode=" + in.mode +
+        ";samples=" + std::to_string(in.samples) + ";size=" + size + ";camera=";
     const view::Camera& c = view.camera;
     put(s, c.position);
     put(s, c.forward);
@@ -74,43 +136,46 @@ std::string ReferenceCache::key(uint64_t sceneHash, const render::FrameView& vie
         put(s, l.position);
         put(s, l.coneAngle);
     }
-    char hex[17];
-    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a(s)));
-    return std::string(mode) + "-" + std::to_string(samples) + "-" + std::to_string(view.width) +
-           "x" + std::to_string(view.height) + "-" + hex;
+    std::string name =
+        in.mode + "-" + std::to_string(in.samples) + "-" + size + "-" + hex64(fnv1a(s));
+    return {std::move(name), std::move(s)};
 }
 
-std::filesystem::path ReferenceCache::pathFor(const std::string& key) const {
-    return m_dir / (key + ".exr");
+std::filesystem::path ReferenceCache::pathFor(const CacheKey& key) const {
+    return m_dir / (key.name + ".exr");
 }
 
-std::optional<metrics::ImageF> ReferenceCache::load(const std::string& key) const {
+std::optional<metrics::ImageF> ReferenceCache::load(const CacheKey& key) const {
     std::error_code ec;
     const auto path = pathFor(key);
     if (!std::filesystem::is_regular_file(path, ec)) return std::nullopt;
     try {
-        metrics::ImageF img = metrics::readExr(path);
+        metrics::ExrAttributes attributes;
+        metrics::ImageF img = metrics::readExr(path, nullptr, &attributes);
         if (img.channels != 1 || !img.consistent() || img.empty()) return std::nullopt;
+        auto stored = attributes.find(kKeyAttribute);
+        if (stored == attributes.end() || stored->second != key.text) return std::nullopt;
         return img;
     } catch (const std::exception&) {
         return std::nullopt;  // corrupt or truncated: recompute (store replaces it atomically)
     }
 }
 
-void ReferenceCache::store(const std::string& key, const metrics::ImageF& image) const {
+void ReferenceCache::store(const CacheKey& key, const metrics::ImageF& image) const {
     std::error_code ec;
     std::filesystem::create_directories(m_dir, ec);
     if (ec) {
         throw std::runtime_error("cannot create the reference cache directory '" + m_dir.string() +
                                  "' (" + ec.message() + ").");
     }
-    metrics::writeExr(pathFor(key), image, {"visibility"});
+    metrics::writeExr(pathFor(key), image, {"visibility"}, {{kKeyAttribute, key.text}});
 }
 
 metrics::ImageF cachedTruth(const ReferenceCache& cache, const EmbreeScene& scene,
                             const render::FrameView& view, int raysPerPixel,
-                            const TraceOptions& options) {
-    const std::string k = ReferenceCache::key(scene.contentHash(), view, "truth", raysPerPixel);
+                            const std::string& device, const TraceOptions& options) {
+    const CacheKey k =
+        ReferenceCache::key({scene.contentHash(), "truth", raysPerPixel, device, {}}, view);
     if (auto img = cache.load(k); img && img->width == view.width && img->height == view.height)
         return *img;
     metrics::ImageF img = traceTruth(scene, view, raysPerPixel, options);

@@ -51,14 +51,13 @@ class ReferenceTechnique final : public shadow::ShadowTechnique {
             m_scenePtr = &frame.scene;
             m_buildMs = msSince(start);
         }
-        int samples = m_mode == Mode::Truth ? m_rays : m_spp;
-        // Mode names in the key are [a-z0-9_] only.
-        std::string key = ReferenceCache::key(m_embree->contentHash(), frame.view,
-                                              m_mode == Mode::Truth ? "truth" : "same", samples);
         m_cacheHit = false;
         m_stats = {};
         m_pureTraceMs = 0.0;
+        m_hashMs = 0.0;
+        CacheKey key;
         if (m_useCache) {
+            key = cacheKey(frame);
             if (auto cached = m_cache.load(key)) {
                 m_visibility = std::move(*cached);
                 m_cacheHit = true;
@@ -98,13 +97,34 @@ class ReferenceTechnique final : public shadow::ShadowTechnique {
 
     int samplesPerPixel() const override { return m_mode == Mode::Truth ? m_rays : m_spp; }
     std::map<std::string, double> counters() const override {
-        return {{"host_ms", m_traceMs},        {"trace_ms", m_pureTraceMs},
-                {"bvh_build_ms", m_buildMs},   {"primary_rays", m_primaryRays},
-                {"shadow_rays", m_shadowRays}, {"cache_hit", m_cacheHit ? 1.0 : 0.0}};
+        return {{"host_ms", m_traceMs},
+                {"trace_ms", m_pureTraceMs},
+                {"bvh_build_ms", m_buildMs},
+                {"gbuffer_hash_ms", m_hashMs},
+                {"primary_rays", m_primaryRays},
+                {"shadow_rays", m_shadowRays},
+                {"cache_hit", m_cacheHit ? 1.0 : 0.0}};
     }
     uint64_t persistentBytes() const override { return m_staging.handle() ? m_staging.size() : 0; }
 
   private:
+    // Same samples: the key holds a hash of the very samples traced (counter gbuffer_hash_ms).
+    CacheKey cacheKey(const shadow::HostFrame& frame) {
+        KeyInputs in{m_embree->contentHash(),
+                     m_mode == Mode::Truth ? "truth" : "same",
+                     m_mode == Mode::Truth ? m_rays : m_spp,
+                     m_deviceName,
+                     {}};
+        if (m_mode == Mode::SameSamples) {
+            auto start = std::chrono::steady_clock::now();
+            const shadow::HostGBuffer& g = *frame.gbuffer;
+            in.gbuffer =
+                gbufferHash(g.position.width, g.position.height, g.position.data, g.geoNormal.data);
+            m_hashMs = msSince(start);
+        }
+        return ReferenceCache::key(in, frame.view);
+    }
+
     static double msSince(std::chrono::steady_clock::time_point t) {
         return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t)
             .count();
@@ -124,8 +144,8 @@ class ReferenceTechnique final : public shadow::ShadowTechnique {
     gpu::Buffer m_staging;
     std::string m_deviceName;
     TraceStats m_stats;
-    double m_traceMs = 0.0, m_pureTraceMs = 0.0, m_buildMs = 0.0, m_primaryRays = 0.0,
-           m_shadowRays = 0.0;
+    double m_traceMs = 0.0, m_pureTraceMs = 0.0, m_buildMs = 0.0, m_hashMs = 0.0,
+           m_primaryRays = 0.0, m_shadowRays = 0.0;
     bool m_cacheHit = false;
 };
 
@@ -150,9 +170,13 @@ const shadow::TechniqueInfo kReference{
         return std::make_unique<ReferenceTechnique>(device, p);
     },
     {
-        shadow::OutputDecl::counter("host_ms", "ms", "the host stage: trace, conversion, cache"),
+        shadow::OutputDecl::counter("host_ms", "ms",
+                                    "the host stage: trace, conversion, cache and its key"),
         shadow::OutputDecl::counter("trace_ms", "ms", "Embree alone (0 on a cache hit)"),
         shadow::OutputDecl::counter("bvh_build_ms", "ms", "the BVH build when a scene came in"),
+        shadow::OutputDecl::counter(
+            "gbuffer_hash_ms", "ms",
+            "same samples with the cache: hashing the G-buffer for its key"),
         shadow::OutputDecl::counter("primary_rays", "rays", "truth: primary rays"),
         shadow::OutputDecl::counter("shadow_rays", "rays", "shadow rays traced"),
         shadow::OutputDecl::counter("cache_hit", "0 or 1", "1: read from the disk cache"),
