@@ -6,12 +6,12 @@ add_executable(viewer_tests viewer_config_test.cpp viewer_script_test.cpp param_
     history_stats_test.cpp flicker_window_test.cpp)
 target_link_libraries(viewer_tests PRIVATE shadowlab_viewer_ui shadowlab_techniques
     GTest::gtest_main)
-gtest_discover_tests(viewer_tests DISCOVERY_TIMEOUT 60)
+shadowlab_gtest(viewer_tests)
 
 # The pane's reference key (no window, no device).
 add_executable(viewer_pane_tests reference_key_test.cpp)
 target_link_libraries(viewer_pane_tests PRIVATE shadowlab_viewer GTest::gtest_main)
-gtest_discover_tests(viewer_pane_tests DISCOVERY_TIMEOUT 60)
+shadowlab_gtest(viewer_pane_tests)
 
 # The viewer itself, under Xvfb on lavapipe (one process: each case starts the viewer).
 add_executable(viewer_app_tests viewer_app_test.cpp)
@@ -19,9 +19,7 @@ target_link_libraries(viewer_app_tests PRIVATE shadowlab_metrics GTest::gtest_ma
 target_compile_definitions(viewer_app_tests PRIVATE SHADOWLAB_VIEWER="$<TARGET_FILE:shadowlab-viewer>"
     SHADOWLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(viewer_app_tests shadowlab-viewer)
-gtest_discover_tests(viewer_app_tests PROPERTIES ENVIRONMENT
-    "XDG_RUNTIME_DIR=/tmp;SHADOWLAB_CACHE=${CMAKE_BINARY_DIR}/test-cache" LABELS gpu
-    DISCOVERY_TIMEOUT 60)
+shadowlab_gtest(viewer_app_tests LABELS gpu)
 
 # A pane's flicker view on lavapipe: a reference traced per frame over a turning sun and the
 # animated scene (a device, no window).
@@ -29,6 +27,4 @@ add_executable(viewer_pane_gpu_tests pane_flicker_test.cpp)
 target_compile_definitions(viewer_pane_gpu_tests PRIVATE SHADOWLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(viewer_pane_gpu_tests PRIVATE shadowlab_viewer shadowlab_techniques
     shadowlab_gpu_test_env GTest::gtest_main)
-gtest_discover_tests(viewer_pane_gpu_tests PROPERTIES ENVIRONMENT
-    "XDG_RUNTIME_DIR=/tmp;SHADOWLAB_CACHE=${CMAKE_BINARY_DIR}/test-cache" LABELS gpu
-    DISCOVERY_TIMEOUT 60)
+shadowlab_gtest(viewer_pane_gpu_tests LABELS gpu)
