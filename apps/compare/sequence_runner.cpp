@@ -103,14 +103,17 @@ SequenceContext::SequenceContext(gpu::Device& device, const app::SceneSetup& set
             m_hostScenes.push_back(
                 std::make_unique<scene::Scene>(scene::animatedScene(setup.scene, t)));
             m_scenes.push_back(std::make_unique<render::GpuScene>(device, *m_hostScenes.back()));
-            m_runners.push_back(std::make_unique<shadow::FrameRunner>(device, *m_scenes.back(),
-                                                                      spec.width, spec.height));
         }
     }
+    if (!m_scenes.empty())
+        m_movingRunner = std::make_unique<shadow::FrameRunner>(device, *m_scenes.front(),
+                                                               spec.width, spec.height);
 }
 
 shadow::FrameRunner& SequenceContext::runner(size_t frame) {
-    return m_runners.empty() ? m_stillRunner : *m_runners[frame];
+    if (!m_movingRunner) return m_stillRunner;
+    m_movingRunner->setScene(*m_scenes[frame]);
+    return *m_movingRunner;
 }
 
 const std::vector<metrics::ImageF>& SequenceContext::same(int spp) {

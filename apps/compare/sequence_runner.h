@@ -1,7 +1,7 @@
 #pragma once
 // The sequence of a view in motion (sweep_file.h's SequenceSpec): per frame, the camera and the
 // light at t = frame / fps from the scene's animation, the moving object displaced (with its
-// own GPU copy of the scene and frame runner, as a player would rebuild it), and the truth and
+// own GPU copy of the scene, rendered by one frame runner), and the truth and
 // the same-samples reference of every frame, traced once per view (and samples per pixel) through
 // the reference's disk cache. A run
 // plays every frame with one technique instance (so whatever it keeps between frames counts)
@@ -65,10 +65,13 @@ class SequenceContext {
     // Per frame, traced with the truth: its visibility and lit image, pixels with geometry.
     std::vector<metrics::ImageF> m_truth, m_truthLit;
     std::vector<metrics::PixelMask> m_valid;
-    // Only when an object moves: the scene, its GPU copy and a runner per frame.
+    // Only when an object moves: the scene and its GPU copy per frame, and one runner that
+    // renders each (FrameRunner::setScene: its frame resources stay, as in a player; a runner
+    // per frame put the first touch of fresh memory into every timed frame, 3-7x a shadow
+    // map's time at 2048^2).
     std::vector<std::unique_ptr<scene::Scene>> m_hostScenes;
     std::vector<std::unique_ptr<render::GpuScene>> m_scenes;
-    std::vector<std::unique_ptr<shadow::FrameRunner>> m_runners;
+    std::unique_ptr<shadow::FrameRunner> m_movingRunner;
     std::map<int, std::vector<metrics::ImageF>> m_same;  // by samples per pixel
 };
 

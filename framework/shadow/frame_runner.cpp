@@ -40,7 +40,7 @@ gpu::Device& checkedFor(gpu::Device& device, uint32_t width, uint32_t height) {
 FrameRunner::FrameRunner(gpu::Device& device, const render::GpuScene& scene, uint32_t width,
                          uint32_t height)
     : m_device(checkedFor(device, width, height)),
-      m_scene(scene),
+      m_scene(&scene),
       m_width(width),
       m_height(height),
       m_gbuffer(device),
@@ -105,8 +105,8 @@ void FrameRunner::submit(graph::RenderGraph& graph) {
 
 HostGBuffer FrameRunner::readHostGBuffer(const render::FrameView& view) {
     graph::RenderGraph graph;
-    render::SceneBuffers buffers = render::importScene(graph, m_scene);
-    render::GBuffer gb = m_gbuffer.add(graph, m_scene, buffers, view);
+    render::SceneBuffers buffers = render::importScene(graph, *m_scene);
+    render::GBuffer gb = m_gbuffer.add(graph, *m_scene, buffers, view);
     render::addImageReadback(graph, gb.position, m_posHost);
     render::addImageReadback(graph, gb.geoNormal, m_geoHost);
     submit(graph);
@@ -127,7 +127,7 @@ FrameResult FrameRunner::run(const render::FrameView& view, ShadowTechnique* tec
         bool withGBuffer = technique->hostNeeds() == HostNeeds::SceneAndGBuffer;
         if (withGBuffer) host = readHostGBuffer(view);
         const auto start = std::chrono::steady_clock::now();
-        technique->runOnHost(HostFrame{m_scene.scene(), view, withGBuffer ? &host : nullptr});
+        technique->runOnHost(HostFrame{m_scene->scene(), view, withGBuffer ? &host : nullptr});
         const std::chrono::duration<double, std::milli> ms =
             std::chrono::steady_clock::now() - start;
         if (!technique->hostPass().empty())
@@ -135,15 +135,15 @@ FrameResult FrameRunner::run(const render::FrameView& view, ShadowTechnique* tec
     }
 
     graph::RenderGraph graph;
-    render::SceneBuffers buffers = render::importScene(graph, m_scene);
-    render::GBuffer gb = m_gbuffer.add(graph, m_scene, buffers, view);
+    render::SceneBuffers buffers = render::importScene(graph, *m_scene);
+    render::GBuffer gb = m_gbuffer.add(graph, *m_scene, buffers, view);
     size_t firstPass = graph.passCount(), firstResource = graph.resourceCount();
     graph::ImageHandle vis;
     // Host buffers for the debug images live until the submission below completed.
     std::vector<std::pair<std::string, gpu::Buffer>> debugHost;
     std::vector<graph::ImageDesc> debugDescs;
     if (technique) {
-        FrameContext ctx{m_device, graph, m_scene, buffers, gb, view};
+        FrameContext ctx{m_device, graph, *m_scene, buffers, gb, view};
         TechniqueOutput out = technique->addPasses(ctx);
         vis = out.visibility;
         if (!vis.valid()) throw std::logic_error("a technique returned no visibility image");

@@ -55,6 +55,12 @@ class FrameRunner {
     FrameResult run(const render::FrameView& view, ShadowTechnique* technique,
                     const FrameOutputs& outputs);
 
+    // The following frames render `scene` (which must outlive them): a moving object's new
+    // GPU copy. The runner keeps its transient heap and host buffers, as a player keeps its
+    // frame resources while an object moves; techniques see another scene and rebuild what
+    // they derive from it.
+    void setScene(const render::GpuScene& scene) { m_scene = &scene; }
+
     // The G-buffer of a view on the host (what host techniques receive).
     HostGBuffer readHostGBuffer(const render::FrameView& view);
 
@@ -70,7 +76,7 @@ class FrameRunner {
     void submit(graph::RenderGraph& graph);
 
     gpu::Device& m_device;
-    const render::GpuScene& m_scene;
+    const render::GpuScene* m_scene;  // never null
     uint32_t m_width, m_height;
     render::GBufferPass m_gbuffer;
     render::ShadePass m_shade;
