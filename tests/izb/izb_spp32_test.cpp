@@ -4,6 +4,7 @@
 
 #include <bit>
 #include <filesystem>
+#include <map>
 
 #include <gtest/gtest.h>
 
@@ -12,7 +13,9 @@
 #include "framework/scene/procedural.h"
 #include "techniques/reference/embree_scene.h"
 #include "techniques/reference/reference_tracer.h"
+#include "tests/external_assets.h"
 #include "tests/gpu/gpu_test_env.h"
+#include "tests/izb/izb_masks.h"
 #include "tests/render/test_scenes.h"
 #include "tests/shadow/technique_test_util.h"
 
@@ -20,89 +23,30 @@ namespace shadowlab::test {
 
 namespace {
 
-struct Masks {
-    std::vector<uint32_t> bits;
-    metrics::ImageF visibility;
-};
-
-Masks izbMasks(gpu::Device& device, shadow::FrameRunner& runner, const render::FrameView& view,
-               std::vector<std::string> sets = {}) {
-    shadow::ParamSet p = shadow::Registry::instance().defaults("izb");
-    p.assign("izb.spp=32");
-    for (const std::string& s : sets) p.assign(s);
-    auto izb = shadow::Registry::instance().get("izb").create(device, p);
-    shadow::FrameOutputs out;
-    out.visibility = out.debug = true;
-    shadow::FrameResult r = runner.run(view, izb.get(), out);
-    EXPECT_EQ(r.counters.at("insertion_overflows"), 0.0);
-    const metrics::ImageF* low = nullptr;
-    const metrics::ImageF* high = nullptr;
-    for (const auto& [name, image] : r.debugImages) {
-        if (name == "mask_low") low = &image;
-        if (name == "mask_high") high = &image;
-    }
-    Masks m;
-    if (!low || !high) {
-        ADD_FAILURE() << "no mask images";
-        return m;
-    }
-    m.bits.resize(low->data.size());
-    for (size_t i = 0; i < m.bits.size(); ++i)
-        m.bits[i] = uint32_t(low->data[i]) | (uint32_t(high->data[i]) << 16);
-    m.visibility = std::move(r.visibility);
-    return m;
-}
-
-// The third-party test scenes of the 1 spp issue, by path (missing ones are left out: a
-// checkout without ../shared still passes).
+// The third-party test scenes of the 1 spp issue (tests/external_assets.h: none without the
+// folder, a failure when it lacks one).
 std::vector<std::pair<std::string, scene::Scene>> realScenes() {
-    const std::filesystem::path root =
-        std::filesystem::path(SHADOWLAB_SOURCE_DIR) / "../shared/assets-external";
     std::vector<std::pair<std::string, scene::Scene>> out;
     for (const char* file :
          {"stanford-bunny/stanford-bunny.obj", "sponza-intel-lod4/sponza_s_lod4.glb",
           "sd-macross-city-diorama/scene.gltf", "vino-scooter/scene.gltf"}) {
-        if (std::filesystem::exists(root / file))
-            out.emplace_back(file, scene::loadScene(root / file));
+        if (const auto path = externalAsset(file)) out.emplace_back(file, scene::loadScene(*path));
     }
     return out;
 }
 
-Masks referenceMasks(shadow::FrameRunner& runner, const scene::Scene& s,
-                     const render::FrameView& view) {
-    shadow::HostGBuffer host = runner.readHostGBuffer(view);
-    reference::HostGBuffer g;
-    g.width = view.width;
-    g.height = view.height;
-    for (size_t i = 0; i < host.position.pixelCount(); ++i) {
-        const float* p = &host.position.data[i * 4];
-        const float* n = &host.geoNormal.data[i * 3];
-        g.position.emplace_back(p[0], p[1], p[2], p[3]);
-        g.geoNormal.emplace_back(n[0], n[1], n[2]);
-    }
-    reference::EmbreeScene es(s);
-    reference::SameSamplesResult r = reference::traceSameSamples(es, g, view, 32);
-    return {r.masks, std::move(r.visibility)};
-}
+// Interior pixels (away from the reference's shadow edges) agree on every bit; at edges at most
+// kMaxEdgeBits bits differ per view (measured: at most 5, on the generators; 0 on the real
+// scenes and the default scene). A boundary shifted by half a pixel moves thousands.
+constexpr size_t kMaxEdgeBits = 8;
 
-// Interior pixels (away from the reference's shadow edges) must agree on every bit; at edges at
-// most 0.1 % of all bits may differ.
 void expectSameBits(const Masks& izb, const Masks& ref, const std::string& what) {
-    ASSERT_EQ(izb.bits.size(), ref.bits.size());
-    metrics::PixelMask edges = metrics::edgeMask(ref.visibility);
-    size_t interiorWrong = 0, edgeBits = 0, shadowedBits = 0;
-    for (size_t i = 0; i < ref.bits.size(); ++i) {
-        uint32_t diff = izb.bits[i] ^ ref.bits[i];
-        shadowedBits += std::popcount(ref.bits[i]);
-        if (edges[i])
-            edgeBits += std::popcount(diff);
-        else
-            interiorWrong += diff != 0;
-    }
+    const BitErrors e = compareBits(izb, ref);
+    std::printf("[ INFO     ] %s: %s\n", what.c_str(), testing::PrintToString(e).c_str());
     // At least 16 pixels' worth: the bunny's self-shadows alone give ~900 bits at 240x135.
-    EXPECT_GT(shadowedBits, 512u) << what << ": the view should contain shadows";
-    EXPECT_EQ(interiorWrong, 0u) << what;
-    EXPECT_LE(double(edgeBits), 0.001 * 32.0 * ref.bits.size()) << what;
+    EXPECT_GT(e.shadowedBits, 512u) << what << ": the view should contain shadows";
+    EXPECT_EQ(e.interiorWrongPixels, 0u) << what;
+    EXPECT_LE(e.edgeBits, kMaxEdgeBits) << what;
 }
 
 }  // namespace
@@ -219,12 +163,12 @@ TEST_F(IzbSpp32Test, LessErrorThanOneSampleAgainstTheTruth) {
 // The table-driven coverage is approximate: its extra error against the same samples is
 // measured and printed, and bounded.
 TEST_F(IzbSpp32Test, LutCoverageErrorIsMeasured) {
+    const std::map<std::string, size_t> kMaxLutBits = {{"groundWithBoxes", 60}, {"wires", 4000}};
     for (const char* type : {"groundWithBoxes", "wires"}) {
         GeneratedView g(device(), type, 3, 40000, {-0.5f, -0.7f, -0.4f}, 240, 135);
         const scene::Scene& s = g.scene;
         shadow::FrameRunner& runner = g.runner;
         const render::FrameView& view = g.view;
-        const uint32_t w = view.width, h = view.height;
         Masks ref = referenceMasks(runner, s, view);
         Masks exact = izbMasks(device(), runner, view);
         Masks lut = izbMasks(device(), runner, view, {"izb.coverage=lut"});
@@ -251,7 +195,11 @@ TEST_F(IzbSpp32Test, LutCoverageErrorIsMeasured) {
         // Each line is quantised to 1/32 of the footprint's diagonal: thin occluders (wires)
         // lose or gain several bits per pixel, but whole-pixel errors stay at edges and the
         // error against the truth stays close to the exact mode's.
-        EXPECT_LE(double(lutInteriorPixels), 0.001 * w * h) << type;
+        EXPECT_LE(lutInteriorPixels, 4u) << type;  // measured 1 and 2 pixels
+        // The bits the LUT gets wrong, bounded at what it is measured to get wrong (43 and 3702
+        // of 1358 and 4769 shadowed bits: each line quantised to 1/32 of the footprint).
+        EXPECT_LE(lutBits, kMaxLutBits.at(type)) << type;
+        EXPECT_LE(exactBits, kMaxEdgeBits) << type;
         EXPECT_LE(eLut, 1.5 * eExact + 1e-4) << type;
     }
 }

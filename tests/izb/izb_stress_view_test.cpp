@@ -10,24 +10,29 @@
 
 #include "apps/shadowlab/scene_setup.h"
 #include "framework/metrics/visibility_error.h"
+#include "tests/external_assets.h"
 #include "tests/gpu/gpu_test_env.h"
+#include "tests/izb/izb_masks.h"
 #include "tests/shadow/technique_test_util.h"
 
 namespace shadowlab::test {
+
+// Edge disagreements per view and fit, pixels at 1 spp and bits at 32 spp: measured 0 and 0 on
+// every view and fit; the bounds are the most measured anywhere else (tests/izb, stability).
+constexpr size_t kMaxEdgeWrongPixels = 2;
+constexpr size_t kMaxEdgeBits = 8;
 
 class IzbStressViewTest : public GpuTest {};
 
 TEST_F(IzbStressViewTest, MatchesTheReferenceWhereListsAreLongest) {
     const std::filesystem::path dir =
         std::filesystem::path(SHADOWLAB_SOURCE_DIR) / "assets/scenes/stress";
-    const std::filesystem::path sponza =
-        std::filesystem::path(SHADOWLAB_SOURCE_DIR) /
-        "../shared/assets-external/sponza-intel-lod4/sponza_s_lod4.glb";
-    size_t views = 0;
+    size_t views = 0, skipped = 0;
     for (const auto& entry : std::filesystem::directory_iterator(dir)) {
         const std::string name = entry.path().stem().string();
-        if (name.rfind("sponza", 0) == 0 && !std::filesystem::exists(sponza)) {
-            std::printf("[ SKIPPED  ] %s: %s is missing\n", name.c_str(), sponza.c_str());
+        if (name.rfind("sponza", 0) == 0 && !externalAsset("sponza-intel-lod4/sponza_s_lod4.glb")) {
+            std::printf("[ SKIPPED  ] %s: no third-party scenes here\n", name.c_str());
+            ++skipped;
             continue;
         }
         SCOPED_TRACE(name);
@@ -37,9 +42,13 @@ TEST_F(IzbStressViewTest, MatchesTheReferenceWhereListsAreLongest) {
         shadow::FrameRunner runner(device(), gpuScene, w, h);
         render::FrameView view =
             render::FrameView::make(setup.camera, setup.light, setup.scene.origin, w, h);
+        // 32 spp: Embree's masks on the same G-buffer, compared bit by bit.
+        const Masks refMasks = referenceMasks(runner, setup.scene, view);
         for (const char* spp : {"1", "32"}) {
-            metrics::ImageF ref = visibilityOf(device(), runner, view, "reference",
-                                               {std::string("reference.spp=") + spp});
+            const bool spp32 = std::string(spp) == "32";
+            metrics::ImageF ref =
+                spp32 ? refMasks.visibility
+                      : visibilityOf(device(), runner, view, "reference", {"reference.spp=1"});
             size_t shadowed = 0;
             for (float v : ref.data) shadowed += v < 0.5f;
             EXPECT_GT(shadowed, 50u) << "the view should contain shadows";
@@ -56,15 +65,23 @@ TEST_F(IzbStressViewTest, MatchesTheReferenceWhereListsAreLongest) {
                 auto izb = shadow::Registry::instance().get("izb").create(device(), p);
                 shadow::FrameOutputs out;
                 out.visibility = true;
+                out.debug = spp32;  // the masks
                 shadow::FrameResult r = runner.run(view, izb.get(), out);
                 metrics::VisibilityError e = metrics::compareVisibility(r.visibility, ref);
+                BitErrors bits;
+                if (spp32) bits = compareBits(masksOf(r), refMasks);
                 std::printf(
                     "[ INFO     ] %s, %s spp, fit %s: max list %.0f, mean %.2f, nodes %.0f; "
-                    "interior wrong %zu, edge wrong %zu\n",
+                    "interior wrong %zu, edge wrong %zu; bits: %s\n",
                     name.c_str(), spp, fit, r.counters["max_list_length"],
                     r.counters["mean_list_length"], r.counters["samples_inserted"],
-                    e.interior.wrongPixels, e.edge.wrongPixels);
+                    e.interior.wrongPixels, e.edge.wrongPixels,
+                    spp32 ? testing::PrintToString(bits).c_str() : "-");
                 EXPECT_EQ(e.interior.wrongPixels, 0u) << spp << " spp, fit " << fit;
+                if (spp32) {
+                    EXPECT_EQ(bits.interiorWrongPixels, 0u) << fit;
+                    EXPECT_LE(bits.edgeBits, kMaxEdgeBits) << fit;
+                }
                 if (std::string(fit) == "samples")
                     samplesFitLongest = r.counters["max_list_length"];
                 if (hotspot) {
@@ -80,7 +97,7 @@ TEST_F(IzbStressViewTest, MatchesTheReferenceWhereListsAreLongest) {
                         EXPECT_LT(r.counters["max_list_length"], samplesFitLongest);
                     }
                 }
-                EXPECT_LE(double(e.edge.wrongPixels), 0.001 * w * h) << spp << " spp, " << fit;
+                EXPECT_LE(e.edge.wrongPixels, kMaxEdgeWrongPixels) << spp << " spp, " << fit;
                 // Exactness does not depend on the fit: the same pixels for both.
                 if (first.data.empty())
                     first = r.visibility;
@@ -90,6 +107,7 @@ TEST_F(IzbStressViewTest, MatchesTheReferenceWhereListsAreLongest) {
         }
         ++views;
     }
+    EXPECT_GE(views + skipped, 4u);
     EXPECT_GE(views, 3u);
 }
 

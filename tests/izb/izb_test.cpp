@@ -14,10 +14,27 @@
 #include "framework/scene/procedural.h"
 #include "framework/shadow/frame_runner.h"
 #include "framework/shadow/registry.h"
+#include "tests/external_assets.h"
 #include "tests/gpu/gpu_test_env.h"
 #include "tests/shadow/technique_test_util.h"
 
 namespace shadowlab::test {
+
+// At shadow edges the IZB and Embree may disagree on a pixel where the edge passes within float
+// rounding of its sample; at most this many per view (measured: 0 on each of the 35 views here,
+// 2 at 32 spp on tests/stability's far_1e5). A boundary shifted by one pixel moves hundreds.
+constexpr size_t kMaxEdgeWrongPixels = 2;
+
+size_t shadowedPixels(const metrics::ImageF& visibility) {
+    size_t n = 0;
+    for (float v : visibility.data) n += v < 0.5f;
+    return n;
+}
+
+void report(const std::string& what, const metrics::VisibilityError& e, size_t shadowed) {
+    std::printf("[ INFO     ] %s: shadowed %zu, interior wrong %zu, edge wrong %zu\n", what.c_str(),
+                shadowed, e.interior.wrongPixels, e.edge.wrongPixels);
+}
 
 class IzbTest : public GpuTest {};
 
@@ -32,26 +49,27 @@ TEST_F(IzbTest, MatchesReferenceAwayFromEdgesForSeveralLights) {
             visibilityOf(device(), f.runner, view, "reference", {"reference.cache=false"});
         metrics::ImageF izb = visibilityOf(device(), f.runner, view, "izb", {});
         metrics::VisibilityError e = metrics::compareVisibility(izb, ref);
-        size_t shadowedPixels = 0;
-        for (float v : ref.data) shadowedPixels += v < 0.5f;
-        EXPECT_GT(shadowedPixels, 50u) << "light " << i << ": the view should contain shadows";
+        report("light " + std::to_string(i), e, shadowedPixels(ref));
+        EXPECT_GT(shadowedPixels(ref), 50u) << "light " << i << ": the view should contain shadows";
         EXPECT_EQ(e.interior.wrongPixels, 0u) << "light " << i;
-        EXPECT_LE(double(e.edge.wrongPixels), 0.001 * f.width * f.height) << "light " << i;
+        EXPECT_LE(e.edge.wrongPixels, kMaxEdgeWrongPixels) << "light " << i;
     }
 }
 
-// Real third-party scenes by path (skipped without ../shared/assets-external).
+// Real third-party scenes by path (tests/external_assets.h: skipped without the folder).
 TEST_F(IzbTest, MatchesReferenceAwayFromEdgesOnRealScenes) {
-    const std::filesystem::path root =
-        std::filesystem::path(SHADOWLAB_SOURCE_DIR) / "../shared/assets-external";
+    if (externalAssetsRoot().empty()) GTEST_SKIP() << "no third-party scenes here";
     const char* files[] = {"stanford-bunny/stanford-bunny.obj",
                            "sponza-intel-lod4/sponza_s_lod4.glb",
                            "sd-macross-city-diorama/scene.gltf", "vino-scooter/scene.gltf"};
     const bool hardwarePath = device().features().conservativeRasterization;
+    // Each view has shadows: the fewest is the bunny under the first sun, 16 pixels.
+    constexpr size_t kMinRealShadowed = 10;
     int tested = 0;
     for (const char* file : files) {
-        if (!std::filesystem::exists(root / file)) continue;
-        scene::Scene s = scene::loadScene(root / file);
+        const std::optional<std::filesystem::path> path = externalAsset(file);
+        if (!path) continue;
+        scene::Scene s = scene::loadScene(*path);
         const uint32_t w = 320, h = 180;
         render::GpuScene gpuScene(device(), s);
         shadow::FrameRunner runner(device(), gpuScene, w, h);
@@ -63,10 +81,12 @@ TEST_F(IzbTest, MatchesReferenceAwayFromEdgesOnRealScenes) {
                 visibilityOf(device(), runner, view, "reference", {"reference.cache=false"});
             metrics::ImageF izb = visibilityOf(device(), runner, view, "izb", {});
             metrics::VisibilityError e = metrics::compareVisibility(izb, ref);
+            report(file, e, shadowedPixels(ref));
+            EXPECT_GT(shadowedPixels(ref), kMinRealShadowed) << file << ": the view has shadows";
             EXPECT_EQ(e.interior.wrongPixels, 0u)
                 << file << " false-lit " << e.interior.falseLitFraction * e.interior.pixels
                 << " false-shadowed " << e.interior.falseShadowedFraction * e.interior.pixels;
-            EXPECT_LE(double(e.edge.wrongPixels), 0.001 * w * h) << file;
+            EXPECT_LE(e.edge.wrongPixels, kMaxEdgeWrongPixels) << file;
             // The other layout and the other conservative path give the same pixels.
             EXPECT_EQ(visibilityOf(device(), runner, view, "izb", {"izb.layout=compact"}).data,
                       izb.data)
@@ -77,7 +97,7 @@ TEST_F(IzbTest, MatchesReferenceAwayFromEdgesOnRealScenes) {
         }
         ++tested;
     }
-    if (tested == 0) GTEST_SKIP() << "no scenes under " << root;
+    EXPECT_EQ(tested, 4);
 }
 
 // The paper's hard cases from the generators: long, thin, scattered occluders.
@@ -98,6 +118,7 @@ TEST_F(IzbTest, MatchesReferenceAwayFromEdgesOnHairballAndGrass) {
                 visibilityOf(device(), runner, view, "reference", {"reference.cache=false"});
             metrics::ImageF izb = visibilityOf(device(), runner, view, "izb", {});
             metrics::VisibilityError e = metrics::compareVisibility(izb, ref);
+            report(type, e, shadowedPixels(ref));
             for (const char* other : {"izb.layout=compact", "izb.conservative=bbox"})
                 EXPECT_EQ(visibilityOf(device(), runner, view, "izb", {other}).data, izb.data)
                     << other;
@@ -107,27 +128,60 @@ TEST_F(IzbTest, MatchesReferenceAwayFromEdgesOnHairballAndGrass) {
             EXPECT_EQ(e.interior.wrongPixels, 0u)
                 << "false-shadowed " << e.interior.falseShadowedFraction * e.interior.pixels;
             // Sub-pixel occluders put most shadowed pixels on edges; bound the edge error too.
-            EXPECT_LE(double(e.edge.wrongPixels), 0.001 * w * h);
+            EXPECT_LE(e.edge.wrongPixels, kMaxEdgeWrongPixels);
         }
     }
 }
 
+// One frame with the exact work counters (izb.work): what the frame did, besides its pixels.
+shadow::FrameResult izbFrame(gpu::Device& device, shadow::FrameRunner& runner,
+                             const render::FrameView& view, std::vector<std::string> sets) {
+    shadow::ParamSet p = shadow::Registry::instance().defaults("izb");
+    p.assign("izb.work=true");
+    for (const std::string& s : sets) p.assign(s);
+    auto t = shadow::Registry::instance().get("izb").create(device, p);
+    shadow::FrameOutputs out;
+    out.visibility = true;
+    return runner.run(view, t.get(), out);
+}
+
+// The work counters in which two frames differ: a variant that changes none is a no-op here.
+std::vector<std::string> changedWork(const shadow::FrameResult& a, const shadow::FrameResult& b) {
+    std::vector<std::string> changed;
+    for (const char* k : {"triangles_drawn", "traverse_fragments", "list_steps", "node_tests",
+                          "samples_inserted", "build_atomics", "layers", "grid"}) {
+        const auto x = a.counters.find(k), y = b.counters.find(k);
+        const bool inA = x != a.counters.end(), inB = y != b.counters.end();
+        if (inA != inB || (inA && x->second != y->second)) changed.push_back(k);
+    }
+    return changed;
+}
+
+// Every optimisation and every exact path gives the same pixels and does other work (each
+// variant changes at least one work counter: none is a no-op on this device).
 TEST_F(IzbTest, OptimisationsChangeTimeNotVisibility) {
     Fixture f(device());
     render::FrameView view = f.view(scene::defaultSun(f.scene));
-    metrics::ImageF base = visibilityOf(device(), f.runner, view, "izb", {});
-    for (const char* s :
-         {"izb.cull=false", "izb.nlcull=false", "izb.earlyout=false", "izb.fit=scene",
-          "izb.grid=64", "izb.grid=1024", "izb.stats=true", "izb.conservative=bbox",
-          "izb.conservative=geometry", "izb.epsilon=1e-4", "izb.hotspot=1", "izb.hotspot=1024"}) {
-        metrics::ImageF other = visibilityOf(device(), f.runner, view, "izb", {s});
-        EXPECT_EQ(other.data, base.data) << s;
+    const shadow::FrameResult base = izbFrame(device(), f.runner, view, {});
+    // The hot spot finds no tile on this scene at any threshold (layer 1 stays inactive): it is
+    // held to the same pixels where it is active, on the stress views (IzbStressViewTest).
+    std::vector<std::string> variants = {
+        "izb.cull=false", "izb.nlcull=false", "izb.earlyout=false",   "izb.fit=scene",
+        "izb.grid=64",    "izb.grid=1024",    "izb.conservative=bbox"};
+    // The path auto does not pick here: geometry where the device has hardware conservative
+    // rasterisation (lavapipe has not: auto is geometry, and bbox above is the other path).
+    if (device().features().conservativeRasterization)
+        variants.push_back("izb.conservative=geometry");
+    for (const std::string& s : variants) {
+        const shadow::FrameResult other = izbFrame(device(), f.runner, view, {s});
+        EXPECT_EQ(other.visibility.data, base.visibility.data) << s;
+        EXPECT_FALSE(changedWork(base, other).empty()) << s << " changed no work counter";
     }
     // The compact layout, with and without its own early-out (marking instead of unlinking).
     for (const char* s : {"izb.earlyout=true", "izb.earlyout=false", "izb.cull=false"}) {
         metrics::ImageF other =
             visibilityOf(device(), f.runner, view, "izb", {"izb.layout=compact", s});
-        EXPECT_EQ(other.data, base.data) << "compact, " << s;
+        EXPECT_EQ(other.data, base.visibility.data) << "compact, " << s;
     }
 }
 

@@ -1,4 +1,5 @@
-// Real scenes from /work/shared/assets-external (skipped when absent). Triangle counts are
+// Real scenes from ../shared/assets-external (tests/external_assets.h: skipped without the
+// folder, failed when it lacks one). Triangle counts are
 // checked against an independent count: the glTF JSON is walked here with nlohmann (node
 // graph of the default scene, index or vertex counts per primitive), the OBJ's face lines are
 // counted; the loader's result plus what it reports as dropped must match exactly.
@@ -11,13 +12,14 @@
 #include <nlohmann/json.hpp>
 
 #include "framework/scene/load.h"
+#include "tests/external_assets.h"
 
 namespace shadowlab::scene {
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-const fs::path kAssets = "/work/shared/assets-external";
+using test::externalAsset;
 
 json gltfJson(const fs::path& file) {
     std::ifstream in(file, std::ios::binary);
@@ -90,36 +92,35 @@ void checkScene(const fs::path& file, size_t expectedBeforeDrops) {
     }
 }
 
-#define REQUIRE_ASSET(path) \
-    if (!fs::exists(path)) GTEST_SKIP() << path << " is absent"
+// The scene's path (tests/external_assets.h); skipped without the folder, failed without the
+// scene in it.
+#define REQUIRE_ASSET(name, relative)                                    \
+    const std::optional<fs::path> name##Found = externalAsset(relative); \
+    if (!name##Found) GTEST_SKIP() << relative << " is not available";   \
+    const fs::path name = *name##Found
 
 TEST(RealScenes, SponzaGltf) {
-    const fs::path f = kAssets / "sponza-intel-lod4/sponza_lod4_normals.gltf";
-    REQUIRE_ASSET(f);
+    REQUIRE_ASSET(f, "sponza-intel-lod4/sponza_lod4_normals.gltf");
     checkScene(f, independentGltfTriangles(f));
 }
 
 TEST(RealScenes, SponzaGlb) {
-    const fs::path f = kAssets / "sponza-intel-lod4/sponza_s_lod4.glb";
-    REQUIRE_ASSET(f);
+    REQUIRE_ASSET(f, "sponza-intel-lod4/sponza_s_lod4.glb");
     checkScene(f, independentGltfTriangles(f));
 }
 
 TEST(RealScenes, StanfordBunnyObj) {
-    const fs::path f = kAssets / "stanford-bunny/stanford-bunny.obj";
-    REQUIRE_ASSET(f);
+    REQUIRE_ASSET(f, "stanford-bunny/stanford-bunny.obj");
     checkScene(f, independentObjTriangles(f));
 }
 
 TEST(RealScenes, MacrossCityDiorama) {
-    const fs::path f = kAssets / "sd-macross-city-diorama/scene.gltf";
-    REQUIRE_ASSET(f);
+    REQUIRE_ASSET(f, "sd-macross-city-diorama/scene.gltf");
     checkScene(f, independentGltfTriangles(f));
 }
 
 TEST(RealScenes, VinoScooterHasMaskedSticker) {
-    const fs::path f = kAssets / "vino-scooter/scene.gltf";
-    REQUIRE_ASSET(f);
+    REQUIRE_ASSET(f, "vino-scooter/scene.gltf");
     checkScene(f, independentGltfTriangles(f));
     const Scene s = loadScene(f);
     ASSERT_TRUE(s.hasAlphaMasked());

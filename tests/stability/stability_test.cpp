@@ -14,6 +14,7 @@
 #include "apps/shadowlab/scene_setup.h"
 #include "framework/metrics/visibility_error.h"
 #include "tests/gpu/gpu_test_env.h"
+#include "tests/izb/izb_masks.h"
 #include "tests/shadow/technique_test_util.h"
 
 namespace shadowlab::test {
@@ -56,6 +57,11 @@ const std::map<std::pair<std::string, std::string>, const char*> kNotWellDefined
     {{"far_1e6", "izb 32 spp"},
      "footprint samples closer together than fp32's 0.0625 m resolution at 1e6"},
 };
+
+// Edge disagreements per case held to the criterion: measured 0 pixels at 1 spp on every case; at
+// 32 spp 2 pixels and 2 bits (far_1e5), 1 bit (grazing_0_01, wires_far).
+constexpr size_t kMaxEdgeWrongPixels = 2;
+constexpr size_t kMaxEdgeBits = 4;
 
 }  // namespace
 
@@ -103,8 +109,8 @@ TEST_F(StabilityTest, EveryCaseEveryTechnique) {
                 // A technique may refuse a case it was not made for, in one sentence.
                 const std::string why = e.what();
                 EXPECT_TRUE(!why.empty() && why.find('\n') == std::string::npos) << why;
-                std::printf("[ INFO     ] %-16s %-17s refused: %s\n", name.c_str(),
-                            c.label.c_str(), why.c_str());
+                std::printf("[ INFO     ] %-16s %-17s refused: %s\n", name.c_str(), c.label.c_str(),
+                            why.c_str());
                 continue;
             }
             size_t bad = 0;
@@ -112,9 +118,10 @@ TEST_F(StabilityTest, EveryCaseEveryTechnique) {
             EXPECT_EQ(bad, 0u) << "values outside [0, 1] or not finite";
             const metrics::VisibilityError e = metrics::compareVisibility(v, refs[c.spp]);
             std::printf(
-                "[ INFO     ] %-16s %-17s interior wrong %4zu of %5zu, edge wrong %5.1f %%\n",
+                "[ INFO     ] %-16s %-17s interior wrong %4zu of %5zu, edge wrong %4zu (%5.1f "
+                "%%)\n",
                 name.c_str(), c.label.c_str(), e.interior.wrongPixels, e.interior.pixels,
-                100.0 * e.edge.wrongFraction);
+                e.edge.wrongPixels, 100.0 * e.edge.wrongFraction);
             if (!c.exact) continue;
             auto why = kNotWellDefined.find({name, c.label});
             if (why != kNotWellDefined.end()) {
@@ -122,6 +129,15 @@ TEST_F(StabilityTest, EveryCaseEveryTechnique) {
                 continue;
             }
             EXPECT_EQ(e.interior.wrongPixels, 0u);
+            EXPECT_LE(e.edge.wrongPixels, kMaxEdgeWrongPixels);
+            if (c.spp == 32) {
+                // Every bit: Embree's masks on the same G-buffer samples.
+                const BitErrors bits = compareBits(izbMasks(device(), runner, view, c.sets),
+                                                   referenceMasks(runner, setup.scene, view));
+                std::printf("[ INFO     ]   bits: %s\n", testing::PrintToString(bits).c_str());
+                EXPECT_EQ(bits.interiorWrongPixels, 0u);
+                EXPECT_LE(bits.edgeBits, kMaxEdgeBits);
+            }
         }
     }
 }
