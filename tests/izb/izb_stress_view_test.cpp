@@ -10,7 +10,6 @@
 
 #include "apps/shadowlab/scene_setup.h"
 #include "framework/metrics/visibility_error.h"
-#include "tests/external_assets.h"
 #include "tests/gpu/gpu_test_env.h"
 #include "tests/izb/izb_masks.h"
 #include "tests/shadow/technique_test_util.h"
@@ -30,8 +29,13 @@ TEST_F(IzbStressViewTest, MatchesTheReferenceWhereListsAreLongest) {
     size_t views = 0, skipped = 0;
     for (const auto& entry : std::filesystem::directory_iterator(dir)) {
         const std::string name = entry.path().stem().string();
-        if (name.rfind("sponza", 0) == 0 && !externalAsset("sponza-intel-lod4/sponza_s_lod4.glb")) {
-            std::printf("[ SKIPPED  ] %s: no third-party scenes here\n", name.c_str());
+        // The sponza views name the model relative to the checkout (../shared beside it); a
+        // clone elsewhere cannot load them even where tests/external_assets.h finds the folder.
+        const std::filesystem::path besideCheckout =
+            std::filesystem::path(SHADOWLAB_SOURCE_DIR) /
+            "../shared/assets-external/sponza-intel-lod4/sponza_s_lod4.glb";
+        if (name.rfind("sponza", 0) == 0 && !std::filesystem::exists(besideCheckout)) {
+            std::printf("[ SKIPPED  ] %s: %s is missing\n", name.c_str(), besideCheckout.c_str());
             ++skipped;
             continue;
         }
