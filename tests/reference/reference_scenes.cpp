@@ -7,30 +7,6 @@
 
 namespace shadowlab::test {
 
-void addSphere(scene::Mesh& m, glm::vec3 c, float r, int segments, int rings) {
-    const double pi = 3.14159265358979323846;
-    uint32_t base = static_cast<uint32_t>(m.positions.size());
-    for (int j = 0; j <= rings; ++j) {
-        double theta = pi * j / rings;
-        for (int i = 0; i <= segments; ++i) {
-            double phi = 2.0 * pi * i / segments;
-            glm::dvec3 n(std::sin(theta) * std::cos(phi), std::cos(theta),
-                         std::sin(theta) * std::sin(phi));
-            m.positions.push_back(c + r * glm::vec3(n));
-            m.normals.push_back(glm::vec3(n));
-        }
-    }
-    auto at = [&](int i, int j) { return base + uint32_t(j * (segments + 1) + i); };
-    for (int j = 0; j < rings; ++j) {
-        for (int i = 0; i < segments; ++i) {
-            // Pole rows give one degenerate triangle per quad; Embree skips those.
-            for (uint32_t k : {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j), at(i + 1, j + 1),
-                               at(i, j + 1)})
-                m.indices.push_back(k);
-        }
-    }
-}
-
 scene::Scene emptyScene(const char* name) {
     scene::Scene s;
     s.name = name;

@@ -10,13 +10,9 @@
 #include "framework/scene/scene.h"
 #include "techniques/reference/embree_scene.h"
 #include "techniques/reference/reference_tracer.h"
-#include "tests/render/test_scenes.h"  // addQuad, addBox
+#include "tests/render/test_scenes.h"  // addQuad, addBox, addSphere
 
 namespace shadowlab::test {
-
-// Appends a UV sphere: `segments` around the axis, `rings` from pole to pole, vertices on the
-// sphere (so the tessellation lies inside it).
-void addSphere(scene::Mesh& mesh, glm::vec3 centre, float radius, int segments, int rings);
 
 // A scene with one mesh per call of `add` on an empty scene with a default material.
 scene::Scene emptyScene(const char* name);

@@ -15,4 +15,12 @@ void addQuad(scene::Mesh& mesh, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3
 // Appends an axis-aligned box with outward normals to `mesh`.
 void addBox(scene::Mesh& mesh, glm::vec3 lo, glm::vec3 hi);
 
+// Appends a box centred on `centre` with half-axes a, b, c (orthogonal, right-handed: a x b
+// along c) and outward normals: a box in any orientation.
+void addOrientedBox(scene::Mesh& mesh, glm::dvec3 centre, glm::dvec3 a, glm::dvec3 b, glm::dvec3 c);
+
+// Appends a UV sphere: `segments` around the axis, `rings` from pole to pole, vertices on the
+// sphere (so the tessellation lies inside it).
+void addSphere(scene::Mesh& mesh, glm::vec3 centre, float radius, int segments, int rings);
+
 }  // namespace shadowlab::test
