@@ -1,7 +1,8 @@
 add_executable(izb_tests izb_test.cpp izb_spp32_test.cpp izb_coverage_lut_test.cpp
-    izb_stress_view_test.cpp izb_work_test.cpp)
+    izb_stress_view_test.cpp izb_work_test.cpp izb_closed_form_test.cpp)
 target_compile_definitions(izb_tests PRIVATE SHADOWLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(izb_tests PRIVATE shadowlab_app shadowlab_test_scenes shadowlab_gpu_test_env GTest::gtest_main)
+target_link_libraries(izb_tests PRIVATE shadowlab_app shadowlab_test_scenes shadowlab_closed_form
+    shadowlab_gpu_test_env GTest::gtest_main)
 gtest_discover_tests(izb_tests PROPERTIES ENVIRONMENT "XDG_RUNTIME_DIR=/tmp" LABELS gpu DISCOVERY_TIMEOUT 60)
 # scripts/device_check.sh --dry: the NVIDIA check's every step on this build and lavapipe.
 add_test(NAME device_check_dry

@@ -1,5 +1,5 @@
-# The closed-form visibility oracle (closed_form.h), shared with the GPU tests.
-add_library(shadowlab_closed_form STATIC closed_form.cpp closed_form_geometry.cpp)
+# The closed-form visibility oracle (closed_form.h) and its scenes, shared with the GPU tests.
+add_library(shadowlab_closed_form STATIC closed_form.cpp closed_form_geometry.cpp closed_form_scenes.cpp)
 target_include_directories(shadowlab_closed_form PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(shadowlab_closed_form PUBLIC shadowlab_shadow shadowlab_test_scenes)
 
