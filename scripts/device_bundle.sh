@@ -7,7 +7,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake -S . -B build-device -G Ninja -DCMAKE_BUILD_TYPE=Release \
-      -DSHADOWLAB_TEST_ONLY="gpu;izb" >/dev/null
+      -DSHADOWLAB_TEST_ONLY="gpu;render;shadow;izb" >/dev/null
 cmake --build build-device -j"$(nproc)" --target shadowlab izb_tests
 rm -rf device-bundle && mkdir -p device-bundle/bin device-bundle/lib
 cp build-device/apps/shadowlab/shadowlab build-device/tests/izb/izb_tests device-bundle/bin/
