@@ -56,6 +56,19 @@ bool runFailed(const Json& run) {
     return failed && failed->is_boolean() && failed->get<bool>();
 }
 
+std::vector<std::pair<std::string, double>> overflowCounters(const Json& run) {
+    std::vector<std::pair<std::string, double>> found;
+    const Json* counters = findAt(run, {"counters"});
+    if (!counters || !counters->is_object()) return found;
+    constexpr std::string_view kSuffix = "_overflows";
+    for (const auto& [name, value] : counters->items()) {
+        if (name.size() >= kSuffix.size() && name.ends_with(kSuffix) && value.is_number() &&
+            value.get<double>() > 0.0)
+            found.emplace_back(name, value.get<double>());
+    }
+    return found;
+}
+
 std::vector<std::pair<std::string, std::string>> stringPairs(const Json& run,
                                                              std::string_view key) {
     std::vector<std::pair<std::string, std::string>> pairs;

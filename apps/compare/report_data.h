@@ -33,6 +33,11 @@ std::string formatFixed(double value, int decimals);
 
 bool runFailed(const Json& run);
 
+// The run's counters named `*_overflows` that are non-zero: by convention a technique counts
+// there the work it had to leave out of the measured frame (a full buffer), so its shadows are
+// incomplete. Name and value, in the counters' order.
+std::vector<std::pair<std::string, double>> overflowCounters(const Json& run);
+
 // {name: value} objects (params, swept) as ordered pairs of strings.
 std::vector<std::pair<std::string, std::string>> stringPairs(const Json& run, std::string_view key);
 

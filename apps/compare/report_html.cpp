@@ -14,7 +14,7 @@ table { border-collapse: collapse; margin: 0.5em 0 1em; }
 th, td { border: 1px solid #d0d0d0; padding: 3px 6px; vertical-align: top; text-align: left; }
 th { background: #f0f0f0; }
 td.num { text-align: right; white-space: nowrap; font-variant-numeric: tabular-nums; }
-td.error { color: #a00000; }
+td.error, span.incomplete { color: #a00000; }
 td.counters, span.note, span.range { font-size: 0.85em; color: #555; }
 td.label { max-width: 22em; }
 table.header th { width: 9em; }

@@ -190,6 +190,12 @@ std::string resultsTableHtml(const std::vector<const Json*>& runs,
                 " <span class=\"front\" title=\"on the Pareto front of error and time\">"
                 "Pareto</span>";
         }
+        for (const auto& [name, value] : overflowCounters(*run)) {
+            label +=
+                "<br><span class=\"incomplete\" title=\"the measured frame left work out: "
+                "its shadows are incomplete\">incomplete: " +
+                htmlEscape(name) + " = " + formatFixed(value, 0) + "</span>";
+        }
         html += "<tr>" + cell(label, "label");
         if (runFailed(*run)) {
             html += "<td colspan=\"" + std::to_string(cellsAfterLabel) +

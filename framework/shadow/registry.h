@@ -20,6 +20,8 @@ namespace shadowlab::shadow {
 // (TechniqueOutput::debugImages). A name with a '*' is a family (lists_len_*, cascade*_far).
 // `when`: the assignments under which it is produced ("izb.stats=true"); empty: always. The
 // conformance suite checks that each appears under its `when` and that nothing undeclared does.
+// A counter named `*_overflows` counts work the frame had to leave out (a full buffer): above 0,
+// the comparison report marks the run incomplete.
 struct OutputDecl {
     enum class Kind { Counter, DebugImage };
     Kind kind = Kind::Counter;

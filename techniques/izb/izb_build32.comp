@@ -181,7 +181,7 @@ void main() {
     barrier();
     if (count == 0u) return;
     uint first = sBase + local;
-    uint pool = width * height * IZB_POOL_PER_PIXEL;
+    uint pool = uint(nodes.length());  // sized by the host (izb_lists.h, poolNodes)
     if (first + count > pool) {
         atomicAdd(counters.overflows, 1u);
         if (work) atomicAdd(counters.buildAtomics, 1u);

@@ -109,7 +109,8 @@ const shadow::TechniqueInfo kIzb{
     {
         Out::counter("grid", "texels", "light-space grid resolution used (auto resolved)"),
         Out::counter("layers", "", "grids in use (1; cascades: izb.cascades; hot spot: 2)"),
-        Out::counter("samples_inserted", "nodes", "list nodes (32 spp: pixel-texel pairs)"),
+        Out::counter("samples_inserted", "nodes",
+                     "list nodes (32 spp: pixel-texel pairs asked for, the overflowing too)"),
         Out::counter("traverse_fragment_invocations", "invocations",
                      "traversal fragment-shader invocations (pipeline statistics; lavapipe "
                      "counts 4x4 blocks before the depth test)"),
@@ -132,7 +133,12 @@ const shadow::TechniqueInfo kIzb{
         Out::counter("hotspot_zoom", "ratio", "layer 0's texel size over layer 1's",
                      {"izb.hotspot=2"}),
         Out::counter("insertion_overflows", "pixels",
-                     "32 spp: pixels left out because the node pool was full (never silent)",
+                     "32 spp: pixels left out because the node pool was full (never silent; the "
+                     "next frame's pool grows to fit)",
+                     {"izb.spp=32"}),
+        Out::counter("pool_nodes", "nodes",
+                     "32 spp: the node pool (4 per pixel, 8 with layers, or 5/4 of what the "
+                     "last frame asked for)",
                      {"izb.spp=32"}),
         Out::counter("approx_insertion_fallbacks", "pixels",
                      "32 spp approximate insertion: footprints too wide, inserted exactly",

@@ -20,9 +20,8 @@
 #define IZB_FLAG_WORK 512u        // izb.work: the builds count their atomics (buildAtomics)
 
 // 32 spp: a pixel joins the list of every distinct light texel its samples' shadow-ray origins
-// fall in (1 to 32); nodes {pixel, next} come from a pool of IZB_POOL_PER_PIXEL nodes per pixel
-// on average (node id = pool index + 1). Measured: 1.0-1.5 nodes per covered pixel.
-#define IZB_POOL_PER_PIXEL 4u
+// fall in (1 to 32); nodes {pixel, next} come from a pool (node id = pool index + 1) whose size
+// is the node buffer's length: the host sizes it (izb_lists.h's poolNodes).
 
 // Routing modes (IzbRoute.info.x, izb_layers.glsl)
 #define IZB_ROUTE_SINGLE 0u   // one grid

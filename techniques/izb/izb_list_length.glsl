@@ -3,10 +3,11 @@
 // nodes; compact: the offsets again).
 uint listLengthOf(uint texel) {
     if ((pc.size.w & IZB_FLAG_COMPACT) != 0u) return head[texel + 1u] - head[texel];
-    // Bounded by the pixel count: a list cannot hold a node twice.
+    // Bounded by the pixel count: a list holds a pixel at most once (32 spp: one node per pixel
+    // and texel).
     uint length = 0u;
     uint cur = head[texel];
-    uint limit = pc.size.y * pc.size.z * ((pc.size.w & IZB_FLAG_SPP32) != 0u ? IZB_POOL_PER_PIXEL : 1u);
+    uint limit = pc.size.y * pc.size.z;
     while (cur != IZB_EMPTY && length < limit) {
         ++length;
         // 32 spp nodes are {pixel, next} pairs.

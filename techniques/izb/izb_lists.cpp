@@ -65,18 +65,17 @@ VkDeviceSize ListBytes::largest() const {
     return std::max({head, nodes, maxDepth, shadowed, slots, counts});
 }
 
-ListBytes listBytes(Layout layout, uint32_t grid, uint32_t width, uint32_t height, bool spp32,
-                    uint32_t layers) {
-    const VkDeviceSize texels = VkDeviceSize(grid) * grid * layers;
-    const VkDeviceSize pixels = VkDeviceSize(width) * height;
+ListBytes listBytes(const ListShape& s) {
+    const VkDeviceSize texels = VkDeviceSize(s.grid) * s.grid * s.layers;
+    const VkDeviceSize pixels = VkDeviceSize(s.width) * s.height;
     ListBytes b;
     b.maxDepth = texels * 4;
     // 32 spp: per pixel its mask and its footprint's crease levels (izb_footprint.glsl).
-    b.shadowed = pixels * (spp32 ? 8 : 4);
-    if (layout == Layout::Linked) {
+    b.shadowed = pixels * (s.spp32 ? 8 : 4);
+    if (s.layout == Layout::Linked) {
         b.head = texels * 4;
         // 1 spp: next pointers only (index = pixel); 32 spp: a pool of {pixel, next}.
-        b.nodes = spp32 ? pixels * kPoolPerPixel * 8 : pixels * 4;
+        b.nodes = s.spp32 ? s.poolNodes * kPoolNodeBytes : pixels * 4;
     } else {
         b.counts = texels * 4;
         b.head = (texels + 1) * 4;  // offsets, with the total at the end
@@ -88,8 +87,8 @@ ListBytes listBytes(Layout layout, uint32_t grid, uint32_t width, uint32_t heigh
 
 Lists addLinkedBuild(IzbFrame& f, const IzbPipelines& pipes) {
     graph::RenderGraph& g = f.graph;
-    const ListBytes bytes = listBytes(Layout::Linked, f.grid(), f.width(), f.height(),
-                                      (f.pc.size.w & kFlagSpp32) != 0, f.layers);
+    const ListBytes bytes = listBytes({Layout::Linked, f.grid(), f.width(), f.height(),
+                                       (f.pc.size.w & kFlagSpp32) != 0, f.layers, f.poolNodes});
     Cleared cleared = addClear(f, "izb.head", bytes.head);
     return graph::addTypedPass<Lists>(
         g, "izb.build", graph::PassKind::Compute,
@@ -111,7 +110,7 @@ Lists addLinkedBuild(IzbFrame& f, const IzbPipelines& pipes) {
 
 Lists addCompactBuild(IzbFrame& f, const IzbPipelines& pipes, const render::PrefixSum& scan) {
     graph::RenderGraph& g = f.graph;
-    const ListBytes bytes = listBytes(Layout::Compact, f.grid(), f.width(), f.height(), false, 1);
+    const ListBytes bytes = listBytes({Layout::Compact, f.grid(), f.width(), f.height()});
     Cleared cleared = addClear(f, "izb.count", bytes.counts);
     struct Counted {
         graph::BufferHandle counts, slots, maxDepth, shadowed, counters;

@@ -17,11 +17,24 @@ struct ListBytes {
     VkDeviceSize largest() const;
     VkDeviceSize total() const { return head + nodes + maxDepth + shadowed + slots + counts; }
 };
-// spp32: 32 samples per pixel (linked only): a pool of kPoolPerPixel {pixel, next} nodes per
-// pixel, a 32-bit mask per pixel.
-// layers: grids (fit = cascades; linked layout only), each with its own heads and depths.
-ListBytes listBytes(Layout layout, uint32_t grid, uint32_t width, uint32_t height, bool spp32,
-                    uint32_t layers = 1);
+// 32 spp node pool ({pixel, next}, kPoolNodeBytes a node) per pixel, for a frame size no frame
+// has yet measured. Measured on the closed-form views (tests/izb/izb_closed_form_test.cpp):
+// one grid needs 2.9-3.1 per pixel; four cascades 4.5-5.4, their near grids' texels being several
+// times finer, so a footprint falls in more of them. After each frame the pool is at least 5/4
+// of the nodes that frame asked for (IzbTechnique::counters), so it grows before it overflows.
+constexpr uint32_t kPoolPerPixel = 4;
+constexpr uint32_t kLayeredPoolPerPixel = 8;  // cascades, hot spot
+constexpr VkDeviceSize kPoolNodeBytes = 8;
+
+// What the list buffers are sized by.
+struct ListShape {
+    Layout layout = Layout::Linked;
+    uint32_t grid = 0, width = 0, height = 0;
+    bool spp32 = false;          // 32 samples per pixel (linked only): a 32-bit mask per pixel
+    uint32_t layers = 1;         // grids (cascades, hot spot), each with its own heads and depths
+    VkDeviceSize poolNodes = 0;  // spp32: the node pool, nodes
+};
+ListBytes listBytes(const ListShape& shape);
 
 Lists addLinkedBuild(IzbFrame& frame, const IzbPipelines& pipes);
 Lists addCompactBuild(IzbFrame& frame, const IzbPipelines& pipes, const render::PrefixSum& scan);

@@ -210,6 +210,7 @@ class IzbTechnique final : public shadow::ShadowTechnique {
 
   private:
     void checkMemory(uint32_t grid, uint32_t width, uint32_t height, uint32_t layers);
+    VkDeviceSize poolNodes(uint32_t width, uint32_t height, uint32_t layers) const;
     void addWorkCounters(std::map<std::string, double>& c) const;
 
     gpu::Device& m_device;
@@ -248,13 +249,22 @@ class IzbTechnique final : public shadow::ShadowTechnique {
     // runs after the frame, so the next frame's graph gets the larger buffer).
     mutable uint32_t m_groupSlots = kInitialGroupSlots;
     uint32_t m_frameGroupSlots = kInitialGroupSlots;
+    // 32 spp: at least 5/4 of the nodes the last frame of this size and layer count asked for
+    // (counters() reads them after the frame, so the next frame's graph gets the larger pool).
+    struct PoolDemand {
+        VkDeviceSize pixels = 0, nodes = 0;
+        uint32_t layers = 0;
+    };
+    mutable PoolDemand m_poolDemand;
+    PoolDemand m_framePool;  // this frame's size, layers and pool (nodes)
     uint32_t m_grid = 0;
     std::map<std::string, double> m_bufferBytes;  // memory per buffer, for the counters
 };
 
 void IzbTechnique::checkMemory(uint32_t grid, uint32_t width, uint32_t height, uint32_t layers) {
     // Everything is sized before anything is allocated, so a refusal loses nothing.
-    const ListBytes b = listBytes(m_layout, grid, width, height, m_spp32, layers);
+    const ListBytes b =
+        listBytes({m_layout, grid, width, height, m_spp32, layers, m_framePool.nodes});
     const VkDeviceSize limit = m_device.features().maxStorageBufferRange;
     const VkDeviceSize texelBytes = VkDeviceSize(grid) * grid * 4 * layers;
     if (b.largest() > limit || texelBytes > limit) {
@@ -283,6 +293,18 @@ void IzbTechnique::checkMemory(uint32_t grid, uint32_t width, uint32_t height, u
     }
 }
 
+// The node pool for a frame: kPoolPerPixel per pixel (kLayeredPoolPerPixel with layers), or
+// 5/4 of what the last frame of the same size and layers asked for if that is more, within the
+// storage-buffer limit (a pool of kPoolPerPixel that does not fit is refused by checkMemory).
+VkDeviceSize IzbTechnique::poolNodes(uint32_t width, uint32_t height, uint32_t layers) const {
+    const VkDeviceSize pixels = VkDeviceSize(width) * height;
+    VkDeviceSize nodes = pixels * (layers > 1 ? kLayeredPoolPerPixel : kPoolPerPixel);
+    if (m_poolDemand.pixels == pixels && m_poolDemand.layers == layers)
+        nodes = std::max(nodes, m_poolDemand.nodes + m_poolDemand.nodes / 4);
+    const VkDeviceSize fits = m_device.features().maxStorageBufferRange / kPoolNodeBytes;
+    return std::max(std::min(nodes, fits), pixels * kPoolPerPixel);
+}
+
 std::map<std::string, double> IzbTechnique::counters() const {
     std::map<std::string, double> c = m_bufferBytes;
     c["grid"] = m_grid;
@@ -300,7 +322,13 @@ std::map<std::string, double> IzbTechnique::counters() const {
     IzbCounters k;
     m_countersHost.download(&k, sizeof k);
     c["samples_inserted"] = k.samplesInserted;  // list nodes (32 spp: pixel-texel pairs)
-    if (m_spp32) c["insertion_overflows"] = k.overflows;
+    if (m_spp32) {
+        c["insertion_overflows"] = k.overflows;
+        c["pool_nodes"] = double(m_framePool.nodes);
+        // samplesInserted counts the nodes asked for, the overflowing ones too.
+        if (m_layout == Layout::Linked && k.samplesInserted > m_poolDemand.nodes)
+            m_poolDemand = {m_framePool.pixels, k.samplesInserted, m_framePool.layers};
+    }
     if (m_approxInsert) c["approx_insertion_fallbacks"] = k.approxFallbacks;
     if (m_fragments.supported()) {
         // lavapipe counts 4x4 blocks before the depth test (framework/gpu/queries.h).
@@ -413,7 +441,9 @@ shadow::TechniqueOutput IzbTechnique::addPasses(shadow::FrameContext& ctx) {
     const bool directional = ctx.view.light.type == view::LightType::Directional;
     const bool cascades = m_fitCascades && directional;
     const bool hotspot = m_hotspot > 0.0f;
-    checkMemory(m_grid, w, h, cascades ? uint32_t(m_cascades) : hotspot ? 2u : 1u);
+    const uint32_t layers = cascades ? uint32_t(m_cascades) : hotspot ? 2u : 1u;
+    m_framePool = {VkDeviceSize(w) * h, m_spp32 ? poolNodes(w, h, layers) : 0, layers};
+    checkMemory(m_grid, w, h, layers);
     // Samples fitting is directional only: a spot light's cone already is its frustum.
     const bool fitSamples = m_fitSamples && directional;
     LightXform base = render::hostLightXform(ctx.view, ctx.scene.scene().bounds(), fitSamples);
@@ -421,6 +451,7 @@ shadow::TechniqueOutput IzbTechnique::addPasses(shadow::FrameContext& ctx) {
 
     graph::RenderGraph& g = ctx.graph;
     IzbFrame f{g, {}, {}, ctx.gbuffer};
+    f.poolNodes = m_framePool.nodes;
     f.pc.layer = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);  // one layer unless addLayers says more
     f.pc.sceneOffset = glm::vec4(ctx.view.sceneOffset, 0.0f);
     f.pc.size = glm::uvec4(

@@ -31,7 +31,6 @@ constexpr uint32_t kFlagSpp32 = IZB_FLAG_SPP32;
 constexpr uint32_t kFlagLut = IZB_FLAG_LUT;
 constexpr uint32_t kFlagApprox = IZB_FLAG_APPROX;
 constexpr uint32_t kFlagWork = IZB_FLAG_WORK;
-constexpr uint32_t kPoolPerPixel = IZB_POOL_PER_PIXEL;
 
 constexpr VkFormat kLightDepthFormat = VK_FORMAT_D32_SFLOAT;
 constexpr VkFormat kDebugFormat = VK_FORMAT_R32_SFLOAT;
@@ -121,6 +120,7 @@ struct IzbFrame {
     // each pixel belongs to (IzbRouteHeader; with one grid: mode single).
     uint32_t layers = 1;
     graph::BufferHandle route;
+    VkDeviceSize poolNodes = 0;  // 32 spp: the node pool's size, nodes (izb_lists.h)
     // The push constants of a pass over layer l's texels (the statistics).
     IzbPush layerPush(uint32_t l) const {
         IzbPush p = pc;

@@ -233,6 +233,25 @@ TEST(Report, IncompleteBannerExactlyWhenIncomplete) {
     }
 }
 
+// A counter named *_overflows above 0 marks its run incomplete in the results table; zero ones
+// and other counters do not.
+TEST(Report, OverflowCountersMarkTheRunIncomplete) {
+    nlohmann::json results = testing::syntheticResults(true);
+    nlohmann::json& runs = results["runs"];
+    runs[1]["counters"]["insertion_overflows"] = 37;
+    runs[2]["counters"]["insertion_overflows"] = 0;
+    TempDir dir;
+    writeWithImages(results, dir.path());
+    const std::string html = readFile(dir.path() / "index.html");
+    EXPECT_TRUE(contains(html, "incomplete: insertion_overflows = 37"));
+    EXPECT_FALSE(contains(html, "incomplete: insertion_overflows = 0"));
+    size_t marks = 0;
+    for (size_t at = html.find("class=\"incomplete\""); at != std::string::npos;
+         at = html.find("class=\"incomplete\"", at + 1))
+        ++marks;
+    EXPECT_EQ(marks, 1u);
+}
+
 TEST(Report, EscapesMarkupInLabelsAndHeader) {
     TempDir dir;
     writeWithImages(testing::syntheticResults(true), dir.path());

@@ -256,11 +256,10 @@ TEST_F(IzbClosedFormTest, Sphere) {
 }
 
 // izb.fit=cascades at 32 spp: its near grids have texels several times finer than one grid's, so
-// a pixel's footprint falls in more texels than the node pool holds (4 nodes per pixel; one grid
-// uses 2.9-3.1 per pixel on these views, 4 cascades 4.5-5.4). On every scene's sun view the
-// build runs out (1987-4348 pixels counted in insertion_overflows, varying from run to run) and
-// up to 715 occluded samples come out lit. Built with a pool of 8 per pixel, the same views match
-// the oracle on every bit. Fails until the pool is sized for the layers (docs/STABILITY.md).
+// a pixel's footprint falls in more texels (one grid uses 2.9-3.1 nodes per pixel on these views,
+// 4 cascades 4.5-5.4). With the one-grid pool of 4 per pixel every sun view's build ran out
+// (1987-4348 pixels in insertion_overflows) and up to 715 occluded samples came out lit; layers
+// now start with 8 per pixel (izb_lists.h), and the first frame must be exact.
 TEST_F(IzbClosedFormTest, CascadesAt32Spp) {
     auto cascades = [](int) { return Configurations{{"izb.spp=32", "izb.fit=cascades"}}; };
     checkScene(device(), squareAndBoxScene(), kSquareSun, kSquareSpot, {32}, cascades);

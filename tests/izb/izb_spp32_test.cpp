@@ -204,6 +204,28 @@ TEST_F(IzbSpp32Test, LutCoverageErrorIsMeasured) {
     }
 }
 
+// A grid far finer than the pixels puts each footprint in hundreds of texels, far beyond the
+// first frame's pool of 4 nodes per pixel: that frame counts its overflows, the next frame's
+// pool holds what the first asked for, and its masks are exact again.
+TEST_F(IzbSpp32Test, NodePoolGrowsAfterAFrameThatOverflowed) {
+    Fixture f(device(), 128, 72);
+    const render::FrameView view = f.view(sun({-0.6f, -0.65f, -0.45f}));
+    shadow::ParamSet p = shadow::Registry::instance().defaults("izb");
+    p.assign("izb.spp=32");
+    p.assign("izb.grid=2048");
+    auto izb = shadow::Registry::instance().get("izb").create(device(), p);
+    shadow::FrameOutputs out;
+    out.visibility = out.debug = true;
+    const shadow::FrameResult first = f.runner.run(view, izb.get(), out);
+    const double pixels = 128.0 * 72.0;
+    EXPECT_EQ(first.counters.at("pool_nodes"), 4 * pixels);
+    EXPECT_GT(first.counters.at("samples_inserted"), 4 * pixels);
+    EXPECT_GT(first.counters.at("insertion_overflows"), 0.0);
+    const shadow::FrameResult second = f.runner.run(view, izb.get(), out);
+    EXPECT_GE(second.counters.at("pool_nodes"), first.counters.at("samples_inserted"));
+    expectSameBits(masksOf(second), referenceMasks(f.runner, f.scene, view), "grown pool");
+}
+
 TEST_F(IzbSpp32Test, CompactLayoutIsRefused) {
     shadow::ParamSet p = shadow::Registry::instance().defaults("izb");
     p.assign("izb.spp=32");
