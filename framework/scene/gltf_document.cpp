@@ -2,7 +2,7 @@
 #define TINYGLTF_IMPLEMENTATION
 #define STB_IMAGE_IMPLEMENTATION
 #define TINYGLTF_NO_STB_IMAGE_WRITE  // we never write glTF
-#define TINYGLTF_NO_EXTERNAL_IMAGE   // external images are read only when a MASK material needs one
+#define TINYGLTF_NO_EXTERNAL_IMAGE   // external images are read only when an alpha-tested material needs one
 #include "framework/scene/gltf_document.h"
 
 #include <cstring>
@@ -81,7 +81,7 @@ const json* member(const json& o, const char* key) {
 }
 
 // Checks made on the raw JSON before tinygltf opens any other file. Returns, per image,
-// whether a MASK material's base-colour texture uses it.
+// whether an alpha-tested (MASK or BLEND) material's base-colour texture uses it.
 std::vector<bool> precheck(const fs::path& file, const std::string& text) {
     const json root = json::parse(text, nullptr, /*allow_exceptions=*/false);
     if (root.is_discarded()) refuse(file, "the file is not valid JSON");
@@ -117,7 +117,7 @@ std::vector<bool> precheck(const fs::path& file, const std::string& text) {
     if (!materials || !materials->is_array() || !textures || !textures->is_array()) return needed;
     for (const json& m : *materials) {
         const json* mode = member(m, "alphaMode");
-        if (!mode || *mode != "MASK") continue;
+        if (!mode || (*mode != "MASK" && *mode != "BLEND")) continue;
         const json* pbr = member(m, "pbrMetallicRoughness");
         const json* tex = pbr ? member(*pbr, "baseColorTexture") : nullptr;
         const json* index = tex ? member(*tex, "index") : nullptr;

@@ -1,5 +1,8 @@
 #include "framework/scene/gltf_loader.h"
 
+#include <cmath>
+#include <cstring>
+
 #include <tiny_gltf.h>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -36,6 +39,14 @@ glm::dmat4 localMatrix(const tinygltf::Node& n) {
     return m;
 }
 
+// glTF sampler wrap modes (GL enums) as the alpha rule's.
+AlphaWrap alphaWrap(int glWrap) {
+    constexpr int kClampToEdge = 33071, kMirroredRepeat = 33648;  // else REPEAT (10497, default)
+    return glWrap == kClampToEdge      ? AlphaWrap::Clamp
+           : glWrap == kMirroredRepeat ? AlphaWrap::Mirror
+                                       : AlphaWrap::Repeat;
+}
+
 AlphaMode alphaMode(const fs::path& file, const tinygltf::Material& m, size_t index) {
     if (m.alphaMode.empty() || m.alphaMode == "OPAQUE") return AlphaMode::Opaque;
     if (m.alphaMode == "MASK") return AlphaMode::Mask;
@@ -68,8 +79,12 @@ class GltfFlattener {
                 m.baseAlpha = float(f[3]);
             }
             const int tex = g.pbrMetallicRoughness.baseColorTexture.index;
-            if (m.alphaMode == AlphaMode::Mask && tex >= 0 &&
-                size_t(tex) < m_model.textures.size()) {
+            if (alphaTested(m) && tex >= 0 && size_t(tex) < m_model.textures.size()) {
+                const int sampler = m_model.textures[size_t(tex)].sampler;
+                if (sampler >= 0 && size_t(sampler) < m_model.samplers.size()) {
+                    m.wrapU = alphaWrap(m_model.samplers[size_t(sampler)].wrapS);
+                    m.wrapV = alphaWrap(m_model.samplers[size_t(sampler)].wrapT);
+                }
                 const int image = m_model.textures[size_t(tex)].source;
                 if (image >= 0 && size_t(image) < m_model.images.size()) {
                     if (textureOfImage[size_t(image)] == -2) {
@@ -212,6 +227,10 @@ class GltfFlattener {
             const std::string semantic = "TEXCOORD_" + std::to_string(set);
             if (auto it = prim.attributes.find(semantic); it != prim.attributes.end()) {
                 mesh.uvs = readVec2(m_file, m_model, it->second, semantic.c_str());
+                // alpha.h's rule needs finite coordinates: a NaN or Inf one reads as 0.
+                for (glm::vec2& uv : mesh.uvs)
+                    for (int k = 0; k < 2; ++k)
+                        if (!std::isfinite(uv[k])) uv[k] = 0.0f;
                 if (mesh.uvs.size() != n)
                     refuse(m_file, "accessor " + std::to_string(it->second) + " (" + semantic +
                                        ") has " + std::to_string(mesh.uvs.size()) +

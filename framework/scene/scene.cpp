@@ -23,7 +23,7 @@ Bounds Scene::bounds() const {
 
 bool Scene::hasAlphaMasked() const {
     for (const Mesh& m : meshes)
-        if (m.material < materials.size() && materials[m.material].alphaMode == AlphaMode::Mask)
+        if (m.material < materials.size() && alphaTested(materials[m.material]))
             return true;
     return false;
 }

@@ -14,22 +14,38 @@
 
 namespace shadowlab::scene {
 
+// How a material's alpha decides its shadows (framework/shadow/alpha.h has the rule). MASK is
+// alpha-tested at its cutoff; BLEND is alpha-tested too, at 0.5 (a translucent surface casts no
+// partial shadow in a hard-shadow study; a scene file's `"blend": "opaque"` makes it opaque).
 enum class AlphaMode { Opaque, Mask, Blend };
 
-struct AlphaTexture {  // base-colour alpha only, for MASK materials
+// Texture-coordinate wrapping per axis (glTF sampler wrapS / wrapT; OBJ: repeat). The values
+// are alpha.h's kAlphaWrap*.
+enum class AlphaWrap : uint32_t { Repeat = 0, Clamp = 1, Mirror = 2 };
+
+struct AlphaTexture {  // base-colour alpha only (level 0), for alpha-tested materials
     uint32_t width = 0;
     uint32_t height = 0;
-    std::vector<uint8_t> alpha;  // width * height, row-major
+    std::vector<uint8_t> alpha;  // width * height, row-major, row 0 at v = 0
 };
 
 struct Material {
     std::string name;
     AlphaMode alphaMode = AlphaMode::Opaque;
     float alphaCutoff = 0.5f;
-    float baseAlpha = 1.0f;     // base-colour factor alpha
-    int alphaTexture = -1;      // index into Scene::alphaTextures, MASK only
-    glm::vec3 baseColor{0.8f};  // for the simple shading pass
+    float baseAlpha = 1.0f;  // base-colour factor alpha
+    int alphaTexture = -1;   // index into Scene::alphaTextures, alpha-tested only
+    AlphaWrap wrapU = AlphaWrap::Repeat, wrapV = AlphaWrap::Repeat;  // the texture's sampler
+    glm::vec3 baseColor{0.8f};                                       // for the simple shading pass
 };
+
+// MASK or BLEND: the material cuts holes in its shadows (at alphaCutoff, 0.5 for BLEND).
+inline bool alphaTested(const Material& m) {
+    return m.alphaMode != AlphaMode::Opaque;
+}
+inline float alphaCutoffOf(const Material& m) {
+    return m.alphaMode == AlphaMode::Blend ? 0.5f : m.alphaCutoff;
+}
 
 // Scene::materials[0]: what meshes without a material use.
 inline Material defaultMaterial() {
@@ -44,7 +60,7 @@ struct Mesh {
     std::string name;
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;  // per vertex, same size as positions (generated if absent)
-    std::vector<glm::vec2> uvs;      // per vertex, only for MASK materials with a texture
+    std::vector<glm::vec2> uvs;      // per vertex, only for alpha-tested materials with a texture
     std::vector<uint32_t> indices;   // triangle list, every index < positions.size()
     uint32_t material = 0;
 };
@@ -98,8 +114,8 @@ struct Scene {
 
     size_t triangleCount() const;
     size_t vertexCount() const;
-    Bounds bounds() const;  // in local (origin-relative) coordinates
-    bool hasAlphaMasked() const;
+    Bounds bounds() const;        // in local (origin-relative) coordinates
+    bool hasAlphaMasked() const;  // a mesh's material is alpha-tested (MASK or BLEND)
 };
 
 }  // namespace shadowlab::scene

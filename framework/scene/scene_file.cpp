@@ -231,7 +231,7 @@ Scene parseSceneDescription(const json& root, const fs::path& file, const fs::pa
         for (size_t i = 0; i < r.array(*models, "models").size(); ++i) {
             const std::string where = "models[" + std::to_string(i) + "]";
             const json& m = (*models)[i];
-            r.object(m, where, {"path", "name", "transform"});
+            r.object(m, where, {"path", "name", "transform", "blend"});
             const fs::path path = r.string(m, "path", where, true);
             ModelPlacement placement;
             placement.origin = scene.origin;
@@ -244,6 +244,13 @@ Scene parseSceneDescription(const json& root, const fs::path& file, const fs::pa
                 // Keep one sentence naming both files: "scene.json: models[0]: x.glb: ...".
                 throw SceneError(file.filename().string() + ": " + where + ": " + e.what());
             }
+            // BLEND materials cast alpha-tested shadows (scene.h's AlphaMode) unless asked not to.
+            const std::string blend = r.string(m, "blend", where, false, "mask");
+            if (blend != "mask" && blend != "opaque")
+                r.fail(where + ".blend", "is '" + blend + "'; it must be \"mask\" or \"opaque\"");
+            if (blend == "opaque")
+                for (Material& mat : part.materials)
+                    if (mat.alphaMode == AlphaMode::Blend) mat.alphaMode = AlphaMode::Opaque;
             addObject(std::move(part), r.string(m, "name", where, false), where);
         }
     }

@@ -124,7 +124,7 @@ TEST(RealScenes, VinoScooterHasMaskedSticker) {
     checkScene(f, independentGltfTriangles(f));
     const Scene s = loadScene(f);
     ASSERT_TRUE(s.hasAlphaMasked());
-    ASSERT_FALSE(s.alphaTextures.empty());  // only MASK base-colour images are decoded
+    ASSERT_FALSE(s.alphaTextures.empty());  // only alpha-tested base-colour images are decoded
     for (const AlphaTexture& t : s.alphaTextures) {
         EXPECT_GT(t.width, 0u);
         EXPECT_EQ(t.alpha.size(), size_t(t.width) * t.height);
@@ -132,7 +132,7 @@ TEST(RealScenes, VinoScooterHasMaskedSticker) {
     for (const Mesh& m : s.meshes) {
         const Material& mat = s.materials[m.material];
         if (mat.alphaTexture >= 0) {
-            EXPECT_EQ(mat.alphaMode, AlphaMode::Mask);
+            EXPECT_TRUE(alphaTested(mat));  // MASK, or BLEND (alpha-tested at 0.5)
             EXPECT_EQ(m.uvs.size(), m.positions.size());
         } else {
             EXPECT_TRUE(m.uvs.empty());
