@@ -1,6 +1,7 @@
 # shadowlab_scene: scene model, glTF/OBJ loading with validation, scene description files,
 # procedural generators, spatial sorting, camera framing. Header-only use of framework/view.
 add_library(shadowlab_scene STATIC
+    alpha_surface.cpp
     animation.cpp
     framing.cpp
     gltf_accessor.cpp

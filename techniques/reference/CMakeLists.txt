@@ -17,6 +17,9 @@ file(GLOB tracer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 list(APPEND tracer_sources
     ${PROJECT_SOURCE_DIR}/framework/shadow/sampling.h
+    ${PROJECT_SOURCE_DIR}/framework/shadow/alpha.h
+    ${PROJECT_SOURCE_DIR}/framework/scene/alpha_surface.h
+    ${PROJECT_SOURCE_DIR}/framework/scene/alpha_surface.cpp
     ${PROJECT_SOURCE_DIR}/framework/render/frame_view.h
     ${PROJECT_SOURCE_DIR}/framework/view/camera.h
     ${PROJECT_SOURCE_DIR}/framework/view/camera.cpp

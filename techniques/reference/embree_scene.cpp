@@ -1,6 +1,7 @@
 #include "techniques/reference/embree_scene.h"
 
 #include <cstring>
+#include <optional>
 #include <stdexcept>
 
 namespace shadowlab::reference {
@@ -39,6 +40,31 @@ const char* errorName(RTCError code) {
     return "unrecognised error";
 }
 
+// Embree's filter for an alpha-tested mesh: a candidate hit where alpha.h's rule says
+// transparent is rejected. Embree's u, v weigh vertices 1 and 2 (p = (1-u-v) p0 + u p1 + v p2).
+void alphaFilter(const RTCFilterFunctionNArguments* args) {
+    const auto* surface = static_cast<const scene::AlphaSurface*>(args->geometryUserPtr);
+    for (unsigned i = 0; i < args->N; ++i) {
+        if (args->valid[i] != -1) continue;
+        const float u = RTCHitN_u(args->hit, args->N, i);
+        const float v = RTCHitN_v(args->hit, args->N, i);
+        if (!surface->opaque(RTCHitN_primID(args->hit, args->N, i), {1.0f - u - v, u, v}))
+            args->valid[i] = 0;
+    }
+}
+
+void hashAlpha(Fnv1a& hash, const scene::AlphaSurface& s) {
+    hash.value(s.baseAlpha);
+    hash.value(s.cutoff);
+    hash.value(s.wrapU);
+    hash.value(s.wrapV);
+    if (!s.texture) return;
+    hash.bytes(s.uvs->data(), s.uvs->size() * sizeof(glm::vec2));
+    hash.value(s.texture->width);
+    hash.value(s.texture->height);
+    hash.bytes(s.texture->alpha.data(), s.texture->alpha.size());
+}
+
 }  // namespace
 
 float EmbreeScene::scaleRadius(const scene::Scene& scene) {
@@ -70,6 +96,10 @@ void EmbreeScene::checkError(const char* what) const {
 
 EmbreeScene::EmbreeScene(const scene::Scene& scene) : m_origin(scene.origin) {
     m_radius = scaleRadius(scene);
+    size_t filteredMeshes = 0;  // m_alpha's elements are the filters' user data: no reallocation
+    for (const scene::Mesh& m : scene.meshes)
+        if (const auto a = scene::alphaSurface(scene, m); a && !a->uniform()) ++filteredMeshes;
+    m_alpha.reserve(filteredMeshes);
     Fnv1a hash;
     hash.value(scene.origin);
     hash.value(uint64_t(scene.meshes.size()));
@@ -78,6 +108,7 @@ EmbreeScene::EmbreeScene(const scene::Scene& scene) : m_origin(scene.origin) {
         hash.bytes(m.positions.data(), m.positions.size() * sizeof(glm::vec3));
         hash.value(uint64_t(m.indices.size()));
         hash.bytes(m.indices.data(), m.indices.size() * sizeof(uint32_t));
+        if (const auto alpha = scene::alphaSurface(scene, m)) hashAlpha(hash, *alpha);
     }
     m_hash = hash.h;
 
@@ -97,6 +128,10 @@ EmbreeScene::EmbreeScene(const scene::Scene& scene) : m_origin(scene.origin) {
             const scene::Mesh& m = scene.meshes[mi];
             size_t tris = m.indices.size() / 3;
             if (tris == 0 || m.positions.empty()) continue;
+            const std::optional<scene::AlphaSurface> alpha = scene::alphaSurface(scene, m);
+            const bool filtered = alpha && !alpha->uniform();
+            if (alpha && alpha->uniform() && !alpha->opaque(0, glm::vec3(1.0f, 0.0f, 0.0f)))
+                continue;  // transparent everywhere: casts and shows nothing
             for (uint32_t idx : m.indices) {
                 if (idx >= m.positions.size()) {
                     throw std::runtime_error("mesh '" + m.name + "' has index " +
@@ -114,6 +149,11 @@ EmbreeScene::EmbreeScene(const scene::Scene& scene) : m_origin(scene.origin) {
             if (v && ix) {
                 std::memcpy(v, m.positions.data(), m.positions.size() * sizeof(glm::vec3));
                 std::memcpy(ix, m.indices.data(), tris * 3 * sizeof(uint32_t));
+                if (filtered) {
+                    rtcSetGeometryUserData(g, &m_alpha.emplace_back(*alpha));
+                    rtcSetGeometryIntersectFilterFunction(g, &alphaFilter);
+                    rtcSetGeometryOccludedFilterFunction(g, &alphaFilter);
+                }
                 rtcCommitGeometry(g);
                 rtcAttachGeometry(m_scene, g);
             }

@@ -1,4 +1,5 @@
 add_executable(reference_tests
+    alpha_test.cpp
     analytic_test.cpp
     multisample_test.cpp
     sampling_test.cpp
