@@ -3,10 +3,21 @@
 // G-buffer fragment stage. The geometric normal is computed exactly from the triangle's three
 // vertices (fetched by gl_PrimitiveID), not from screen-space derivatives, because shadow
 // techniques build planes and footprints from it. Normals face the viewer (two-sided surfaces).
+// Compiled twice: plain, and with ALPHA_TEST for the draws of alpha-tested meshes, which discard
+// the fragments alpha.h's rule makes transparent (at the fragment's own point on the triangle).
 #include "gbuffer_common.glsl"
 
 layout(std430, set = 0, binding = 0) readonly buffer Vertices { float vertexData[]; };
 layout(std430, set = 0, binding = 1) readonly buffer Indices { uint indexData[]; };
+#ifdef ALPHA_TEST
+#include "framework/render/alpha_interface.h"
+layout(std430, set = 0, binding = 2) readonly buffer AlphaMaterials {
+    AlphaMaterial alphaMaterials[];
+};
+layout(std430, set = 0, binding = 3) readonly buffer AlphaTexels { uint alphaTexels[]; };
+layout(std430, set = 0, binding = 4) readonly buffer AlphaUvs { float alphaUvs[]; };
+#include "framework/render/alpha_fetch.glsl"
+#endif
 
 layout(location = 0) in vec3 inRelative;
 layout(location = 1) in vec3 inNormal;
@@ -16,13 +27,20 @@ layout(location = 1) out vec4 outNormal;     // xyz shading normal
 layout(location = 2) out vec4 outGeoNormal;  // xyz geometric normal
 layout(location = 3) out vec4 outAlbedo;
 
-vec3 fetch(uint k) {
-    uint v = uint(int(indexData[pc.firstIndex + 3u * uint(gl_PrimitiveID) + k]) + pc.vertexOffset);
-    return vec3(vertexData[6u * v], vertexData[6u * v + 1u], vertexData[6u * v + 2u]);
+uint vertexOf(uint k) {
+    return uint(int(indexData[pc.firstIndex + 3u * uint(gl_PrimitiveID) + k]) + pc.vertexOffset);
 }
 
+vec3 fetch(uint v) { return vec3(vertexData[6u * v], vertexData[6u * v + 1u], vertexData[6u * v + 2u]); }
+
 void main() {
-    vec3 a = fetch(0u), b = fetch(1u), c = fetch(2u);
+    uvec3 v = uvec3(vertexOf(0u), vertexOf(1u), vertexOf(2u));
+    vec3 a = fetch(v.x), b = fetch(v.y), c = fetch(v.z);
+#ifdef ALPHA_TEST
+    // The fragment's point in the scene's local coordinates, where the vertices are.
+    if (!alphaOpaqueAt(pc.material, v, alphaBarycentrics(inRelative - pc.sceneOffset.xyz, a, b, c)))
+        discard;
+#endif
     // Local coordinates: edges are formed before the camera offset is added, so they keep
     // full precision far from the camera.
     vec3 ng = normalize(cross(b - a, c - a));

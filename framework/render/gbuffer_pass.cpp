@@ -6,11 +6,14 @@
 #include "framework/gpu/device.h"
 #include "framework/graph/typed_pass.h"
 #include "shaders/gbuffer_frag.h"
+#include "shaders/gbuffer_frag_alpha.h"
 #include "shaders/gbuffer_vert.h"
 
 namespace shadowlab::render {
 
 namespace {
+
+constexpr VkDescriptorType kSsbo = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 
 VkRenderingAttachmentInfo colorAttachment(VkImageView view) {
     VkRenderingAttachmentInfo a{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
@@ -22,6 +25,19 @@ VkRenderingAttachmentInfo colorAttachment(VkImageView view) {
     return a;
 }
 
+gpu::Pipeline buildPipeline(gpu::Device& device, std::span<const uint32_t> fragment) {
+    return gpu::GraphicsPipelineBuilder(device)
+        .vertex(kGbufferVertSpv)
+        .fragment(fragment)
+        .vertexInput(sizeof(Vertex), {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0},
+                                      {1, 0, VK_FORMAT_R32G32B32_SFLOAT, 12}})
+        .colorFormats({kPositionFormat, kNormalFormat, kNormalFormat, kAlbedoFormat})
+        .depthFormat(kDepthFormat)
+        .depthTest(true, true, VK_COMPARE_OP_LESS)
+        .pushConstantBytes(sizeof(GBufferPush))
+        .build();
+}
+
 }  // namespace
 
 SceneBuffers importScene(graph::RenderGraph& graph, const GpuScene& scene) {
@@ -30,20 +46,23 @@ SceneBuffers importScene(graph::RenderGraph& graph, const GpuScene& scene) {
                                     {scene.vertices().handle(), scene.vertices().usage()});
     b.indices = graph.importBuffer("scene.indices", {scene.indices().size()},
                                    {scene.indices().handle(), scene.indices().usage()});
+    if (const GpuAlpha* a = scene.alpha()) {
+        auto import = [&](const char* name, const gpu::Buffer& buffer) {
+            return graph.importBuffer(name, {buffer.size()}, {buffer.handle(), buffer.usage()});
+        };
+        b.alphaMaterials = import("scene.alphaMaterials", a->materials());
+        b.alphaTexels = import("scene.alphaTexels", a->texels());
+        b.alphaUvs = import("scene.alphaUvs", a->uvs());
+    }
     return b;
 }
 
-GBufferPass::GBufferPass(gpu::Device& device) {
-    m_pipeline = gpu::GraphicsPipelineBuilder(device)
-                     .vertex(kGbufferVertSpv)
-                     .fragment(kGbufferFragSpv)
-                     .vertexInput(sizeof(Vertex), {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0},
-                                                   {1, 0, VK_FORMAT_R32G32B32_SFLOAT, 12}})
-                     .colorFormats({kPositionFormat, kNormalFormat, kNormalFormat, kAlbedoFormat})
-                     .depthFormat(kDepthFormat)
-                     .depthTest(true, true, VK_COMPARE_OP_LESS)
-                     .pushConstantBytes(sizeof(GBufferPush))
-                     .build();
+GBufferPass::GBufferPass(gpu::Device& device)
+    : m_device(device), m_pipeline(buildPipeline(device, kGbufferFragSpv)) {}
+
+const gpu::Pipeline& GBufferPass::alphaPipeline() const {
+    if (!m_alphaPipeline) m_alphaPipeline = buildPipeline(m_device, kGbufferFragAlphaSpv);
+    return *m_alphaPipeline;
 }
 
 GBuffer GBufferPass::add(graph::RenderGraph& graph, const GpuScene& scene,
@@ -63,6 +82,10 @@ GBuffer GBufferPass::add(graph::RenderGraph& graph, const GpuScene& scene,
             b.read(buffers.indices, Usage::Index);
             b.read(buffers.vertices, Usage::Storage);
             b.read(buffers.indices, Usage::Storage);
+            if (buffers.hasAlpha())
+                for (graph::BufferHandle h :
+                     {buffers.alphaMaterials, buffers.alphaTexels, buffers.alphaUvs})
+                    b.read(h, Usage::Storage);
             out.depth = b.write(g.depth, Usage::DepthAttachment, graph::Contents::Discard);
             out.position = b.write(g.position, Usage::ColorAttachment, graph::Contents::Discard);
             out.normal = b.write(g.normal, Usage::ColorAttachment, graph::Contents::Discard);
@@ -70,6 +93,7 @@ GBuffer GBufferPass::add(graph::RenderGraph& graph, const GpuScene& scene,
             out.albedo = b.write(g.albedo, Usage::ColorAttachment, graph::Contents::Discard);
         },
         [this, &scene, view, buffers](const GBuffer& out, graph::PassContext& ctx) {
+            const gpu::Pipeline* alpha = buffers.hasAlpha() ? &alphaPipeline() : nullptr;
             VkCommandBuffer cmd = ctx.commandBuffer();
             std::array<VkRenderingAttachmentInfo, 4> colors = {
                 colorAttachment(ctx.imageView(out.position)),
@@ -93,11 +117,19 @@ GBuffer GBufferPass::add(graph::RenderGraph& graph, const GpuScene& scene,
             VkRect2D scissor{{0, 0}, {view.width, view.height}};
             vkCmdSetViewport(cmd, 0, 1, &vp);
             vkCmdSetScissor(cmd, 0, 1, &scissor);
-            m_pipeline.bind(cmd);
-            m_pipeline.pushBuffer(cmd, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                                  ctx.buffer(buffers.vertices));
-            m_pipeline.pushBuffer(cmd, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                                  ctx.buffer(buffers.indices));
+            // The draws' pipeline: the bound one changes only between opaque and alpha-tested.
+            const gpu::Pipeline* bound = nullptr;
+            auto use = [&](const gpu::Pipeline& p) {
+                if (bound == &p) return;
+                bound = &p;
+                p.bind(cmd);
+                p.pushBuffer(cmd, 0, kSsbo, ctx.buffer(buffers.vertices));
+                p.pushBuffer(cmd, 1, kSsbo, ctx.buffer(buffers.indices));
+                if (&p != alpha) return;
+                p.pushBuffer(cmd, 2, kSsbo, ctx.buffer(buffers.alphaMaterials));
+                p.pushBuffer(cmd, 3, kSsbo, ctx.buffer(buffers.alphaTexels));
+                p.pushBuffer(cmd, 4, kSsbo, ctx.buffer(buffers.alphaUvs));
+            };
             VkDeviceSize zero = 0;
             VkBuffer vb = ctx.buffer(buffers.vertices);
             vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &zero);
@@ -113,7 +145,10 @@ GBuffer GBufferPass::add(graph::RenderGraph& graph, const GpuScene& scene,
                 pc.baseColor = glm::vec4(color, 1.0f);
                 pc.firstIndex = d.firstIndex;
                 pc.vertexOffset = d.vertexOffset;
-                m_pipeline.pushConstants(cmd, &pc, sizeof pc);
+                pc.material = d.material;
+                const gpu::Pipeline& p = d.alphaTested && alpha ? *alpha : m_pipeline;
+                use(p);
+                p.pushConstants(cmd, &pc, sizeof pc);
                 vkCmdDrawIndexed(cmd, d.indexCount, 1, d.firstIndex, d.vertexOffset, 0);
             }
             vkCmdEndRendering(cmd);

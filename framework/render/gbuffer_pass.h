@@ -1,6 +1,8 @@
 #pragma once
 // The G-buffer: one raster pass over the whole scene from the camera.
 
+#include <optional>
+
 #include "framework/gpu/pipeline.h"
 #include "framework/graph/render_graph.h"
 #include "framework/render/frame_view.h"
@@ -28,9 +30,14 @@ struct GBuffer {
 struct SceneBuffers {
     graph::BufferHandle vertices;
     graph::BufferHandle indices;
+    // GpuAlpha's buffers; invalid for a scene without alpha-tested meshes.
+    graph::BufferHandle alphaMaterials, alphaTexels, alphaUvs;
+    bool hasAlpha() const { return alphaMaterials.valid(); }
 };
 SceneBuffers importScene(graph::RenderGraph& graph, const GpuScene& scene);
 
+// Draws each mesh with its range's push constants; alpha-tested meshes with gbuffer.frag's
+// ALPHA_TEST variant, compiled on the first frame that has one (an opaque scene never builds it).
 class GBufferPass {
   public:
     explicit GBufferPass(gpu::Device& device);
@@ -38,7 +45,10 @@ class GBufferPass {
                 const FrameView& view) const;
 
   private:
+    const gpu::Pipeline& alphaPipeline() const;
+    gpu::Device& m_device;
     gpu::Pipeline m_pipeline;
+    mutable std::optional<gpu::Pipeline> m_alphaPipeline;
 };
 
 }  // namespace shadowlab::render

@@ -21,13 +21,17 @@ GpuScene::GpuScene(gpu::Device& device, const scene::Scene& scene) : m_scene(sce
     std::vector<uint32_t> indices;
     vertices.reserve(vertexCount);
     indices.reserve(indexCount);
+    std::vector<int32_t> vertexOffsets;  // per mesh; -1: not drawn
     for (const scene::Mesh& m : scene.meshes) {
+        vertexOffsets.push_back(m.indices.empty() ? -1 : int32_t(vertices.size()));
         if (m.indices.empty()) continue;
         DrawRange d;
         d.firstIndex = static_cast<uint32_t>(indices.size());
         d.indexCount = static_cast<uint32_t>(m.indices.size());
         d.vertexOffset = static_cast<int32_t>(vertices.size());
         d.material = m.material;
+        d.alphaTested =
+            m.material < scene.materials.size() && scene::alphaTested(scene.materials[m.material]);
         for (size_t i = 0; i < m.positions.size(); ++i) {
             glm::vec3 n = i < m.normals.size() ? m.normals[i] : glm::vec3(0.0f, 1.0f, 0.0f);
             vertices.push_back({m.positions[i], n});
@@ -45,6 +49,7 @@ GpuScene::GpuScene(gpu::Device& device, const scene::Scene& scene) : m_scene(sce
                             "the scene's index buffer");
     m_vertices.upload(vertices.data(), m_vertices.size());
     m_indices.upload(indices.data(), m_indices.size());
+    if (scene.hasAlphaMasked()) m_alpha.emplace(device, scene, vertexOffsets, vertices.size());
 }
 
 }  // namespace shadowlab::render

@@ -9,7 +9,10 @@
 
 #include <glm/glm.hpp>
 
+#include <optional>
+
 #include "framework/gpu/resources.h"
+#include "framework/render/gpu_alpha.h"
 #include "framework/scene/scene.h"
 
 namespace shadowlab::gpu {
@@ -29,6 +32,7 @@ struct DrawRange {
     uint32_t indexCount = 0;
     int32_t vertexOffset = 0;
     uint32_t material = 0;
+    bool alphaTested = false;  // its material is (scene::alphaTested): drawn with the alpha test
 };
 
 class GpuScene {
@@ -40,13 +44,18 @@ class GpuScene {
     const std::vector<DrawRange>& draws() const { return m_draws; }
     const scene::Scene& scene() const { return m_scene; }
     uint32_t triangleCount() const { return m_triangles; }
-    VkDeviceSize bytes() const { return m_vertices.size() + m_indices.size(); }
+    VkDeviceSize bytes() const {
+        return m_vertices.size() + m_indices.size() + (m_alpha ? m_alpha->bytes() : 0);
+    }
+    // The alpha-tested materials' data; null for a scene without alpha-tested meshes.
+    const GpuAlpha* alpha() const { return m_alpha ? &*m_alpha : nullptr; }
 
   private:
     const scene::Scene& m_scene;
     gpu::Buffer m_vertices;
     gpu::Buffer m_indices;
     std::vector<DrawRange> m_draws;
+    std::optional<GpuAlpha> m_alpha;
     uint32_t m_triangles = 0;
 };
 

@@ -32,7 +32,8 @@
     vec4 forward;     /* xyz: camera forward (unit), for linear view depth */                   \
     vec4 baseColor;   /* rgb: material colour */                                                \
     uint firstIndex;  /* of this draw in the index buffer */                                    \
-    int vertexOffset; /* of this draw in the vertex buffer */
+    int vertexOffset; /* of this draw in the vertex buffer */                                   \
+    uint material;    /* gbuffer.frag's alpha variant: the draw's scene material */
 
 #ifdef __cplusplus
 #include <cstdint>

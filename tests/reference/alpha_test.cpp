@@ -17,47 +17,8 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr float kDeg = float(kPi / 180.0);
-constexpr int kSquares = 4;          // checker squares per side of the texture
-constexpr uint32_t kTexels = 64;     // texture side: 16 texels per square
-constexpr double kCardHeight = 1.0;  // the card spans x, z in [-0.5, 0.5] at this height
-
-// A kSquares x kSquares checkerboard, square (0, 0) opaque. Bilinear filtering between texel
-// centres puts alpha = 0.5 exactly on the squares' boundaries (and the saddle at their corners
-// crosses 0.5 on the same lines), so at cutoff 0.5 the opaque set is the checkerboard itself.
-scene::AlphaTexture checkerTexture() {
-    scene::AlphaTexture t;
-    t.width = t.height = kTexels;
-    t.alpha.resize(kTexels * kTexels);
-    const uint32_t side = kTexels / kSquares;
-    for (uint32_t y = 0; y < kTexels; ++y)
-        for (uint32_t x = 0; x < kTexels; ++x)
-            t.alpha[y * kTexels + x] = (x / side + y / side) % 2 == 0 ? 255 : 0;
-    return t;
-}
-
-// The card with texture coordinates uv = uvScale * (x + 0.5, z + 0.5) + uvOffset.
-scene::Scene checkerCardScene(scene::AlphaWrap wrap, double uvScale = 1.0, double uvOffset = 0.0) {
-    scene::Scene s = emptyScene("checker-card");
-    addMesh(s, groundMesh(10.0f));
-    scene::Material m;
-    m.name = "checker";
-    m.alphaMode = scene::AlphaMode::Mask;
-    m.alphaCutoff = 0.5f;
-    m.alphaTexture = 0;
-    m.wrapU = m.wrapV = wrap;
-    s.materials.push_back(m);
-    s.alphaTextures.push_back(checkerTexture());
-    scene::Mesh card;
-    card.name = "card";
-    const float h = float(kCardHeight);
-    addQuad(card, {-0.5f, h, -0.5f}, {-0.5f, h, 0.5f}, {0.5f, h, 0.5f}, {0.5f, h, -0.5f});
-    for (const glm::vec3& p : card.positions)
-        card.uvs.push_back(glm::vec2(float(uvScale * (p.x + 0.5) + uvOffset),
-                                     float(uvScale * (p.z + 0.5) + uvOffset)));
-    card.material = uint32_t(s.materials.size() - 1);
-    addMesh(s, std::move(card));
-    return s;
-}
+constexpr int kSquares = kCheckerSquares;
+constexpr double kCardHeight = kCheckerCardHeight;
 
 // Closed form of the pattern at a texture coordinate: +1 opaque, -1 transparent, 0 within
 // `margin` (texture units) of a square's boundary, where rounding may decide either way.

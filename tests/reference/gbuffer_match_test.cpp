@@ -3,6 +3,8 @@
 // the rasteriser and Embree see the same surface; only silhouette pixels (the pixel centre
 // grazes an edge, so the two hit different surfaces) may differ, and they are counted.
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include <glm/gtc/packing.hpp>
@@ -119,6 +121,53 @@ TEST_F(ReferenceGBufferTest, SameSamplesAtOneSppEqualsTruthWithOneRay) {
                 "%zu silhouette pixels skipped\n",
                 variant, li, compared, shadowed, silhouette);
         }
+    }
+}
+
+// An alpha-tested card (checkerboard alpha, every wrap mode): the G-buffer discards where the
+// reference's primary rays pass (gbuffer.frag's alpha variant and the Embree filter apply the same
+// rule), so the two see the same surface on every pixel but those whose centre lies within
+// rounding of a checker or card edge, and the same samples have the truth's shadows.
+TEST_F(ReferenceGBufferTest, AlphaTestedCardMatchesTheTruthThroughItsHoles) {
+    const uint32_t w = 128, h = 96;
+    for (scene::AlphaWrap wrap :
+         {scene::AlphaWrap::Repeat, scene::AlphaWrap::Clamp, scene::AlphaWrap::Mirror}) {
+        const scene::Scene s = checkerCardScene(wrap, 2.5, -0.75);
+        reference::EmbreeScene es(s);
+        const glm::dvec3 eye(0.6, 2.6, 1.4);
+        const render::FrameView view = lookAtView(s, eye, {0, 0.5, 0}, sunFrom(0.5f, 2.0f), w, h);
+        const reference::HostGBuffer g = renderGBuffer(device(), s, view);
+        const auto same = reference::traceSameSamples(es, g, view, 1);
+        const metrics::ImageF truth = reference::traceTruth(es, view, 1);
+        size_t different = 0, throughHoles = 0, wrong = 0;
+        for (uint32_t y = 0; y < h; ++y) {
+            for (uint32_t x = 0; x < w; ++x) {
+                const size_t i = size_t(y) * w + x;
+                const auto hit = primaryHit(es, view, glm::vec2(x + 0.5f, y + 0.5f));
+                const bool covered = g.position[i].w > 0.0f;
+                bool sameSurface = bool(hit) == covered;
+                if (hit && covered) {
+                    const glm::vec3 p(g.position[i]);
+                    sameSurface = glm::length(p - hit->position) <= 2e-4f * glm::length(p);
+                }
+                if (!sameSurface) {
+                    ++different;
+                    continue;
+                }
+                // On the ground, through the card's square: through a hole.
+                if (hit && (glm::dvec3(hit->position) + eye).y < 0.5) {
+                    const glm::dvec3 d = glm::dvec3(hit->position);
+                    const glm::dvec3 atCard = eye + d * ((kCheckerCardHeight - eye.y) / d.y);
+                    throughHoles += std::max(std::abs(atCard.x), std::abs(atCard.z)) < 0.5;
+                }
+                wrong += same.visibility.at(x, y) != truth.at(x, y);
+            }
+        }
+        std::printf("[ reference ] wrap %d: %zu pixels through holes, %zu differing surfaces\n",
+                    int(wrap), throughHoles, different);
+        EXPECT_EQ(wrong, 0u) << int(wrap);
+        EXPECT_LE(different, 8u) << int(wrap);  // measured 0
+        EXPECT_GT(throughHoles, 500u) << int(wrap);  // measured 765-786
     }
 }
 

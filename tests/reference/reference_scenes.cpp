@@ -25,6 +25,37 @@ scene::Mesh groundMesh(float half) {
     return m;
 }
 
+scene::Scene checkerCardScene(scene::AlphaWrap wrap, double uvScale, double uvOffset) {
+    constexpr uint32_t kTexels = 64;
+    scene::AlphaTexture t;
+    t.width = t.height = kTexels;
+    t.alpha.resize(kTexels * kTexels);
+    const uint32_t side = kTexels / kCheckerSquares;
+    for (uint32_t y = 0; y < kTexels; ++y)
+        for (uint32_t x = 0; x < kTexels; ++x)
+            t.alpha[y * kTexels + x] = (x / side + y / side) % 2 == 0 ? 255 : 0;
+    scene::Scene s = emptyScene("checker-card");
+    addMesh(s, groundMesh(10.0f));
+    scene::Material m;
+    m.name = "checker";
+    m.alphaMode = scene::AlphaMode::Mask;
+    m.alphaCutoff = 0.5f;
+    m.alphaTexture = 0;
+    m.wrapU = m.wrapV = wrap;
+    s.materials.push_back(m);
+    s.alphaTextures.push_back(std::move(t));
+    scene::Mesh card;
+    card.name = "card";
+    const float h = float(kCheckerCardHeight);
+    addQuad(card, {-0.5f, h, -0.5f}, {-0.5f, h, 0.5f}, {0.5f, h, 0.5f}, {0.5f, h, -0.5f});
+    for (const glm::vec3& p : card.positions)
+        card.uvs.push_back(glm::vec2(float(uvScale * (p.x + 0.5) + uvOffset),
+                                     float(uvScale * (p.z + 0.5) + uvOffset)));
+    card.material = uint32_t(s.materials.size() - 1);
+    addMesh(s, std::move(card));
+    return s;
+}
+
 view::Light sunFrom(float theta, float phi) {
     view::Light l;
     l.type = view::LightType::Directional;

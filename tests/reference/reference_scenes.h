@@ -20,6 +20,16 @@ void addMesh(scene::Scene& s, scene::Mesh mesh);
 // Ground quad y = 0 over [-half, half]^2.
 scene::Mesh groundMesh(float half);
 
+// A card with a checkerboard alpha (MASK, cutoff 0.5) over the 20 x 20 ground: the card spans
+// x, z in [-0.5, 0.5] at y = kCheckerCardHeight, with texture coordinates
+// uv = uvScale * (x + 0.5, z + 0.5) + uvOffset on a kCheckerSquares^2 checkerboard of 64^2 texels,
+// square (0, 0) opaque. Bilinear filtering between texel centres puts alpha = 0.5 exactly on the
+// squares' boundaries (the saddle at their corners crosses 0.5 on the same lines), so at cutoff
+// 0.5 the opaque set is the checkerboard itself.
+constexpr int kCheckerSquares = 4;
+constexpr double kCheckerCardHeight = 1.0;
+scene::Scene checkerCardScene(scene::AlphaWrap wrap, double uvScale = 1.0, double uvOffset = 0.0);
+
 // Light travelling along the direction with the given angle from straight down (theta) and
 // azimuth phi (radians, about +Y from +X): toLight = (sin t cos p, cos t, sin t sin p).
 view::Light sunFrom(float theta, float phi);
