@@ -14,5 +14,8 @@ add_library(shadowlab_render STATIC
 shadowlab_add_shaders(shadowlab_render gbuffer.vert gbuffer.frag shade.comp bounds.comp light_depth.vert prefix_sum_block.comp prefix_sum_add.comp light_fit.comp light_depth_xform.vert
     cascade_splits.comp cascade_partition.comp cascade_setup.comp caster_cull.comp)
 shadowlab_add_shader_variant(shadowlab_render gbuffer.frag alpha ALPHA_TEST=1)
+shadowlab_add_shader_variant(shadowlab_render light_depth.vert alpha ALPHA_TEST=1)
+shadowlab_add_shader_variant(shadowlab_render light_depth_xform.vert alpha ALPHA_TEST=1)
+shadowlab_add_shaders(shadowlab_render light_depth_alpha.frag)
 target_include_directories(shadowlab_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(shadowlab_render PUBLIC shadowlab_gpu shadowlab_graph_vk shadowlab_scene shadowlab_view glm::glm)

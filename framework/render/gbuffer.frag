@@ -15,7 +15,7 @@ layout(std430, set = 0, binding = 2) readonly buffer AlphaMaterials {
     AlphaMaterial alphaMaterials[];
 };
 layout(std430, set = 0, binding = 3) readonly buffer AlphaTexels { uint alphaTexels[]; };
-layout(std430, set = 0, binding = 4) readonly buffer AlphaUvs { float alphaUvs[]; };
+layout(std430, set = 0, binding = 4) readonly buffer AlphaVertices { AlphaVertex alphaVertices[]; };
 #include "framework/render/alpha_fetch.glsl"
 #endif
 
@@ -38,7 +38,7 @@ void main() {
     vec3 a = fetch(v.x), b = fetch(v.y), c = fetch(v.z);
 #ifdef ALPHA_TEST
     // The fragment's point in the scene's local coordinates, where the vertices are.
-    if (!alphaOpaqueAt(pc.material, v, alphaBarycentrics(inRelative - pc.sceneOffset.xyz, a, b, c)))
+    if (!alphaOpaqueAt(v, alphaBarycentrics(inRelative - pc.sceneOffset.xyz, a, b, c)))
         discard;
 #endif
     // Local coordinates: edges are formed before the camera offset is added, so they keep

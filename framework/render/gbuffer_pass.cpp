@@ -52,7 +52,7 @@ SceneBuffers importScene(graph::RenderGraph& graph, const GpuScene& scene) {
         };
         b.alphaMaterials = import("scene.alphaMaterials", a->materials());
         b.alphaTexels = import("scene.alphaTexels", a->texels());
-        b.alphaUvs = import("scene.alphaUvs", a->uvs());
+        b.alphaVertices = import("scene.alphaVertices", a->vertices());
     }
     return b;
 }
@@ -84,7 +84,7 @@ GBuffer GBufferPass::add(graph::RenderGraph& graph, const GpuScene& scene,
             b.read(buffers.indices, Usage::Storage);
             if (buffers.hasAlpha())
                 for (graph::BufferHandle h :
-                     {buffers.alphaMaterials, buffers.alphaTexels, buffers.alphaUvs})
+                     {buffers.alphaMaterials, buffers.alphaTexels, buffers.alphaVertices})
                     b.read(h, Usage::Storage);
             out.depth = b.write(g.depth, Usage::DepthAttachment, graph::Contents::Discard);
             out.position = b.write(g.position, Usage::ColorAttachment, graph::Contents::Discard);
@@ -128,7 +128,7 @@ GBuffer GBufferPass::add(graph::RenderGraph& graph, const GpuScene& scene,
                 if (&p != alpha) return;
                 p.pushBuffer(cmd, 2, kSsbo, ctx.buffer(buffers.alphaMaterials));
                 p.pushBuffer(cmd, 3, kSsbo, ctx.buffer(buffers.alphaTexels));
-                p.pushBuffer(cmd, 4, kSsbo, ctx.buffer(buffers.alphaUvs));
+                p.pushBuffer(cmd, 4, kSsbo, ctx.buffer(buffers.alphaVertices));
             };
             VkDeviceSize zero = 0;
             VkBuffer vb = ctx.buffer(buffers.vertices);

@@ -31,7 +31,7 @@ struct SceneBuffers {
     graph::BufferHandle vertices;
     graph::BufferHandle indices;
     // GpuAlpha's buffers; invalid for a scene without alpha-tested meshes.
-    graph::BufferHandle alphaMaterials, alphaTexels, alphaUvs;
+    graph::BufferHandle alphaMaterials, alphaTexels, alphaVertices;
     bool hasAlpha() const { return alphaMaterials.valid(); }
 };
 SceneBuffers importScene(graph::RenderGraph& graph, const GpuScene& scene);

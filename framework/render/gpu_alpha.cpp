@@ -26,18 +26,19 @@ GpuAlpha::GpuAlpha(gpu::Device& device, const scene::Scene& scene,
                    const std::vector<int32_t>& vertexOffsets, size_t vertexCount) {
     // Which materials an alpha-tested mesh with UVs uses, and so which textures are needed.
     std::vector<bool> textured(scene.materials.size(), false);
-    std::vector<float> uvs(2 * vertexCount, 0.0f);
+    std::vector<AlphaVertex> vertices(vertexCount, AlphaVertex{});
     for (size_t i = 0; i < scene.meshes.size(); ++i) {
         const scene::Mesh& mesh = scene.meshes[i];
         if (mesh.material >= scene.materials.size() || vertexOffsets[i] < 0) continue;
+        AlphaVertex* first = vertices.data() + vertexOffsets[i];
+        for (size_t v = 0; v < mesh.positions.size(); ++v) first[v].material = mesh.material;
         const scene::Material& m = scene.materials[mesh.material];
         if (!scene::alphaTested(m) || m.alphaTexture < 0 ||
             size_t(m.alphaTexture) >= scene.alphaTextures.size() ||
             mesh.uvs.size() != mesh.positions.size())
             continue;
         textured[mesh.material] = true;
-        std::memcpy(uvs.data() + 2 * size_t(vertexOffsets[i]), mesh.uvs.data(),
-                    mesh.uvs.size() * sizeof(glm::vec2));
+        for (size_t v = 0; v < mesh.uvs.size(); ++v) first[v].uv = mesh.uvs[v];
     }
     std::vector<int64_t> wordOf(scene.alphaTextures.size(), -1);  // texture -> first word
     std::vector<uint32_t> words;
@@ -65,11 +66,11 @@ GpuAlpha::GpuAlpha(gpu::Device& device, const scene::Scene& scene,
                               gpu::MemoryUse::DeviceLocal, "the alpha-tested materials");
     m_texels = gpu::Buffer(device, words.size() * 4, usage, gpu::MemoryUse::DeviceLocal,
                            "the alpha textures");
-    m_uvs = gpu::Buffer(device, uvs.size() * sizeof(float), usage, gpu::MemoryUse::DeviceLocal,
-                        "the alpha-tested meshes' texture coordinates");
+    m_vertices = gpu::Buffer(device, vertices.size() * sizeof(AlphaVertex), usage,
+                             gpu::MemoryUse::DeviceLocal, "the alpha-tested meshes' UVs");
     m_materials.upload(m_table.data(), m_materials.size());
     m_texels.upload(words.data(), m_texels.size());
-    m_uvs.upload(uvs.data(), m_uvs.size());
+    m_vertices.upload(vertices.data(), m_vertices.size());
 }
 
 }  // namespace shadowlab::render

@@ -7,8 +7,11 @@
 
 #include "framework/gpu/device.h"
 #include "framework/graph/typed_pass.h"
+#include "shaders/light_depth_alpha_frag.h"
 #include "shaders/light_depth_vert.h"
+#include "shaders/light_depth_vert_alpha.h"
 #include "shaders/light_depth_xform_vert.h"
+#include "shaders/light_depth_xform_vert_alpha.h"
 
 namespace shadowlab::render {
 
@@ -53,8 +56,8 @@ struct LightDepthData {
 
 LightDepthPass::LightDepthPass(gpu::Device& device) : m_device(device) {
     // The default format's pipelines up front, so the common case builds nothing mid-frame.
-    pipeline(VK_FORMAT_D32_SFLOAT, false, false);
-    if (device.features().depthClamp) pipeline(VK_FORMAT_D32_SFLOAT, true, false);
+    pipeline({VK_FORMAT_D32_SFLOAT, false, false, false});
+    if (device.features().depthClamp) pipeline({VK_FORMAT_D32_SFLOAT, true, false, false});
 }
 
 void LightDepthPass::checkOptions(const gpu::Features& features, const LightDepthOptions& options) {
@@ -79,25 +82,29 @@ void LightDepthPass::checkOptions(const gpu::Features& features, const LightDept
     }
 }
 
-const gpu::Pipeline& LightDepthPass::pipeline(VkFormat format, bool clamp, bool fromBuffer) const {
+const gpu::Pipeline& LightDepthPass::pipeline(const PipelineKey& key) const {
     std::lock_guard lock(m_mutex);
-    auto it = m_pipelines.find({format, clamp, fromBuffer});
+    auto it = m_pipelines.find(key);
     if (it != m_pipelines.end()) return it->second;
-    // Positions only (location 0 of the 24-byte Vertex); no fragment stage and no colour
-    // attachment. Bias is dynamic so biased and unbiased maps share one pipeline; clamp cannot
-    // be dynamic without VK_EXT_extended_dynamic_state3, hence one pipeline per setting.
-    gpu::Pipeline p = gpu::GraphicsPipelineBuilder(m_device)
-                          .vertex(fromBuffer ? std::span<const uint32_t>(kLightDepthXformVertSpv)
-                                             : std::span<const uint32_t>(kLightDepthVertSpv))
-                          .vertexInput(sizeof(Vertex), {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}})
-                          .depthFormat(format)
-                          .depthTest(true, true, VK_COMPARE_OP_LESS)
-                          .depthClamp(clamp)
-                          .dynamicDepthBias(true)
-                          .pushConstantBytes(sizeof(LightDepthPush))
-                          .build();
-    return m_pipelines.emplace(std::make_tuple(format, clamp, fromBuffer), std::move(p))
-        .first->second;
+    using Spirv = std::span<const uint32_t>;
+    const Spirv vertex =
+        key.fromBuffer
+            ? (key.alpha ? Spirv(kLightDepthXformVertAlphaSpv) : Spirv(kLightDepthXformVertSpv))
+            : (key.alpha ? Spirv(kLightDepthVertAlphaSpv) : Spirv(kLightDepthVertSpv));
+    // Positions only (location 0 of the 24-byte Vertex); no fragment stage (but for the alpha
+    // test) and no colour attachment. Bias is dynamic so biased and unbiased maps share one
+    // pipeline; clamp cannot be dynamic without VK_EXT_extended_dynamic_state3, hence one
+    // pipeline per setting.
+    gpu::GraphicsPipelineBuilder builder(m_device);
+    builder.vertex(vertex)
+        .vertexInput(sizeof(Vertex), {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}})
+        .depthFormat(key.format)
+        .depthTest(true, true, VK_COMPARE_OP_LESS)
+        .depthClamp(key.clamp)
+        .dynamicDepthBias(true)
+        .pushConstantBytes(sizeof(LightDepthPush));
+    if (key.alpha) builder.fragment(kLightDepthAlphaFragSpv);
+    return m_pipelines.emplace(key, builder.build()).first->second;
 }
 
 graph::ImageHandle LightDepthPass::add(graph::RenderGraph& graph, const GpuScene& scene,
@@ -152,7 +159,8 @@ graph::ImageHandle LightDepthPass::addImpl(graph::RenderGraph& graph, const GpuS
     const graph::BufferHandle xform = layers.xforms, indirect = layers.indirect;
     const uint32_t layerCount = std::max(layers.layers, 1u), perLayer = layers.drawsPerLayer;
     const bool multiDraw = m_device.features().multiDrawIndirect;
-    const gpu::Pipeline* pipe = &pipeline(options.format, options.depthClamp, fromBuffer);
+    const bool alpha = buffers.hasAlpha();
+    const gpu::Pipeline* pipe = &pipeline({options.format, options.depthClamp, fromBuffer, alpha});
     const uint32_t res = options.resolution;
     graph::ImageHandle image =
         graph.createImage(name + ".depth", {res, res, layerCount, options.format, layers.array});
@@ -165,6 +173,10 @@ graph::ImageHandle LightDepthPass::addImpl(graph::RenderGraph& graph, const GpuS
                    b.read(buffers.indices, Usage::Index);
                    if (fromBuffer) b.read(xform, Usage::Storage);
                    if (indirect.valid()) b.read(indirect, Usage::Indirect);
+                   if (alpha)
+                       for (graph::BufferHandle h :
+                            {buffers.alphaMaterials, buffers.alphaTexels, buffers.alphaVertices})
+                           b.read(h, Usage::Storage);
                    d.depth = b.write(image, Usage::DepthAttachment, graph::Contents::Discard);
                },
                [=, &scene](const LightDepthData& d, graph::PassContext& ctx) mutable {
@@ -174,9 +186,13 @@ graph::ImageHandle LightDepthPass::addImpl(graph::RenderGraph& graph, const GpuS
                                                          : ctx.imageView(d.depth);
                        beginSquareDepthRendering(cmd, view, res, true);
                        pipe->bind(cmd);
-                       if (xform.valid())
-                           pipe->pushBuffer(cmd, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                                            ctx.buffer(xform));
+                       constexpr VkDescriptorType kSsbo = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+                       if (xform.valid()) pipe->pushBuffer(cmd, 0, kSsbo, ctx.buffer(xform));
+                       if (alpha) {
+                           pipe->pushBuffer(cmd, 1, kSsbo, ctx.buffer(buffers.alphaMaterials));
+                           pipe->pushBuffer(cmd, 2, kSsbo, ctx.buffer(buffers.alphaTexels));
+                           pipe->pushBuffer(cmd, 3, kSsbo, ctx.buffer(buffers.alphaVertices));
+                       }
                        // Bias off is a disabled stage, not a zero bias, so unbiased depths are
                        // exact. Clamp 0 = no bias clamp (no depthBiasClamp feature needed).
                        vkCmdSetDepthBiasEnable(cmd, bias ? VK_TRUE : VK_FALSE);

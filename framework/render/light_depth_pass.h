@@ -2,7 +2,8 @@
 // Depth-only raster of the whole scene from the light: the core of a shadow map, and the cost
 // floor the irregular z-buffer is measured against (one depth write per covered light texel, no
 // per-sample work). Vertex stage only; with no fragment stage the rasteriser writes the
-// interpolated depth itself.
+// interpolated depth itself. A scene with alpha-tested meshes gets a fragment stage that
+// discards their transparent texels (light_depth_alpha.frag).
 
 #include <cstdint>
 #include <map>
@@ -90,9 +91,16 @@ class LightDepthPass {
     static void checkOptions(const gpu::Features& features, const LightDepthOptions& options);
 
   private:
-    // The pipeline for (format, clamp, transform from a buffer), built on first use. Pipelines
-    // are never erased, so the returned reference stays valid for the lifetime of the pass.
-    const gpu::Pipeline& pipeline(VkFormat format, bool clamp, bool fromBuffer) const;
+    // The pipeline for (format, clamp, transform from a buffer, alpha test), built on first use.
+    // Pipelines are never erased, so the returned reference stays valid for the lifetime of the
+    // pass. The alpha-tested one (light_depth_alpha.frag) draws every mesh of a scene that has
+    // an alpha-tested one; an opaque scene never builds it.
+    struct PipelineKey {
+        VkFormat format;
+        bool clamp, fromBuffer, alpha;
+        auto operator<=>(const PipelineKey&) const = default;
+    };
+    const gpu::Pipeline& pipeline(const PipelineKey& key) const;
     graph::ImageHandle addImpl(graph::RenderGraph& graph, const GpuScene& scene,
                                const SceneBuffers& buffers, const glm::mat4& viewProj,
                                const Layers& layers, const glm::vec3& sceneOffset,
@@ -101,7 +109,7 @@ class LightDepthPass {
     gpu::Device& m_device;
     // Lazily filled from the const add(); the mutex makes concurrent graph building safe.
     mutable std::mutex m_mutex;
-    mutable std::map<std::tuple<VkFormat, bool, bool>, gpu::Pipeline> m_pipelines;
+    mutable std::map<PipelineKey, gpu::Pipeline> m_pipelines;
 };
 
 }  // namespace shadowlab::render
