@@ -5,44 +5,12 @@
 
 #include "framework/scene/procedural_geometry.h"
 #include "framework/scene/scene_error.h"
-#include "framework/scene/spatial_sort.h"
 
 namespace shadowlab::scene {
 
 namespace {
 
 constexpr float kPi = 3.14159265358979f;
-
-Material makeMaterial(const char* name, glm::vec3 color) {
-    Material m;
-    m.name = name;
-    m.baseColor = color;
-    return m;
-}
-
-Mesh makeMesh(const char* name, uint32_t material) {
-    Mesh m;
-    m.name = name;
-    m.material = material;
-    return m;
-}
-
-// Ground quad grid of about `triangles` triangles (at least 2): nx * nz cells, nx ~ nz.
-void addGroundGrid(Mesh& mesh, float size, long triangles) {
-    const long cells = std::max(1L, triangles / 2);
-    const int nx = std::max(1, int(std::sqrt(double(cells))));
-    const int nz = std::max(1, int(std::lround(double(cells) / nx)));
-    addGrid(mesh, 0.0f, 0.0f, size, size, 0.0f, nx, nz);
-}
-
-Scene finish(Scene scene, const char* name) {
-    scene.name = name;
-    for (Mesh& m : scene.meshes) spatialSort(m);
-    std::erase_if(scene.meshes, [](const Mesh& m) { return m.indices.empty(); });
-    scene.stats.meshesLoaded = scene.meshes.size();
-    scene.stats.materialsLoaded = scene.materials.size() - 1;
-    return scene;
-}
 
 }  // namespace
 
@@ -55,15 +23,15 @@ Scene groundWithBoxes(const ProceduralParams& params) {
     const long budget = params.triangleBudget ? long(params.triangleBudget) : fixed + 2;
 
     Scene s;
-    s.materials = {defaultMaterial(), makeMaterial("ground", {0.62f, 0.6f, 0.56f}),
-                   makeMaterial("boxes", {0.75f, 0.45f, 0.3f}),
-                   makeMaterial("poles", {0.25f, 0.27f, 0.3f})};
-    Mesh ground = makeMesh("ground", 1);
+    s.materials = {defaultMaterial(), proceduralMaterial("ground", {0.62f, 0.6f, 0.56f}),
+                   proceduralMaterial("boxes", {0.75f, 0.45f, 0.3f}),
+                   proceduralMaterial("poles", {0.25f, 0.27f, 0.3f})};
+    Mesh ground = proceduralMesh("ground", 1);
     addGroundGrid(ground, size, std::max(2L, budget - fixed));
 
     // Boxes scattered within 40% of the half size, rejecting heavy overlaps so that each one
     // casts a distinct shadow; the scale follows `size` (defaults tuned for 40 m).
-    Mesh boxMesh = makeMesh("boxes", 2);
+    Mesh boxMesh = proceduralMesh("boxes", 2);
     const float k = size / 40.0f;
     std::vector<glm::vec3> placed;  // x, z, footprint radius
     for (int i = 0; i < boxes; ++i) {
@@ -88,7 +56,7 @@ Scene groundWithBoxes(const ProceduralParams& params) {
         }
         addBox(boxMesh, center, half, rng.range(0.0f, kPi));
     }
-    Mesh poles = makeMesh("poles", 3);
+    Mesh poles = proceduralMesh("poles", 3);
     for (int i = 0; i < kPoles; ++i) {
         const float a = 2.0f * kPi * (float(i) + rng.unit()) / kPoles;
         const float r = rng.range(0.2f, 0.45f) * size;
@@ -97,7 +65,7 @@ Scene groundWithBoxes(const ProceduralParams& params) {
         addBox(poles, {r * std::cos(a), h, r * std::sin(a)}, {radius, h, radius}, 0.0f);
     }
     s.meshes = {std::move(ground), std::move(boxMesh), std::move(poles)};
-    return finish(std::move(s), "groundWithBoxes");
+    return finishProcedural(std::move(s), "groundWithBoxes");
 }
 
 Scene hairball(const ProceduralParams& params) {
@@ -113,11 +81,11 @@ Scene hairball(const ProceduralParams& params) {
     const long strands = std::max(1L, std::lround(double(hairBudget) / double(perStrand)));
 
     Scene s;
-    s.materials = {defaultMaterial(), makeMaterial("ground", {0.6f, 0.6f, 0.6f}),
-                   makeMaterial("hair", {0.55f, 0.42f, 0.3f})};
-    Mesh ground = makeMesh("ground", 1);
+    s.materials = {defaultMaterial(), proceduralMaterial("ground", {0.6f, 0.6f, 0.6f}),
+                   proceduralMaterial("hair", {0.55f, 0.42f, 0.3f})};
+    Mesh ground = proceduralMesh("ground", 1);
     addGrid(ground, 0.0f, 0.0f, radius * 4.0f, radius * 4.0f, 0.0f, 1, 1);
-    Mesh hair = makeMesh("hairball", 2);
+    Mesh hair = proceduralMesh("hairball", 2);
     hair.positions.reserve(size_t(strands) * (segments + 1) * kSides);
     hair.normals.reserve(hair.positions.capacity());
     hair.indices.reserve(size_t(strands * perStrand * 3));
@@ -137,7 +105,7 @@ Scene hairball(const ProceduralParams& params) {
         addTube(hair, points, tube, kSides);
     }
     s.meshes = {std::move(ground), std::move(hair)};
-    return finish(std::move(s), "hairball");
+    return finishProcedural(std::move(s), "hairball");
 }
 
 Scene grassField(const ProceduralParams& params) {
@@ -149,11 +117,11 @@ Scene grassField(const ProceduralParams& params) {
     const long blades = std::max(1L, (budget - 2) / kPerBlade);
 
     Scene s;
-    s.materials = {defaultMaterial(), makeMaterial("soil", {0.35f, 0.27f, 0.18f}),
-                   makeMaterial("grass", {0.3f, 0.6f, 0.2f})};
-    Mesh ground = makeMesh("ground", 1);
+    s.materials = {defaultMaterial(), proceduralMaterial("soil", {0.35f, 0.27f, 0.18f}),
+                   proceduralMaterial("grass", {0.3f, 0.6f, 0.2f})};
+    Mesh ground = proceduralMesh("ground", 1);
     addGrid(ground, 0.0f, 0.0f, size, size, 0.0f, 1, 1);
-    Mesh grass = makeMesh("grass", 2);
+    Mesh grass = proceduralMesh("grass", 2);
     grass.positions.reserve(size_t(blades) * 7);
     grass.indices.reserve(size_t(blades) * kPerBlade * 3);
     for (long i = 0; i < blades; ++i) {
@@ -189,7 +157,7 @@ Scene grassField(const ProceduralParams& params) {
     }
     for (glm::vec3& n : grass.normals) n = glm::normalize(n);
     s.meshes = {std::move(ground), std::move(grass)};
-    return finish(std::move(s), "grassField");
+    return finishProcedural(std::move(s), "grassField");
 }
 
 Scene wires(const ProceduralParams& params) {
@@ -203,20 +171,20 @@ Scene wires(const ProceduralParams& params) {
     const long count = std::max(1L, std::lround(double(budget - fixed) / double(kPerWire)));
 
     Scene s;
-    s.materials = {defaultMaterial(), makeMaterial("ground", {0.55f, 0.58f, 0.5f}),
-                   makeMaterial("frames", {0.4f, 0.4f, 0.42f}),
-                   makeMaterial("wires", {0.1f, 0.1f, 0.1f})};
-    Mesh ground = makeMesh("ground", 1);
+    s.materials = {defaultMaterial(), proceduralMaterial("ground", {0.55f, 0.58f, 0.5f}),
+                   proceduralMaterial("frames", {0.4f, 0.4f, 0.42f}),
+                   proceduralMaterial("wires", {0.1f, 0.1f, 0.1f})};
+    Mesh ground = proceduralMesh("ground", 1);
     addGrid(ground, 0.0f, 0.0f, size, size, 0.0f, 1, 1);
     // Two gantries (two posts and a beam each) at x = +-0.35 size, 8 m high.
-    Mesh frames = makeMesh("gantries", 2);
+    Mesh frames = proceduralMesh("gantries", 2);
     const float gx = 0.35f * size, span = 0.3f * size, height = 8.0f;
     for (float x : {-gx, gx}) {
         addBox(frames, {x, height * 0.5f, -span}, {0.15f, height * 0.5f, 0.15f}, 0.0f);
         addBox(frames, {x, height * 0.5f, span}, {0.15f, height * 0.5f, 0.15f}, 0.0f);
         addBox(frames, {x, height + 0.15f, 0.0f}, {0.15f, 0.15f, span + 0.15f}, 0.0f);
     }
-    Mesh wireMesh = makeMesh("wires", 3);
+    Mesh wireMesh = proceduralMesh("wires", 3);
     std::vector<glm::vec3> points(kSegments + 1);
     for (long i = 0; i < count; ++i) {
         const glm::vec3 a(-gx, height - rng.range(0.0f, 2.0f), rng.range(-span, span));
@@ -230,7 +198,7 @@ Scene wires(const ProceduralParams& params) {
         addTube(wireMesh, points, radius, kSides);
     }
     s.meshes = {std::move(ground), std::move(frames), std::move(wireMesh)};
-    return finish(std::move(s), "wires");
+    return finishProcedural(std::move(s), "wires");
 }
 
 Scene makeProcedural(const std::string& type, const ProceduralParams& params,

@@ -1,6 +1,9 @@
 #include "framework/scene/procedural_geometry.h"
 
+#include <algorithm>
 #include <cmath>
+
+#include "framework/scene/spatial_sort.h"
 
 namespace shadowlab::scene {
 
@@ -98,6 +101,36 @@ void addTube(Mesh& mesh, const std::vector<glm::vec3>& points, float radius, int
             // Ring r -> r+1 along t; angle increases n -> b: (a, b2, c) is CCW from outside.
             mesh.indices.insert(mesh.indices.end(), {a, b2, c, b2, d, c});
         }
+}
+
+void addGroundGrid(Mesh& mesh, float size, long triangles) {
+    const long cells = std::max(1L, triangles / 2);
+    const int nx = std::max(1, int(std::sqrt(double(cells))));
+    const int nz = std::max(1, int(std::lround(double(cells) / nx)));
+    addGrid(mesh, 0.0f, 0.0f, size, size, 0.0f, nx, nz);
+}
+
+Material proceduralMaterial(const char* name, glm::vec3 color) {
+    Material m;
+    m.name = name;
+    m.baseColor = color;
+    return m;
+}
+
+Mesh proceduralMesh(const char* name, uint32_t material) {
+    Mesh m;
+    m.name = name;
+    m.material = material;
+    return m;
+}
+
+Scene finishProcedural(Scene scene, const char* name) {
+    scene.name = name;
+    for (Mesh& m : scene.meshes) spatialSort(m);
+    std::erase_if(scene.meshes, [](const Mesh& m) { return m.indices.empty(); });
+    scene.stats.meshesLoaded = scene.meshes.size();
+    scene.stats.materialsLoaded = scene.materials.size() - 1;
+    return scene;
 }
 
 }  // namespace shadowlab::scene

@@ -1,5 +1,6 @@
 #pragma once
-// Building blocks for the procedural generators: boxes, grids, tubes, appended to a Mesh.
+// Building blocks for the procedural generators: boxes, grids, tubes, appended to a Mesh, and
+// the materials, meshes and final clean-up every generator shares.
 // Normals are analytic (flat for boxes and grids, radial for tubes). Winding is CCW seen from
 // outside. Random numbers come from Rng, whose output is the same on every platform for a seed.
 
@@ -37,5 +38,17 @@ void addGrid(Mesh& mesh, float cx, float cz, float sizeX, float sizeZ, float hei
 // Tube of `sides` (>= 3) around the polyline `points` (>= 2), open ends, frames by parallel
 // transport: 2 * sides * (points.size() - 1) triangles.
 void addTube(Mesh& mesh, const std::vector<glm::vec3>& points, float radius, int sides);
+
+// Ground grid centred at the origin in y = 0 of about `triangles` triangles (at least 2):
+// nx * nz cells, nx ~ nz.
+void addGroundGrid(Mesh& mesh, float size, long triangles);
+
+// An opaque material of colour `color`, and an empty mesh using material index `material`.
+Material proceduralMaterial(const char* name, glm::vec3 color);
+Mesh proceduralMesh(const char* name, uint32_t material);
+
+// What every generator returns (procedural.h's contract): names the scene, spatially sorts every
+// mesh (UVs move with their vertices), drops empty meshes, fills the load statistics.
+Scene finishProcedural(Scene scene, const char* name);
 
 }  // namespace shadowlab::scene
