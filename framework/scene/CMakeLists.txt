@@ -11,6 +11,7 @@ add_library(shadowlab_scene STATIC
     obj_loader.cpp
     path_safety.cpp
     procedural.cpp
+    procedural_foliage.cpp
     procedural_geometry.cpp
     scene.cpp
     scene_file.cpp

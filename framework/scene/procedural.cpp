@@ -207,8 +207,12 @@ Scene makeProcedural(const std::string& type, const ProceduralParams& params,
     if (type == "hairball") return hairball(params);
     if (type == "grassField") return grassField(params);
     if (type == "wires") return wires(params);
+    if (type == "hedge") return hedge(params);
+    if (type == "chainLinkFence") return chainLinkFence(params);
+    if (type == "checkerCard") return checkerCard(params);
     throw SceneError(context + ": unknown procedural type '" + type +
-                     "' (expected groundWithBoxes, hairball, grassField or wires).");
+                     "' (expected groundWithBoxes, hairball, grassField, wires, hedge, "
+                     "chainLinkFence or checkerCard).");
 }
 
 }  // namespace shadowlab::scene

@@ -16,13 +16,17 @@
 //         "transform": TRANSFORM }
 //     ],
 //     "procedural": [                    generated objects (procedural.h)
-//       { "type": "string",              (required) groundWithBoxes | hairball | grassField | wires
+//       { "type": "string",              (required) groundWithBoxes | hairball | grassField |
+//                                        wires | hedge | chainLinkFence | checkerCard
 //         "name": "string",
 //         "seed": 1,                     unsigned integer
 //         "triangles": 100000,           triangle budget (0: the generator's default)
-//         "size": 40,                    ground side / hairball diameter (0: default)
-//         "count": 20,                   groundWithBoxes: number of boxes (0: default)
-//         "thickness": 0.005,            tube / blade / wire radius (0: default)
+//         "size": 40,                    ground side / hairball diameter / hedge or fence length /
+//                                        card side (0: default)
+//         "count": 20,                   boxes / shrubs / fence panels / checker squares per side
+//                                        (0: default)
+//         "thickness": 0.005,            tube / blade / wire radius, stem radius, chain-link wire
+//                                        width (0: default)
 //         "transform": TRANSFORM }
 //     ],
 //     "camera": CAMERA,                  default: frameCamera() at run time

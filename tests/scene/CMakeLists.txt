@@ -3,6 +3,7 @@
 add_executable(scene_tests
     test_animation.cpp
     test_corpus.cpp
+    test_foliage.cpp
     test_procedural.cpp
     test_real_scenes.cpp
     test_robustness.cpp
