@@ -1,6 +1,6 @@
 // The alpha-tested procedural scenes (procedural_foliage.cpp): determinism, budgets, the UV
 // invariant, the generated textures' opaque fractions against their closed forms (sampled with
-// framework/shadow/alpha.h, the rule every technique uses), and scene files that use them.
+// framework/shadow/alpha.h, the rule every technique uses), and the scene files that use them.
 
 #include <cmath>
 #include <cstdio>
@@ -292,6 +292,31 @@ TEST(FoliageSceneFiles, NewTypesLoadFromSceneFiles) {
             if (mat.alphaTexture >= 0) {
                 EXPECT_LT(size_t(mat.alphaTexture), s.alphaTextures.size());
             }
+        }
+    }
+}
+
+TEST(FoliageSceneFiles, ShippedFoliageScenesLoad) {
+    const fs::path folder = fs::path(SHADOWLAB_SOURCE_DIR) / "assets/scenes";
+    for (const char* name : {"foliage", "fence", "foliage_dueling", "foliage_motion"}) {
+        SCOPED_TRACE(name);
+        const Scene s = loadScene(folder / (std::string(name) + ".json"));
+        EXPECT_TRUE(s.hasAlphaMasked());
+        EXPECT_TRUE(s.camera.has_value());
+        ASSERT_EQ(s.lights.size(), 1u);
+        EXPECT_GT(s.triangleCount(), 100u);
+        EXPECT_LT(s.triangleCount(), 100000u);  // lavapipe renders them in well under a second
+        std::printf("%s: %zu triangles\n", name, s.triangleCount());
+        const float facing = glm::dot(s.camera->forward, glm::normalize(s.lights[0].direction));
+        if (std::string(name) == "foliage_dueling") {
+            EXPECT_LT(facing, -0.9f);  // the camera looks into the light
+        } else {
+            EXPECT_GT(facing, -0.5f);
+        }
+        if (std::string(name) == "foliage_motion") {
+            ASSERT_TRUE(s.animation.has_value());
+            EXPECT_GT(s.animation->lightRotationSpeed, 0.0f);
+            EXPECT_GE(s.animation->cameraPath.size(), 2u);
         }
     }
 }
