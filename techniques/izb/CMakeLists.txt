@@ -30,5 +30,26 @@ shadowlab_add_shader_variant(shadowlab_technique_izb izb_traverse32.frag exact_w
 shadowlab_add_shader_variant(shadowlab_technique_izb izb_traverse32.frag lut_work IZB_LUT=1 IZB_WORK=1)
 shadowlab_add_shader_variant(shadowlab_technique_izb izb_traverse.geom work IZB_WORK=1)
 shadowlab_add_shader_variant(shadowlab_technique_izb izb_traverse_tri.geom work IZB_WORK=1)
+# izb.alpha = exact (izb_alpha.glsl): the traversal's alpha-testing variants, for scenes with
+# alpha-tested meshes only, with and without izb.work's counts.
+shadowlab_add_shader_variant(shadowlab_technique_izb izb_traverse.vert alpha IZB_ALPHA=1)
+foreach(work 0 1)
+    set(suffix "")
+    if(work)
+        set(suffix "_work")
+    endif()
+    foreach(src izb_traverse.frag izb_traverse_compact.frag izb_traverse.geom izb_traverse_tri.geom)
+        shadowlab_add_shader_variant(shadowlab_technique_izb ${src} alpha${suffix}
+            IZB_ALPHA=1 IZB_WORK=${work})
+    endforeach()
+    foreach(lut 0 1)
+        set(mode exact)
+        if(lut)
+            set(mode lut)
+        endif()
+        shadowlab_add_shader_variant(shadowlab_technique_izb izb_traverse32.frag
+            ${mode}${suffix}_alpha IZB_LUT=${lut} IZB_WORK=${work} IZB_ALPHA=1)
+    endforeach()
+endforeach()
 target_link_libraries(shadowlab_technique_izb PUBLIC shadowlab_shadow shadowlab_render)
 shadowlab_technique(shadowlab_technique_izb)

@@ -17,18 +17,31 @@
 #include "shaders/izb_scatter_comp.h"
 #include "shaders/izb_stats_comp.h"
 #include "shaders/izb_traverse32_frag_exact.h"
+#include "shaders/izb_traverse32_frag_exact_alpha.h"
 #include "shaders/izb_traverse32_frag_exact_work.h"
+#include "shaders/izb_traverse32_frag_exact_work_alpha.h"
 #include "shaders/izb_traverse32_frag_lut.h"
+#include "shaders/izb_traverse32_frag_lut_alpha.h"
 #include "shaders/izb_traverse32_frag_lut_work.h"
+#include "shaders/izb_traverse32_frag_lut_work_alpha.h"
 #include "shaders/izb_traverse_compact_frag.h"
+#include "shaders/izb_traverse_compact_frag_alpha.h"
+#include "shaders/izb_traverse_compact_frag_alpha_work.h"
 #include "shaders/izb_traverse_compact_frag_work.h"
 #include "shaders/izb_traverse_frag.h"
+#include "shaders/izb_traverse_frag_alpha.h"
+#include "shaders/izb_traverse_frag_alpha_work.h"
 #include "shaders/izb_traverse_frag_work.h"
 #include "shaders/izb_traverse_geom.h"
+#include "shaders/izb_traverse_geom_alpha.h"
+#include "shaders/izb_traverse_geom_alpha_work.h"
 #include "shaders/izb_traverse_geom_work.h"
 #include "shaders/izb_traverse_tri_geom.h"
+#include "shaders/izb_traverse_tri_geom_alpha.h"
+#include "shaders/izb_traverse_tri_geom_alpha_work.h"
 #include "shaders/izb_traverse_tri_geom_work.h"
 #include "shaders/izb_traverse_vert.h"
+#include "shaders/izb_traverse_vert_alpha.h"
 #include "shaders/izb_work_lengths_comp.h"
 #include "shaders/izb_work_pixels_comp.h"
 #include "shaders/izb_work_reduce_comp.h"
@@ -44,22 +57,58 @@ gpu::Pipeline compute(gpu::Device& device, std::span<const uint32_t> spirv) {
 
 using Spv = std::span<const uint32_t>;
 
-Spv traverseFragment(const PipelineOptions& o) {
+// A shader's four variants: plain, izb.work's counts, izb.alpha's test, both.
+struct Variants {
+    Spv plain, work, alpha, alphaWork;
+    Spv pick(bool w, bool a) const { return a ? (w ? alphaWork : alpha) : (w ? work : plain); }
+};
+
+Spv traverseFragment(const PipelineOptions& o, bool alpha) {
     if (o.layout == Layout::Compact)
-        return o.work ? Spv(kIzbTraverseCompactFragWorkSpv) : Spv(kIzbTraverseCompactFragSpv);
-    if (!o.spp32) return o.work ? Spv(kIzbTraverseFragWorkSpv) : Spv(kIzbTraverseFragSpv);
-    if (o.lut) return o.work ? Spv(kIzbTraverse32FragLutWorkSpv) : Spv(kIzbTraverse32FragLutSpv);
-    return o.work ? Spv(kIzbTraverse32FragExactWorkSpv) : Spv(kIzbTraverse32FragExactSpv);
+        return Variants{kIzbTraverseCompactFragSpv, kIzbTraverseCompactFragWorkSpv,
+                        kIzbTraverseCompactFragAlphaSpv, kIzbTraverseCompactFragAlphaWorkSpv}
+            .pick(o.work, alpha);
+    if (!o.spp32)
+        return Variants{kIzbTraverseFragSpv, kIzbTraverseFragWorkSpv, kIzbTraverseFragAlphaSpv,
+                        kIzbTraverseFragAlphaWorkSpv}
+            .pick(o.work, alpha);
+    if (o.lut)
+        return Variants{kIzbTraverse32FragLutSpv, kIzbTraverse32FragLutWorkSpv,
+                        kIzbTraverse32FragLutAlphaSpv, kIzbTraverse32FragLutWorkAlphaSpv}
+            .pick(o.work, alpha);
+    return Variants{kIzbTraverse32FragExactSpv, kIzbTraverse32FragExactWorkSpv,
+                    kIzbTraverse32FragExactAlphaSpv, kIzbTraverse32FragExactWorkAlphaSpv}
+        .pick(o.work, alpha);
 }
 
-Spv traverseGeometry(const PipelineOptions& o) {
+Spv traverseGeometry(const PipelineOptions& o, bool alpha) {
     if (o.path == Path::Bbox)
-        return o.work ? Spv(kIzbTraverseGeomWorkSpv) : Spv(kIzbTraverseGeomSpv);
-    return o.work ? Spv(kIzbTraverseTriGeomWorkSpv) : Spv(kIzbTraverseTriGeomSpv);
+        return Variants{kIzbTraverseGeomSpv, kIzbTraverseGeomWorkSpv, kIzbTraverseGeomAlphaSpv,
+                        kIzbTraverseGeomAlphaWorkSpv}
+            .pick(o.work, alpha);
+    return Variants{kIzbTraverseTriGeomSpv, kIzbTraverseTriGeomWorkSpv, kIzbTraverseTriGeomAlphaSpv,
+                    kIzbTraverseTriGeomAlphaWorkSpv}
+        .pick(o.work, alpha);
+}
+
+// Test only (no writes): a fragment survives when the triangle's nearest depth is less than the
+// texel's farthest sample depth (empty texels hold 0: never).
+gpu::Pipeline traversalPipeline(gpu::Device& device, const PipelineOptions& o, bool alpha) {
+    return gpu::GraphicsPipelineBuilder(device)
+        .vertex(alpha ? Spv(kIzbTraverseVertAlphaSpv) : Spv(kIzbTraverseVertSpv))
+        .geometry(traverseGeometry(o, alpha))
+        .fragment(traverseFragment(o, alpha))
+        .vertexInput(sizeof(render::Vertex), {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}})
+        .depthFormat(kLightDepthFormat)
+        .depthTest(true, false, VK_COMPARE_OP_LESS)
+        .depthClamp(true)
+        .conservative(o.path == Path::Hardware)
+        .pushConstantBytes(sizeof(IzbPush))
+        .build();
 }
 }  // namespace
 
-IzbPipelines::IzbPipelines(gpu::Device& dev, const PipelineOptions& o) : device(dev) {
+IzbPipelines::IzbPipelines(gpu::Device& dev, const PipelineOptions& o) : device(dev), options(o) {
     const Layout layout = o.layout;
     const bool spp32 = o.spp32, approx = o.approx, layered = o.layered;
     sampler = gpu::createNearestSampler(device);
@@ -90,19 +139,13 @@ IzbPipelines::IzbPipelines(gpu::Device& dev, const PipelineOptions& o) : device(
         hotspotCount = compute(device, kIzbHotspotCountCompSpv);
         hotspotSetup = compute(device, kIzbHotspotSetupCompSpv);
     }
-    // Test only (no writes): a fragment survives when the triangle's nearest depth is less
-    // than the texel's farthest sample depth (empty texels hold 0: never).
-    traverse = gpu::GraphicsPipelineBuilder(device)
-                   .vertex(kIzbTraverseVertSpv)
-                   .geometry(traverseGeometry(o))
-                   .fragment(traverseFragment(o))
-                   .vertexInput(sizeof(render::Vertex), {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}})
-                   .depthFormat(kLightDepthFormat)
-                   .depthTest(true, false, VK_COMPARE_OP_LESS)
-                   .depthClamp(true)
-                   .conservative(o.path == Path::Hardware)
-                   .pushConstantBytes(sizeof(IzbPush))
-                   .build();
+    traverse = traversalPipeline(device, o, false);
+}
+
+const gpu::Pipeline& IzbPipelines::traversal(bool alpha) const {
+    if (!alpha) return traverse;
+    if (!m_traverseAlpha) m_traverseAlpha = traversalPipeline(device, options, true);
+    return *m_traverseAlpha;
 }
 
 IzbPipelines::~IzbPipelines() {

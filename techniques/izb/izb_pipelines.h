@@ -2,6 +2,8 @@
 // The IZB technique's pipelines, created once per technique instance for its layout and
 // conservative path (and the statistics passes only when izb.stats is on).
 
+#include <optional>
+
 #include "framework/gpu/pipeline.h"
 #include "techniques/izb/izb_types.h"
 
@@ -27,7 +29,12 @@ struct IzbPipelines {
     IzbPipelines(const IzbPipelines&) = delete;
     IzbPipelines& operator=(const IzbPipelines&) = delete;
 
+    // The traversal for a scene with alpha-tested meshes (izb.alpha = exact) or without; the
+    // alpha variant is built on the first frame that needs it.
+    const gpu::Pipeline& traversal(bool alpha) const;
+
     gpu::Device& device;
+    PipelineOptions options;
     VkSampler sampler = VK_NULL_HANDLE;  // nearest: the passes read the G-buffer texel by texel
     gpu::Pipeline build;                 // linked (1 or 32 spp)
     gpu::Pipeline count, scatter;        // compact (with render::PrefixSum between them)
@@ -36,6 +43,9 @@ struct IzbPipelines {
     gpu::Pipeline maskImage;                            // 32 spp: the masks as debug images
     gpu::Pipeline hotspotCount, hotspotSetup;           // izb.hotspot (izb_hotspot.h)
     gpu::Pipeline workLengths, workReduce, workPixels;  // izb.work (izb_work_passes.h)
+
+  private:
+    mutable std::optional<gpu::Pipeline> m_traverseAlpha;
 };
 
 }  // namespace shadowlab::izb

@@ -35,6 +35,7 @@ layout(std430, set = 0, binding = 10) readonly buffer Lengths { uint listLength[
 #endif
 
 #include "izb_traverse_common.glsl"
+#include "izb_alpha.glsl"
 
 void main() {
     izbUseLayer(inLayer);
@@ -59,7 +60,11 @@ void main() {
         // are judged exactly as Embree judges them.
         vec3 p = izbRayOrigin(g, normalize(texelFetch(gGeoNormal, px, 0).xyz));
         ++tests;
+#if IZB_ALPHA
+        if (inShadowVolume(sv, p) && izbAlphaOpaque(sv, p)) {
+#else
         if (inShadowVolume(sv, p)) {
+#endif
             if (shadowed[pixel] == 0u) shadowed[pixel] = 1u;  // write once
             if (earlyOut) {
                 // Unlink: later fragments skip this sample. Races only ever skip shadowed

@@ -35,6 +35,7 @@ uint izbTriangle = 0u;
 #else
 #define IZB_SET_WORK()
 #endif
+#include "izb_alpha_geom.glsl"
 layout(location = 1) flat in uint inLayer[];  // gl_InstanceIndex: the grid to cover
 
 void emitBox(vec3 v[3], vec2 lo, vec2 hi, float grid) {
@@ -47,6 +48,7 @@ void emitBox(vec3 v[3], vec2 lo, vec2 hi, float grid) {
         gl_Layer = int(izbLayer);
         gl_Position = vec4(corners[i] / grid * 2.0 - 1.0, 0.0, 1.0);
         IZB_SET_WORK();
+        IZB_SET_ALPHA();
         EmitVertex();
     }
     EndPrimitive();
@@ -94,6 +96,7 @@ void main() {
         gl_Layer = int(izbLayer);
         gl_Position = vec4(corners[i] / grid * 2.0 - 1.0, depthAt(z, corners[i]), 1.0);
         IZB_SET_WORK();
+        IZB_SET_ALPHA();
         EmitVertex();
     }
     EndPrimitive();

@@ -31,6 +31,7 @@ layout(location = 4) flat in uint inTriangle;  // izbWorkTriangle's number
 #endif
 
 #include "izb_traverse_common.glsl"
+#include "izb_alpha.glsl"
 
 void main() {
     izbUseLayer(inLayer);
@@ -48,7 +49,11 @@ void main() {
         uint pixel = nodes[i].pixel;
         if ((pixel & IZB_NODE_SHADOWED) != 0u) continue;
         ++tests;
+#if IZB_ALPHA
+        if (inShadowVolume(sv, nodes[i].origin) && izbAlphaOpaque(sv, nodes[i].origin)) {
+#else
         if (inShadowVolume(sv, nodes[i].origin)) {
+#endif
             if (shadowed[pixel] == 0u) shadowed[pixel] = 1u;  // write once
             if (earlyOut) {
                 nodes[i].pixel = pixel | IZB_NODE_SHADOWED;

@@ -82,6 +82,9 @@ Lists addTraversal(IzbFrame& f, const IzbPipelines& pipes, Layout layout, const 
             }
             b.read(sb.vertices, Usage::Vertex);
             b.read(sb.indices, Usage::Index);
+            if (sb.hasAlpha())
+                for (graph::BufferHandle h : {sb.alphaMaterials, sb.alphaTexels, sb.alphaVertices})
+                    b.read(h, Usage::Storage);
             b.read(lightDepth, Usage::DepthAttachment);
             if (f.lut.valid()) b.read(f.lut, Usage::Storage);
             if (layerDraws) b.read(layerDraws->indirect, Usage::Indirect);
@@ -103,8 +106,14 @@ Lists addTraversal(IzbFrame& f, const IzbPipelines& pipes, Layout layout, const 
             // and heads; the shaders see one grid, as without layers.
             render::beginSquareDepthRendering(cmd, c.imageView(lightDepth), f.grid(), false,
                                               f.layers);
-            const gpu::Pipeline& p = pipes.traverse;
+            const bool alpha = sb.hasAlpha();
+            const gpu::Pipeline& p = pipes.traversal(alpha);
             p.bind(cmd);
+            if (alpha) {
+                p.pushBuffer(cmd, 11, kSsbo, c.buffer(sb.alphaMaterials));
+                p.pushBuffer(cmd, 12, kSsbo, c.buffer(sb.alphaTexels));
+                p.pushBuffer(cmd, 13, kSsbo, c.buffer(sb.alphaVertices));
+            }
             p.pushBuffer(cmd, 0, kSsbo, c.buffer(f.xform));
             if (linked) {
                 p.pushImage(cmd, 1, kTex, c.imageView(f.gbuffer.position), kRead, pipes.sampler);

@@ -37,6 +37,7 @@ uint izbTriangle = 0u;
 #else
 #define IZB_SET_WORK()
 #endif
+#include "izb_alpha_geom.glsl"
 layout(location = 1) flat in uint inLayer[];  // gl_InstanceIndex: the grid to cover
 
 #include "izb_light_plane.glsl"
@@ -51,6 +52,7 @@ void emit(vec2 texel, DepthPlane z) {
     gl_Layer = int(izbLayer);
     gl_Position = vec4(texel / float(pc.size.x) * 2.0 - 1.0, depthAt(z, texel), 1.0);
     IZB_SET_WORK();
+        IZB_SET_ALPHA();
     EmitVertex();
 }
 

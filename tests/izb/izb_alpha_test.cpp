@@ -1,0 +1,145 @@
+// Alpha-tested occluders on the GPU path: the IZB (izb_alpha.glsl, every layout and path, 1 and
+// 32 spp) against the Embree reference (its filter functions) on the same G-buffer (which
+// discards the holes itself), on the generated checker card, hedge and chain-link fence; and
+// the holes' effect measured: a checkerboard card's shadow keeps half of an opaque card's.
+
+#include <gtest/gtest.h>
+
+#include "framework/metrics/visibility_error.h"
+#include "framework/render/gpu_scene.h"
+#include "framework/scene/framing.h"
+#include "framework/scene/procedural.h"
+#include "framework/shadow/frame_runner.h"
+#include "tests/gpu/gpu_test_env.h"
+#include "tests/izb/izb_masks.h"
+#include "tests/shadow/technique_test_util.h"
+
+namespace shadowlab::test {
+
+namespace {
+
+// The opaque-scene bounds (izb_test.cpp, izb_spp32_test.cpp), held here too: alpha edges are
+// edges like any other.
+constexpr size_t kMaxEdgeWrongPixels = 2;
+constexpr size_t kMaxEdgeBits = 8;
+
+size_t shadowedPixels(const metrics::ImageF& v) {
+    size_t n = 0;
+    for (float x : v.data) n += x < 0.5f;
+    return n;
+}
+
+struct AlphaScene {
+    const char* type;
+    scene::Scene scene;
+};
+
+std::vector<AlphaScene> alphaScenes() {
+    std::vector<AlphaScene> out;
+    for (const char* type : {"checkerCard", "hedge", "chainLinkFence"}) {
+        scene::ProceduralParams p;
+        p.seed = 3;
+        out.push_back({type, scene::makeProcedural(type, p)});
+    }
+    return out;
+}
+
+std::vector<view::Light> lightsFor(const scene::Scene& s) {
+    view::Light spot;
+    spot.type = view::LightType::Spot;
+    const scene::Bounds b = s.bounds();
+    spot.position = glm::dvec3(b.center() + glm::vec3(0.3f, 1.5f, 0.4f) * glm::length(b.extent()));
+    spot.direction = glm::normalize(b.center() - glm::vec3(spot.position));
+    spot.coneAngle = 0.6f;
+    return {sun({-0.5f, -0.8f, -0.3f}), sun({0.6f, -0.45f, 0.4f}), spot};
+}
+
+}  // namespace
+
+class IzbAlphaTest : public GpuTest {};
+
+TEST_F(IzbAlphaTest, MatchesTheReferenceThroughAlphaHolesAtOneSample) {
+    for (AlphaScene& a : alphaScenes()) {
+        ASSERT_TRUE(a.scene.hasAlphaMasked()) << a.type;
+        const uint32_t w = 320, h = 180;
+        render::GpuScene gpuScene(device(), a.scene);
+        ASSERT_NE(gpuScene.alpha(), nullptr);
+        shadow::FrameRunner runner(device(), gpuScene, w, h);
+        const view::Camera cam = scene::frameCamera(a.scene, float(w) / h);
+        for (const view::Light& light : lightsFor(a.scene)) {
+            const render::FrameView view =
+                render::FrameView::make(cam, light, a.scene.origin, w, h);
+            const metrics::ImageF ref =
+                visibilityOf(device(), runner, view, "reference", {"reference.cache=false"});
+            const metrics::ImageF izb = visibilityOf(device(), runner, view, "izb", {});
+            const metrics::VisibilityError e = metrics::compareVisibility(izb, ref);
+            std::printf("[ INFO     ] %s: shadowed %zu, interior wrong %zu, edge wrong %zu\n",
+                        a.type, shadowedPixels(ref), e.interior.wrongPixels, e.edge.wrongPixels);
+            EXPECT_GT(shadowedPixels(ref), 40u) << a.type;  // the fewest: the fence, 52
+            EXPECT_EQ(e.interior.wrongPixels, 0u) << a.type;
+            EXPECT_LE(e.edge.wrongPixels, kMaxEdgeWrongPixels) << a.type;
+            for (const char* variant : {"izb.layout=compact", "izb.conservative=bbox"})
+                EXPECT_EQ(visibilityOf(device(), runner, view, "izb", {variant}).data, izb.data)
+                    << a.type << " " << variant;
+        }
+    }
+}
+
+TEST_F(IzbAlphaTest, EveryBitMatchesTheReferenceThroughAlphaHoles) {
+    for (AlphaScene& a : alphaScenes()) {
+        const uint32_t w = 240, h = 135;
+        render::GpuScene gpuScene(device(), a.scene);
+        shadow::FrameRunner runner(device(), gpuScene, w, h);
+        const view::Camera cam = scene::frameCamera(a.scene, float(w) / h);
+        for (const view::Light& light : lightsFor(a.scene)) {
+            const render::FrameView view =
+                render::FrameView::make(cam, light, a.scene.origin, w, h);
+            const Masks ref = referenceMasks(runner, a.scene, view);
+            for (const char* variant : {"izb.conservative=geometry", "izb.conservative=bbox"}) {
+                const BitErrors e = compareBits(izbMasks(device(), runner, view, {variant}), ref);
+                std::printf("[ INFO     ] %s %s: %s\n", a.type, variant,
+                            testing::PrintToString(e).c_str());
+                EXPECT_GT(e.shadowedBits, 512u) << a.type;
+                EXPECT_EQ(e.interiorWrongPixels, 0u) << a.type << " " << variant;
+                EXPECT_LE(e.edgeBits, kMaxEdgeBits) << a.type << " " << variant;
+            }
+        }
+    }
+}
+
+// The checker card (4 x 4 squares) under a slanting sun: its shadow on the ground is the
+// checkerboard, half the card's area, and the same card made opaque shadows all of it. Every
+// technique that alpha-tests (the reference, the IZB, the shadow map, the cascades) keeps about
+// half; the pixel counts differ only by the squares' edges.
+TEST_F(IzbAlphaTest, CheckerCardShadowKeepsHalfOfAnOpaqueCardsShadow) {
+    scene::Scene checker = scene::makeProcedural("checkerCard", {});
+    scene::Scene opaque = checker;
+    for (scene::Material& m : opaque.materials) m.alphaMode = scene::AlphaMode::Opaque;
+    const uint32_t w = 320, h = 180;
+    // The sun slants along -z, so the shadow falls 2.5 m beyond the card (z in [-3.5, -1.5]),
+    // seen from the far side where the card hides none of it.
+    view::Camera cam;
+    cam.position = {0.0, 5.0, -7.0};
+    cam.forward = glm::normalize(glm::vec3(0.0f, -5.0f, 4.5f));
+    cam.up = glm::normalize(glm::cross(glm::cross(cam.forward, glm::vec3(0, 1, 0)), cam.forward));
+    const view::Light light = sun({0.0f, -1.0f, -2.5f});
+    auto shadowed = [&](scene::Scene& s, const char* technique) {
+        render::GpuScene gpuScene(device(), s);
+        shadow::FrameRunner runner(device(), gpuScene, w, h);
+        const render::FrameView view = render::FrameView::make(cam, light, s.origin, w, h);
+        return shadowedPixels(visibilityOf(device(), runner, view, technique,
+                                           std::string(technique) == "reference"
+                                               ? std::vector<std::string>{"reference.cache=false"}
+                                               : std::vector<std::string>{}));
+    };
+    const size_t full = shadowed(opaque, "reference");
+    ASSERT_GT(full, 1500u);  // measured 1960
+    for (const char* technique : {"reference", "izb", "shadowmap", "cascades"}) {
+        const double kept = double(shadowed(checker, technique)) / double(full);
+        std::printf("[ INFO     ] %s keeps %.3f of the opaque card's %zu shadowed pixels\n",
+                    technique, kept, full);
+        EXPECT_NEAR(kept, 0.5, 0.02) << technique;  // measured 0.500 (exact) to 0.510 (maps)
+    }
+}
+
+}  // namespace shadowlab::test
