@@ -86,6 +86,11 @@ RenderResult runRender(const RenderOptions& opt) {
     result.transientBytes = last.transientBytes;
     result.aliasingSavedBytes = last.aliasingSavedBytes;
     result.sceneBytes = gpuScene.bytes();
+    if (const render::GpuAlpha* alpha = gpuScene.alpha()) {
+        result.alphaBytes = alpha->bytes();
+        result.alphaTextures = alpha->texturesUploaded();
+    }
+    result.alphaTexturesMissing = gpuScene.scene().stats.texturesMissing;
     result.techniqueBytes = last.techniqueBytes;
 
     // Everything is computed before anything is written, and each file is written atomically,
@@ -114,7 +119,10 @@ RenderResult runRender(const RenderOptions& opt) {
     stats["memory"] = {{"technique", result.techniqueBytes},
                        {"transient", result.transientBytes},
                        {"aliasing_saved", result.aliasingSavedBytes},
-                       {"scene", result.sceneBytes}};
+                       {"scene", result.sceneBytes},
+                       {"scene_alpha", result.alphaBytes}};
+    stats["alpha_textures"] = {{"uploaded", result.alphaTextures},
+                               {"unreadable", result.alphaTexturesMissing}};
 
     std::filesystem::create_directories(opt.outDir);
     metrics::writePng8(opt.outDir / "lit.png", last.lit);

@@ -40,6 +40,11 @@ struct RenderResult {
     VkDeviceSize transientBytes = 0;
     VkDeviceSize aliasingSavedBytes = 0;
     VkDeviceSize sceneBytes = 0;
+    // Of sceneBytes: the alpha-tested materials' data (render::GpuAlpha; 0 for opaque scenes),
+    // the alpha textures uploaded, and those the loaders could not read (their materials fall
+    // back to the base-colour alpha).
+    VkDeviceSize alphaBytes = 0;
+    size_t alphaTextures = 0, alphaTexturesMissing = 0;
     VkDeviceSize techniqueBytes = 0;
 };
 

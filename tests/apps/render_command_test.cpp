@@ -56,6 +56,28 @@ TEST(RenderCommand, WritesLitImageGBufferAndStats) {
     EXPECT_TRUE(fs::exists(opt.outDir / "graph.dot"));
     for (const auto& e : fs::directory_iterator(opt.outDir))
         EXPECT_NE(e.path().extension(), ".tmp") << e.path();
+    // An opaque scene allocates nothing for alpha tests.
+    EXPECT_EQ(stats["memory"]["scene_alpha"], 0);
+    EXPECT_EQ(stats["alpha_textures"]["uploaded"], 0);
+}
+
+// A scene with alpha-tested leaf cards reports what its alpha data costs: one texture (the
+// leaf, 128^2 bytes), the material table and a {uv, material} per vertex.
+TEST(RenderCommand, AlphaTestedSceneReportsItsAlphaMemory) {
+    app::RenderOptions opt;
+    opt.outDir = freshDir("render-alpha");
+    opt.scenePath = fs::path(SHADOWLAB_SOURCE_DIR) / "assets/scenes/foliage.json";
+    opt.width = 160;
+    opt.height = 90;
+    opt.warmup = 0;
+    opt.frames = 1;
+    opt.technique = "izb";
+    app::runRender(opt);
+    auto stats = nlohmann::json::parse(readFile(opt.outDir / "stats.json"));
+    EXPECT_EQ(stats["alpha_textures"]["uploaded"], 1);
+    EXPECT_EQ(stats["alpha_textures"]["unreadable"], 0);
+    EXPECT_GE(stats["memory"]["scene_alpha"].get<double>(), 128.0 * 128.0);
+    EXPECT_LT(stats["memory"]["scene_alpha"].get<double>(), stats["memory"]["scene"].get<double>());
 }
 
 // The foundation's scale target: 4M triangles at 1280x720 on lavapipe (a few seconds a frame).
