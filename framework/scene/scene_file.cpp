@@ -209,11 +209,30 @@ void place(Scene& part, const glm::dmat4& m, const glm::dvec3& origin) {
     part.origin = origin;
 }
 
+// Makes BLEND materials (or, with `every`, all alpha-tested ones) opaque, dropping what only the
+// alpha test used: their textures' references and their meshes' UVs (scene.h: UVs only on
+// alpha-tested textured meshes). Unused textures stay in Scene::alphaTextures; none is uploaded.
+void makeOpaque(Scene& s, bool every) {
+    for (Material& m : s.materials) {
+        if (m.alphaMode == AlphaMode::Blend || (every && m.alphaMode == AlphaMode::Mask)) {
+            m.alphaMode = AlphaMode::Opaque;
+            m.alphaTexture = -1;
+        }
+    }
+    for (Mesh& mesh : s.meshes)
+        if (mesh.material < s.materials.size() && !alphaTested(s.materials[mesh.material]))
+            mesh.uvs.clear();
+}
+
 }  // namespace
 
 Scene parseSceneDescription(const json& root, const fs::path& file, const fs::path& baseDir) {
     const Reader r(file);
-    r.object(root, "", {"name", "origin", "models", "procedural", "camera", "lights", "animation"});
+    r.object(root, "",
+             {"name", "origin", "alpha", "models", "procedural", "camera", "lights", "animation"});
+    const std::string alpha = r.string(root, "alpha", "", false, "test");
+    if (alpha != "test" && alpha != "opaque")
+        r.fail("alpha", "is '" + alpha + "'; it must be \"test\" or \"opaque\"");
     Scene scene;
     scene.name = r.string(root, "name", "", false, file.stem().string());
     scene.origin = r.vec3(root, "origin", "", false);
@@ -248,9 +267,7 @@ Scene parseSceneDescription(const json& root, const fs::path& file, const fs::pa
             const std::string blend = r.string(m, "blend", where, false, "mask");
             if (blend != "mask" && blend != "opaque")
                 r.fail(where + ".blend", "is '" + blend + "'; it must be \"mask\" or \"opaque\"");
-            if (blend == "opaque")
-                for (Material& mat : part.materials)
-                    if (mat.alphaMode == AlphaMode::Blend) mat.alphaMode = AlphaMode::Opaque;
+            if (blend == "opaque") makeOpaque(part, false);
             addObject(std::move(part), r.string(m, "name", where, false), where);
         }
     }
@@ -313,6 +330,7 @@ Scene parseSceneDescription(const json& root, const fs::path& file, const fs::pa
         }
         scene.animation = std::move(anim);
     }
+    if (alpha == "opaque") makeOpaque(scene, true);
     return scene;
 }
 

@@ -10,10 +10,14 @@
 //     "origin": [x, y, z],               world position of the local (0,0,0) that mesh positions
 //                                        are stored relative to (Scene::origin); use it for
 //                                        scenes far from the world origin. Default [0,0,0].
+//     "alpha": "test",                   test: MASK and BLEND materials are alpha-tested (scene.h's
+//                                        AlphaMode); opaque: every material is opaque (what the
+//                                        alpha tests cost, measured on the same scene)
 //     "models": [                        model files, loaded with loadModel()
 //       { "path": "string",              (required) .gltf/.glb/.obj, relative to this file
 //         "name": "string",              for animation.movingObject
-//         "transform": TRANSFORM }
+//         "transform": TRANSFORM,
+//         "blend": "mask" }              mask: BLEND alpha-tested at 0.5; opaque: BLEND opaque
 //     ],
 //     "procedural": [                    generated objects (procedural.h)
 //       { "type": "string",              (required) groundWithBoxes | hairball | grassField |

@@ -151,6 +151,20 @@ TEST(SceneFile, BadValuesAreRefused) {
     expectRefused(dir.write("seed.json", s.dump()), "procedural[0].seed");
 }
 
+// "alpha": "opaque" turns every alpha test off (and drops the UVs only it used); a value other
+// than test or opaque is refused by name.
+TEST(SceneFile, AlphaOpaqueMakesEveryMaterialOpaque) {
+    TempDir dir;
+    json card = {{"procedural", json::array({{{"type", "checkerCard"}}})}};
+    EXPECT_TRUE(loadScene(dir.write("tested.json", card.dump())).hasAlphaMasked());
+    card["alpha"] = "opaque";
+    const Scene opaque = loadScene(dir.write("opaque.json", card.dump()));
+    EXPECT_FALSE(opaque.hasAlphaMasked());
+    for (const Mesh& m : opaque.meshes) EXPECT_TRUE(m.uvs.empty()) << m.name;
+    card["alpha"] = "translucent";
+    expectRefused(dir.write("bad.json", card.dump()), "translucent");
+}
+
 TEST(SceneFile, ShippedScenesLoad) {
     const fs::path folder = fs::path(SHADOWLAB_SOURCE_DIR) / "assets/scenes";
     if (!fs::is_directory(folder)) GTEST_SKIP() << folder << " is absent";
