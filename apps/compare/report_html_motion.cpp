@@ -126,13 +126,6 @@ std::string sequenceFacts(const Json& view) {
            "beyond the reference's own (0 for an exact technique).</p>\n";
 }
 
-const ReportPlot* plotOf(const std::vector<ReportPlot>& plots, PlotKind kind,
-                         const std::string& viewId) {
-    for (const ReportPlot& p : plots)
-        if (p.kind == kind && p.viewId == viewId) return &p;
-    return nullptr;
-}
-
 }  // namespace
 
 std::string motionSectionHtml(const ReportIndex& index, const Json& view,
@@ -148,7 +141,7 @@ std::string motionSectionHtml(const ReportIndex& index, const Json& view,
                         "blue too dark.");
     html += sequenceTable(runs, directory);
     for (PlotKind kind : {PlotKind::FrameTime, PlotKind::FrameError, PlotKind::TemporalPareto})
-        if (const ReportPlot* p = plotOf(plots, kind, id)) html += plotFigure(*p);
+        if (const ReportPlot* p = findPlot(plots, kind, id)) html += plotFigure(*p);
     return html;
 }
 

@@ -158,14 +158,6 @@ std::string imageGrid(const Json& view, const std::vector<const Json*>& runs,
     return html + "</tbody></table></div>\n";
 }
 
-const ReportPlot* findPlot(const std::vector<ReportPlot>& plots, PlotKind kind,
-                           const std::string& viewId) {
-    for (const ReportPlot& p : plots) {
-        if (p.kind == kind && p.viewId == viewId) return &p;
-    }
-    return nullptr;
-}
-
 }  // namespace
 
 std::string resultsTableHtml(const std::vector<const Json*>& runs,

@@ -381,4 +381,11 @@ std::vector<ReportPlot> reportPlots(const ReportIndex& index) {
     return plots;
 }
 
+const ReportPlot* findPlot(const std::vector<ReportPlot>& plots, PlotKind kind,
+                           const std::string& viewId) {
+    for (const ReportPlot& p : plots)
+        if (p.kind == kind && p.viewId == viewId) return &p;
+    return nullptr;
+}
+
 }  // namespace shadowlab::compare

@@ -37,6 +37,10 @@ struct ReportPlot {
 // A plot without data (a view without successful runs, a sweep of one value) is left out.
 std::vector<ReportPlot> reportPlots(const ReportIndex& index);
 
+// The plot of `kind` for view `viewId`, or null when it was left out.
+const ReportPlot* findPlot(const std::vector<ReportPlot>& plots, PlotKind kind,
+                           const std::string& viewId);
+
 // -- shared by the plot builders --
 
 // One line of a line plot.

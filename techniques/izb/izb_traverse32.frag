@@ -44,6 +44,7 @@ layout(std430, set = 0, binding = 10) readonly buffer Lengths { uint listLength[
 
 #include "izb_footprint.glsl"
 #include "izb_traverse_common.glsl"
+#define IZB_ALPHA_FOOTPRINT
 #include "izb_alpha.glsl"
 
 // The shadow volume's four planes restricted to the footprint: each an affine function of the
@@ -170,14 +171,7 @@ void main() {
 #endif
             }
 #if IZB_ALPHA
-            // Every sample the volume holds is tested for alpha where its ray crosses.
-            vec3 base = f.origin + f.geoNormal * f.epsilon;
-            for (uint rest = hit; rest != 0u; rest &= rest - 1u) {
-                int k = findLSB(rest);
-                vec2 s = samplePoint(k);
-                if (!izbAlphaOpaque(sv, base + s.x * f.axisU + s.y * f.axisV))
-                    hit &= ~(1u << uint(k));
-            }
+            if (hit != 0u) hit = izbAlphaMask(sv, f, hit);  // alpha where each ray crosses
 #endif
             if (hit != 0u) word = atomicOr(masks[2u * pixel], hit) | hit;
         }
