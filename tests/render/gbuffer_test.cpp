@@ -1,16 +1,21 @@
 // The G-buffer against a CPU ray caster: a plane and a box at known positions, the same
-// camera matrices, one ray through each pixel centre.
+// camera matrices, one ray through each pixel centre. And the shading of that G-buffer against
+// its formula, for a sun and a spot light.
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <optional>
+#include <string>
 
+#include <glm/gtc/constants.hpp>
 #include <glm/gtc/packing.hpp>
 
 #include "framework/gpu/frame_submitter.h"
 #include "framework/graph/executor.h"
 #include "framework/render/gbuffer_pass.h"
 #include "framework/render/readback.h"
+#include "framework/render/shade_pass.h"
 #include "tests/gpu/gpu_test_env.h"
 #include "tests/render/test_scenes.h"
 
@@ -47,6 +52,15 @@ std::optional<Hit> castRay(const scene::Scene& s, const glm::dvec3& origin, cons
         }
     }
     return best;
+}
+
+// shade.comp's model in double: ambient 0.08 plus Lambert towards the light (inside a spot's
+// cone) times visibility and radiance / pi, Reinhard, sRGB, as the 8-bit value stored.
+int expectedLit(double albedo, double lambert, double visibility, double radiance) {
+    double c = albedo * (0.08 + radiance * lambert * visibility / glm::pi<double>());
+    c = c / (1.0 + c);
+    c = c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
+    return int(std::lround(std::clamp(c, 0.0, 1.0) * 255.0));
 }
 
 }  // namespace
@@ -136,6 +150,94 @@ TEST_F(GBufferTest, MatchesCpuRayCastOfPlaneAndBox) {
     EXPECT_GT(compared, size_t(w * h) / 2) << "the scene should cover most of the image";
     EXPECT_LT(coverageMismatch, size_t(w * h) / 100)
         << "more than 1% of pixels disagree on coverage";
+}
+
+// The lit image is the shading formula of the G-buffer's normal, albedo and position with the
+// frame's light, in every covered pixel, to one 8-bit step (measured: 0 on lavapipe; the step
+// leaves room for another driver's pow and rounding). Both lights light part of the view and
+// leave part dark (measured: sun 4383 lit, 150 unlit: the two box faces the camera sees; spot
+// 1912 and 2618: the cone ends on the plane), so a light turned the wrong way or a wrong cone
+// test changes hundreds of pixels.
+TEST_F(GBufferTest, ShadingIsLambertTowardsTheLight) {
+    scene::Scene s = planeAndBox();
+    const uint32_t w = 96, h = 64;
+    view::Camera cam;
+    cam.position = {1.5, 3.0, 6.0};
+    cam.forward = glm::normalize(glm::vec3(-1.5f, -2.5f, -6.0f));
+    view::Light sun;
+    sun.direction = glm::normalize(glm::vec3(0.6f, -1.0f, 0.4f));
+    view::Light spot;
+    spot.type = view::LightType::Spot;
+    spot.position = {-0.5, 4.0, 1.0};
+    spot.direction = glm::normalize(glm::vec3(0.3f, -1.0f, 0.2f));
+    spot.coneAngle = 0.5f;
+    const float visibility = 0.5f;  // exact in fp16: the lit part is scaled by it
+    render::GpuScene gpuScene(device(), s);
+    render::GBufferPass gbufferPass(device());
+    render::ShadePass shadePass(device());
+    graph::GraphExecutor exec(device());
+    gpu::Buffer pos = render::makeReadbackBuffer(device(), {w, h, 1, render::kPositionFormat});
+    gpu::Buffer nrm = render::makeReadbackBuffer(device(), {w, h, 1, render::kNormalFormat});
+    gpu::Buffer alb = render::makeReadbackBuffer(device(), {w, h, 1, render::kAlbedoFormat});
+    gpu::Buffer lit = render::makeReadbackBuffer(device(), {w, h, 1, render::kLitFormat});
+    for (const view::Light& light : {sun, spot}) {
+        const bool isSpot = light.type == view::LightType::Spot;
+        SCOPED_TRACE(isSpot ? "spot" : "sun");
+        render::FrameView view = render::FrameView::make(cam, light, s.origin, w, h);
+        {
+            graph::RenderGraph g;
+            auto buffers = render::importScene(g, gpuScene);
+            render::GBuffer gb = gbufferPass.add(g, gpuScene, buffers, view);
+            graph::ImageHandle vis = render::addConstantVisibility(g, w, h, visibility);
+            render::addImageReadback(g, gb.position, pos);
+            render::addImageReadback(g, gb.normal, nrm);
+            render::addImageReadback(g, gb.albedo, alb);
+            render::addImageReadback(g, shadePass.add(g, gb, vis, view), lit);
+            gpu::FrameSubmitter frames(device(), 1);
+            exec.record(g, frames.begin());
+            frames.submit();
+            frames.waitIdle();
+        }
+        const auto* P = static_cast<const float*>(pos.mapped());
+        const auto* N = static_cast<const uint16_t*>(nrm.mapped());
+        const auto* A = static_cast<const uint8_t*>(alb.mapped());
+        const auto* L = static_cast<const uint8_t*>(lit.mapped());
+        const glm::dvec3 lightRel = light.position - cam.position;
+        const double radiance = double(light.intensity);  // white light
+        size_t litPixels = 0, darkPixels = 0, worst = 0, wrong = 0;
+        std::string first;
+        for (size_t i = 0; i < size_t(w) * h; ++i) {
+            if (!(P[i * 4 + 3] > 0.0f)) continue;  // background
+            const glm::dvec3 p(P[i * 4], P[i * 4 + 1], P[i * 4 + 2]);
+            const glm::dvec3 n(glm::unpackHalf1x16(N[i * 4]), glm::unpackHalf1x16(N[i * 4 + 1]),
+                               glm::unpackHalf1x16(N[i * 4 + 2]));
+            const glm::dvec3 toLight = isSpot ? glm::normalize(lightRel - p)
+                                              : -glm::normalize(glm::dvec3(light.direction));
+            double lambert = std::max(glm::dot(n, toLight), 0.0);
+            if (isSpot) {
+                const double cone = glm::dot(-toLight, glm::dvec3(light.direction)) -
+                                    std::cos(double(light.coneAngle));
+                if (std::abs(cone) < 1e-4) continue;  // on the cone's edge: float decides
+                if (cone < 0.0) lambert = 0.0;
+            }
+            if (lambert > 0.1) ++litPixels;
+            if (lambert == 0.0) ++darkPixels;
+            for (int c = 0; c < 3; ++c) {
+                const int want = expectedLit(A[i * 4 + c] / 255.0, lambert, visibility, radiance);
+                const size_t off = size_t(std::abs(int(L[i * 4 + c]) - want));
+                worst = std::max(worst, off);
+                if (off > 1 && wrong++ == 0)
+                    first = "pixel " + std::to_string(i % w) + "," + std::to_string(i / w) +
+                            " channel " + std::to_string(c) + ": " + std::to_string(L[i * 4 + c]) +
+                            ", expected " + std::to_string(want);
+            }
+        }
+        EXPECT_EQ(wrong, 0u) << "values more than one step off, the first " << first;
+        std::printf("[ INFO     ] %s: %zu pixels lit, %zu unlit, worst difference %zu\n",
+                    isSpot ? "spot" : "sun", litPixels, darkPixels, worst);
+        EXPECT_GT(litPixels, 100u) << "the light should reach part of the view";
+        EXPECT_GT(darkPixels, 100u) << "part of the view should face away or lie outside the cone";
+    }
 }
 
 }  // namespace shadowlab::test
