@@ -1,0 +1,135 @@
+#!/usr/bin/env bash
+# Mutation testing: every seeded bug in tests/mutants/ must make a test fail. Clones HEAD into
+# a temporary folder, builds it once, checks that the tests the mutants name pass there, then
+# per mutant applies its patch, rebuilds what its tests need, runs them and reverts the sources:
+# killed (a test failed), survived (all passed: a test is missing) or broken (the patch does not
+# apply or build, or its regex names no test). Prints a table; exits 1 unless every mutant was
+# killed, 2 on a usage or setup error.
+#   bash scripts/mutate.sh [--keep] [NAME...]     NAME: 07, 07-spp32-bit-order or spp32-bit-order
+# A patch (tests/mutants/NN-name.patch, made by git diff) starts with a header that git apply
+# ignores: `Mutant: <the bug>`, `Tests: <ctest -R regex>`, optionally `Targets: <cmake targets>`
+# (default: the test binaries the regex runs). --keep leaves the clone, its build and the logs.
+# SHADOWLAB_MUTATE_BUILD_ARGS: extra CMake arguments; TMPDIR: where the clone goes.
+set -uo pipefail
+die() { echo "mutate.sh: $*" >&2; exit 2; }
+root=$(git -C "$(dirname "$0")/.." rev-parse --show-toplevel 2>/dev/null) ||
+    die "$(dirname "$0")/.. is not a git checkout."
+keep=0 names=()
+for arg in "$@"; do
+    case $arg in
+    --keep) keep=1 ;;
+    -h | --help) sed -n '2,12s/^# \?//p' "$0"; exit 0 ;;
+    -*) die "unknown option '$arg' (usage: scripts/mutate.sh [--keep] [NAME...])." ;;
+    *) names+=("$arg") ;;
+    esac
+done
+export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-/tmp}
+
+work=$(mktemp -d "${TMPDIR:-/tmp}/shadowlab-mutate.XXXXXX") || die "cannot create a temporary folder."
+src=$work/shadowlab build=$work/build logs=$work/logs
+finish() { if ((keep)); then echo "kept $work (clone, build, logs/)"; else rm -rf "$work"; fi; }
+trap finish EXIT
+trap 'exit 130' INT TERM
+mkdir -p "$logs"
+head=$(git -C "$root" rev-parse HEAD)
+git clone -q "$root" "$src" 2>"$logs/clone" && git -C "$src" checkout -q --detach "$head" 2>>"$logs/clone" ||
+    die "cannot clone $root into $work: $(tail -1 "$logs/clone")"
+[[ -z $(git -C "$root" status --porcelain) ]] ||
+    echo "note: $root has uncommitted changes; the clone tests HEAD ($head) without them."
+# Scene files name third-party models relative to ../shared beside the checkout.
+[[ -d $root/../shared ]] && ln -s "$(cd "$root/../shared" && pwd)" "$work/shared"
+
+# The mutants asked for, as patch paths in the clone.
+shopt -s nullglob
+patches=()
+if ((${#names[@]} == 0)); then
+    patches=("$src"/tests/mutants/*.patch)
+    ((${#patches[@]})) || die "tests/mutants/ holds no patch at $head."
+fi
+for n in "${names[@]}"; do
+    n=${n%.patch}
+    m=("$src/tests/mutants/$n.patch" "$src/tests/mutants/$n"-*.patch "$src"/tests/mutants/[0-9][0-9]-"$n".patch)
+    mapfile -t m < <(printf '%s\n' "${m[@]}" | while read -r f; do [[ -f $f ]] && echo "$f"; done | sort -u)
+    ((${#m[@]} == 1)) || die "'$n' names ${#m[@]} mutants in tests/mutants/ (it must name exactly one)."
+    patches+=("${m[0]}")
+done
+field() { sed -n "/^diff --git/q; s/^$2: *//p" "$1" | head -n 1; }
+
+# The test binaries (build targets) the tests matching a regex run.
+targets_for() {
+    ctest --test-dir "$build" -N -V -R "$1" 2>/dev/null |
+        sed -nE "s|^[0-9]+: Test command: ${build//|/\\|}/(.*/)?([^/ ]+)( .*)?$|\2|p" | sort -u | xargs
+}
+# The first test a ctest log reports as failed, not run or timed out.
+first_failure() {
+    sed -nE 's/^ *[0-9]+\/[0-9]+ Test +#[0-9]+: ([^ ]+) .*\*\*\*.*/\1/p' "$1" | head -n 1
+}
+
+cmake_args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo)
+if command -v ccache >/dev/null; then
+    cmake_args+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+    # Paths relative to the temporary folder and no working directory in the hash: the next
+    # run's clone, in another folder, finds this one's objects.
+    export CCACHE_BASEDIR=$work CCACHE_NOHASHDIR=1
+fi
+read -ra extra <<<"${SHADOWLAB_MUTATE_BUILD_ARGS:-}"
+start=$SECONDS
+echo "building $head in $work ..."
+{ cmake -S "$src" -B "$build" -G Ninja "${cmake_args[@]}" "${extra[@]}" &&
+    cmake --build "$build" -j"$(nproc)"; } >"$logs/build" 2>&1 ||
+    { tail -n 15 "$logs/build" >&2; die "the unmutated clone does not build (above: the end of its log)."; }
+
+# Every mutant's tests must pass without it: a test failing anyway would kill every mutant.
+regexes=()
+for p in "${patches[@]}"; do
+    re=$(field "$p" Tests)
+    [[ -n $re ]] && regexes+=("($re)")
+done
+if ((${#regexes[@]})); then
+    all=$(IFS='|'; echo "${regexes[*]}")
+    echo "running the mutants' tests without a mutant ..."
+    ctest --test-dir "$build" -R "$all" >"$logs/baseline" 2>&1
+    rc=$?
+    failed=$(sed -nE 's/^[[:space:]]+[0-9]+ - ([^ ]+) .*/\1/p' "$logs/baseline" | xargs)
+    if ((rc != 0)); then
+        echo "mutate.sh: without any mutant these tests fail: ${failed:-see $logs/baseline}." >&2
+        die "a mutant's result would mean nothing; fix them first."
+    fi
+fi
+echo "baseline build and tests: $((SECONDS - start)) s"
+
+rows=() bad=0
+for p in "${patches[@]}"; do
+    name=$(basename "$p" .patch) t0=$SECONDS result="" detail=""
+    re=$(field "$p" Tests) targets=$(field "$p" Targets)
+    echo "== $name: $(field "$p" Mutant)"
+    if [[ -z $re ]]; then
+        result=broken detail="no 'Tests:' line in its header"
+    elif ! git -C "$src" apply "$p" 2>"$logs/$name.apply"; then
+        result=broken detail="does not apply: $(head -n 1 "$logs/$name.apply")"
+    else
+        [[ -n $targets ]] || targets=$(targets_for "$re")
+        read -ra tl <<<"${targets:-all}"
+        if ! cmake --build "$build" -j"$(nproc)" --target "${tl[@]}" >"$logs/$name.build" 2>&1; then
+            result=broken detail="does not build: $(grep -m 1 -E 'error' "$logs/$name.build")"
+            tail -n 10 "$logs/$name.build" | sed 's/^/   | /'
+        elif ctest --test-dir "$build" -R "$re" --no-tests=error --stop-on-failure >"$logs/$name.test" 2>&1; then
+            result=survived detail="every test of '$re' passed"
+        else
+            detail=$(first_failure "$logs/$name.test")
+            if [[ -n $detail ]]; then result=killed
+            else result=broken detail="ctest failed without a failing test (no test matches '$re'?)"; fi
+        fi
+    fi
+    git -C "$src" checkout -q -- . && git -C "$src" clean -fdq ||
+        die "cannot revert $name in $src; the later mutants would see it."
+    [[ $result == killed ]] || bad=1
+    rows+=("$(printf '%-36s %-9s %6d  %s' "$name" "$result" $((SECONDS - t0)) "${detail:0:200}")")
+    echo "   $result after $((SECONDS - t0)) s: $detail"
+done
+
+echo
+printf '%-36s %-9s %6s  %s\n' mutant result seconds "killed by (first failing test) / reason"
+printf '%s\n' "${rows[@]}"
+echo "total: $((SECONDS - start)) s on $(nproc) cores"
+exit $bad
