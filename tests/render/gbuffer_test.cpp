@@ -1,6 +1,7 @@
 // The G-buffer against a CPU ray caster: a plane and a box at known positions, the same
-// camera matrices, one ray through each pixel centre. And the shading of that G-buffer against
-// its formula, for a sun and a spot light.
+// camera matrices, one ray through each pixel centre; its error off the surface against the
+// self-shadow epsilon that must cover it. And the shading of that G-buffer against its
+// formula, for a sun and a spot light.
 
 #include <algorithm>
 #include <cmath>
@@ -16,6 +17,7 @@
 #include "framework/render/gbuffer_pass.h"
 #include "framework/render/readback.h"
 #include "framework/render/shade_pass.h"
+#include "framework/shadow/sampling.h"
 #include "tests/gpu/gpu_test_env.h"
 #include "tests/render/test_scenes.h"
 
@@ -106,6 +108,7 @@ TEST_F(GBufferTest, MatchesCpuRayCastOfPlaneAndBox) {
 
     glm::mat4 inv = glm::inverse(view.viewProj);
     size_t compared = 0, coverageMismatch = 0;
+    double worstOffSurface = 0.0;  // distance from the surface over the distance from the camera
     for (uint32_t y = 0; y < h; ++y) {
         for (uint32_t x = 0; x < w; ++x) {
             size_t i = size_t(y) * w + x;
@@ -127,6 +130,10 @@ TEST_F(GBufferTest, MatchesCpuRayCastOfPlaneAndBox) {
             ++compared;
             glm::vec3 expected = glm::vec3(dir * double(hit->t));
             glm::vec3 got(P[i * 4], P[i * 4 + 1], P[i * 4 + 2]);
+            worstOffSurface =
+                std::max(worstOffSurface, std::abs(glm::dot(glm::dvec3(got) - dir * double(hit->t),
+                                                            glm::dvec3(hit->normal))) /
+                                              double(hit->t));
             // Tolerance: fp32 interpolation, relative to the distance from the camera.
             float tol = 2e-4f * hit->t + 1e-5f;
             if (glm::length(got - expected) > tol) {
@@ -150,6 +157,12 @@ TEST_F(GBufferTest, MatchesCpuRayCastOfPlaneAndBox) {
     EXPECT_GT(compared, size_t(w * h) / 2) << "the scene should cover most of the image";
     EXPECT_LT(coverageMismatch, size_t(w * h) / 100)
         << "more than 1% of pixels disagree on coverage";
+    // sampling.h sizes kRelativeEpsilon at 100x the G-buffer's error off the surface, relative
+    // to the distance (its estimate: ~1e-6; measured here: 2.7e-7 on lavapipe): this holds the
+    // epsilon to that margin.
+    std::printf("[ INFO     ] worst distance off the surface: %.3g of the distance\n",
+                worstOffSurface);
+    EXPECT_LE(100.0 * worstOffSurface, double(shadow::kRelativeEpsilon));
 }
 
 // The lit image is the shading formula of the G-buffer's normal, albedo and position with the
