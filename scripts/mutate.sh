@@ -25,14 +25,15 @@ for arg in "$@"; do
 done
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-/tmp}
 
-work=$(mktemp -d "${TMPDIR:-/tmp}/shadowlab-mutate.XXXXXX") || die "cannot create a temporary folder."
+work=$(mktemp -d "${TMPDIR:-/tmp}/shadowlab-mutate.XXXXXX") ||
+    die "cannot create a temporary folder in ${TMPDIR:-/tmp}."
 src=$work/shadowlab build=$work/build logs=$work/logs
 finish() { if ((keep)); then echo "kept $work (clone, build, logs/)"; else rm -rf "$work"; fi; }
 trap finish EXIT
 trap 'exit 130' INT TERM
 mkdir -p "$logs"
 head=$(git -C "$root" rev-parse HEAD)
-git clone -q "$root" "$src" 2>"$logs/clone" && git -C "$src" checkout -q --detach "$head" 2>>"$logs/clone" ||
+{ git clone -q "$root" "$src" && git -C "$src" checkout -q --detach "$head"; } 2>"$logs/clone" ||
     die "cannot clone $root into $work: $(tail -1 "$logs/clone")"
 [[ -z $(git -C "$root" status --porcelain) ]] ||
     echo "note: $root has uncommitted changes; the clone tests HEAD ($head) without them."
@@ -48,9 +49,10 @@ if ((${#names[@]} == 0)); then
 fi
 for n in "${names[@]}"; do
     n=${n%.patch}
-    m=("$src/tests/mutants/$n.patch" "$src/tests/mutants/$n"-*.patch "$src"/tests/mutants/[0-9][0-9]-"$n".patch)
-    mapfile -t m < <(printf '%s\n' "${m[@]}" | while read -r f; do [[ -f $f ]] && echo "$f"; done | sort -u)
-    ((${#m[@]} == 1)) || die "'$n' names ${#m[@]} mutants in tests/mutants/ (it must name exactly one)."
+    d=$src/tests/mutants
+    mapfile -t m < <(printf '%s\n' "$d/$n.patch" "$d/$n"-*.patch "$d"/[0-9][0-9]-"$n".patch |
+        while read -r f; do [[ -f $f ]] && echo "$f"; done | sort -u)
+    ((${#m[@]} == 1)) || die "'$n' names ${#m[@]} mutants in tests/mutants/, not exactly one."
     patches+=("${m[0]}")
 done
 field() { sed -n "/^diff --git/q; s/^$2: *//p" "$1" | head -n 1; }
@@ -58,7 +60,8 @@ field() { sed -n "/^diff --git/q; s/^$2: *//p" "$1" | head -n 1; }
 # The test binaries (build targets) the tests matching a regex run.
 targets_for() {
     ctest --test-dir "$build" -N -V -R "$1" 2>/dev/null |
-        sed -nE "s|^[0-9]+: Test command: ${build//|/\\|}/(.*/)?([^/ ]+)( .*)?$|\2|p" | sort -u | xargs
+        sed -nE "s|^[0-9]+: Test command: ${build//|/\\|}/(.*/)?([^/ ]+)( .*)?$|\2|p" |
+        sort -u | xargs
 }
 # The first test a ctest log reports as failed, not run or timed out.
 first_failure() {
@@ -77,9 +80,10 @@ start=$SECONDS
 echo "building $head in $work ..."
 { cmake -S "$src" -B "$build" -G Ninja "${cmake_args[@]}" "${extra[@]}" &&
     cmake --build "$build" -j"$(nproc)"; } >"$logs/build" 2>&1 ||
-    { tail -n 15 "$logs/build" >&2; die "the unmutated clone does not build (above: the end of its log)."; }
+    { tail -n 15 "$logs/build" >&2; die "the unmutated clone does not build (above: its end)."; }
 
 # Every mutant's tests must pass without it: a test failing anyway would kill every mutant.
+run_tests=(ctest --test-dir "$build" --output-on-failure)
 regexes=()
 for p in "${patches[@]}"; do
     re=$(field "$p" Tests)
@@ -88,7 +92,7 @@ done
 if ((${#regexes[@]})); then
     all=$(IFS='|'; echo "${regexes[*]}")
     echo "running the mutants' tests without a mutant ..."
-    ctest --test-dir "$build" -R "$all" >"$logs/baseline" 2>&1
+    "${run_tests[@]}" -R "$all" >"$logs/baseline" 2>&1
     rc=$?
     failed=$(sed -nE 's/^[[:space:]]+[0-9]+ - ([^ ]+) .*/\1/p' "$logs/baseline" | xargs)
     if ((rc != 0)); then
@@ -113,12 +117,16 @@ for p in "${patches[@]}"; do
         if ! cmake --build "$build" -j"$(nproc)" --target "${tl[@]}" >"$logs/$name.build" 2>&1; then
             result=broken detail="does not build: $(grep -m 1 -E 'error' "$logs/$name.build")"
             tail -n 10 "$logs/$name.build" | sed 's/^/   | /'
-        elif ctest --test-dir "$build" -R "$re" --no-tests=error --stop-on-failure >"$logs/$name.test" 2>&1; then
+        elif "${run_tests[@]}" -R "$re" --no-tests=error --stop-on-failure \
+            >"$logs/$name.test" 2>&1; then
             result=survived detail="every test of '$re' passed"
         else
             detail=$(first_failure "$logs/$name.test")
-            if [[ -n $detail ]]; then result=killed
-            else result=broken detail="ctest failed without a failing test (no test matches '$re'?)"; fi
+            if [[ -n $detail ]]; then
+                result=killed
+            else
+                result=broken detail="ctest failed without a failing test (does '$re' match none?)"
+            fi
         fi
     fi
     git -C "$src" checkout -q -- . && git -C "$src" clean -fdq ||
