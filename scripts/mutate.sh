@@ -109,13 +109,15 @@ for p in "${patches[@]}"; do
     echo "== $name: $(field "$p" Mutant)"
     if [[ -z $re ]]; then
         result=broken detail="no 'Tests:' line in its header"
+    elif [[ $(ctest --test-dir "$build" -N -R "$re" | sed -n 's/^Total Tests: //p') == 0 ]]; then
+        result=broken detail="its Tests regex '$re' matches no test"
     elif ! git -C "$src" apply "$p" 2>"$logs/$name.apply"; then
         result=broken detail="does not apply: $(head -n 1 "$logs/$name.apply")"
     else
         [[ -n $targets ]] || targets=$(targets_for "$re")
         read -ra tl <<<"${targets:-all}"
         if ! cmake --build "$build" -j"$(nproc)" --target "${tl[@]}" >"$logs/$name.build" 2>&1; then
-            result=broken detail="does not build: $(grep -m 1 -E 'error' "$logs/$name.build")"
+            result=broken detail="does not build: $(grep -m 1 'error:' "$logs/$name.build")"
             tail -n 10 "$logs/$name.build" | sed 's/^/   | /'
         elif "${run_tests[@]}" -R "$re" --no-tests=error --stop-on-failure \
             >"$logs/$name.test" 2>&1; then
@@ -125,7 +127,7 @@ for p in "${patches[@]}"; do
             if [[ -n $detail ]]; then
                 result=killed
             else
-                result=broken detail="ctest failed without a failing test (does '$re' match none?)"
+                result=broken detail="ctest failed without naming a failing test"
             fi
         fi
     fi
