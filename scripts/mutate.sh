@@ -63,6 +63,10 @@ targets_for() {
         sed -nE "s|^[0-9]+: Test command: ${build//|/\\|}/(.*/)?([^/ ]+)( .*)?$|\2|p" |
         sort -u | xargs
 }
+# The numbers of the tests a regex matches, one a line (none for a regex CMake cannot compile).
+tests_of() {
+    ctest --test-dir "$build" -N -R "$1" 2>/dev/null | sed -nE 's/^ *Test +#([0-9]+): .*/\1/p'
+}
 # The first test a ctest log reports as failed, not run or timed out.
 first_failure() {
     sed -nE 's/^ *[0-9]+\/[0-9]+ Test +#[0-9]+: ([^ ]+) .*\*\*\*.*/\1/p' "$1" | head -n 1
@@ -82,17 +86,16 @@ echo "building $head in $work ..."
     cmake --build "$build" -j"$(nproc)"; } >"$logs/build" 2>&1 ||
     { tail -n 15 "$logs/build" >&2; die "the unmutated clone does not build (above: its end)."; }
 
-# Every mutant's tests must pass without it: a test failing anyway would kill every mutant.
-run_tests=(ctest --test-dir "$build" --output-on-failure)
-regexes=()
-for p in "${patches[@]}"; do
+# Every mutant's tests must pass without it: a test failing anyway would kill every mutant. The
+# tests go by number: CMake's regular expressions take at most 9 groups, too few for a union.
+run_tests=(ctest --test-dir "$build" --output-on-failure --no-tests=error)
+mapfile -t numbers < <(for p in "${patches[@]}"; do
     re=$(field "$p" Tests)
-    [[ -n $re ]] && regexes+=("($re)")
-done
-if ((${#regexes[@]})); then
-    all=$(IFS='|'; echo "${regexes[*]}")
-    echo "running the mutants' tests without a mutant ..."
-    "${run_tests[@]}" -R "$all" >"$logs/baseline" 2>&1
+    [[ -z $re ]] || tests_of "$re"
+done | sort -nu)
+if ((${#numbers[@]})); then
+    echo "running the mutants' ${#numbers[@]} tests without a mutant ..."
+    "${run_tests[@]}" -I "0,0,0,$(IFS=,; echo "${numbers[*]}")" >"$logs/baseline" 2>&1
     rc=$?
     failed=$(sed -nE 's/^[[:space:]]+[0-9]+ - ([^ ]+) .*/\1/p' "$logs/baseline" | xargs)
     if ((rc != 0)); then
@@ -109,7 +112,7 @@ for p in "${patches[@]}"; do
     echo "== $name: $(field "$p" Mutant)"
     if [[ -z $re ]]; then
         result=broken detail="no 'Tests:' line in its header"
-    elif [[ $(ctest --test-dir "$build" -N -R "$re" | sed -n 's/^Total Tests: //p') == 0 ]]; then
+    elif [[ -z $(tests_of "$re") ]]; then
         result=broken detail="its Tests regex '$re' matches no test"
     elif ! git -C "$src" apply "$p" 2>"$logs/$name.apply"; then
         result=broken detail="does not apply: $(head -n 1 "$logs/$name.apply")"
@@ -119,8 +122,7 @@ for p in "${patches[@]}"; do
         if ! cmake --build "$build" -j"$(nproc)" --target "${tl[@]}" >"$logs/$name.build" 2>&1; then
             result=broken detail="does not build: $(grep -m 1 'error:' "$logs/$name.build")"
             tail -n 10 "$logs/$name.build" | sed 's/^/   | /'
-        elif "${run_tests[@]}" -R "$re" --no-tests=error --stop-on-failure \
-            >"$logs/$name.test" 2>&1; then
+        elif "${run_tests[@]}" -R "$re" --stop-on-failure >"$logs/$name.test" 2>&1; then
             result=survived detail="every test of '$re' passed"
         else
             detail=$(first_failure "$logs/$name.test")
