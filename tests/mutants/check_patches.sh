@@ -17,7 +17,8 @@ patches=("$dir"/*.patch)
 fail=0
 for p in "${patches[@]}"; do
     name=$(basename "$p")
-    [[ $name =~ ^[0-9]{2}-[a-z0-9-]+\.patch$ ]] || { echo "$name: not named NN-short-name.patch."; fail=1; }
+    [[ $name =~ ^[0-9]{2}-[a-z0-9-]+\.patch$ ]] ||
+        { echo "$name: not named NN-short-name.patch."; fail=1; }
     for key in Mutant Tests; do
         [[ -n $(sed -n "/^diff --git/q; s/^$key: *\(.\)/\1/p" "$p") ]] ||
             { echo "$name: no '$key:' line before its first 'diff --git'."; fail=1; }
