@@ -104,7 +104,8 @@ std::string qualified(const std::string& technique, const std::string& name) {
 }
 
 SweepEntry parseEntry(const std::string& source, const Json& j) {
-    requireKeys(source, j, {"name", "technique", "set", "sweep", "duality"}, "a configuration");
+    requireKeys(source, j, {"name", "technique", "set", "sweep", "duality", "scenes"},
+                "a configuration");
     SweepEntry e;
     if (!j.contains("technique") || !j["technique"].is_string())
         refuse(source, "every configuration needs a \"technique\" string");
@@ -127,6 +128,28 @@ SweepEntry parseEntry(const std::string& source, const Json& j) {
     if (j.contains("set") && !j["set"].is_object())
         refuse(source, "\"set\" of '" + e.name + "' must be an object");
     return e;
+}
+
+// A configuration's "scenes": the sweep's scenes it runs on, written as in the sweep's "scenes".
+std::vector<std::filesystem::path> parseEntryScenes(const std::string& source, const Json& j,
+                                                    const std::string& entry, const Sweep& s,
+                                                    const std::filesystem::path& base) {
+    if (!j.is_array() || j.empty())
+        refuse(source, "\"scenes\" of '" + entry + "' must be a non-empty array of scene paths");
+    std::vector<std::filesystem::path> out;
+    for (const Json& x : j) {
+        if (!x.is_string() || x.get<std::string>().empty())
+            refuse(source, "\"scenes\" of '" + entry + "' holds " + x.dump() + ", not a path");
+        const std::filesystem::path p = x.get<std::string>();
+        const std::filesystem::path resolved = p == "default" || p.is_absolute() ? p : base / p;
+        const bool known = std::any_of(s.scenes.begin(), s.scenes.end(),
+                                       [&](const Sweep::Scene& sc) { return sc.path == resolved; });
+        if (!known)
+            refuse(source, "\"scenes\" of '" + entry + "' names '" + p.string() +
+                               "', which is not one of the sweep's scenes");
+        out.push_back(resolved);
+    }
+    return out;
 }
 
 }  // namespace
@@ -176,6 +199,7 @@ Sweep parseSweep(const Json& doc, const std::string& source, const std::filesyst
                 e.sets.emplace_back(name, valueText(source, e.technique, name, v));
             }
         }
+        if (j.contains("scenes")) e.scenes = parseEntryScenes(source, j["scenes"], e.name, s, base);
         if (j.contains("sweep")) {
             if (!j["sweep"].is_object())
                 refuse(source, "\"sweep\" of '" + e.name + "' must be an object");
@@ -191,6 +215,10 @@ Sweep parseSweep(const Json& doc, const std::string& source, const std::filesyst
         }
         s.entries.push_back(std::move(e));
     }
+    for (const Sweep::Scene& scene : s.scenes)
+        if (std::none_of(s.entries.begin(), s.entries.end(),
+                         [&](const SweepEntry& e) { return e.runsOn(scene.path); }))
+            refuse(source, "no configuration runs on scene '" + scene.path.string() + "'");
     const auto combinations = [](const SweepEntry& e) {
         size_t n = 1;
         for (const auto& [name, values] : e.ranges) n *= values.size();
@@ -203,6 +231,9 @@ Sweep parseSweep(const Json& doc, const std::string& source, const std::filesyst
         if (other == s.entries.end())
             refuse(source,
                    "\"duality\" of '" + e.name + "' names no configuration ('" + e.duality + "')");
+        if (other->scenes != e.scenes)
+            refuse(source, "'" + e.name + "' and its duality partner '" + e.duality +
+                               "' must run on the same \"scenes\"");
         if (combinations(*other) != combinations(e))
             refuse(source, "'" + e.name + "' and its duality partner '" + e.duality +
                                "' have different numbers of combinations (" +
@@ -294,6 +325,7 @@ Plan expandSweep(const Sweep& sweep) {
                                         std::to_string(h) + scene.sequence.key();
             std::map<std::string, std::vector<size_t>> runsOf;  // this view's, per configuration
             for (const SweepEntry& e : sweep.entries) {
+                if (!e.runsOn(scene.path)) continue;
                 // The Cartesian product of the ranges, the last range varying fastest.
                 std::vector<size_t> at(e.ranges.size(), 0);
                 while (true) {
@@ -328,7 +360,7 @@ Plan expandSweep(const Sweep& sweep) {
                 }
             }
             for (const SweepEntry& e : sweep.entries) {
-                if (e.duality.empty()) continue;
+                if (e.duality.empty() || !e.runsOn(scene.path)) continue;
                 const std::vector<size_t>& mine = runsOf[e.name];
                 const std::vector<size_t>& theirs = runsOf[e.duality];
                 for (size_t k = 0; k < mine.size(); ++k)

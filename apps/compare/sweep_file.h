@@ -22,13 +22,18 @@
 //         "set":   { "izb.stats": true },                   fixed values
 //         "sweep": { "izb.grid": [512, 1024, 2048] },       ranges (names and values checked
 //                                                            against the declarations)
-//         "duality": "maps" } ]                              optional: pair each run's IZB list
-//   }                                                        lengths with the texel density of
+//         "duality": "maps",                                 optional: pair each run's IZB list
+//                                                            lengths with the texel density of
 //                                                            the same combination of "maps"
+//         "scenes": ["foliage.json"] } ]                     optional: run on these of the
+//   }                                                        sweep's scenes only (as written
+//                                                            there), e.g. a parameter that only
+//                                                            alpha-tested scenes use
 //
 // Every name and value is validated when the sweep is expanded, before any GPU work, and
 // refused with one sentence naming the sweep file and the problem.
 
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -46,6 +51,10 @@ struct SweepEntry {
     std::vector<std::pair<std::string, std::string>> sets;                 // qualified name, value
     std::vector<std::pair<std::string, std::vector<std::string>>> ranges;  // in file order
     std::string duality;  // the configuration whose k-th combination pairs with this one's k-th
+    std::vector<std::filesystem::path> scenes;  // resolved; empty: every scene of the sweep
+    bool runsOn(const std::filesystem::path& scene) const {
+        return scenes.empty() || std::find(scenes.begin(), scenes.end(), scene) != scenes.end();
+    }
 };
 
 // A view in motion: the scene file's own animation (camera path, light rotation, moving object)

@@ -30,8 +30,10 @@ shadowlab_add_shader_variant(shadowlab_technique_izb izb_traverse32.frag exact_w
 shadowlab_add_shader_variant(shadowlab_technique_izb izb_traverse32.frag lut_work IZB_LUT=1 IZB_WORK=1)
 shadowlab_add_shader_variant(shadowlab_technique_izb izb_traverse.geom work IZB_WORK=1)
 shadowlab_add_shader_variant(shadowlab_technique_izb izb_traverse_tri.geom work IZB_WORK=1)
-# izb.alpha = exact (izb_alpha.glsl): the traversal's alpha-testing variants, for scenes with
-# alpha-tested meshes only, with and without izb.work's counts.
+# izb.alpha (izb_alpha.glsl): the traversal's alpha-testing variants, for scenes with
+# alpha-tested meshes only, with and without izb.work's counts. The vertex and geometry stages
+# pass UVs for either mode; each mode has fragment shaders of its own (exact: IZB_ALPHA=1,
+# fragment: IZB_ALPHA=2).
 shadowlab_add_shader_variant(shadowlab_technique_izb izb_traverse.vert alpha IZB_ALPHA=1)
 foreach(work 0 1)
     set(suffix "")
@@ -42,6 +44,10 @@ foreach(work 0 1)
         shadowlab_add_shader_variant(shadowlab_technique_izb ${src} alpha${suffix}
             IZB_ALPHA=1 IZB_WORK=${work})
     endforeach()
+    foreach(src izb_traverse.frag izb_traverse_compact.frag)
+        shadowlab_add_shader_variant(shadowlab_technique_izb ${src} alpha_fragment${suffix}
+            IZB_ALPHA=2 IZB_WORK=${work})
+    endforeach()
     foreach(lut 0 1)
         set(mode exact)
         if(lut)
@@ -49,6 +55,8 @@ foreach(work 0 1)
         endif()
         shadowlab_add_shader_variant(shadowlab_technique_izb izb_traverse32.frag
             ${mode}${suffix}_alpha IZB_LUT=${lut} IZB_WORK=${work} IZB_ALPHA=1)
+        shadowlab_add_shader_variant(shadowlab_technique_izb izb_traverse32.frag
+            ${mode}${suffix}_alpha_fragment IZB_LUT=${lut} IZB_WORK=${work} IZB_ALPHA=2)
     endforeach()
 endforeach()
 target_link_libraries(shadowlab_technique_izb PUBLIC shadowlab_shadow shadowlab_render)

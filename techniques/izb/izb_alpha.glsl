@@ -1,8 +1,9 @@
-// izb.alpha = exact (IZB_ALPHA=1, a variant of each traversal shader, used only for scenes with
-// alpha-tested meshes): a sample the triangle's shadow volume holds is shadowed only where its
-// shadow ray crosses the triangle at an opaque point (framework/shadow/alpha.h's rule at the
-// intersection, the point Embree's filter judges). The geometry stage passes the triangle's
-// UVs and material (izb_alpha_geom.glsl).
+// izb.alpha, in variants of each traversal fragment shader used only for scenes with
+// alpha-tested meshes (framework/shadow/alpha.h's rule; the geometry stage passes the triangle's
+// UVs and material, izb_alpha_geom.glsl):
+// - exact (IZB_ALPHA=1): a sample the triangle's shadow volume holds is shadowed only where its
+//   shadow ray crosses the triangle at an opaque point (the point Embree's filter judges);
+// - fragment (IZB_ALPHA=2): the paper's cheap mode, one lookup per light-space fragment.
 #ifndef IZB_ALPHA
 #define IZB_ALPHA 0
 #endif
@@ -19,6 +20,30 @@ layout(location = 6) flat in vec2 inUv1;
 layout(location = 7) flat in vec2 inUv2;
 layout(location = 8) flat in uint inMaterial;
 
+#if IZB_ALPHA == 2
+// izb.alpha = fragment: is the triangle opaque at the light-space texel's centre? The UV there
+// is interpolated as a rasteriser interpolates attributes (extrapolated for a texel the triangle
+// only partly covers), and a transparent fragment is dropped before its list is walked: every
+// sample in the texel takes the texel's alpha, so holes are aliased at the grid's resolution.
+bool izbAlphaFragmentOpaque() {
+    AlphaMaterial m = alphaMaterials[inMaterial];
+    if (m.textured == 0u) return alphaOpaque(m.baseAlpha, m.cutoff);
+    vec2 ndc = gl_FragCoord.xy / float(pc.size.x) * 2.0 - 1.0;
+    vec4 c0 = xform.viewProj * vec4(inV0, 1.0);
+    vec4 c1 = xform.viewProj * vec4(inV1, 1.0);
+    vec4 c2 = xform.viewProj * vec4(inV2, 1.0);
+    // Homogeneous barycentrics: b0 c0 + b1 c1 + b2 c2 projects to ndc where b is orthogonal to
+    // both rows below; b sums to 1. Valid for a spot light's triangle straddling its plane.
+    vec3 rx = vec3(c0.x, c1.x, c2.x) - ndc.x * vec3(c0.w, c1.w, c2.w);
+    vec3 ry = vec3(c0.y, c1.y, c2.y) - ndc.y * vec3(c0.w, c1.w, c2.w);
+    vec3 b = cross(rx, ry);
+    float sum = b.x + b.y + b.z;
+    // Zero only for a triangle edge-on to the light, which makeShadowVolume already dropped.
+    if (sum == 0.0) return true;
+    b /= sum;
+    return alphaOpaqueUv(inMaterial, b.x * inUv0 + b.y * inUv1 + b.z * inUv2);
+}
+#else
 // The UV where the ray from o towards the light crosses the triangle's plane (any point of the
 // ray gives the same crossing).
 vec2 izbCrossingUv(ShadowVolume sv, vec3 o) {
@@ -60,5 +85,6 @@ uint izbAlphaMask(ShadowVolume sv, IzbFootprint f, uint hit) {
     }
     return kept;
 }
-#endif
-#endif
+#endif  // IZB_ALPHA_FOOTPRINT
+#endif  // IZB_ALPHA == 2
+#endif  // IZB_ALPHA

@@ -89,6 +89,12 @@ const shadow::TechniqueInfo kIzb{
             "with an exact texel-overlap test; auto = hardware when the device has it (geometry "
             "with izb.insert=approx)",
             true),
+        ParamDecl::enumeration(
+            "alpha", AlphaTest::Exact,
+            "alpha-tested occluders (scenes with MASK materials only): exact (alpha at the point "
+            "where each sample's shadow ray crosses the triangle, as the reference judges it) or "
+            "fragment (the paper's cheap mode: one alpha lookup per light-space texel, at its "
+            "centre, so holes are aliased at the grid's resolution)"),
         ParamDecl::real("epsilon", shadow::kRelativeEpsilon, 1e-7, 1e-1,
                         "self-shadow offset along the geometric normal, relative to the sample's "
                         "distance from the camera (sampling.h); the reference uses 1e-4"),

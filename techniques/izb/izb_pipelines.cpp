@@ -18,18 +18,26 @@
 #include "shaders/izb_stats_comp.h"
 #include "shaders/izb_traverse32_frag_exact.h"
 #include "shaders/izb_traverse32_frag_exact_alpha.h"
+#include "shaders/izb_traverse32_frag_exact_alpha_fragment.h"
 #include "shaders/izb_traverse32_frag_exact_work.h"
 #include "shaders/izb_traverse32_frag_exact_work_alpha.h"
+#include "shaders/izb_traverse32_frag_exact_work_alpha_fragment.h"
 #include "shaders/izb_traverse32_frag_lut.h"
 #include "shaders/izb_traverse32_frag_lut_alpha.h"
+#include "shaders/izb_traverse32_frag_lut_alpha_fragment.h"
 #include "shaders/izb_traverse32_frag_lut_work.h"
 #include "shaders/izb_traverse32_frag_lut_work_alpha.h"
+#include "shaders/izb_traverse32_frag_lut_work_alpha_fragment.h"
 #include "shaders/izb_traverse_compact_frag.h"
 #include "shaders/izb_traverse_compact_frag_alpha.h"
+#include "shaders/izb_traverse_compact_frag_alpha_fragment.h"
+#include "shaders/izb_traverse_compact_frag_alpha_fragment_work.h"
 #include "shaders/izb_traverse_compact_frag_alpha_work.h"
 #include "shaders/izb_traverse_compact_frag_work.h"
 #include "shaders/izb_traverse_frag.h"
 #include "shaders/izb_traverse_frag_alpha.h"
+#include "shaders/izb_traverse_frag_alpha_fragment.h"
+#include "shaders/izb_traverse_frag_alpha_fragment_work.h"
 #include "shaders/izb_traverse_frag_alpha_work.h"
 #include "shaders/izb_traverse_frag_work.h"
 #include "shaders/izb_traverse_geom.h"
@@ -57,47 +65,83 @@ gpu::Pipeline compute(gpu::Device& device, std::span<const uint32_t> spirv) {
 
 using Spv = std::span<const uint32_t>;
 
-// A shader's four variants: plain, izb.work's counts, izb.alpha's test, both.
-struct Variants {
-    Spv plain, work, alpha, alphaWork;
-    Spv pick(bool w, bool a) const { return a ? (w ? alphaWork : alpha) : (w ? work : plain); }
-};
+// The traversal's shader for a scene without alpha-tested meshes, or with them under izb.alpha.
+enum class AlphaVariant { None, Exact, Fragment };
 
-Spv traverseFragment(const PipelineOptions& o, bool alpha) {
-    if (o.layout == Layout::Compact)
-        return Variants{kIzbTraverseCompactFragSpv, kIzbTraverseCompactFragWorkSpv,
-                        kIzbTraverseCompactFragAlphaSpv, kIzbTraverseCompactFragAlphaWorkSpv}
-            .pick(o.work, alpha);
-    if (!o.spp32)
-        return Variants{kIzbTraverseFragSpv, kIzbTraverseFragWorkSpv, kIzbTraverseFragAlphaSpv,
-                        kIzbTraverseFragAlphaWorkSpv}
-            .pick(o.work, alpha);
-    if (o.lut)
-        return Variants{kIzbTraverse32FragLutSpv, kIzbTraverse32FragLutWorkSpv,
-                        kIzbTraverse32FragLutAlphaSpv, kIzbTraverse32FragLutWorkAlphaSpv}
-            .pick(o.work, alpha);
-    return Variants{kIzbTraverse32FragExactSpv, kIzbTraverse32FragExactWorkSpv,
-                    kIzbTraverse32FragExactAlphaSpv, kIzbTraverse32FragExactWorkAlphaSpv}
-        .pick(o.work, alpha);
+AlphaVariant alphaVariant(const PipelineOptions& o, bool alpha) {
+    if (!alpha) return AlphaVariant::None;
+    switch (o.alpha) {
+        case AlphaTest::Exact:
+            return AlphaVariant::Exact;
+        case AlphaTest::Fragment:
+            return AlphaVariant::Fragment;
+    }
+    return AlphaVariant::Exact;
 }
 
-Spv traverseGeometry(const PipelineOptions& o, bool alpha) {
+// A geometry or vertex shader's variants: plain, izb.work's counts, alpha-testing (its UVs and
+// material passed on, for either izb.alpha mode), both.
+struct Variants {
+    Spv plain, work, alpha, alphaWork;
+    Spv pick(bool w, AlphaVariant a) const {
+        return a != AlphaVariant::None ? (w ? alphaWork : alpha) : (w ? work : plain);
+    }
+};
+
+// A fragment shader's variants: each izb.alpha mode is its own (IZB_ALPHA=1 or 2).
+struct FragmentVariants {
+    Variants exact;
+    Spv fragment, fragmentWork;
+    Spv pick(bool w, AlphaVariant a) const {
+        return a == AlphaVariant::Fragment ? (w ? fragmentWork : fragment) : exact.pick(w, a);
+    }
+};
+
+Spv traverseFragment(const PipelineOptions& o, AlphaVariant a) {
+    if (o.layout == Layout::Compact)
+        return FragmentVariants{
+            {kIzbTraverseCompactFragSpv, kIzbTraverseCompactFragWorkSpv,
+             kIzbTraverseCompactFragAlphaSpv, kIzbTraverseCompactFragAlphaWorkSpv},
+            kIzbTraverseCompactFragAlphaFragmentSpv,
+            kIzbTraverseCompactFragAlphaFragmentWorkSpv}
+            .pick(o.work, a);
+    if (!o.spp32)
+        return FragmentVariants{{kIzbTraverseFragSpv, kIzbTraverseFragWorkSpv,
+                                 kIzbTraverseFragAlphaSpv, kIzbTraverseFragAlphaWorkSpv},
+                                kIzbTraverseFragAlphaFragmentSpv,
+                                kIzbTraverseFragAlphaFragmentWorkSpv}
+            .pick(o.work, a);
+    if (o.lut)
+        return FragmentVariants{{kIzbTraverse32FragLutSpv, kIzbTraverse32FragLutWorkSpv,
+                                 kIzbTraverse32FragLutAlphaSpv, kIzbTraverse32FragLutWorkAlphaSpv},
+                                kIzbTraverse32FragLutAlphaFragmentSpv,
+                                kIzbTraverse32FragLutWorkAlphaFragmentSpv}
+            .pick(o.work, a);
+    return FragmentVariants{{kIzbTraverse32FragExactSpv, kIzbTraverse32FragExactWorkSpv,
+                             kIzbTraverse32FragExactAlphaSpv, kIzbTraverse32FragExactWorkAlphaSpv},
+                            kIzbTraverse32FragExactAlphaFragmentSpv,
+                            kIzbTraverse32FragExactWorkAlphaFragmentSpv}
+        .pick(o.work, a);
+}
+
+Spv traverseGeometry(const PipelineOptions& o, AlphaVariant a) {
     if (o.path == Path::Bbox)
         return Variants{kIzbTraverseGeomSpv, kIzbTraverseGeomWorkSpv, kIzbTraverseGeomAlphaSpv,
                         kIzbTraverseGeomAlphaWorkSpv}
-            .pick(o.work, alpha);
+            .pick(o.work, a);
     return Variants{kIzbTraverseTriGeomSpv, kIzbTraverseTriGeomWorkSpv, kIzbTraverseTriGeomAlphaSpv,
                     kIzbTraverseTriGeomAlphaWorkSpv}
-        .pick(o.work, alpha);
+        .pick(o.work, a);
 }
 
 // Test only (no writes): a fragment survives when the triangle's nearest depth is less than the
 // texel's farthest sample depth (empty texels hold 0: never).
 gpu::Pipeline traversalPipeline(gpu::Device& device, const PipelineOptions& o, bool alpha) {
+    const AlphaVariant a = alphaVariant(o, alpha);
     return gpu::GraphicsPipelineBuilder(device)
         .vertex(alpha ? Spv(kIzbTraverseVertAlphaSpv) : Spv(kIzbTraverseVertSpv))
-        .geometry(traverseGeometry(o, alpha))
-        .fragment(traverseFragment(o, alpha))
+        .geometry(traverseGeometry(o, a))
+        .fragment(traverseFragment(o, a))
         .vertexInput(sizeof(render::Vertex), {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}})
         .depthFormat(kLightDepthFormat)
         .depthTest(true, false, VK_COMPARE_OP_LESS)

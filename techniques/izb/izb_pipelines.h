@@ -21,6 +21,7 @@ struct PipelineOptions {
     bool layered = false;  // the build routes pixels to layers (fit = cascades, hot spot)
     bool hotspot = false;  // izb.hotspot
     bool work = false;     // izb.work: the traversal's counting variants and the work passes
+    AlphaTest alpha = AlphaTest::Exact;  // izb.alpha: the traversal's variant for alpha scenes
 };
 
 struct IzbPipelines {
@@ -29,8 +30,8 @@ struct IzbPipelines {
     IzbPipelines(const IzbPipelines&) = delete;
     IzbPipelines& operator=(const IzbPipelines&) = delete;
 
-    // The traversal for a scene with alpha-tested meshes (izb.alpha = exact) or without; the
-    // alpha variant is built on the first frame that needs it.
+    // The traversal for a scene with alpha-tested meshes (options.alpha's variant) or without;
+    // the alpha variant is built on the first frame that needs it.
     const gpu::Pipeline& traversal(bool alpha) const;
 
     gpu::Device& device;

@@ -154,9 +154,9 @@ class IzbTechnique final : public shadow::ShadowTechnique {
           // Checked before any Vulkan object exists: a throwing constructor runs no destructor.
           m_path(choosePath(requireFeatures(device), p.get<Conservative>("conservative"),
                             m_approxInsert)),
-          m_pipes(device,
-                  {m_layout, m_path, m_stats, m_spp32, m_approxInsert, m_spp32 && m_lutCoverage,
-                   m_fitCascades || m_hotspot > 0.0f, m_hotspot > 0.0f, m_work}),
+          m_pipes(device, {m_layout, m_path, m_stats, m_spp32, m_approxInsert,
+                           m_spp32 && m_lutCoverage, m_fitCascades || m_hotspot > 0.0f,
+                           m_hotspot > 0.0f, m_work, p.get<AlphaTest>("alpha")}),
           m_fragments(device),
           m_base(device, sizeof(LightXform), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                  gpu::MemoryUse::Upload),

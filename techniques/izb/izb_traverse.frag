@@ -43,6 +43,9 @@ void main() {
     if (!makeShadowVolume(sv)) return;
     uint texel;
     if (!traversalTexel(texel)) return;
+#if IZB_ALPHA == 2
+    if (!izbAlphaFragmentOpaque()) return;  // izb.alpha = fragment: the whole texel is a hole
+#endif
 #if IZB_WORK
     izbWorkFragment(uvec2(gl_FragCoord.xy), inLayer, listLength[texel], inTriangle);
 #endif
@@ -60,7 +63,7 @@ void main() {
         // are judged exactly as Embree judges them.
         vec3 p = izbRayOrigin(g, normalize(texelFetch(gGeoNormal, px, 0).xyz));
         ++tests;
-#if IZB_ALPHA
+#if IZB_ALPHA == 1
         if (inShadowVolume(sv, p) && izbAlphaOpaque(sv, p)) {
 #else
         if (inShadowVolume(sv, p)) {

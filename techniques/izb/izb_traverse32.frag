@@ -123,6 +123,9 @@ void main() {
     if (!makeShadowVolume(sv)) return;
     uint texel;
     if (!traversalTexel(texel)) return;
+#if IZB_ALPHA == 2
+    if (!izbAlphaFragmentOpaque()) return;  // izb.alpha = fragment: the whole texel is a hole
+#endif
 #if IZB_WORK
     izbWorkFragment(uvec2(gl_FragCoord.xy), inLayer, listLength[texel], inTriangle);
 #endif
@@ -170,7 +173,7 @@ void main() {
                 }
 #endif
             }
-#if IZB_ALPHA
+#if IZB_ALPHA == 1
             if (hit != 0u) hit = izbAlphaMask(sv, f, hit);  // alpha where each ray crosses
 #endif
             if (hit != 0u) word = atomicOr(masks[2u * pixel], hit) | hit;

@@ -39,6 +39,9 @@ void main() {
     if (!makeShadowVolume(sv)) return;
     uint texel;
     if (!traversalTexel(texel)) return;
+#if IZB_ALPHA == 2
+    if (!izbAlphaFragmentOpaque()) return;  // izb.alpha = fragment: the whole texel is a hole
+#endif
 #if IZB_WORK
     izbWorkFragment(uvec2(gl_FragCoord.xy), inLayer, offset[texel + 1u] - offset[texel], inTriangle);
 #endif
@@ -49,7 +52,7 @@ void main() {
         uint pixel = nodes[i].pixel;
         if ((pixel & IZB_NODE_SHADOWED) != 0u) continue;
         ++tests;
-#if IZB_ALPHA
+#if IZB_ALPHA == 1
         if (inShadowVolume(sv, nodes[i].origin) && izbAlphaOpaque(sv, nodes[i].origin)) {
 #else
         if (inShadowVolume(sv, nodes[i].origin)) {

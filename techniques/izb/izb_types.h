@@ -98,6 +98,11 @@ enum class Insertion { Exact, Approx };
 constexpr std::array<std::pair<Insertion, const char*>, 2> enumNames(Insertion) {
     return {{{Insertion::Exact, "exact"}, {Insertion::Approx, "approx"}}};
 }
+// izb.alpha: how an alpha-tested triangle's holes are found (izb_alpha.glsl).
+enum class AlphaTest { Exact, Fragment };
+constexpr std::array<std::pair<AlphaTest, const char*>, 2> enumNames(AlphaTest) {
+    return {{{AlphaTest::Exact, "exact"}, {AlphaTest::Fragment, "fragment"}}};
+}
 // izb.conservative: what was asked for; Path: what runs (auto resolved by the device).
 enum class Conservative { Auto, Hardware, Geometry, Bbox };
 constexpr std::array<std::pair<Conservative, const char*>, 4> enumNames(Conservative) {

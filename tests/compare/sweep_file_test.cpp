@@ -176,6 +176,43 @@ TEST(SweepFile, DualityPairsTheKthCombinations) {
               std::string::npos);
 }
 
+// A configuration's "scenes" limits it to those views; the names are checked against the
+// sweep's scenes before anything runs.
+TEST(SweepFile, ConfigurationScenesLimitWhereItRuns) {
+    const std::string foliage = std::string(SHADOWLAB_SOURCE_DIR) + "/assets/scenes/foliage.json";
+    const Plan plan = expandSweep(parseSweep(Json::parse(R"({
+        "scenes": ["default", ")" + foliage + R"("], "sizes": ["64x32"],
+        "configurations": [
+          {"name": "every", "technique": "shadowmap"},
+          {"name": "alpha", "technique": "izb", "set": {"izb.alpha": "fragment"},
+           "sweep": {"izb.spp": ["1", "32"]}, "scenes": [")" +
+                                                         foliage + R"("]}]})"),
+                                             "test.json", "."));
+    ASSERT_EQ(plan.views.size(), 2u);
+    ASSERT_EQ(plan.runs.size(), 1u + 3u);
+    EXPECT_EQ(plan.runs[0].configuration, "every");
+    EXPECT_EQ(plan.runs[0].view, 0u);
+    for (size_t i = 1; i < 4; ++i) EXPECT_EQ(plan.runs[i].view, 1u) << i;
+    EXPECT_EQ(plan.runs[2].label, "alpha spp=1");
+    EXPECT_NE(refusal(R"({"scenes": ["default"], "configurations": [
+        {"name": "a", "technique": "izb", "scenes": ["nowhere.json"]}]})")
+                  .find("'nowhere.json', which is not one of the sweep's scenes"),
+              std::string::npos);
+    EXPECT_NE(refusal(R"({"scenes": ["default"], "configurations": [
+        {"name": "a", "technique": "izb", "scenes": []}]})")
+                  .find("non-empty array"),
+              std::string::npos);
+    EXPECT_NE(refusal(R"({"scenes": ["default", ")" + foliage + R"("], "configurations": [
+        {"name": "a", "technique": "izb", "scenes": ["default"]}]})")
+                  .find("no configuration runs on scene"),
+              std::string::npos);
+    EXPECT_NE(refusal(R"({"scenes": ["default", ")" + foliage + R"("], "configurations": [
+        {"name": "a", "technique": "izb", "set": {"izb.stats": true}, "duality": "b"},
+        {"name": "b", "technique": "cascades", "scenes": ["default"]}]})")
+                  .find("same \"scenes\""),
+              std::string::npos);
+}
+
 TEST(SweepFile, ShippedSweepsAreValid) {
     const std::filesystem::path dir = std::string(SHADOWLAB_SOURCE_DIR) + "/assets/sweeps";
     size_t files = 0;

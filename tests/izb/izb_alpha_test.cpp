@@ -3,6 +3,8 @@
 // discards the holes itself), on the generated checker card, hedge and chain-link fence; and
 // the holes' effect measured: a checkerboard card's shadow keeps half of an opaque card's.
 
+#include <bit>
+
 #include <gtest/gtest.h>
 
 #include "framework/metrics/visibility_error.h"
@@ -140,6 +142,68 @@ TEST_F(IzbAlphaTest, CheckerCardShadowKeepsHalfOfAnOpaqueCardsShadow) {
                     technique, kept, full);
         EXPECT_NEAR(kept, 0.5, 0.02) << technique;  // measured 0.500 (exact) to 0.510 (maps)
     }
+}
+
+// izb.alpha = fragment, the paper's cheap mode: one alpha lookup per light-space texel, so a
+// texel a leaf's outline crosses is all hole or all leaf. Its wrong pixels lie in a band along
+// the outlines' shadows about a texel wide: doubling the grid should about halve them (measured
+// on the hedge under its three lights, 320x180: 444, 253, 153 wrong pixels at grids 256, 512,
+// 1024, ratios 1.75 and 1.65; the pixel grid keeps them under 2). The exact mode stays exact at
+// every grid, and at 32 spp the fragment mode's wrong bits shrink too.
+TEST_F(IzbAlphaTest, FragmentModeAliasesHolesAtTheGridsResolution) {
+    scene::ProceduralParams params;
+    params.seed = 3;
+    const scene::Scene hedge = scene::makeProcedural("hedge", params);
+    const uint32_t w = 320, h = 180;
+    render::GpuScene gpuScene(device(), hedge);
+    shadow::FrameRunner runner(device(), gpuScene, w, h);
+    const view::Camera cam = scene::frameCamera(hedge, float(w) / h);
+    const int grids[] = {256, 512, 1024};
+    size_t wrong[3] = {}, wrongBits[3] = {};
+    for (const view::Light& light : lightsFor(hedge)) {
+        const render::FrameView view = render::FrameView::make(cam, light, hedge.origin, w, h);
+        const metrics::ImageF ref =
+            visibilityOf(device(), runner, view, "reference", {"reference.cache=false"});
+        const Masks refMasks = referenceMasks(runner, hedge, view);
+        for (int i = 0; i < 3; ++i) {
+            const std::string g = "izb.grid=" + std::to_string(grids[i]);
+            const metrics::ImageF fragmentImage =
+                visibilityOf(device(), runner, view, "izb", {g, "izb.alpha=fragment"});
+            const metrics::VisibilityError fragment =
+                metrics::compareVisibility(fragmentImage, ref);
+            if (grids[i] == 512) {  // the other layout and the counting variant agree
+                for (const char* variant : {"izb.layout=compact", "izb.work=true"})
+                    EXPECT_EQ(visibilityOf(device(), runner, view, "izb",
+                                           {g, "izb.alpha=fragment", variant})
+                                  .data,
+                              fragmentImage.data)
+                        << variant;
+            }
+            const metrics::VisibilityError exact =
+                metrics::compareVisibility(visibilityOf(device(), runner, view, "izb", {g}), ref);
+            EXPECT_EQ(exact.interior.wrongPixels, 0u) << g;
+            EXPECT_LE(exact.edge.wrongPixels, kMaxEdgeWrongPixels) << g;
+            wrong[i] += fragment.interior.wrongPixels + fragment.edge.wrongPixels;
+            if (grids[i] > 512) continue;  // 32 spp at 1024: a first frame overflows its pool
+            const Masks bits = izbMasks(device(), runner, view, {g, "izb.alpha=fragment"});
+            ASSERT_EQ(bits.bits.size(), refMasks.bits.size());
+            for (size_t k = 0; k < bits.bits.size(); ++k)
+                wrongBits[i] += std::popcount(bits.bits[k] ^ refMasks.bits[k]);
+        }
+    }
+    for (int i = 0; i < 3; ++i)
+        std::printf("[ INFO     ] grid %d: fragment mode wrong pixels %zu, at 32 spp bits %zu\n",
+                    grids[i], wrong[i], wrongBits[i]);  // 32 spp: grids up to 512
+    for (int i = 1; i < 3; ++i) {
+        EXPECT_GT(wrong[i], 0u);  // aliased at every grid
+        const double ratio = double(wrong[i - 1]) / double(wrong[i]);
+        EXPECT_GT(ratio, 1.3) << grids[i];
+        EXPECT_LT(ratio, 2.5) << grids[i];
+    }
+    // 32 spp: measured 11618 and 9273 wrong bits at 256 and 512 (ratio 1.25: a pixel's
+    // footprint is about a texel wide at 512, so the band shrinks less than at 1 spp).
+    EXPECT_GT(wrongBits[1], 0u);
+    EXPECT_GT(double(wrongBits[0]) / double(std::max<size_t>(wrongBits[1], 1)), 1.1);
 }
 
 }  // namespace shadowlab::test
