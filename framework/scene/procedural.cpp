@@ -201,8 +201,19 @@ Scene wires(const ProceduralParams& params) {
     return finishProcedural(std::move(s), "wires");
 }
 
+Scene ground(const ProceduralParams& params) {
+    Scene s;
+    s.materials = {defaultMaterial(), proceduralMaterial("ground", {0.62f, 0.6f, 0.56f})};
+    Mesh g = proceduralMesh("ground", 1);
+    addGroundGrid(g, params.size > 0 ? params.size : 10.0f,
+                  std::max(2L, long(params.triangleBudget)));
+    s.meshes = {std::move(g)};
+    return finishProcedural(std::move(s), "ground");
+}
+
 Scene makeProcedural(const std::string& type, const ProceduralParams& params,
                      const std::string& context) {
+    if (type == "ground") return ground(params);
     if (type == "groundWithBoxes") return groundWithBoxes(params);
     if (type == "hairball") return hairball(params);
     if (type == "grassField") return grassField(params);
@@ -211,7 +222,7 @@ Scene makeProcedural(const std::string& type, const ProceduralParams& params,
     if (type == "chainLinkFence") return chainLinkFence(params);
     if (type == "checkerCard") return checkerCard(params);
     throw SceneError(context + ": unknown procedural type '" + type +
-                     "' (expected groundWithBoxes, hairball, grassField, wires, hedge, "
+                     "' (expected ground, groundWithBoxes, hairball, grassField, wires, hedge, "
                      "chainLinkFence or checkerCard).");
 }
 

@@ -20,6 +20,10 @@ struct ProceduralParams {
     float thickness = 0.0f;     // tube/blade/wire radius, stem radius, wire width; 0: default
 };
 
+// A bare ground plane at y = 0 (default 10 x 10, two triangles unless a budget asks for more),
+// to put a model on in a scene file.
+Scene ground(const ProceduralParams& params);
+
 // Ground plane (default 40 x 40, tessellated to fill the budget) with `count` boxes of random
 // sizes around the origin (every 4th one tall) and 3 thin poles: the default scene.
 // Default budget ~ 2 + 12 * (count + 3); budgets above ~2x that are met within +-10%.

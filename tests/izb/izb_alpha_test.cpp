@@ -10,8 +10,10 @@
 #include "framework/metrics/visibility_error.h"
 #include "framework/render/gpu_scene.h"
 #include "framework/scene/framing.h"
+#include "framework/scene/load.h"
 #include "framework/scene/procedural.h"
 #include "framework/shadow/frame_runner.h"
+#include "tests/external_assets.h"
 #include "tests/gpu/gpu_test_env.h"
 #include "tests/izb/izb_masks.h"
 #include "tests/shadow/technique_test_util.h"
@@ -106,6 +108,38 @@ TEST_F(IzbAlphaTest, EveryBitMatchesTheReferenceThroughAlphaHoles) {
                 EXPECT_LE(e.edgeBits, kMaxEdgeBits) << a.type << " " << variant;
             }
         }
+    }
+}
+
+// Every shipped view with alpha-tested occluders (assets/scenes; the lamp and the scooter only
+// where the third-party scenes are), with its own camera and light: exact at 1 and 32 spp.
+TEST_F(IzbAlphaTest, ShippedAlphaViewsMatchTheReferenceAtOneAndThirtyTwoSamples) {
+    std::vector<std::string> names = {"foliage", "fence", "foliage_dueling", "foliage_motion"};
+    if (!externalAssetsRoot().empty()) names.insert(names.end(), {"lamp", "scooter"});
+    for (const std::string& name : names) {
+        const scene::Scene s = scene::loadScene(std::filesystem::path(SHADOWLAB_SOURCE_DIR) /
+                                                "assets/scenes" / (name + ".json"));
+        ASSERT_TRUE(s.hasAlphaMasked()) << name;
+        ASSERT_TRUE(s.camera.has_value()) << name;
+        const uint32_t w = 320, h = 180;
+        render::GpuScene gpuScene(device(), s);
+        shadow::FrameRunner runner(device(), gpuScene, w, h);
+        const render::FrameView view =
+            render::FrameView::make(*s.camera, s.lights.at(0), s.origin, w, h);
+        const metrics::ImageF ref =
+            visibilityOf(device(), runner, view, "reference", {"reference.cache=false"});
+        const metrics::VisibilityError e =
+            metrics::compareVisibility(visibilityOf(device(), runner, view, "izb", {}), ref);
+        const BitErrors bits =
+            compareBits(izbMasks(device(), runner, view), referenceMasks(runner, s, view));
+        std::printf("[ INFO     ] %s: shadowed %zu, 1 spp wrong %zu/%zu, 32 spp %s\n", name.c_str(),
+                    shadowedPixels(ref), e.interior.wrongPixels, e.edge.wrongPixels,
+                    testing::PrintToString(bits).c_str());
+        EXPECT_GT(shadowedPixels(ref), 100u) << name;
+        EXPECT_EQ(e.interior.wrongPixels, 0u) << name;
+        EXPECT_LE(e.edge.wrongPixels, kMaxEdgeWrongPixels) << name;
+        EXPECT_EQ(bits.interiorWrongPixels, 0u) << name;
+        EXPECT_LE(bits.edgeBits, kMaxEdgeBits) << name;
     }
 }
 

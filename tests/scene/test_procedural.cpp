@@ -57,6 +57,24 @@ TEST(Procedural, DeterministicPerSeed) {
     }
 }
 
+TEST(Procedural, GroundIsAFlatSquareAtZero) {
+    ProceduralParams p;
+    p.size = 6.0f;
+    p.triangleBudget = 200;
+    const Scene s = makeProcedural("ground", p);
+    expectWellFormed(s);
+    const double n = double(s.triangleCount());
+    EXPECT_GE(n, 180.0);
+    EXPECT_LE(n, 220.0);
+    const Bounds b = s.bounds();
+    EXPECT_FLOAT_EQ(b.min.x, -3.0f);
+    EXPECT_FLOAT_EQ(b.max.z, 3.0f);
+    EXPECT_FLOAT_EQ(b.min.y, 0.0f);
+    EXPECT_FLOAT_EQ(b.max.y, 0.0f);
+    for (const glm::vec3& normal : s.meshes[0].normals) EXPECT_FLOAT_EQ(normal.y, 1.0f);
+    EXPECT_EQ(makeProcedural("ground", {}).triangleCount(), 2u);
+}
+
 TEST(Procedural, BudgetWithinTenPercent) {
     for (const Named& g : kGenerators) {
         for (size_t budget : {2000u, 30000u, 250000u}) {
