@@ -178,6 +178,29 @@ TEST_F(IzbAlphaTest, CheckerCardShadowKeepsHalfOfAnOpaqueCardsShadow) {
     }
 }
 
+// 32 spp, exact mode, close enough to the checker card that a pixel's footprint crosses it
+// within a few texels: every bit as the reference's, under the slanting sun and a sun along the
+// squares' diagonal.
+TEST_F(IzbAlphaTest, CheckerCardCloseUpAtThirtyTwoSamplesMatchesTheReference) {
+    const scene::Scene checker = scene::makeProcedural("checkerCard", {});
+    const uint32_t w = 320, h = 180;
+    view::Camera cam;
+    cam.position = {0.0, 5.0, -7.0};
+    cam.forward = glm::normalize(glm::vec3(0.0f, -5.0f, 4.5f));
+    cam.up = glm::normalize(glm::cross(glm::cross(cam.forward, glm::vec3(0, 1, 0)), cam.forward));
+    render::GpuScene gpuScene(device(), checker);
+    shadow::FrameRunner runner(device(), gpuScene, w, h);
+    for (glm::vec3 dir : {glm::vec3(0.0f, -1.0f, -2.5f), glm::vec3(0.7f, -1.0f, -2.0f)}) {
+        const render::FrameView view = render::FrameView::make(cam, sun(dir), checker.origin, w, h);
+        const BitErrors e =
+            compareBits(izbMasks(device(), runner, view), referenceMasks(runner, checker, view));
+        std::printf("[ INFO     ] %s\n", testing::PrintToString(e).c_str());
+        EXPECT_GT(e.shadowedBits, 20000u);
+        EXPECT_EQ(e.interiorWrongPixels, 0u);
+        EXPECT_LE(e.edgeBits, kMaxEdgeBits);
+    }
+}
+
 // izb.alpha = fragment, the paper's cheap mode: one alpha lookup per light-space texel, so a
 // texel a leaf's outline crosses is all hole or all leaf. Its wrong pixels lie in a band along
 // the outlines' shadows about a texel wide: doubling the grid should about halve them (measured
