@@ -2,11 +2,11 @@
 # The NVIDIA check, one command under 10 minutes on a machine with an NVIDIA GPU: the IZB
 # tests (the `hardware` conservative path included, which lavapipe cannot run), the IZB
 # benchmark (per-pass times, optimisation ratios, depth-only floor, the three conservative
-# paths) at 1920x1080, and the warp-model calibration: every fitting of the duality study
-# with its exact work counters, and the cost model (time = a triangles_drawn +
-# b traverse_fragments + c simt_steps_wN + d samples_inserted, per pass) fitted on the GPU,
-# so "warp steps track GPU time" is answered by one run. Prepare with
-# `bash scripts/device_bundle.sh` here, then run
+# paths, the raster and compute traversals at 1 and 32 spp) at 1920x1080, and the warp-model
+# calibration: every fitting of the duality study with its exact work counters, and the cost
+# model (time = a triangles_drawn + b traverse_fragments + c simt_steps_wN + d
+# samples_inserted, per pass) fitted on the GPU, so "warp steps track GPU time" is answered
+# by one run. Prepare with `bash scripts/device_bundle.sh` here, then run
 #   bash scripts/device_check.sh          (carry: device-bundle)
 # Results go to $OUT (default out/device): test log, bench JSON and Markdown, cost.md.
 #   bash scripts/device_check.sh --dry    every step on this machine's build/ and lavapipe, at
@@ -64,10 +64,11 @@ for scene in default "$assets/scenes/hairball.json"; do
         "${sizes[@]}" --sweep "$grids" --ablate-at "${grids##*,}" \
         --ablate izb.cull=false --ablate izb.nlcull=false --ablate izb.earlyout=false \
         --ablate izb.layout=compact --ablate izb.conservative=geometry \
-        --ablate izb.conservative=bbox --floor "${timing[@]}" \
+        --ablate izb.conservative=bbox --ablate izb.traverse=compute --floor "${timing[@]}" \
         --out "$out/bench-$name.json" 2>&1 | tee "$out/bench-$name.md" || status=1
     timeout 60 "$shadowlab" bench --device "$gpu" --scene "$scene" "${big[@]}" \
         --sweep izb.spp=1,32 --ablate-at 32 --ablate izb.coverage=lut --ablate izb.insert=approx \
+        --ablate izb.traverse=compute \
         "${timing[@]}" --out "$out/bench32-$name.json" 2>&1 | tee "$out/bench32-$name.md" || status=1
 done
 # The warp-model calibration: every fitting (one grid, cascades 2-4, the hot spot, 32 spp) on

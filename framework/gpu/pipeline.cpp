@@ -56,6 +56,11 @@ Pipeline& Pipeline::operator=(Pipeline&& other) noexcept {
     return *this;
 }
 
+bool Pipeline::declares(uint32_t binding) const {
+    return std::any_of(m_bindings.begin(), m_bindings.end(),
+                       [&](const ReflectedBinding& b) { return b.binding == binding; });
+}
+
 void Pipeline::checkPush(uint32_t binding, VkDescriptorType type) const {
     const auto it = std::find_if(m_bindings.begin(), m_bindings.end(),
                                  [&](const ReflectedBinding& b) { return b.binding == binding; });

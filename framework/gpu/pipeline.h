@@ -32,6 +32,9 @@ class Pipeline {
 
     void bind(VkCommandBuffer cmd) const { vkCmdBindPipeline(cmd, m_bindPoint, m_pipeline); }
     void pushConstants(VkCommandBuffer cmd, const void* data, uint32_t size) const;
+    // Does a shader of the pipeline declare `binding`? (For passes that bind one set of buffers
+    // to variants using parts of it; pushing an undeclared binding throws.)
+    [[nodiscard]] bool declares(uint32_t binding) const;
     void pushBuffer(VkCommandBuffer cmd, uint32_t binding, VkDescriptorType type, VkBuffer buffer,
                     VkDeviceSize offset = 0, VkDeviceSize range = VK_WHOLE_SIZE) const;
     void pushImage(VkCommandBuffer cmd, uint32_t binding, VkDescriptorType type, VkImageView view,

@@ -5,6 +5,7 @@ add_library(shadowlab_technique_izb STATIC
     izb_pipelines.cpp
     izb_lists.cpp
     izb_traverse_passes.cpp
+    izb_compute_traversal.cpp
     izb_stats_passes.cpp
     izb_hotspot.cpp
     izb_work_passes.cpp
@@ -12,7 +13,7 @@ add_library(shadowlab_technique_izb STATIC
 shadowlab_add_shaders(shadowlab_technique_izb
     izb_count.comp izb_scatter.comp
     izb_traverse.vert izb_traverse.geom izb_traverse_tri.geom izb_traverse.frag
-    izb_traverse_compact.frag
+    izb_traverse_compact.frag izb_traverse_tiles.comp
     izb_resolve.comp izb_stats.comp izb_duality.comp izb_mask_image.comp
     izb_hotspot_count.comp izb_hotspot_setup.comp
     izb_work_lengths.comp izb_work_reduce.comp izb_work_pixels.comp)
@@ -57,6 +58,22 @@ foreach(work 0 1)
             ${mode}${suffix}_alpha IZB_LUT=${lut} IZB_WORK=${work} IZB_ALPHA=1)
         shadowlab_add_shader_variant(shadowlab_technique_izb izb_traverse32.frag
             ${mode}${suffix}_alpha_fragment IZB_LUT=${lut} IZB_WORK=${work} IZB_ALPHA=2)
+    endforeach()
+endforeach()
+# izb.traverse = compute (izb_traverse.comp): one shader per list walk and alpha mode, as the
+# fragment shaders.
+foreach(phase 0 1)
+    foreach(walk linked=0 compact=1 spp32=2 spp32_lut=3)
+        string(REPLACE "=" ";" kv ${walk})
+        list(GET kv 0 wname)
+        list(GET kv 1 wvalue)
+        set(v IZB_PHASE=${phase} IZB_WALK=${wvalue})
+        shadowlab_add_shader_variant(shadowlab_technique_izb izb_traverse.comp
+            phase${phase}_${wname} ${v} IZB_ALPHA=0)
+        shadowlab_add_shader_variant(shadowlab_technique_izb izb_traverse.comp
+            phase${phase}_${wname}_alpha ${v} IZB_ALPHA=1)
+        shadowlab_add_shader_variant(shadowlab_technique_izb izb_traverse.comp
+            phase${phase}_${wname}_alpha_fragment ${v} IZB_ALPHA=2)
     endforeach()
 endforeach()
 target_link_libraries(shadowlab_technique_izb PUBLIC shadowlab_shadow shadowlab_render)

@@ -15,20 +15,26 @@ layout(std430, set = 0, binding = 11) readonly buffer AlphaMaterials {
 layout(std430, set = 0, binding = 12) readonly buffer AlphaTexels { uint alphaTexels[]; };
 #define ALPHA_UV_ONLY
 #include "framework/render/alpha_fetch.glsl"
+#ifdef IZB_COMPUTE
+vec2 inUv0, inUv1, inUv2;  // the triangle's, set by izb_traverse.comp
+uint inMaterial;
+#else
 layout(location = 5) flat in vec2 inUv0;
 layout(location = 6) flat in vec2 inUv1;
 layout(location = 7) flat in vec2 inUv2;
 layout(location = 8) flat in uint inMaterial;
+#endif
 
 #if IZB_ALPHA == 2
 // izb.alpha = fragment: is the triangle opaque at the light-space texel's centre? The UV there
 // is interpolated as a rasteriser interpolates attributes (extrapolated for a texel the triangle
 // only partly covers), and a transparent fragment is dropped before its list is walked: every
 // sample in the texel takes the texel's alpha, so holes are aliased at the grid's resolution.
-bool izbAlphaFragmentOpaque() {
+// fragCoord: the texel's centre in texels (a fragment's gl_FragCoord.xy).
+bool izbAlphaFragmentOpaque(vec2 fragCoord) {
     AlphaMaterial m = alphaMaterials[inMaterial];
     if (m.textured == 0u) return alphaOpaque(m.baseAlpha, m.cutoff);
-    vec2 ndc = gl_FragCoord.xy / float(pc.size.x) * 2.0 - 1.0;
+    vec2 ndc = fragCoord / float(pc.size.x) * 2.0 - 1.0;
     vec4 c0 = xform.viewProj * vec4(inV0, 1.0);
     vec4 c1 = xform.viewProj * vec4(inV1, 1.0);
     vec4 c2 = xform.viewProj * vec4(inV2, 1.0);

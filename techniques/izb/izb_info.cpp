@@ -90,6 +90,14 @@ const shadow::TechniqueInfo kIzb{
             "with izb.insert=approx)",
             true),
         ParamDecl::enumeration(
+            "traverse", Traverse::Auto,
+            "traversal: raster (light-space conservative raster, izb.conservative) or compute "
+            "(each triangle's texel box walked by compute invocations, tiles skipped by their "
+            "farthest sample depth, no rasteriser); the same visibility bits; auto = raster, "
+            "faster on lavapipe on 4 of 6 benchmark scenes and sizes (docs/BENCHMARKS.md); "
+            "izb.work needs raster",
+            true),
+        ParamDecl::enumeration(
             "alpha", AlphaTest::Exact,
             "alpha-tested occluders (scenes with MASK materials only): exact (alpha at the point "
             "where each sample's shadow ray crosses the triangle, as the reference judges it) or "
@@ -119,9 +127,22 @@ const shadow::TechniqueInfo kIzb{
                      "list nodes (32 spp: pixel-texel pairs asked for, the overflowing too)"),
         Out::counter("traverse_fragment_invocations", "invocations",
                      "traversal fragment-shader invocations (pipeline statistics; lavapipe "
-                     "counts 4x4 blocks before the depth test)"),
+                     "counts 4x4 blocks before the depth test; 0 for the compute traversal)"),
         Out::counter("conservative_hardware", "0 or 1", "the hardware conservative path ran"),
         Out::counter("conservative_geometry", "0 or 1", "the geometry-shader path ran"),
+        Out::counter("traverse_compute", "0 or 1", "the compute traversal ran (izb.traverse)"),
+        Out::counter("traverse_queue_tiles", "tiles",
+                     "compute traversal: coarse tiles (32x32 texels) with more than 64 texels to "
+                     "test, queued for a subgroup",
+                     {"izb.traverse=compute"}),
+        Out::counter("traverse_queue_spills", "tiles",
+                     "compute traversal: queued tiles the full queue could not take, walked by "
+                     "one lane instead (correct, slower; the next frame's queue doubles)",
+                     {"izb.traverse=compute"}),
+        Out::counter(
+            "bytes_traverse_queue", "bytes",
+            "compute traversal: the tile queue (grown to twice the tiles a frame asked for)",
+            {"izb.traverse=compute"}),
         Out::counter("bytes_head", "bytes", "list heads (linked)"),
         Out::counter("bytes_next", "bytes", "next pointers or the 32 spp node pool (linked)"),
         Out::counter("bytes_offsets", "bytes", "list offsets (compact)", {"izb.layout=compact"}),

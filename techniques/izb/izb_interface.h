@@ -18,6 +18,7 @@
 #define IZB_FLAG_LUT 128u         // 32 spp coverage from the paper's table (else every sample)
 #define IZB_FLAG_APPROX 256u      // 32 spp: the paper's approximate insertion (1-8 points)
 #define IZB_FLAG_WORK 512u        // izb.work: the builds count their atomics (buildAtomics)
+#define IZB_FLAG_CULL 1024u       // compute traversal: test the farthest sample depths (izb.cull)
 
 // 32 spp: a pixel joins the list of every distinct light texel its samples' shadow-ray origins
 // fall in (1 to 32); nodes {pixel, next} come from a pool (node id = pool index + 1) whose size
@@ -55,6 +56,26 @@
     uvec4 info;      /* x: mode (IZB_ROUTE_*), y: layers, z: tile side (texels), w: tiles per row */ \
     vec4 splits[3];  /* depth: view depths d0 .. dN (render::CascadeSet's) */                   \
     uvec4 hot;       /* hot spot: x: the list length that makes a tile hot, y: hot tiles */
+
+// izb.traverse = compute (izb_traverse.comp). Each coarse tile (IZB_COMPUTE_COARSE texels
+// square) of a triangle's box with at most IZB_COMPUTE_LANE_TEXELS texels to test is walked by
+// the triangle's invocation; one with more is queued and walked by a subgroup, a fine tile
+// (IZB_COMPUTE_FINE square, a row per lane) at a time. Tiles are skipped by their farthest
+// sample depth (izb_traverse_tiles.comp). docs/BENCHMARKS.md has the measurements behind the
+// sizes (64 texels at 720p: the hairball 1.3x faster than with 16, Sponza 1.13x faster than
+// with 256).
+#define IZB_COMPUTE_LANE_TEXELS 64u
+#define IZB_COMPUTE_FINE 8u
+#define IZB_COMPUTE_COARSE 32u
+// The draw table's header: x draws, y triangles (all draws), z the tile queue's capacity;
+// then per draw uvec4 (first index, triangles, vertex offset, first triangle).
+#define IZB_COMPUTE_DRAWS_MEMBERS uvec4 info;
+// The tile queue's header (cleared every frame), then uvec2 (triangle, layer << 24 | coarse tile).
+#define IZB_COMPUTE_QUEUE_MEMBERS                                                                \
+    uint count;     /* coarse tiles asked for (may exceed the capacity) */                      \
+    uint overflows; /* coarse tiles walked in phase 0 because the queue was full */             \
+    uint pad0;                                                                                   \
+    uint pad1;
 
 // izb.stats: list statistics over every texel (izb_stats.comp).
 #define IZB_LIST_STATS_MEMBERS                                                                   \

@@ -1,5 +1,7 @@
 #include "techniques/izb/izb_pipelines.h"
 
+#include <stdexcept>
+
 #include "framework/gpu/device.h"
 #include "framework/render/gpu_scene.h"
 #include "shaders/izb_build32_comp_approx.h"
@@ -28,6 +30,30 @@
 #include "shaders/izb_traverse32_frag_lut_work.h"
 #include "shaders/izb_traverse32_frag_lut_work_alpha.h"
 #include "shaders/izb_traverse32_frag_lut_work_alpha_fragment.h"
+#include "shaders/izb_traverse_comp_phase0_compact.h"
+#include "shaders/izb_traverse_comp_phase0_compact_alpha.h"
+#include "shaders/izb_traverse_comp_phase0_compact_alpha_fragment.h"
+#include "shaders/izb_traverse_comp_phase0_linked.h"
+#include "shaders/izb_traverse_comp_phase0_linked_alpha.h"
+#include "shaders/izb_traverse_comp_phase0_linked_alpha_fragment.h"
+#include "shaders/izb_traverse_comp_phase0_spp32.h"
+#include "shaders/izb_traverse_comp_phase0_spp32_alpha.h"
+#include "shaders/izb_traverse_comp_phase0_spp32_alpha_fragment.h"
+#include "shaders/izb_traverse_comp_phase0_spp32_lut.h"
+#include "shaders/izb_traverse_comp_phase0_spp32_lut_alpha.h"
+#include "shaders/izb_traverse_comp_phase0_spp32_lut_alpha_fragment.h"
+#include "shaders/izb_traverse_comp_phase1_compact.h"
+#include "shaders/izb_traverse_comp_phase1_compact_alpha.h"
+#include "shaders/izb_traverse_comp_phase1_compact_alpha_fragment.h"
+#include "shaders/izb_traverse_comp_phase1_linked.h"
+#include "shaders/izb_traverse_comp_phase1_linked_alpha.h"
+#include "shaders/izb_traverse_comp_phase1_linked_alpha_fragment.h"
+#include "shaders/izb_traverse_comp_phase1_spp32.h"
+#include "shaders/izb_traverse_comp_phase1_spp32_alpha.h"
+#include "shaders/izb_traverse_comp_phase1_spp32_alpha_fragment.h"
+#include "shaders/izb_traverse_comp_phase1_spp32_lut.h"
+#include "shaders/izb_traverse_comp_phase1_spp32_lut_alpha.h"
+#include "shaders/izb_traverse_comp_phase1_spp32_lut_alpha_fragment.h"
 #include "shaders/izb_traverse_compact_frag.h"
 #include "shaders/izb_traverse_compact_frag_alpha.h"
 #include "shaders/izb_traverse_compact_frag_alpha_fragment.h"
@@ -44,6 +70,7 @@
 #include "shaders/izb_traverse_geom_alpha.h"
 #include "shaders/izb_traverse_geom_alpha_work.h"
 #include "shaders/izb_traverse_geom_work.h"
+#include "shaders/izb_traverse_tiles_comp.h"
 #include "shaders/izb_traverse_tri_geom.h"
 #include "shaders/izb_traverse_tri_geom_alpha.h"
 #include "shaders/izb_traverse_tri_geom_alpha_work.h"
@@ -150,6 +177,52 @@ gpu::Pipeline traversalPipeline(gpu::Device& device, const PipelineOptions& o, b
         .pushConstantBytes(sizeof(IzbPush))
         .build();
 }
+// izb.traverse = compute: izb_traverse.comp's variant for the phase, the list walk and the alpha
+// mode (izb.work has none: checkIzb refuses it).
+struct ComputeWalk {
+    Spv plain, exact, fragment;
+    Spv pick(AlphaVariant a) const {
+        return a == AlphaVariant::Exact ? exact : a == AlphaVariant::Fragment ? fragment : plain;
+    }
+};
+
+Spv traverseCompute(const PipelineOptions& o, AlphaVariant a, int phase) {
+    const bool compact = o.layout == Layout::Compact;
+    if (phase == 0) {
+        const ComputeWalk w = compact    ? ComputeWalk{kIzbTraverseCompPhase0CompactSpv,
+                                                    kIzbTraverseCompPhase0CompactAlphaSpv,
+                                                    kIzbTraverseCompPhase0CompactAlphaFragmentSpv}
+                              : !o.spp32 ? ComputeWalk{kIzbTraverseCompPhase0LinkedSpv,
+                                                       kIzbTraverseCompPhase0LinkedAlphaSpv,
+                                                       kIzbTraverseCompPhase0LinkedAlphaFragmentSpv}
+                              : o.lut    ? ComputeWalk{kIzbTraverseCompPhase0Spp32LutSpv,
+                                                    kIzbTraverseCompPhase0Spp32LutAlphaSpv,
+                                                    kIzbTraverseCompPhase0Spp32LutAlphaFragmentSpv}
+                                         : ComputeWalk{kIzbTraverseCompPhase0Spp32Spv,
+                                                    kIzbTraverseCompPhase0Spp32AlphaSpv,
+                                                    kIzbTraverseCompPhase0Spp32AlphaFragmentSpv};
+        return w.pick(a);
+    }
+    const ComputeWalk w =
+        compact
+            ? ComputeWalk{kIzbTraverseCompPhase1CompactSpv, kIzbTraverseCompPhase1CompactAlphaSpv,
+                          kIzbTraverseCompPhase1CompactAlphaFragmentSpv}
+        : !o.spp32
+            ? ComputeWalk{kIzbTraverseCompPhase1LinkedSpv, kIzbTraverseCompPhase1LinkedAlphaSpv,
+                          kIzbTraverseCompPhase1LinkedAlphaFragmentSpv}
+        : o.lut
+            ? ComputeWalk{kIzbTraverseCompPhase1Spp32LutSpv, kIzbTraverseCompPhase1Spp32LutAlphaSpv,
+                          kIzbTraverseCompPhase1Spp32LutAlphaFragmentSpv}
+            : ComputeWalk{kIzbTraverseCompPhase1Spp32Spv, kIzbTraverseCompPhase1Spp32AlphaSpv,
+                          kIzbTraverseCompPhase1Spp32AlphaFragmentSpv};
+    return w.pick(a);
+}
+
+// The raster traversal, or the compute path's phase 0.
+gpu::Pipeline anyTraversal(gpu::Device& device, const PipelineOptions& o, bool alpha) {
+    if (o.compute) return compute(device, traverseCompute(o, alphaVariant(o, alpha), 0));
+    return traversalPipeline(device, o, alpha);
+}
 }  // namespace
 
 IzbPipelines::IzbPipelines(gpu::Device& dev, const PipelineOptions& o) : device(dev), options(o) {
@@ -183,13 +256,27 @@ IzbPipelines::IzbPipelines(gpu::Device& dev, const PipelineOptions& o) : device(
         hotspotCount = compute(device, kIzbHotspotCountCompSpv);
         hotspotSetup = compute(device, kIzbHotspotSetupCompSpv);
     }
-    traverse = traversalPipeline(device, o, false);
+    traverse = anyTraversal(device, o, false);
+    if (o.compute) {
+        traverseTiles = compute(device, kIzbTraverseTilesCompSpv);
+        traverseQueued = compute(device, traverseCompute(o, AlphaVariant::None, 1));
+    }
 }
 
 const gpu::Pipeline& IzbPipelines::traversal(bool alpha) const {
     if (!alpha) return traverse;
-    if (!m_traverseAlpha) m_traverseAlpha = traversalPipeline(device, options, true);
+    if (!m_traverseAlpha) m_traverseAlpha = anyTraversal(device, options, true);
     return *m_traverseAlpha;
+}
+
+const gpu::Pipeline& IzbPipelines::computeTraversal(bool alpha, int phase) const {
+    if (!options.compute) throw std::logic_error("izb: the compute traversal was not built");
+    if (phase == 0) return traversal(alpha);
+    if (!alpha) return traverseQueued;
+    if (!m_traverseQueuedAlpha)
+        m_traverseQueuedAlpha =
+            compute(device, traverseCompute(options, alphaVariant(options, true), 1));
+    return *m_traverseQueuedAlpha;
 }
 
 IzbPipelines::~IzbPipelines() {

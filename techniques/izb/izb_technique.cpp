@@ -18,6 +18,7 @@
 #include "framework/shadow/registry.h"
 #include "framework/shadow/sampling.h"
 #include "framework/view/light_space.h"
+#include "techniques/izb/izb_compute_traversal.h"
 #include "techniques/izb/izb_coverage_lut.h"
 #include "techniques/izb/izb_hotspot.h"
 #include "techniques/izb/izb_lists.h"
@@ -64,6 +65,21 @@ Path choosePath(const gpu::Device& device, Conservative asked, bool approx) {
     throw std::logic_error("izb.conservative: unhandled value");
 }
 
+// izb.traverse: auto is the path measured faster (docs/BENCHMARKS.md, "Raster or compute
+// traversal"): raster, on lavapipe faster on the default scene and the hairball at 720p and
+// 1080p (1.1-1.3x), slower only on Sponza at 720p (1.6x); a GPU with conservative
+// rasterisation is yet to be measured (scripts/device_check.sh runs both).
+bool chooseCompute(Traverse asked) {
+    switch (asked) {
+        case Traverse::Raster:
+        case Traverse::Auto:
+            return false;
+        case Traverse::Compute:
+            return true;
+    }
+    throw std::logic_error("izb.traverse: unhandled value");
+}
+
 }  // namespace
 
 bool requireLinkedFor32(const shadow::ParamSet& p) {
@@ -90,6 +106,9 @@ void checkIzb(const shadow::ParamSet& p) {
         throw std::invalid_argument(
             "izb.insert=approx needs a one-texel dilation: use izb.conservative=geometry or bbox");
     }
+    if (p.getBool("work") && p.get<Traverse>("traverse") == Traverse::Compute)
+        throw std::invalid_argument(
+            "izb.work models the raster traversal's warps: use it with izb.traverse=raster");
 }
 
 namespace {
@@ -154,9 +173,11 @@ class IzbTechnique final : public shadow::ShadowTechnique {
           // Checked before any Vulkan object exists: a throwing constructor runs no destructor.
           m_path(choosePath(requireFeatures(device), p.get<Conservative>("conservative"),
                             m_approxInsert)),
+          // izb.work counts the raster path's warps: auto keeps it there.
+          m_compute(!m_work && chooseCompute(p.get<Traverse>("traverse"))),
           m_pipes(device, {m_layout, m_path, m_stats, m_spp32, m_approxInsert,
                            m_spp32 && m_lutCoverage, m_fitCascades || m_hotspot > 0.0f,
-                           m_hotspot > 0.0f, m_work, p.get<AlphaTest>("alpha")}),
+                           m_hotspot > 0.0f, m_work, p.get<AlphaTest>("alpha"), m_compute}),
           m_fragments(device),
           m_base(device, sizeof(LightXform), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                  gpu::MemoryUse::Upload),
@@ -191,6 +212,7 @@ class IzbTechnique final : public shadow::ShadowTechnique {
             m_workHost = gpu::Buffer(device, sizeof(IzbWorkCounters),
                                      VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryUse::Readback);
         }
+        if (m_compute) m_computeTraverser.emplace(device);
     }
 
     shadow::TechniqueOutput addPasses(shadow::FrameContext& ctx) override;
@@ -203,7 +225,8 @@ class IzbTechnique final : public shadow::ShadowTechnique {
         return m_base.size() + m_countersHost.size() + m_route.size() +
                (m_stats ? m_statsHost.size() : 0) + (m_work ? m_workHost.size() : 0) +
                (m_hotspot > 0.0f ? m_foundHost.size() : 0) + (m_spp32 ? m_lut.size() : 0) +
-               (m_fitCascades ? m_set.size() : 0) + (m_culling ? m_culling->persistentBytes() : 0);
+               (m_fitCascades ? m_set.size() : 0) + (m_culling ? m_culling->persistentBytes() : 0) +
+               (m_computeTraverser ? m_computeTraverser->persistentBytes() : 0);
     }
     std::map<std::string, double> counters() const override;
     int samplesPerPixel() const override { return m_spp32 ? 32 : 1; }
@@ -212,6 +235,8 @@ class IzbTechnique final : public shadow::ShadowTechnique {
     void checkMemory(uint32_t grid, uint32_t width, uint32_t height, uint32_t layers);
     VkDeviceSize poolNodes(uint32_t width, uint32_t height, uint32_t layers) const;
     void addWorkCounters(std::map<std::string, double>& c) const;
+    Lists addTraversal(shadow::FrameContext& ctx, IzbFrame& f, const Lists& lists,
+                       const std::optional<LayerDraws>& draws, WorkBuffers* work);
 
     gpu::Device& m_device;
     uint32_t m_gridParam;
@@ -227,7 +252,8 @@ class IzbTechnique final : public shadow::ShadowTechnique {
     bool m_spp32;         // 32 samples per pixel (masks) instead of 1
     bool m_lutCoverage;   // 32 spp: coverage from the table
     bool m_approxInsert;  // 32 spp: the paper's approximate insertion
-    Path m_path;          // conservative path actually used
+    Path m_path;          // conservative path actually used (raster traversal)
+    bool m_compute;       // izb.traverse resolved to compute (izb_compute_traversal.h)
     IzbPipelines m_pipes;
     std::optional<render::LightFitPass> m_fit;  // fit = samples
     // fit = cascades: the partition into layers, its host-written set, and the traversal's
@@ -241,6 +267,7 @@ class IzbTechnique final : public shadow::ShadowTechnique {
     gpu::Buffer m_foundHost;                  // what the hot-spot setup found (read back)
     std::optional<render::PrefixSum> m_scan;  // layout = compact
     gpu::PipelineStatsQuery m_fragments;      // traversal fragment invocations
+    std::optional<ComputeTraverser> m_computeTraverser;  // izb.traverse = compute
     gpu::Buffer m_base;  // host-written light transform (fit = scene) or light view (samples)
     gpu::Buffer m_countersHost, m_statsHost;  // read back every frame
     gpu::Buffer m_lut;                        // 32 spp: the coverage table (4 KiB)
@@ -317,8 +344,10 @@ std::map<std::string, double> IzbTechnique::counters() const {
         c["hotspot_tiles"] = found[2];  // tiles of 1/64 of the grid's side found hot
         c["hotspot_zoom"] = zoom;       // layer 0's texel size over layer 1's
     }
-    c["conservative_hardware"] = m_path == Path::Hardware ? 1.0 : 0.0;
-    c["conservative_geometry"] = m_path == Path::Geometry ? 1.0 : 0.0;
+    c["conservative_hardware"] = !m_compute && m_path == Path::Hardware ? 1.0 : 0.0;
+    c["conservative_geometry"] = !m_compute && m_path == Path::Geometry ? 1.0 : 0.0;
+    c["traverse_compute"] = m_compute ? 1.0 : 0.0;
+    if (m_computeTraverser) m_computeTraverser->addCounters(c);
     IzbCounters k;
     m_countersHost.download(&k, sizeof k);
     c["samples_inserted"] = k.samplesInserted;  // list nodes (32 spp: pixel-texel pairs)
@@ -332,7 +361,8 @@ std::map<std::string, double> IzbTechnique::counters() const {
     if (m_approxInsert) c["approx_insertion_fallbacks"] = k.approxFallbacks;
     if (m_fragments.supported()) {
         // lavapipe counts 4x4 blocks before the depth test (framework/gpu/queries.h).
-        c["traverse_fragment_invocations"] = double(m_fragments.results().fragmentInvocations);
+        c["traverse_fragment_invocations"] =
+            m_compute ? 0.0 : double(m_fragments.results().fragmentInvocations);
     }
     if (m_work) {
         addWorkCounters(c);
@@ -384,6 +414,7 @@ void IzbTechnique::addWorkCounters(std::map<std::string, double>& c) const {
 // every draw instanced per layer instead (the geometry stage drops what misses a grid).
 LayerDraws IzbTechnique::layerDraws(shadow::FrameContext& ctx, graph::BufferHandle xforms,
                                     graph::BufferHandle active) {
+    if (m_compute) return {{}, 0, false, active};  // the compute path culls per triangle
     if (!m_device.features().drawIndirectFirstInstance) return {};
     if (!m_culling || m_cullingScene != &ctx.scene) {
         m_culling.emplace(m_device, ctx.scene, kLayerClusterTriangles);
@@ -391,7 +422,8 @@ LayerDraws IzbTechnique::layerDraws(shadow::FrameContext& ctx, graph::BufferHand
     }
     render::CullResult cull = m_culling->add(ctx.graph, xforms, m_layers, active,
                                              ctx.view.sceneOffset, "izb.layers.cull", true, true);
-    return {cull.indirect, m_culling->clusterCount(), m_device.features().multiDrawIndirect};
+    return {cull.indirect, m_culling->clusterCount(), m_device.features().multiDrawIndirect,
+            active};
 }
 
 // fit = cascades: the visible samples partitioned by view depth (render's cascade layout), one
@@ -433,6 +465,23 @@ LayerDraws IzbTechnique::addHotspot(shadow::FrameContext& ctx, IzbFrame& f) {
     f.route = hot.route;
     render::addBufferReadback(ctx.graph, hot.found, m_foundHost);
     return layerDraws(ctx, hot.xforms, hot.found);  // found begins with the layers' activity
+}
+
+// The raster traversal (culling prepass, conservative raster) or the compute one.
+Lists IzbTechnique::addTraversal(shadow::FrameContext& ctx, IzbFrame& f, const Lists& lists,
+                                 const std::optional<LayerDraws>& draws, WorkBuffers* work) {
+    if (!m_compute) {
+        graph::ImageHandle lightDepth = addCullPrepass(f, lists, m_cull);
+        return izb::addTraversal(f, m_pipes, m_layout, lists, lightDepth, ctx.scene,
+                                 ctx.sceneBuffers, m_fragments.supported() ? &m_fragments : nullptr,
+                                 draws && draws->indirect.valid() ? &*draws : nullptr, work);
+    }
+    if (m_cull) f.pc.size.w |= kFlagCull;
+    const Lists out =
+        m_computeTraverser->add(f, m_pipes, m_layout, lists, ctx.scene, ctx.sceneBuffers,
+                                draws ? draws->active : graph::BufferHandle{});
+    m_bufferBytes["bytes_light_depth"] = 0.0;  // no culling depth image: maxDepth is read
+    return out;
 }
 
 shadow::TechniqueOutput IzbTechnique::addPasses(shadow::FrameContext& ctx) {
@@ -496,11 +545,7 @@ shadow::TechniqueOutput IzbTechnique::addPasses(shadow::FrameContext& ctx) {
     std::optional<WorkBuffers> work;
     m_frameGroupSlots = m_groupSlots;
     if (m_work) work = addWorkLengths(f, m_pipes, lists, m_frameGroupSlots);
-    graph::ImageHandle lightDepth = addCullPrepass(f, lists, m_cull);
-    lists =
-        addTraversal(f, m_pipes, m_layout, lists, lightDepth, ctx.scene, ctx.sceneBuffers,
-                     m_fragments.supported() ? &m_fragments : nullptr,
-                     draws && draws->indirect.valid() ? &*draws : nullptr, work ? &*work : nullptr);
+    lists = addTraversal(ctx, f, lists, draws, work ? &*work : nullptr);
     render::addBufferReadback(g, lists.counters, m_countersHost);
     if (work) {
         auto images = addWorkReduce(f, m_pipes, *work, m_frameGroupSlots, m_workHost);

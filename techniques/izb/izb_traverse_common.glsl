@@ -1,39 +1,61 @@
 // Shared by both traversal layouts: the triangle's shadow volume (3 planes through the light
 // and an edge, and the triangle's own plane), the exact texel-overlap test, and the heavy
-// counters. The includer declares `counters` and the flat inputs inV0..inV2 and includes
+// counters. The includer declares `counters`, includes izb_traverse_inputs.glsl (inV0..inV2) and
 // izb_layers.glsl.
 
 float cross2(vec2 a, vec2 b) { return a.x * b.y - a.y * b.x; }
 
-// Exact texel-overlap test: does the triangle's light-space projection touch the texel square
-// [t, t + 1]^2 (grown by the dilation)? Separating axes: the square's, then each edge normal.
-// Touching counts.
-bool touchesTexel(vec2 texel) {
+// The triangle's light-space projection in texels, or false for a triangle straddling a spot
+// light's plane, which has no projection to test against (see izb_light_plane.glsl): every
+// texel of its cover goes on to the exact per-sample test.
+bool izbProjectTexels(out vec2 q[3]) {
     float grid = float(pc.size.x);
-    vec2 q[3];
     vec3 v[3] = vec3[](inV0, inV1, inV2);
     for (int i = 0; i < 3; ++i) {
         vec4 c = xform.viewProj * vec4(v[i], 1.0);
-        // A triangle straddling a spot light's plane has no projection to test against (see
-        // izb_light_plane.glsl): every texel of its cover goes on to the exact per-sample test.
-        if (c.w <= 1e-6) return true;
+        if (c.w <= 1e-6) return false;
         q[i] = (c.xy / c.w * 0.5 + 0.5) * grid;
     }
+    return true;
+}
+
+#ifdef IZB_COMPUTE
+// The compute traversal projects each triangle once (izb_traverse.comp), not once per texel.
+vec2 izbProjected[3];
+bool izbHasProjection;
+#endif
+
+// Does the projected triangle q touch the rectangle [a, b] of texel space (grown by the
+// dilation)? Separating axes: the rectangle's, then each edge normal. Touching counts.
+bool izbTouchesRect(vec2 q[3], vec2 a, vec2 b) {
     vec2 lo = min(min(q[0], q[1]), q[2]), hi = max(max(q[0], q[1]), q[2]);
     // A margin of 1/256 texel: rounding must never reject a texel the triangle touches (an
     // extra texel only costs a list walk; a missing one loses shadow).
-    // The square grows by the dilation (pc.misc.z texels) on every side.
+    // The rectangle grows by the dilation (pc.misc.z texels) on every side.
     float m = 1.0 / 256.0 + pc.misc.z;
-    if (any(greaterThan(lo, texel + 1.0 + m)) || any(lessThan(hi, texel - m))) return false;
+    if (any(greaterThan(lo, b + m)) || any(lessThan(hi, a - m))) return false;
     float s = cross2(q[1] - q[0], q[2] - q[0]) > 0.0 ? 1.0 : -1.0;
     for (int i = 0; i < 3; ++i) {
         vec2 e = q[(i + 1) % 3] - q[i];
         vec2 inward = s * vec2(-e.y, e.x);
-        // The square corner furthest along the inward normal.
-        vec2 corner = texel + vec2(inward.x > 0.0 ? 1.0 + m : -m, inward.y > 0.0 ? 1.0 + m : -m);
+        // The rectangle's corner furthest along the inward normal.
+        vec2 corner = vec2(inward.x > 0.0 ? b.x + m : a.x - m, inward.y > 0.0 ? b.y + m : a.y - m);
         if (dot(inward, corner - q[i]) < 0.0) return false;
     }
     return true;
+}
+
+// Exact texel-overlap test: does the triangle's light-space projection touch the texel square
+// [t, t + 1]^2 (grown by the dilation)?
+bool touchesTexel(vec2 texel) {
+    vec2 q[3];
+#ifdef IZB_COMPUTE
+    if (!izbHasProjection) return true;
+    q = izbProjected;
+#else
+    if (!izbProjectTexels(q)) return true;
+#endif
+    return izbTouchesRect(q, texel, texel + 1.0);
 }
 
 struct ShadowVolume {
@@ -86,9 +108,9 @@ bool inShadowVolume(ShadowVolume sv, vec3 p) {
     return inside && o * dot(sv.n, p - inV0) < 0.0;
 }
 
-// The fragment's texel, or false when the exact test rejects it (counted with IZB_FLAG_COUNT).
-bool traversalTexel(out uint texel) {
-    uvec2 t = uvec2(gl_FragCoord.xy);
+// Light texel t's index in the per-texel buffers, or false when the exact test rejects it
+// (counted with IZB_FLAG_COUNT).
+bool traversalTexel(uvec2 t, out uint texel) {
     texel = izbTexelBase() + t.y * pc.size.x + t.x;
     bool counting = (pc.size.w & IZB_FLAG_COUNT) != 0u;
     if (counting) atomicAdd(counters.fragments, 1u);

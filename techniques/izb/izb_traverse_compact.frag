@@ -1,68 +1,16 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-// Traversal, layout `compact`: the texel's samples are contiguous with their shadow-ray
-// origins inline, so the walk is a linear read that never touches the G-buffer. Early-out
-// marks a shadowed node instead of unlinking it; later fragments skip it after one read.
-#include "izb_common.glsl"
-
+// Traversal, layout compact (izb_walk_compact.glsl) in the raster path: one fragment per light texel the
+// conservatively rasterised triangle covers. Early fragment tests are declared so the culling
+// prepass really culls (without them lavapipe runs the depth test late and every fragment
+// would walk its list).
 layout(early_fragment_tests) in;
 
-layout(std430, set = 0, binding = 1) readonly buffer Offsets { uint offset[]; };  // grid^2 + 1
-layout(std430, set = 0, binding = 2) buffer Nodes { IzbNode nodes[]; };
-layout(std430, set = 0, binding = 3) buffer Shadowed { uint shadowed[]; };
-layout(std430, set = 0, binding = 4) buffer Counters { IzbCounters counters; };
-
-layout(location = 0) flat in vec3 inV0;
-layout(location = 1) flat in vec3 inV1;
-layout(location = 2) flat in vec3 inV2;
-layout(location = 3) flat in uint inLayer;  // the grid (layer) the geometry stage routed to
-
-#include "izb_layers.glsl"
-
-// izb.work (IZB_WORK=1): the warp model's counts (izb_work.glsl).
-#ifndef IZB_WORK
-#define IZB_WORK 0
-#endif
-#if IZB_WORK
-#define IZB_WORK_BINDING 8
-#define IZB_WORK_FRAGMENT
-#include "izb_work.glsl"
-layout(location = 4) flat in uint inTriangle;  // izbWorkTriangle's number
-#endif
-
-#include "izb_traverse_common.glsl"
-#include "izb_alpha.glsl"
+#include "izb_walk_compact.glsl"
 
 void main() {
     izbUseLayer(inLayer);
     ShadowVolume sv;
     if (!makeShadowVolume(sv)) return;
-    uint texel;
-    if (!traversalTexel(texel)) return;
-#if IZB_ALPHA == 2
-    if (!izbAlphaFragmentOpaque()) return;  // izb.alpha = fragment: the whole texel is a hole
-#endif
-#if IZB_WORK
-    izbWorkFragment(uvec2(gl_FragCoord.xy), inLayer, offset[texel + 1u] - offset[texel], inTriangle);
-#endif
-    bool earlyOut = (pc.size.w & IZB_FLAG_EARLY_OUT) != 0u;
-    uint tests = 0u, unlinked = 0u;
-    uint end = offset[texel + 1u];
-    for (uint i = offset[texel]; i < end; ++i) {
-        uint pixel = nodes[i].pixel;
-        if ((pixel & IZB_NODE_SHADOWED) != 0u) continue;
-        ++tests;
-#if IZB_ALPHA == 1
-        if (inShadowVolume(sv, nodes[i].origin) && izbAlphaOpaque(sv, nodes[i].origin)) {
-#else
-        if (inShadowVolume(sv, nodes[i].origin)) {
-#endif
-            if (shadowed[pixel] == 0u) shadowed[pixel] = 1u;  // write once
-            if (earlyOut) {
-                nodes[i].pixel = pixel | IZB_NODE_SHADOWED;
-                ++unlinked;
-            }
-        }
-    }
-    countWalk(tests, unlinked);
+    izbWalk(sv, uvec2(gl_FragCoord.xy));
 }

@@ -23,6 +23,7 @@ struct LayerDraws {
     graph::BufferHandle indirect;  // layers x perLayer VkDrawIndexedIndirectCommand
     uint32_t perLayer = 0;
     bool multiDraw = false;  // the device draws them with one call
+    graph::BufferHandle active;  // per layer a uint, 0 = no samples (the compute path reads it)
 };
 
 // Without layerDraws every draw of the scene, instanced once per layer. With `work` (izb.work)

@@ -31,6 +31,7 @@ constexpr uint32_t kFlagSpp32 = IZB_FLAG_SPP32;
 constexpr uint32_t kFlagLut = IZB_FLAG_LUT;
 constexpr uint32_t kFlagApprox = IZB_FLAG_APPROX;
 constexpr uint32_t kFlagWork = IZB_FLAG_WORK;
+constexpr uint32_t kFlagCull = IZB_FLAG_CULL;
 
 constexpr VkFormat kLightDepthFormat = VK_FORMAT_D32_SFLOAT;
 constexpr VkFormat kDebugFormat = VK_FORMAT_R32_SFLOAT;
@@ -112,6 +113,13 @@ constexpr std::array<std::pair<Conservative, const char*>, 4> enumNames(Conserva
              {Conservative::Bbox, "bbox"}}};
 }
 enum class Path { Hardware, Geometry, Bbox };
+// izb.traverse: the conservative raster (izb.conservative's paths) or compute
+// (izb_compute_traversal.h); auto resolved by the device.
+enum class Traverse { Auto, Raster, Compute };
+constexpr std::array<std::pair<Traverse, const char*>, 3> enumNames(Traverse) {
+    return {
+        {{Traverse::Auto, "auto"}, {Traverse::Raster, "raster"}, {Traverse::Compute, "compute"}}};
+}
 
 // One frame's shared inputs to the pass builders.
 struct IzbFrame {

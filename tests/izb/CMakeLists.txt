@@ -1,5 +1,6 @@
 add_executable(izb_tests izb_test.cpp izb_spp32_test.cpp izb_coverage_lut_test.cpp
-    izb_stress_view_test.cpp izb_work_test.cpp izb_closed_form_test.cpp izb_alpha_test.cpp)
+    izb_stress_view_test.cpp izb_work_test.cpp izb_closed_form_test.cpp izb_alpha_test.cpp
+    izb_traverse_test.cpp)
 target_compile_definitions(izb_tests PRIVATE SHADOWLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(izb_tests PRIVATE shadowlab_app shadowlab_test_scenes shadowlab_closed_form
     shadowlab_gpu_test_env GTest::gtest_main)
