@@ -47,7 +47,7 @@ constexpr auto kCompute = VK_SHADER_STAGE_COMPUTE_BIT;
 constexpr VkFormat kDebugFormat = VK_FORMAT_R32_SFLOAT;
 constexpr auto kRead = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
 
-// One pipeline per filter (cascades_apply.comp); no EVSM for cascades (not declared).
+// One pipeline per filter (cascades_apply.comp); no moment filters for cascades (not declared).
 std::span<const uint32_t> applySpirv(shadowmap::FilterKind f) {
     switch (f) {
         case shadowmap::FilterKind::Hard:
@@ -59,9 +59,10 @@ std::span<const uint32_t> applySpirv(shadowmap::FilterKind f) {
         case shadowmap::FilterKind::Poisson:
             return kCascadesApplyCompPoissonSpv;
         case shadowmap::FilterKind::Evsm:
+        case shadowmap::FilterKind::Msm:
             break;
     }
-    throw std::logic_error("cascades: filter evsm is not declared");
+    throw std::logic_error("cascades: moment filters are not declared");
 }
 
 using shadowmap::ApplyPush;  // map_interface.h

@@ -16,7 +16,9 @@ std::vector<ParamDecl> mapFilterParams(const std::vector<FilterKind>& kinds) {
         ParamDecl::choice("filter", "pcf", names,
                           "hard compare; pcf2x2: hardware bilinear comparison; pcf: n x n "
                           "texels (kernel); poisson: 16-tap disc rotated per pixel (radius); "
-                          "evsm: exponential variance shadow map, 4 moments, separable blur",
+                          "evsm: exponential variance shadow map, 4 moments, separable blur; "
+                          "msm: moment shadow map (Hamburger 4MSM, 64-bit quantised moments), "
+                          "separable blur",
                           true),
         ParamDecl::integer("kernel", 3, 2, 9, "pcf: taps per axis (n x n)"),
         ParamDecl::real("radius", 1.5, 0.5, 8.0, "poisson: disc radius, texels"),
@@ -60,6 +62,7 @@ float MapFilter::reach() const {
         case FilterKind::Hard:
         case FilterKind::Pcf2x2:
         case FilterKind::Evsm:
+        case FilterKind::Msm:
             return 1.0f;
     }
     return 1.0f;
@@ -69,7 +72,7 @@ float MapFilter::tapParameter() const {
     return kind == FilterKind::Poisson ? radius : float(kernel);
 }
 
-float MapFilter::marginTexels(int evsmBlur) const {
+float MapFilter::marginTexels(int momentBlur) const {
     float footprint = 1.0f;
     switch (kind) {
         case FilterKind::Pcf:
@@ -79,7 +82,8 @@ float MapFilter::marginTexels(int evsmBlur) const {
             footprint = radius;
             break;
         case FilterKind::Evsm:
-            footprint = float(evsmBlur);
+        case FilterKind::Msm:
+            footprint = float(momentBlur);
             break;
         case FilterKind::Hard:
         case FilterKind::Pcf2x2:

@@ -14,13 +14,19 @@
 namespace shadowlab::shadowmap {
 
 // shadow_filter.glsl's SM_FILTER_* values.
-enum class FilterKind : uint32_t { Hard = 0, Pcf2x2 = 1, Pcf = 2, Poisson = 3, Evsm = 4 };
-constexpr std::array<std::pair<FilterKind, const char*>, 5> enumNames(FilterKind) {
+enum class FilterKind : uint32_t { Hard = 0, Pcf2x2 = 1, Pcf = 2, Poisson = 3, Evsm = 4, Msm = 5 };
+constexpr std::array<std::pair<FilterKind, const char*>, 6> enumNames(FilterKind) {
     return {{{FilterKind::Hard, "hard"},
              {FilterKind::Pcf2x2, "pcf2x2"},
              {FilterKind::Pcf, "pcf"},
              {FilterKind::Poisson, "poisson"},
-             {FilterKind::Evsm, "evsm"}}};
+             {FilterKind::Evsm, "evsm"},
+             {FilterKind::Msm, "msm"}}};
+}
+
+// Filters that blur a moment map instead of comparing depths.
+constexpr bool isMomentFilter(FilterKind k) {
+    return k == FilterKind::Evsm || k == FilterKind::Msm;
 }
 
 // The block's declarations, in this order: filter (one of `kinds`, default pcf), kernel,
@@ -29,8 +35,8 @@ std::vector<shadow::ParamDecl> mapFilterParams(const std::vector<FilterKind>& ki
 
 struct MapFilter {
     FilterKind kind = FilterKind::Pcf;
-    int kernel = 3;      // pcf: taps per axis
-    float radius = 1.5f;  // poisson: disc radius, texels
+    int kernel = 3;                               // pcf: taps per axis
+    float radius = 1.5f;                          // poisson: disc radius, texels
     float biasConstant = 4.0f, biasSlope = 1.5f;  // the rasteriser's, in Vulkan's units
     float normalOffset = 1.0f;  // world sizes of one texel at the receiver, times reach()
     bool receiverPlane = false;
@@ -43,8 +49,8 @@ struct MapFilter {
     // The apply pass's filter parameter: the Poisson radius, else the PCF kernel.
     float tapParameter() const;
     // The light frustum's margin, texels: the widest footprint plus the normal offset;
-    // `evsmBlur` is the EVSM blur radius (0 without EVSM).
-    float marginTexels(int evsmBlur = 0) const;
+    // `momentBlur` is the EVSM or MSM blur radius (0 without them).
+    float marginTexels(int momentBlur = 0) const;
 };
 
 }  // namespace shadowlab::shadowmap

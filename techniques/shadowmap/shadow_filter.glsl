@@ -22,6 +22,9 @@
 #define SM_FILTER_PCF 2
 #define SM_FILTER_POISSON 3
 #define SM_FILTER_EVSM 4
+#define SM_FILTER_MSM 5
+
+#include "techniques/shadowmap/msm.h"
 
 // ---- The receiver: where it lands in the map, and its biases' units -----------------------
 
@@ -157,6 +160,12 @@ float smEvsm(vec4 moments, float z, vec2 exponents, float bleed) {
     float p = smChebyshev(moments.xy, w.x, dw.x * dw.x);
     float n = smChebyshev(moments.zw, w.y, dw.y * dw.y);
     float lit = min(p, n);
+    return clamp((lit - bleed) / (1.0 - bleed), 0.0, 1.0);
+}
+
+// MSM: q the blurred quantised moments (msm.h), alpha the moment bias, bleed as EVSM's.
+float smMsm(vec4 q, float z, float alpha, float bleed) {
+    float lit = msmLit(msmDequantise(q), z, alpha);
     return clamp((lit - bleed) / (1.0 - bleed), 0.0, 1.0);
 }
 

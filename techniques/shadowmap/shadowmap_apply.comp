@@ -16,7 +16,7 @@ layout(set = 0, binding = 1) uniform sampler2D gPosition;
 layout(set = 0, binding = 2) uniform sampler2D gGeoNormal;
 layout(set = 0, binding = 3) uniform sampler2D depthMap;         // nearest
 layout(set = 0, binding = 4) uniform sampler2DShadow depthCompare;  // the same map, compare
-layout(set = 0, binding = 5) uniform sampler2D moments;          // EVSM (else the depth map)
+layout(set = 0, binding = 5) uniform sampler2D moments;          // EVSM, MSM (else the depth map)
 layout(set = 0, binding = 6, r16f) uniform writeonly image2D visibility;
 
 // One pipeline per filter: SM_APPLY_FILTER is defined by CMake (shadowlab_add_shader_variants).
@@ -60,8 +60,10 @@ void main() {
                 lit = smPcf(depthMap, uv, z, grad, res, int(pc.params.y));
 #elif SM_APPLY_FILTER == SM_FILTER_POISSON
                 lit = smPoisson(depthMap, uv, z, grad, res, pc.params.y, smRotation(px));
-#else
+#elif SM_APPLY_FILTER == SM_FILTER_EVSM
                 lit = smEvsm(textureLod(moments, uv, 0.0), z, pc.evsm.xy, pc.params.w);
+#else
+                lit = smMsm(textureLod(moments, uv, 0.0), z, pc.evsm.z, pc.params.w);
 #endif
             }
         }

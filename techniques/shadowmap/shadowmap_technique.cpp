@@ -15,10 +15,13 @@
 #include "framework/graph/typed_pass.h"
 #include "framework/render/shade_pass.h"
 #include "framework/shadow/registry.h"
-#include "shaders/evsm_blur_comp.h"
-#include "shaders/evsm_moments_comp.h"
+#include "shaders/moments_blur_comp_evsm.h"
+#include "shaders/moments_blur_comp_msm.h"
+#include "shaders/moments_comp_evsm.h"
+#include "shaders/moments_comp_msm.h"
 #include "shaders/shadowmap_apply_comp_evsm.h"
 #include "shaders/shadowmap_apply_comp_hard.h"
+#include "shaders/shadowmap_apply_comp_msm.h"
 #include "shaders/shadowmap_apply_comp_pcf.h"
 #include "shaders/shadowmap_apply_comp_pcf2x2.h"
 #include "shaders/shadowmap_apply_comp_poisson.h"
@@ -40,8 +43,10 @@ constexpr auto kSsbo = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 constexpr auto kTex = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
 constexpr auto kImage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
 constexpr auto kCompute = VK_SHADER_STAGE_COMPUTE_BIT;
-constexpr VkFormat kMomentsFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
-// The largest maps this technique allocates (depth plus EVSM's moment images): three quarters
+// EVSM's moments need fp32 (exponents up to 42); MSM's are quantised to 16 bits (msm.h).
+constexpr VkFormat kEvsmFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+constexpr VkFormat kMsmFormat = VK_FORMAT_R16G16B16A16_UNORM;
+// The largest maps this technique allocates (depth plus the moment images): three quarters
 // of the device's largest device-local heap (the rest holds the G-buffer and the scene), so a
 // map that cannot fit is refused with the numbers before anything is allocated. lavapipe has
 // one 2 GiB heap: 1536 MiB.
@@ -75,6 +80,8 @@ std::span<const uint32_t> applySpirv(Filter f) {
             return kShadowmapApplyCompPoissonSpv;
         case Filter::Evsm:
             return kShadowmapApplyCompEvsmSpv;
+        case Filter::Msm:
+            return kShadowmapApplyCompMsmSpv;
     }
     return kShadowmapApplyCompPcfSpv;
 }
@@ -85,8 +92,9 @@ class ShadowMapTechnique final : public shadow::ShadowTechnique {
         : m_device(device),
           m_resolution(uint32_t(p.getInt("resolution"))),
           m_filter(MapFilter::read(p)),
-          m_blur(int(p.getInt("evsm_blur"))),
-          m_bleed(float(p.getFloat("evsm_bleed"))),
+          m_blur(int(p.getInt(m_filter.kind == Filter::Msm ? "msm_blur" : "evsm_blur"))),
+          m_bleed(float(p.getFloat(m_filter.kind == Filter::Msm ? "msm_bleed" : "evsm_bleed"))),
+          m_momentBias(float(p.getFloat("msm_bias"))),
           m_exponents(float(p.getFloat("evsm_positive")), float(p.getFloat("evsm_negative"))),
           m_renderer(device, p.get<MapFit>("fit") == MapFit::Samples),
           m_samplers(device) {
@@ -99,8 +107,13 @@ class ShadowMapTechnique final : public shadow::ShadowTechnique {
         m_apply = gpu::createComputePipeline(device, applySpirv(m_filter.kind), sizeof(ApplyPush));
         if (m_filter.kind == Filter::Evsm) {
             m_moments =
-                gpu::createComputePipeline(device, kEvsmMomentsCompSpv, sizeof(MomentsPush));
-            m_blurPipe = gpu::createComputePipeline(device, kEvsmBlurCompSpv, sizeof(MomentsPush));
+                gpu::createComputePipeline(device, kMomentsCompEvsmSpv, sizeof(MomentsPush));
+            m_blurPipe =
+                gpu::createComputePipeline(device, kMomentsBlurCompEvsmSpv, sizeof(MomentsPush));
+        } else if (m_filter.kind == Filter::Msm) {
+            m_moments = gpu::createComputePipeline(device, kMomentsCompMsmSpv, sizeof(MomentsPush));
+            m_blurPipe =
+                gpu::createComputePipeline(device, kMomentsBlurCompMsmSpv, sizeof(MomentsPush));
         }
         if (p.getBool("stats")) m_density.emplace(device, TexelDensityPass::Source::LightXform);
     }
@@ -129,6 +142,7 @@ class ShadowMapTechnique final : public shadow::ShadowTechnique {
             case Filter::Poisson:
                 return 16;
             case Filter::Evsm:
+            case Filter::Msm:
                 return 4;  // one bilinear lookup of the blurred moments
         }
         return 0;
@@ -139,7 +153,8 @@ class ShadowMapTechnique final : public shadow::ShadowTechnique {
     uint32_t m_resolution;
     MapFilter m_filter;
     int m_blur;
-    float m_bleed;
+    float m_bleed;       // EVSM or MSM light-bleeding reduction
+    float m_momentBias;  // MSM
     glm::vec2 m_exponents;
     ShadowMapRenderer m_renderer;
     ShadowMapOptions m_options;
@@ -158,7 +173,8 @@ graph::ImageHandle ShadowMapTechnique::addMoments(graph::RenderGraph& g, graph::
     const uint32_t groups = gpu::groupCount(res, 8);
     auto pass = [&](const std::string& name, graph::ImageHandle src, const gpu::Pipeline& pipe,
                     uint32_t direction, VkSampler sampler) {
-        graph::ImageHandle dst = g.createImage(name, {res, res, 1, kMomentsFormat});
+        graph::ImageHandle dst = g.createImage(
+            name, {res, res, 1, m_filter.kind == Filter::Msm ? kMsmFormat : kEvsmFormat});
         MomentsPush pc{glm::uvec4(res, uint32_t(m_blur), direction, 0),
                        glm::vec4(m_exponents, 0, 0)};
         return graph::addTypedPass<Data>(
@@ -194,7 +210,10 @@ shadow::TechniqueOutput ShadowMapTechnique::addPasses(shadow::FrameContext& ctx)
                                            8192.0));
     const uint64_t texels = uint64_t(res) * res;
     m_depthBytes = texels * 4;
-    m_momentBytes = m_filter.kind == Filter::Evsm ? texels * 16 * (m_blur > 0 ? 3 : 1) : 0;
+    const uint64_t momentTexelBytes = m_filter.kind == Filter::Evsm  ? 16
+                                      : m_filter.kind == Filter::Msm ? 8
+                                                                     : 0;
+    m_momentBytes = texels * momentTexelBytes * (m_blur > 0 ? 3 : 1);
     const uint64_t limit = maxMapBytes(m_device);
     if (m_depthBytes + m_momentBytes > limit) {
         throw std::runtime_error("shadowmap.resolution=" + std::to_string(res) + " needs " +
@@ -212,13 +231,13 @@ shadow::TechniqueOutput ShadowMapTechnique::addPasses(shadow::FrameContext& ctx)
     ShadowMap map = m_renderer.add(ctx, m_options, "shadowmap");
     graph::RenderGraph& g = ctx.graph;
     graph::ImageHandle moments =
-        m_filter.kind == Filter::Evsm ? addMoments(g, map.depth, res) : map.depth;
+        isMomentFilter(m_filter.kind) ? addMoments(g, map.depth, res) : map.depth;
 
     ApplyPush pc{};
     pc.size = glm::uvec4(w, h, res, uint32_t(m_filter.kind));
     pc.params = glm::vec4(m_filter.normalOffset * m_filter.reach(), m_filter.tapParameter(),
                           m_filter.receiverPlane ? 1.0f : 0.0f, m_bleed);
-    pc.evsm = glm::vec4(m_exponents, 0.0f, 0.0f);
+    pc.evsm = glm::vec4(m_exponents, m_momentBias, 0.0f);
     struct Data {
         graph::ImageHandle visibility;
     };
@@ -249,7 +268,7 @@ shadow::TechniqueOutput ShadowMapTechnique::addPasses(shadow::FrameContext& ctx)
                                                m_samplers.nearest());
                              m_apply.pushImage(cmd, 4, kTex, c.imageView(map.depth), kRead,
                                                m_samplers.compare());
-                             // Without EVSM the binding holds the depth map: valid, never read.
+                             // Without moments the binding holds the depth map: valid, never read.
                              m_apply.pushImage(
                                  cmd, 5, kTex, c.imageView(moments), kRead,
                                  moments != map.depth ? m_samplers.linear() : m_samplers.nearest());
@@ -269,7 +288,7 @@ shadow::TechniqueOutput ShadowMapTechnique::addPasses(shadow::FrameContext& ctx)
 const shadow::TechniqueInfo kShadowMap{
     "shadowmap",
     "one filtered shadow map: constant, slope, normal-offset and receiver-plane biases; hard, "
-    "2x2 hardware PCF, n x n PCF, Poisson-disc PCF or EVSM",
+    "2x2 hardware PCF, n x n PCF, Poisson-disc PCF, EVSM or MSM",
     shadow::concatParams(
         {
             ParamDecl::resolution("resolution", 2048, 256, 16384,
@@ -284,7 +303,7 @@ const shadow::TechniqueInfo kShadowMap{
                                "culling against the fitted frustum, indirect draws)"),
         },
         mapFilterParams({FilterKind::Hard, FilterKind::Pcf2x2, FilterKind::Pcf, FilterKind::Poisson,
-                         FilterKind::Evsm}),
+                         FilterKind::Evsm, FilterKind::Msm}),
         {
             ParamDecl::integer("evsm_blur", 2, 0, 8,
                                "evsm: box blur radius, texels (2 r + 1 taps per axis)", true),
@@ -292,6 +311,12 @@ const shadow::TechniqueInfo kShadowMap{
             ParamDecl::real("evsm_positive", 40.0, 1.0, 42.0,
                             "evsm: positive exponent (42 is the fp32 limit)"),
             ParamDecl::real("evsm_negative", 5.0, 1.0, 42.0, "evsm: negative exponent"),
+            ParamDecl::integer("msm_blur", 2, 0, 8,
+                               "msm: box blur radius, texels (2 r + 1 taps per axis)", true),
+            ParamDecl::real("msm_bias", 6e-5, 0.0, 0.01,
+                            "msm: moment bias (the moments mixed towards a wide distribution's; "
+                            "keeps the 16-bit moments solvable)"),
+            ParamDecl::real("msm_bleed", 0.0, 0.0, 0.9, "msm: light-bleeding reduction"),
             ParamDecl::boolean("stats", false,
                                "the texel_density debug image: eye samples per shadow texel, per "
                                "pixel (the IZB list length's twin)",
@@ -304,8 +329,8 @@ const shadow::TechniqueInfo kShadowMap{
         Out::counter("resolution", "texels", "map texels per side (auto resolved)"),
         Out::counter("taps", "texels", "depth texels one lookup reads"),
         Out::counter("bytes_depth", "bytes", "the depth map"),
-        Out::counter("bytes_moments", "bytes", "EVSM moments (and blur targets)",
-                     {"shadowmap.filter=evsm"}),
+        Out::counter("bytes_moments", "bytes",
+                     "EVSM (16 bytes a texel) or MSM (8) moments and blur targets; 0 otherwise"),
         Out::counter("caster_clusters", "clusters", "the scene's caster clusters"),
         Out::counter("caster_clusters_drawn", "clusters", "clusters inside the light's volume"),
         Out::counter("caster_triangles_drawn", "triangles", "their triangles"),

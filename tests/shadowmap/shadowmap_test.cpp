@@ -45,8 +45,9 @@ class ShadowMapTest : public GpuTest {};
 // Every filter, with either fit, gives finite values in [0, 1] and agrees with the exact answer
 // for the G-buffer sample away from the reference's shadow edges: at 2048 texels filtering and
 // biases move the shadow boundary by about a texel, which falls inside the edge mask. Bound:
-// <= 0.25 % of the interior pixels wrong (measured at most 0.03 %, Poisson on the first sun;
-// every interior error measured is false shadowing).
+// <= 0.25 % of the interior pixels wrong (measured at most 0.03 % for the depth filters and
+// EVSM, all false shadowing; MSM 0.19 % on the spot light, all false lighting: its 16-bit
+// moments of the spot's perspective depth, crowded near 1, leak light).
 TEST_F(ShadowMapTest, EveryFilterIsCloseToTheReferenceAwayFromEdges) {
     Fixture f(device());
     std::vector<view::Light> lights = {sun({-0.6f, -0.65f, -0.45f}), sun({0.9f, -0.25f, 0.2f}),
@@ -58,7 +59,7 @@ TEST_F(ShadowMapTest, EveryFilterIsCloseToTheReferenceAwayFromEdges) {
         size_t shadowedPixels = 0;
         for (float v : ref.data) shadowedPixels += v < 0.5f;
         EXPECT_GT(shadowedPixels, 50u) << "light " << i << ": the view should contain shadows";
-        for (const char* filter : {"hard", "pcf2x2", "pcf", "poisson", "evsm"}) {
+        for (const char* filter : {"hard", "pcf2x2", "pcf", "poisson", "evsm", "msm"}) {
             for (const char* fit : {"scene", "samples"}) {
                 SCOPED_TRACE("light " + std::to_string(i) + " filter " + filter + " fit " + fit);
                 metrics::ImageF v = visibilityOf(

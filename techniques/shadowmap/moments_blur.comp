@@ -1,11 +1,15 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-// One axis of the separable box blur of the EVSM moments: each texel averages the 2 r + 1
-// texels along the axis (clamped at the borders), so a blur of the moments is a filter of the
-// shadow (what makes the map filterable).
+// One axis of the separable box blur of the moments (EVSM's or MSM's): each texel averages the
+// 2 r + 1 texels along the axis (clamped at the borders), so a blur of the moments is a filter
+// of the shadow (what makes the map filterable). SM_MOMENTS as moments.comp (the format).
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 0) uniform sampler2D src;
+#if SM_MOMENTS == 1
+layout(set = 0, binding = 1, rgba16) uniform writeonly image2D dst;
+#else
 layout(set = 0, binding = 1, rgba32f) uniform writeonly image2D dst;
+#endif
 
 #include "techniques/shadowmap/map_interface.h"
 layout(push_constant) uniform Push {
