@@ -32,6 +32,14 @@ std::vector<MetricDecl> makeDecls() {
          .tableTitle = "same-samples wrong",
          .format = Percent,
          .digits = 3},
+        // Light leaking (moment filters, biases): lit where the same samples are shadowed.
+        {.name = "same_false_lit",
+         .unit = "fraction of pixels",
+         .help = "share of pixels lit (more than 1/64) where the same-samples reference is "
+                 "shadowed: light leaking",
+         .source = "error_same",
+         .field = "false_lit_fraction",
+         .splits = {"interior"}},
         {.name = "same_mae",
          .unit = "visibility",
          .help = "visibility MAE against the same-samples reference",

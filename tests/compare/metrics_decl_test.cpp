@@ -41,21 +41,23 @@ std::vector<std::string> columnNames(const std::vector<MetricColumn>& columns) {
 }
 
 // results.csv and the v0 results table of testing::syntheticResults(true) as the report wrote
-// them before the metrics were declared (the CSV's lines without their CRLF).
+// them before the metrics were declared (the CSV's lines without their CRLF), plus the column
+// declared since (same_interior_false_lit, CSV only).
 const char* const kCsvHeader =
     "id,view_id,scene,view,width,height,triangles,configuration,technique,label,failed,error,"
     "samples_per_pixel,technique_ms,technique_min_ms,technique_max_ms,frame_ms,same_all_mae,"
     "same_interior_wrong_fraction,same_edge_wrong_fraction,truth_all_mae,truth_all_rmse,"
-    "truth_edge_mae,truth_interior_mae,memory_bytes,izb.grid,shadowmap.filter";
+    "truth_edge_mae,truth_interior_mae,same_interior_false_lit,memory_bytes,izb.grid,"
+    "shadowmap.filter";
 const char* const kCsvIzbRow =
     "r0001-izb1024,v0,boxes,default,64,48,1200,izb,izb,izb izb.grid=1024,false,,1,2.0,1.8,2.6,"
-    "3.0,0.002,0.006,0.02,0.004,0.008,0.016,0.004,3158073,1024,";
+    "3.0,0.002,0.006,0.02,0.004,0.008,0.016,0.004,0.002,3158073,1024,";
 const char* const kCsvQuotedRow =
     "r0003-sm,v0,boxes,default,64,48,1200,shadowmap,shadowmap,\"sm \"\"pcf\"\", 3x3 it's \\ok_1\","
-    "false,,1,0.5,0.45,0.65,1.5,0.015,0.045,0.15,0.03,0.06,0.12,0.03,3158073,,pcf";
+    "false,,1,0.5,0.45,0.65,1.5,0.015,0.045,0.15,0.03,0.06,0.12,0.03,0.015,3158073,,pcf";
 const char* const kCsvFailedRow =
     "r0005-izb8192,v0,boxes,default,64,48,1200,izb,izb,izb izb.grid=8192,true,izb.grid=8192 "
-    "exceeds the device's limit <4096> & cannot run.,,,,,,,,,,,,,,8192,";
+    "exceeds the device's limit <4096> & cannot run.,,,,,,,,,,,,,,,8192,";
 const char* const kTableHead =
     "<thead><tr><th>run</th><th>spp</th><th>technique ms<br>median [min&ndash;max]</th>"
     "<th>frame ms</th><th>truth MAE<br>all</th><th>truth MAE<br>edge</th><th>truth MAE<br>"
@@ -74,13 +76,13 @@ const char* const kTableFailedRow =
 
 TEST(MetricDecls, DeclareTheReportsColumns) {
     EXPECT_NO_THROW(checkMetricDecls(metricDecls()));
-    EXPECT_EQ(
-        columnNames(metricColumns(metricDecls())),
-        (std::vector<std::string>{
-            "truth_all_mae", "truth_edge_mae", "truth_interior_mae", "same_interior_wrong_fraction",
-            "same_edge_wrong_fraction", "same_all_mae", "truth_all_rmse", "flicker_excess",
-            "flicker_edge", "flicker_interior", "flicker_pixels", "sequence_worst_wrong",
-            "sequence_truth_mae", "frame_p95_ms", "frame_max_ms", "frame_cv"}));
+    EXPECT_EQ(columnNames(metricColumns(metricDecls())),
+              (std::vector<std::string>{
+                  "truth_all_mae", "truth_edge_mae", "truth_interior_mae",
+                  "same_interior_wrong_fraction", "same_edge_wrong_fraction",
+                  "same_interior_false_lit", "same_all_mae", "truth_all_rmse", "flicker_excess",
+                  "flicker_edge", "flicker_interior", "flicker_pixels", "sequence_worst_wrong",
+                  "sequence_truth_mae", "frame_p95_ms", "frame_max_ms", "frame_cv"}));
     const MetricColumn& plotted = errorTimeMetric();
     EXPECT_EQ(plotted.name, "truth_all_mae");
     EXPECT_EQ(plotted.path, (std::vector<std::string>{"error_truth", "all", "mae"}));
@@ -152,7 +154,7 @@ TEST(MetricDecls, AppendedDeclarationAddsACsvColumnPerSplit) {
     ASSERT_NE(at, header.end());
     const size_t column = size_t(at - header.begin());
     // After the metric columns it had, before memory_bytes (the metrics stay one block).
-    EXPECT_EQ(header[column - 1], "truth_interior_mae");
+    EXPECT_EQ(header[column - 1], "same_interior_false_lit");
     EXPECT_EQ(header[column + 1], "truth_edge_max");
     EXPECT_EQ(header[column + 2], "memory_bytes");
     for (size_t r = 1; r < added.size(); ++r) {
@@ -231,7 +233,7 @@ TEST(MetricDecls, FlickerShowsNowhereWithoutItsData) {
     const json metrics = json::parse(readFile(dir.path() / "metrics.json"));
     EXPECT_EQ(metrics["format"], "shadowlab-metrics-1");
     EXPECT_FALSE(contains(metrics.dump(), "flicker"));
-    ASSERT_EQ(metrics["metrics"].size(), 4u);
+    ASSERT_EQ(metrics["metrics"].size(), 5u);
     EXPECT_EQ(metrics["metrics"][0]["name"], "truth_mae");
     EXPECT_EQ(metrics["metrics"][0]["columns"],
               json::array({"truth_all_mae", "truth_edge_mae", "truth_interior_mae"}));
@@ -249,7 +251,7 @@ TEST(MetricDecls, FlickerShowsWhereARunHasIt) {
     const auto at = std::find(header.begin(), header.end(), "flicker_excess");
     ASSERT_NE(at, header.end());
     const size_t column = size_t(at - header.begin());
-    EXPECT_EQ(header[column - 1], "truth_interior_mae");
+    EXPECT_EQ(header[column - 1], "same_interior_false_lit");
     for (size_t r = 1; r < rows.size(); ++r) EXPECT_EQ(rows[r][column], r == 2 ? "0.0075" : "");
 
     // In the table of the view that has it, and only there.
@@ -260,10 +262,10 @@ TEST(MetricDecls, FlickerShowsWhereARunHasIt) {
     EXPECT_FALSE(contains(resultsTableHtml(index.runsOf("v1")), "flicker"));
 
     const json list = metricsJson(metricDecls(), index.runs)["metrics"];
-    ASSERT_EQ(list.size(), 5u);
-    EXPECT_EQ(list[4]["name"], "flicker_excess");
-    EXPECT_EQ(list[4]["scope"], "per_sequence");
-    EXPECT_EQ(list[4]["columns"], json::array({"flicker_excess"}));
+    ASSERT_EQ(list.size(), 6u);
+    EXPECT_EQ(list[5]["name"], "flicker_excess");
+    EXPECT_EQ(list[5]["scope"], "per_sequence");
+    EXPECT_EQ(list[5]["columns"], json::array({"flicker_excess"}));
 }
 
 TEST(MetricDecls, BrokenDeclarationsAreRefused) {

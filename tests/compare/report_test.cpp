@@ -187,6 +187,7 @@ TEST(Report, CsvHasOneQuotedRowPerRun) {
                                             "truth_all_rmse",
                                             "truth_edge_mae",
                                             "truth_interior_mae",
+                                            "same_interior_false_lit",
                                             "memory_bytes"};
     ASSERT_EQ(header.size(), fixed.size() + 2);  // + izb.grid, shadowmap.filter
     EXPECT_EQ(std::vector<std::string>(header.begin(), header.begin() + fixed.size()), fixed);
