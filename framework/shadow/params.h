@@ -115,10 +115,12 @@ class ParamSet {
 
 // Declaration lists joined in order (a technique's own declarations around a shared block such
 // as the shadow maps' filter parameters).
-inline std::vector<ParamDecl> concatParams(std::vector<ParamDecl> a, const std::vector<ParamDecl>& b,
-                                           const std::vector<ParamDecl>& c = {}) {
-    a.insert(a.end(), b.begin(), b.end());
-    a.insert(a.end(), c.begin(), c.end());
+inline std::vector<ParamDecl> concatParams(std::vector<ParamDecl> a,
+                                           const std::vector<ParamDecl>& b,
+                                           const std::vector<ParamDecl>& c = {},
+                                           const std::vector<ParamDecl>& d = {}) {
+    for (const std::vector<ParamDecl>* part : {&b, &c, &d})
+        a.insert(a.end(), part->begin(), part->end());
     return a;
 }
 

@@ -24,6 +24,7 @@ layout(set = 0, binding = 3) uniform sampler2DArray maps;              // neares
 layout(set = 0, binding = 4) uniform sampler2DArrayShadow mapsCompare;  // the same, compare
 layout(set = 0, binding = 5, r16f) uniform writeonly image2D visibility;
 layout(set = 0, binding = 6, r32f) uniform writeonly image2D cascadeIndex;
+layout(set = 0, binding = 7) uniform sampler2DArray moments;  // EVSM, MSM (else the maps)
 
 // One pipeline per filter: SM_APPLY_FILTER is defined by CMake (shadowlab_add_shader_variants).
 #ifndef SM_APPLY_FILTER
@@ -58,8 +59,12 @@ float litIn(int c, vec3 p, vec3 ng, uvec2 px) {
     return smPcf2x2(mapsCompare, uv, z);
 #elif SM_APPLY_FILTER == SM_FILTER_PCF
     return smPcf(maps, uv, z, grad, res, int(pc.params.y));
-#else
+#elif SM_APPLY_FILTER == SM_FILTER_POISSON
     return smPoisson(maps, uv, z, grad, res, pc.params.y, smRotation(px));
+#elif SM_APPLY_FILTER == SM_FILTER_EVSM
+    return smEvsm(textureLod(moments, vec3(uv, float(c)), 0.0), z, pc.evsm.xy, pc.params.w);
+#else
+    return smMsm(textureLod(moments, vec3(uv, float(c)), 0.0), z, pc.evsm.z, pc.params.w);
 #endif
 }
 

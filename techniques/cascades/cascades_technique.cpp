@@ -19,13 +19,16 @@
 #include "framework/render/readback.h"
 #include "framework/render/shade_pass.h"
 #include "framework/shadow/registry.h"
+#include "shaders/cascades_apply_comp_evsm.h"
 #include "shaders/cascades_apply_comp_hard.h"
+#include "shaders/cascades_apply_comp_msm.h"
 #include "shaders/cascades_apply_comp_pcf.h"
 #include "shaders/cascades_apply_comp_pcf2x2.h"
 #include "shaders/cascades_apply_comp_poisson.h"
 #include "techniques/shadowmap/map_filter.h"
 #include "techniques/shadowmap/map_interface.h"
 #include "techniques/shadowmap/map_samplers.h"
+#include "techniques/shadowmap/moment_maps.h"
 #include "techniques/shadowmap/texel_density.h"
 
 namespace shadowlab::cascades {
@@ -47,7 +50,7 @@ constexpr auto kCompute = VK_SHADER_STAGE_COMPUTE_BIT;
 constexpr VkFormat kDebugFormat = VK_FORMAT_R32_SFLOAT;
 constexpr auto kRead = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
 
-// One pipeline per filter (cascades_apply.comp); no moment filters for cascades (not declared).
+// One pipeline per filter (cascades_apply.comp).
 std::span<const uint32_t> applySpirv(shadowmap::FilterKind f) {
     switch (f) {
         case shadowmap::FilterKind::Hard:
@@ -59,13 +62,15 @@ std::span<const uint32_t> applySpirv(shadowmap::FilterKind f) {
         case shadowmap::FilterKind::Poisson:
             return kCascadesApplyCompPoissonSpv;
         case shadowmap::FilterKind::Evsm:
+            return kCascadesApplyCompEvsmSpv;
         case shadowmap::FilterKind::Msm:
-            break;
+            return kCascadesApplyCompMsmSpv;
     }
-    throw std::logic_error("cascades: moment filters are not declared");
+    throw std::logic_error("cascades: unhandled filter");
 }
 
 using shadowmap::ApplyPush;  // map_interface.h
+using shadowmap::checkMapBytes;
 
 gpu::Pipeline compute(gpu::Device& device, std::span<const uint32_t> spirv, uint32_t pushBytes) {
     return gpu::createComputePipeline(device, spirv, pushBytes);
@@ -94,6 +99,7 @@ class CascadesTechnique final : public shadow::ShadowTechnique {
           m_fit(p.get<CascadeFit>("fit")),
           m_blend(float(p.getFloat("blend"))),
           m_filter(shadowmap::MapFilter::read(p)),
+          m_moment(shadowmap::MomentSettings::read(p, m_filter.kind)),
           m_cull(p.getBool("cull")),
           m_stats(p.getBool("stats")),
           m_depth(device),
@@ -110,6 +116,8 @@ class CascadesTechnique final : public shadow::ShadowTechnique {
         m_depthOptions.depthBiasSlope = m_filter.biasSlope;
         m_depthOptions.depthClamp = device.features().depthClamp;
         m_apply = compute(device, applySpirv(m_filter.kind), sizeof(ApplyPush));
+        if (shadowmap::isMomentFilter(m_filter.kind))
+            m_momentMaps.emplace(device, m_filter.kind, m_moment, true);
         if (m_stats) m_density.emplace(device, shadowmap::TexelDensityPass::Source::CascadeSet);
     }
 
@@ -131,6 +139,7 @@ class CascadesTechnique final : public shadow::ShadowTechnique {
     CascadeFit m_fit;
     float m_blend;
     shadowmap::MapFilter m_filter;
+    shadowmap::MomentSettings m_moment;  // EVSM, MSM
     bool m_cull, m_stats;
     render::LightDepthPass m_depth;
     render::LightDepthOptions m_depthOptions;
@@ -140,9 +149,10 @@ class CascadesTechnique final : public shadow::ShadowTechnique {
     gpu::Buffer m_setHost, m_setReadback, m_cullReadback;
     shadowmap::MapSamplers m_samplers;
     gpu::Pipeline m_apply;
+    std::optional<shadowmap::MomentMaps> m_momentMaps;     // EVSM, MSM
     std::optional<shadowmap::TexelDensityPass> m_density;  // cascades.stats
     uint32_t m_used = 0;
-    uint64_t m_depthBytes = 0;
+    uint64_t m_depthBytes = 0, m_momentBytes = 0;
 };
 
 render::CascadeLayoutOptions CascadesTechnique::layoutOptions(uint32_t res) const {
@@ -154,7 +164,7 @@ render::CascadeLayoutOptions CascadesTechnique::layoutOptions(uint32_t res) cons
     o.blend = m_blend;
     o.resolution = res;
     // The margin holds the filter footprint and the normal offset.
-    o.marginTexels = m_filter.marginTexels();
+    o.marginTexels = m_filter.marginTexels(m_moment.blur);
     return o;
 }
 
@@ -167,6 +177,11 @@ shadow::TechniqueOutput CascadesTechnique::addPasses(shadow::FrameContext& ctx) 
     const uint32_t w = ctx.view.width, h = ctx.view.height;
     const uint32_t res = m_resolution ? m_resolution : 2048;
     m_depthBytes = uint64_t(res) * res * 4 * uint64_t(m_count);
+    m_momentBytes = m_momentMaps ? m_momentMaps->bytes(res, uint32_t(m_count)) : 0;
+    checkMapBytes(m_device,
+                  "cascades.resolution=" + std::to_string(res) + " with " +
+                      std::to_string(m_count) + " cascades",
+                  m_depthBytes + m_momentBytes);
     if (m_stats &&
         uint64_t(res) * res * 4 * uint64_t(m_count) > m_device.features().maxStorageBufferRange) {
         throw std::runtime_error("cascades.stats at cascades.resolution=" + std::to_string(res) +
@@ -204,11 +219,15 @@ shadow::TechniqueOutput CascadesTechnique::addPasses(shadow::FrameContext& ctx) 
                                           m_culling->clusterCount(), true};
     graph::ImageHandle maps = m_depth.add(g, ctx.scene, ctx.sceneBuffers, layers,
                                           ctx.view.sceneOffset, m_depthOptions, "cascades.depth");
+    const graph::ImageHandle moments =
+        m_momentMaps ? m_momentMaps->add(g, maps, res, uint32_t(m_count), m_samplers, "cascades")
+                     : maps;
 
     ApplyPush pc{glm::uvec4(w, h, res, uint32_t(m_filter.kind)),
                  // As shadowmap: the normal offset grows with the filter's reach.
                  glm::vec4(m_filter.normalOffset * m_filter.reach(), m_filter.tapParameter(),
-                           m_filter.receiverPlane ? 1.0f : 0.0f, 0.0f)};
+                           m_filter.receiverPlane ? 1.0f : 0.0f, m_moment.bleed),
+                 m_moment.applyMembers()};
     struct Data {
         graph::ImageHandle visibility, index;
     };
@@ -223,10 +242,11 @@ shadow::TechniqueOutput CascadesTechnique::addPasses(shadow::FrameContext& ctx) 
             b.read(gb.position, Usage::Sampled);
             b.read(gb.geoNormal, Usage::Sampled);
             b.read(maps, Usage::Sampled);
+            if (moments != maps) b.read(moments, Usage::Sampled);
             d.visibility = b.write(vis, Usage::Storage, graph::Contents::Discard);
             d.index = b.write(index, Usage::Storage, graph::Contents::Discard);
         },
-        [this, set, gb, maps, pc](const Data& d, graph::PassContext& c) {
+        [this, set, gb, maps, moments, pc](const Data& d, graph::PassContext& c) {
             VkCommandBuffer cmd = c.commandBuffer();
             m_apply.bind(cmd);
             m_apply.pushBuffer(cmd, 0, kSsbo, c.buffer(set));
@@ -238,6 +258,9 @@ shadow::TechniqueOutput CascadesTechnique::addPasses(shadow::FrameContext& ctx) 
                               VK_NULL_HANDLE);
             m_apply.pushImage(cmd, 6, kImage, c.imageView(d.index), VK_IMAGE_LAYOUT_GENERAL,
                               VK_NULL_HANDLE);
+            // Without moments the binding holds the depth maps: valid, never read.
+            m_apply.pushImage(cmd, 7, kTex, c.imageView(moments), kRead,
+                              moments != maps ? m_samplers.linear() : m_samplers.nearest());
             m_apply.pushConstants(cmd, &pc, sizeof pc);
             vkCmdDispatch(cmd, gpu::groupCount(pc.size.x, 8), gpu::groupCount(pc.size.y, 8), 1);
         });
@@ -261,6 +284,7 @@ std::map<std::string, double> CascadesTechnique::counters() const {
     c["resolution"] = m_used;
     c["cascades"] = m_count;
     c["bytes_depth"] = double(m_depthBytes);
+    c["bytes_moments"] = double(m_momentBytes);
     c["caster_clusters"] = m_culling ? double(m_culling->clusterCount()) : 0.0;
     int active = 0;
     for (int k = 0; k < m_count; ++k) {
@@ -280,7 +304,8 @@ std::map<std::string, double> CascadesTechnique::counters() const {
 const shadow::TechniqueInfo kCascades{
     "cascades",
     "cascaded shadow maps (directional lights): uniform, logarithmic, practical or SDSM splits; "
-    "stable, tight or per-partition fits; blended cascades; techniques/shadowmap's filters",
+    "stable, tight or per-partition fits; blended cascades; techniques/shadowmap's filters "
+    "(EVSM and MSM included)",
     shadow::concatParams(
         {
             ParamDecl::integer("count", 4, 1, kMaxCascades, "number of cascades", true),
@@ -302,7 +327,9 @@ const shadow::TechniqueInfo kCascades{
                             "blend band at the far end of each cascade, as a fraction of it"),
         },
         shadowmap::mapFilterParams({shadowmap::FilterKind::Hard, shadowmap::FilterKind::Pcf2x2,
-                                    shadowmap::FilterKind::Pcf, shadowmap::FilterKind::Poisson}),
+                                    shadowmap::FilterKind::Pcf, shadowmap::FilterKind::Poisson,
+                                    shadowmap::FilterKind::Evsm, shadowmap::FilterKind::Msm}),
+        shadowmap::momentParams(),
         {
             ParamDecl::boolean("cull", true,
                                "draw only the caster clusters inside each cascade's light volume "
@@ -327,6 +354,9 @@ const shadow::TechniqueInfo kCascades{
         Out::counter("cascade*_triangles_drawn", "triangles", "their triangles"),
         Out::counter("caster_clusters", "clusters", "the scene's caster clusters"),
         Out::counter("bytes_depth", "bytes", "the array of cascade maps"),
+        Out::counter("bytes_moments", "bytes",
+                     "EVSM (16 bytes a texel) or MSM (8) moment arrays and blur targets; 0 "
+                     "otherwise"),
         Out::image("cascade_index", "cascade", "cascade per pixel, fractional in blend bands"),
         Out::image("texel_density", "samples per texel",
                    "eye samples per shadow texel of the pixel's cascade", {"cascades.stats=true"}),

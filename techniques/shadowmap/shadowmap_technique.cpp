@@ -15,10 +15,6 @@
 #include "framework/graph/typed_pass.h"
 #include "framework/render/shade_pass.h"
 #include "framework/shadow/registry.h"
-#include "shaders/moments_blur_comp_evsm.h"
-#include "shaders/moments_blur_comp_msm.h"
-#include "shaders/moments_comp_evsm.h"
-#include "shaders/moments_comp_msm.h"
 #include "shaders/shadowmap_apply_comp_evsm.h"
 #include "shaders/shadowmap_apply_comp_hard.h"
 #include "shaders/shadowmap_apply_comp_msm.h"
@@ -28,6 +24,7 @@
 #include "techniques/shadowmap/map_filter.h"
 #include "techniques/shadowmap/map_interface.h"
 #include "techniques/shadowmap/map_samplers.h"
+#include "techniques/shadowmap/moment_maps.h"
 #include "techniques/shadowmap/shadow_map_renderer.h"
 #include "techniques/shadowmap/texel_density.h"
 
@@ -43,22 +40,6 @@ constexpr auto kSsbo = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 constexpr auto kTex = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
 constexpr auto kImage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
 constexpr auto kCompute = VK_SHADER_STAGE_COMPUTE_BIT;
-// EVSM's moments need fp32 (exponents up to 42); MSM's are quantised to 16 bits (msm.h).
-constexpr VkFormat kEvsmFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
-constexpr VkFormat kMsmFormat = VK_FORMAT_R16G16B16A16_UNORM;
-// The largest maps this technique allocates (depth plus the moment images): three quarters
-// of the device's largest device-local heap (the rest holds the G-buffer and the scene), so a
-// map that cannot fit is refused with the numbers before anything is allocated. lavapipe has
-// one 2 GiB heap: 1536 MiB.
-uint64_t maxMapBytes(const gpu::Device& device) {
-    const VkPhysicalDeviceMemoryProperties& m = device.memoryProperties();
-    VkDeviceSize largest = 0;
-    for (uint32_t i = 0; i < m.memoryHeapCount; ++i)
-        if (m.memoryHeaps[i].flags & VK_MEMORY_HEAP_DEVICE_LOCAL_BIT)
-            largest = std::max(largest, m.memoryHeaps[i].size);
-    return largest / 4 * 3;
-}
-
 using Filter = FilterKind;  // map_filter.h
 
 // shadowmap.fit: the light frustum fitted to the scene's bounds or to the visible samples.
@@ -92,10 +73,7 @@ class ShadowMapTechnique final : public shadow::ShadowTechnique {
         : m_device(device),
           m_resolution(uint32_t(p.getInt("resolution"))),
           m_filter(MapFilter::read(p)),
-          m_blur(int(p.getInt(m_filter.kind == Filter::Msm ? "msm_blur" : "evsm_blur"))),
-          m_bleed(float(p.getFloat(m_filter.kind == Filter::Msm ? "msm_bleed" : "evsm_bleed"))),
-          m_momentBias(float(p.getFloat("msm_bias"))),
-          m_exponents(float(p.getFloat("evsm_positive")), float(p.getFloat("evsm_negative"))),
+          m_moment(MomentSettings::read(p, m_filter.kind)),
           m_renderer(device, p.get<MapFit>("fit") == MapFit::Samples),
           m_samplers(device) {
         m_options.fitSamples = p.get<MapFit>("fit") == MapFit::Samples;
@@ -103,18 +81,10 @@ class ShadowMapTechnique final : public shadow::ShadowTechnique {
         m_options.depth.depthBiasConstant = m_filter.biasConstant;
         m_options.depth.depthBiasSlope = m_filter.biasSlope;
         m_options.depth.depthClamp = device.features().depthClamp;
-        m_options.marginTexels = m_filter.marginTexels(m_blur);
+        m_options.marginTexels = m_filter.marginTexels(m_moment.blur);
         m_apply = gpu::createComputePipeline(device, applySpirv(m_filter.kind), sizeof(ApplyPush));
-        if (m_filter.kind == Filter::Evsm) {
-            m_moments =
-                gpu::createComputePipeline(device, kMomentsCompEvsmSpv, sizeof(MomentsPush));
-            m_blurPipe =
-                gpu::createComputePipeline(device, kMomentsBlurCompEvsmSpv, sizeof(MomentsPush));
-        } else if (m_filter.kind == Filter::Msm) {
-            m_moments = gpu::createComputePipeline(device, kMomentsCompMsmSpv, sizeof(MomentsPush));
-            m_blurPipe =
-                gpu::createComputePipeline(device, kMomentsBlurCompMsmSpv, sizeof(MomentsPush));
-        }
+        if (isMomentFilter(m_filter.kind))
+            m_momentMaps.emplace(device, m_filter.kind, m_moment, false);
         if (p.getBool("stats")) m_density.emplace(device, TexelDensityPass::Source::LightXform);
     }
 
@@ -147,59 +117,19 @@ class ShadowMapTechnique final : public shadow::ShadowTechnique {
         }
         return 0;
     }
-    graph::ImageHandle addMoments(graph::RenderGraph& g, graph::ImageHandle depth, uint32_t res);
-
     gpu::Device& m_device;
     uint32_t m_resolution;
     MapFilter m_filter;
-    int m_blur;
-    float m_bleed;       // EVSM or MSM light-bleeding reduction
-    float m_momentBias;  // MSM
-    glm::vec2 m_exponents;
+    MomentSettings m_moment;  // EVSM, MSM
     ShadowMapRenderer m_renderer;
     ShadowMapOptions m_options;
     MapSamplers m_samplers;
-    gpu::Pipeline m_apply, m_moments, m_blurPipe;
+    gpu::Pipeline m_apply;
+    std::optional<MomentMaps> m_momentMaps;     // EVSM, MSM
     std::optional<TexelDensityPass> m_density;  // shadowmap.stats
     uint32_t m_used = 0;
     uint64_t m_depthBytes = 0, m_momentBytes = 0;
 };
-
-graph::ImageHandle ShadowMapTechnique::addMoments(graph::RenderGraph& g, graph::ImageHandle depth,
-                                                  uint32_t res) {
-    struct Data {
-        graph::ImageHandle out;
-    };
-    const uint32_t groups = gpu::groupCount(res, 8);
-    auto pass = [&](const std::string& name, graph::ImageHandle src, const gpu::Pipeline& pipe,
-                    uint32_t direction, VkSampler sampler) {
-        graph::ImageHandle dst = g.createImage(
-            name, {res, res, 1, m_filter.kind == Filter::Msm ? kMsmFormat : kEvsmFormat});
-        MomentsPush pc{glm::uvec4(res, uint32_t(m_blur), direction, 0),
-                       glm::vec4(m_exponents, 0, 0)};
-        return graph::addTypedPass<Data>(
-                   g, name, graph::PassKind::Compute,
-                   [&](graph::PassBuilder& b, Data& d) {
-                       b.read(src, Usage::Sampled);
-                       d.out = b.write(dst, Usage::Storage, graph::Contents::Discard);
-                   },
-                   [&pipe, src, pc, groups, sampler](const Data& d, graph::PassContext& c) {
-                       VkCommandBuffer cmd = c.commandBuffer();
-                       pipe.bind(cmd);
-                       pipe.pushImage(cmd, 0, kTex, c.imageView(src),
-                                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, sampler);
-                       pipe.pushImage(cmd, 1, kImage, c.imageView(d.out), VK_IMAGE_LAYOUT_GENERAL,
-                                      VK_NULL_HANDLE);
-                       pipe.pushConstants(cmd, &pc, sizeof pc);
-                       vkCmdDispatch(cmd, groups, groups, 1);
-                   })
-            .out;
-    };
-    graph::ImageHandle m = pass("shadowmap.moments", depth, m_moments, 0, m_samplers.nearest());
-    if (m_blur == 0) return m;
-    m = pass("shadowmap.blur_x", m, m_blurPipe, 0, m_samplers.nearest());
-    return pass("shadowmap.blur_y", m, m_blurPipe, 1, m_samplers.nearest());
-}
 
 shadow::TechniqueOutput ShadowMapTechnique::addPasses(shadow::FrameContext& ctx) {
     const uint32_t w = ctx.view.width, h = ctx.view.height;
@@ -210,17 +140,9 @@ shadow::TechniqueOutput ShadowMapTechnique::addPasses(shadow::FrameContext& ctx)
                                            8192.0));
     const uint64_t texels = uint64_t(res) * res;
     m_depthBytes = texels * 4;
-    const uint64_t momentTexelBytes = m_filter.kind == Filter::Evsm  ? 16
-                                      : m_filter.kind == Filter::Msm ? 8
-                                                                     : 0;
-    m_momentBytes = texels * momentTexelBytes * (m_blur > 0 ? 3 : 1);
-    const uint64_t limit = maxMapBytes(m_device);
-    if (m_depthBytes + m_momentBytes > limit) {
-        throw std::runtime_error("shadowmap.resolution=" + std::to_string(res) + " needs " +
-                                 std::to_string((m_depthBytes + m_momentBytes) >> 20) +
-                                 " MiB of maps, over the " + std::to_string(limit >> 20) +
-                                 " MiB (three quarters of the device's memory) it may use");
-    }
+    m_momentBytes = m_momentMaps ? m_momentMaps->bytes(res, 1) : 0;
+    checkMapBytes(m_device, "shadowmap.resolution=" + std::to_string(res),
+                  m_depthBytes + m_momentBytes);
     if (res > m_device.features().maxImageDimension2D) {
         throw std::runtime_error(
             "shadowmap.resolution=" + std::to_string(res) + " exceeds the device's " +
@@ -231,13 +153,13 @@ shadow::TechniqueOutput ShadowMapTechnique::addPasses(shadow::FrameContext& ctx)
     ShadowMap map = m_renderer.add(ctx, m_options, "shadowmap");
     graph::RenderGraph& g = ctx.graph;
     graph::ImageHandle moments =
-        isMomentFilter(m_filter.kind) ? addMoments(g, map.depth, res) : map.depth;
+        m_momentMaps ? m_momentMaps->add(g, map.depth, res, 1, m_samplers, "shadowmap") : map.depth;
 
     ApplyPush pc{};
     pc.size = glm::uvec4(w, h, res, uint32_t(m_filter.kind));
     pc.params = glm::vec4(m_filter.normalOffset * m_filter.reach(), m_filter.tapParameter(),
-                          m_filter.receiverPlane ? 1.0f : 0.0f, m_bleed);
-    pc.evsm = glm::vec4(m_exponents, m_momentBias, 0.0f);
+                          m_filter.receiverPlane ? 1.0f : 0.0f, m_moment.bleed);
+    pc.evsm = m_moment.applyMembers();
     struct Data {
         graph::ImageHandle visibility;
     };
@@ -304,19 +226,8 @@ const shadow::TechniqueInfo kShadowMap{
         },
         mapFilterParams({FilterKind::Hard, FilterKind::Pcf2x2, FilterKind::Pcf, FilterKind::Poisson,
                          FilterKind::Evsm, FilterKind::Msm}),
+        momentParams(),
         {
-            ParamDecl::integer("evsm_blur", 2, 0, 8,
-                               "evsm: box blur radius, texels (2 r + 1 taps per axis)", true),
-            ParamDecl::real("evsm_bleed", 0.2, 0.0, 0.9, "evsm: light-bleeding reduction"),
-            ParamDecl::real("evsm_positive", 40.0, 1.0, 42.0,
-                            "evsm: positive exponent (42 is the fp32 limit)"),
-            ParamDecl::real("evsm_negative", 5.0, 1.0, 42.0, "evsm: negative exponent"),
-            ParamDecl::integer("msm_blur", 2, 0, 8,
-                               "msm: box blur radius, texels (2 r + 1 taps per axis)", true),
-            ParamDecl::real("msm_bias", 6e-5, 0.0, 0.01,
-                            "msm: moment bias (the moments mixed towards a wide distribution's; "
-                            "keeps the 16-bit moments solvable)"),
-            ParamDecl::real("msm_bleed", 0.0, 0.0, 0.9, "msm: light-bleeding reduction"),
             ParamDecl::boolean("stats", false,
                                "the texel_density debug image: eye samples per shadow texel, per "
                                "pixel (the IZB list length's twin)",

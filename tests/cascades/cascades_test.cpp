@@ -203,7 +203,7 @@ TEST_F(CascadesTest, EverySchemeFitAndFilterRunsAndMatchesTheReferenceInInterior
             configs.push_back(
                 {std::string("cascades.splits=") + splits, std::string("cascades.fit=") + fit});
     configs.push_back({"cascades.splits=sdsm", "cascades.fit=samples"});
-    for (const char* filter : {"hard", "pcf2x2", "pcf", "poisson"})
+    for (const char* filter : {"hard", "pcf2x2", "pcf", "poisson", "evsm", "msm"})
         configs.push_back({std::string("cascades.filter=") + filter});
     for (std::vector<std::string> sets : configs) {
         // Bounds from the measurements at 1024 texels (largest of each group in brackets):
@@ -212,11 +212,15 @@ TEST_F(CascadesTest, EverySchemeFitAndFilterRunsAndMatchesTheReferenceInInterior
         // (2.0 %). The PCF and Poisson errors are false shadowing on the sun-grazed face of the
         // tall box in the middle distance, where the kernel reaches past the receiver; the
         // normal offset grows with the kernel's reach (with a fixed one-texel offset Poisson
-        // measured 3.87 %), and they fall with resolution.
+        // measured 3.87 %), and they fall with resolution. The moment filters (blur radius 2:
+        // 5x5 texels): EVSM 1 % (0.60 %), MSM 3 % (2.30 %: 1.01 % false lit, its leaking, and
+        // 1.29 % false shadowing from the blur's reach as PCF's; without the blur 0.42 %).
         const bool poisson = sets[0] == "cascades.filter=poisson";
         const bool narrow =
             sets[0] == "cascades.filter=hard" || sets[0] == "cascades.filter=pcf2x2";
-        const double bound = poisson ? 0.03 : narrow ? 0.002 : 0.025;
+        const bool evsm = sets[0] == "cascades.filter=evsm";
+        const bool msm = sets[0] == "cascades.filter=msm";
+        const double bound = poisson || msm ? 0.03 : narrow ? 0.002 : evsm ? 0.01 : 0.025;
         sets.push_back("cascades.resolution=1024");
         const CascadesRun r = runCascades(device(), f.runner, view, sets);
         const metrics::VisibilityError e = metrics::compareVisibility(r.visibility, ref);
