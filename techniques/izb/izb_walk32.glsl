@@ -173,7 +173,7 @@ void izbWalk(ShadowVolume sv, uvec2 t) {
             if (hit != 0u) word = atomicOr(masks[2u * pixel], hit) | hit;
         }
         if (word == IZB_FULL_MASK && earlyOut) {
-            // Unlink: races only ever skip nodes of full pixels (see izb_traverse.frag).
+            // Unlink: races only ever skip nodes of full pixels (see izb_walk_linked.glsl).
             if (prev == IZB_EMPTY) head[texel] = nxt;
             else nodes[prev - 1u].y = nxt;
             ++unlinked;
