@@ -27,6 +27,15 @@ inline std::filesystem::path externalAssetsRoot() {
     return {};
 }
 
+// Whether the shipped scene files that name third-party models (assets/scenes: lamp, scooter,
+// the sponza views) can load them: they name them relative to the checkout, ../shared beside
+// it, which a clone elsewhere lacks even where externalAssetsRoot() finds the folder.
+inline bool sceneFilesReachExternalAssets() {
+    std::error_code ec;
+    return std::filesystem::is_directory(
+        std::filesystem::path(SHADOWLAB_SOURCE_DIR) / "../shared/assets-external", ec);
+}
+
 // The scene at `relative` under the root; nothing without the root (the caller skips), and a
 // test failure when the root is there but the scene is not.
 inline std::optional<std::filesystem::path> externalAsset(const std::filesystem::path& relative) {

@@ -112,10 +112,15 @@ TEST_F(IzbAlphaTest, EveryBitMatchesTheReferenceThroughAlphaHoles) {
 }
 
 // Every shipped view with alpha-tested occluders (assets/scenes; the lamp and the scooter only
-// where the third-party scenes are), with its own camera and light: exact at 1 and 32 spp.
+// where their scene files reach the third-party scenes), with its own camera and light: exact
+// at 1 and 32 spp.
 TEST_F(IzbAlphaTest, ShippedAlphaViewsMatchTheReferenceAtOneAndThirtyTwoSamples) {
     std::vector<std::string> names = {"foliage", "fence", "foliage_dueling", "foliage_motion"};
-    if (!externalAssetsRoot().empty()) names.insert(names.end(), {"lamp", "scooter"});
+    if (sceneFilesReachExternalAssets())
+        names.insert(names.end(), {"lamp", "scooter"});
+    else
+        std::printf(
+            "[ SKIPPED  ] lamp, scooter: no ../shared/assets-external beside the checkout\n");
     for (const std::string& name : names) {
         const scene::Scene s = scene::loadScene(std::filesystem::path(SHADOWLAB_SOURCE_DIR) /
                                                 "assets/scenes" / (name + ".json"));
