@@ -5,6 +5,7 @@
 #include "framework/gpu/device.h"
 #include "framework/graph/typed_pass.h"
 #include "framework/render/readback.h"
+#include "techniques/izb/izb_traverse_passes.h"
 
 namespace shadowlab::izb {
 
@@ -30,26 +31,6 @@ ComputeDraws makeComputeDraws(const render::GpuScene& scene) {
 
 namespace {
 
-// One binding layout per list layout, as the fragment shaders' (izb_walk_*.glsl).
-void bindLists(const gpu::Pipeline& p, VkCommandBuffer cmd, graph::PassContext& c,
-               const IzbFrame& f, const IzbPipelines& pipes, bool linked, const Lists& d) {
-    p.pushBuffer(cmd, 0, kSsbo, c.buffer(f.xform));
-    if (linked) {
-        p.pushImage(cmd, 1, kTex, c.imageView(f.gbuffer.position), kRead, pipes.sampler);
-        p.pushBuffer(cmd, 2, kSsbo, c.buffer(d.head));
-        p.pushBuffer(cmd, 3, kSsbo, c.buffer(d.nodes));
-        p.pushBuffer(cmd, 4, kSsbo, c.buffer(d.shadowed));
-        p.pushImage(cmd, 5, kTex, c.imageView(f.gbuffer.geoNormal), kRead, pipes.sampler);
-        p.pushBuffer(cmd, 6, kSsbo, c.buffer(d.counters));
-        if (f.lut.valid()) p.pushBuffer(cmd, 7, kSsbo, c.buffer(f.lut));
-    } else {
-        p.pushBuffer(cmd, 1, kSsbo, c.buffer(d.head));
-        p.pushBuffer(cmd, 2, kSsbo, c.buffer(d.nodes));
-        p.pushBuffer(cmd, 3, kSsbo, c.buffer(d.shadowed));
-        p.pushBuffer(cmd, 4, kSsbo, c.buffer(d.counters));
-    }
-}
-
 struct TileMaps {
     graph::BufferHandle fine, coarse;
 };
@@ -58,12 +39,7 @@ struct TileMaps {
 void bindAll(const gpu::Pipeline& p, VkCommandBuffer cmd, graph::PassContext& c, const IzbFrame& f,
              const IzbPipelines& pipes, bool linked, const Lists& d, const render::SceneBuffers& sb,
              const ComputeInputs& in, graph::BufferHandle queue, const TileMaps& tiles) {
-    bindLists(p, cmd, c, f, pipes, linked, d);
-    if (sb.hasAlpha()) {
-        p.pushBuffer(cmd, 11, kSsbo, c.buffer(sb.alphaMaterials));
-        p.pushBuffer(cmd, 12, kSsbo, c.buffer(sb.alphaTexels));
-        p.pushBuffer(cmd, 13, kSsbo, c.buffer(sb.alphaVertices));
-    }
+    bindWalk(p, cmd, c, f, pipes, linked, d, sb);
     p.pushBuffer(cmd, 14, kSsbo, c.buffer(sb.indices));
     p.pushBuffer(cmd, 15, kSsbo, c.buffer(sb.vertices));
     p.pushBuffer(cmd, 16, kSsbo, c.buffer(d.maxDepth));

@@ -10,6 +10,31 @@ namespace shadowlab::izb {
 
 using graph::Usage;
 
+void bindWalk(const gpu::Pipeline& p, VkCommandBuffer cmd, graph::PassContext& c, const IzbFrame& f,
+              const IzbPipelines& pipes, bool linked, const Lists& d,
+              const render::SceneBuffers& sb) {
+    p.pushBuffer(cmd, 0, kSsbo, c.buffer(f.xform));
+    if (linked) {
+        p.pushImage(cmd, 1, kTex, c.imageView(f.gbuffer.position), kRead, pipes.sampler);
+        p.pushBuffer(cmd, 2, kSsbo, c.buffer(d.head));
+        p.pushBuffer(cmd, 3, kSsbo, c.buffer(d.nodes));
+        p.pushBuffer(cmd, 4, kSsbo, c.buffer(d.shadowed));
+        p.pushImage(cmd, 5, kTex, c.imageView(f.gbuffer.geoNormal), kRead, pipes.sampler);
+        p.pushBuffer(cmd, 6, kSsbo, c.buffer(d.counters));
+        if (f.lut.valid()) p.pushBuffer(cmd, 7, kSsbo, c.buffer(f.lut));
+    } else {
+        p.pushBuffer(cmd, 1, kSsbo, c.buffer(d.head));
+        p.pushBuffer(cmd, 2, kSsbo, c.buffer(d.nodes));
+        p.pushBuffer(cmd, 3, kSsbo, c.buffer(d.shadowed));
+        p.pushBuffer(cmd, 4, kSsbo, c.buffer(d.counters));
+    }
+    if (sb.hasAlpha()) {
+        p.pushBuffer(cmd, 11, kSsbo, c.buffer(sb.alphaMaterials));
+        p.pushBuffer(cmd, 12, kSsbo, c.buffer(sb.alphaTexels));
+        p.pushBuffer(cmd, 13, kSsbo, c.buffer(sb.alphaVertices));
+    }
+}
+
 graph::ImageHandle addCullPrepass(IzbFrame& f, const Lists& lists, bool cull) {
     graph::RenderGraph& g = f.graph;
     struct DepthData {
@@ -109,26 +134,7 @@ Lists addTraversal(IzbFrame& f, const IzbPipelines& pipes, Layout layout, const 
             const bool alpha = sb.hasAlpha();
             const gpu::Pipeline& p = pipes.traversal(alpha);
             p.bind(cmd);
-            if (alpha) {
-                p.pushBuffer(cmd, 11, kSsbo, c.buffer(sb.alphaMaterials));
-                p.pushBuffer(cmd, 12, kSsbo, c.buffer(sb.alphaTexels));
-                p.pushBuffer(cmd, 13, kSsbo, c.buffer(sb.alphaVertices));
-            }
-            p.pushBuffer(cmd, 0, kSsbo, c.buffer(f.xform));
-            if (linked) {
-                p.pushImage(cmd, 1, kTex, c.imageView(f.gbuffer.position), kRead, pipes.sampler);
-                p.pushBuffer(cmd, 2, kSsbo, c.buffer(d.head));
-                p.pushBuffer(cmd, 3, kSsbo, c.buffer(d.nodes));
-                p.pushBuffer(cmd, 4, kSsbo, c.buffer(d.shadowed));
-                p.pushImage(cmd, 5, kTex, c.imageView(f.gbuffer.geoNormal), kRead, pipes.sampler);
-                p.pushBuffer(cmd, 6, kSsbo, c.buffer(d.counters));
-                if (f.lut.valid()) p.pushBuffer(cmd, 7, kSsbo, c.buffer(f.lut));
-            } else {
-                p.pushBuffer(cmd, 1, kSsbo, c.buffer(d.head));
-                p.pushBuffer(cmd, 2, kSsbo, c.buffer(d.nodes));
-                p.pushBuffer(cmd, 3, kSsbo, c.buffer(d.shadowed));
-                p.pushBuffer(cmd, 4, kSsbo, c.buffer(d.counters));
-            }
+            bindWalk(p, cmd, c, f, pipes, linked, d, sb);
             if (t.work.counters.valid()) {
                 p.pushBuffer(cmd, 8, kSsbo, c.buffer(t.work.counters));
                 p.pushBuffer(cmd, 9, kSsbo, c.buffer(t.work.groups));

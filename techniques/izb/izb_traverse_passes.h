@@ -22,7 +22,7 @@ graph::ImageHandle addCullPrepass(IzbFrame& frame, const Lists& lists, bool cull
 struct LayerDraws {
     graph::BufferHandle indirect;  // layers x perLayer VkDrawIndexedIndirectCommand
     uint32_t perLayer = 0;
-    bool multiDraw = false;  // the device draws them with one call
+    bool multiDraw = false;      // the device draws them with one call
     graph::BufferHandle active;  // per layer a uint, 0 = no samples (the compute path reads it)
 };
 
@@ -35,6 +35,13 @@ struct LayerDraws {
                                  const render::SceneBuffers& sceneBuffers,
                                  gpu::PipelineStatsQuery* fragments, const LayerDraws* layerDraws,
                                  WorkBuffers* work);
+
+// The walk's bindings (izb_walk_*.glsl), the same in both traversals: the transform and the
+// lists of the layout (bindings 0-7), and the scene's alpha tables where it has alpha-tested
+// materials (11-13).
+void bindWalk(const gpu::Pipeline& p, VkCommandBuffer cmd, graph::PassContext& c,
+              const IzbFrame& frame, const IzbPipelines& pipes, bool linked, const Lists& lists,
+              const render::SceneBuffers& sceneBuffers);
 
 // The visibility image (render::kVisibilityFormat, 1 = lit).
 graph::ImageHandle addResolve(IzbFrame& frame, const IzbPipelines& pipes,
