@@ -23,6 +23,9 @@ namespace shadowlab::viewer {
 
 namespace {
 
+// Animation time per frame of a --frames run, seconds (about a lavapipe frame of a small view).
+constexpr float kFixedFrameStep = 0.1f;
+
 gpu::DeviceOptions deviceOptions(const ViewerOptions& options) {
     gpu::DeviceOptions o;
     o.validation = options.validation;
@@ -102,7 +105,9 @@ bool FrameLoop::step() {
     ImGui::NewFrame();
     handleInput(m_state, w);
     drawPanel(m_state, w, h);
-    advance(m_state, ImGui::GetIO().DeltaTime);
+    // A run of --frames N advances a fixed step a frame, not the wall-clock frame time, so its
+    // screenshot is the same on a loaded machine (under load the tests saw other scene states).
+    advance(m_state, m_options.frames > 0 ? kFixedFrameStep : ImGui::GetIO().DeltaTime);
     const Composition composed = renderPanes(m_state, w, h);
     drawPaneLabels(m_state.panes, composed.rects);
     ImGui::Render();
