@@ -191,7 +191,8 @@ graph::ImageHandle addResolve(IzbFrame& f, const IzbPipelines& pipes,
                    pipes.resolve.pushImage(cmd, 1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
                                            c.imageView(d.vis), VK_IMAGE_LAYOUT_GENERAL);
                    pipes.resolve.pushConstants(cmd, &pc, sizeof pc);
-                   vkCmdDispatch(cmd, gpu::groupCount(pc.size.y, 8), gpu::groupCount(pc.size.z, 8),
+                   // 8x8 invocations of 4 pixels of a row (izb_resolve.comp): 32x8 pixels.
+                   vkCmdDispatch(cmd, gpu::groupCount(pc.size.y, 32), gpu::groupCount(pc.size.z, 8),
                                  1);
                })
         .vis;

@@ -161,16 +161,20 @@ TEST_F(IzbWorkTest, CountersMatchACpuRecount) {
         EXPECT_LE(c.at("simt_steps_wN"), cpu.fragments * longest);
         EXPECT_EQ(c.at("warp_group_overflows"), 0);
         // The linked build: per inserted sample a farthest-depth max and a head exchange, per
-        // 8x8 workgroup holding one the samples_inserted add.
+        // subgroup holding one the samples_inserted add. Subgroups take consecutive local
+        // indices (y * 8 + x) of the 8x8 workgroups, as on lavapipe and the desktop drivers.
         const metrics::ImageF& perPixel = debugImage(r, "pixel_list_length");
+        const uint32_t lanes = uint32_t(c.at("subgroup_size"));
+        ASSERT_GT(lanes, 0u);
         double groups = 0;
         for (uint32_t gy = 0; gy < 64; gy += 8)
-            for (uint32_t gx = 0; gx < 64; gx += 8) {
-                bool any = false;
-                for (uint32_t y = gy; y < gy + 8; ++y)
-                    for (uint32_t x = gx; x < gx + 8; ++x) any = any || perPixel.at(x, y, 0) > 0;
-                groups += any;
-            }
+            for (uint32_t gx = 0; gx < 64; gx += 8)
+                for (uint32_t first = 0; first < 64; first += lanes) {
+                    bool any = false;
+                    for (uint32_t i = first; i < std::min(first + lanes, 64u); ++i)
+                        any = any || perPixel.at(gx + i % 8, gy + i / 8, 0) > 0;
+                    groups += any;
+                }
         EXPECT_EQ(c.at("build_atomics"), 2 * cpu.inserted + groups);
         // The per-pixel view spreads each warp tile's cost over its samples.
         double share = 0;
