@@ -4,10 +4,14 @@ add_library(shadowlab_setup STATIC scene_setup.cpp default_scene.cpp)
 target_include_directories(shadowlab_setup PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(shadowlab_setup PUBLIC shadowlab_scene shadowlab_view)
 
-add_library(shadowlab_app STATIC cli.cpp render_command.cpp bench_command.cpp compare_command.cpp)
+add_library(shadowlab_app STATIC cli.cpp render_command.cpp bench_command.cpp compare_command.cpp
+            sample_floor.cpp)
 target_include_directories(shadowlab_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(shadowlab_app PUBLIC shadowlab_setup shadowlab_compare shadowlab_shadow
                       shadowlab_techniques nlohmann_json::nlohmann_json)
+
+# The per-sample floor of bench --floor.
+shadowlab_add_shaders(shadowlab_app sample_floor.comp)
 
 add_executable(shadowlab main.cpp)
 target_link_libraries(shadowlab PRIVATE shadowlab_app)

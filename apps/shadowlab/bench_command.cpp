@@ -9,10 +9,12 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/compare/cost_model.h"
+#include "apps/shadowlab/sample_floor.h"
 #include "apps/shadowlab/scene_setup.h"
 #include "framework/gpu/device.h"
 #include "framework/metrics/atomic_file.h"
 #include "framework/render/light_depth_pass.h"
+#include "framework/render/readback.h"
 #include "framework/render/shade_pass.h"
 #include "framework/shadow/measure.h"
 #include "framework/shadow/registry.h"
@@ -22,11 +24,16 @@ namespace shadowlab::app {
 
 namespace {
 
-// The floor a light-space technique cannot go below: every triangle rasterised once,
-// depth only, at the same grid, with the light fitted to the scene bounds.
+// The floors a light-space technique cannot go below: every triangle rasterised once, depth
+// only, at the same grid, with the light fitted to the scene bounds (`floor.lightdepth`, the
+// floor's time); and every sample's position and normal read once (`samplefloor.read`, shown
+// beside it: the floor of a technique's per-sample passes).
 class DepthFloor final : public shadow::ShadowTechnique {
   public:
-    DepthFloor(gpu::Device& device, uint32_t resolution) : m_pass(device) {
+    DepthFloor(gpu::Device& device, uint32_t resolution)
+        : m_pass(device),
+          m_samples(device),
+          m_countsHost(device, 8, VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryUse::Readback) {
         m_options.resolution = resolution;
     }
     shadow::TechniqueOutput addPasses(shadow::FrameContext& ctx) override {
@@ -38,13 +45,26 @@ class DepthFloor final : public shadow::ShadowTechnique {
         graph::ImageHandle depth = m_pass.add(ctx.graph, ctx.scene, ctx.sceneBuffers, ls.viewProj,
                                               ctx.view.sceneOffset, m_options, "floor.lightdepth");
         ctx.graph.requestOutput(depth);  // nothing reads it; keep the pass from being culled
+        render::addBufferReadback(
+            ctx.graph, m_samples.add(ctx.graph, ctx.gbuffer, kSampleFloorPass), m_countsHost);
         return {render::addConstantVisibility(ctx.graph, ctx.view.width, ctx.view.height, 1.0f),
                 {}};
     }
 
+    // The pixels the sample floor found covered: what it read is what a technique reads.
+    std::map<std::string, double> counters() const override {
+        uint32_t counts[2] = {0, 0};
+        m_countsHost.download(counts, sizeof counts);
+        return {{"samplefloor_covered", double(counts[0])}};
+    }
+
+    static constexpr const char* kSampleFloorPass = "samplefloor.read";
+
   private:
     render::LightDepthPass m_pass;
     render::LightDepthOptions m_options;
+    SampleFloorPass m_samples;
+    gpu::Buffer m_countsHost;
 };
 
 struct Config {

@@ -47,6 +47,34 @@ TEST(BenchCommand, SweepAblationsAndFloorEachGetARun) {
     EXPECT_TRUE(floorPass);
 }
 
+// The sample floor reads every covered sample once: with N.L culling off and a directional
+// light every covered sample enters the IZB's lists, so the two counts agree exactly (a floor
+// that skipped pixels, or read the wrong image, would count fewer or others).
+TEST(BenchCommand, TheSampleFloorReadsEveryCoveredSample) {
+    std::filesystem::path dir = freshDir("bench_sample_floor");
+    std::filesystem::create_directories(dir);
+    std::filesystem::path out = dir / "bench.json";
+    CommandResult r = runCli(
+        "bench --size 97x55 --technique izb --set izb.nlcull=false --floor --frames 1 "
+        "--warmup 0 --out " +
+        out.string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const nlohmann::json doc = nlohmann::json::parse(readFile(out));
+    const auto& runs = doc["runs"];
+    ASSERT_EQ(runs.size(), 2u);
+    const double inserted = runs[0]["counters"]["samples_inserted"].get<double>();
+    EXPECT_GT(inserted, 100.0);  // the default view covers about 13 % of the frame
+    EXPECT_EQ(runs[1]["counters"]["samplefloor_covered"].get<double>(), inserted);
+    bool timed = false;
+    for (const auto& p : runs[1]["passes"]) timed |= p["name"] == "samplefloor.read";
+    EXPECT_TRUE(timed);
+    // The floor's time is the light-depth raster alone; the sample read stands beside it.
+    double lightDepth = 0.0;
+    for (const auto& p : runs[1]["passes"])
+        if (p["name"] == "floor.lightdepth") lightDepth = p["median_ms"].get<double>();
+    EXPECT_DOUBLE_EQ(runs[1]["technique_ms"].get<double>(), lightDepth);
+}
+
 // A configuration the device refuses (8 grids of 8192^2 texels exceed a storage buffer on a
 // device with lavapipe's 128 MiB limit): that run fails with its reason, the other is measured,
 // the file is complete, and the exit code says something failed. A device with room for it
