@@ -82,8 +82,14 @@ std::string detail::asClause(std::string message) {
 }
 
 fs::path atomicTempPath(const fs::path& path) {
+    // Host and process in the name: shards on several machines (or two on one) that share a
+    // reference cache may write the same entry at once, and one temporary name for both made
+    // one rename fail.
+    char host[256] = "host";
+    if (gethostname(host, sizeof host - 1) != 0) std::strcpy(host, "host");
+    host[sizeof host - 1] = '\0';
     fs::path tmp = path;
-    tmp += ".tmp";
+    tmp += "." + std::string(host) + "." + std::to_string(getpid()) + ".tmp";
     return tmp;
 }
 

@@ -1,9 +1,10 @@
 #pragma once
-// Atomic file writes: the content goes to `path + ".tmp"` in the same folder, is flushed to disk,
-// then renamed over `path` (rename is atomic within one file system on POSIX). A reader sees the
-// old file or the complete new one, never half of one; a failure removes the temporary file and
-// throws. Two writers of the same path at the same time are not supported (they share the .tmp
-// name); a process killed mid-write may leave the .tmp behind, never a torn `path`.
+// Atomic file writes: the content goes to a temporary beside `path` (atomicTempPath), is flushed
+// to disk, then renamed over `path` (rename is atomic within one file system on POSIX). A reader
+// sees the old file or the complete new one, never half of one; a failure removes the temporary
+// file and throws. Two processes writing the same path at once each use their own temporary,
+// and the last rename wins (cache entries: both write the same content); a process killed
+// mid-write may leave its .tmp behind, never a torn `path`.
 
 #include <filesystem>
 #include <functional>
@@ -12,7 +13,8 @@
 
 namespace shadowlab::metrics {
 
-// The temporary name used for `path`: same folder, file name + ".tmp".
+// The temporary name used for `path`: same folder, file name + ".HOST.PID.tmp", so that
+// processes writing the same file at once (shards sharing a cache) never share a temporary.
 std::filesystem::path atomicTempPath(const std::filesystem::path& path);
 
 // Writes `text` to `path` atomically. Throws std::runtime_error with one sentence naming the

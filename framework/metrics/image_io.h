@@ -1,7 +1,7 @@
 #pragma once
 // Image files: OpenEXR (32-bit float, lossless, keeps NaN/Inf) for data and G-buffer dumps, PNG
 // for reports and quick looks. Every write is atomic (see atomic_file.h): it goes to
-// `path + ".tmp"` and is renamed over `path` only when complete. Every failure, read or write,
+// a temporary beside `path` and is renamed over `path` only when complete. Every failure, read or write,
 // throws std::runtime_error with one sentence naming the file and the problem.
 
 #include <cstdint>

@@ -102,8 +102,15 @@ TEST_F(AtomicFile, PathThatIsAFolderThrows) {
     EXPECT_THROW(writeTextFileAtomic(m_dir / "sub", "x"), std::runtime_error);
 }
 
-TEST(AtomicTempPath, SameFolderWithTmpSuffix) {
-    EXPECT_EQ(atomicTempPath("/a/b/c.exr"), std::filesystem::path("/a/b/c.exr.tmp"));
+// Same folder, ".tmp" last, and this process's own name (host and pid), so that two processes
+// writing one cache entry at once never rename each other's temporary.
+TEST(AtomicTempPath, SameFolderWithTmpSuffixOwnedByThisProcess) {
+    const std::filesystem::path tmp = atomicTempPath("/a/b/c.exr");
+    EXPECT_EQ(tmp.parent_path(), std::filesystem::path("/a/b"));
+    const std::string name = tmp.filename().string();
+    EXPECT_EQ(name.rfind("c.exr.", 0), 0u) << name;
+    EXPECT_EQ(tmp.extension(), ".tmp");
+    EXPECT_NE(name.find("." + std::to_string(getpid()) + ".tmp"), std::string::npos) << name;
 }
 
 }  // namespace
