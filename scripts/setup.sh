@@ -17,6 +17,9 @@ packages=(
   # comparison reports: plots; videos of sequences (VP9/WebM) and the font of their labels;
   # the report's browser test
   gnuplot-nox ffmpeg fonts-dejavu-core chromium
+  # one sweep's shards on several machines (scripts/compare_parallel.sh): GNU parallel, and
+  # rsync, which copies a remote shard's results back
+  parallel rsync
   # malformed-glTF corpus used by the loader tests
   assimp-testmodels
   # the parsers' fuzzers (scripts/fuzz.sh): clang and its libFuzzer runtime

@@ -20,3 +20,13 @@ add_dependencies(compare_tests shadowlab)
 add_test(NAME compare_tests COMMAND compare_tests)
 shadowlab_test_environment(compare_tests compare_tests)
 set_tests_properties(compare_tests PROPERTIES LABELS gpu TIMEOUT 1200)
+
+# scripts/compare_parallel.sh (GNU parallel, two local shards at once) and compare_slurm.sh
+# (bash -n, then three array tasks under a stand-in sbatch): each merged report must equal one
+# unsharded run's results.csv apart from the timing columns (docs/COMPARE.md, "Sweeps across
+# machines"). About 15 s on two cores; fails, not skips, without GNU parallel (setup.sh has it).
+add_test(NAME compare_parallel
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compare_parallel_test.sh ${PROJECT_SOURCE_DIR}
+                 $<TARGET_FILE:shadowlab> ${CMAKE_BINARY_DIR}/compare-parallel)
+shadowlab_test_environment(compare_parallel compare_parallel)
+set_tests_properties(compare_parallel PROPERTIES LABELS gpu TIMEOUT 300)
