@@ -281,6 +281,7 @@ void Device::createDevice(bool presentation) {
     want2.features.multiViewport = f2.features.multiViewport;
     want2.features.pipelineStatisticsQuery = f2.features.pipelineStatisticsQuery;
     want2.features.depthClamp = f2.features.depthClamp;
+    want2.features.shaderClipDistance = f2.features.shaderClipDistance;
     want2.features.multiDrawIndirect = f2.features.multiDrawIndirect;
     want2.features.drawIndirectFirstInstance = f2.features.drawIndirectFirstInstance;
     want2.features.depthBiasClamp = f2.features.depthBiasClamp;
@@ -347,6 +348,7 @@ void Device::createDevice(bool presentation) {
         hasConservative ? conservative.maxExtraPrimitiveOverestimationSize : 0.0f;
     m_features.geometryShader = f2.features.geometryShader;
     m_features.depthClamp = f2.features.depthClamp;
+    m_features.clipDistance = f2.features.shaderClipDistance;
     m_features.multiDrawIndirect = f2.features.multiDrawIndirect;
     m_features.drawIndirectFirstInstance = f2.features.drawIndirectFirstInstance;
     m_features.storageImageExtendedFormats = f2.features.shaderStorageImageExtendedFormats;

@@ -30,8 +30,9 @@ struct Features {
     float maxExtraPrimitiveOverestimation = 0.0f;
     bool geometryShader = false;
     bool depthClamp = false;
-    bool multiDrawIndirect = false;            // one vkCmdDrawIndexedIndirect for many draws
-    bool drawIndirectFirstInstance = false;    // indirect draws may start at an instance != 0
+    bool clipDistance = false;               // gl_ClipDistance (the VSM cuts casters to their page)
+    bool multiDrawIndirect = false;          // one vkCmdDrawIndexedIndirect for many draws
+    bool drawIndirectFirstInstance = false;  // indirect draws may start at an instance != 0
     bool storageImageExtendedFormats = false;  // r16f storage images (visibility writes)
     bool fragmentStoresAndAtomics = false;
     bool vertexPipelineStoresAndAtomics = false;  // geometry-stage atomics (izb.work)

@@ -5,6 +5,7 @@ add_library(shadowlab_render STATIC
     light_depth_pass.cpp
     shade_pass.cpp
     bounds_pass.cpp
+    draw_table.cpp
     readback.cpp
     prefix_sum.cpp
     light_fit_pass.cpp

@@ -16,14 +16,18 @@
 namespace shadowlab::render {
 
 void beginSquareDepthRendering(VkCommandBuffer cmd, VkImageView view, uint32_t resolution,
-                               bool write, uint32_t layers) {
+                               DepthTarget target, uint32_t layers) {
     VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     depth.imageView = view;
-    if (write) {
+    if (target == DepthTarget::Clear) {
         depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
         depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
         depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
         depth.clearValue.depthStencil = {1.0f, 0};
+    } else if (target == DepthTarget::Keep) {
+        depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+        depth.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+        depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
     } else {
         depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL;
         depth.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
@@ -184,7 +188,7 @@ graph::ImageHandle LightDepthPass::addImpl(graph::RenderGraph& graph, const GpuS
                    for (uint32_t layer = 0; layer < layerCount; ++layer) {
                        VkImageView view = layerCount > 1 ? ctx.imageLayerView(d.depth, layer)
                                                          : ctx.imageView(d.depth);
-                       beginSquareDepthRendering(cmd, view, res, true);
+                       beginSquareDepthRendering(cmd, view, res, DepthTarget::Clear);
                        pipe->bind(cmd);
                        constexpr VkDescriptorType kSsbo = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
                        if (xform.valid()) pipe->pushBuffer(cmd, 0, kSsbo, ctx.buffer(xform));

@@ -39,12 +39,18 @@ struct LightDepthOptions {
     float depthBiasSlope = 0.0f;
 };
 
+// What a depth pass does with its target's earlier contents.
+enum class DepthTarget {
+    Clear,     // cleared to 1 and stored: a depth pass
+    ReadOnly,  // loaded, read-only: a pass tested against an earlier depth (the IZB traversal)
+    Keep,      // loaded and stored: a pass that adds to a persistent map (the VSM's pool)
+};
+
 // Begins dynamic rendering into a square depth-only target of `resolution` texels with the
-// viewport and scissor set to it. write: cleared to 1 and stored (a depth pass); otherwise
-// loaded read-only (a pass tested against an earlier depth, e.g. the IZB traversal).
-// layers > 1: a layered target (a 2D array view), the layer chosen per primitive by gl_Layer.
+// viewport and scissor set to it. layers > 1: a layered target (a 2D array view), the layer
+// chosen per primitive by gl_Layer.
 void beginSquareDepthRendering(VkCommandBuffer cmd, VkImageView depth, uint32_t resolution,
-                               bool write, uint32_t layers = 1);
+                               DepthTarget target, uint32_t layers = 1);
 
 class LightDepthPass {
   public:

@@ -4,6 +4,7 @@
 
 #include "framework/gpu/device.h"
 #include "framework/graph/typed_pass.h"
+#include "framework/render/draw_table.h"
 #include "framework/render/readback.h"
 #include "techniques/izb/izb_traverse_passes.h"
 
@@ -12,20 +13,9 @@ namespace shadowlab::izb {
 using graph::Usage;
 
 ComputeDraws makeComputeDraws(const render::GpuScene& scene) {
-    ComputeDraws d;
-    d.words.emplace_back(0u);  // header, filled below
-    uint64_t triangles = 0;
-    for (const render::DrawRange& r : scene.draws()) {
-        if (r.indexCount < 3) continue;
-        d.words.emplace_back(r.firstIndex, r.indexCount / 3, uint32_t(r.vertexOffset),
-                             uint32_t(triangles));
-        triangles += r.indexCount / 3;
-    }
-    // Draw table entries hold 32-bit triangle numbers; a scene's index buffer is far smaller.
-    if (triangles > 0xffffffffull)
-        throw std::runtime_error("izb.traverse=compute: the scene has more than 2^32 triangles");
-    d.triangles = uint32_t(triangles);
-    d.words[0] = glm::uvec4(uint32_t(d.words.size() - 1), d.triangles, kQueueChunks, 0u);
+    const render::DrawTable table = render::makeDrawTable(scene);  // the draws, in order
+    ComputeDraws d{table.words, table.triangles};
+    d.words[0].z = kQueueChunks;
     return d;
 }
 

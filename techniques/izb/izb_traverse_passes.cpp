@@ -129,8 +129,8 @@ Lists addTraversal(IzbFrame& f, const IzbPipelines& pipes, Layout layout, const 
             // Every layer in one rendering instance: instance l of a triangle covers layer l's
             // grid (the geometry stage routes it with gl_Layer), with that layer's transform
             // and heads; the shaders see one grid, as without layers.
-            render::beginSquareDepthRendering(cmd, c.imageView(lightDepth), f.grid(), false,
-                                              f.layers);
+            render::beginSquareDepthRendering(cmd, c.imageView(lightDepth), f.grid(),
+                                              render::DepthTarget::ReadOnly, f.layers);
             const bool alpha = sb.hasAlpha();
             const gpu::Pipeline& p = pipes.traversal(alpha);
             p.bind(cmd);

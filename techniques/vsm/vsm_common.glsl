@@ -1,0 +1,83 @@
+// What every VSM shader shares (GLSL only): the push constants, the levels, and the rules that
+// must agree between the passes that mark pages and the pass that reads them: which level a
+// sample uses, where it lands, and which slot holds a page. The includer declares the Levels
+// buffer binding (VSM_LEVELS_BINDING) before including.
+#include "techniques/vsm/vsm_interface.h"
+
+layout(push_constant) uniform VsmPushBlock {
+    VSM_PUSH_MEMBERS
+} pc;
+
+struct VsmLevel {
+    VSM_LEVEL_MEMBERS
+};
+layout(std430, set = 0, binding = VSM_LEVELS_BINDING) readonly buffer Levels {
+    VsmLevel levels[];
+};
+
+uint vsmPagesPerSide() { return pc.pages.x; }
+uint vsmLevelCount() { return pc.pages.y; }
+
+// Slot of absolute page `abs` of level k (toroidal within the level's P x P slots).
+uint vsmSlot(uint k, ivec2 abs) {
+    int p = int(pc.pages.x);
+    ivec2 m = ((abs % p) + p) % p;
+    return k * pc.pages.x * pc.pages.x + uint(m.y) * pc.pages.x + uint(m.x);
+}
+
+// The absolute page a slot stands for in the current window of its level.
+ivec2 vsmSlotPage(uint slot) {
+    uint p = pc.pages.x;
+    uint k = slot / (p * p);
+    uint r = slot - k * p * p;
+    ivec2 m = ivec2(r % p, r / p);
+    ivec2 w = levels[k].window.xy;
+    ivec2 wm = ((w % int(p)) + int(p)) % int(p);
+    return w + ((m - wm) % int(p) + int(p)) % int(p);
+}
+
+// The finest level whose texels are at least the pixel's footprint (about one texel per
+// pixel): viewDepth times the angle of one pixel, against each level's texel; a spot has one.
+uint vsmLevelFor(float viewDepth) {
+    if (vsmLevelCount() <= 1u || !(levels[0].texel.x > 0.0)) return 0u;
+    float footprint = viewDepth * pc.params.z;
+    float k = ceil(log2(max(footprint / levels[0].texel.x, 1e-30)));
+    return uint(clamp(k, 0.0, float(vsmLevelCount() - 1u)));
+}
+
+// Where camera-relative q lands in level k: window texel coordinates and light depth.
+vec3 vsmLevelTexel(uint k, vec3 q) {
+    vec4 c = levels[k].viewProj * vec4(q, 1.0);
+    vec3 ndc = c.xyz / c.w;
+    return vec3((ndc.xy * 0.5 + 0.5) * float(pc.size.z), ndc.z);
+}
+
+// The world size of one texel of level k at q (directional: the level's; spot: at q's depth).
+float vsmWorldTexel(uint k, vec3 q) {
+    if (levels[k].texel.x > 0.0) return levels[k].texel.x;
+    mat4 m = levels[k].viewProj;
+    vec4 c = m * vec4(q, 1.0);
+    vec3 row = vec3(m[0][0], m[1][0], m[2][0]);
+    return 2.0 * abs(c.w) / (float(pc.size.z) * max(length(row), 1e-30));
+}
+
+// The receiver's lookup point: moved along its normal by the normal offset (in texels of the
+// level, times the taps' reach), as shadowmap_apply.comp does.
+vec3 vsmLookupPoint(uint k, vec3 p, vec3 ng) {
+    return p + ng * (pc.params.x * vsmWorldTexel(k, p));
+}
+
+// The window pages [lo, hi] (inclusive) the taps around texel coordinates t reach.
+void vsmTapPages(vec2 t, out ivec2 lo, out ivec2 hi) {
+    float r = pc.params.w + 1.0;
+    lo = ivec2(floor((t - r) / float(pc.size.w)));
+    hi = ivec2(floor((t + r) / float(pc.size.w)));
+    int last = int(pc.pages.x) - 1;
+    lo = clamp(lo, ivec2(0), ivec2(last));
+    hi = clamp(hi, ivec2(0), ivec2(last));
+}
+
+// Does t (window texel coordinates) lie inside level k's window?
+bool vsmInsideWindow(vec2 t) {
+    return all(greaterThanEqual(t, vec2(0.0))) && all(lessThan(t, vec2(float(pc.size.z))));
+}

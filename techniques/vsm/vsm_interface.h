@@ -1,0 +1,82 @@
+// The virtual shadow map's shader interface, one source for GLSL and C++ (the vsm_*.comp,
+// vsm_*.vert shaders and vsm_technique.cpp). Writing rules: izb_interface.h's (members as
+// macros both languages expand; an include guard, not #pragma once).
+//
+// Addressing: level k is a window of P x P pages (P = virtual / page) over an unbounded page
+// grid fixed in world light space; the window follows the camera by whole pages, and virtual
+// page (x, y) of the window lives in slot k * P^2 + (y mod P) * P + (x mod P) of the page table
+// (toroidal), whose entry also holds the absolute page it caches. A camera move therefore keeps
+// every page still inside the window where it is.
+#ifndef SHADOWLAB_VSM_INTERFACE_H
+#define SHADOWLAB_VSM_INTERFACE_H
+
+#define VSM_MAX_LEVELS 16
+
+// One clipmap level (a spot light has one): camera-relative world -> the level's clip space,
+// whose x, y in [-1, 1] span the window's `virtual` texels and z in [0, 1] the light depth.
+#define VSM_LEVEL_MEMBERS                                           \
+    mat4 viewProj;                                                  \
+    ivec4 window; /* xy: the window's first absolute page; zw: 0 */ \
+    vec4 texel;   /* x: world size of one texel (directional; 0 for a spot), yzw: 0 */
+
+#define VSM_PUSH_MEMBERS                                                                       \
+    uvec4 size;  /* x: width, y: height, z: virtual texels per side, w: page texels */         \
+    uvec4 pages; /* x: pages per side P, y: levels, z: pool pages, w: atlas tiles per row */   \
+    uvec4 frame; /* x: frame stamp (> 0), y: invalidate every page (1), z: mode, w: level */   \
+                 /* range end (alloc) or triangles (bin) */                                    \
+    vec4 params; /* x: normal offset (texels), y: filter tap parameter, z: pixel angle */      \
+    /* (radians of one pixel at the centre) over vsm.density, w: reach of the taps (texels) */ \
+    vec4 sceneOffset; /* xyz: scene origin - camera position (vertices are local); w: */       \
+                      /* receiver-plane depth bias on (1) */
+
+// The state kept between frames (counters cleared by the host's frame setup where marked).
+#define VSM_STATE_MEMBERS                                                                     \
+    uint freeCount;  /* pages on the free stack */                                            \
+    uint popped;     /* pops asked of it by the running allocation (may exceed freeCount) */  \
+    uint dirtyCount; /* pages allocated this frame: cleared and rendered (per frame) */       \
+    uint requested;  /* pages the samples asked for (per frame) */                            \
+    uint cached;     /* of them, found rendered from an earlier frame (per frame) */          \
+    uint poolShort;  /* asked for but not allocated: the pool was full (per frame) */         \
+    uint pairs;      /* (triangle, page) pairs binned (per frame; may exceed the capacity) */ \
+    uint unresolved; /* samples no level could serve: shadowed as lit (per frame) */          \
+    uint evicted;    /* cached pages given up for newly asked ones (per frame) */             \
+    uint released;   /* pages freed as stale or invalidated (per frame) */                    \
+    uint pad0;                                                                                \
+    uint pad1;                                                                                \
+    uvec4 clearDraw;  /* VkDrawIndirectCommand of the page clears: 6 vertices a page */       \
+    uvec4 renderDraw; /* VkDrawIndirectCommand of the casters: 3 vertices a pair */
+
+// The per-frame counters' range in the state (uints 2..9), cleared at the start of a frame.
+#define VSM_FRAME_COUNTERS_FIRST 2
+#define VSM_FRAME_COUNTERS_COUNT 8
+
+// vsm_alloc.comp's modes (frame.z)
+#define VSM_ALLOC_INIT 0u     // the free stack holds every page; the table is empty
+#define VSM_ALLOC_RELEASE 1u  // stale or invalidated entries go back to the stack; hits counted
+#define VSM_ALLOC_GRANT 2u    // asked-for slots of levels [frame.w >> 8, frame.w & 255) get pages
+#define VSM_ALLOC_SETTLE 3u   // one invocation: the stack's top after the grants, draw commands
+#define VSM_ALLOC_EVICT 4u    // when pages ran short: unrequested cached pages are freed
+
+#ifdef __cplusplus
+#include <glm/glm.hpp>
+namespace shadowlab::vsm {
+using vec4 = glm::vec4;
+using uvec4 = glm::uvec4;
+using ivec4 = glm::ivec4;
+using mat4 = glm::mat4;
+struct VsmLevel {
+    VSM_LEVEL_MEMBERS
+};
+static_assert(sizeof(VsmLevel) == 96, "std430 layout");
+struct VsmPush {
+    VSM_PUSH_MEMBERS
+};
+static_assert(sizeof(VsmPush) == 80, "push constants");
+struct VsmState {
+    VSM_STATE_MEMBERS
+};
+static_assert(sizeof(VsmState) == 80, "std430 layout");
+}  // namespace shadowlab::vsm
+#endif
+
+#endif

@@ -1,0 +1,609 @@
+// A virtual shadow map (as Unreal Engine 5 ships for sun shadows): clipmap levels of
+// `vsm.virtual` texels per side for a directional light (one virtual map for a spot), in pages
+// of `vsm.page` texels that exist only where the visible samples need them, rendered into a
+// physical pool and cached between frames while the light and the casters that touch them
+// stay still. Per frame: mark the pages the samples need (vsm.mark), allocate them from the
+// pool (vsm.alloc), bin the triangles to the new pages (vsm.bin), draw those pages
+// (vsm.render), and filter through the page table (vsm.apply). See docs/ARCHITECTURE.md,
+// "Virtual shadow maps".
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "framework/gpu/device.h"
+#include "framework/graph/typed_pass.h"
+#include "framework/render/draw_table.h"
+#include "framework/render/light_depth_pass.h"
+#include "framework/render/light_xform.h"
+#include "framework/render/readback.h"
+#include "framework/render/shade_pass.h"
+#include "framework/shadow/registry.h"
+#include "shaders/vsm_alloc_comp.h"
+#include "shaders/vsm_apply_comp_hard.h"
+#include "shaders/vsm_apply_comp_pcf.h"
+#include "shaders/vsm_apply_comp_poisson.h"
+#include "shaders/vsm_bin_comp.h"
+#include "shaders/vsm_clear_vert.h"
+#include "shaders/vsm_mark_comp.h"
+#include "shaders/vsm_render_vert.h"
+#include "techniques/shadowmap/map_filter.h"
+#include "techniques/shadowmap/moment_maps.h"
+#include "techniques/vsm/vsm_layout.h"
+
+namespace shadowlab::vsm {
+
+namespace {
+
+using graph::Usage;
+using shadow::ParamDecl;
+using shadowmap::FilterKind;
+using Out = shadow::OutputDecl;
+
+constexpr auto kSsbo = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+constexpr auto kTex = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+constexpr auto kRead = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+constexpr size_t kMaxMovedBoxes = 16;
+constexpr uint32_t kFirstPairs = 1u << 18;  // grows to twice what a frame asked for
+
+std::span<const uint32_t> applySpirv(FilterKind f) {
+    switch (f) {
+        case FilterKind::Hard:
+            return kVsmApplyCompHardSpv;
+        case FilterKind::Poisson:
+            return kVsmApplyCompPoissonSpv;
+        default:
+            return kVsmApplyCompPcfSpv;
+    }
+}
+
+bool powerOfTwo(int64_t v) {
+    return v > 0 && (v & (v - 1)) == 0;
+}
+
+// Compute -> compute (and indirect) visibility between the dispatches of one pass.
+void computeBarrier(VkCommandBuffer cmd) {
+    VkMemoryBarrier m{VK_STRUCTURE_TYPE_MEMORY_BARRIER, nullptr,
+                      VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_SHADER_READ_BIT,
+                      VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT};
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                         VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1, &m, 0, nullptr, 0, nullptr);
+}
+
+// The persistent buffers as one frame's graph sees them (every pass declares what it touches,
+// so the graph orders and synchronises them), and the frame's page requests.
+struct Bufs {
+    graph::BufferHandle state, table, free, dirty, pairs, request;
+};
+
+class VsmTechnique final : public shadow::ShadowTechnique {
+  public:
+    VsmTechnique(gpu::Device& device, const shadow::ParamSet& p);
+    ~VsmTechnique() override { vkDestroySampler(m_device.handle(), m_sampler, nullptr); }
+
+    shadow::TechniqueOutput addPasses(shadow::FrameContext& ctx) override;
+    std::map<std::string, double> counters() const override;
+    uint64_t persistentBytes() const override {
+        return m_poolBytes + m_table.size() + m_state.size() + m_free.size() + m_dirty.size() +
+               m_pairs.size() + m_levels.size() + m_drawTable.size();
+    }
+
+  private:
+    void prepareFrame(const shadow::FrameContext& ctx);
+    [[nodiscard]] Bufs importBuffers(graph::RenderGraph& g, uint64_t requestBytes) const;
+    [[nodiscard]] VsmPush framePush(const shadow::FrameContext& ctx) const;
+    [[nodiscard]] Bufs addMarkAndAlloc(shadow::FrameContext& ctx, Bufs in, const VsmPush& pc);
+    [[nodiscard]] Bufs addBin(shadow::FrameContext& ctx, Bufs in, VsmPush pc);
+    [[nodiscard]] graph::ImageHandle addApply(shadow::FrameContext& ctx, Bufs bufs,
+                                              graph::ImageHandle pool, const VsmPush& pc);
+    void bindAlloc(VkCommandBuffer cmd, graph::PassContext& c, const Bufs& d,
+                   graph::BufferHandle request) const;
+    void recordAlloc(graph::PassContext& c, const Bufs& d, VsmPush pc, bool init) const;
+
+    gpu::Device& m_device;
+    LayoutSettings m_layout;
+    shadowmap::MapFilter m_filter;
+    uint32_t m_poolPages;
+    uint32_t m_tilesPerRow;
+    bool m_cache;
+    float m_density;  // texels per pixel footprint (vsmLevelFor)
+    gpu::Pipeline m_mark, m_alloc, m_bin, m_apply, m_clear, m_render;
+    VkSampler m_sampler = VK_NULL_HANDLE;
+    // Kept between frames: the page table, the pool's state and free stack, the pool itself.
+    gpu::Buffer m_table, m_state, m_free, m_dirty, m_pairs, m_stateHost;
+    gpu::Buffer m_levels, m_light, m_moved, m_drawTable;
+    gpu::Image m_pool;
+    uint64_t m_poolBytes = 0;
+    uint32_t m_pairCapacity = kFirstPairs;
+    // Host state of the cache: the epoch, the scene last drawn, its meshes' prints.
+    std::optional<LayoutEpoch> m_epoch;
+    const render::GpuScene* m_scene = nullptr;
+    std::vector<MeshPrint> m_prints;
+    uint32_t m_triangles = 0;
+    uint32_t m_frame = 0;
+    bool m_needInit = true, m_invalidate = true;
+    uint32_t m_levelCount = 1;
+    VsmState m_last{};
+};
+
+VsmTechnique::VsmTechnique(gpu::Device& device, const shadow::ParamSet& p)
+    : m_device(device),
+      m_filter(shadowmap::MapFilter::read(p)),
+      m_poolPages(uint32_t(p.getInt("pool"))),
+      m_cache(p.getBool("cache")),
+      m_density(float(p.getFloat("density"))) {
+    m_layout.virtualTexels = uint32_t(p.getInt("virtual"));
+    m_layout.pageTexels = uint32_t(p.getInt("page"));
+    m_layout.levels = uint32_t(p.getInt("levels"));
+    m_layout.extent = p.getFloat("extent");
+    if (!powerOfTwo(m_layout.virtualTexels) || !powerOfTwo(m_layout.pageTexels))
+        throw std::invalid_argument("vsm.virtual and vsm.page must be powers of two, got " +
+                                    std::to_string(m_layout.virtualTexels) + " and " +
+                                    std::to_string(m_layout.pageTexels));
+    if (m_layout.pageTexels > m_layout.virtualTexels)
+        throw std::invalid_argument("vsm.page (" + std::to_string(m_layout.pageTexels) +
+                                    ") exceeds vsm.virtual (" +
+                                    std::to_string(m_layout.virtualTexels) + ")");
+    // A window of fewer pages is no window: the camera's page sits at index P / 2, so P >= 8
+    // keeps at least 3 pages of the level's extent on each side of it.
+    if (m_layout.pagesPerSide() < 8)
+        throw std::invalid_argument(
+            "vsm.virtual / vsm.page must be at least 8 pages per side, got " +
+            std::to_string(m_layout.virtualTexels) + " / " + std::to_string(m_layout.pageTexels));
+    if (!device.features().clipDistance)
+        throw std::runtime_error(
+            "the vsm technique needs clip distances (shaderClipDistance), "
+            "which this device lacks");
+    m_tilesPerRow = uint32_t(std::ceil(std::sqrt(double(m_poolPages))));
+    const uint64_t atlas = uint64_t(m_tilesPerRow) * m_layout.pageTexels;
+    if (atlas > device.features().maxImageDimension2D)
+        throw std::runtime_error("vsm.pool=" + std::to_string(m_poolPages) + " pages of " +
+                                 std::to_string(m_layout.pageTexels) + "^2 texels need a " +
+                                 std::to_string(atlas) + "^2 atlas, beyond the device's " +
+                                 std::to_string(device.features().maxImageDimension2D));
+    const uint64_t p2 = uint64_t(m_layout.pagesPerSide()) * m_layout.pagesPerSide();
+    const uint64_t tableBytes = uint64_t(VSM_MAX_LEVELS) * p2 * 16;
+    m_poolBytes = atlas * atlas * 4;
+    if (tableBytes > device.features().maxStorageBufferRange)
+        throw std::runtime_error("vsm.virtual=" + std::to_string(m_layout.virtualTexels) +
+                                 " with vsm.page=" + std::to_string(m_layout.pageTexels) +
+                                 " needs a page table of " + std::to_string(tableBytes >> 20) +
+                                 " MiB, beyond one storage buffer on this device");
+    shadowmap::checkMapBytes(device, "vsm.pool=" + std::to_string(m_poolPages),
+                             m_poolBytes + tableBytes);
+    m_sampler = gpu::createNearestSampler(device);
+    m_mark = gpu::createComputePipeline(device, kVsmMarkCompSpv, sizeof(VsmPush));
+    m_alloc = gpu::createComputePipeline(device, kVsmAllocCompSpv, sizeof(VsmPush));
+    m_bin = gpu::createComputePipeline(device, kVsmBinCompSpv, sizeof(VsmPush));
+    m_apply = gpu::createComputePipeline(device, applySpirv(m_filter.kind), sizeof(VsmPush));
+    m_clear = gpu::GraphicsPipelineBuilder(device)
+                  .vertex(kVsmClearVertSpv)
+                  .depthFormat(VK_FORMAT_D32_SFLOAT)
+                  .depthTest(true, true, VK_COMPARE_OP_ALWAYS)
+                  .pushConstantBytes(sizeof(VsmPush))
+                  .build();
+    m_render = gpu::GraphicsPipelineBuilder(device)
+                   .vertex(kVsmRenderVertSpv)
+                   .depthFormat(VK_FORMAT_D32_SFLOAT)
+                   .depthTest(true, true, VK_COMPARE_OP_LESS)
+                   .depthClamp(device.features().depthClamp)
+                   .dynamicDepthBias(true)
+                   .pushConstantBytes(sizeof(VsmPush))
+                   .build();
+    const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+    const VkBufferUsageFlags filled = storage | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+    m_table = gpu::Buffer(device, tableBytes, filled);
+    m_state = gpu::Buffer(
+        device, sizeof(VsmState),
+        filled | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
+    m_free = gpu::Buffer(device, uint64_t(m_poolPages) * 4, storage);
+    m_dirty = gpu::Buffer(device, uint64_t(m_poolPages) * 4, storage);
+    m_pairs = gpu::Buffer(device, uint64_t(m_pairCapacity) * 8, storage);
+    m_stateHost = gpu::Buffer(device, sizeof(VsmState), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                              gpu::MemoryUse::Readback);
+    m_levels =
+        gpu::Buffer(device, sizeof(VsmLevel) * VSM_MAX_LEVELS, storage, gpu::MemoryUse::Upload);
+    m_light = gpu::Buffer(device, sizeof(render::LightXform), storage, gpu::MemoryUse::Upload);
+    m_moved = gpu::Buffer(device, sizeof(glm::vec4) * (kMaxMovedBoxes + 1), storage,
+                          gpu::MemoryUse::Upload);
+    gpu::ImageCreate pool;
+    pool.width = pool.height = uint32_t(atlas);
+    pool.format = VK_FORMAT_D32_SFLOAT;
+    pool.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
+    pool.name = "the vsm.pool atlas";
+    m_pool = gpu::Image(device, pool);
+}
+
+// The host's part of a frame: the epoch (a new one drops every page), the levels, the
+// casters that moved, the scene's draw table.
+void VsmTechnique::prepareFrame(const shadow::FrameContext& ctx) {
+    const scene::Scene& scene = ctx.scene.scene();
+    const scene::Bounds local = scene.bounds();
+    const glm::dvec3 lo = glm::dvec3(local.min) + scene.origin;
+    const glm::dvec3 hi = glm::dvec3(local.max) + scene.origin;
+    m_invalidate = !m_cache || m_needInit || m_invalidate;
+    const double pixelAngle = 2.0 * std::tan(0.5 * double(ctx.view.camera.fovY)) / ctx.view.height;
+    if (!m_epoch || !(m_epoch->light == ctx.view.light) || m_epoch->pixelAngle != pixelAngle ||
+        !epochHolds(*m_epoch, lo, hi)) {
+        m_epoch = makeEpoch(ctx.view.light, lo, hi, m_layout, pixelAngle);
+        m_invalidate = true;
+    }
+    std::vector<glm::vec4> moved = {glm::vec4(0.0f)};
+    if (m_scene != &ctx.scene) {
+        std::vector<MeshPrint> prints = meshPrints(scene);
+        auto boxes = movedBoxes(*m_epoch, m_prints, prints, kMaxMovedBoxes);
+        if (!boxes)
+            m_invalidate = true;
+        else
+            moved.insert(moved.end(), boxes->begin(), boxes->end());
+        m_prints = std::move(prints);
+        const render::DrawTable table = render::makeDrawTable(ctx.scene);
+        m_drawTable = gpu::Buffer(m_device, table.words.size() * sizeof(glm::uvec4),
+                                  VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, gpu::MemoryUse::Upload);
+        m_drawTable.upload(table.words.data(), m_drawTable.size());
+        m_triangles = table.triangles;
+        m_scene = &ctx.scene;
+    }
+    moved[0].x = float(moved.size() - 1);
+    m_moved.upload(moved.data(), moved.size() * sizeof(glm::vec4));
+    view::Box box;
+    box.extend(local.min + ctx.view.sceneOffset);
+    box.extend(local.max + ctx.view.sceneOffset);
+    const std::vector<VsmLevel> levels =
+        makeLevels(*m_epoch, ctx.view.camera.position, m_layout, box);
+    m_levelCount = uint32_t(levels.size());
+    m_levels.upload(levels.data(), levels.size() * sizeof(VsmLevel));
+    const render::LightXform light = render::hostLightXform(ctx.view, local, false);
+    m_light.upload(&light, sizeof light);
+    ++m_frame;
+}
+
+// The allocation shader's bindings (vsm_alloc.comp); `request` at binding 3.
+void VsmTechnique::bindAlloc(VkCommandBuffer cmd, graph::PassContext& c, const Bufs& d,
+                             graph::BufferHandle request) const {
+    m_alloc.bind(cmd);
+    m_alloc.pushBuffer(cmd, 0, kSsbo, m_levels.handle());
+    m_alloc.pushBuffer(cmd, 3, kSsbo, c.buffer(request));
+    m_alloc.pushBuffer(cmd, 5, kSsbo, c.buffer(d.table));
+    m_alloc.pushBuffer(cmd, 6, kSsbo, c.buffer(d.state));
+    m_alloc.pushBuffer(cmd, 7, kSsbo, c.buffer(d.free));
+    m_alloc.pushBuffer(cmd, 8, kSsbo, c.buffer(d.dirty));
+    m_alloc.pushBuffer(cmd, 9, kSsbo, m_moved.handle());
+}
+
+// RELEASE, GRANT (coarsest level first: the fallback), SETTLE, GRANT (the rest), SETTLE,
+// EVICT, GRANT, SETTLE; INIT first on the first frame.
+void VsmTechnique::recordAlloc(graph::PassContext& c, const Bufs& d, VsmPush pc, bool init) const {
+    VkCommandBuffer cmd = c.commandBuffer();
+    bindAlloc(cmd, c, d, d.request);
+    const uint32_t slots = m_levelCount * pc.pages.x * pc.pages.x;
+    const uint32_t last = m_levelCount - 1;
+    auto run = [&](uint32_t mode, uint32_t w, uint32_t count) {
+        pc.frame.z = mode;
+        pc.frame.w = w;
+        m_alloc.pushConstants(cmd, &pc, sizeof pc);
+        vkCmdDispatch(cmd, gpu::groupCount(count, 64), 1, 1);
+        computeBarrier(cmd);
+    };
+    if (init) run(VSM_ALLOC_INIT, 0, m_poolPages);
+    run(VSM_ALLOC_RELEASE, 0, slots);
+    run(VSM_ALLOC_GRANT, (last << 8) | (last + 1), slots);
+    run(VSM_ALLOC_SETTLE, 0, 1);
+    run(VSM_ALLOC_GRANT, last, slots);
+    run(VSM_ALLOC_SETTLE, 0, 1);
+    run(VSM_ALLOC_EVICT, 0, slots);
+    run(VSM_ALLOC_GRANT, 0x10000u | (last + 1), slots);
+    run(VSM_ALLOC_SETTLE, 0, 1);
+}
+
+Bufs VsmTechnique::importBuffers(graph::RenderGraph& g, uint64_t requestBytes) const {
+    auto imp = [&](const char* name, const gpu::Buffer& b) {
+        return g.importBuffer(name, {b.size()}, {b.handle(), b.usage()});
+    };
+    return {imp("vsm.state", m_state), imp("vsm.table", m_table),
+            imp("vsm.free", m_free),   imp("vsm.dirty", m_dirty),
+            imp("vsm.pairs", m_pairs), g.createBuffer("vsm.request", {requestBytes})};
+}
+
+VsmPush VsmTechnique::framePush(const shadow::FrameContext& ctx) const {
+    const uint32_t h = ctx.view.height;
+    VsmPush pc{};
+    pc.size = glm::uvec4(ctx.view.width, h, m_layout.virtualTexels, m_layout.pageTexels);
+    pc.pages = glm::uvec4(m_layout.pagesPerSide(), m_levelCount, m_poolPages, m_tilesPerRow);
+    pc.frame = glm::uvec4(m_frame, m_invalidate ? 1u : 0u, 0u, 0u);
+    const float reach = m_filter.reach();
+    pc.params = glm::vec4(m_filter.normalOffset * reach, m_filter.tapParameter(),
+                          2.0f * std::tan(0.5f * ctx.view.camera.fovY) / float(h) / m_density,
+                          m_filter.kind == FilterKind::Hard ? 0.0f : std::ceil(reach));
+    pc.sceneOffset = glm::vec4(ctx.view.sceneOffset, m_filter.receiverPlane ? 1.0f : 0.0f);
+    return pc;
+}
+
+Bufs VsmTechnique::addMarkAndAlloc(shadow::FrameContext& ctx, Bufs in, const VsmPush& pc) {
+    graph::RenderGraph& g = ctx.graph;
+    const bool init = m_needInit;
+    // The frame's counters and requests start at 0; the first frame also empties the table.
+    Bufs cleared = graph::addTypedPass<Bufs>(
+        g, "vsm.frame", graph::PassKind::Transfer,
+        [&](graph::PassBuilder& b, Bufs& d) {
+            d = in;
+            d.request = b.write(in.request, Usage::TransferDst, graph::Contents::Discard);
+            d.state = b.write(in.state, Usage::TransferDst);
+            d.table = b.write(in.table, Usage::TransferDst);
+        },
+        [init](const Bufs& d, graph::PassContext& c) {
+            VkCommandBuffer cmd = c.commandBuffer();
+            vkCmdFillBuffer(cmd, c.buffer(d.request), 0, VK_WHOLE_SIZE, 0u);
+            if (init) {
+                vkCmdFillBuffer(cmd, c.buffer(d.state), 0, VK_WHOLE_SIZE, 0u);
+                vkCmdFillBuffer(cmd, c.buffer(d.table), 0, VK_WHOLE_SIZE, 0u);
+            } else {
+                vkCmdFillBuffer(cmd, c.buffer(d.state), VSM_FRAME_COUNTERS_FIRST * 4,
+                                VSM_FRAME_COUNTERS_COUNT * 4, 0u);
+            }
+        });
+    const render::GBuffer gb = ctx.gbuffer;
+    const uint32_t w = ctx.view.width, h = ctx.view.height;
+    Bufs marked = graph::addTypedPass<Bufs>(
+        g, "vsm.mark", graph::PassKind::Compute,
+        [&](graph::PassBuilder& b, Bufs& d) {
+            d = cleared;
+            b.read(gb.position, Usage::Sampled);
+            b.read(gb.geoNormal, Usage::Sampled);
+            d.request = b.write(cleared.request, Usage::Storage);
+        },
+        [this, gb, pc, w, h](const Bufs& d, graph::PassContext& c) {
+            VkCommandBuffer cmd = c.commandBuffer();
+            m_mark.bind(cmd);
+            m_mark.pushBuffer(cmd, 0, kSsbo, m_levels.handle());
+            m_mark.pushImage(cmd, 1, kTex, c.imageView(gb.position), kRead, m_sampler);
+            m_mark.pushImage(cmd, 2, kTex, c.imageView(gb.geoNormal), kRead, m_sampler);
+            m_mark.pushBuffer(cmd, 3, kSsbo, c.buffer(d.request));
+            m_mark.pushBuffer(cmd, 4, kSsbo, m_light.handle());
+            m_mark.pushConstants(cmd, &pc, sizeof pc);
+            vkCmdDispatch(cmd, gpu::groupCount(w, 8), gpu::groupCount(h, 8), 1);
+        });
+    return graph::addTypedPass<Bufs>(
+        g, "vsm.alloc", graph::PassKind::Compute,
+        [&](graph::PassBuilder& b, Bufs& d) {
+            d = marked;
+            b.read(marked.request, Usage::Storage);
+            d.state = b.write(marked.state, Usage::Storage);
+            d.table = b.write(marked.table, Usage::Storage);
+            d.free = b.write(marked.free, Usage::Storage);
+            d.dirty = b.write(marked.dirty, Usage::Storage);
+        },
+        [this, pc, init](const Bufs& d, graph::PassContext& c) { recordAlloc(c, d, pc, init); });
+}
+
+Bufs VsmTechnique::addBin(shadow::FrameContext& ctx, Bufs in, VsmPush pc) {
+    const render::SceneBuffers sb = ctx.sceneBuffers;
+    const uint32_t triangles = m_triangles, capacity = m_pairCapacity;
+    return graph::addTypedPass<Bufs>(
+        ctx.graph, "vsm.bin", graph::PassKind::Compute,
+        [&](graph::PassBuilder& b, Bufs& d) {
+            d = in;
+            b.read(sb.vertices, Usage::Storage);
+            b.read(sb.indices, Usage::Storage);
+            b.read(in.table, Usage::Storage);
+            d.state = b.write(in.state, Usage::Storage);
+            d.pairs = b.write(in.pairs, Usage::Storage, graph::Contents::Discard);
+        },
+        [this, pc, sb, triangles, capacity](const Bufs& d, graph::PassContext& c) mutable {
+            VkCommandBuffer cmd = c.commandBuffer();
+            m_bin.bind(cmd);
+            m_bin.pushBuffer(cmd, 0, kSsbo, m_levels.handle());
+            m_bin.pushBuffer(cmd, 5, kSsbo, c.buffer(d.table));
+            m_bin.pushBuffer(cmd, 6, kSsbo, c.buffer(d.state));
+            m_bin.pushBuffer(cmd, 10, kSsbo, c.buffer(d.pairs));
+            m_bin.pushBuffer(cmd, 11, kSsbo, c.buffer(sb.indices));
+            m_bin.pushBuffer(cmd, 12, kSsbo, c.buffer(sb.vertices));
+            m_bin.pushBuffer(cmd, 13, kSsbo, m_drawTable.handle());
+            pc.frame.w = triangles;
+            m_bin.pushConstants(cmd, &pc, sizeof pc);
+            const uint32_t groups = std::max(1u, gpu::groupCount(triangles, 64));
+            vkCmdDispatch(cmd, std::min(groups, 65535u), gpu::groupCount(groups, 65535), 1);
+            computeBarrier(cmd);
+            // The draw commands from the pairs binned (SETTLE reads no request).
+            bindAlloc(cmd, c, d, d.dirty);
+            pc.frame.z = VSM_ALLOC_SETTLE;
+            pc.frame.w = capacity;
+            m_alloc.pushConstants(cmd, &pc, sizeof pc);
+            vkCmdDispatch(cmd, 1, 1, 1);
+        });
+}
+
+shadow::TechniqueOutput VsmTechnique::addPasses(shadow::FrameContext& ctx) {
+    prepareFrame(ctx);
+    const VsmPush pc = framePush(ctx);
+    graph::RenderGraph& g = ctx.graph;
+    const uint32_t pages = m_layout.pagesPerSide();
+    Bufs bufs = importBuffers(g, uint64_t(m_levelCount) * pages * pages * 4);
+    const bool init = m_needInit;
+    bufs = addMarkAndAlloc(ctx, bufs, pc);
+    bufs = addBin(ctx, bufs, pc);
+    graph::ImageHandle poolImage = g.importImage(
+        "vsm.pool", {m_pool.desc().width, m_pool.desc().height, 1, VK_FORMAT_D32_SFLOAT},
+        {m_pool.handle(), m_pool.view(), init ? VK_IMAGE_LAYOUT_UNDEFINED : kRead, kRead,
+         m_pool.desc().usage});
+    const render::SceneBuffers sb = ctx.sceneBuffers;
+    const float biasConstant = m_filter.biasConstant, biasSlope = m_filter.biasSlope;
+    struct Drawn {
+        graph::ImageHandle pool;
+    };
+    graph::ImageHandle pool =
+        graph::addTypedPass<Drawn>(
+            g, "vsm.render", graph::PassKind::Graphics,
+            [&](graph::PassBuilder& b, Drawn& d) {
+                b.read(sb.vertices, Usage::Storage);
+                b.read(sb.indices, Usage::Storage);
+                b.read(bufs.state, Usage::Indirect);
+                b.read(bufs.table, Usage::Storage);
+                b.read(bufs.dirty, Usage::Storage);
+                b.read(bufs.pairs, Usage::Storage);
+                d.pool = b.write(poolImage, Usage::DepthAttachment, graph::Contents::Keep);
+            },
+            [this, pc, sb, bufs, biasConstant, biasSlope](const Drawn& d, graph::PassContext& c) {
+                VkCommandBuffer cmd = c.commandBuffer();
+                render::beginSquareDepthRendering(cmd, c.imageView(d.pool), m_pool.desc().width,
+                                                  render::DepthTarget::Keep);
+                m_clear.bind(cmd);
+                m_clear.pushBuffer(cmd, 0, kSsbo, m_levels.handle());
+                m_clear.pushBuffer(cmd, 5, kSsbo, c.buffer(bufs.table));
+                m_clear.pushBuffer(cmd, 8, kSsbo, c.buffer(bufs.dirty));
+                m_clear.pushConstants(cmd, &pc, sizeof pc);
+                vkCmdSetDepthBiasEnable(cmd, VK_FALSE);
+                vkCmdDrawIndirect(cmd, c.buffer(bufs.state), offsetof(VsmState, clearDraw), 1, 0);
+                m_render.bind(cmd);
+                m_render.pushBuffer(cmd, 0, kSsbo, m_levels.handle());
+                m_render.pushBuffer(cmd, 5, kSsbo, c.buffer(bufs.table));
+                m_render.pushBuffer(cmd, 10, kSsbo, c.buffer(bufs.pairs));
+                m_render.pushBuffer(cmd, 11, kSsbo, c.buffer(sb.indices));
+                m_render.pushBuffer(cmd, 12, kSsbo, c.buffer(sb.vertices));
+                m_render.pushBuffer(cmd, 13, kSsbo, m_drawTable.handle());
+                m_render.pushConstants(cmd, &pc, sizeof pc);
+                // Bias off is a disabled stage, not a zero bias (light_depth_pass.cpp).
+                const bool bias = biasConstant != 0.0f || biasSlope != 0.0f;
+                vkCmdSetDepthBiasEnable(cmd, bias ? VK_TRUE : VK_FALSE);
+                vkCmdSetDepthBias(cmd, biasConstant, 0.0f, biasSlope);
+                vkCmdDrawIndirect(cmd, c.buffer(bufs.state), offsetof(VsmState, renderDraw), 1, 0);
+                vkCmdEndRendering(cmd);
+            })
+            .pool;
+    shadow::TechniqueOutput out;
+    out.visibility = addApply(ctx, bufs, pool, pc);
+    m_needInit = false;
+    m_invalidate = false;
+    return out;
+}
+
+graph::ImageHandle VsmTechnique::addApply(shadow::FrameContext& ctx, Bufs bufs,
+                                          graph::ImageHandle pool, const VsmPush& pc) {
+    graph::RenderGraph& g = ctx.graph;
+    const render::GBuffer gb = ctx.gbuffer;
+    const uint32_t w = ctx.view.width, h = ctx.view.height;
+    struct Applied {
+        graph::ImageHandle vis;
+        graph::BufferHandle state;
+    };
+    Applied applied = graph::addTypedPass<Applied>(
+        g, "vsm.apply", graph::PassKind::Compute,
+        [&](graph::PassBuilder& b, Applied& d) {
+            b.read(gb.position, Usage::Sampled);
+            b.read(gb.geoNormal, Usage::Sampled);
+            b.read(pool, Usage::Sampled);
+            b.read(bufs.table, Usage::Storage);
+            d.state = b.write(bufs.state, Usage::Storage);
+            d.vis = b.write(g.createImage("visibility/vsm", {w, h, 1, render::kVisibilityFormat}),
+                            Usage::Storage, graph::Contents::Discard);
+        },
+        [this, gb, pc, w, h, pool, table = bufs.table](const Applied& d, graph::PassContext& c) {
+            VkCommandBuffer cmd = c.commandBuffer();
+            m_apply.bind(cmd);
+            m_apply.pushBuffer(cmd, 0, kSsbo, m_levels.handle());
+            m_apply.pushImage(cmd, 1, kTex, c.imageView(gb.position), kRead, m_sampler);
+            m_apply.pushImage(cmd, 2, kTex, c.imageView(gb.geoNormal), kRead, m_sampler);
+            m_apply.pushBuffer(cmd, 4, kSsbo, m_light.handle());
+            m_apply.pushBuffer(cmd, 5, kSsbo, c.buffer(table));
+            m_apply.pushBuffer(cmd, 6, kSsbo, c.buffer(d.state));
+            m_apply.pushImage(cmd, 14, kTex, c.imageView(pool), kRead, m_sampler);
+            m_apply.pushImage(cmd, 15, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, c.imageView(d.vis),
+                              VK_IMAGE_LAYOUT_GENERAL, VK_NULL_HANDLE);
+            m_apply.pushConstants(cmd, &pc, sizeof pc);
+            vkCmdDispatch(cmd, gpu::groupCount(w, 8), gpu::groupCount(h, 8), 1);
+        });
+    render::addBufferReadback(g, applied.state, m_stateHost);
+    return applied.vis;
+}
+
+std::map<std::string, double> VsmTechnique::counters() const {
+    VsmState s{};
+    m_stateHost.download(&s, sizeof s);
+    auto* self = const_cast<VsmTechnique*>(this);
+    // More pairs than the buffer held: grow it, and draw every page again next frame (this
+    // frame's new pages missed casters).
+    if (s.pairs > m_pairCapacity) {
+        const uint64_t limit = m_device.features().maxStorageBufferRange / 8;
+        self->m_pairCapacity = uint32_t(std::min<uint64_t>(2ull * s.pairs, limit));
+        self->m_pairs = gpu::Buffer(m_device, uint64_t(self->m_pairCapacity) * 8,
+                                    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+        self->m_invalidate = true;
+    }
+    self->m_last = s;
+    const double requested = s.requested;
+    return {
+        {"pages_requested", requested},
+        {"pages_cached", double(s.cached)},
+        {"pages_rendered", double(s.dirtyCount)},
+        {"pages_evicted", double(s.evicted)},
+        {"pages_released", double(s.released)},
+        {"pool_short", double(s.poolShort)},
+        {"unresolved_samples", double(s.unresolved)},
+        {"caster_pairs", double(s.pairs)},
+        {"cache_hit_rate", requested > 0 ? double(s.cached) / requested : 0.0},
+        {"pool_pages", double(m_poolPages)},
+        {"pages_resident", double(m_poolPages - s.freeCount)},
+        {"bytes_pool", double(m_poolBytes)},
+        {"levels", double(m_levelCount)},
+        {"virtual", double(m_layout.virtualTexels)},
+    };
+}
+
+const shadow::TechniqueInfo kVsm{
+    "vsm",
+    "virtual shadow map: clipmap levels of sparse pages allocated where the visible samples need "
+    "them, drawn into a physical pool and cached while light and casters stay still",
+    shadow::concatParams(
+        {
+            ParamDecl::integer("virtual", 16384, 1024, 65536,
+                               "virtual texels per side of each level (a power of two)"),
+            ParamDecl::integer("page", 128, 32, 512, "texels per side of a page (a power of two)"),
+            ParamDecl::integer("levels", 12, 1, VSM_MAX_LEVELS,
+                               "clipmap levels of a directional light, each twice the last's "
+                               "extent (a spot light has one virtual map)"),
+            ParamDecl::real("extent", 0.0, 0.0, 1e7,
+                            "world side of level 0 (directional); 0 = auto: the coarsest level "
+                            "spans twice the scene's diameter"),
+            ParamDecl::real("density", 2.0, 0.25, 16.0,
+                            "texels per pixel footprint a sample's level gives at least (the "
+                            "footprint: view depth times the angle of one pixel)"),
+            ParamDecl::integer("pool", 1024, 16, 16384,
+                               "physical pages (the pool's memory: pool x page^2 x 4 bytes)"),
+            ParamDecl::boolean("cache", true,
+                               "keep drawn pages between frames while the light and the casters "
+                               "over them stay still (off: every page drawn every frame)"),
+        },
+        shadowmap::mapFilterParams({FilterKind::Hard, FilterKind::Pcf, FilterKind::Poisson})),
+    [](gpu::Device& device, const shadow::ParamSet& p) {
+        return std::make_unique<VsmTechnique>(device, p);
+    },
+    {
+        Out::counter("pages_requested", "pages", "pages the frame's samples asked for"),
+        Out::counter("pages_cached", "pages", "of them, drawn in an earlier frame and kept"),
+        Out::counter("pages_rendered", "pages", "pages allocated and drawn this frame"),
+        Out::counter("pages_evicted", "pages", "cached pages given up for newly asked ones"),
+        Out::counter("pages_released", "pages", "pages freed as stale (moved casters, light)"),
+        Out::counter("pool_short", "pages", "pages asked for that the full pool could not hold"),
+        Out::counter("unresolved_samples", "samples",
+                     "samples no level could serve (pool full): lit"),
+        Out::counter("caster_pairs", "pairs", "(triangle, page) pairs drawn this frame"),
+        Out::counter("cache_hit_rate", "fraction", "pages_cached / pages_requested"),
+        Out::counter("pool_pages", "pages", "the physical pool's pages"),
+        Out::counter("pages_resident", "pages", "pool pages holding a page after the frame"),
+        Out::counter("bytes_pool", "bytes", "the pool atlas (D32)"),
+        Out::counter("levels", "levels", "virtual maps in use (clipmap levels, 1 for a spot)"),
+        Out::counter("virtual", "texels", "virtual texels per side of a level"),
+    }};
+// Not registered yet (issue #23 is open): at 1920x1080 on default_dueling.json some pages miss
+// a caster's shadow (0.08 % of interior pixels falsely lit, at every vsm.density), while the
+// same view at 960x540 matches the reference; a developer build registers it with
+// -DSHADOWLAB_VSM_PREVIEW=ON to work on that.
+#ifdef SHADOWLAB_VSM_PREVIEW
+SHADOWLAB_REGISTER_TECHNIQUE(kVsm);
+#else
+[[maybe_unused]] const shadow::TechniqueInfo* const kVsmUnregistered = &kVsm;
+#endif
+
+}  // namespace
+
+}  // namespace shadowlab::vsm
