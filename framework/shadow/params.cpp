@@ -1,6 +1,7 @@
 #include "framework/shadow/params.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <sstream>
 
@@ -38,6 +39,15 @@ bool parseFloat(const std::string& text, double& out) {
 }
 
 }  // namespace
+
+std::optional<bool> parseBoolText(const std::string& text) {
+    std::string lower = text;
+    std::transform(lower.begin(), lower.end(), lower.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
+    if (lower == "true" || lower == "1" || lower == "yes" || lower == "on") return true;
+    if (lower == "false" || lower == "0" || lower == "no" || lower == "off") return false;
+    return std::nullopt;
+}
 
 const char* toString(ParamType type) {
     switch (type) {
@@ -174,15 +184,14 @@ void ParamDecl::validate(const ParamValue& v, const std::string& qualified) cons
 ParamValue ParamDecl::parse(const std::string& text, const std::string& qualified) const {
     ParamValue v;
     auto bad = [&]() -> ParamValue {
-        throw ParamError("parameter '" + qualified + "' must be " + rangeText() + ", got '" + text +
-                         "'");
+        const std::string also = type == ParamType::Bool ? " (or 1/0, yes/no, on/off)" : "";
+        throw ParamError("parameter '" + qualified + "' must be " + rangeText() + also + ", got '" +
+                         text + "'");
     };
     switch (type) {
         case ParamType::Bool:
-            if (text == "true" || text == "1" || text == "on")
-                v = true;
-            else if (text == "false" || text == "0" || text == "off")
-                v = false;
+            if (const std::optional<bool> b = parseBoolText(text))
+                v = *b;
             else
                 return bad();
             break;
@@ -212,6 +221,10 @@ ParamValue ParamDecl::parse(const std::string& text, const std::string& qualifie
 
 ParamValue ParamDecl::fromJson(const nlohmann::json& j, const std::string& qualified) const {
     if (j.is_string()) return parse(j.get<std::string>(), qualified);
+    // A number where text is expected reads as its text: 0/1 for a boolean, 32 for the enum
+    // choice "32" (izb.spp), as on the command line.
+    if ((type == ParamType::Bool || type == ParamType::Enum) && j.is_number_integer())
+        return parse(j.dump(), qualified);
     ParamValue v;
     if (type == ParamType::Bool && j.is_boolean())
         v = j.get<bool>();

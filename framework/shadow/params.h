@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -26,6 +27,11 @@ enum class ParamType {
 const char* toString(ParamType type);
 
 using ParamValue = std::variant<bool, int64_t, double, std::string>;
+
+// The spellings of a boolean everywhere a user writes one (--set, sweep files, viewer configs,
+// command-line switches): true/false, 1/0, yes/no, on/off, in any case. Empty when `text` is
+// none of them.
+std::optional<bool> parseBoolText(const std::string& text);
 
 struct ParamDecl {
     std::string name;  // technique-local ("grid"); qualified as "<technique>.<name>"

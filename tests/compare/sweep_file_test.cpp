@@ -54,6 +54,20 @@ TEST(SweepFile, ExpandsTheCartesianProductInFileOrder) {
     EXPECT_EQ(plan.hash.size(), 16u);
 }
 
+// Values as the command line takes them: a JSON number for a numeric enum, every spelling of a
+// boolean; each stored in its canonical text.
+TEST(SweepFile, NumbersForNumericEnumsAndBooleanSpellings) {
+    const Sweep s = parse(R"({"scenes": ["default"], "configurations": [
+          {"technique": "izb", "set": {"izb.spp": 32, "izb.cull": "no"},
+           "sweep": {"izb.nlcull": ["yes", 0, "on", false]}}]})");
+    ASSERT_EQ(s.entries.size(), 1u);
+    EXPECT_EQ(s.entries[0].sets, (std::vector<std::pair<std::string, std::string>>{
+                                     {"izb.spp", "32"}, {"izb.cull", "false"}}));
+    ASSERT_EQ(s.entries[0].ranges.size(), 1u);
+    EXPECT_EQ(s.entries[0].ranges[0].second,
+              (std::vector<std::string>{"true", "false", "true", "false"}));
+}
+
 TEST(SweepFile, IdsDependOnTheirOwnRunOnly) {
     const char* base = R"({"scenes": ["default"], "configurations": [
         {"name": "a", "technique": "shadowmap", "sweep": {"shadowmap.resolution": [%s]}},

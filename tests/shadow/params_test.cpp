@@ -64,11 +64,48 @@ TEST(Params, InvalidValuesAreRefusedWithTheRange) {
 }
 
 TEST(Params, JsonValuesAreValidatedToo) {
-    const ParamDecl& grid = sample().decl("grid");
+    const ParamSet set = sample();  // decl() refers into it
+    const ParamDecl& grid = set.decl("grid");
     EXPECT_EQ(std::get<int64_t>(grid.fromJson(nlohmann::json(1024), "izb.grid")), 1024);
     EXPECT_EQ(std::get<int64_t>(grid.fromJson(nlohmann::json("auto"), "izb.grid")), 0);
     EXPECT_THROW(grid.fromJson(nlohmann::json(1.5), "izb.grid"), ParamError);
     EXPECT_THROW(grid.fromJson(nlohmann::json(true), "izb.grid"), ParamError);
+}
+
+// Every spelling of a boolean a user may write, on the command line and in JSON files alike.
+TEST(Params, BooleansAcceptEverySpelling) {
+    ParamSet p = sample();
+    for (const char* yes : {"true", "1", "yes", "on", "YES", "True"}) {
+        p.assign("cull=false");
+        p.assign(std::string("cull=") + yes);
+        EXPECT_TRUE(p.getBool("cull")) << yes;
+    }
+    for (const char* no : {"false", "0", "no", "off", "Off"}) {
+        p.assign("cull=true");
+        p.assign(std::string("cull=") + no);
+        EXPECT_FALSE(p.getBool("cull")) << no;
+    }
+    const std::string refusal = errorOf(p, "cull=maybe");
+    EXPECT_NE(refusal.find("yes/no"), std::string::npos) << refusal;
+    const ParamDecl& cull = p.decl("cull");
+    EXPECT_TRUE(std::get<bool>(cull.fromJson(nlohmann::json("yes"), "izb.cull")));
+    EXPECT_FALSE(std::get<bool>(cull.fromJson(nlohmann::json(0), "izb.cull")));
+    EXPECT_THROW(cull.fromJson(nlohmann::json(2), "izb.cull"), ParamError);
+}
+
+// A JSON number names the enum choice that is its text (izb.spp: "1" or "32"), as `--set
+// izb.spp=32` does.
+TEST(Params, NumbersNameNumericEnumChoices) {
+    const ParamDecl spp = ParamDecl::choice("spp", "1", {"1", "32"}, "samples per pixel");
+    EXPECT_EQ(std::get<std::string>(spp.fromJson(nlohmann::json(32), "izb.spp")), "32");
+    EXPECT_EQ(std::get<std::string>(spp.fromJson(nlohmann::json("32"), "izb.spp")), "32");
+    try {
+        spp.fromJson(nlohmann::json(7), "izb.spp");
+        ADD_FAILURE() << "7 is no choice";
+    } catch (const ParamError& e) {
+        EXPECT_NE(std::string(e.what()).find("one of: 1, 32, got '7'"), std::string::npos)
+            << e.what();
+    }
 }
 
 TEST(Params, BadDefaultIsAProgrammingError) {
