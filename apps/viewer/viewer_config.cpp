@@ -172,6 +172,25 @@ PaneConfig Reader::pane(const json& o, const std::string& where, PaneConfig base
             fail(at(where, "show"),
                  "'" + p.show + "' is not one of lit, visibility, error, flicker, debug:<name>");
     }
+    // Checked after the technique is known (a pane may inherit either): a debug image the
+    // technique never draws would be a blank pane. One whose `when` is unmet is kept, as the
+    // panel can switch it on (izb.stats).
+    if (p.show.rfind("debug:", 0) == 0) {
+        const std::string image = p.show.substr(6);
+        const shadow::TechniqueInfo* info = shadow::Registry::instance().find(p.technique);
+        std::string known;
+        bool declared = false;
+        for (const shadow::OutputDecl& d :
+             info ? info->outputs : std::vector<shadow::OutputDecl>{}) {
+            if (d.kind != shadow::OutputDecl::Kind::DebugImage) continue;
+            declared |= d.matches(image);
+            known += (known.empty() ? "" : ", ") + d.name;
+        }
+        if (!declared)
+            fail(at(where, "show"), "technique '" + p.technique + "' has no debug image '" + image +
+                                        "' (" +
+                                        (known.empty() ? "it has none" : "it has: " + known) + ")");
+    }
     return p;
 }
 

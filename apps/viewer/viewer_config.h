@@ -24,10 +24,11 @@
 //       { "technique": "izb",            a registered technique, or "none" (no shadows)
 //         "set": { "izb.grid": 1024 },   parameter values: qualified or local names; numbers,
 //                                        booleans or strings ("auto"), validated against the
-//                                        technique's declarations
+//                                        technique's declarations; as --set takes them
+//                                        (true/1/yes/on, "izb.spp": 32)
 //         "show": "lit" }                lit | visibility | error (against the reference) |
 //     ],                                 flicker (against a reference of every frame) |
-//                                        debug:<name> (a technique's debug image)
+//                                        debug:<name> (a debug image the technique declares)
 //     "window": [1280, 720]              window size in pixels, each in 1..16384
 //   }
 //

@@ -246,6 +246,23 @@ TEST(ViewerConfig, SetNamesAreQualifiedAndValuesCanonical) {
     EXPECT_EQ(c.panes[0].sets, expected);
 }
 
+// JSON numbers for a numeric enum (izb.spp: "1" or "32") and every spelling of a boolean, as
+// `--set` takes them.
+TEST(ViewerConfig, NumbersForNumericEnumsAndBooleanSpellings) {
+    const ViewerConfig c = parseViewerConfig(json::parse(R"({"layout": "two", "panes": [
+        {"technique": "izb", "set": {"izb.spp": 32, "izb.cull": "yes"}},
+        {"technique": "izb", "set": {"izb.spp": 1, "izb.cull": 0, "izb.stats": "on"}}]})"),
+                                             "memory");
+    EXPECT_EQ(c.panes[0].sets, (std::vector<std::pair<std::string, std::string>>{
+                                   {"izb.cull", "true"}, {"izb.spp", "32"}}));
+    EXPECT_EQ(c.panes[1].sets,
+              (std::vector<std::pair<std::string, std::string>>{
+                  {"izb.cull", "false"}, {"izb.spp", "1"}, {"izb.stats", "true"}}));
+    const std::string refused =
+        refusal(json::parse(R"({"panes": [{"technique": "izb", "set": {"izb.spp": 7}}]})"));
+    EXPECT_NE(refused.find("one of: 1, 32, got '7'"), std::string::npos) << refused;
+}
+
 TEST(ViewerConfig, LightAnglesSurviveTheSceneToggle) {
     ViewerConfig c = parseViewerConfig(json::object(), "memory");  // with its two panes
     c.lightFromScene = true;
@@ -322,6 +339,11 @@ TEST(ViewerConfig, RefusesEveryBadValueWithOneSentence) {
         {R"({"layout": 2})", {"layout", "expected a string"}},
         {R"({"panes": [{"show": "shadows"}]})", {"panes[0].show", "'shadows' is not one of"}},
         {R"({"panes": [{"show": "debug:"}]})", {"panes[0].show", "'debug:'"}},
+        // a debug image the technique never draws would be a blank pane
+        {R"({"panes": [{"technique": "izb", "show": "debug:nope"}]})",
+         {"panes[0].show", "technique 'izb' has no debug image 'nope'", "list_length"}},
+        {R"({"panes": [{"technique": "none", "show": "debug:list_length"}]})",
+         {"panes[0].show", "it has none"}},
         {R"({"window": [0, 720]})", {"window", "1..16384"}},
         {R"({"window": [1280]})", {"window", "expected [width, height]"}},
         {R"({"window": [1280.5, 720]})", {"window", "integer"}},
