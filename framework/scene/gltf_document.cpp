@@ -2,9 +2,12 @@
 #define TINYGLTF_IMPLEMENTATION
 #define STB_IMAGE_IMPLEMENTATION
 #define TINYGLTF_NO_STB_IMAGE_WRITE  // we never write glTF
-#define TINYGLTF_NO_EXTERNAL_IMAGE   // external images are read only when an alpha-tested material needs one
+#define TINYGLTF_NO_EXTERNAL_IMAGE   // external images are read only when an alpha-tested material
+                                     // needs one
 #include "framework/scene/gltf_document.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cstring>
 #include <fstream>
 #include <set>
@@ -56,6 +59,13 @@ bool isGlb(const std::vector<unsigned char>& bytes) {
 
 // The JSON text of a .gltf, or the JSON chunk of a .glb after checking the framing.
 std::string jsonText(const fs::path& file, const std::vector<unsigned char>& bytes) {
+    // Said as it is: parsed as JSON, an empty or foreign file would be "not valid JSON".
+    if (bytes.empty()) refuse(file, "the file is empty");
+    std::string ext = file.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
+    if (ext == ".glb" && !isGlb(bytes))
+        refuse(file, "the file is not a GLB container (it does not start with 'glTF')");
     if (!isGlb(bytes)) return std::string(bytes.begin(), bytes.end());
     if (bytes.size() < 20) refuse(file, "the GLB file is truncated before its first chunk");
     const uint32_t version = readU32(&bytes[4]);

@@ -39,6 +39,13 @@ Scene loadModel(const fs::path& file, const ModelPlacement& placement) {
 }
 
 Scene loadScene(const fs::path& file) {
+    // Before the extension: a folder or a typo is not "an unsupported extension". The whole
+    // path is named, as the file name of a folder ("/tmp/") can be empty.
+    std::error_code ec;
+    if (fs::is_directory(file, ec))
+        throw SceneError("'" + file.string() +
+                         "' is a folder, not a scene file (.json, .gltf, .glb, .obj).");
+    if (!fs::exists(file, ec)) refuse(file, "the file does not exist (" + file.string() + ")");
     if (lowerExtension(file) == ".json") return loadSceneFile(file);
     if (lowerExtension(file) != ".gltf" && lowerExtension(file) != ".glb" &&
         lowerExtension(file) != ".obj")

@@ -125,10 +125,11 @@ Mesh groupMesh(const fs::path& file, const tinyobj::ObjReader& reader,
         for (int c = 0; c < 3; ++c) {
             const tinyobj::index_t& ix = m.indices[3 * f + size_t(c)];
             if (ix.vertex_index < 0 || size_t(ix.vertex_index) >= vertexCount)
-                refuse(file, "face " + std::to_string(f) + " of shape '" + shape.name +
-                                 "' uses vertex " + std::to_string(ix.vertex_index) +
+                // Numbered from 1 as in the file (tinyobjloader's indices start at 0).
+                refuse(file, "face " + std::to_string(f + 1) + " of shape '" + shape.name +
+                                 "' uses vertex " + std::to_string(int64_t(ix.vertex_index) + 1) +
                                  ", which is out of range for " + std::to_string(vertexCount) +
-                                 " vertices");
+                                 " vertices (numbered from 1)");
             if (ix.normal_index < 0 || size_t(ix.normal_index) >= normalCount) haveNormals = false;
         }
     const glm::dmat4& world = placement.transform;
@@ -197,7 +198,7 @@ Scene loadObj(const fs::path& file, const ModelPlacement& placement) {
         std::map<int, std::vector<size_t>> facesByMaterial;
         for (size_t f = 0; f < m.num_face_vertices.size(); ++f) {
             if (m.num_face_vertices[f] != 3 || 3 * f + 2 >= m.indices.size())
-                refuse(file, "face " + std::to_string(f) + " of shape '" + shape.name +
+                refuse(file, "face " + std::to_string(f + 1) + " of shape '" + shape.name +
                                  "' was not triangulated");
             int mat = f < m.material_ids.size() ? m.material_ids[f] : -1;
             if (mat < 0 || size_t(mat) >= reader.GetMaterials().size()) mat = -1;

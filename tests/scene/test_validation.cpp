@@ -156,6 +156,34 @@ TEST(Validation, MissingFileIsRefused) {
     expectRefused(dir.path() / "nope.gltf", "does not exist");
     expectRefused(dir.path() / "nope.obj", "does not exist");
     expectRefused(dir.path() / "nope.json", "does not exist");
+    expectRefused(dir.path() / "nope.txt", "does not exist");  // not "extension not supported"
+}
+
+// What a user gets wrong is said as it is, not as what a parser made of it.
+TEST(Validation, EmptyFilesAndFoldersAreNamedAsSuch) {
+    TempDir dir;
+    expectRefused(dir.write("empty.glb", ""), "the file is empty");
+    expectRefused(dir.write("empty.gltf", ""), "the file is empty");
+    expectRefused(dir.write("text.glb", "{\"asset\": {\"version\": \"2.0\"}}"),
+                  "not a GLB container");
+    fs::create_directories(dir.path() / "models");
+    for (const fs::path folder : {dir.path() / "models", dir.path() / "models/"}) {
+        try {
+            loadScene(folder);
+            ADD_FAILURE() << "a folder loaded";
+        } catch (const SceneError& e) {
+            EXPECT_NE(std::string(e.what()).find("is a folder, not a scene file"),
+                      std::string::npos)
+                << e.what();
+        }
+    }
+}
+
+// OBJ numbers faces and vertices from 1; so does the refusal.
+TEST(Validation, ObjIndicesAreReportedAsTheFileNumbersThem) {
+    TempDir dir;
+    expectRefused(dir.write("bad.obj", "v 0 0 0\nv 0 0 1\nv 1 0 1\nf 1 2 3\nf 1 2 9\n"),
+                  "face 2 of shape '' uses vertex 9, which is out of range for 3 vertices");
 }
 
 TEST(Validation, BadRangesAndTypesAreRefused) {
