@@ -219,10 +219,45 @@ BenchOptions withTechnique(BenchOptions opt) {
     return opt;
 }
 
+namespace {
+
+// The floor rasterises at the technique's light-space grid, which its declared "grid" counter
+// reports: a technique without one (the reference) is refused here, not after its first run.
+void checkFloor(const BenchOptions& opt) {
+    if (!opt.floor) return;
+    const shadow::TechniqueInfo& info = shadow::Registry::instance().get(opt.technique);
+    const bool grid = std::any_of(info.outputs.begin(), info.outputs.end(), [](const auto& o) {
+        return o.kind == shadow::OutputDecl::Kind::Counter && o.matches("grid");
+    });
+    if (!grid)
+        throw std::invalid_argument(
+            "--floor needs a technique with a light-space grid (a 'grid' "
+            "counter); '" +
+            opt.technique + "' has none");
+}
+
+// Everything the options alone decide, with the technique resolved: the configurations.
+std::vector<Config> planBench(const BenchOptions& opt) {
+    if (opt.frames < 1) throw std::invalid_argument("--frames must be at least 1");
+    if (opt.out.empty()) throw std::invalid_argument("the results file name is empty");
+    for (auto [w, h] : opt.sizes)
+        if (w == 0 || h == 0 || w > 16384 || h > 16384)
+            throw std::invalid_argument("image size " + std::to_string(w) + "x" +
+                                        std::to_string(h) + " is outside 1..16384");
+    std::vector<Config> configs = makeConfigs(opt);
+    checkFloor(opt);
+    return configs;
+}
+
+}  // namespace
+
+void checkBenchOptions(const BenchOptions& options) {
+    planBench(withTechnique(options));
+}
+
 void runBench(const BenchOptions& options) {
     const BenchOptions opt = withTechnique(options);
-    if (opt.frames < 1) throw std::invalid_argument("--frames must be at least 1");
-    const std::vector<Config> configs = makeConfigs(opt);
+    const std::vector<Config> configs = planBench(opt);
     // Before any GPU work (the results file is written after each configuration).
     metrics::requireWritableFolder(std::filesystem::absolute(opt.out).parent_path(),
                                    "results file's folder");
@@ -230,10 +265,6 @@ void runBench(const BenchOptions& options) {
     if (scenes.empty()) scenes.push_back("default");
     auto sizes = opt.sizes;
     if (sizes.empty()) sizes.push_back({1280, 720});
-    for (auto [w, h] : sizes)
-        if (w == 0 || h == 0 || w > 16384 || h > 16384)
-            throw std::invalid_argument("image size " + std::to_string(w) + "x" +
-                                        std::to_string(h) + " is outside 1..16384");
 
     gpu::Device device({opt.validation, opt.deviceName});
     nlohmann::json doc = {{"device", device.info().name},   {"driver", device.info().driver},

@@ -33,8 +33,13 @@ struct BenchOptions {
     std::filesystem::path out = "bench.json";
 };
 
-// Throws on bad input before any GPU work; the JSON file is rewritten (atomically) after every
-// configuration, so an interrupted run keeps what it measured.
+// What the options alone decide (the technique, every configuration's parameters and their
+// combinations, sizes, --floor's grid), before any file or device: throws
+// std::invalid_argument.
+void checkBenchOptions(const BenchOptions& options);
+
+// Checks as checkBenchOptions first. Throws on bad input before any GPU work; the JSON file is
+// rewritten (atomically) after every configuration, so an interrupted run keeps what it measured.
 void runBench(const BenchOptions& options);
 
 }  // namespace shadowlab::app

@@ -1,11 +1,9 @@
 #pragma once
-// The shadowlab command line as a function, so tests drive exactly what users type.
-//   shadowlab render [--scene FILE] [--out DIR] [--width W] [--height H] [--device NAME]
-//                    [--technique NAME] [--set NAME=VALUE ...] [--frames N] [--warmup N]
-//                    [--validation]
-//   shadowlab techniques
-//   shadowlab devices
-// Every failure prints one sentence to stderr and returns a non-zero code.
+// The shadowlab command line as a function, so tests drive exactly what users type:
+//   shadowlab COMMAND [OPTIONS]   (render, bench, compare, techniques, devices)
+//   shadowlab help [COMMAND] | shadowlab COMMAND --help | shadowlab --version
+// Returns the exit code: 0, 1 when the command failed, 2 when the command line is wrong. Every
+// failure prints one line to stderr (a usage error with a pointer to the command's --help).
 
 #include <string>
 #include <vector>

@@ -2,9 +2,11 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <stdexcept>
 
 #include "apps/compare/compare_runner.h"
+#include "apps/compare/sweep_file.h"
 
 namespace shadowlab::app {
 
@@ -29,68 +31,76 @@ std::string quoted(const std::vector<std::string>& args) {
     return out;
 }
 
-}  // namespace
-
-int runCompareCommand(const std::vector<std::string>& args) {
+struct CompareArgs {
     compare::CompareOptions opt;
-    opt.command = quoted(args);
     std::vector<std::filesystem::path> merge;
-    bool merging = false, outGiven = false;
-    for (size_t i = 0; i < args.size(); ++i) {
-        const std::string& a = args[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= args.size() || args[i + 1].rfind("--", 0) == 0)
-                throw std::invalid_argument(a + " needs a value");
-            return args[++i];
-        };
-        if (a == "--sweep") {
-            opt.sweepFile = value();
-        } else if (a == "--scene") {
-            opt.scenes.push_back(value());
-        } else if (a == "--size") {
-            const std::string text = value();
-            unsigned w = 0, h = 0;
-            char tail = 0;
-            if (std::sscanf(text.c_str(), "%ux%u%c", &w, &h, &tail) != 2 || w == 0 || h == 0 ||
-                w > 16384 || h > 16384)
-                throw std::invalid_argument("--size expects WxH with both in 1..16384, got '" +
-                                            text + "'");
-            opt.sizes.push_back({w, h});
-        } else if (a == "--retry-failed") {
-            opt.retryFailed = true;
-        } else if (a == "--out") {
-            opt.out = value();
-            outGiven = true;
-        } else if (a == "--shard") {
-            opt.shard = value();
-        } else if (a == "--device") {
-            opt.deviceName = value();
-        } else if (a == "--validation") {
-            opt.validation = true;
-        } else if (a == "--png-plots") {
-            opt.pngPlots = true;
-        } else if (a == "--merge") {
-            merging = true;
-            while (i + 1 < args.size() && args[i + 1].rfind("--", 0) != 0)
-                merge.push_back(args[++i]);
-            if (merge.empty()) throw std::invalid_argument("--merge needs the shard directories");
-        } else {
-            throw std::invalid_argument("unknown option '" + a + "' for compare");
-        }
-    }
-    compare::CompareSummary s;
-    if (merging) {
-        if (!outGiven) throw std::invalid_argument("--merge needs --out DIR for the joined report");
-        if (!opt.sweepFile.empty() || !opt.shard.empty() || !opt.scenes.empty() ||
-            !opt.sizes.empty() || opt.retryFailed)
+    bool outGiven = false;
+};
+
+CommandSpec compareSpec(CompareArgs& a) {
+    const compare::CompareOptions defaults;
+    CommandSpec spec{"compare",
+                     "Every configuration of a sweep on every view, as an HTML report.",
+                     {"compare [--sweep FILE] [--scene FILE ...] [--size WxH ...] [--out DIR]",
+                      "        [--shard K/N] [--retry-failed] [--device NAME] [--validation]",
+                      "        [--png-plots]", "compare --merge DIR ... --out DIR [--png-plots]"},
+                     {},
+                     {"Error against the Embree references against GPU time (docs/COMPARE.md). "
+                      "The same command again resumes an interrupted report; exit code 1 when a "
+                      "run failed."}};
+    const auto path = [](std::filesystem::path& p) {
+        return [&p](const std::string& v) { p = v; };
+    };
+    spec.options = {
+        {"--sweep", "FILE", "the sweep file (assets/sweeps/*.json)", "the built-in sweep",
+         path(a.opt.sweepFile)},
+        {"--scene", "FILE", "run on this scene instead of the sweep's, repeatable", "",
+         [&a](const std::string& v) { a.opt.scenes.push_back(v); }},
+        {"--size", "WxH", "run at this size instead of the sweep's, repeatable", "",
+         [&a](const std::string& v) { a.opt.sizes.push_back(parseSize("--size", v)); }},
+        {"--out", "DIR", "the report folder", defaults.out.string(),
+         [&a](const std::string& v) {
+             a.opt.out = v;
+             a.outGiven = true;
+         }},
+        {"--shard", "K/N", "run the K-th of N parts of the sweep (join them with --merge)", "",
+         [&a](const std::string& v) { a.opt.shard = v; }},
+        {"--retry-failed",
+         "",
+         "measure again the runs recorded as failed",
+         "",
+         {},
+         &a.opt.retryFailed},
+        {"--device", "NAME", "Vulkan device: a substring of its name (see devices)",
+         "a discrete GPU, else lavapipe", [&a](const std::string& v) { a.opt.deviceName = v; }},
+        {"--validation", "", "enable the Khronos validation layer", "", {}, &a.opt.validation},
+        {"--png-plots", "", "also write the plots as PNG", "", {}, &a.opt.pngPlots},
+        {"--merge", "DIR", "join these shard folders into the report at --out", "",
+         [&a](const std::string& v) { a.merge.push_back(v); }, nullptr, true},
+    };
+    return spec;
+}
+
+void checkCompareArgs(const CompareArgs& a) {
+    if (!a.merge.empty()) {
+        if (!a.outGiven)
+            throw std::invalid_argument("--merge needs --out DIR for the joined report");
+        if (!a.opt.sweepFile.empty() || !a.opt.shard.empty() || !a.opt.scenes.empty() ||
+            !a.opt.sizes.empty() || a.opt.retryFailed)
             throw std::invalid_argument(
                 "--merge takes shard directories and --out only, no sweep, scene, size, shard "
                 "or retry options");
-        s = compare::runMerge(merge, opt.out, opt.command, opt.pngPlots);
-    } else {
-        s = compare::runCompare(opt);
     }
+    if (!a.opt.shard.empty()) compare::parseShard(a.opt.shard);
+}
+
+int runCompareArgs(const CompareArgs& a) {
+    const compare::CompareOptions& opt = a.opt;
+    const compare::CompareSummary s =
+        a.merge.empty() ? compare::runCompare(opt)
+                        : compare::runMerge(a.merge, opt.out, opt.command, opt.pngPlots);
     if (!s.deviceLost.empty()) {
+        std::fflush(stdout);
         std::fprintf(stderr,
                      "shadowlab: the device was lost (%s); the %zu run(s) measured before are "
                      "kept in %s, and the same command resumes the rest\n",
@@ -98,11 +108,20 @@ int runCompareCommand(const std::vector<std::string>& args) {
         return 1;
     }
     if (s.failed > 0) {
+        std::fflush(stdout);
         std::fprintf(stderr, "shadowlab: %zu run(s) failed; the report lists each with its error\n",
                      s.failed);
         return 1;
     }
     return 0;
+}
+
+}  // namespace
+
+Command makeCompareCommand(const std::vector<std::string>& args) {
+    auto a = std::make_shared<CompareArgs>();
+    a->opt.command = quoted(args);
+    return {compareSpec(*a), [a] { checkCompareArgs(*a); }, [a] { return runCompareArgs(*a); }};
 }
 
 }  // namespace shadowlab::app

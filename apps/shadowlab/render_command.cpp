@@ -24,7 +24,6 @@ namespace shadowlab::app {
 
 namespace {
 
-// Parameters are validated before anything expensive (scene load, device) happens.
 shadow::ParamSet resolveParams(const RenderOptions& opt) {
     if (opt.technique == shadow::kUnshadowed) {
         if (!opt.sets.empty())
@@ -39,13 +38,18 @@ shadow::ParamSet resolveParams(const RenderOptions& opt) {
 
 }  // namespace
 
-RenderResult runRender(const RenderOptions& opt) {
+shadow::ParamSet checkRenderOptions(const RenderOptions& opt) {
     if (opt.width == 0 || opt.height == 0 || opt.width > 16384 || opt.height > 16384) {
         throw std::invalid_argument("image size " + std::to_string(opt.width) + "x" +
                                     std::to_string(opt.height) + " is outside 1..16384");
     }
     if (opt.frames < 1) throw std::invalid_argument("--frames must be at least 1");
-    shadow::ParamSet params = resolveParams(opt);
+    if (opt.outDir.empty()) throw std::invalid_argument("the output folder is empty");
+    return resolveParams(opt);
+}
+
+RenderResult runRender(const RenderOptions& opt) {
+    shadow::ParamSet params = checkRenderOptions(opt);
     // Before any GPU work: a folder that cannot be written would lose the whole render.
     metrics::requireWritableFolder(opt.outDir, "output folder");
 

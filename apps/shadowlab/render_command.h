@@ -48,7 +48,13 @@ struct RenderResult {
     VkDeviceSize techniqueBytes = 0;
 };
 
-// Throws on any failure (bad input, device errors); writes nothing unless everything succeeded.
+// What the options alone decide (sizes, counts, the technique, its parameters and their
+// combination), before anything expensive (scene load, device): throws std::invalid_argument.
+// Returns the technique's parameters (empty for kUnshadowed).
+shadow::ParamSet checkRenderOptions(const RenderOptions& options);
+
+// Checks as checkRenderOptions first. Throws on any failure (bad input, device errors); writes
+// nothing unless everything succeeded.
 RenderResult runRender(const RenderOptions& options);
 
 }  // namespace shadowlab::app

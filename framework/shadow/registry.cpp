@@ -86,6 +86,8 @@ std::string describeTechniques() {
             s << "\n      " << o.help << "\n";
         }
     }
+    // Not registered, but accepted wherever a technique is named.
+    s << kUnshadowed << ": no shadows (visibility 1 everywhere); no parameters\n";
     return s.str();
 }
 

@@ -4,3 +4,11 @@ target_compile_definitions(app_tests PRIVATE SHADOWLAB_BINARY="$<TARGET_FILE:sha
     SHADOWLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(app_tests shadowlab)
 shadowlab_gtest(app_tests LABELS gpu)
+
+# The command-line conventions; the binary only, and no device.
+add_executable(cli_tests cli_test.cpp)
+target_link_libraries(cli_tests PRIVATE GTest::gtest_main)
+target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(cli_tests PRIVATE SHADOWLAB_BINARY="$<TARGET_FILE:shadowlab>")
+add_dependencies(cli_tests shadowlab)
+shadowlab_gtest(cli_tests)

@@ -52,16 +52,30 @@ inline std::string readFile(const std::filesystem::path& p) {
 struct CommandResult {
     int exitCode;
     std::string err;
+    std::string out;  // stdout; with runCliLog, stdout and stderr as one file would hold them
 };
 
 #ifdef SHADOWLAB_BINARY
+// `args` as a shell reads them (quotes work).
 inline CommandResult runCli(const std::string& args) {
     // One file per process: ctest runs test cases in parallel processes.
-    std::filesystem::path err = std::filesystem::temp_directory_path() /
-                                ("shadowlab_test_stderr_" + std::to_string(getpid()) + ".txt");
-    std::string cmd = std::string(SHADOWLAB_BINARY) + " " + args + " >/dev/null 2>" + err.string();
+    const std::filesystem::path tmp = std::filesystem::temp_directory_path();
+    const std::string id = std::to_string(getpid());
+    const std::filesystem::path err = tmp / ("shadowlab_test_stderr_" + id + ".txt");
+    const std::filesystem::path out = tmp / ("shadowlab_test_stdout_" + id + ".txt");
+    std::string cmd =
+        std::string(SHADOWLAB_BINARY) + " " + args + " >" + out.string() + " 2>" + err.string();
     int status = std::system(cmd.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readFile(err)};
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readFile(err), readFile(out)};
+}
+
+// Both streams into one file, as `shadowlab ... >log 2>&1` writes them (in `out`).
+inline CommandResult runCliLog(const std::string& args) {
+    const std::filesystem::path log = std::filesystem::temp_directory_path() /
+                                      ("shadowlab_test_log_" + std::to_string(getpid()) + ".txt");
+    std::string cmd = std::string(SHADOWLAB_BINARY) + " " + args + " >" + log.string() + " 2>&1";
+    int status = std::system(cmd.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, "", readFile(log)};
 }
 #endif
 

@@ -112,24 +112,60 @@ TEST(RenderCommand, MissingSceneFileFailsWithOneSentenceAndWritesNothing) {
     EXPECT_FALSE(fs::exists(out));
 }
 
+// Exit code 2 for a wrong command line, 1 for what fails while running (a device, a scene);
+// one line either way, and nothing written.
 TEST(RenderCommand, BadArgumentsFailCleanly) {
     fs::path out = freshDir("badargs");
     for (const char* args :
          {"render --width 0", "render --height -3", "render --width abc", "render --frobnicate",
-          "render --device no-such-device-xyz", "nosuchcommand", "render --width 20000",
-          "render --technique izb --set izb.grid=10", "render --technique izb --set izb.grid=99999",
+          "nosuchcommand", "render --width 20000", "render --technique izb --set izb.grid=10",
+          "render --technique izb --set izb.grid=99999",
           "render --technique izb --set izb.epsilon=nan", "render --technique izb --set izb.spp=7",
-          "render --technique izb --set izb.hotspot=-1", "render --set nosuch.param=1",
-          "render --scene /tmp"}) {
+          "render --technique izb --set izb.hotspot=-1", "render --set nosuch.param=1"}) {
         CommandResult r = runCli(std::string(args) + " --out " + out.string());
-        EXPECT_NE(r.exitCode, 0) << args;
-        EXPECT_FALSE(r.err.empty()) << args;
-        // One sentence (an unknown command adds the usage after it).
-        if (std::string(args) != "nosuchcommand") {
-            EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
-        }
+        EXPECT_EQ(r.exitCode, 2) << args << ": " << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
         EXPECT_FALSE(fs::exists(out)) << args;
     }
+    for (const char* args : {"render --device no-such-device-xyz", "render --scene /tmp"}) {
+        CommandResult r = runCli(std::string(args) + " --out " + out.string());
+        EXPECT_EQ(r.exitCode, 1) << args << ": " << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
+        EXPECT_FALSE(fs::exists(out)) << args;
+    }
+}
+
+// --opt=VALUE is --opt VALUE, and booleans take every spelling (izb.cull=no, --validation=yes).
+TEST(RenderCommand, EqualsFormsAndBooleanSpellings) {
+    const fs::path out = freshDir("equals");
+    CommandResult r = runCli(
+        "render --width=40 --height=24 --technique=izb --set=izb.cull=no "
+        "--set izb.nlcull=off --validation=yes --frames=1 --warmup=0 --out=" +
+        out.string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto stats = nlohmann::json::parse(readFile(out / "stats.json"));
+    EXPECT_EQ(stats["width"], 40);
+    EXPECT_EQ(stats["height"], 24);
+    EXPECT_EQ(stats["technique"], "izb");
+    EXPECT_EQ(stats["params"]["cull"], false);
+    EXPECT_EQ(stats["params"]["nlcull"], false);
+    EXPECT_EQ(stats["frames"], 1);
+}
+
+// stdout and stderr into one file keep their order: what was printed before the error comes
+// before it (stdout is line-buffered and flushed before every error).
+TEST(RenderCommand, ALogOfBothStreamsIsInOrder) {
+    const fs::path out = freshDir("order");
+    const CommandResult r = runCliLog(
+        "bench --technique izb --scene /no/such/scene.glb --size 32x18 --frames 1 --warmup 0 "
+        "--out " +
+        out.string() + ".json");
+    EXPECT_EQ(r.exitCode, 1) << r.out;
+    const size_t device = r.out.find("device: "), error = r.out.find("shadowlab: error: ");
+    ASSERT_NE(device, std::string::npos) << r.out;
+    ASSERT_NE(error, std::string::npos) << r.out;
+    EXPECT_LT(device, error) << r.out;
+    EXPECT_NE(r.out.find("such/scene.glb"), std::string::npos) << r.out;
 }
 
 // A frame the device cannot hold (16384^2: its G-buffer alone is 10 GiB, over lavapipe's 2 GiB
