@@ -38,8 +38,12 @@ std::function<void(const std::string&)> into(T& target) {
     return [&target](const std::string& v) { target = v; };
 }
 
-std::function<void(const std::string&)> countInto(int& target, const char* option) {
-    return [&target, option](const std::string& v) { target = int(parseCount(option, v)); };
+constexpr uint32_t kMaxSide = 16384, kMaxFrames = 1000000;
+
+std::function<void(const std::string&)> countInto(int& target, const char* option, uint32_t min) {
+    return [&target, option, min](const std::string& v) {
+        target = int(parseCount(option, v, min, kMaxFrames));
+    };
 }
 
 Command renderCommand() {
@@ -57,17 +61,17 @@ Command renderCommand() {
          into(o.scenePath)},
         {"--out", "DIR", "output folder", d.outDir.string(), into(o.outDir)},
         {"--width", "W", "image width in pixels, 1..16384", std::to_string(d.width),
-         [&o](const std::string& v) { o.width = parseCount("--width", v); }},
+         [&o](const std::string& v) { o.width = parseCount("--width", v, 1, kMaxSide); }},
         {"--height", "H", "image height in pixels, 1..16384", std::to_string(d.height),
-         [&o](const std::string& v) { o.height = parseCount("--height", v); }},
+         [&o](const std::string& v) { o.height = parseCount("--height", v, 1, kMaxSide); }},
         {"--device", "NAME", kDeviceHelp, kDeviceDefault, into(o.deviceName)},
         {"--technique", "NAME", techniqueNames(), d.technique, into(o.technique)},
         {"--set", "NAME=VALUE", "a technique parameter, repeatable ('shadowlab techniques')", "",
          [&o](const std::string& v) { o.sets.push_back(v); }},
         {"--frames", "N", "timed frames; per-pass times are their medians",
-         std::to_string(d.frames), countInto(o.frames, "--frames")},
+         std::to_string(d.frames), countInto(o.frames, "--frames", 1)},
         {"--warmup", "N", "untimed frames before them", std::to_string(d.warmup),
-         countInto(o.warmup, "--warmup")},
+         countInto(o.warmup, "--warmup", 0)},
         {"--validation",
          "",
          "enable the Khronos validation layer; an error fails the run",
@@ -124,9 +128,9 @@ Command benchCommand() {
          {},
          &o.fitCost},
         {"--frames", "N", "timed frames; per-pass times are their medians",
-         std::to_string(d.frames), countInto(o.frames, "--frames")},
+         std::to_string(d.frames), countInto(o.frames, "--frames", 1)},
         {"--warmup", "N", "untimed frames before them", std::to_string(d.warmup),
-         countInto(o.warmup, "--warmup")},
+         countInto(o.warmup, "--warmup", 0)},
         {"--device", "NAME", kDeviceHelp, kDeviceDefault, into(o.deviceName)},
         {"--validation", "", "enable the Khronos validation layer", "", {}, &o.validation},
         {"--out", "FILE.json", "the results file, rewritten after every run", d.out.string(),

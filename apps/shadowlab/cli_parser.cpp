@@ -131,7 +131,8 @@ std::string helpText(const CommandSpec& command) {
     return s;
 }
 
-uint32_t parseCount(const std::string& option, const std::string& text, uint32_t max) {
+uint32_t parseCount(const std::string& option, const std::string& text, uint32_t min,
+                    uint32_t max) {
     size_t used = 0;
     unsigned long v = 0;
     try {
@@ -139,9 +140,10 @@ uint32_t parseCount(const std::string& option, const std::string& text, uint32_t
     } catch (const std::exception&) {
         used = 0;
     }
-    if (used != text.size() || text.empty() || text[0] == '-' || text[0] == '+' || v > max)
-        throw UsageError(option + " expects an integer in 0.." + std::to_string(max) + ", got '" +
-                         text + "'");
+    if (used != text.size() || text.empty() || text[0] == '-' || text[0] == '+' || v < min ||
+        v > max)
+        throw UsageError(option + " expects an integer in " + std::to_string(min) + ".." +
+                         std::to_string(max) + ", got '" + text + "'");
     return static_cast<uint32_t>(v);
 }
 

@@ -61,7 +61,7 @@ bool parseOptions(const CommandSpec& command, const std::vector<std::string>& ar
 std::string helpText(const CommandSpec& command);
 
 // Value parsers; each refusal names the option and what it expects.
-uint32_t parseCount(const std::string& option, const std::string& text, uint32_t max = 1000000);
+uint32_t parseCount(const std::string& option, const std::string& text, uint32_t min, uint32_t max);
 // "WxH" with both in 1..16384.
 std::pair<uint32_t, uint32_t> parseSize(const std::string& option, const std::string& text);
 // "NAME=V1,V2,...": the name and its (non-empty) values.
