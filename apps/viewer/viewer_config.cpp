@@ -6,6 +6,7 @@
 #include <fstream>
 #include <functional>
 #include <initializer_list>
+#include <optional>
 #include <stdexcept>
 
 #include "framework/metrics/atomic_file.h"
@@ -61,6 +62,16 @@ class Reader {
         const double d = number(v, where);
         if (!std::isfinite(float(d))) fail(where, "the number is too large");
         return float(d);
+    }
+
+    // A boolean as parameters take one (true, 1, "yes", "on", ...: shadow::parseBoolText).
+    bool boolean(const json& v, const std::string& where) const {
+        if (v.is_boolean()) return v.get<bool>();
+        const std::optional<bool> b = v.is_string() ? shadow::parseBoolText(v.get<std::string>())
+                                      : v.is_number_integer() ? shadow::parseBoolText(v.dump())
+                                                              : std::nullopt;
+        if (!b) fail(where, "expected true or false (or 1/0, yes/no, on/off), got " + v.dump());
+        return *b;
     }
 
     std::string string(const json& v, const std::string& where) const {
@@ -334,12 +345,8 @@ ViewerConfig parseViewerConfig(const json& j, const std::string& source) {
                 c.lightElevationDeg = r.real(l["elevation"], "light.elevation");
             if (c.lightElevationDeg < -90.0f || c.lightElevationDeg > 90.0f)
                 r.fail("light.elevation", "must be in [-90, 90] degrees");
-            if (l.contains("fromScene")) {
-                if (!l["fromScene"].is_boolean())
-                    r.fail("light.fromScene",
-                           "expected true or false, got " + l["fromScene"].dump());
-                c.lightFromScene = l["fromScene"].get<bool>();
-            }
+            if (l.contains("fromScene"))
+                c.lightFromScene = r.boolean(l["fromScene"], "light.fromScene");
         }
     }
     if (j.contains("layout")) {

@@ -261,6 +261,13 @@ TEST(ViewerConfig, NumbersForNumericEnumsAndBooleanSpellings) {
     const std::string refused =
         refusal(json::parse(R"({"panes": [{"technique": "izb", "set": {"izb.spp": 7}}]})"));
     EXPECT_NE(refused.find("one of: 1, 32, got '7'"), std::string::npos) << refused;
+    for (const char* on : {"true", "1", "\"yes\"", "\"on\""}) {
+        const ViewerConfig sun = parseViewerConfig(
+            json::parse(std::string(R"({"light": {"fromScene": )") + on + "}}"), "memory");
+        EXPECT_TRUE(sun.lightFromScene) << on;
+    }
+    EXPECT_FALSE(parseViewerConfig(json::parse(R"({"light": {"fromScene": "off"}})"), "memory")
+                     .lightFromScene);
 }
 
 TEST(ViewerConfig, LightAnglesSurviveTheSceneToggle) {
@@ -353,7 +360,8 @@ TEST(ViewerConfig, RefusesEveryBadValueWithOneSentence) {
         {R"({"light": "sun"})", {"light", "\"scene\""}},
         {R"({"light": {"elevation": 100}})", {"light.elevation", "[-90, 90]"}},
         {R"({"light": {"azimuth": 1e300}})", {"light.azimuth", "too large"}},
-        {R"({"light": {"fromScene": 1}})", {"light.fromScene", "true or false"}},
+        {R"({"light": {"fromScene": 2}})", {"light.fromScene", "true or false"}},
+        {R"({"light": {"fromScene": "maybe"}})", {"light.fromScene", "yes/no"}},
         {R"({"camera": {"forward": [0,0,-1]}})", {"camera", "'position'"}},
         {R"({"camera": {"position": [0,0,0], "forward": [0,0,-1], "target": [1,1,1]}})",
          {"camera", "exactly one of 'target' and 'forward'"}},
