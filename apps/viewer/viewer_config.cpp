@@ -183,17 +183,6 @@ PaneConfig Reader::pane(const json& o, const std::string& where, PaneConfig base
             fail(at(where, "show"),
                  "'" + p.show + "' is not one of lit, visibility, error, flicker, debug:<name>");
     }
-    // A combination the technique never runs is refused with the file, before any device (the
-    // pane would only show the refusal once the viewer is up).
-    if (p.technique != shadow::kUnshadowed) {
-        shadow::ParamSet params = shadow::Registry::instance().defaults(p.technique);
-        for (const auto& [name, value] : p.sets) params.set(name, value);
-        try {
-            shadow::Registry::instance().check(params);
-        } catch (const std::invalid_argument& e) {
-            fail(at(where, "set"), e.what());
-        }
-    }
     // Checked after the technique is known (a pane may inherit either): a debug image the
     // technique never draws would be a blank pane. One whose `when` is unmet is kept, as the
     // panel can switch it on (izb.stats).

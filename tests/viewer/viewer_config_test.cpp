@@ -351,9 +351,6 @@ TEST(ViewerConfig, RefusesEveryBadValueWithOneSentence) {
          {"panes[0].show", "technique 'izb' has no debug image 'nope'", "list_length"}},
         {R"({"panes": [{"technique": "none", "show": "debug:list_length"}]})",
          {"panes[0].show", "it has none"}},
-        // a combination the technique never runs, refused at load, before any device
-        {R"({"panes": [{"technique": "cascades", "set": {"splits": "sdsm"}}]})",
-         {"panes[0].set", "cascades.splits=sdsm needs cascades.fit=samples"}},
         {R"({"window": [0, 720]})", {"window", "1..16384"}},
         {R"({"window": [1280]})", {"window", "expected [width, height]"}},
         {R"({"window": [1280.5, 720]})", {"window", "integer"}},
