@@ -213,8 +213,7 @@ int dispatch(std::vector<std::string> args, std::string& helpOf) {
         throw UsageError("no command given (render, bench, compare, techniques, devices)");
     const std::string name = args[0];
     args.erase(args.begin());
-    if (name == "--help" || name == "-h") return runHelp({});
-    if (name == "help") return runHelp(args);
+    if (name == "help" || name == "--help" || name == "-h") return runHelp(args);
     if (name == "--version") {
         if (!args.empty()) throw UsageError("--version takes no arguments");
         std::printf("shadowlab %s (commit %s)\n", kVersion, kCommit);

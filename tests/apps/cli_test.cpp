@@ -84,6 +84,7 @@ TEST(Cli, OverviewAndVersion) {
     EXPECT_NE(overview.out.find("--version"), std::string::npos);
     EXPECT_EQ(runCli("-h").out, overview.out);
     EXPECT_EQ(runCli("help").out, overview.out);
+    EXPECT_EQ(runCli("--help render").out, runCli("render --help").out);
 
     const CommandResult version = runCli("--version");
     EXPECT_EQ(version.exitCode, 0) << version.err;
