@@ -246,6 +246,30 @@ TEST(ViewerConfig, SetNamesAreQualifiedAndValuesCanonical) {
     EXPECT_EQ(c.panes[0].sets, expected);
 }
 
+// JSON numbers for a numeric enum (izb.spp: "1" or "32") and every spelling of a boolean, as
+// `--set` takes them.
+TEST(ViewerConfig, NumbersForNumericEnumsAndBooleanSpellings) {
+    const ViewerConfig c = parseViewerConfig(json::parse(R"({"layout": "two", "panes": [
+        {"technique": "izb", "set": {"izb.spp": 32, "izb.cull": "yes"}},
+        {"technique": "izb", "set": {"izb.spp": 1, "izb.cull": 0, "izb.stats": "on"}}]})"),
+                                             "memory");
+    EXPECT_EQ(c.panes[0].sets, (std::vector<std::pair<std::string, std::string>>{
+                                   {"izb.cull", "true"}, {"izb.spp", "32"}}));
+    EXPECT_EQ(c.panes[1].sets,
+              (std::vector<std::pair<std::string, std::string>>{
+                  {"izb.cull", "false"}, {"izb.spp", "1"}, {"izb.stats", "true"}}));
+    const std::string refused =
+        refusal(json::parse(R"({"panes": [{"technique": "izb", "set": {"izb.spp": 7}}]})"));
+    EXPECT_NE(refused.find("one of: 1, 32, got '7'"), std::string::npos) << refused;
+    for (const char* on : {"true", "1", "\"yes\"", "\"on\""}) {
+        const ViewerConfig sun = parseViewerConfig(
+            json::parse(std::string(R"({"light": {"fromScene": )") + on + "}}"), "memory");
+        EXPECT_TRUE(sun.lightFromScene) << on;
+    }
+    EXPECT_FALSE(parseViewerConfig(json::parse(R"({"light": {"fromScene": "off"}})"), "memory")
+                     .lightFromScene);
+}
+
 TEST(ViewerConfig, LightAnglesSurviveTheSceneToggle) {
     ViewerConfig c = parseViewerConfig(json::object(), "memory");  // with its two panes
     c.lightFromScene = true;
@@ -322,13 +346,19 @@ TEST(ViewerConfig, RefusesEveryBadValueWithOneSentence) {
         {R"({"layout": 2})", {"layout", "expected a string"}},
         {R"({"panes": [{"show": "shadows"}]})", {"panes[0].show", "'shadows' is not one of"}},
         {R"({"panes": [{"show": "debug:"}]})", {"panes[0].show", "'debug:'"}},
+        // a debug image the technique never draws would be a blank pane
+        {R"({"panes": [{"technique": "izb", "show": "debug:nope"}]})",
+         {"panes[0].show", "technique 'izb' has no debug image 'nope'", "list_length"}},
+        {R"({"panes": [{"technique": "none", "show": "debug:list_length"}]})",
+         {"panes[0].show", "it has none"}},
         {R"({"window": [0, 720]})", {"window", "1..16384"}},
         {R"({"window": [1280]})", {"window", "expected [width, height]"}},
         {R"({"window": [1280.5, 720]})", {"window", "integer"}},
         {R"({"light": "sun"})", {"light", "\"scene\""}},
         {R"({"light": {"elevation": 100}})", {"light.elevation", "[-90, 90]"}},
         {R"({"light": {"azimuth": 1e300}})", {"light.azimuth", "too large"}},
-        {R"({"light": {"fromScene": 1}})", {"light.fromScene", "true or false"}},
+        {R"({"light": {"fromScene": 2}})", {"light.fromScene", "true or false"}},
+        {R"({"light": {"fromScene": "maybe"}})", {"light.fromScene", "yes/no"}},
         {R"({"camera": {"forward": [0,0,-1]}})", {"camera", "'position'"}},
         {R"({"camera": {"position": [0,0,0], "forward": [0,0,-1], "target": [1,1,1]}})",
          {"camera", "exactly one of 'target' and 'forward'"}},
