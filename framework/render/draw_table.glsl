@@ -30,15 +30,25 @@ uvec4 drawTableDraw(uint tri) {
     return drawTable.draws[lo];
 }
 
+// Triangle tri's vertex numbers (the draw's vertex offset applied).
+void drawTableVertices(uint tri, out uint idx[3]) {
+    uvec4 d = drawTableDraw(tri);
+    uint first = d.x + 3u * (tri - d.w);
+    for (int i = 0; i < 3; ++i) idx[i] = uint(int(drawIndices[first + uint(i)]) + int(d.z));
+}
+
+// Vertex number i's scene-local position moved by `offset`.
+vec3 drawTablePosition(uint i, vec3 offset) {
+    uint o = 6u * i;
+    return vec3(drawVertexData[o], drawVertexData[o + 1u], drawVertexData[o + 2u]) + offset;
+}
+
 // Triangle tri's corners, scene-local positions moved by `offset` (camera-relative with the
 // frame's scene offset).
 void drawTableTriangle(uint tri, vec3 offset, out vec3 v[3]) {
-    uvec4 d = drawTableDraw(tri);
-    uint first = d.x + 3u * (tri - d.w);
-    for (int i = 0; i < 3; ++i) {
-        uint o = 6u * uint(int(drawIndices[first + uint(i)]) + int(d.z));
-        v[i] = vec3(drawVertexData[o], drawVertexData[o + 1u], drawVertexData[o + 2u]) + offset;
-    }
+    uint idx[3];
+    drawTableVertices(tri, idx);
+    for (int i = 0; i < 3; ++i) v[i] = drawTablePosition(idx[i], offset);
 }
 
 #endif

@@ -36,12 +36,21 @@ ivec2 vsmSlotPage(uint slot) {
     return w + ((m - wm) % int(p) + int(p)) % int(p);
 }
 
-// The finest level whose texels are at least the pixel's footprint (about one texel per
-// pixel): viewDepth times the angle of one pixel, against each level's texel; a spot has one.
-uint vsmLevelFor(float viewDepth) {
-    if (vsmLevelCount() <= 1u || !(levels[0].texel.x > 0.0)) return 0u;
+// The world size of one texel of level k at q (directional: the level's; spot: level 0's at
+// q's depth, times 2^k, since level k is level 0's map at 1 / 2^k of the resolution).
+float vsmWorldTexel(uint k, vec3 q) {
+    if (levels[k].texel.x > 0.0) return levels[k].texel.x;
+    mat4 m = levels[0].viewProj;
+    vec4 c = m * vec4(q, 1.0);
+    vec3 row = vec3(m[0][0], m[1][0], m[2][0]);
+    return 2.0 * abs(c.w) / (float(pc.size.z) * max(length(row), 1e-30)) * exp2(float(k));
+}
+
+// The finest level whose texels at p are at least the pixel's footprint over vsm.density
+// (viewDepth times pc.params.z): each level's texel is twice the last's.
+uint vsmLevelFor(float viewDepth, vec3 p) {
     float footprint = viewDepth * pc.params.z;
-    float k = ceil(log2(max(footprint / levels[0].texel.x, 1e-30)));
+    float k = ceil(log2(max(footprint / vsmWorldTexel(0u, p), 1e-30)));
     return uint(clamp(k, 0.0, float(vsmLevelCount() - 1u)));
 }
 
@@ -52,14 +61,6 @@ vec3 vsmLevelTexel(uint k, vec3 q) {
     return vec3((ndc.xy * 0.5 + 0.5) * float(pc.size.z), ndc.z);
 }
 
-// The world size of one texel of level k at q (directional: the level's; spot: at q's depth).
-float vsmWorldTexel(uint k, vec3 q) {
-    if (levels[k].texel.x > 0.0) return levels[k].texel.x;
-    mat4 m = levels[k].viewProj;
-    vec4 c = m * vec4(q, 1.0);
-    vec3 row = vec3(m[0][0], m[1][0], m[2][0]);
-    return 2.0 * abs(c.w) / (float(pc.size.z) * max(length(row), 1e-30));
-}
 
 // The receiver's lookup point: moved along its normal by the normal offset (in texels of the
 // level, times the taps' reach), as shadowmap_apply.comp does.

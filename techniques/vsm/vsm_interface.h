@@ -12,7 +12,7 @@
 
 #define VSM_MAX_LEVELS 16
 
-// One clipmap level (a spot light has one): camera-relative world -> the level's clip space,
+// One level (a clipmap level, or a spot's mip): camera-relative world -> the level's clip space,
 // whose x, y in [-1, 1] span the window's `virtual` texels and z in [0, 1] the light depth.
 #define VSM_LEVEL_MEMBERS                                           \
     mat4 viewProj;                                                  \

@@ -63,12 +63,22 @@ std::vector<VsmLevel> makeLevels(const LayoutEpoch& e, const glm::dvec3& camera,
                                  const LayoutSettings& s, const view::Box& cameraBounds) {
     std::vector<VsmLevel> levels;
     if (e.light.type != view::LightType::Directional) {
+        // A spot: mips of one virtual map over its cone, level k at 1 / 2^k of the resolution,
+        // held in the first virtual / 2^k texels of the (fixed) window.
         const view::LightSpace ls = view::fitLight(e.light, camera, cameraBounds);
-        VsmLevel l{};
-        l.viewProj = ls.viewProj;
-        l.window = glm::ivec4(0);
-        l.texel = glm::vec4(0.0f);  // a spot's texel size depends on the depth
-        levels.push_back(l);
+        for (uint32_t k = 0; k < s.levels; ++k) {
+            const float f = std::ldexp(1.0f, -int(k));
+            glm::mat4 m = ls.viewProj;
+            for (int col = 0; col < 4; ++col) {
+                m[col][0] = m[col][0] * f + m[col][3] * (f - 1.0f);
+                m[col][1] = m[col][1] * f + m[col][3] * (f - 1.0f);
+            }
+            VsmLevel l{};
+            l.viewProj = m;
+            l.window = glm::ivec4(0);
+            l.texel = glm::vec4(0.0f);  // a spot's texel size depends on the depth
+            levels.push_back(l);
+        }
         return levels;
     }
     const uint32_t p = s.pagesPerSide();

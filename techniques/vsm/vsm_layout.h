@@ -19,7 +19,7 @@ namespace shadowlab::vsm {
 struct LayoutSettings {
     uint32_t virtualTexels = 16384;  // per side of each level
     uint32_t pageTexels = 128;
-    uint32_t levels = 12;  // directional lights; a spot has one
+    uint32_t levels = 12;  // a directional light's clipmap levels, a spot's mips
     // World side of level 0; 0 = auto: the coarsest level's texel is the footprint of a pixel
     // (`pixelAngle`) twice the scene's diameter away, and its window at least twice the scene.
     double extent = 0.0;
@@ -45,8 +45,8 @@ LayoutEpoch makeEpoch(const view::Light& light, const glm::dvec3& worldMin,
 bool epochHolds(const LayoutEpoch& epoch, const glm::dvec3& worldMin, const glm::dvec3& worldMax);
 
 // The frame's levels for a camera at world position `camera` (directional: `s.levels` windows
-// centred on the camera by whole pages; spot: one level, the cone fitted to `cameraBounds`,
-// the scene's camera-relative box).
+// centred on the camera by whole pages; spot: `s.levels` mips of the cone fitted to
+// `cameraBounds`, the scene's camera-relative box, each in the corner of a fixed window).
 std::vector<VsmLevel> makeLevels(const LayoutEpoch& epoch, const glm::dvec3& camera,
                                  const LayoutSettings& s, const view::Box& cameraBounds);
 

@@ -14,6 +14,15 @@
 layout(std430, set = 0, binding = 5) readonly buffer Table { uvec4 table[]; };
 layout(std430, set = 0, binding = 10) readonly buffer Pairs { uvec2 pairs[]; };
 
+#if ALPHA_TEST
+// Alpha-tested casters: the vertex's UV and material for light_depth_alpha.frag, the shadow
+// map's alpha test (one lookup per texel).
+#include "framework/render/alpha_interface.h"
+layout(std430, set = 0, binding = 3) readonly buffer AlphaVertices { AlphaVertex alphaVertices[]; };
+layout(location = 0) out vec2 outUv;
+layout(location = 1) flat out uint outMaterial;
+#endif
+
 out gl_PerVertex {
     vec4 gl_Position;
     float gl_ClipDistance[4];
@@ -23,8 +32,13 @@ out gl_PerVertex {
 // times the virtual size), with `shift` texels (tile - page origin) moved, and tile bounds.
 void main() {
     uvec2 pair = pairs[uint(gl_VertexIndex) / 3u];
-    vec3 v[3];
-    drawTableTriangle(pair.x, pc.sceneOffset.xyz, v);
+    uint idx[3];
+    drawTableVertices(pair.x, idx);
+    uint vertex = idx[uint(gl_VertexIndex) % 3u];
+#if ALPHA_TEST
+    outUv = alphaVertices[vertex].uv;
+    outMaterial = alphaVertices[vertex].material;
+#endif
     uint slot = pair.y;
     uint k = slot / (pc.pages.x * pc.pages.x);
     uvec4 e = table[slot];
@@ -33,7 +47,7 @@ void main() {
     vec2 tile = vec2(phys % pc.pages.w, phys / pc.pages.w);
     float page = float(pc.size.w);
     float atlas = float(pc.pages.w) * page;
-    vec4 c = levels[k].viewProj * vec4(v[uint(gl_VertexIndex) % 3u], 1.0);
+    vec4 c = levels[k].viewProj * vec4(drawTablePosition(vertex, pc.sceneOffset.xyz), 1.0);
     // Window texels (times w), moved to the tile, then to atlas clip space.
     vec2 texel = (c.xy * 0.5 + 0.5 * c.w) * float(pc.size.z) + (tile - vec2(windowPage)) * page * c.w;
     vec2 xy = texel / atlas * 2.0 - c.w;

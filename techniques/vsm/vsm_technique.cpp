@@ -1,5 +1,5 @@
 // A virtual shadow map (as Unreal Engine 5 ships for sun shadows): clipmap levels of
-// `vsm.virtual` texels per side for a directional light (one virtual map for a spot), in pages
+// `vsm.virtual` texels per side for a directional light (mips of one map for a spot), in pages
 // of `vsm.page` texels that exist only where the visible samples need them, rendered into a
 // physical pool and cached between frames while the light and the casters that touch them
 // stay still. Per frame: mark the pages the samples need (vsm.mark), allocate them from the
@@ -19,6 +19,7 @@
 #include "framework/render/readback.h"
 #include "framework/render/shade_pass.h"
 #include "framework/shadow/registry.h"
+#include "shaders/light_depth_alpha_frag.h"
 #include "shaders/vsm_alloc_comp.h"
 #include "shaders/vsm_apply_comp_hard.h"
 #include "shaders/vsm_apply_comp_pcf.h"
@@ -26,7 +27,8 @@
 #include "shaders/vsm_bin_comp.h"
 #include "shaders/vsm_clear_vert.h"
 #include "shaders/vsm_mark_comp.h"
-#include "shaders/vsm_render_vert.h"
+#include "shaders/vsm_render_vert_alpha.h"
+#include "shaders/vsm_render_vert_opaque.h"
 #include "techniques/shadowmap/map_filter.h"
 #include "techniques/shadowmap/moment_maps.h"
 #include "techniques/vsm/vsm_layout.h"
@@ -44,7 +46,10 @@ constexpr auto kSsbo = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 constexpr auto kTex = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
 constexpr auto kRead = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
 constexpr size_t kMaxMovedBoxes = 16;
-constexpr uint32_t kFirstPairs = 1u << 18;  // grows to twice what a frame asked for
+// The (triangle, page) pair buffer starts at kPairsPerTriangle a triangle (at least kMinPairs)
+// and grows to twice what a frame asked for; a frame that asked for more than it held misses
+// casters, so it is counted (pairs_dropped) and every page is drawn again the next frame.
+constexpr uint64_t kPairsPerTriangle = 8, kMinPairs = 1u << 18;
 
 std::span<const uint32_t> applySpirv(FilterKind f) {
     switch (f) {
@@ -75,6 +80,21 @@ void computeBarrier(VkCommandBuffer cmd) {
 struct Bufs {
     graph::BufferHandle state, table, free, dirty, pairs, request;
 };
+
+// The casters' pipeline; with the alpha test (a scene with alpha-tested meshes), the shadow
+// map's fragment stage discards transparent texels.
+gpu::Pipeline renderPipeline(gpu::Device& device, bool alpha) {
+    gpu::GraphicsPipelineBuilder b(device);
+    b.vertex(alpha ? std::span<const uint32_t>(kVsmRenderVertAlphaSpv)
+                   : std::span<const uint32_t>(kVsmRenderVertOpaqueSpv))
+        .depthFormat(VK_FORMAT_D32_SFLOAT)
+        .depthTest(true, true, VK_COMPARE_OP_LESS)
+        .depthClamp(device.features().depthClamp)
+        .dynamicDepthBias(true)
+        .pushConstantBytes(sizeof(VsmPush));
+    if (alpha) b.fragment(kLightDepthAlphaFragSpv);
+    return b.build();
+}
 
 class VsmTechnique final : public shadow::ShadowTechnique {
   public:
@@ -108,13 +128,14 @@ class VsmTechnique final : public shadow::ShadowTechnique {
     bool m_cache;
     float m_density;  // texels per pixel footprint (vsmLevelFor)
     gpu::Pipeline m_mark, m_alloc, m_bin, m_apply, m_clear, m_render;
+    std::optional<gpu::Pipeline> m_renderAlpha;  // built for the first scene with alpha tests
     VkSampler m_sampler = VK_NULL_HANDLE;
     // Kept between frames: the page table, the pool's state and free stack, the pool itself.
     gpu::Buffer m_table, m_state, m_free, m_dirty, m_pairs, m_stateHost;
     gpu::Buffer m_levels, m_light, m_moved, m_drawTable;
     gpu::Image m_pool;
     uint64_t m_poolBytes = 0;
-    uint32_t m_pairCapacity = kFirstPairs;
+    uint32_t m_pairCapacity = 0;
     // Host state of the cache: the epoch, the scene last drawn, its meshes' prints.
     std::optional<LayoutEpoch> m_epoch;
     const render::GpuScene* m_scene = nullptr;
@@ -182,14 +203,7 @@ VsmTechnique::VsmTechnique(gpu::Device& device, const shadow::ParamSet& p)
                   .depthTest(true, true, VK_COMPARE_OP_ALWAYS)
                   .pushConstantBytes(sizeof(VsmPush))
                   .build();
-    m_render = gpu::GraphicsPipelineBuilder(device)
-                   .vertex(kVsmRenderVertSpv)
-                   .depthFormat(VK_FORMAT_D32_SFLOAT)
-                   .depthTest(true, true, VK_COMPARE_OP_LESS)
-                   .depthClamp(device.features().depthClamp)
-                   .dynamicDepthBias(true)
-                   .pushConstantBytes(sizeof(VsmPush))
-                   .build();
+    m_render = renderPipeline(device, false);
     const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
     const VkBufferUsageFlags filled = storage | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
     m_table = gpu::Buffer(device, tableBytes, filled);
@@ -198,7 +212,7 @@ VsmTechnique::VsmTechnique(gpu::Device& device, const shadow::ParamSet& p)
         filled | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
     m_free = gpu::Buffer(device, uint64_t(m_poolPages) * 4, storage);
     m_dirty = gpu::Buffer(device, uint64_t(m_poolPages) * 4, storage);
-    m_pairs = gpu::Buffer(device, uint64_t(m_pairCapacity) * 8, storage);
+    m_pairs = gpu::Buffer(device, 8, storage);  // sized for the scene (prepareFrame)
     m_stateHost = gpu::Buffer(device, sizeof(VsmState), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                               gpu::MemoryUse::Readback);
     m_levels =
@@ -243,6 +257,13 @@ void VsmTechnique::prepareFrame(const shadow::FrameContext& ctx) {
         m_drawTable.upload(table.words.data(), m_drawTable.size());
         m_triangles = table.triangles;
         m_scene = &ctx.scene;
+        const uint64_t want =
+            std::min<uint64_t>(std::max<uint64_t>(kMinPairs, kPairsPerTriangle * m_triangles),
+                               m_device.features().maxStorageBufferRange / 8);
+        if (want > m_pairCapacity) {
+            m_pairCapacity = uint32_t(want);
+            m_pairs = gpu::Buffer(m_device, want * 8, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+        }
     }
     moved[0].x = float(moved.size() - 1);
     m_moved.upload(moved.data(), moved.size() * sizeof(glm::vec4));
@@ -386,6 +407,7 @@ Bufs VsmTechnique::addBin(shadow::FrameContext& ctx, Bufs in, VsmPush pc) {
             b.read(sb.vertices, Usage::Storage);
             b.read(sb.indices, Usage::Storage);
             b.read(in.table, Usage::Storage);
+            b.read(in.dirty, Usage::Storage);
             d.state = b.write(in.state, Usage::Storage);
             d.pairs = b.write(in.pairs, Usage::Storage, graph::Contents::Discard);
         },
@@ -395,6 +417,7 @@ Bufs VsmTechnique::addBin(shadow::FrameContext& ctx, Bufs in, VsmPush pc) {
             m_bin.pushBuffer(cmd, 0, kSsbo, m_levels.handle());
             m_bin.pushBuffer(cmd, 5, kSsbo, c.buffer(d.table));
             m_bin.pushBuffer(cmd, 6, kSsbo, c.buffer(d.state));
+            m_bin.pushBuffer(cmd, 8, kSsbo, c.buffer(d.dirty));
             m_bin.pushBuffer(cmd, 10, kSsbo, c.buffer(d.pairs));
             m_bin.pushBuffer(cmd, 11, kSsbo, c.buffer(sb.indices));
             m_bin.pushBuffer(cmd, 12, kSsbo, c.buffer(sb.vertices));
@@ -427,6 +450,8 @@ shadow::TechniqueOutput VsmTechnique::addPasses(shadow::FrameContext& ctx) {
         {m_pool.handle(), m_pool.view(), init ? VK_IMAGE_LAYOUT_UNDEFINED : kRead, kRead,
          m_pool.desc().usage});
     const render::SceneBuffers sb = ctx.sceneBuffers;
+    if (sb.hasAlpha() && !m_renderAlpha) m_renderAlpha = renderPipeline(m_device, true);
+    const gpu::Pipeline& casters = sb.hasAlpha() ? *m_renderAlpha : m_render;
     const float biasConstant = m_filter.biasConstant, biasSlope = m_filter.biasSlope;
     struct Drawn {
         graph::ImageHandle pool;
@@ -441,9 +466,15 @@ shadow::TechniqueOutput VsmTechnique::addPasses(shadow::FrameContext& ctx) {
                 b.read(bufs.table, Usage::Storage);
                 b.read(bufs.dirty, Usage::Storage);
                 b.read(bufs.pairs, Usage::Storage);
+                if (sb.hasAlpha())
+                    for (graph::BufferHandle h :
+                         {sb.alphaMaterials, sb.alphaTexels, sb.alphaVertices})
+                        b.read(h, Usage::Storage);
                 d.pool = b.write(poolImage, Usage::DepthAttachment, graph::Contents::Keep);
             },
-            [this, pc, sb, bufs, biasConstant, biasSlope](const Drawn& d, graph::PassContext& c) {
+            [this, pc, sb, bufs, biasConstant, biasSlope, pipe = &casters](const Drawn& d,
+                                                                           graph::PassContext& c) {
+                const gpu::Pipeline& casters = *pipe;
                 VkCommandBuffer cmd = c.commandBuffer();
                 render::beginSquareDepthRendering(cmd, c.imageView(d.pool), m_pool.desc().width,
                                                   render::DepthTarget::Keep);
@@ -452,16 +483,20 @@ shadow::TechniqueOutput VsmTechnique::addPasses(shadow::FrameContext& ctx) {
                 m_clear.pushBuffer(cmd, 5, kSsbo, c.buffer(bufs.table));
                 m_clear.pushBuffer(cmd, 8, kSsbo, c.buffer(bufs.dirty));
                 m_clear.pushConstants(cmd, &pc, sizeof pc);
-                vkCmdSetDepthBiasEnable(cmd, VK_FALSE);
                 vkCmdDrawIndirect(cmd, c.buffer(bufs.state), offsetof(VsmState, clearDraw), 1, 0);
-                m_render.bind(cmd);
-                m_render.pushBuffer(cmd, 0, kSsbo, m_levels.handle());
-                m_render.pushBuffer(cmd, 5, kSsbo, c.buffer(bufs.table));
-                m_render.pushBuffer(cmd, 10, kSsbo, c.buffer(bufs.pairs));
-                m_render.pushBuffer(cmd, 11, kSsbo, c.buffer(sb.indices));
-                m_render.pushBuffer(cmd, 12, kSsbo, c.buffer(sb.vertices));
-                m_render.pushBuffer(cmd, 13, kSsbo, m_drawTable.handle());
-                m_render.pushConstants(cmd, &pc, sizeof pc);
+                casters.bind(cmd);
+                casters.pushBuffer(cmd, 0, kSsbo, m_levels.handle());
+                casters.pushBuffer(cmd, 5, kSsbo, c.buffer(bufs.table));
+                casters.pushBuffer(cmd, 10, kSsbo, c.buffer(bufs.pairs));
+                casters.pushBuffer(cmd, 11, kSsbo, c.buffer(sb.indices));
+                casters.pushBuffer(cmd, 12, kSsbo, c.buffer(sb.vertices));
+                casters.pushBuffer(cmd, 13, kSsbo, m_drawTable.handle());
+                if (sb.hasAlpha()) {
+                    casters.pushBuffer(cmd, 1, kSsbo, c.buffer(sb.alphaMaterials));
+                    casters.pushBuffer(cmd, 2, kSsbo, c.buffer(sb.alphaTexels));
+                    casters.pushBuffer(cmd, 3, kSsbo, c.buffer(sb.alphaVertices));
+                }
+                casters.pushConstants(cmd, &pc, sizeof pc);
                 // Bias off is a disabled stage, not a zero bias (light_depth_pass.cpp).
                 const bool bias = biasConstant != 0.0f || biasSlope != 0.0f;
                 vkCmdSetDepthBiasEnable(cmd, bias ? VK_TRUE : VK_FALSE);
@@ -522,6 +557,7 @@ std::map<std::string, double> VsmTechnique::counters() const {
     auto* self = const_cast<VsmTechnique*>(this);
     // More pairs than the buffer held: grow it, and draw every page again next frame (this
     // frame's new pages missed casters).
+    const uint32_t capacity = m_pairCapacity;
     if (s.pairs > m_pairCapacity) {
         const uint64_t limit = m_device.features().maxStorageBufferRange / 8;
         self->m_pairCapacity = uint32_t(std::min<uint64_t>(2ull * s.pairs, limit));
@@ -540,6 +576,7 @@ std::map<std::string, double> VsmTechnique::counters() const {
         {"pool_short", double(s.poolShort)},
         {"unresolved_samples", double(s.unresolved)},
         {"caster_pairs", double(s.pairs)},
+        {"pairs_dropped", double(s.pairs > capacity ? s.pairs - capacity : 0)},
         {"cache_hit_rate", requested > 0 ? double(s.cached) / requested : 0.0},
         {"pool_pages", double(m_poolPages)},
         {"pages_resident", double(m_poolPages - s.freeCount)},
@@ -559,8 +596,9 @@ const shadow::TechniqueInfo kVsm{
                                "virtual texels per side of each level (a power of two)"),
             ParamDecl::integer("page", 128, 32, 512, "texels per side of a page (a power of two)"),
             ParamDecl::integer("levels", 12, 1, VSM_MAX_LEVELS,
-                               "clipmap levels of a directional light, each twice the last's "
-                               "extent (a spot light has one virtual map)"),
+                               "levels, each of twice the last's texel: a directional light's "
+                               "clipmap (each level twice the last's extent), a spot light's "
+                               "mips of one virtual map over its cone"),
             ParamDecl::real("extent", 0.0, 0.0, 1e7,
                             "world side of level 0 (directional); 0 = auto: the coarsest level "
                             "spans twice the scene's diameter"),
@@ -587,22 +625,17 @@ const shadow::TechniqueInfo kVsm{
         Out::counter("unresolved_samples", "samples",
                      "samples no level could serve (pool full): lit"),
         Out::counter("caster_pairs", "pairs", "(triangle, page) pairs drawn this frame"),
+        Out::counter("pairs_dropped", "pairs",
+                     "pairs beyond the pair buffer: casters missing this frame (grown, and "
+                     "every page drawn again, the next)"),
         Out::counter("cache_hit_rate", "fraction", "pages_cached / pages_requested"),
         Out::counter("pool_pages", "pages", "the physical pool's pages"),
         Out::counter("pages_resident", "pages", "pool pages holding a page after the frame"),
         Out::counter("bytes_pool", "bytes", "the pool atlas (D32)"),
-        Out::counter("levels", "levels", "virtual maps in use (clipmap levels, 1 for a spot)"),
+        Out::counter("levels", "levels", "virtual maps in use (clipmap levels or spot mips)"),
         Out::counter("virtual", "texels", "virtual texels per side of a level"),
     }};
-// Not registered yet (issue #23 is open): at 1920x1080 on default_dueling.json some pages miss
-// a caster's shadow (0.08 % of interior pixels falsely lit, at every vsm.density), while the
-// same view at 960x540 matches the reference; a developer build registers it with
-// -DSHADOWLAB_VSM_PREVIEW=ON to work on that.
-#ifdef SHADOWLAB_VSM_PREVIEW
 SHADOWLAB_REGISTER_TECHNIQUE(kVsm);
-#else
-[[maybe_unused]] const shadow::TechniqueInfo* const kVsmUnregistered = &kVsm;
-#endif
 
 }  // namespace
 
