@@ -23,19 +23,18 @@ layout(std430, set = 0, binding = 6) buffer State {
 layout(set = 0, binding = 14) uniform sampler2D pool;  // the atlas, nearest
 layout(set = 0, binding = 15, r16f) uniform writeonly image2D visibility;
 
-uint gLevel = 0u;  // the level the filter reads (vsmFetch)
+// The level the filter reads, and the atlas texel origins of the (at most 2 x 2) pages its
+// taps reach, found by vsmResident: each tap then costs one texel fetch, not a page-table
+// lookup too (the apply pass took 80 ms at 960x540 with a lookup per tap of a 3x3 PCF).
+uint gLevel = 0u;
+ivec2 gFirstPage = ivec2(0);
+ivec2 gTile[4];
 
-// Window texel t of level gLevel: its page's physical tile, the texel there (far if absent).
 float vsmFetch(ivec2 t) {
     int page = int(pc.size.w);
-    ivec2 abs = levels[gLevel].window.xy + t / page;
-    uvec4 e = table[vsmSlot(gLevel, abs)];
-    if (e.x == 0u || ivec2(e.yz) != abs) return 1.0;
-    uint phys = e.x - 1u;
-    ivec2 tile = ivec2(phys % pc.pages.w, phys / pc.pages.w);
-    return texelFetch(pool, tile * page + t % page, 0).r;
+    ivec2 d = t / page - gFirstPage;  // 0 or 1 per axis: the taps reach less than a page
+    return texelFetch(pool, gTile[d.y * 2 + d.x] + t % page, 0).r;
 }
-
 #define SM_MAP sampler2D
 #define SM_FETCH(map, t) vsmFetch(t)
 #define SM_COMPARE_MAP sampler2DShadow
@@ -46,7 +45,7 @@ float vsmFetch(ivec2 t) {
 #error "compile with -DVSM_APPLY_FILTER=<SM_FILTER_*>"
 #endif
 
-// Are all pages the taps around t read resident in level k?
+// Are all pages the taps around t read resident in level k? Keeps their atlas origins.
 bool vsmResident(uint k, vec2 t) {
     ivec2 lo, hi;
     vsmTapPages(t, lo, hi);
@@ -55,8 +54,12 @@ bool vsmResident(uint k, vec2 t) {
         for (int x = lo.x; x <= hi.x; ++x) {
             uvec4 e = table[vsmSlot(k, w + ivec2(x, y))];
             if (e.x == 0u || ivec2(e.yz) != w + ivec2(x, y)) return false;
+            uint phys = e.x - 1u;
+            gTile[(y - lo.y) * 2 + (x - lo.x)] =
+                ivec2(phys % pc.pages.w, phys / pc.pages.w) * int(pc.size.w);
         }
     }
+    gFirstPage = lo;
     return true;
 }
 
