@@ -1,9 +1,11 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-// The physical pool's bookkeeping, one mode per dispatch (VSM_ALLOC_*, pc.frame.z), one
-// invocation per page-table slot (per pool page for INIT, one for SETTLE). The free pages are
-// a stack; a frame's order is RELEASE, GRANT (coarsest level first: the fallback), SETTLE,
-// GRANT (the rest), SETTLE, EVICT (only when pages ran short), GRANT, SETTLE.
+// The physical pool's bookkeeping, one mode per dispatch (VSM_ALLOC_*, pc.frame.z). The free
+// pages are a stack, and owner[page] names the slot a page holds (+ 1), so that releasing and
+// evicting walk the pool's pages and granting walks the listed requests, never the whole page
+// table (12 levels of 128^2 slots: nine walks of it took 25 ms at 960x540 on lavapipe). A
+// frame: COMPACT, SETTLE, RELEASE, GRANT (coarsest level first: the fallback), SETTLE, GRANT
+// (the rest), SETTLE, EVICT (only when pages ran short), GRANT, SETTLE.
 #define VSM_LEVELS_BINDING 0
 #include "techniques/vsm/vsm_common.glsl"
 
@@ -19,11 +21,13 @@ layout(std430, set = 0, binding = 8) buffer Dirty { uint dirty[]; };
 // Boxes of casters that moved since the last frame, in world light-space xy (min, max), and
 // their count in moved[0].x; pages overlapping one are drawn again.
 layout(std430, set = 0, binding = 9) readonly buffer Moved { vec4 moved[]; };
+layout(std430, set = 0, binding = 16) buffer Owner { uint owner[]; };      // per pool page
+layout(std430, set = 0, binding = 17) buffer Requests { uint requests[]; };  // listed slots
 
-void release(uint slot) {
-    uint i = atomicAdd(state.freeCount, 1u);
-    freeStack[i] = table[slot].x - 1u;
-    table[slot] = uvec4(0u);
+void release(uint page) {
+    table[owner[page] - 1u] = uvec4(0u);
+    owner[page] = 0u;
+    freeStack[atomicAdd(state.freeCount, 1u)] = page;
 }
 
 bool touchedByMoved(uint slot, ivec2 abs) {
@@ -40,30 +44,42 @@ void main() {
     uint i = gl_GlobalInvocationID.x;
     uint mode = pc.frame.z;
     uint slots = pc.pages.y * pc.pages.x * pc.pages.x;
-    if (mode == VSM_ALLOC_INIT) {
-        if (i >= pc.pages.z) return;
-        freeStack[i] = pc.pages.z - 1u - i;  // pops take page 0 first
-        if (i == 0u) state.freeCount = pc.pages.z;
+    uint poolPages = pc.pages.z;
+    if (mode == VSM_ALLOC_COMPACT) {
+        if (i < slots && request[i] != 0u) requests[atomicAdd(state.requestCount, 1u)] = i;
         return;
     }
     if (mode == VSM_ALLOC_SETTLE) {
         if (i != 0u) return;
         uint granted = min(state.popped, state.freeCount);
-        state.pad0 = state.popped > state.freeCount ? 1u : 0u;  // ran short: EVICT next
+        state.shortOfPages = state.popped > state.freeCount ? 1u : 0u;
         state.freeCount -= granted;
         state.popped = 0u;
+        state.requested = state.requestCount;
         state.clearDraw = uvec4(6u * state.dirtyCount, 1u, 0u, 0u);
         state.renderDraw = uvec4(3u * min(state.pairs, pc.frame.w), 1u, 0u, 0u);
+        state.grantDispatch = uvec4((state.requestCount + 63u) / 64u, 1u, 1u, 0u);
         return;
     }
-    if (i >= slots) return;
-    bool asked = request[i] != 0u;
-    if (mode == VSM_ALLOC_RELEASE) {
-        if (asked) atomicAdd(state.requested, 1u);
-        if (table[i].x == 0u) return;
-        ivec2 abs = vsmSlotPage(i);
-        bool stale = pc.frame.y != 0u || ivec2(table[i].yz) != abs || touchedByMoved(i, abs);
-        if (stale) {
+    if (mode == VSM_ALLOC_INIT) {
+        if (i >= poolPages) return;
+        freeStack[i] = poolPages - 1u - i;  // pops take page 0 first
+        owner[i] = 0u;
+        if (i == 0u) state.freeCount = poolPages;
+        return;
+    }
+    if (mode == VSM_ALLOC_RELEASE || mode == VSM_ALLOC_EVICT) {
+        if (i >= poolPages || owner[i] == 0u) return;
+        uint slot = owner[i] - 1u;
+        bool asked = request[slot] != 0u;
+        if (mode == VSM_ALLOC_EVICT) {
+            if (state.shortOfPages == 0u || asked) return;
+            release(i);
+            atomicAdd(state.evicted, 1u);
+            return;
+        }
+        ivec2 abs = vsmSlotPage(slot);
+        if (pc.frame.y != 0u || ivec2(table[slot].yz) != abs || touchedByMoved(slot, abs)) {
             release(i);
             atomicAdd(state.released, 1u);
         } else if (asked) {
@@ -71,22 +87,19 @@ void main() {
         }
         return;
     }
-    if (mode == VSM_ALLOC_EVICT) {
-        if (state.pad0 == 0u || asked || table[i].x == 0u) return;
-        release(i);
-        atomicAdd(state.evicted, 1u);
-        return;
-    }
-    // GRANT: levels [frame.w >> 8, frame.w & 255); bit 16: count what finds no page.
-    uint k = i / (pc.pages.x * pc.pages.x);
+    // GRANT: listed request i, of levels [first, end).
+    if (i >= state.requestCount) return;
+    uint slot = requests[i];
+    uint k = slot / (pc.pages.x * pc.pages.x);
     uint first = (pc.frame.w >> 8) & 255u, end = pc.frame.w & 255u;
-    if (!asked || table[i].x != 0u || k < first || k >= end) return;
+    if (table[slot].x != 0u || k < first || k >= end) return;
     uint n = atomicAdd(state.popped, 1u);
     if (n >= state.freeCount) {
         if ((pc.frame.w & 0x10000u) != 0u) atomicAdd(state.poolShort, 1u);
         return;
     }
     uint phys = freeStack[state.freeCount - 1u - n];
-    table[i] = uvec4(phys + 1u, uvec2(vsmSlotPage(i)), pc.frame.x);
-    dirty[atomicAdd(state.dirtyCount, 1u)] = i;
+    owner[phys] = slot + 1u;
+    table[slot] = uvec4(phys + 1u, uvec2(vsmSlotPage(slot)), pc.frame.x);
+    dirty[atomicAdd(state.dirtyCount, 1u)] = slot;
 }

@@ -30,32 +30,37 @@
                       /* receiver-plane depth bias on (1) */
 
 // The state kept between frames (counters cleared by the host's frame setup where marked).
-#define VSM_STATE_MEMBERS                                                                     \
-    uint freeCount;  /* pages on the free stack */                                            \
-    uint popped;     /* pops asked of it by the running allocation (may exceed freeCount) */  \
-    uint dirtyCount; /* pages allocated this frame: cleared and rendered (per frame) */       \
-    uint requested;  /* pages the samples asked for (per frame) */                            \
-    uint cached;     /* of them, found rendered from an earlier frame (per frame) */          \
-    uint poolShort;  /* asked for but not allocated: the pool was full (per frame) */         \
-    uint pairs;      /* (triangle, page) pairs binned (per frame; may exceed the capacity) */ \
-    uint unresolved; /* samples no level could serve: shadowed as lit (per frame) */          \
-    uint evicted;    /* cached pages given up for newly asked ones (per frame) */             \
-    uint released;   /* pages freed as stale or invalidated (per frame) */                    \
-    uint pad0;                                                                                \
-    uint pad1;                                                                                \
-    uvec4 clearDraw;  /* VkDrawIndirectCommand of the page clears: 6 vertices a page */       \
-    uvec4 renderDraw; /* VkDrawIndirectCommand of the casters: 3 vertices a pair */
+#define VSM_STATE_MEMBERS                                                                         \
+    uint freeCount;      /* pages on the free stack */                                            \
+    uint popped;         /* pops asked of it by the running allocation (may exceed freeCount) */  \
+    uint dirtyCount;     /* pages allocated this frame: cleared and rendered (per frame) */       \
+    uint requested;      /* pages the samples asked for (per frame) */                            \
+    uint cached;         /* of them, found rendered from an earlier frame (per frame) */          \
+    uint poolShort;      /* asked for but not allocated: the pool was full (per frame) */         \
+    uint pairs;          /* (triangle, page) pairs binned (per frame; may exceed the capacity) */ \
+    uint unresolved;     /* samples no level could serve: shadowed as lit (per frame) */          \
+    uint evicted;        /* cached pages given up for newly asked ones (per frame) */             \
+    uint released;       /* pages freed as stale or invalidated (per frame) */                    \
+    uint shortOfPages;   /* the last grant ran out of pages: EVICT frees cached ones */           \
+    uint requestCount;   /* slots asked for this frame, listed by COMPACT (per frame) */          \
+    uvec4 clearDraw;     /* VkDrawIndirectCommand of the page clears: 6 vertices a page */        \
+    uvec4 renderDraw;    /* VkDrawIndirectCommand of the casters: 3 vertices a pair */            \
+    uvec4 grantDispatch; /* VkDispatchIndirectCommand over the listed requests */
 
-// The per-frame counters' range in the state (uints 2..9), cleared at the start of a frame.
+// The per-frame counters' range in the state (uints 2..11), cleared at the start of a frame.
 #define VSM_FRAME_COUNTERS_FIRST 2
-#define VSM_FRAME_COUNTERS_COUNT 8
+#define VSM_FRAME_COUNTERS_COUNT 10
 
-// vsm_alloc.comp's modes (frame.z)
-#define VSM_ALLOC_INIT 0u     // the free stack holds every page; the table is empty
-#define VSM_ALLOC_RELEASE 1u  // stale or invalidated entries go back to the stack; hits counted
-#define VSM_ALLOC_GRANT 2u    // asked-for slots of levels [frame.w >> 8, frame.w & 255) get pages
-#define VSM_ALLOC_SETTLE 3u   // one invocation: the stack's top after the grants, draw commands
-#define VSM_ALLOC_EVICT 4u    // when pages ran short: unrequested cached pages are freed
+// vsm_alloc.comp's modes (frame.z). Per slot: COMPACT; per pool page: INIT, RELEASE, EVICT;
+// per listed request: GRANT; one invocation: SETTLE.
+#define VSM_ALLOC_INIT 0u     // the free stack holds every page; no page has an owner
+#define VSM_ALLOC_RELEASE 1u  // stale or invalidated pages go back to the stack; hits counted
+#define VSM_ALLOC_GRANT \
+    2u                        // listed requests of levels [frame.w >> 8 & 255, frame.w & 255)
+                              // get pages; bit 16 of frame.w: count what finds none
+#define VSM_ALLOC_SETTLE 3u   // the stack's top after the grants, the indirect commands
+#define VSM_ALLOC_EVICT 4u    // when pages ran short: cached pages nobody asked for are freed
+#define VSM_ALLOC_COMPACT 5u  // the slots asked for, listed (requestCount)
 
 #ifdef __cplusplus
 #include <glm/glm.hpp>
@@ -75,7 +80,7 @@ static_assert(sizeof(VsmPush) == 80, "push constants");
 struct VsmState {
     VSM_STATE_MEMBERS
 };
-static_assert(sizeof(VsmState) == 80, "std430 layout");
+static_assert(sizeof(VsmState) == 96, "std430 layout");
 }  // namespace shadowlab::vsm
 #endif
 

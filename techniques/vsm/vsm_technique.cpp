@@ -66,19 +66,21 @@ bool powerOfTwo(int64_t v) {
     return v > 0 && (v & (v - 1)) == 0;
 }
 
-// Compute -> compute (and indirect) visibility between the dispatches of one pass.
+// Compute -> compute and indirect-command visibility between the dispatches of one pass.
 void computeBarrier(VkCommandBuffer cmd) {
     VkMemoryBarrier m{VK_STRUCTURE_TYPE_MEMORY_BARRIER, nullptr,
                       VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_SHADER_READ_BIT,
-                      VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT};
+                      VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT |
+                          VK_ACCESS_INDIRECT_COMMAND_READ_BIT};
     vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-                         VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1, &m, 0, nullptr, 0, nullptr);
+                         VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_DRAW_INDIRECT_BIT,
+                         0, 1, &m, 0, nullptr, 0, nullptr);
 }
 
 // The persistent buffers as one frame's graph sees them (every pass declares what it touches,
 // so the graph orders and synchronises them), and the frame's page requests.
 struct Bufs {
-    graph::BufferHandle state, table, free, dirty, pairs, request;
+    graph::BufferHandle state, table, free, dirty, pairs, owner, request, requests;
 };
 
 // The casters' pipeline; with the alpha test (a scene with alpha-tested meshes), the shadow
@@ -105,7 +107,7 @@ class VsmTechnique final : public shadow::ShadowTechnique {
     std::map<std::string, double> counters() const override;
     uint64_t persistentBytes() const override {
         return m_poolBytes + m_table.size() + m_state.size() + m_free.size() + m_dirty.size() +
-               m_pairs.size() + m_levels.size() + m_drawTable.size();
+               m_owner.size() + m_pairs.size() + m_levels.size() + m_drawTable.size();
     }
 
   private:
@@ -131,7 +133,7 @@ class VsmTechnique final : public shadow::ShadowTechnique {
     std::optional<gpu::Pipeline> m_renderAlpha;  // built for the first scene with alpha tests
     VkSampler m_sampler = VK_NULL_HANDLE;
     // Kept between frames: the page table, the pool's state and free stack, the pool itself.
-    gpu::Buffer m_table, m_state, m_free, m_dirty, m_pairs, m_stateHost;
+    gpu::Buffer m_table, m_state, m_free, m_dirty, m_owner, m_pairs, m_stateHost;
     gpu::Buffer m_levels, m_light, m_moved, m_drawTable;
     gpu::Image m_pool;
     uint64_t m_poolBytes = 0;
@@ -212,6 +214,7 @@ VsmTechnique::VsmTechnique(gpu::Device& device, const shadow::ParamSet& p)
         filled | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
     m_free = gpu::Buffer(device, uint64_t(m_poolPages) * 4, storage);
     m_dirty = gpu::Buffer(device, uint64_t(m_poolPages) * 4, storage);
+    m_owner = gpu::Buffer(device, uint64_t(m_poolPages) * 4, storage);
     m_pairs = gpu::Buffer(device, 8, storage);  // sized for the scene (prepareFrame)
     m_stateHost = gpu::Buffer(device, sizeof(VsmState), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                               gpu::MemoryUse::Readback);
@@ -290,10 +293,13 @@ void VsmTechnique::bindAlloc(VkCommandBuffer cmd, graph::PassContext& c, const B
     m_alloc.pushBuffer(cmd, 7, kSsbo, c.buffer(d.free));
     m_alloc.pushBuffer(cmd, 8, kSsbo, c.buffer(d.dirty));
     m_alloc.pushBuffer(cmd, 9, kSsbo, m_moved.handle());
+    m_alloc.pushBuffer(cmd, 16, kSsbo, c.buffer(d.owner));
+    m_alloc.pushBuffer(cmd, 17, kSsbo, c.buffer(d.requests));
 }
 
-// RELEASE, GRANT (coarsest level first: the fallback), SETTLE, GRANT (the rest), SETTLE,
-// EVICT, GRANT, SETTLE; INIT first on the first frame.
+// COMPACT, SETTLE, RELEASE, GRANT (coarsest level first: the fallback), SETTLE, GRANT (the
+// rest), SETTLE, EVICT, GRANT, SETTLE (vsm_alloc.comp); INIT first on the first frame. The
+// grants run over the listed requests (an indirect dispatch SETTLE writes).
 void VsmTechnique::recordAlloc(graph::PassContext& c, const Bufs& d, VsmPush pc, bool init) const {
     VkCommandBuffer cmd = c.commandBuffer();
     bindAlloc(cmd, c, d, d.request);
@@ -303,17 +309,22 @@ void VsmTechnique::recordAlloc(graph::PassContext& c, const Bufs& d, VsmPush pc,
         pc.frame.z = mode;
         pc.frame.w = w;
         m_alloc.pushConstants(cmd, &pc, sizeof pc);
-        vkCmdDispatch(cmd, gpu::groupCount(count, 64), 1, 1);
+        if (mode == VSM_ALLOC_GRANT)
+            vkCmdDispatchIndirect(cmd, c.buffer(d.state), offsetof(VsmState, grantDispatch));
+        else
+            vkCmdDispatch(cmd, gpu::groupCount(count, 64), 1, 1);
         computeBarrier(cmd);
     };
     if (init) run(VSM_ALLOC_INIT, 0, m_poolPages);
-    run(VSM_ALLOC_RELEASE, 0, slots);
-    run(VSM_ALLOC_GRANT, (last << 8) | (last + 1), slots);
+    run(VSM_ALLOC_COMPACT, 0, slots);
     run(VSM_ALLOC_SETTLE, 0, 1);
-    run(VSM_ALLOC_GRANT, last, slots);
+    run(VSM_ALLOC_RELEASE, 0, m_poolPages);
+    run(VSM_ALLOC_GRANT, (last << 8) | (last + 1), 0);
     run(VSM_ALLOC_SETTLE, 0, 1);
-    run(VSM_ALLOC_EVICT, 0, slots);
-    run(VSM_ALLOC_GRANT, 0x10000u | (last + 1), slots);
+    run(VSM_ALLOC_GRANT, last, 0);
+    run(VSM_ALLOC_SETTLE, 0, 1);
+    run(VSM_ALLOC_EVICT, 0, m_poolPages);
+    run(VSM_ALLOC_GRANT, 0x10000u | (last + 1), 0);
     run(VSM_ALLOC_SETTLE, 0, 1);
 }
 
@@ -321,9 +332,16 @@ Bufs VsmTechnique::importBuffers(graph::RenderGraph& g, uint64_t requestBytes) c
     auto imp = [&](const char* name, const gpu::Buffer& b) {
         return g.importBuffer(name, {b.size()}, {b.handle(), b.usage()});
     };
-    return {imp("vsm.state", m_state), imp("vsm.table", m_table),
-            imp("vsm.free", m_free),   imp("vsm.dirty", m_dirty),
-            imp("vsm.pairs", m_pairs), g.createBuffer("vsm.request", {requestBytes})};
+    Bufs b;
+    b.state = imp("vsm.state", m_state);
+    b.table = imp("vsm.table", m_table);
+    b.free = imp("vsm.free", m_free);
+    b.dirty = imp("vsm.dirty", m_dirty);
+    b.pairs = imp("vsm.pairs", m_pairs);
+    b.owner = imp("vsm.owner", m_owner);
+    b.request = g.createBuffer("vsm.request", {requestBytes});
+    b.requests = g.createBuffer("vsm.requests", {requestBytes});
+    return b;
 }
 
 VsmPush VsmTechnique::framePush(const shadow::FrameContext& ctx) const {
@@ -393,6 +411,8 @@ Bufs VsmTechnique::addMarkAndAlloc(shadow::FrameContext& ctx, Bufs in, const Vsm
             d.table = b.write(marked.table, Usage::Storage);
             d.free = b.write(marked.free, Usage::Storage);
             d.dirty = b.write(marked.dirty, Usage::Storage);
+            d.owner = b.write(marked.owner, Usage::Storage);
+            d.requests = b.write(marked.requests, Usage::Storage, graph::Contents::Discard);
         },
         [this, pc, init](const Bufs& d, graph::PassContext& c) { recordAlloc(c, d, pc, init); });
 }
@@ -408,6 +428,9 @@ Bufs VsmTechnique::addBin(shadow::FrameContext& ctx, Bufs in, VsmPush pc) {
             b.read(sb.indices, Usage::Storage);
             b.read(in.table, Usage::Storage);
             b.read(in.dirty, Usage::Storage);
+            // Bound for the SETTLE dispatch after the bins (vsm_alloc.comp), which reads none.
+            for (graph::BufferHandle h : {in.free, in.owner, in.requests})
+                b.read(h, Usage::Storage);
             d.state = b.write(in.state, Usage::Storage);
             d.pairs = b.write(in.pairs, Usage::Storage, graph::Contents::Discard);
         },
