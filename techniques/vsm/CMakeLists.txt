@@ -6,7 +6,7 @@ target_link_libraries(shadowlab_vsm_layout PUBLIC shadowlab_view shadowlab_scene
 
 add_library(shadowlab_technique_vsm STATIC vsm_technique.cpp)
 shadowlab_add_shaders(shadowlab_technique_vsm vsm_mark.comp vsm_alloc.comp vsm_bin.comp
-    vsm_clear.vert)
+    vsm_clear.vert vsm_density.comp)
 # The casters' vertex stage without and with the alpha test's UV (light_depth_alpha.frag).
 shadowlab_add_shader_variants(shadowlab_technique_vsm vsm_render.vert ALPHA_TEST opaque=0 alpha=1)
 # Values of shadow_filter.glsl's SM_FILTER_* (the filters that read texels one by one).

@@ -26,6 +26,7 @@
 #include "shaders/vsm_apply_comp_poisson.h"
 #include "shaders/vsm_bin_comp.h"
 #include "shaders/vsm_clear_vert.h"
+#include "shaders/vsm_density_comp.h"
 #include "shaders/vsm_mark_comp.h"
 #include "shaders/vsm_render_vert_alpha.h"
 #include "shaders/vsm_render_vert_opaque.h"
@@ -116,6 +117,8 @@ class VsmTechnique final : public shadow::ShadowTechnique {
     [[nodiscard]] VsmPush framePush(const shadow::FrameContext& ctx) const;
     [[nodiscard]] Bufs addMarkAndAlloc(shadow::FrameContext& ctx, Bufs in, const VsmPush& pc);
     [[nodiscard]] Bufs addBin(shadow::FrameContext& ctx, Bufs in, VsmPush pc);
+    [[nodiscard]] graph::ImageHandle addDensity(shadow::FrameContext& ctx,
+                                                graph::BufferHandle table, VsmPush pc);
     [[nodiscard]] graph::ImageHandle addApply(shadow::FrameContext& ctx, Bufs bufs,
                                               graph::ImageHandle pool, const VsmPush& pc);
     void bindAlloc(VkCommandBuffer cmd, graph::PassContext& c, const Bufs& d,
@@ -128,8 +131,9 @@ class VsmTechnique final : public shadow::ShadowTechnique {
     uint32_t m_poolPages;
     uint32_t m_tilesPerRow;
     bool m_cache;
-    float m_density;  // texels per pixel footprint (vsmLevelFor)
+    float m_texelsPerFootprint;  // vsm.density (vsmLevelFor)
     gpu::Pipeline m_mark, m_alloc, m_bin, m_apply, m_clear, m_render;
+    std::optional<gpu::Pipeline> m_density;      // vsm.stats
     std::optional<gpu::Pipeline> m_renderAlpha;  // built for the first scene with alpha tests
     VkSampler m_sampler = VK_NULL_HANDLE;
     // Kept between frames: the page table, the pool's state and free stack, the pool itself.
@@ -154,7 +158,7 @@ VsmTechnique::VsmTechnique(gpu::Device& device, const shadow::ParamSet& p)
       m_filter(shadowmap::MapFilter::read(p)),
       m_poolPages(uint32_t(p.getInt("pool"))),
       m_cache(p.getBool("cache")),
-      m_density(float(p.getFloat("density"))) {
+      m_texelsPerFootprint(float(p.getFloat("density"))) {
     m_layout.virtualTexels = uint32_t(p.getInt("virtual"));
     m_layout.pageTexels = uint32_t(p.getInt("page"));
     m_layout.levels = uint32_t(p.getInt("levels"));
@@ -194,6 +198,14 @@ VsmTechnique::VsmTechnique(gpu::Device& device, const shadow::ParamSet& p)
                                  " MiB, beyond one storage buffer on this device");
     shadowmap::checkMapBytes(device, "vsm.pool=" + std::to_string(m_poolPages),
                              m_poolBytes + tableBytes);
+    if (p.getBool("stats")) {
+        if (m_poolBytes > device.features().maxStorageBufferRange)
+            throw std::runtime_error("vsm.stats counts samples per pool texel, and the " +
+                                     std::to_string(m_poolBytes >> 20) +
+                                     " MiB of counts exceed one storage buffer on this device: "
+                                     "give a smaller vsm.pool");
+        m_density = gpu::createComputePipeline(device, kVsmDensityCompSpv, sizeof(VsmPush));
+    }
     m_sampler = gpu::createNearestSampler(device);
     m_mark = gpu::createComputePipeline(device, kVsmMarkCompSpv, sizeof(VsmPush));
     m_alloc = gpu::createComputePipeline(device, kVsmAllocCompSpv, sizeof(VsmPush));
@@ -351,9 +363,10 @@ VsmPush VsmTechnique::framePush(const shadow::FrameContext& ctx) const {
     pc.pages = glm::uvec4(m_layout.pagesPerSide(), m_levelCount, m_poolPages, m_tilesPerRow);
     pc.frame = glm::uvec4(m_frame, m_invalidate ? 1u : 0u, 0u, 0u);
     const float reach = m_filter.reach();
-    pc.params = glm::vec4(m_filter.normalOffset * reach, m_filter.tapParameter(),
-                          2.0f * std::tan(0.5f * ctx.view.camera.fovY) / float(h) / m_density,
-                          m_filter.kind == FilterKind::Hard ? 0.0f : std::ceil(reach));
+    pc.params =
+        glm::vec4(m_filter.normalOffset * reach, m_filter.tapParameter(),
+                  2.0f * std::tan(0.5f * ctx.view.camera.fovY) / float(h) / m_texelsPerFootprint,
+                  m_filter.kind == FilterKind::Hard ? 0.0f : std::ceil(reach));
     pc.sceneOffset = glm::vec4(ctx.view.sceneOffset, m_filter.receiverPlane ? 1.0f : 0.0f);
     return pc;
 }
@@ -530,6 +543,7 @@ shadow::TechniqueOutput VsmTechnique::addPasses(shadow::FrameContext& ctx) {
             .pool;
     shadow::TechniqueOutput out;
     out.visibility = addApply(ctx, bufs, pool, pc);
+    if (m_density) out.debugImages.push_back({"texel_density", addDensity(ctx, bufs.table, pc)});
     m_needInit = false;
     m_invalidate = false;
     return out;
@@ -572,6 +586,54 @@ graph::ImageHandle VsmTechnique::addApply(shadow::FrameContext& ctx, Bufs bufs,
         });
     render::addBufferReadback(g, applied.state, m_stateHost);
     return applied.vis;
+}
+
+// vsm.stats: samples per pool texel counted, then read per pixel (vsm_density.comp).
+graph::ImageHandle VsmTechnique::addDensity(shadow::FrameContext& ctx, graph::BufferHandle table,
+                                            VsmPush pc) {
+    graph::RenderGraph& g = ctx.graph;
+    const render::GBuffer gb = ctx.gbuffer;
+    const uint32_t w = ctx.view.width, h = ctx.view.height;
+    struct Data {
+        graph::BufferHandle counts;
+        graph::ImageHandle image;
+    };
+    return graph::addTypedPass<Data>(
+               g, "vsm.density", graph::PassKind::Compute,
+               [&](graph::PassBuilder& b, Data& d) {
+                   b.read(gb.position, Usage::Sampled);
+                   b.read(table, Usage::Storage);
+                   d.counts = b.write(g.createBuffer("vsm.density.counts", {m_poolBytes}),
+                                      Usage::Storage, graph::Contents::Discard);
+                   d.image =
+                       b.write(g.createImage("vsm.texel_density", {w, h, 1, VK_FORMAT_R32_SFLOAT}),
+                               Usage::Storage, graph::Contents::Discard);
+               },
+               [this, gb, pc, w, h, table](const Data& d, graph::PassContext& c) mutable {
+                   VkCommandBuffer cmd = c.commandBuffer();
+                   vkCmdFillBuffer(cmd, c.buffer(d.counts), 0, VK_WHOLE_SIZE, 0u);
+                   VkMemoryBarrier m{VK_STRUCTURE_TYPE_MEMORY_BARRIER, nullptr,
+                                     VK_ACCESS_TRANSFER_WRITE_BIT,
+                                     VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT};
+                   vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                                        VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1, &m, 0, nullptr,
+                                        0, nullptr);
+                   m_density->bind(cmd);
+                   m_density->pushBuffer(cmd, 0, kSsbo, m_levels.handle());
+                   m_density->pushImage(cmd, 1, kTex, c.imageView(gb.position), kRead, m_sampler);
+                   m_density->pushBuffer(cmd, 5, kSsbo, c.buffer(table));
+                   m_density->pushBuffer(cmd, 18, kSsbo, c.buffer(d.counts));
+                   m_density->pushImage(cmd, 19, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
+                                        c.imageView(d.image), VK_IMAGE_LAYOUT_GENERAL,
+                                        VK_NULL_HANDLE);
+                   for (uint32_t mode = 0; mode < 2; ++mode) {
+                       pc.frame.z = mode;
+                       m_density->pushConstants(cmd, &pc, sizeof pc);
+                       vkCmdDispatch(cmd, gpu::groupCount(w, 8), gpu::groupCount(h, 8), 1);
+                       if (mode == 0) computeBarrier(cmd);
+                   }
+               })
+        .image;
 }
 
 std::map<std::string, double> VsmTechnique::counters() const {
@@ -630,6 +692,10 @@ const shadow::TechniqueInfo kVsm{
                             "footprint: view depth times the angle of one pixel)"),
             ParamDecl::integer("pool", 1024, 16, 16384,
                                "physical pages (the pool's memory: pool x page^2 x 4 bytes)"),
+            ParamDecl::boolean("stats", false,
+                               "the texel_density debug image: eye samples per VSM texel, per "
+                               "pixel (the IZB list length's twin, for the duality plot)",
+                               true),
             ParamDecl::boolean("cache", true,
                                "keep drawn pages between frames while the light and the casters "
                                "over them stay still (off: every page drawn every frame)"),
@@ -657,6 +723,9 @@ const shadow::TechniqueInfo kVsm{
         Out::counter("bytes_pool", "bytes", "the pool atlas (D32)"),
         Out::counter("levels", "levels", "virtual maps in use (clipmap levels or spot mips)"),
         Out::counter("virtual", "texels", "virtual texels per side of a level"),
+        Out::image("texel_density", "samples per texel",
+                   "eye samples per VSM texel, per pixel (the IZB list length's twin)",
+                   {"vsm.stats=true"}),
     }};
 SHADOWLAB_REGISTER_TECHNIQUE(kVsm);
 

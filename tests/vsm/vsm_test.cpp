@@ -164,4 +164,49 @@ TEST_F(VsmTest, InteriorErrorAgainstTheReferenceIsBounded) {
     }
 }
 
+// vsm.stats: samples per VSM texel, per pixel. Every covered pixel's texel holds at least
+// itself, empty pixels hold nothing, and twice the density (texels per footprint, per axis)
+// spreads the samples over about four times the texels (away from 1 sample per texel, where
+// the count saturates at 1; measured 34.7 and 9.3 samples per texel at 0.25 and 0.5).
+TEST_F(VsmTest, TexelDensityCountsTheSamplesOfEachTexel) {
+    Fixture f(device(), 320, 180);
+    const render::FrameView view = f.view(sun({-0.6f, -0.65f, -0.45f}));
+    auto meanDensity = [&](const char* density) {
+        // A level 0 of 16 m: 12 levels reach 2 m texels, so no sample is clamped to the
+        // coarsest level (the auto extent's is about the footprint of the farthest pixel).
+        auto t = makeVsm(
+            device(), {"vsm.stats=true", "vsm.extent=16", std::string("vsm.density=") + density});
+        shadow::FrameOutputs out;
+        out.debug = true;
+        out.gbuffer = true;
+        const shadow::FrameResult r = f.runner.run(view, t.get(), out);
+        const metrics::ImageF* d = nullptr;
+        for (const auto& [name, image] : r.debugImages)
+            if (name == "texel_density") d = &image;
+        EXPECT_NE(d, nullptr);
+        if (!d) return 0.0;
+        double sum = 0.0;
+        size_t covered = 0;
+        for (uint32_t y = 0; y < f.height; ++y) {
+            for (uint32_t x = 0; x < f.width; ++x) {
+                const bool drawn = r.gbuffer.at(x, y, 3) > 0.0f;  // view depth, 0 = empty
+                const float v = d->at(x, y, 0);
+                if (!drawn) {
+                    EXPECT_EQ(v, 0.0f);
+                    continue;
+                }
+                EXPECT_GE(v, 1.0f);
+                sum += v;
+                ++covered;
+            }
+        }
+        return covered ? sum / double(covered) : 0.0;
+    };
+    const double coarse = meanDensity("0.25"), fine = meanDensity("0.5");
+    std::printf("[ INFO     ] mean samples per texel: %.3f at density 0.25, %.3f at 0.5\n", coarse,
+                fine);
+    EXPECT_GT(coarse / fine, 2.5);
+    EXPECT_LT(coarse / fine, 6.0);
+}
+
 }  // namespace shadowlab::test
