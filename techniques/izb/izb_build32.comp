@@ -1,11 +1,13 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_control_flow_attributes : require
+#extension GL_KHR_shader_subgroup_arithmetic : require
+#extension GL_KHR_shader_subgroup_ballot : require
 // Build at 32 spp (linked layout): the pixel's 32 footprint samples; those that face the light
 // (and lie in a spot cone) are projected to the light grid at their shadow-ray origins, and
 // the pixel joins the list of each distinct texel they fall in (or, for a footprint spread over
 // more than 32 texels of bounding box, every texel of the box), with nodes {pixel, next} from
-// a pool (one global atomic per workgroup allocates the group's nodes). Inserting at the
+// a pool (one global atomic per subgroup allocates the subgroup's nodes). Inserting at the
 // samples' own texels is exact: a triangle that covers a sample's origin touches that texel.
 // Samples shadowed by the facing rule start set in the mask. A full pool is counted
 // (counters.overflows), never silent.
@@ -43,8 +45,6 @@ int creaseToward(uvec2 px, ivec2 d, vec3 p, vec3 ng, vec3 halfAxis) {
     return creaseLevel(p, ng, halfAxis, true, q.xyz, texelFetch(gGeoNormal, n, 0).xyz);
 }
 
-shared uint sNodes;
-shared uint sBase;
 
 void main() {
     uvec2 px = gl_GlobalInvocationID.xy;
@@ -168,19 +168,19 @@ void main() {
         }
     }
     uint count = !any ? 0u : windowed ? uint(bitCount(window)) : uint(size.x * size.y);
-    // Allocate the group's nodes with one global atomic.
-    if (gl_LocalInvocationIndex == 0u) sNodes = 0u;
-    barrier();
-    uint local = count > 0u ? atomicAdd(sNodes, count) : 0u;
-    barrier();
+    // Allocate the subgroup's nodes with one global atomic: a subgroup scan, not a workgroup's
+    // shared counter behind three barriers (every invocation of the subgroup is here).
+    uint local = subgroupExclusiveAdd(count);
+    uint total = subgroupAdd(count);
     bool work = (pc.size.w & IZB_FLAG_WORK) != 0u;
-    if (gl_LocalInvocationIndex == 0u && sNodes > 0u) {
-        sBase = atomicAdd(counters.samplesInserted, sNodes);
+    uint base = 0u;
+    if (subgroupElect() && total > 0u) {
+        base = atomicAdd(counters.samplesInserted, total);
         if (work) atomicAdd(counters.buildAtomics, 1u);
     }
-    barrier();
+    base = subgroupBroadcastFirst(base);
     if (count == 0u) return;
-    uint first = sBase + local;
+    uint first = base + local;
     uint pool = uint(nodes.length());  // sized by the host (izb_lists.h, poolNodes)
     if (first + count > pool) {
         atomicAdd(counters.overflows, 1u);
