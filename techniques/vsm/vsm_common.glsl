@@ -47,11 +47,20 @@ float vsmWorldTexel(uint k, vec3 q) {
 }
 
 // The finest level whose texels at p are at least the pixel's footprint over vsm.density
-// (viewDepth times pc.params.z): each level's texel is twice the last's.
-uint vsmLevelFor(float viewDepth, vec3 p) {
-    float footprint = viewDepth * pc.params.z;
+// (viewDepth times pc.params.z) times `tilt` (vsmTilt; 1 where no normal is at hand): each
+// level's texel is twice the last's.
+uint vsmLevelFor(float viewDepth, vec3 p, float tilt) {
+    float footprint = viewDepth * pc.params.z * tilt;
     float k = ceil(log2(max(footprint / vsmWorldTexel(0u, p), 1e-30)));
     return uint(clamp(k, 0.0, float(vsmLevelCount() - 1u)));
+}
+
+// How much finer than the pixel's footprint a receiver's texels must be: a surface tilted away
+// from the light (|n.l| small) shrinks the footprint's light-space projection; one tilted
+// away from the camera stretches it. Bounded to two levels finer.
+float vsmTilt(vec3 n, vec3 toLight, vec3 p) {
+    float nl = abs(dot(n, toLight)), nv = abs(dot(n, normalize(p)));
+    return clamp(nl / max(nv, 1e-3), 0.25, 1.0);
 }
 
 // Where camera-relative q lands in level k: window texel coordinates and light depth.

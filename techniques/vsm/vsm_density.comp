@@ -19,7 +19,7 @@ void main() {
     bool count = pc.frame.z == 0u;
     vec4 p = texelFetch(gPosition, ivec2(px), 0);
     float value = 0.0;
-    for (uint k = p.w > 0.0 ? vsmLevelFor(p.w, p.xyz) : vsmLevelCount(); k < vsmLevelCount();
+    for (uint k = p.w > 0.0 ? vsmLevelFor(p.w, p.xyz, 1.0) : vsmLevelCount(); k < vsmLevelCount();
          ++k) {
         vec3 t = vsmLevelTexel(k, p.xyz);
         if (!vsmInsideWindow(t.xy)) continue;

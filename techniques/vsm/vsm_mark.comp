@@ -32,7 +32,7 @@ void main() {
     bool spot = xform.light.w > 0.5;
     if (!mayBeLit(ng, toLightFrom(xform, p.xyz), spot, xform.spot.xyz, xform.spot.w)) return;
     uint last = vsmLevelCount() - 1u;
-    for (uint k = vsmLevelFor(p.w, p.xyz); k <= last; ++k) {
+    for (uint k = vsmLevelFor(p.w, p.xyz, vsmTilt(ng, toLightFrom(xform, p.xyz), p.xyz)); k <= last; ++k) {
         vec3 t = vsmLevelTexel(k, vsmLookupPoint(k, p.xyz, ng));
         if (!vsmInsideWindow(t.xy) || t.z > 1.0) continue;
         markPages(k, t.xy);

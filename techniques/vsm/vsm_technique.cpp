@@ -689,7 +689,8 @@ const shadow::TechniqueInfo kVsm{
                             "spans twice the scene's diameter"),
             ParamDecl::real("density", 2.0, 0.25, 16.0,
                             "texels per pixel footprint a sample's level gives at least (the "
-                            "footprint: view depth times the angle of one pixel)"),
+                            "footprint: view depth times the angle of one pixel, times "
+                            "|n.l| / |n.v| where that is below 1, down to 1/4)"),
             ParamDecl::integer("pool", 1024, 16, 16384,
                                "physical pages (the pool's memory: pool x page^2 x 4 bytes)"),
             ParamDecl::boolean("stats", false,

@@ -136,14 +136,14 @@ TEST_F(VsmTest, AFullPoolIsCountedAndFallsBackToCoarserLevels) {
         "shadowed pixels kept\n",
         r.counters.at("pages_requested"), r.counters.at("pool_short"),
         r.counters.at("unresolved_samples"), shadowedSmall, shadowedFull);
-    // Measured: 428 of 510 (84 %): the coarser levels' shadows are thinner at their edges.
+    // Measured: 429 of 510 (84 %): the coarser levels' shadows are thinner at their edges.
     EXPECT_GT(shadowedSmall, shadowedFull * 8 / 10);
 }
 
 // Against the same-samples reference, away from its shadow edges, the VSM's interior error is
 // bounded on three lights (high and low sun, spot). Measured at 480x270 with the defaults
-// (vsm.density 2): hard 0.005 %, 0.02 %, 0 %; pcf 0.085 %, 0.099 %, 0.039 %. A 8192^2 map is
-// better at this size (0 to 0.002 %): it holds 16x the texels of the pool, on 130k pixels.
+// (vsm.density 2): hard 0.005 %, 0 %, 0 %; pcf 0.086 %, 0.016 %, 0.025 %. A 8192^2 map is
+// better at this size (0 to 0.002 %): it holds 4x the texels of the pool, on 130k pixels.
 TEST_F(VsmTest, InteriorErrorAgainstTheReferenceIsBounded) {
     Fixture f(device(), 480, 270);
     const std::vector<view::Light> lights = {sun({-0.6f, -0.65f, -0.45f}),
