@@ -6,9 +6,12 @@
 // the twin of an IZB list length, which the report's duality plot pairs with it.
 #define VSM_LEVELS_BINDING 0
 #include "techniques/vsm/vsm_common.glsl"
+#include "framework/render/light_xform.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 1) uniform sampler2D gPosition;
+layout(set = 0, binding = 2) uniform sampler2D gGeoNormal;
+layout(std430, set = 0, binding = 4) readonly buffer Light { LightXform xform; };
 layout(std430, set = 0, binding = 5) readonly buffer Table { uvec4 table[]; };
 layout(std430, set = 0, binding = 18) buffer Counts { uint counts[]; };  // per atlas texel
 layout(set = 0, binding = 19, r32f) uniform writeonly image2D density;
@@ -19,8 +22,11 @@ void main() {
     bool count = pc.frame.z == 0u;
     vec4 p = texelFetch(gPosition, ivec2(px), 0);
     float value = 0.0;
-    for (uint k = p.w > 0.0 ? vsmLevelFor(p.w, p.xyz, 1.0) : vsmLevelCount(); k < vsmLevelCount();
-         ++k) {
+    // The level the marking and the lookup choose (vsm_mark.comp, vsm_apply.comp).
+    vec3 ng = normalize(texelFetch(gGeoNormal, ivec2(px), 0).xyz);
+    uint first = p.w > 0.0 ? vsmLevelFor(p.w, p.xyz, vsmTilt(ng, toLightFrom(xform, p.xyz), p.xyz))
+                           : vsmLevelCount();
+    for (uint k = first; k < vsmLevelCount(); ++k) {
         vec3 t = vsmLevelTexel(k, p.xyz);
         if (!vsmInsideWindow(t.xy)) continue;
         ivec2 texel = ivec2(floor(t.xy));

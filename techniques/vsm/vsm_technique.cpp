@@ -602,6 +602,7 @@ graph::ImageHandle VsmTechnique::addDensity(shadow::FrameContext& ctx, graph::Bu
                g, "vsm.density", graph::PassKind::Compute,
                [&](graph::PassBuilder& b, Data& d) {
                    b.read(gb.position, Usage::Sampled);
+                   b.read(gb.geoNormal, Usage::Sampled);
                    b.read(table, Usage::Storage);
                    d.counts = b.write(g.createBuffer("vsm.density.counts", {m_poolBytes}),
                                       Usage::Storage, graph::Contents::Discard);
@@ -621,6 +622,8 @@ graph::ImageHandle VsmTechnique::addDensity(shadow::FrameContext& ctx, graph::Bu
                    m_density->bind(cmd);
                    m_density->pushBuffer(cmd, 0, kSsbo, m_levels.handle());
                    m_density->pushImage(cmd, 1, kTex, c.imageView(gb.position), kRead, m_sampler);
+                   m_density->pushImage(cmd, 2, kTex, c.imageView(gb.geoNormal), kRead, m_sampler);
+                   m_density->pushBuffer(cmd, 4, kSsbo, m_light.handle());
                    m_density->pushBuffer(cmd, 5, kSsbo, c.buffer(table));
                    m_density->pushBuffer(cmd, 18, kSsbo, c.buffer(d.counts));
                    m_density->pushImage(cmd, 19, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,

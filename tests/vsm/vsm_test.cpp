@@ -167,7 +167,7 @@ TEST_F(VsmTest, InteriorErrorAgainstTheReferenceIsBounded) {
 // vsm.stats: samples per VSM texel, per pixel. Every covered pixel's texel holds at least
 // itself, empty pixels hold nothing, and twice the density (texels per footprint, per axis)
 // spreads the samples over about four times the texels (away from 1 sample per texel, where
-// the count saturates at 1; measured 34.7 and 9.3 samples per texel at 0.25 and 0.5).
+// the count saturates at 1; measured 30.1 and 8.1 samples per texel at 0.25 and 0.5).
 TEST_F(VsmTest, TexelDensityCountsTheSamplesOfEachTexel) {
     Fixture f(device(), 320, 180);
     const render::FrameView view = f.view(sun({-0.6f, -0.65f, -0.45f}));
