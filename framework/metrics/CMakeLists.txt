@@ -8,6 +8,7 @@ add_library(shadowlab_metrics STATIC
     visibility_error.cpp
     difference_image.cpp
     temporal.cpp
+    flip.cpp
 )
 target_include_directories(shadowlab_metrics PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(shadowlab_metrics PUBLIC cxx_std_20)
