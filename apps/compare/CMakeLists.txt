@@ -14,6 +14,10 @@ add_library(shadowlab_report STATIC
     gnuplot.cpp
     video.cpp
     report_plots.cpp
+    report_error_time.cpp
+    plot_style.cpp
+    paper_figures.cpp
+    front_check.cpp
     report_scaling.cpp
     report_html.cpp
     report_html_view.cpp

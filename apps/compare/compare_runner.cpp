@@ -17,6 +17,7 @@
 #include "apps/shadowlab/scene_setup.h"
 #include "framework/gpu/device.h"
 #include "framework/gpu/vk_check.h"
+#include "framework/metrics/flip.h"
 #include "framework/metrics/image_io.h"
 #include "framework/shadow/measure.h"
 #include "framework/shadow/registry.h"
@@ -34,6 +35,10 @@ using nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
 constexpr uint32_t kInsetScale = 3;
+// The shadow-only truth: the same-samples reference at this many samples per pixel, averaged
+// per pixel (visibility over the pixel's footprint on the visible surface, without the
+// truth's antialiasing of the geometry's own silhouettes).
+constexpr int kShadowTruthSpp = 32;
 // The flicker heat map saturates where a pixel flipped there and back (two full changes more
 // than the reference's over the sequence).
 constexpr float kFlickerSaturate = 2.0f;
@@ -72,6 +77,7 @@ struct ViewContext {
     render::FrameView view;
     metrics::ImageF truth, lit;
     metrics::PixelMask valid;
+    metrics::PixelMask truthEdges;        // edgeMask(truth): the FLIP means' edge / interior split
     std::map<int, metrics::ImageF> same;  // by samples per pixel
     json referenceMs = json::object();
     std::unique_ptr<SequenceContext> sequence;  // a view in motion
@@ -102,6 +108,7 @@ void traceTruth(gpu::Device& device, ViewContext& v, int rays) {
     // Background pixels (view depth 0) are trivially lit: left out of every metric.
     v.valid.assign(v.truth.pixelCount(), 0);
     for (size_t i = 0; i < v.valid.size(); ++i) v.valid[i] = r.gbuffer.data[i * 8 + 3] > 0.0f;
+    v.truthEdges = metrics::edgeMask(v.truth);
 }
 
 const metrics::ImageF& sameSamples(gpu::Device& device, ViewContext& v, int spp) {
@@ -158,6 +165,7 @@ json baseRecord(const RunSpec& r, const Plan& plan) {
                 {"swept", swept},
                 {"failed", false}};
     if (!r.dualityWith.empty()) rec["duality_with"] = r.dualityWith;
+    if (r.debug) rec["debug"] = true;
     return rec;
 }
 
@@ -176,6 +184,13 @@ json timingOf(const shadow::Measurement& m) {
             {"technique_max_ms", *std::max_element(t.begin(), t.end())},
             {"frame_ms", shadow::median(m.frameMs)},
             {"passes", passes}};
+}
+
+// {"all": {"mean", "pixels"}, "edge": ..., "interior": ...}, split like error_truth.
+json flipJson(const metrics::FlipMeans& m) {
+    return {{"all", {{"mean", m.all}, {"pixels", m.pixels}}},
+            {"edge", {{"mean", m.edge}, {"pixels", m.edgePixels}}},
+            {"interior", {{"mean", m.interior}, {"pixels", m.interiorPixels}}}};
 }
 
 // Measures one run and writes its images; the record is complete when this returns.
@@ -197,6 +212,10 @@ json measureRun(gpu::Device& device, ViewContext& v, const RunSpec& spec, const 
     rec["timing"] = timingOf(m);
     rec["error_same"] = metrics::toJson(metrics::compareVisibility(vis, same, &v.valid));
     rec["error_truth"] = metrics::toJson(metrics::compareVisibility(vis, v.truth, &v.valid));
+    rec["error_shadow"] = metrics::toJson(
+        metrics::compareVisibility(vis, sameSamples(device, v, kShadowTruthSpp), &v.valid));
+    const metrics::ImageF flip = metrics::flipMap(m.last.lit, v.lit);
+    rec["flip"] = flipJson(metrics::flipMeans(flip, v.truthEdges, &v.valid));
     json counters = json::object();
     for (const auto& [k, c] : m.last.counters) counters[k] = c;
     // Exact work counters (a technique's `work` parameter) from untimed frames of their own.
@@ -232,6 +251,7 @@ json measureRun(gpu::Device& device, ViewContext& v, const RunSpec& spec, const 
     put("inset_lit", enlargedCrop(m.last.lit, win, kInsetScale));
     put("inset_visibility", enlargedCrop(vis, win, kInsetScale));
     put("inset_error", enlargedCrop(error, win, kInsetScale));
+    put("flip", heatMap(flip, 1.0f));
     for (const auto& [name, image] : m.last.debugImages) {
         put("debug_" + name, normalised(image));
         if (name == "pixel_list_length" || name == "texel_density") {
@@ -386,6 +406,7 @@ CompareSummary runCompare(const CompareOptions& opt) {
     const json doc = store.writeFinal();
     ReportOptions ro;
     ro.pngPlots = opt.pngPlots;
+    ro.figures = opt.figures;
     writeReport(doc, store.dir(), ro);
     std::printf("wrote %s (%zu runs, %zu failed)\n", (store.dir() / "index.html").c_str(),
                 doc["done"].get<size_t>(), doc["failed"].get<size_t>());
@@ -393,10 +414,11 @@ CompareSummary runCompare(const CompareOptions& opt) {
 }
 
 CompareSummary runMerge(const std::vector<fs::path>& shards, const fs::path& out,
-                        const std::string& command, bool pngPlots) {
+                        const std::string& command, bool pngPlots, const fs::path& figures) {
     const json doc = mergeReports(shards, out, command);
     ReportOptions ro;
     ro.pngPlots = pngPlots;
+    ro.figures = figures;
     writeReport(doc, out, ro);
     std::printf("merged %zu directories into %s (%zu of %zu runs, %zu failed)\n", shards.size(),
                 (out / "index.html").c_str(), doc["done"].get<size_t>(), doc["total"].get<size_t>(),

@@ -23,7 +23,8 @@ struct CompareOptions {
     std::string deviceName;
     bool validation = false;
     bool pngPlots = false;
-    std::string command;  // the command line, for the report's header
+    std::filesystem::path figures;  // the paper figures' folder; empty: <out>/figures
+    std::string command;            // the command line, for the report's header
 };
 
 struct CompareSummary {
@@ -42,7 +43,7 @@ CompareSummary runCompare(const CompareOptions& options);
 
 // `shadowlab compare --merge DIR ... --out OUT`: joins shard directories and writes the report.
 CompareSummary runMerge(const std::vector<std::filesystem::path>& shards,
-                        const std::filesystem::path& out, const std::string& command,
-                        bool pngPlots);
+                        const std::filesystem::path& out, const std::string& command, bool pngPlots,
+                        const std::filesystem::path& figures = {});
 
 }  // namespace shadowlab::compare

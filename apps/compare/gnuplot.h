@@ -39,6 +39,9 @@ struct PlotScript {
     std::string settings;  // `set ...` lines
     std::string plot;      // the `plot ...` command
     std::string data;      // NAME.dat
+    // `plot` is a whole multiplot block (set multiplot ... unset multiplot), which gnuplot
+    // cannot replot: the script then repeats settings and plot for each terminal.
+    bool multiplot = false;
 };
 
 // The complete script for `plot`: output names overridable from the command line

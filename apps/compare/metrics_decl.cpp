@@ -14,15 +14,40 @@ constexpr const char* kMetricsFormat = "shadowlab-metrics-1";
 std::vector<MetricDecl> makeDecls() {
     using enum MetricFormat;
     std::vector<MetricDecl> decls = {
+        // The supersampled truth's primary rays also antialias the geometry's silhouettes,
+        // which no 1 spp shadow technique can match: its MAE mixes both kinds of aliasing.
         {.name = "truth_mae",
          .unit = "visibility",
-         .help = "visibility MAE against the truth",
+         .help = "visibility MAE against the antialiased truth (includes geometric aliasing)",
          .source = "error_truth",
          .field = "mae",
          .splits = {"all", "edge", "interior"},
-         .tableTitle = "truth MAE",
+         .tableTitle = "truth MAE (antialiased)",
          .format = Number,
          .digits = 3},
+        // Shadow aliasing apart from geometric aliasing: the same-samples reference at 32 spp,
+        // averaged per pixel (compare_runner.cpp's kShadowTruthSpp).
+        {.name = "shadow_mae",
+         .unit = "visibility",
+         .help = "visibility MAE against the shadow-only truth (same samples at 32 spp)",
+         .source = "error_shadow",
+         .field = "mae",
+         .splits = {"all", "edge", "interior"},
+         .tableTitle = "shadow-only MAE",
+         .format = Number,
+         .digits = 3,
+         .onlyWhenPresent = true},
+        // Perceived difference of the lit images (metrics/flip.h, 67 pixels per degree).
+        {.name = "flip_mean",
+         .unit = "FLIP (0..1)",
+         .help = "mean LDR-FLIP of the lit image against the truth's lit image",
+         .source = "flip",
+         .field = "mean",
+         .splits = {"all", "edge", "interior"},
+         .tableTitle = "FLIP",
+         .format = Number,
+         .digits = 3,
+         .onlyWhenPresent = true},
         {.name = "same_wrong_fraction",
          .unit = "fraction of pixels",
          .help = "share of pixels more than 1/64 off the same-samples reference",
@@ -191,17 +216,41 @@ const std::vector<MetricDecl>& metricDecls() {
     return kDecls;
 }
 
-const MetricColumn& errorTimeMetric() {
-    static const MetricColumn kColumn = [] {
+const std::vector<MetricColumn>& errorTimeMetrics() {
+    static const std::vector<MetricColumn> kColumns = [] {
         const std::vector<MetricColumn> columns = metricColumns(metricDecls());
-        const MetricColumn* found = findColumn(columns, kErrorTimeMetric);
-        if (!found) {
-            throw std::logic_error("the error-time metric '" + std::string(kErrorTimeMetric) +
-                                   "' is not declared in metricDecls().");
+        std::vector<MetricColumn> plotted;
+        for (std::string_view name : kErrorTimeMetrics) {
+            const MetricColumn* found = findColumn(columns, name);
+            if (!found) {
+                throw std::logic_error("the error-time metric '" + std::string(name) +
+                                       "' is not declared in metricDecls().");
+            }
+            plotted.push_back(*found);
         }
-        return *found;
+        return plotted;
     }();
-    return kColumn;
+    return kColumns;
+}
+
+const MetricColumn& errorTimeMetric() {
+    return errorTimeMetrics().front();
+}
+
+const MetricColumn& errorTimeMetricNamed(std::string_view name) {
+    for (const MetricColumn& column : errorTimeMetrics())
+        if (column.name == name) return column;
+    std::string known;
+    for (const MetricColumn& column : errorTimeMetrics())
+        known += (known.empty() ? "" : ", ") + column.name;
+    throw std::invalid_argument("unknown error-time metric '" + std::string(name) +
+                                "' (known: " + known + ").");
+}
+
+std::string metricShortTitle(const MetricColumn& column) {
+    const std::string title =
+        column.decl->tableTitle.empty() ? column.decl->name : column.decl->tableTitle;
+    return column.split.empty() || column.split == "all" ? title : title + ", " + column.split;
 }
 
 std::vector<MetricColumn> metricColumns(const std::vector<MetricDecl>& decls) {

@@ -9,6 +9,7 @@
 // is one column: truth_mae with splits {all, edge, interior} gives truth_all_mae,
 // truth_edge_mae and truth_interior_mae, read from run.error_truth.{all,edge,interior}.mae.
 
+#include <array>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -75,10 +76,20 @@ struct MetricColumn {
 // historic order for the columns it had before, report_csv.cpp).
 const std::vector<MetricDecl>& metricDecls();
 
-// The column the error-against-time plot and the Pareto front use ("truth_all_mae"), looked up
-// in metricDecls() by name.
-inline constexpr std::string_view kErrorTimeMetric = "truth_all_mae";
-const MetricColumn& errorTimeMetric();
+// The columns that get an error-against-time plot and a Pareto front, in the order of the
+// page's metric selector: the first is the one shown first and the one the results table marks
+// the front of. Shadow-only first: it measures what shadow techniques differ in, apart from the
+// geometric aliasing the antialiased truth adds to every 1 spp technique alike.
+inline constexpr std::array<std::string_view, 5> kErrorTimeMetrics = {
+    "shadow_all_mae", "same_interior_wrong_fraction", "same_edge_wrong_fraction", "flip_all_mean",
+    "truth_all_mae"};
+const std::vector<MetricColumn>& errorTimeMetrics();
+const MetricColumn& errorTimeMetric();  // errorTimeMetrics().front()
+// The error-time column named `name`; std::invalid_argument with one sentence listing the known
+// names otherwise.
+const MetricColumn& errorTimeMetricNamed(std::string_view name);
+// "shadow-only MAE", "same-samples wrong, interior": the selector's and the key's text.
+std::string metricShortTitle(const MetricColumn& column);
 
 // Every column of `decls`: declarations in order, each one's splits in order.
 std::vector<MetricColumn> metricColumns(const std::vector<MetricDecl>& decls);

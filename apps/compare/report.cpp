@@ -4,6 +4,7 @@
 
 #include "apps/compare/gnuplot.h"
 #include "apps/compare/metrics_decl.h"
+#include "apps/compare/paper_figures.h"
 #include "apps/compare/report_csv.h"
 #include "apps/compare/report_data.h"
 #include "apps/compare/report_html.h"
@@ -48,6 +49,8 @@ void writeReport(const nlohmann::json& results, const fs::path& directory,
     // Beside results.csv: what each of its metric columns is (unit, direction, meaning).
     metrics::writeTextFileAtomic(directory / "metrics.json",
                                  metricsJson(metricDecls(), index.runs).dump(1) + "\n");
+    writePaperFigures(index, plots, directory,
+                      options.figures.empty() ? directory / "figures" : options.figures);
     metrics::writeTextFileAtomic(directory / "index.html", reportHtml(index, plots, directory));
 }
 

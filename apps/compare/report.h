@@ -14,6 +14,8 @@ namespace shadowlab::compare {
 
 struct ReportOptions {
     bool pngPlots = false;  // also draw every plot as a small PNG (for docs/)
+    // Where the paper figures go (paper_figures.h); empty: <directory>/figures.
+    std::filesystem::path figures;
 };
 
 // Writes index.html, results.csv, the studies' CSVs, metrics.json and plots/ into `directory`

@@ -132,24 +132,35 @@ ReportIndex indexResults(const Json& results) {
     return index;
 }
 
-std::vector<CostRun> costRuns(const std::vector<const Json*>& runs) {
+bool isDebugRun(const Json& run) {
+    const Json* debug = findAt(run, {"debug"});
+    return debug && debug->is_boolean() && debug->get<bool>();
+}
+
+std::vector<CostRun> costRuns(const std::vector<const Json*>& runs, const MetricColumn* metric) {
     std::vector<CostRun> out;
-    const MetricColumn& metric = errorTimeMetric();
+    const MetricColumn& column = metric ? *metric : errorTimeMetric();
     for (const Json* run : runs) {
         if (runFailed(*run)) continue;
         const auto time = numberAt(*run, {"timing", "technique_ms"});
-        const auto error = metricNumber(*run, metric);
+        const auto error = metricNumber(*run, column);
         if (!time || !error || *time <= 0.0) continue;
-        out.push_back({run, {*time, *error}});
+        out.push_back({run, {*time, *error}, isDebugRun(*run)});
     }
     return out;
 }
 
 std::vector<size_t> costFront(const std::vector<CostRun>& runs) {
     std::vector<CostPoint> points;
-    points.reserve(runs.size());
-    for (const CostRun& r : runs) points.push_back(r.cost);
-    return paretoFront(points);
+    std::vector<size_t> index;  // into runs, of each point
+    for (size_t i = 0; i < runs.size(); ++i) {
+        if (runs[i].debug) continue;
+        points.push_back(runs[i].cost);
+        index.push_back(i);
+    }
+    std::vector<size_t> front = paretoFront(points);
+    for (size_t& i : front) i = index[i];
+    return front;
 }
 
 }  // namespace shadowlab::compare

@@ -62,17 +62,24 @@ struct ReportIndex {
 ReportIndex indexResults(const Json& results);
 
 // One measured run of a view placed on the error-against-time plane: technique_ms (> 0, the
-// plot's x axis is logarithmic) and the error-time metric (metrics_decl.h: errorTimeMetric(),
-// the MAE against the truth over all pixels).
+// plot's x axis is logarithmic) and one error-time metric (metrics_decl.h: errorTimeMetrics()).
 struct CostRun {
     const Json* run = nullptr;
     CostPoint cost;
+    bool debug = false;  // isDebugRun: drawn apart, never on the Pareto front
 };
 
-// The view's successful runs that have both numbers, in document order.
-std::vector<CostRun> costRuns(const std::vector<const Json*>& runs);
+// An instrumentation run (results.h "debug": true, from the sweep's SweepEntry::debug): its
+// time includes the debug output it measures.
+bool isDebugRun(const Json& run);
 
-// Indices into `runs` of the Pareto front, sorted by time.
+// The view's successful runs that have both numbers, in document order; the metric is
+// errorTimeMetric() unless `metric` names another column (metrics_decl.h's MetricColumn).
+struct MetricColumn;
+std::vector<CostRun> costRuns(const std::vector<const Json*>& runs,
+                              const MetricColumn* metric = nullptr);
+
+// Indices into `runs` of the Pareto front of the runs that are not debug runs, sorted by time.
 std::vector<size_t> costFront(const std::vector<CostRun>& runs);
 
 }  // namespace shadowlab::compare

@@ -26,13 +26,25 @@ figure { margin: 0; }
 figure.plot { margin: 0.5em 0 1em; }
 figure.plot img { max-width: 100%; height: auto; border: 1px solid #e0e0e0; }
 figure.thumb { display: inline-block; margin: 0 4px 4px 0; }
-figure.thumb img { width: 128px; height: auto; display: block; }
+figure.thumb img { width: 200px; height: auto; display: block; cursor: zoom-in; }
 figure.inset img { image-rendering: pixelated; }
-figcaption { font-size: 0.8em; color: #555; max-width: 128px; }
+figure.vis img { background: #2b2b2b; padding: 4px; border: 1px solid #2b2b2b; }
+figcaption { font-size: 0.8em; color: #555; max-width: 200px; }
+td.counters details summary { cursor: pointer; white-space: nowrap; }
+td.counters details { max-width: 28em; }
+.metric-plots select { font-size: 1em; margin: 0.3em 0; }
+#lightbox { position: fixed; inset: 0; background: rgba(20, 20, 20, 0.92); display: none;
+            align-items: center; justify-content: center; flex-direction: column; z-index: 10;
+            cursor: zoom-out; }
+#lightbox.open { display: flex; }
+#lightbox img { max-width: 95vw; max-height: 90vh; min-width: 60vw; object-fit: contain;
+                image-rendering: pixelated; background: #2b2b2b; }
+#lightbox p { color: #eee; margin: 0.4em; }
+p.bad-input { color: #a00000; font-weight: bold; }
 figure.plot figcaption, figure.video figcaption { max-width: none; }
 figure.video { margin: 0.5em 0 1em; }
 figure.video video { max-width: 100%; height: auto; border: 1px solid #e0e0e0; }
-.missing { width: 128px; padding: 1em 0; text-align: center; background: #f6f6f6;
+.missing { width: 200px; padding: 1em 0; text-align: center; background: #f6f6f6;
            color: #a00000; font-size: 0.8em; word-break: break-all; }
 p.empty { color: #666; font-style: italic; }
 nav a { margin-right: 0.8em; }
@@ -49,6 +61,73 @@ window.addEventListener('load', function () {
   document.body.setAttribute('data-images-total', String(images.length));
   document.body.setAttribute('data-images-loaded', String(loaded));
 });
+/* The metric selector of each view's error-time plots: one figure shown at a time. An address
+   ending in #metric=NAME selects NAME in every view; an unknown NAME is said in one sentence. */
+(function () {
+  var groups = document.querySelectorAll('.metric-plots');
+  function show(group, name) {
+    var figures = group.querySelectorAll('figure.error-time'), found = false;
+    for (var i = 0; i < figures.length; ++i) {
+      var match = figures[i].getAttribute('data-metric') === name;
+      figures[i].hidden = !match;
+      found = found || match;
+    }
+    if (found) group.querySelector('select').value = name;
+    return found;
+  }
+  for (var g = 0; g < groups.length; ++g) {
+    (function (group) {
+      group.querySelector('select').addEventListener('change', function (e) {
+        show(group, e.target.value);
+      });
+    })(groups[g]);
+  }
+  var m = /(?:^#|&)metric=([^&]*)/.exec(location.hash);
+  if (m && groups.length) {
+    var name = decodeURIComponent(m[1]), known = false;
+    for (var g2 = 0; g2 < groups.length; ++g2) known = show(groups[g2], name) || known;
+    if (!known) {
+      var note = document.createElement('p');
+      note.className = 'bad-input';
+      note.id = 'bad-metric';
+      var options = groups[0].querySelectorAll('option'), names = [];
+      for (var o = 0; o < options.length; ++o) names.push(options[o].value);
+      note.textContent = 'Unknown metric \'' + name + '\' in the address (known: ' +
+          names.join(', ') + ').';
+      document.body.insertBefore(note, document.body.firstChild);
+    }
+  }
+})();
+/* Click to enlarge: a thumbnail or plot opens in an overlay (the link still works without
+   script); a click or Escape closes it. */
+(function () {
+  /* Made at the first click: an empty <img> would count as an image that did not load. */
+  var box = null, img = null, caption = null;
+  function close() { if (box) box.classList.remove('open'); }
+  function make() {
+    box = document.createElement('div');
+    img = document.createElement('img');
+    caption = document.createElement('p');
+    box.id = 'lightbox';
+    box.appendChild(img);
+    box.appendChild(caption);
+    document.body.appendChild(box);
+    box.addEventListener('click', close);
+  }
+  document.addEventListener('keydown', function (e) { if (e.key === 'Escape') close(); });
+  var links = document.querySelectorAll('figure.thumb a, figure.plot a');
+  for (var i = 0; i < links.length; ++i) {
+    links[i].addEventListener('click', function (e) {
+      e.preventDefault();
+      if (!box) make();
+      var thumb = this.querySelector('img');
+      img.src = this.getAttribute('href');
+      img.alt = thumb ? thumb.alt : '';
+      caption.textContent = img.alt;
+      box.classList.add('open');
+    });
+  }
+})();
 (function () {
   var videos = document.getElementsByTagName('video'), loaded = 0, played = 0;
   document.body.setAttribute('data-videos-total', String(videos.length));

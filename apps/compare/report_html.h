@@ -28,11 +28,15 @@ std::string viewSectionHtml(const ReportIndex& index, const Json& view,
 
 // One view's results table (report_html_view.cpp): a row per run of `runs` (the view's, in
 // document order) with its label (marked when on the Pareto front of errorTimeMetric() against
-// time), samples per pixel, times, a column per metric column of `decls` that has a tableTitle
-// and is present (presentColumns), memory and counters; a failed run's error spans every
-// column after its label.
+// time, debug runs left out), samples per pixel, times, a column per metric column of `decls` that
+// has a tableTitle and is present (presentColumns), memory and counters; a failed run's error spans
+// every column after its label.
 std::string resultsTableHtml(const std::vector<const Json*>& runs,
                              const std::vector<MetricDecl>& decls = metricDecls());
+
+// The view's error-time plots (report_plots.h), the first shown, the others hidden, with a
+// <select class="metric-select"> that the page's script uses to show one at a time.
+std::string errorTimeFiguresHtml(const std::vector<ReportPlot>& plots, const std::string& viewId);
 
 // The "Cost model" section (id "cost-model", report_html_cost.cpp): a table per technique of
 // results.json's "cost_model", a table per group of layerReductions (layer_reduction.h) and the

@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <set>
+#include <string_view>
 
 #include "apps/compare/gnuplot.h"
 #include "apps/compare/report_html.h"
@@ -16,14 +17,24 @@ namespace {
 constexpr double kMiB = 1024.0 * 1024.0;
 
 // The run images in grid order; anything else in run.images (debug_*) follows in one cell.
-constexpr std::array<std::pair<const char*, const char*>, 6> kRunImages = {{
+constexpr std::array<std::pair<const char*, const char*>, 7> kRunImages = {{
     {"lit", "lit"},
     {"visibility", "visibility"},
     {"error", "error vs truth"},
+    {"flip", "FLIP vs truth"},
     {"inset_lit", "inset lit"},
     {"inset_visibility", "inset visibility"},
     {"inset_error", "inset error"},
 }};
+
+// Visibility and debug images are mostly white or black: they get a framed thumbnail
+// (figure.vis) so they stand apart from the page.
+std::string thumbClass(std::string_view key) {
+    std::string css = key.starts_with("inset") ? "thumb inset" : "thumb";
+    if (key.find("visibility") != std::string_view::npos || key.starts_with("debug_"))
+        css += " vis";
+    return css;
+}
 
 std::string cell(const std::string& html, const char* cssClass = nullptr) {
     return cssClass ? "<td class=\"" + std::string(cssClass) + "\">" + html + "</td>"
@@ -47,11 +58,9 @@ std::string timeCell(const Json& run) {
     return cell(text, "num");
 }
 
-std::string countersText(const Json& run) {
-    const Json* counters = findAt(run, {"counters"});
-    if (!counters || !counters->is_object() || counters->empty()) return "";
+std::string countersList(const Json& counters) {
     std::string text;
-    for (const auto& [name, value] : counters->items()) {
+    for (const auto& [name, value] : counters.items()) {
         // Whole counts exactly (a list total of 123456789 is not 1.23457e+08), even when the
         // runner stored them as doubles.
         std::string shown = jsonText(value);
@@ -63,6 +72,14 @@ std::string countersText(const Json& run) {
         text += (text.empty() ? "" : ", ") + htmlEscape(name) + "=" + htmlEscape(shown);
     }
     return text;
+}
+
+// The counters, folded: a <details> whose summary says how many there are.
+std::string countersText(const Json& run) {
+    const Json* counters = findAt(run, {"counters"});
+    if (!counters || !counters->is_object() || counters->empty()) return "";
+    return "<details><summary>" + std::to_string(counters->size()) + " counters</summary>" +
+           countersList(*counters) + "</details>";
 }
 
 std::string factsHtml(const Json& view) {
@@ -122,10 +139,11 @@ std::string imageGrid(const Json& view, const std::vector<const Json*>& runs,
     for (const auto& [key, title] : kRunImages) html += "<th>" + std::string(title) + "</th>";
     html += "<th>debug</th></tr></thead>\n<tbody>\n";
 
-    html += "<tr><td class=\"label\">truth (Embree, supersampled)</td>" +
-            cell(imageFigure(directory, imagePath(view, "lit"), "lit with the truth")) +
-            cell(imageFigure(directory, imagePath(view, "truth"), "truth visibility")) +
-            "<td colspan=\"5\"></td></tr>\n";
+    html +=
+        "<tr><td class=\"label\">truth (Embree, supersampled)</td>" +
+        cell(imageFigure(directory, imagePath(view, "lit"), "lit with the truth")) +
+        cell(imageFigure(directory, imagePath(view, "truth"), "truth visibility", "thumb vis")) +
+        "<td colspan=\"" + std::to_string(kRunImages.size() - 2) + "\"></td></tr>\n";
 
     for (const Json* run : runs) {
         if (runFailed(*run)) continue;
@@ -141,16 +159,16 @@ std::string imageGrid(const Json& view, const std::vector<const Json*>& runs,
             const std::string path = imagePath(*run, key);
             html += path.empty()
                         ? cell("")
-                        : cell(imageFigure(
-                              directory, path, label + ": " + title,
-                              std::string(key).starts_with("inset") ? "thumb inset" : "thumb"));
+                        : cell(imageFigure(directory, path, label + ": " + title, thumbClass(key)));
         }
         std::string debug;
         if (const Json* images = findAt(*run, {"images"}); images && images->is_object()) {
             for (const auto& [key, value] : images->items()) {
                 const bool known = std::any_of(kRunImages.begin(), kRunImages.end(),
                                                [&](const auto& k) { return key == k.first; });
-                if (!known) debug += imageFigure(directory, jsonText(value), label + ": " + key);
+                if (!known)
+                    debug += imageFigure(directory, jsonText(value), label + ": " + key,
+                                         thumbClass(key));
             }
         }
         html += cell(debug, "debug") + "</tr>\n";
@@ -160,11 +178,41 @@ std::string imageGrid(const Json& view, const std::vector<const Json*>& runs,
 
 }  // namespace
 
+std::string errorTimeFiguresHtml(const std::vector<ReportPlot>& plots, const std::string& viewId) {
+    std::string options, figures;
+    bool first = true;
+    for (const ReportPlot& p : plots) {
+        if (p.kind != PlotKind::ErrorTime || p.viewId != viewId) continue;
+        const MetricColumn& metric = errorTimeMetricNamed(p.metric);
+        options += "<option value=\"" + htmlEscape(p.metric) + "\">" +
+                   htmlEscape(metricShortTitle(metric)) + "</option>";
+        std::string figure = plotFigure(p);
+        // The figure carries its metric, and all but the first start hidden: the selector
+        // (kScript in report_html.cpp) shows one at a time.
+        figure.replace(0, std::string("<figure class=\"plot\"").size(),
+                       "<figure class=\"plot error-time\" data-metric=\"" + htmlEscape(p.metric) +
+                           "\"" + (first ? "" : " hidden"));
+        figures += figure;
+        first = false;
+    }
+    return "<div class=\"metric-plots\"><label>error metric: <select class=\"metric-select\">" +
+           options + "</select></label> <span class=\"note\">one plot per metric, all in " +
+           "plots/ as SVG and PDF with their data</span>\n" + figures + "</div>\n";
+}
+
 std::string resultsTableHtml(const std::vector<const Json*>& runs,
                              const std::vector<MetricDecl>& decls) {
     std::vector<MetricColumn> metrics = presentColumns(decls, runs);
     std::erase_if(metrics, [](const MetricColumn& c) { return c.decl->tableTitle.empty(); });
-    const std::vector<CostRun> costs = costRuns(runs);
+    // The front of the first error-time metric the runs have (older documents lack the
+    // shadow-only truth).
+    const MetricColumn* frontMetric = &errorTimeMetric();
+    std::vector<CostRun> costs;
+    for (const MetricColumn& m : errorTimeMetrics()) {
+        costs = costRuns(runs, &m);
+        frontMetric = &m;
+        if (!costs.empty()) break;
+    }
     std::set<const Json*> front;
     for (size_t i : costFront(costs)) front.insert(costs[i].run);
 
@@ -178,9 +226,9 @@ std::string resultsTableHtml(const std::vector<const Json*>& runs,
     for (const Json* run : runs) {
         std::string label = htmlEscape(textAt(*run, {"label"}));
         if (front.count(run)) {
-            label +=
-                " <span class=\"front\" title=\"on the Pareto front of error and time\">"
-                "Pareto</span>";
+            label += " <span class=\"front\" title=\"on the Pareto front of " +
+                     htmlEscape(metricShortTitle(*frontMetric)) +
+                     " and time (debug runs left out)\">Pareto</span>";
         }
         for (const auto& [name, value] : overflowCounters(*run)) {
             label +=
@@ -222,8 +270,8 @@ std::string viewSectionHtml(const ReportIndex& index, const Json& view,
     if (runs.empty()) {
         html += "<p class=\"empty\">This view has no measured runs yet.</p>\n";
     } else {
-        if (const ReportPlot* p = findPlot(plots, PlotKind::ErrorTime, id)) {
-            html += plotFigure(*p);
+        if (findPlot(plots, PlotKind::ErrorTime, id)) {
+            html += errorTimeFiguresHtml(plots, id);
         } else {
             html += "<p class=\"empty\">No successful run with a time and an error to plot.</p>\n";
         }

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "apps/compare/metrics_decl.h"
+#include "apps/compare/plot_style.h"
 #include "apps/compare/report_motion.h"
 
 namespace shadowlab::compare {
@@ -40,8 +41,11 @@ std::string axisSettings(char axis, const std::vector<double>& values, bool allo
     const double hi = *maxIt;
     if (allowLog && lo > 0.0 && (hi / lo >= logSpan || !fromZero)) {
         const double pad = hi > lo ? 1.3 : 2.0;
+        // Labelled ticks at 1, 2, 5 per decade (plot_style.h): gnuplot's own give one label on
+        // an axis that spans less than two decades.
         return "set logscale " + a + " " + std::to_string(logBase) + "\nset " + a + "range [" +
-               num(lo / pad) + ":" + num(hi * pad) + "]\n";
+               num(lo / pad) + ":" + num(hi * pad) + "]\n" +
+               logTics(axis, lo / pad, hi * pad, 0.0, logBase);
     }
     double low = fromZero ? std::min(lo, 0.0) : lo;
     double span = hi - low;
@@ -58,94 +62,9 @@ std::string viewTitle(const Json& view) {
     return title + " " + textAt(view, {"width"}) + "x" + textAt(view, {"height"});
 }
 
-// Configuration name -> style index, in document order, so colours agree between views.
-std::map<std::string, size_t> configurationStyles(const ReportIndex& index) {
-    std::map<std::string, size_t> styles;
-    for (const Json* run : index.runs) {
-        styles.emplace(textAt(*run, {"configuration"}), styles.size());
-    }
-    return styles;
-}
-
 std::string styleSpec(size_t i, double pointSize) {
     return "pt " + std::to_string(plotPointType(i)) + " ps " + formatNumber(pointSize, 3) + " lc " +
            plotColour(i);
-}
-
-bool errorTimePlot(const Json& view, const std::vector<const Json*>& runs,
-                   const std::map<std::string, size_t>& styles, PlotNames& names, ReportPlot& out) {
-    const std::vector<CostRun> points = costRuns(runs);
-    if (points.empty()) return false;
-    const std::vector<size_t> front = costFront(points);
-    const std::string id = textAt(view, {"id"});
-    PlotScript& s = out.script;
-    s.name = names.unique("error_time_" + id);
-
-    std::vector<std::string> configurations;  // in document order
-    for (const CostRun& p : points) {
-        const std::string c = textAt(*p.run, {"configuration"});
-        if (std::find(configurations.begin(), configurations.end(), c) == configurations.end()) {
-            configurations.push_back(c);
-        }
-    }
-    const MetricColumn& metric = errorTimeMetric();  // what costRuns put on the y axis
-    s.data = "# " + s.name + ": technique_ms " + metric.name + "; one block per configuration (" +
-             std::to_string(configurations.size()) + "), then the Pareto front\n";
-    std::vector<std::string> plots;
-    for (size_t b = 0; b < configurations.size(); ++b) {
-        s.data += "# block " + std::to_string(b) + ": " + dataComment(configurations[b]) + "\n";
-        for (const CostRun& p : points) {
-            if (textAt(*p.run, {"configuration"}) != configurations[b]) continue;
-            s.data += num(p.cost.time) + " " + num(p.cost.error) + "\n";
-        }
-        s.data += "\n\n";
-        const auto style = styles.find(configurations[b]);
-        plots.push_back(quotedData(s.name) + " index " + std::to_string(b) +
-                        " using 1:2 with points " +
-                        styleSpec(style == styles.end() ? b : style->second, 1.2) + " title " +
-                        gnuplotString(configurations[b]));
-    }
-    const size_t frontBlock = configurations.size();
-    s.data += "# block " + std::to_string(frontBlock) + ": Pareto front, by time\n";
-    for (size_t i : front)
-        s.data += num(points[i].cost.time) + " " + num(points[i].cost.error) + "\n";
-    plots.push_back(quotedData(s.name) + " index " + std::to_string(frontBlock) +
-                    " using 1:2 with steps dt 2 lw 1.5 lc rgb '#404040' title 'Pareto front'");
-    plots.push_back(quotedData(s.name) + " index " + std::to_string(frontBlock) +
-                    " using 1:2 with points pt 6 ps 2.4 lw 1.2 lc rgb '#404040' notitle");
-
-    std::vector<double> xs, ys;
-    for (const CostRun& p : points) {
-        xs.push_back(p.cost.time);
-        ys.push_back(p.cost.error);
-    }
-    s.settings = "set title " + gnuplotString(viewTitle(view) + ": error against time") + "\n";
-    s.settings += "set xlabel 'technique GPU time, median (ms, log scale)'\n";
-    const std::string pixels = metric.split.empty() ? "" : " (" + metric.split + " pixels)";
-    s.settings += "set ylabel " + gnuplotString(metric.decl->help + pixels) + "\n";
-    s.settings += "set grid\nset key outside right top\n";
-    // Log x always (times span orders of magnitude between techniques); the error is linear so
-    // an exact technique's zero stays on the plot.
-    s.settings += axisSettings('x', xs, true, false);
-    s.settings += axisSettings('y', ys, false, true);
-    // Labels are script text rather than data columns: gnuplot data files cannot escape a
-    // double quote, script literals can hold anything.
-    for (size_t i = 0; i < points.size(); ++i) {
-        s.settings += "set label " + std::to_string(i + 1) + " " +
-                      gnuplotString(textAt(*points[i].run, {"label"})) + " at first " +
-                      num(points[i].cost.time) + ", first " + num(points[i].cost.error) +
-                      " font ',7' offset character 0.7,0.5 left front\n";
-    }
-    s.plot = "plot ";
-    for (size_t i = 0; i < plots.size(); ++i) s.plot += (i ? ", \\\n     " : "") + plots[i];
-
-    out.kind = PlotKind::ErrorTime;
-    out.viewId = id;
-    // kErrorTimeMetric is measured against the truth, as the caption says.
-    out.caption = viewTitle(view) +
-                  ": visibility error against the truth over technique time; "
-                  "the dashed staircase is the Pareto front.";
-    return true;
 }
 
 bool passesPlot(const Json& view, const std::vector<const Json*>& runs, PlotNames& names,
@@ -184,6 +103,9 @@ bool passesPlot(const Json& view, const std::vector<const Json*>& runs, PlotName
              std::to_string(passNames.size()) + "), rows are runs in the view's order\n";
     std::vector<double> start(rows.size(), 0.0);
     double widest = 0.0;
+    // A colour per stage (plot_style.h), a shade of it per pass of that stage.
+    std::map<PassStage, size_t> perStage, seenOfStage;
+    for (const std::string& name : passNames) ++perStage[passStage(name)];
     s.plot = "plot ";
     for (size_t p = 0; p < passNames.size(); ++p) {
         s.data += "# block " + std::to_string(p) + ": " + dataComment(passNames[p]) + "\n";
@@ -196,10 +118,14 @@ bool passesPlot(const Json& view, const std::vector<const Json*>& runs, PlotName
             widest = std::max(widest, hi);
         }
         s.data += "\n\n";
-        s.plot += std::string(p ? ", \\\n     " : "") + quotedData(s.name) + " index " +
-                  std::to_string(p) + " using 1:2:3:4:($2-" + num(kBarHalfHeight) + "):($2+" +
-                  num(kBarHalfHeight) + ") with boxxyerror fc " + plotColour(p) + " title " +
-                  gnuplotString(passNames[p]);
+        s.plot +=
+            std::string(p ? ", \\\n     " : "") + quotedData(s.name) + " index " +
+            std::to_string(p) + " using 1:2:3:4:($2-" + num(kBarHalfHeight) + "):($2+" +
+            num(kBarHalfHeight) + ") with boxxyerror fc rgb '" +
+            stageColour(passStage(passNames[p]), seenOfStage[passStage(passNames[p])]++,
+                        perStage[passStage(passNames[p])]) +
+            "' title " +
+            gnuplotString(std::string(stageName(passStage(passNames[p]))) + ": " + passNames[p]);
     }
     s.settings = "set title " + gnuplotString(viewTitle(view) + ": GPU time per pass") + "\n";
     s.settings += "set xlabel 'GPU time, median per pass (ms)'\n";
@@ -366,12 +292,11 @@ PlotScript linePlot(const std::string& name, const std::string& title, const std
 std::vector<ReportPlot> reportPlots(const ReportIndex& index) {
     std::vector<ReportPlot> plots;
     PlotNames names;
-    const auto styles = configurationStyles(index);
     for (const Json* view : index.views) {
         const auto& runs = index.runsOf(textAt(*view, {"id"}));
+        for (ReportPlot& plot : errorTimePlots(*view, viewTitle(*view), runs, names))
+            plots.push_back(std::move(plot));
         ReportPlot plot;
-        if (errorTimePlot(*view, runs, styles, names, plot)) plots.push_back(std::move(plot));
-        plot = {};
         if (passesPlot(*view, runs, names, plot)) plots.push_back(std::move(plot));
     }
     for (ReportPlot& plot : scalingPlots(index, names)) plots.push_back(std::move(plot));

@@ -29,6 +29,7 @@ struct ReportPlot {
     PlotScript script;
     PlotKind kind = PlotKind::ErrorTime;
     std::string viewId;   // the view it belongs to (all but scaling), else empty
+    std::string metric;   // ErrorTime: the metric column on its y axis (metrics_decl.h)
     std::string caption;  // one line for the page (also the image's alt text)
 };
 
@@ -37,9 +38,18 @@ struct ReportPlot {
 // A plot without data (a view without successful runs, a sweep of one value) is left out.
 std::vector<ReportPlot> reportPlots(const ReportIndex& index);
 
-// The plot of `kind` for view `viewId`, or null when it was left out.
+// The plot of `kind` for view `viewId` (the first, for the error-time plots), or null when it
+// was left out.
 const ReportPlot* findPlot(const std::vector<ReportPlot>& plots, PlotKind kind,
                            const std::string& viewId);
+
+// Per view, one error-against-time plot per error-time metric with values
+// (error_time_<view>_<metric>, report_error_time.cpp), in errorTimeMetrics() order.
+struct MetricColumn;
+std::vector<ReportPlot> errorTimePlots(const Json& view, const std::string& viewTitle,
+                                       const std::vector<const Json*>& runs, PlotNames& names);
+bool errorTimePlot(const Json& view, const std::string& title, const std::vector<const Json*>& runs,
+                   const MetricColumn& metric, PlotNames& names, ReportPlot& out);
 
 // -- shared by the plot builders --
 

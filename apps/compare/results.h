@@ -49,9 +49,18 @@
 //                  "passes": [{"name", "median_ms", "min_ms", "max_ms"}] (technique's passes,
 //                  in execution order)},
 //       "error_same": against the Embree reference on the same samples,
-//       "error_truth": against the supersampled truth; both as metrics::toJson(VisibilityError):
+//       "error_truth": against the supersampled truth (its primary rays antialias the
+//                  geometry too, which no shadow technique can match at 1 spp),
+//       "error_shadow": against the shadow-only truth, the same-samples reference at 32 spp
+//                  averaged per pixel; all three as metrics::toJson(VisibilityError):
 //                  {"all"|"edge"|"interior": {"mae", "rmse", "max", "wrong_fraction",
 //                   "false_lit_fraction", "false_shadowed_fraction", "pixels", "wrong_pixels"}},
+//       "flip": LDR-FLIP (metrics/flip.h, 67 pixels per degree) of the lit image against the
+//                  truth's lit image: {"all"|"edge"|"interior": {"mean", "pixels"}}, split by
+//                  the truth's edge mask, background pixels left out,
+//       "debug": true for an instrumentation run (the sweep configuration's "debug", by
+//                  default on when its <technique>.stats parameter is): timed with its debug
+//                  output on, so kept off the Pareto fronts; absent otherwise,
 //       "error_sequence": on a view with a "sequence" only (sequence_runner.h): the run
 //                  played over every frame by one instance, each frame timed once and judged
 //                  against its own same-samples reference and truth: {"frames", "fps",
@@ -71,7 +80,8 @@
 //                  bright, blue = too dark), "inset_lit", "inset_visibility", "inset_error"
 //                  (the inset window, enlarged), "debug_<name>" (each debug image, scaled),
 //                  "flicker" (on a sequence: run_images.h's heatMap of the per-pixel excess
-//                  flicker)} paths relative to the report directory,
+//                  flicker), "flip" (the FLIP map, heat map saturating at 1)} paths relative
+//                  to the report directory,
 //       "videos": on a sequence, {"lit", "error"}: WebM files (video.h) of every frame,
 //                  lit and signed error against the frame's truth,
 //       "inset": {"x", "y", "size"} (the window of the worst edge error, full-image pixels) } ],

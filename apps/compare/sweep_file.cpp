@@ -104,7 +104,7 @@ std::string qualified(const std::string& technique, const std::string& name) {
 }
 
 SweepEntry parseEntry(const std::string& source, const Json& j) {
-    requireKeys(source, j, {"name", "technique", "set", "sweep", "duality", "scenes"},
+    requireKeys(source, j, {"name", "technique", "set", "sweep", "duality", "scenes", "debug"},
                 "a configuration");
     SweepEntry e;
     if (!j.contains("technique") || !j["technique"].is_string())
@@ -124,6 +124,11 @@ SweepEntry parseEntry(const std::string& source, const Json& j) {
         if (!j["duality"].is_string() || j["duality"].get<std::string>() == e.name)
             refuse(source, "\"duality\" of '" + e.name + "' must name another configuration");
         e.duality = j["duality"].get<std::string>();
+    }
+    if (j.contains("debug")) {
+        if (!j["debug"].is_boolean())
+            refuse(source, "\"debug\" of '" + e.name + "' must be true or false");
+        e.debug = j["debug"].get<bool>();
     }
     if (j.contains("set") && !j["set"].is_object())
         refuse(source, "\"set\" of '" + e.name + "' must be an object");
@@ -345,6 +350,9 @@ Plan expandSweep(const Sweep& sweep) {
                     }
                     for (const shadow::ParamDecl& d : p.decls())
                         r.params[e.technique + "." + d.name] = d.valueText(p.value(d.name));
+                    // The techniques' instrumentation switch is their "stats" parameter.
+                    const auto stats = r.params.find(e.technique + ".stats");
+                    r.debug = e.debug.value_or(stats != r.params.end() && stats->second == "true");
                     std::string key = viewKey + " " + e.name + " " + e.technique;
                     for (const std::string& a : r.assignments()) key += " " + a;
                     const uint64_t runHash = fnv1a(key, protocol);

@@ -25,6 +25,12 @@
 //         "duality": "maps",                                 optional: pair each run's IZB list
 //                                                            lengths with the texel density of
 //                                                            the same combination of "maps"
+//         "debug": true,                                     optional: an instrumentation run
+//                                                            (timed with its debug output on):
+//                                                            kept off the Pareto fronts and
+//                                                            drawn apart. Default: true when a
+//                                                            parameter named <technique>.stats
+//                                                            is on, else false
 //         "scenes": ["foliage.json"] } ]                     optional: run on these of the
 //   }                                                        sweep's scenes only (as written
 //                                                            there), e.g. a parameter that only
@@ -37,6 +43,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -52,6 +59,7 @@ struct SweepEntry {
     std::vector<std::pair<std::string, std::vector<std::string>>> ranges;  // in file order
     std::string duality;  // the configuration whose k-th combination pairs with this one's k-th
     std::vector<std::filesystem::path> scenes;  // resolved; empty: every scene of the sweep
+    std::optional<bool> debug;                  // "debug"; unset: from the stats parameters
     bool runsOn(const std::filesystem::path& scene) const {
         return scenes.empty() || std::find(scenes.begin(), scenes.end(), scene) != scenes.end();
     }
@@ -109,6 +117,7 @@ struct RunSpec {
     std::map<std::string, std::string> params;               // every parameter, qualified
     std::vector<std::pair<std::string, std::string>> swept;  // the ranges' values
     std::string dualityWith;  // id of the run on the same view whose density pairs with it
+    bool debug = false;       // an instrumentation run (SweepEntry::debug); not in the id
     std::vector<std::string> assignments() const;  // "izb.grid=1024", ...
 };
 

@@ -43,7 +43,8 @@ CommandSpec compareSpec(CompareArgs& a) {
                      "Every configuration of a sweep on every view, as an HTML report.",
                      {"compare [--sweep FILE] [--scene FILE ...] [--size WxH ...] [--out DIR]",
                       "        [--shard K/N] [--retry-failed] [--device NAME] [--validation]",
-                      "        [--png-plots]", "compare --merge DIR ... --out DIR [--png-plots]"},
+                      "        [--png-plots] [--figures DIR]",
+                      "compare --merge DIR ... --out DIR [--png-plots] [--figures DIR]"},
                      {},
                      {"Error against the Embree references against GPU time (docs/COMPARE.md). "
                       "The same command again resumes an interrupted report; exit code 1 when a "
@@ -75,6 +76,8 @@ CommandSpec compareSpec(CompareArgs& a) {
          "a discrete GPU, else lavapipe", [&a](const std::string& v) { a.opt.deviceName = v; }},
         {"--validation", "", "enable the Khronos validation layer", "", {}, &a.opt.validation},
         {"--png-plots", "", "also write the plots as PNG", "", {}, &a.opt.pngPlots},
+        {"--figures", "DIR", "write the paper figures (SVG, PDF, data, captions) here",
+         "OUT/figures", path(a.opt.figures)},
         {"--merge", "DIR", "join these shard folders into the report at --out", "",
          [&a](const std::string& v) { a.merge.push_back(v); }, nullptr, true},
     };
@@ -97,8 +100,9 @@ void checkCompareArgs(const CompareArgs& a) {
 int runCompareArgs(const CompareArgs& a) {
     const compare::CompareOptions& opt = a.opt;
     const compare::CompareSummary s =
-        a.merge.empty() ? compare::runCompare(opt)
-                        : compare::runMerge(a.merge, opt.out, opt.command, opt.pngPlots);
+        a.merge.empty()
+            ? compare::runCompare(opt)
+            : compare::runMerge(a.merge, opt.out, opt.command, opt.pngPlots, opt.figures);
     if (!s.deviceLost.empty()) {
         std::fflush(stdout);
         std::fprintf(stderr,

@@ -1,7 +1,8 @@
 # The report writer, without a GPU: synthetic results documents, plots, the page in Chromium,
 # and the cost model's fit.
 add_executable(compare_report_tests report_test.cpp pareto_test.cpp report_browser_test.cpp
-    cost_model_test.cpp report_cost_test.cpp metrics_decl_test.cpp video_test.cpp report_motion_test.cpp)
+    cost_model_test.cpp report_cost_test.cpp metrics_decl_test.cpp video_test.cpp report_motion_test.cpp
+    front_check_test.cpp plot_style_test.cpp paper_figures_test.cpp)
 target_link_libraries(compare_report_tests PRIVATE shadowlab_report GTest::gtest_main)
 # The browser test keeps its screenshot of the page as an artefact for people to look at.
 target_compile_definitions(compare_report_tests PRIVATE

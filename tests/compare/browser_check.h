@@ -186,4 +186,157 @@ inline BrowserCheck checkReportInBrowser(const std::filesystem::path& indexHtml,
     return check;
 }
 
+// What a reader's clicks do on the page, measured in Chromium: a harness page beside
+// index.html loads it in a frame (file:// frames may script each other under
+// --allow-file-access-from-files), switches the first metric selector to its second option,
+// clicks the first thumbnail, and loads every error-time plot's SVG to read its text boxes.
+struct InteractionCheck {
+    bool ran = false;           // the harness wrote its result (else see errors)
+    std::string shownBefore;    // "metric|src" of the visible error-time figures, before
+    std::string shownAfter;     // ... and after switching the selector
+    std::string selected;       // the selector's value after switching
+    int options = 0;            // options of the first selector
+    bool lightboxOpen = false;  // the overlay opened on the click
+    double thumbWidth = 0.0;    // the thumbnail's and the enlarged image's rendered widths
+    double enlargedWidth = 0.0;
+    int plots = 0;             // error-time SVGs read
+    int texts = 0;             // <text> boxes in them
+    int overlaps = 0;          // pairs of text boxes of one SVG that intersect
+    std::string firstOverlap;  // the first such pair, for the message
+    std::string errors;
+};
+
+namespace detail {
+
+inline constexpr const char* kHarness = R"html(<!DOCTYPE html>
+<html><body><iframe id="page" src="index.html" style="width:1280px;height:2000px"></iframe>
+<div id="svgs"></div>
+<script>
+function done(result) {
+  for (var k in result) document.body.setAttribute('data-' + k, String(result[k]));
+  document.body.setAttribute('data-ran', '1');
+}
+function box(t) { var r = t.getBoundingClientRect(); return [r.left, r.top, r.right, r.bottom]; }
+function overlap(a, b) {
+  return Math.min(a[2], b[2]) - Math.max(a[0], b[0]) > 0.5 &&
+         Math.min(a[3], b[3]) - Math.max(a[1], b[1]) > 0.5;
+}
+document.getElementById('page').addEventListener('load', function () {
+  var d = this.contentDocument, r = {};
+  try {
+    var group = d.querySelector('.metric-plots'), sel = group.querySelector('select');
+    var shown = function () {
+      var figs = group.querySelectorAll('figure.error-time'), v = [];
+      for (var i = 0; i < figs.length; ++i) {
+        if (d.defaultView.getComputedStyle(figs[i]).display !== 'none')
+          v.push(figs[i].getAttribute('data-metric') + '|' +
+                 figs[i].querySelector('img').getAttribute('src'));
+      }
+      return v.join(',');
+    };
+    r.options = sel.options.length;
+    r.before = shown();
+    sel.value = sel.options[1].value;
+    sel.dispatchEvent(new Event('change'));
+    r.after = shown();
+    r.selected = sel.value;
+    var link = d.querySelector('figure.thumb a');
+    r.thumb = link.querySelector('img').getBoundingClientRect().width;
+    link.click();
+    var lb = d.getElementById('lightbox');
+    r.open = lb.classList.contains('open') ? 1 : 0;
+  } catch (e) { done({error: String(e)}); return; }
+  var big = d.querySelector('#lightbox img');
+  var svgs = d.querySelectorAll('figure.error-time img'), pending = svgs.length;
+  r.plots = 0; r.texts = 0; r.overlaps = 0; r.first = '';
+  var finish = function () {
+    if (--pending > 0) return;
+    r.enlarged = big.getBoundingClientRect().width;
+    done(r);
+  };
+  pending += 1;
+  if (big.complete) finish(); else big.addEventListener('load', finish);
+  for (var i = 0; i < svgs.length; ++i) {
+    var f = document.createElement('iframe');
+    f.style.width = '1400px'; f.style.height = '1400px';
+    f.addEventListener('load', function () {
+      var texts = this.contentDocument.querySelectorAll('text'), boxes = [];
+      r.plots += 1;
+      for (var t = 0; t < texts.length; ++t) {
+        if (!texts[t].textContent.trim()) continue;
+        boxes.push([box(texts[t]), texts[t].textContent]);
+      }
+      r.texts += boxes.length;
+      for (var a = 0; a < boxes.length; ++a)
+        for (var b = a + 1; b < boxes.length; ++b)
+          if (overlap(boxes[a][0], boxes[b][0])) {
+            r.overlaps += 1;
+            if (!r.first) r.first = this.src + ': "' + boxes[a][1] + '" and "' + boxes[b][1] + '"';
+          }
+      finish();
+    });
+    f.src = svgs[i].getAttribute('src');
+    document.getElementById('svgs').appendChild(f);
+  }
+});
+</script></body></html>
+)html";
+
+inline std::string bodyText(const std::string& body, const std::string& name) {
+    std::smatch m;
+    if (std::regex_search(body, m, std::regex(name + "=\"([^\"]*)\""))) return m[1];
+    return "";
+}
+
+}  // namespace detail
+
+// Runs the harness on the report in `reportDir` (it writes interaction_check.html there).
+inline InteractionCheck checkReportInteraction(const std::filesystem::path& reportDir) {
+    InteractionCheck check;
+    if (!browserAvailable()) {
+        check.errors = std::string(kChromium) + " is not installed.";
+        return check;
+    }
+    const std::filesystem::path harness = reportDir / "interaction_check.html";
+    std::ofstream(harness) << detail::kHarness;
+    std::string pattern =
+        (std::filesystem::temp_directory_path() / "shadowlab_chromium_XXXXXX").string();
+    if (!::mkdtemp(pattern.data())) {
+        check.errors = "cannot create a temporary folder for Chromium.";
+        return check;
+    }
+    std::string out, err;
+    const int status = detail::runChromium("--allow-file-access-from-files --dump-dom",
+                                           "file://" + std::filesystem::absolute(harness).string(),
+                                           pattern, "interact", out, err);
+    std::error_code ec;
+    std::filesystem::remove_all(pattern, ec);
+    std::smatch body;
+    if (status != 0 || !std::regex_search(out, body, std::regex("<body[^>]*>"))) {
+        check.errors = "chromium --dump-dom failed (status " + std::to_string(status) +
+                       "): " + detail::tail(err);
+        return check;
+    }
+    const std::string b = body[0];
+    const auto number = [&](const char* name) {
+        const std::string text = detail::bodyText(b, name);
+        return text.empty() ? 0.0 : std::stod(text);
+    };
+    check.ran = detail::bodyText(b, "data-ran") == "1";
+    check.errors = detail::bodyText(b, "data-error");
+    check.shownBefore = detail::bodyText(b, "data-before");
+    check.shownAfter = detail::bodyText(b, "data-after");
+    check.selected = detail::bodyText(b, "data-selected");
+    check.options = int(number("data-options"));
+    check.lightboxOpen = number("data-open") == 1.0;
+    check.thumbWidth = number("data-thumb");
+    check.enlargedWidth = number("data-enlarged");
+    check.plots = int(number("data-plots"));
+    check.texts = int(number("data-texts"));
+    check.overlaps = int(number("data-overlaps"));
+    check.firstOverlap = detail::bodyText(b, "data-first");
+    if (!check.ran && check.errors.empty()) check.errors = "the harness did not finish.";
+    return check;
+}
+
 }  // namespace shadowlab::compare::browser

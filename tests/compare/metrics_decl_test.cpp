@@ -60,16 +60,18 @@ const char* const kCsvFailedRow =
     "exceeds the device's limit <4096> & cannot run.,,,,,,,,,,,,,,,8192,";
 const char* const kTableHead =
     "<thead><tr><th>run</th><th>spp</th><th>technique ms<br>median [min&ndash;max]</th>"
-    "<th>frame ms</th><th>truth MAE<br>all</th><th>truth MAE<br>edge</th><th>truth MAE<br>"
-    "interior</th><th>same-samples wrong<br>interior</th><th>same-samples wrong<br>edge</th>"
+    "<th>frame ms</th><th>truth MAE (antialiased)<br>all</th><th>truth MAE (antialiased)<br>"
+    "edge</th><th>truth MAE (antialiased)<br>interior</th><th>same-samples "
+    "wrong<br>interior</th><th>same-samples wrong<br>edge</th>"
     "<th>memory MiB</th><th>counters</th></tr></thead>\n";
 const char* const kTableIzbRow =
     "<tr><td class=\"label\">izb izb.grid=1024 <span class=\"front\" title=\"on the Pareto front "
-    "of error and time\">Pareto</span></td><td class=\"num\">1</td><td class=\"num\">2 <span "
+    "of same-samples wrong, interior and time (debug runs left out)\">Pareto</span></td><td "
+    "class=\"num\">1</td><td class=\"num\">2 <span "
     "class=\"range\">[1.8&ndash;2.6]</span></td><td class=\"num\">3</td><td class=\"num\">0.004"
     "</td><td class=\"num\">0.016</td><td class=\"num\">0.004</td><td class=\"num\">0.6&nbsp;%"
     "</td><td class=\"num\">2&nbsp;%</td><td class=\"num\">3.01</td><td class=\"counters\">"
-    "list_max=12, texels=4096.5</td></tr>\n";
+    "<details><summary>2 counters</summary>list_max=12, texels=4096.5</details></td></tr>\n";
 const char* const kTableFailedRow =
     "<tr><td class=\"label\">izb izb.grid=8192</td><td colspan=\"10\" class=\"error\">failed: "
     "izb.grid=8192 exceeds the device&#39;s limit &lt;4096&gt; &amp; cannot run.</td></tr>\n";
@@ -77,15 +79,48 @@ const char* const kTableFailedRow =
 TEST(MetricDecls, DeclareTheReportsColumns) {
     EXPECT_NO_THROW(checkMetricDecls(metricDecls()));
     EXPECT_EQ(columnNames(metricColumns(metricDecls())),
-              (std::vector<std::string>{
-                  "truth_all_mae", "truth_edge_mae", "truth_interior_mae",
-                  "same_interior_wrong_fraction", "same_edge_wrong_fraction",
-                  "same_interior_false_lit", "same_all_mae", "truth_all_rmse", "flicker_excess",
-                  "flicker_edge", "flicker_interior", "flicker_pixels", "sequence_worst_wrong",
-                  "sequence_truth_mae", "frame_p95_ms", "frame_max_ms", "frame_cv"}));
+              (std::vector<std::string>{"truth_all_mae",
+                                        "truth_edge_mae",
+                                        "truth_interior_mae",
+                                        "shadow_all_mae",
+                                        "shadow_edge_mae",
+                                        "shadow_interior_mae",
+                                        "flip_all_mean",
+                                        "flip_edge_mean",
+                                        "flip_interior_mean",
+                                        "same_interior_wrong_fraction",
+                                        "same_edge_wrong_fraction",
+                                        "same_interior_false_lit",
+                                        "same_all_mae",
+                                        "truth_all_rmse",
+                                        "flicker_excess",
+                                        "flicker_edge",
+                                        "flicker_interior",
+                                        "flicker_pixels",
+                                        "sequence_worst_wrong",
+                                        "sequence_truth_mae",
+                                        "frame_p95_ms",
+                                        "frame_max_ms",
+                                        "frame_cv"}));
     const MetricColumn& plotted = errorTimeMetric();
-    EXPECT_EQ(plotted.name, "truth_all_mae");
-    EXPECT_EQ(plotted.path, (std::vector<std::string>{"error_truth", "all", "mae"}));
+    EXPECT_EQ(plotted.name, "shadow_all_mae");
+    EXPECT_EQ(plotted.path, (std::vector<std::string>{"error_shadow", "all", "mae"}));
+    std::vector<std::string> plottedNames;
+    for (const MetricColumn& c : errorTimeMetrics()) plottedNames.push_back(c.name);
+    EXPECT_EQ(plottedNames, (std::vector<std::string>{
+                                "shadow_all_mae", "same_interior_wrong_fraction",
+                                "same_edge_wrong_fraction", "flip_all_mean", "truth_all_mae"}));
+    EXPECT_EQ(errorTimeMetricNamed("flip_all_mean").path,
+              (std::vector<std::string>{"flip", "all", "mean"}));
+    try {
+        errorTimeMetricNamed("flip");
+        ADD_FAILURE() << "expected an exception";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_STREQ(e.what(),
+                     "unknown error-time metric 'flip' (known: shadow_all_mae, "
+                     "same_interior_wrong_fraction, same_edge_wrong_fraction, flip_all_mean, "
+                     "truth_all_mae).");
+    }
     const std::vector<MetricColumn> columns = metricColumns(metricDecls());
     const MetricColumn* flicker = findColumn(columns, "flicker_excess");
     ASSERT_NE(flicker, nullptr);

@@ -65,5 +65,53 @@ TEST(ReportBrowser, MissingImagesAreCountedNotLoaded) {
     EXPECT_EQ(check.imagesLoaded, check.imagesTotal - 1) << check.errors;
 }
 
+// The synthetic document with a cluster of runs on v0 that nearly coincide in time and error
+// (and a shadow-only MAE for them), where naive point labels would pile up.
+nlohmann::json clusteredResults() {
+    nlohmann::json results = testing::syntheticResults(true);
+    for (int i = 0; i < 14; ++i) {
+        const std::string id = "r9" + std::to_string(i) + "-cluster";
+        nlohmann::json run = testing::detail::run(
+            id, "v0", i % 2 ? "shadowmap" : "cascades", i % 2 ? "shadowmap" : "cascades",
+            "cluster " + std::to_string(i), nlohmann::json::object(), 3.0 + 0.01 * i,
+            0.004 + 0.00002 * i, 1.0);
+        results["runs"].push_back(run);
+    }
+    for (nlohmann::json& run : results["runs"]) {
+        if (run.value("failed", false) || !run.contains("error_truth")) continue;
+        run["error_shadow"] = run["error_truth"];
+    }
+    return results;
+}
+
+TEST(ReportBrowser, MetricSelectorLabelsAndEnlargedImages) {
+    if (!browser::browserAvailable()) {
+        if (browserRequired()) GTEST_FAIL() << browser::kChromium << " is missing.";
+        GTEST_SKIP() << browser::kChromium << " is not installed.";
+    }
+    testing::TempDir dir;
+    const nlohmann::json results = clusteredResults();
+    testing::writeReferencedImages(results, dir.path());
+    writeReport(results, dir.path());
+    const browser::InteractionCheck check = browser::checkReportInteraction(dir.path());
+    ASSERT_TRUE(check.ran) << check.errors;
+    // The selector offers every error-time metric the runs have; before the switch the first
+    // (shadow-only) plot alone is shown, after it the second alone.
+    EXPECT_EQ(check.options, 4);
+    EXPECT_EQ(check.shownBefore, "shadow_all_mae|plots/error_time_v0_shadow_all_mae.svg");
+    EXPECT_EQ(check.selected, "same_interior_wrong_fraction");
+    EXPECT_EQ(check.shownAfter,
+              "same_interior_wrong_fraction|plots/error_time_v0_same_interior_wrong_fraction.svg");
+    // No two text boxes of any error-time SVG intersect: point labels, the numbered key, the
+    // axes' ticks and titles (4 metrics on each of the 3 views with runs).
+    EXPECT_EQ(check.plots, 12);
+    EXPECT_GT(check.texts, 10 * 10);
+    EXPECT_EQ(check.overlaps, 0) << check.firstOverlap;
+    // A click on a thumbnail opens it in the overlay, far larger than the thumbnail.
+    EXPECT_TRUE(check.lightboxOpen);
+    EXPECT_GE(check.thumbWidth, 190.0);
+    EXPECT_GT(check.enlargedWidth, 3.0 * check.thumbWidth);
+}
+
 }  // namespace
 }  // namespace shadowlab::compare

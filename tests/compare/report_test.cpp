@@ -86,9 +86,18 @@ void writeWithImages(const nlohmann::json& results, const fs::path& dir,
     writeReport(results, dir, options);
 }
 
-const std::vector<std::string> kExpectedPlots = {
-    "error_time_v0", "passes_v0",       "error_time_v1", "passes_v1",      "error_time_v2",
-    "passes_v2",     "scale_triangles", "scale_pixels",  "scale_izb_grid", "duality_v0_0"};
+const std::vector<std::string> kExpectedPlots = {"error_time_v0_truth_all_mae",
+                                                 "error_time_v0_same_interior_wrong_fraction",
+                                                 "error_time_v0_same_edge_wrong_fraction",
+                                                 "passes_v0",
+                                                 "error_time_v1_truth_all_mae",
+                                                 "passes_v1",
+                                                 "error_time_v2_truth_all_mae",
+                                                 "passes_v2",
+                                                 "scale_triangles",
+                                                 "scale_pixels",
+                                                 "scale_izb_grid",
+                                                 "duality_v0_0"};
 
 TEST(Report, WritesPageCsvAndEveryPlot) {
     TempDir dir;
@@ -120,6 +129,8 @@ TEST(Report, WritesPageCsvAndEveryPlot) {
         const fs::path base = dir.path() / "plots" / name;
         EXPECT_TRUE(fs::is_regular_file(fs::path(base) += ".dat")) << name;
         EXPECT_TRUE(fs::is_regular_file(fs::path(base) += ".gp")) << name;
+        // Vector output for a paper beside the page's SVG.
+        EXPECT_TRUE(readFile(fs::path(base) += ".pdf").starts_with("%PDF")) << name;
         const std::string svg = readFile(fs::path(base) += ".svg");
         ASSERT_FALSE(svg.empty()) << name;
         EXPECT_TRUE(svg.starts_with("<?xml")) << name;
@@ -130,7 +141,8 @@ TEST(Report, WritesPageCsvAndEveryPlot) {
     }
     // The front and the labels reach the drawing; the label's quotes, backslash and
     // underscore come through gnuplot unchanged (single-quoted literal, noenhanced).
-    const std::string errorTime = readFile(dir.path() / "plots" / "error_time_v0.svg");
+    const std::string errorTime =
+        readFile(dir.path() / "plots" / "error_time_v0_truth_all_mae.svg");
     EXPECT_TRUE(contains(errorTime, "Pareto front"));
     EXPECT_TRUE(contains(errorTime, testing::kCommaQuoteLabel));
     // gnuplot escapes '<' and '&' only ('>' is valid in XML text).
@@ -282,17 +294,18 @@ TEST(Report, ViewWithoutRunsSaysSo) {
     const size_t section = html.find("id=\"view-v3\"");
     ASSERT_NE(section, std::string::npos);
     EXPECT_TRUE(contains(html.substr(section), "no measured runs"));
-    EXPECT_FALSE(fs::exists(dir.path() / "plots" / "error_time_v3.svg"));
+    EXPECT_FALSE(fs::exists(dir.path() / "plots" / "error_time_v3_truth_all_mae.svg"));
 }
 
 TEST(Report, ScriptsRedrawTheirPlots) {
     TempDir dir;
     writeWithImages(testing::syntheticResults(true), dir.path());
     const fs::path plots = dir.path() / "plots";
-    fs::remove(plots / "error_time_v0.svg");
-    const std::string command = "cd '" + plots.string() + "' && gnuplot error_time_v0.gp 2>&1";
+    fs::remove(plots / "error_time_v0_truth_all_mae.svg");
+    const std::string command =
+        "cd '" + plots.string() + "' && gnuplot error_time_v0_truth_all_mae.gp 2>&1";
     ASSERT_EQ(std::system(command.c_str()), 0);
-    EXPECT_TRUE(contains(readFile(plots / "error_time_v0.svg"), "</svg>"));
+    EXPECT_TRUE(contains(readFile(plots / "error_time_v0_truth_all_mae.svg"), "</svg>"));
 }
 
 TEST(Report, PartialAndDegenerateDocuments) {
@@ -325,14 +338,14 @@ TEST(Report, PartialAndDegenerateDocuments) {
         TempDir dir;
         writeWithImages(single, dir.path());
         // The run has no MAE: no point to draw, but its passes are still plotted.
-        EXPECT_FALSE(fs::exists(dir.path() / "plots" / "error_time_v0.svg"));
+        EXPECT_FALSE(fs::exists(dir.path() / "plots" / "error_time_v0_truth_all_mae.svg"));
         EXPECT_TRUE(fs::exists(dir.path() / "plots" / "passes_v0.svg"));
         EXPECT_FALSE(fs::exists(dir.path() / "plots" / "scale_izb_grid.svg"));
     }
     {
         TempDir dir;
         writeWithImages(zero, dir.path());
-        EXPECT_TRUE(fs::exists(dir.path() / "plots" / "error_time_v0.svg"));
+        EXPECT_TRUE(fs::exists(dir.path() / "plots" / "error_time_v0_truth_all_mae.svg"));
     }
 }
 
@@ -361,10 +374,10 @@ TEST(Report, UnsafeNamesGiveSafeDistinctPlotFiles) {
     TempDir dir;
     writeWithImages(results, dir.path());
     const auto files = filesUnder(dir.path() / "plots");
-    EXPECT_TRUE(files.count("error_time____v_0.svg"));
-    EXPECT_TRUE(files.count("error_time____v_0_2.svg"));
+    EXPECT_TRUE(files.count("error_time____v_0_truth_all_mae.svg"));
+    EXPECT_TRUE(files.count("error_time____v_0_truth_all_mae_2.svg"));
     for (const std::string& f : files) {
-        EXPECT_TRUE(std::regex_match(f, std::regex("[A-Za-z0-9_-]+\\.(svg|gp|dat)"))) << f;
+        EXPECT_TRUE(std::regex_match(f, std::regex("[A-Za-z0-9_-]+\\.(svg|pdf|gp|dat)"))) << f;
     }
 }
 
@@ -399,7 +412,7 @@ TEST(Report, GnuplotFailureQuotesItsMessagesAndLeavesNoTemporaries) {
         ADD_FAILURE() << "expected an exception";
     } catch (const std::runtime_error& e) {
         const std::string message = e.what();
-        EXPECT_TRUE(contains(message, "error_time_v0.svg")) << message;
+        EXPECT_TRUE(contains(message, "error_time_v0_same_interior_wrong_fraction.svg")) << message;
         EXPECT_TRUE(contains(message, "gnuplot failed (exit status 1)")) << message;
         EXPECT_TRUE(contains(message, "undefined variable: boom")) << message;
         EXPECT_EQ(message.find('\n'), std::string::npos) << message;
