@@ -81,6 +81,51 @@ std::string panel(const std::string& file, double x, double y, double w, double 
            " binary filetype=png with rgbimage notitle\n";
 }
 
+// The grid's multiplot: a label column, then per row the full lit image (its aspect) and three
+// square insets, with column titles on top.
+void layoutGrid(const std::vector<GridRow>& rows, int fullW, int fullH, int insetPx,
+                PlotScript& s) {
+    const int litW = kPanelPx * fullW / fullH;
+    s.multiplot = true;
+    s.width = kLabelPx + litW + 3 * kPanelPx + 5 * kGapPx;
+    s.height = kHeaderPx + int(rows.size()) * (kPanelPx + kGapPx);
+    const double W = s.width, H = s.height;
+    s.settings =
+        "unset border\nunset tics\nunset key\nunset grid\nset lmargin 0\nset rmargin 0\n"
+        "set tmargin 0\nset bmargin 0\n";
+    const std::vector<std::pair<int, std::string>> cells = {
+        {kLabelPx, "lit"},
+        {kLabelPx + litW + kGapPx, "inset: lit"},
+        {kLabelPx + litW + kPanelPx + 2 * kGapPx, "inset: visibility"},
+        {kLabelPx + litW + 2 * kPanelPx + 3 * kGapPx, "inset: error vs truth"}};
+    int tag = 1;
+    for (const auto& [x, title] : cells)
+        s.settings += "set label " + std::to_string(tag++) + " " + gnuplotString(title) +
+                      " at screen " + formatNumber((x + 2) / W, 6) + ", screen " +
+                      formatNumber(1.0 - 16.0 / H, 6) + " left font ',9'\n";
+    for (size_t r = 0; r < rows.size(); ++r) {
+        const double yMid = 1.0 - (kHeaderPx + r * (kPanelPx + kGapPx) + kPanelPx / 2.0) / H;
+        s.settings += "set label " + std::to_string(tag++) + " " + gnuplotString(rows[r].label) +
+                      " at screen " + formatNumber(4.0 / W, 6) + ", screen " +
+                      formatNumber(yMid, 6) + " left font ',8'\n";
+    }
+    s.plot = "set multiplot\n";
+    bool first = true;
+    for (size_t r = 0; r < rows.size(); ++r) {
+        const double y = 1.0 - (kHeaderPx + (r + 1) * (kPanelPx + kGapPx) - kGapPx) / H;
+        for (size_t c = 0; c < rows[r].images.size(); ++c) {
+            if (rows[r].images[c].empty()) continue;
+            const int w = c == 0 ? litW : kPanelPx;
+            s.plot += panel(rows[r].images[c], cells[c].first / W, y, w / W, kPanelPx / H,
+                            c == 0 ? fullW : insetPx, c == 0 ? fullH : insetPx);
+            // Labels belong to the first panel only (multiplot redraws them with each plot).
+            if (first) s.plot += "unset label\n";
+            first = false;
+        }
+    }
+    s.plot += "unset multiplot";
+}
+
 bool imageGrid(const Json& view, const std::vector<const Json*>& runs, const fs::path& reportDir,
                const fs::path& outDir, PlotNames& names, PaperFigure& out) {
     const std::vector<const Json*> chosen = gridRuns(runs);
@@ -134,46 +179,8 @@ bool imageGrid(const Json& view, const std::vector<const Json*>& runs, const fs:
                 textAt(*chosen[r], {"images", "error"})});
     }
     if (fullW == 0 || fullH == 0) return false;
-    const int litW = kPanelPx * fullW / fullH;
     PlotScript& s = out.script;
-    s.multiplot = true;
-    s.width = kLabelPx + litW + 3 * kPanelPx + 5 * kGapPx;
-    s.height = kHeaderPx + int(rows.size()) * (kPanelPx + kGapPx);
-    const double W = s.width, H = s.height;
-    s.settings =
-        "unset border\nunset tics\nunset key\nunset grid\nset lmargin 0\nset rmargin 0\n"
-        "set tmargin 0\nset bmargin 0\n";
-    const std::vector<std::pair<int, std::string>> cells = {
-        {kLabelPx, "lit"},
-        {kLabelPx + litW + kGapPx, "inset: lit"},
-        {kLabelPx + litW + kPanelPx + 2 * kGapPx, "inset: visibility"},
-        {kLabelPx + litW + 2 * kPanelPx + 3 * kGapPx, "inset: error vs truth"}};
-    int tag = 1;
-    for (const auto& [x, title] : cells)
-        s.settings += "set label " + std::to_string(tag++) + " " + gnuplotString(title) +
-                      " at screen " + formatNumber((x + 2) / W, 6) + ", screen " +
-                      formatNumber(1.0 - 16.0 / H, 6) + " left font ',9'\n";
-    for (size_t r = 0; r < rows.size(); ++r) {
-        const double yMid = 1.0 - (kHeaderPx + r * (kPanelPx + kGapPx) + kPanelPx / 2.0) / H;
-        s.settings += "set label " + std::to_string(tag++) + " " + gnuplotString(rows[r].label) +
-                      " at screen " + formatNumber(4.0 / W, 6) + ", screen " +
-                      formatNumber(yMid, 6) + " left font ',8'\n";
-    }
-    s.plot = "set multiplot\n";
-    bool first = true;
-    for (size_t r = 0; r < rows.size(); ++r) {
-        const double y = 1.0 - (kHeaderPx + (r + 1) * (kPanelPx + kGapPx) - kGapPx) / H;
-        for (size_t c = 0; c < rows[r].images.size(); ++c) {
-            if (rows[r].images[c].empty()) continue;
-            const int w = c == 0 ? litW : kPanelPx;
-            s.plot += panel(rows[r].images[c], cells[c].first / W, y, w / W, kPanelPx / H,
-                            c == 0 ? fullW : insetPx, c == 0 ? fullH : insetPx);
-            // Labels belong to the first panel only (multiplot redraws them with each plot).
-            if (first) s.plot += "unset label\n";
-            first = false;
-        }
-    }
-    s.plot += "unset multiplot";
+    layoutGrid(rows, fullW, fullH, insetPx, s);
     s.data = "# " + s.name + ": the image grid draws PNGs from images/; rows: truth, then";
     for (const Json* run : chosen) s.data += " '" + dataComment(textAt(*run, {"label"})) + "'";
     s.data += "\n";

@@ -103,6 +103,45 @@ int pointTypeOf(const std::vector<Series>& series, size_t s) {
     return plotPointType(k);
 }
 
+// The points' numbers, placed apart (leader lines to the far ones), and the numbered key: one
+// line per point from (keyX, keyTop) down, in screen fractions, in the family's colour.
+std::string labelSettings(const std::vector<CostRun>& points, const Axis& x, const Axis& y,
+                          double areaW, double areaH, double keyX, double keyTop, int height) {
+    std::string settings;
+    std::vector<LabelRequest> requests;
+    for (size_t i = 0; i < points.size(); ++i) {
+        const double chars = double(std::to_string(i + 1).size());
+        requests.push_back({x.fraction(points[i].cost.time) * areaW,
+                            y.fraction(points[i].cost.error) * areaH, chars * kLabelCharPx + 2.0,
+                            kLabelHeightPx});
+    }
+    const std::vector<LabelPlacement> placed = placeLabels(requests, areaW, areaH, kMarkerPx);
+    int tag = 1;
+    for (size_t i = 0; i < points.size(); ++i, ++tag) {
+        const double gx = placed[i].x / areaW, gy = placed[i].y / areaH;
+        settings += "set label " + std::to_string(tag) + " " +
+                    gnuplotString(std::to_string(i + 1)) + " at graph " + num(gx) + ", graph " +
+                    num(gy) + " center front font ',8'\n";
+        if (placed[i].leader) {
+            settings += "set arrow from first " + num(points[i].cost.time) + ", first " +
+                        num(y.place(points[i].cost.error)) + " to graph " + num(gx) + ", graph " +
+                        num(gy) + " nohead lw 0.6 lc rgb '#a0a0a0' back\n";
+        }
+    }
+    // The numbered key: one line per point, in the family's colour.
+    for (size_t i = 0; i < points.size(); ++i, ++tag) {
+        const std::string colour =
+            points[i].debug ? kDebugColour : familyColour(textAt(*points[i].run, {"technique"}));
+        settings +=
+            "set label " + std::to_string(tag) + " " +
+            gnuplotString(std::to_string(i + 1) + "  " + textAt(*points[i].run, {"label"})) +
+            " at screen " + num(keyX) + ", screen " +
+            num(keyTop - double(kKeyLinePx) * double(i) / height) +
+            " left front font ',8' textcolor rgb '" + colour + "'\n";
+    }
+    return settings;
+}
+
 }  // namespace
 
 bool errorTimePlot(const Json& view, const std::string& title, const std::vector<const Json*>& runs,
@@ -176,37 +215,7 @@ bool errorTimePlot(const Json& view, const std::string& title, const std::vector
                   num(keyTop - double(kKeyLinePx) * double(points.size() + 1) / s.height) +
                   " left top Left reverse samplen 1 spacing 0.95 font ',8' box lc rgb '#d0d0d0'\n";
 
-    std::vector<LabelRequest> requests;
-    for (size_t i = 0; i < points.size(); ++i) {
-        const double chars = double(std::to_string(i + 1).size());
-        requests.push_back({x.fraction(points[i].cost.time) * areaW,
-                            y.fraction(points[i].cost.error) * areaH, chars * kLabelCharPx + 2.0,
-                            kLabelHeightPx});
-    }
-    const std::vector<LabelPlacement> placed = placeLabels(requests, areaW, areaH, kMarkerPx);
-    int tag = 1;
-    for (size_t i = 0; i < points.size(); ++i, ++tag) {
-        const double gx = placed[i].x / areaW, gy = placed[i].y / areaH;
-        s.settings += "set label " + std::to_string(tag) + " " +
-                      gnuplotString(std::to_string(i + 1)) + " at graph " + num(gx) + ", graph " +
-                      num(gy) + " center front font ',8'\n";
-        if (placed[i].leader) {
-            s.settings += "set arrow from first " + num(points[i].cost.time) + ", first " +
-                          num(y.place(points[i].cost.error)) + " to graph " + num(gx) + ", graph " +
-                          num(gy) + " nohead lw 0.6 lc rgb '#a0a0a0' back\n";
-        }
-    }
-    // The numbered key: one line per point, in the family's colour.
-    for (size_t i = 0; i < points.size(); ++i, ++tag) {
-        const std::string colour =
-            points[i].debug ? kDebugColour : familyColour(textAt(*points[i].run, {"technique"}));
-        s.settings +=
-            "set label " + std::to_string(tag) + " " +
-            gnuplotString(std::to_string(i + 1) + "  " + textAt(*points[i].run, {"label"})) +
-            " at screen " + num(keyX) + ", screen " +
-            num(keyTop - double(kKeyLinePx) * double(i) / s.height) +
-            " left front font ',8' textcolor rgb '" + colour + "'\n";
-    }
+    s.settings += labelSettings(points, x, y, areaW, areaH, keyX, keyTop, s.height);
     s.plot = "plot ";
     for (size_t i = 0; i < plots.size(); ++i) s.plot += (i ? ", \\\n     " : "") + plots[i];
 

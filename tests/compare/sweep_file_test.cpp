@@ -190,6 +190,32 @@ TEST(SweepFile, DualityPairsTheKthCombinations) {
               std::string::npos);
 }
 
+// Instrumentation runs: "debug" as given, else on when the technique's stats parameter is.
+TEST(SweepFile, DebugMarksInstrumentationRuns) {
+    const Plan plan = expandSweep(parse(R"({
+        "scenes": ["default"], "sizes": ["64x32"],
+        "configurations": [
+          {"name": "stats", "technique": "izb", "set": {"izb.stats": true}},
+          {"name": "plain", "technique": "izb"},
+          {"name": "declared", "technique": "shadowmap", "debug": true},
+          {"name": "stats-timed", "technique": "cascades", "set": {"cascades.stats": true},
+           "debug": false}]})"));
+    ASSERT_EQ(plan.runs.size(), 4u);
+    EXPECT_TRUE(plan.runs[0].debug);
+    EXPECT_FALSE(plan.runs[1].debug);
+    EXPECT_TRUE(plan.runs[2].debug);
+    EXPECT_FALSE(plan.runs[3].debug);
+    // Not part of a run's identity: the ids stay those of a sweep without the key.
+    const Plan without = expandSweep(parse(R"({
+        "scenes": ["default"], "sizes": ["64x32"],
+        "configurations": [{"name": "declared", "technique": "shadowmap"}]})"));
+    EXPECT_EQ(without.runs[0].id.substr(6), plan.runs[2].id.substr(6));
+    EXPECT_NE(refusal(R"({"scenes": ["default"], "configurations": [
+        {"name": "a", "technique": "izb", "debug": "yes"}]})")
+                  .find("\"debug\" of 'a' must be true or false"),
+              std::string::npos);
+}
+
 // A configuration's "scenes" limits it to those views; the names are checked against the
 // sweep's scenes before anything runs.
 TEST(SweepFile, ConfigurationScenesLimitWhereItRuns) {
