@@ -215,8 +215,11 @@ std::vector<PaperFigure> paperFigures(const ReportIndex& index,
         }
     }
     for (const ReportPlot& p : plots) {
-        const bool duality =
-            p.kind == PlotKind::Duality && !p.script.name.starts_with("duality_dist");
+        // The duality on the still views (the frame a view in motion starts from repeats it).
+        const Json* view = index.view(p.viewId);
+        const bool duality = p.kind == PlotKind::Duality &&
+                             !p.script.name.starts_with("duality_dist") && view &&
+                             isMainView(*view);
         if (duality || p.kind == PlotKind::TemporalPareto) {
             PaperFigure f{p.script, p.caption};
             f.script.name = names.unique(p.script.name);

@@ -5,7 +5,7 @@
 // (`shadowlab compare --figures DIR` puts them in DIR instead):
 //   - error against time on the main views (the still views), by the shadow-only MAE and by
 //     the same-samples wrong fraction of interior pixels;
-//   - the duality plots (IZB list length against texel density);
+//   - the duality plots (IZB list length against texel density) of the main views;
 //   - the temporal Pareto plots, when the report has views in motion;
 //   - per main view an image grid: the truth and, per technique family, its run with the least
 //     shadow-only MAE at 1 and at 32 spp; lit image and 3x insets (lit, visibility, signed

@@ -144,15 +144,9 @@ std::string labelSettings(const std::vector<CostRun>& points, const Axis& x, con
 
 }  // namespace
 
-bool errorTimePlot(const Json& view, const std::string& title, const std::vector<const Json*>& runs,
-                   const MetricColumn& metric, PlotNames& names, ReportPlot& out) {
-    const std::vector<CostRun> points = costRuns(runs, &metric);
-    if (points.empty()) return false;
+void costPlot(const std::vector<CostRun>& points, const CostAxes& axes, PlotScript& s) {
     const std::vector<size_t> front = costFront(points);
     const std::vector<Series> series = seriesOf(points);
-    const std::string id = textAt(view, {"id"});
-    PlotScript& s = out.script;
-    s.name = names.unique("error_time_" + id + "_" + metric.name);
     s.width = kWidth;
     const int keyLines = int(points.size() + series.size()) + 3;
     s.height = std::max(500, kTopPx + 24 + kKeyLinePx * keyLines);
@@ -165,7 +159,7 @@ bool errorTimePlot(const Json& view, const std::string& title, const std::vector
     }
     const Axis x = timeAxis(xs), y = errorAxis(ys);
 
-    s.data = "# " + s.name + ": technique_ms " + metric.name +
+    s.data = "# " + s.name + ": " + axes.xColumn + " " + axes.yColumn +
              " plotted_y point_number; one block per configuration (" +
              std::to_string(series.size()) + "), then the Pareto front (debug runs left out)\n";
     std::vector<std::string> plots;
@@ -199,15 +193,14 @@ bool errorTimePlot(const Json& view, const std::string& title, const std::vector
     const double top = 1.0 - double(kTopPx) / s.height;
     // The title as a label from the left edge: centred over the plot area it would be cut off
     // at the canvas's left for a long view name.
-    s.settings = "set label 9999 " + gnuplotString(title) + " at screen 0.01, screen " +
+    s.settings = "set label 9999 " + gnuplotString(axes.title) + " at screen 0.01, screen " +
                  num(1.0 - 16.0 / s.height) + " left font ',10'\n";
     s.settings += "set lmargin at screen " + num(double(kLeftPx) / kWidth) +
                   "\nset rmargin at screen " + num(1.0 - double(kRightPx) / kWidth) +
                   "\nset tmargin at screen " + num(top) + "\nset bmargin at screen " +
                   num(double(kBottomPx) / s.height) + "\n";
-    s.settings += "set xlabel 'technique GPU time, median (ms)'\n";
-    const std::string pixels = metric.split.empty() ? "" : " (" + metric.split + " pixels)";
-    s.settings += "set ylabel " + gnuplotString(metric.decl->help + pixels) + " font ',9'\n";
+    s.settings += "set xlabel " + gnuplotString(axes.xLabel) + "\n";
+    s.settings += "set ylabel " + gnuplotString(axes.yLabel) + " font ',9'\n";
     s.settings += "set grid\n" + axisText('x', x) + axisText('y', y);
     const double keyX = 1.0 - double(kRightPx - 14) / kWidth;
     const double keyTop = top;
@@ -218,7 +211,19 @@ bool errorTimePlot(const Json& view, const std::string& title, const std::vector
     s.settings += labelSettings(points, x, y, areaW, areaH, keyX, keyTop, s.height);
     s.plot = "plot ";
     for (size_t i = 0; i < plots.size(); ++i) s.plot += (i ? ", \\\n     " : "") + plots[i];
+}
 
+bool errorTimePlot(const Json& view, const std::string& title, const std::vector<const Json*>& runs,
+                   const MetricColumn& metric, PlotNames& names, ReportPlot& out) {
+    const std::vector<CostRun> points = costRuns(runs, &metric);
+    if (points.empty()) return false;
+    const std::string id = textAt(view, {"id"});
+    out.script.name = names.unique("error_time_" + id + "_" + metric.name);
+    const std::string pixels = metric.split.empty() ? "" : " (" + metric.split + " pixels)";
+    costPlot(points,
+             {title, "technique GPU time, median (ms)", metric.decl->help + pixels, "technique_ms",
+              metric.name},
+             out.script);
     out.kind = PlotKind::ErrorTime;
     out.viewId = id;
     out.metric = metric.name;

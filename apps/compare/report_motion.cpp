@@ -4,7 +4,6 @@
 #include <optional>
 
 #include "apps/compare/gnuplot.h"
-#include "apps/compare/pareto.h"
 #include "apps/compare/video.h"
 
 namespace shadowlab::compare {
@@ -15,10 +14,6 @@ namespace fs = std::filesystem;
 
 constexpr uint32_t kGridColumns = 4;
 constexpr uint32_t kGridMaxWidth = 1920;  // a full-HD screen shows the whole grid
-
-std::string num(double v) {
-    return formatNumber(v, 10);
-}
 
 // One line per run: (frame, value of `field` per frame) from error_sequence.
 std::vector<PlotSeries> perFrameSeries(const std::vector<const Json*>& runs,
@@ -51,43 +46,24 @@ ReportPlot framePlot(const Json& view, PlotScript script, PlotKind kind, std::st
     return p;
 }
 
-// Excess flicker over p95 frame time, a point per run, labelled, with the Pareto front.
+// Excess flicker over p95 frame time, a point per run, numbered, with the Pareto front of the
+// runs that are not debug runs (costPlot, as the error-time plots).
 bool temporalPareto(const Json& view, const std::vector<const Json*>& runs, PlotNames& names,
                     ReportPlot& out) {
-    std::vector<CostPoint> points;
-    std::vector<const Json*> placed;
+    std::vector<CostRun> points;
     for (const Json* run : runs) {
         const auto p95 = numberAt(*run, {"error_sequence", "time_ms", "p95"});
         const auto excess = numberAt(*run, {"error_sequence", "flicker", "excess"});
         if (!p95 || !excess || *p95 <= 0.0) continue;
-        points.push_back({*p95, *excess});
-        placed.push_back(run);
+        points.push_back({run, {*p95, *excess}, isDebugRun(*run)});
     }
     if (points.empty()) return false;
-    PlotScript& s = out.script;
-    s.name = names.unique("temporal_pareto_" + textAt(view, {"id"}));
-    s.data = "# " + s.name + ": p95 technique ms, excess flicker; block 0 the runs, block 1 " +
-             "the Pareto front\n";
-    for (const CostPoint& p : points) s.data += num(p.time) + " " + num(p.error) + "\n";
-    s.data += "\n\n";
-    for (size_t i : paretoFront(points))
-        s.data += num(points[i].time) + " " + num(points[i].error) + "\n";
-    s.settings = "set title " + gnuplotString(viewName(view) + ": flicker against p95 time") + "\n";
-    s.settings += "set xlabel 'technique GPU time, 95th percentile over the frames (ms, log)'\n";
-    s.settings += "set ylabel 'excess flicker (visibility per pixel and frame pair)'\n";
-    s.settings += "set grid\nset key outside right top\nset logscale x\n";
-    // Room around the points: gnuplot's own autoscale puts them on the border.
-    s.settings += "set offsets graph 0.08, graph 0.2, graph 0.1, graph 0.1\nset yrange [0:*]\n";
-    for (size_t i = 0; i < points.size(); ++i) {
-        s.settings += "set label " + std::to_string(i + 1) + " " +
-                      gnuplotString(textAt(*placed[i], {"label"})) + " at first " +
-                      num(points[i].time) + ", first " + num(points[i].error) +
-                      " font ',7' offset character 0.7,0.5 left front\n";
-    }
-    const std::string data = gnuplotString(s.name + ".dat");
-    s.plot = "plot " + data + " index 0 using 1:2 with points pt 7 ps 1.2 lc rgb '#1f77b4' " +
-             "title 'runs', \\\n     " + data +
-             " index 1 using 1:2 with steps dt 2 lw 1.5 lc rgb '#404040' title 'Pareto front'";
+    out.script.name = names.unique("temporal_pareto_" + textAt(view, {"id"}));
+    costPlot(points,
+             {viewName(view) + ": flicker against p95 time",
+              "technique GPU time, 95th percentile over the frames (ms)",
+              "excess flicker (visibility per pixel and frame pair)", "p95_ms", "flicker_excess"},
+             out.script);
     out.kind = PlotKind::TemporalPareto;
     out.viewId = textAt(view, {"id"});
     out.caption = viewName(view) +

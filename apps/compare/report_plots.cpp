@@ -214,7 +214,10 @@ void dualityPlots(const ReportIndex& index, const Json& view, PlotNames& names,
         if (const auto pixels = numberAt(entry, {"pixels"})) {
             title += " over " + formatNumber(*pixels, 10) + " pixels";
         }
-        s.settings = "set title " + gnuplotString(title) + "\n";
+        // Long (view, both runs, r, pixels): a label from the left edge instead of a centred
+        // title, which the canvas would cut off.
+        s.settings = "set tmargin 3\nset label 9999 " + gnuplotString(title) +
+                     " at screen 0.01, screen 0.965 left font ',9'\n";
         s.settings +=
             "set xlabel " + gnuplotString("texel density (" + runLabel("density_run") + ")") + "\n";
         s.settings +=

@@ -48,6 +48,14 @@ const ReportPlot* findPlot(const std::vector<ReportPlot>& plots, PlotKind kind,
 struct MetricColumn;
 std::vector<ReportPlot> errorTimePlots(const Json& view, const std::string& viewTitle,
                                        const std::vector<const Json*>& runs, PlotNames& names);
+// A cost plot (report_error_time.cpp): runs as numbered points (family colours, a marker per
+// configuration, debug runs grey), the Pareto front of the others, a numbered key; x is
+// logarithmic, y fitted (errorAxis). out.name must be set.
+struct CostAxes {
+    std::string title, xLabel, yLabel;
+    std::string xColumn, yColumn;  // the data file's names for x and y
+};
+void costPlot(const std::vector<CostRun>& points, const CostAxes& axes, PlotScript& out);
 bool errorTimePlot(const Json& view, const std::string& title, const std::vector<const Json*>& runs,
                    const MetricColumn& metric, PlotNames& names, ReportPlot& out);
 

@@ -97,9 +97,11 @@ TEST(ReportMotion, PlotsEveryFrameOfEverySequenceRun) {
     EXPECT_EQ(plots[1].script.name, "frame_error_v2");
     EXPECT_NE(plots[1].script.data.find("0 0.02\n1 0.03\n2 0.04\n"), std::string::npos);
     EXPECT_EQ(plots[2].script.name, "temporal_pareto_v2");
-    // Both on the front: one is faster, the other has no flicker. Block 1, by time.
+    // Both on the front: one is faster, the other has no flicker. The front's block, by time:
+    // p95, flicker, the plotted flicker (a linear axis: the same), the point's number.
     const std::string& data = plots[2].script.data;
-    EXPECT_NE(data.find("\n\n\n1.2 0.3\n2.4 0\n"), std::string::npos) << data;
+    EXPECT_NE(data.find("Pareto front, by time\n1.2 0.3 0.3 "), std::string::npos) << data;
+    EXPECT_NE(data.find("\n2.4 0 0 "), std::string::npos) << data;
     // A still view has none.
     EXPECT_TRUE(sequencePlots(indexResults(testing::syntheticResults(true)), names).empty());
 }
