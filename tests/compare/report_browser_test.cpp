@@ -111,6 +111,23 @@ TEST(ReportBrowser, MetricSelectorLabelsAndEnlargedImages) {
     EXPECT_TRUE(check.lightboxOpen);
     EXPECT_GE(check.thumbWidth, 190.0);
     EXPECT_GT(check.enlargedWidth, 3.0 * check.thumbWidth);
+
+    // An address naming a metric selects it; an unknown one is said in one sentence.
+    std::string out, err;
+    const std::string page = "file://" + fs::absolute(dir.path() / "index.html").string();
+    browser::detail::runChromium("--dump-dom", page + "#metric=flip_all", dir.path(), "bad", out,
+                                 err);
+    EXPECT_NE(out.find("Unknown metric 'flip_all' in the address (known: shadow_all_mae, "
+                       "same_interior_wrong_fraction, same_edge_wrong_fraction, truth_all_mae)."),
+              std::string::npos)
+        << browser::detail::tail(out);
+    browser::detail::runChromium("--dump-dom", page + "#metric=truth_all_mae", dir.path(), "good",
+                                 out, err);
+    EXPECT_EQ(out.find("id=\"bad-metric\""), std::string::npos);
+    // Its figure shown (no hidden attribute left), the first one hidden.
+    EXPECT_NE(out.find("data-metric=\"truth_all_mae\"><a"), std::string::npos)
+        << browser::detail::tail(out);
+    EXPECT_NE(out.find("data-metric=\"shadow_all_mae\" hidden"), std::string::npos);
 }
 
 }  // namespace
