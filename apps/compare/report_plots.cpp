@@ -271,7 +271,10 @@ PlotScript linePlot(const std::string& name, const std::string& title, const std
         }
         s.data += "\n\n";
         s.plot += std::string(i ? ", \\\n     " : "") + quotedData(name) + " index " +
-                  std::to_string(i) + " using 1:2 with linespoints " + styleSpec(i, 1.0) +
+                  std::to_string(i) + " using 1:2 with linespoints " +
+                  (series[i].colour.empty() ? styleSpec(i, 1.0)
+                                            : "pt " + std::to_string(plotPointType(i)) +
+                                                  " ps 1 lc rgb '" + series[i].colour + "'") +
                   " title " + gnuplotString(series[i].title);
     }
     s.settings = "set title " + gnuplotString(title) + "\n";

@@ -65,6 +65,7 @@ bool errorTimePlot(const Json& view, const std::string& title, const std::vector
 struct PlotSeries {
     std::string title;
     std::vector<std::pair<double, double>> points;  // drawn in this order
+    std::string colour;  // "#rrggbb" (a technique family's); empty: the report's cycle
 };
 
 // A line plot of `series` (one data block each, in order), axes logarithmic when their values

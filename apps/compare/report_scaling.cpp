@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <map>
 
+#include "apps/compare/plot_style.h"
 #include "apps/compare/report_plots.h"
 
 namespace shadowlab::compare {
@@ -14,9 +15,11 @@ namespace {
 // Collects points into lines by key, lines in first-seen order.
 class SeriesSet {
   public:
-    void add(const std::string& key, const std::string& title, double x, double y) {
+    // `run` gives the line its technique family's colour (plot_style.h).
+    void add(const std::string& key, const std::string& title, const Json& run, double x,
+             double y) {
         auto [it, added] = m_index.emplace(key, m_series.size());
-        if (added) m_series.push_back({title, {}});
+        if (added) m_series.push_back({title, {}, familyColour(textAt(run, {"technique"}))});
         m_series[it->second].points.emplace_back(x, y);
     }
 
@@ -75,7 +78,7 @@ void trianglesPlot(const ReportIndex& index, PlotNames& names, std::vector<Repor
         if (!ms || !triangles) continue;
         const std::string size = sizeText(*view);
         set.add(size + "|" + textAt(*run, {"configuration"}) + "|" + paramsKey(*run),
-                textAt(*run, {"label"}) + " @ " + size, *triangles, *ms);
+                textAt(*run, {"label"}) + " @ " + size, *run, *triangles, *ms);
     }
     addPlot(plots, names, "scale_triangles", "Technique time against scene triangles", "triangles",
             set,
@@ -95,8 +98,8 @@ void pixelsPlot(const ReportIndex& index, PlotNames& names, std::vector<ReportPl
         std::string scene = textAt(*view, {"scene_path"});
         if (scene.empty()) scene = textAt(*view, {"scene"});
         set.add(scene + "|" + textAt(*run, {"configuration"}) + "|" + paramsKey(*run),
-                textAt(*run, {"label"}) + " (" + textAt(*view, {"scene"}) + ")", *width * *height,
-                *ms);
+                textAt(*run, {"label"}) + " (" + textAt(*view, {"scene"}) + ")", *run,
+                *width * *height, *ms);
     }
     addPlot(plots, names, "scale_pixels", "Technique time against image pixels",
             "pixels (width x height)", set,
@@ -149,7 +152,7 @@ void parameterPlot(const ReportIndex& index, const std::string& name, PlotNames&
         const std::string where = view ? textAt(*view, {"scene"}) + " " + sizeText(*view) : viewId;
         const std::string configuration = textAt(*run, {"configuration"});
         set.add(viewId + "|" + configuration + "|" + others,
-                configuration + others + " (" + viewId + " " + where + ")", *x, *ms);
+                configuration + others + " (" + viewId + " " + where + ")", *run, *x, *ms);
     }
     addPlot(plots, names, "scale_" + name, "Technique time against " + name, name, set,
             "Technique time against the swept parameter " + name +
