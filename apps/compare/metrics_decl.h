@@ -1,7 +1,7 @@
 #pragma once
 // The report's metrics, each declared once (metricDecls()). results.csv's metric columns, the
-// results table of every view in index.html, the metric of the error-against-time plot and
-// the Pareto front, and metrics.json (what each column means) are all made from these
+// results table of every view in index.html, the metrics of the error-against-time plots and
+// their Pareto fronts (kErrorTimeMetrics), and metrics.json (what each column means) are all made from these
 // declarations, so a metric is added by appending one declaration (and writing its value into
 // the run record: compare_runner.cpp's measureRun). docs/ARCHITECTURE.md walks through it.
 //
