@@ -277,7 +277,15 @@ std::string reportHtml(const ReportIndex& index, const std::vector<ReportPlot>& 
         const std::string file = htmlEscape(study.decl.name) + ".csv";
         if (!study.groups.empty()) studyLinks += "<a href=\"" + file + "\">" + file + "</a>, ";
     }
-    html += "<footer><p>Data: <a href=\"results.csv\">results.csv</a>, " + studyLinks +
+    // The paper figures (paper_figures.h), when they are in their default folder.
+    std::error_code ec;
+    const std::string figures =
+        std::filesystem::is_regular_file(directory / "figures" / "index.html", ec)
+            ? "Paper figures (SVG, PDF, data, captions): <a "
+              "href=\"figures/index.html\">figures/</a>. "
+            : "";
+    html += "<footer><p>" + figures + "Data: <a href=\"results.csv\">results.csv</a>, " +
+            studyLinks +
             "<a href=\"results.json\">results.json</a>, <a href=\"metrics.json\">metrics.json</a> "
             "(what each metric column means); plot scripts and data in "
             "<a href=\"plots/\">plots/</a>.</p></footer>\n";

@@ -35,6 +35,7 @@ TEST(PaperFigures, EveryFigureWithItsFilesAndCaption) {
     const fs::path figures = dir.path() / "paper";
     writeReport(results, dir.path(), {.figures = figures});
     EXPECT_FALSE(fs::exists(dir.path() / "figures"));  // --figures DIR replaces the default
+    EXPECT_FALSE(contains(readFile(dir.path() / "index.html"), "figures/index.html"));
     const nlohmann::json list = nlohmann::json::parse(readFile(figures / "figures.json"));
     std::vector<std::string> names;
     for (const auto& f : list["figures"]) {
@@ -70,6 +71,11 @@ TEST(PaperFigures, EveryFigureWithItsFilesAndCaption) {
     EXPECT_TRUE(contains(html, "src=\"image_grid_v0.svg\""));
     EXPECT_TRUE(contains(html, "Pareto fronts and exactness"));
     // The checks: v0's fronts by the same samples and by the shadow-only truth.
+    // In the default folder, the page links them.
+    testing::TempDir plain;
+    testing::writeReferencedImages(results, plain.path());
+    writeReport(results, plain.path());
+    EXPECT_TRUE(contains(readFile(plain.path() / "index.html"), "href=\"figures/index.html\""));
     bool sawShadow = false;
     for (const auto& c : list["checks"]) {
         if (c["view"] == "v0" && c["metric"] == "shadow_all_mae") {
