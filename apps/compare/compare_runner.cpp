@@ -77,8 +77,9 @@ struct ViewContext {
     render::FrameView view;
     metrics::ImageF truth, lit;
     metrics::PixelMask valid;
-    metrics::PixelMask truthEdges;        // edgeMask(truth): the FLIP means' edge / interior split
-    std::map<int, metrics::ImageF> same;  // by samples per pixel
+    metrics::PixelMask truthEdges;  // edgeMask(truth): the FLIP means' edge / interior split
+    std::optional<metrics::FlipReference> flipTruth;  // the truth's lit image, for every run
+    std::map<int, metrics::ImageF> same;              // by samples per pixel
     json referenceMs = json::object();
     std::unique_ptr<SequenceContext> sequence;  // a view in motion
     std::string truthVideo;                     // its truth's lit frames, once encoded
@@ -109,6 +110,7 @@ void traceTruth(gpu::Device& device, ViewContext& v, int rays) {
     v.valid.assign(v.truth.pixelCount(), 0);
     for (size_t i = 0; i < v.valid.size(); ++i) v.valid[i] = r.gbuffer.data[i * 8 + 3] > 0.0f;
     v.truthEdges = metrics::edgeMask(v.truth);
+    v.flipTruth.emplace(v.lit);
 }
 
 const metrics::ImageF& sameSamples(gpu::Device& device, ViewContext& v, int spp) {
@@ -214,7 +216,7 @@ json measureRun(gpu::Device& device, ViewContext& v, const RunSpec& spec, const 
     rec["error_truth"] = metrics::toJson(metrics::compareVisibility(vis, v.truth, &v.valid));
     rec["error_shadow"] = metrics::toJson(
         metrics::compareVisibility(vis, sameSamples(device, v, kShadowTruthSpp), &v.valid));
-    const metrics::ImageF flip = metrics::flipMap(m.last.lit, v.lit);
+    const metrics::ImageF flip = v.flipTruth->map(m.last.lit);
     rec["flip"] = flipJson(metrics::flipMeans(flip, v.truthEdges, &v.valid));
     json counters = json::object();
     for (const auto& [k, c] : m.last.counters) counters[k] = c;

@@ -291,50 +291,77 @@ double flipColourError(double hyabDistance) {
 
 ImageF flipColourMap(const ImageF& test, const ImageF& reference, const FlipViewing& viewing) {
     requireFlipPair(test, reference);
-    const uint32_t w = test.width, h = test.height;
-    const double ppd = viewing.pixelsPerDegree();
-    std::array<std::array<Plane, 3>, 2> filtered;
-    const std::array<const ImageF*, 2> images = {&test, &reference};
-    for (size_t k = 0; k < 2; ++k) {
-        const std::array<Plane, 3> ycc = toYcc(linearPlanes(*images[k]));
-        for (size_t c = 0; c < 3; ++c) filtered[k][c] = csfFilter(ycc[c], w, h, kCsf[c], ppd);
-    }
-    ImageF out(w, h, 1);
-    for (size_t i = 0; i < out.data.size(); ++i) {
-        const Lab t = yccToHuntLab(filtered[0][0][i], filtered[0][1][i], filtered[0][2][i]);
-        const Lab r = yccToHuntLab(filtered[1][0][i], filtered[1][1][i], filtered[1][2][i]);
-        out.data[i] = float(flipColourError(hyab(t, r)));
-    }
-    return out;
+    return FlipReference(reference, viewing).colourMap(test);
 }
 
 ImageF flipFeatureMap(const ImageF& test, const ImageF& reference, const FlipViewing& viewing) {
     requireFlipPair(test, reference);
-    const uint32_t w = test.width, h = test.height;
-    const FeatureKernels k = featureKernels(viewing.pixelsPerDegree());
-    Plane testEdges, testPoints, refEdges, refPoints;
-    featureMagnitudes(test, w, h, k, testEdges, testPoints);
-    featureMagnitudes(reference, w, h, k, refEdges, refPoints);
-    ImageF out(w, h, 1);
+    return FlipReference(reference, viewing).featureMap(test);
+}
+
+}  // namespace detail
+
+std::vector<detail::Lab> FlipReference::filteredLab(const ImageF& image) const {
+    const double ppd = m_viewing.pixelsPerDegree();
+    std::array<Plane, 3> ycc = toYcc(linearPlanes(image));
+    for (size_t c = 0; c < 3; ++c) ycc[c] = csfFilter(ycc[c], m_width, m_height, kCsf[c], ppd);
+    std::vector<detail::Lab> lab(image.pixelCount());
+    for (size_t i = 0; i < lab.size(); ++i) lab[i] = yccToHuntLab(ycc[0][i], ycc[1][i], ycc[2][i]);
+    return lab;
+}
+
+FlipReference::FlipReference(const ImageF& reference, const FlipViewing& viewing)
+    : m_width(reference.width), m_height(reference.height), m_viewing(viewing) {
+    requireFlipImage("reference", reference);
+    m_lab = filteredLab(reference);
+    featureMagnitudes(reference, m_width, m_height, featureKernels(viewing.pixelsPerDegree()),
+                      m_edges, m_points);
+}
+
+void FlipReference::requireTest(const ImageF& test) const {
+    requireFlipImage("test", test);
+    if (test.width != m_width || test.height != m_height) {
+        throw std::invalid_argument("flipMap: the test and reference images differ in size.");
+    }
+}
+
+ImageF FlipReference::colourMap(const ImageF& test) const {
+    requireTest(test);
+    const std::vector<detail::Lab> lab = filteredLab(test);
+    ImageF out(m_width, m_height, 1);
+    for (size_t i = 0; i < out.data.size(); ++i)
+        out.data[i] = float(detail::flipColourError(detail::hyab(lab[i], m_lab[i])));
+    return out;
+}
+
+ImageF FlipReference::featureMap(const ImageF& test) const {
+    requireTest(test);
+    Plane edges, points;
+    featureMagnitudes(test, m_width, m_height, featureKernels(m_viewing.pixelsPerDegree()), edges,
+                      points);
+    ImageF out(m_width, m_height, 1);
     for (size_t i = 0; i < out.data.size(); ++i) {
         const double d =
-            std::max(std::abs(refEdges[i] - testEdges[i]), std::abs(refPoints[i] - testPoints[i]));
+            std::max(std::abs(m_edges[i] - edges[i]), std::abs(m_points[i] - points[i]));
         out.data[i] = float(std::pow(d / std::numbers::sqrt2, kFlipFeaturePower));
     }
     return out;
 }
 
-}  // namespace detail
-
-ImageF flipMap(const ImageF& test, const ImageF& reference, const FlipViewing& viewing) {
-    ImageF colour = detail::flipColourMap(test, reference, viewing);
-    const ImageF feature = detail::flipFeatureMap(test, reference, viewing);
+ImageF FlipReference::map(const ImageF& test) const {
+    ImageF colour = colourMap(test);
+    const ImageF feature = featureMap(test);
     for (size_t i = 0; i < colour.data.size(); ++i) {
         // dc = 0 gives 0 even where df = 1 (pow(0, 0) would be 1): no colour change, no error.
         const double dc = colour.data[i];
         colour.data[i] = dc > 0.0 ? float(std::pow(dc, 1.0 - double(feature.data[i]))) : 0.0f;
     }
     return colour;
+}
+
+ImageF flipMap(const ImageF& test, const ImageF& reference, const FlipViewing& viewing) {
+    requireFlipPair(test, reference);
+    return FlipReference(reference, viewing).map(test);
 }
 
 FlipMeans flipMeans(const ImageF& map, const PixelMask& edge, const PixelMask* valid) {

@@ -12,6 +12,8 @@
 // everywhere. Filters sample the image clamped at its border (edge pixels repeat).
 
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 #include "framework/metrics/image.h"
 #include "framework/metrics/visibility_error.h"
@@ -39,6 +41,31 @@ inline constexpr double kFlipFeatureWidth = 0.082;  // w: degrees, the feature f
 // channel (grey) or 3 or more (the first three are R, G, B); else std::invalid_argument.
 ImageF flipMap(const ImageF& test, const ImageF& reference, const FlipViewing& viewing = {});
 
+namespace detail {
+struct Lab {
+    double l = 0.0, a = 0.0, b = 0.0;
+};
+}  // namespace detail
+
+// The reference's half of FLIP, computed once for many test images (a report compares every run
+// of a view with one truth): its CSF-filtered, Hunt-adjusted CIELAB colours and its edge and
+// point magnitudes. map(test) equals flipMap(test, reference).
+class FlipReference {
+  public:
+    explicit FlipReference(const ImageF& reference, const FlipViewing& viewing = {});
+    ImageF map(const ImageF& test) const;
+    ImageF colourMap(const ImageF& test) const;   // dc per pixel
+    ImageF featureMap(const ImageF& test) const;  // df per pixel
+
+  private:
+    std::vector<detail::Lab> filteredLab(const ImageF& image) const;
+    void requireTest(const ImageF& test) const;
+    uint32_t m_width = 0, m_height = 0;
+    FlipViewing m_viewing;
+    std::vector<detail::Lab> m_lab;
+    std::vector<double> m_edges, m_points;
+};
+
 // Mean of a FLIP map over all pixels, over edge and over interior pixels, as ErrorStats in
 // visibility_error.h splits them: pixels in `valid` (null: all), edge = edgeMask != 0.
 struct FlipMeans {
@@ -51,9 +78,6 @@ namespace detail {
 // The colour pipeline's pieces, exposed for the tests. Linear RGB (sRGB primaries, D65) to
 // CIELAB with the white of linear (1, 1, 1); the Hunt adjustment (a, b scaled by L / 100); the
 // HyAB distance |dL| + |(da, db)|; and the compressed colour error of a HyAB distance.
-struct Lab {
-    double l = 0.0, a = 0.0, b = 0.0;
-};
 Lab linearRgbToLab(double r, double g, double b);
 Lab hunt(const Lab& lab);
 double hyab(const Lab& x, const Lab& y);

@@ -136,6 +136,23 @@ TEST(Flip, FeatureTermOfAUnitStepIsClosedForm) {
     EXPECT_NEAR(flip.at(37, 10), colour.at(37, 10), 1e-6);
 }
 
+TEST(Flip, ReferenceComputedOnceGivesTheSameMaps) {
+    ImageF reference(40, 30, 3), a(40, 30, 3), b(40, 30, 3);
+    for (size_t i = 0; i < reference.data.size(); ++i) {
+        reference.data[i] = float((i * 37) % 101) / 100.0f;
+        a.data[i] = float((i * 53) % 97) / 96.0f;
+        b.data[i] = float((i * 11) % 89) / 88.0f;
+    }
+    const FlipReference once(reference);
+    for (const ImageF* test : {&a, &b}) {
+        const ImageF direct = flipMap(*test, reference);
+        const ImageF reused = once.map(*test);
+        ASSERT_EQ(direct.data.size(), reused.data.size());
+        for (size_t i = 0; i < direct.data.size(); ++i) ASSERT_EQ(direct.data[i], reused.data[i]);
+    }
+    EXPECT_THROW(once.map(ImageF(40, 31, 3)), std::invalid_argument);
+}
+
 TEST(Flip, MeansSplitEdgeAndInterior) {
     ImageF map(2, 2, 1);
     map.data = {0.1f, 0.3f, 0.5f, 0.9f};
