@@ -260,6 +260,11 @@ PlotScript linePlot(const std::string& name, const std::string& title, const std
     // The key goes below the plot, one line per series: long labels must not squeeze the axes.
     s.height = 440 + 13 * int(series.size());
     s.data = "# " + name + ": x y; one block per line (" + std::to_string(series.size()) + ")\n";
+    // Family colours where lines of several families meet; lines of one family (a parameter's
+    // scaling, one line per view) keep the cycle, which tells them apart.
+    bool familyColours = false;
+    for (const PlotSeries& line : series)
+        familyColours = familyColours || line.colour != series.front().colour;
     std::vector<double> xs, ys;
     s.plot = "plot ";
     for (size_t i = 0; i < series.size(); ++i) {
@@ -272,9 +277,10 @@ PlotScript linePlot(const std::string& name, const std::string& title, const std
         s.data += "\n\n";
         s.plot += std::string(i ? ", \\\n     " : "") + quotedData(name) + " index " +
                   std::to_string(i) + " using 1:2 with linespoints " +
-                  (series[i].colour.empty() ? styleSpec(i, 1.0)
-                                            : "pt " + std::to_string(plotPointType(i)) +
-                                                  " ps 1 lc rgb '" + series[i].colour + "'") +
+                  (!familyColours || series[i].colour.empty()
+                       ? styleSpec(i, 1.0)
+                       : "pt " + std::to_string(plotPointType(i)) + " ps 1 lc rgb '" +
+                             series[i].colour + "'") +
                   " title " + gnuplotString(series[i].title);
     }
     s.settings = "set title " + gnuplotString(title) + "\n";

@@ -65,7 +65,9 @@ bool errorTimePlot(const Json& view, const std::string& title, const std::vector
 struct PlotSeries {
     std::string title;
     std::vector<std::pair<double, double>> points;  // drawn in this order
-    std::string colour;  // "#rrggbb" (a technique family's); empty: the report's cycle
+    // "#rrggbb" (a technique family's), used when the plot's lines do not all share it;
+    // otherwise, or empty, the report's cycle.
+    std::string colour;
 };
 
 // A line plot of `series` (one data block each, in order), axes logarithmic when their values
