@@ -2,24 +2,32 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 namespace shadowlab::shadowmap {
 
 using shadow::ParamDecl;
 
 std::vector<ParamDecl> mapFilterParams(const std::vector<FilterKind>& kinds) {
+    // One line per filter, so that a technique offering some of them describes only those.
+    static const std::map<FilterKind, const char*> kHelp = {
+        {FilterKind::Hard, "hard: one compare"},
+        {FilterKind::Pcf2x2, "pcf2x2: hardware bilinear comparison"},
+        {FilterKind::Pcf, "pcf: n x n texels (kernel)"},
+        {FilterKind::Poisson, "poisson: 16-tap disc rotated per pixel (radius)"},
+        {FilterKind::Evsm, "evsm: exponential variance shadow map, 4 moments, separable blur"},
+        {FilterKind::Msm,
+         "msm: moment shadow map (Hamburger 4MSM, 64-bit quantised moments), separable blur"},
+    };
     std::vector<std::string> names;
-    for (FilterKind k : kinds)
+    std::string help;
+    for (FilterKind k : kinds) {
         for (const auto& [value, name] : enumNames(FilterKind{}))
             if (value == k) names.emplace_back(name);
+        help += (help.empty() ? "" : "; ") + std::string(kHelp.at(k));
+    }
     return {
-        ParamDecl::choice("filter", "pcf", names,
-                          "hard compare; pcf2x2: hardware bilinear comparison; pcf: n x n "
-                          "texels (kernel); poisson: 16-tap disc rotated per pixel (radius); "
-                          "evsm: exponential variance shadow map, 4 moments, separable blur; "
-                          "msm: moment shadow map (Hamburger 4MSM, 64-bit quantised moments), "
-                          "separable blur",
-                          true),
+        ParamDecl::choice("filter", "pcf", names, help, true),
         ParamDecl::integer("kernel", 3, 2, 9, "pcf: taps per axis (n x n)"),
         ParamDecl::real("radius", 1.5, 0.5, 8.0, "poisson: disc radius, texels"),
         ParamDecl::real("bias_constant", 4.0, 0.0, 1e6,

@@ -5,7 +5,9 @@
 // evicting walk the pool's pages and granting walks the listed requests, never the whole page
 // table (12 levels of 128^2 slots: nine walks of it took 25 ms at 960x540 on lavapipe). A
 // frame: COMPACT, SETTLE, RELEASE, GRANT (coarsest level first: the fallback), SETTLE, GRANT
-// (the rest), SETTLE, EVICT (only when pages ran short), GRANT, SETTLE.
+// (the rest), SETTLE, EVICT (only when pages ran short), GRANT, SETTLE. The pool fit: COMPACT
+// counts the pages each step asks for (request bit s), the first SETTLE takes the first step
+// whose pages fit the pool, and from then on a slot is asked for when its bit of that step is.
 #define VSM_LEVELS_BINDING 0
 #include "techniques/vsm/vsm_common.glsl"
 
@@ -40,13 +42,18 @@ bool touchedByMoved(uint slot, ivec2 abs) {
     return false;
 }
 
+bool asked(uint slot) { return ((request[slot] >> state.fitStep) & 1u) != 0u; }
+
 void main() {
     uint i = gl_GlobalInvocationID.x;
     uint mode = pc.frame.z;
     uint slots = pc.pages.y * pc.pages.x * pc.pages.x;
     uint poolPages = pc.pages.z;
     if (mode == VSM_ALLOC_COMPACT) {
-        if (i < slots && request[i] != 0u) requests[atomicAdd(state.requestCount, 1u)] = i;
+        if (i >= slots || request[i] == 0u) return;
+        requests[atomicAdd(state.requestCount, 1u)] = i;
+        for (uint s = 0u; s < VSM_FIT_STEPS; ++s)
+            if (((request[i] >> s) & 1u) != 0u) atomicAdd(state.stepPages[s], 1u);
         return;
     }
     if (mode == VSM_ALLOC_SETTLE) {
@@ -55,7 +62,10 @@ void main() {
         state.shortOfPages = state.popped > state.freeCount ? 1u : 0u;
         state.freeCount -= granted;
         state.popped = 0u;
-        state.requested = state.requestCount;
+        uint step = 0u;  // the first step that fits, else the coarsest allowed
+        while (step < pc.fit.x && state.stepPages[step] > poolPages) ++step;
+        state.fitStep = step;
+        state.requested = state.stepPages[step];
         state.clearDraw = uvec4(6u * state.dirtyCount, 1u, 0u, 0u);
         state.renderDraw = uvec4(3u * min(state.pairs, pc.frame.w), 1u, 0u, 0u);
         state.grantDispatch = uvec4((state.requestCount + 63u) / 64u, 1u, 1u, 0u);
@@ -71,9 +81,9 @@ void main() {
     if (mode == VSM_ALLOC_RELEASE || mode == VSM_ALLOC_EVICT) {
         if (i >= poolPages || owner[i] == 0u) return;
         uint slot = owner[i] - 1u;
-        bool asked = request[slot] != 0u;
+        bool wanted = asked(slot);
         if (mode == VSM_ALLOC_EVICT) {
-            if (state.shortOfPages == 0u || asked) return;
+            if (state.shortOfPages == 0u || wanted) return;
             release(i);
             atomicAdd(state.evicted, 1u);
             return;
@@ -82,7 +92,7 @@ void main() {
         if (pc.frame.y != 0u || ivec2(table[slot].yz) != abs || touchedByMoved(slot, abs)) {
             release(i);
             atomicAdd(state.released, 1u);
-        } else if (asked) {
+        } else if (wanted) {
             atomicAdd(state.cached, 1u);
         }
         return;
@@ -92,7 +102,7 @@ void main() {
     uint slot = requests[i];
     uint k = slot / (pc.pages.x * pc.pages.x);
     uint first = (pc.frame.w >> 8) & 255u, end = pc.frame.w & 255u;
-    if (table[slot].x != 0u || k < first || k >= end) return;
+    if (table[slot].x != 0u || k < first || k >= end || !asked(slot)) return;
     uint n = atomicAdd(state.popped, 1u);
     if (n >= state.freeCount) {
         if ((pc.frame.w & 0x10000u) != 0u) atomicAdd(state.poolShort, 1u);

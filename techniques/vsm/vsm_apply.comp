@@ -65,7 +65,7 @@ bool vsmResident(uint k, vec2 t) {
 
 float vsmLit(uvec2 px, vec3 p, vec3 ng, float viewDepth) {
     int res = int(pc.size.z);
-    for (uint k = vsmLevelFor(viewDepth, p, vsmTilt(ng, toLightFrom(xform, p), p)); k < vsmLevelCount(); ++k) {
+    for (uint k = vsmLevelFor(viewDepth, p, vsmTilt(ng, toLightFrom(xform, p), p), state.fitStep); k < vsmLevelCount(); ++k) {
         vec3 q = vsmLookupPoint(k, p, ng);
         vec3 c = vsmLevelTexel(k, q);
         if (!vsmInsideWindow(c.xy)) continue;

@@ -47,11 +47,12 @@ float vsmWorldTexel(uint k, vec3 q) {
 }
 
 // The finest level whose texels at p are at least the pixel's footprint over vsm.density
-// (viewDepth times pc.params.z) times `tilt` (vsmTilt; 1 where no normal is at hand): each
-// level's texel is twice the last's.
-uint vsmLevelFor(float viewDepth, vec3 p, float tilt) {
+// (viewDepth times pc.params.z) times `tilt` (vsmTilt; 1 where no normal is at hand), taken
+// `step` half levels coarser (the pool fit, VSM_FIT_STEPS): each level's texel is twice the
+// last's.
+uint vsmLevelFor(float viewDepth, vec3 p, float tilt, uint step) {
     float footprint = viewDepth * pc.params.z * tilt;
-    float k = ceil(log2(max(footprint / vsmWorldTexel(0u, p), 1e-30)));
+    float k = ceil(log2(max(footprint / vsmWorldTexel(0u, p), 1e-30)) + 0.5 * float(step));
     return uint(clamp(k, 0.0, float(vsmLevelCount() - 1u)));
 }
 

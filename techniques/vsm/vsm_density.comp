@@ -13,6 +13,9 @@ layout(set = 0, binding = 1) uniform sampler2D gPosition;
 layout(set = 0, binding = 2) uniform sampler2D gGeoNormal;
 layout(std430, set = 0, binding = 4) readonly buffer Light { LightXform xform; };
 layout(std430, set = 0, binding = 5) readonly buffer Table { uvec4 table[]; };
+layout(std430, set = 0, binding = 6) readonly buffer State {
+    VSM_STATE_MEMBERS
+} state;
 layout(std430, set = 0, binding = 18) buffer Counts { uint counts[]; };  // per atlas texel
 layout(set = 0, binding = 19, r32f) uniform writeonly image2D density;
 
@@ -24,7 +27,8 @@ void main() {
     float value = 0.0;
     // The level the marking and the lookup choose (vsm_mark.comp, vsm_apply.comp).
     vec3 ng = normalize(texelFetch(gGeoNormal, ivec2(px), 0).xyz);
-    uint first = p.w > 0.0 ? vsmLevelFor(p.w, p.xyz, vsmTilt(ng, toLightFrom(xform, p.xyz), p.xyz))
+    uint first = p.w > 0.0 ? vsmLevelFor(p.w, p.xyz, vsmTilt(ng, toLightFrom(xform, p.xyz), p.xyz),
+                                         state.fitStep)
                            : vsmLevelCount();
     for (uint k = first; k < vsmLevelCount(); ++k) {
         vec3 t = vsmLevelTexel(k, p.xyz);

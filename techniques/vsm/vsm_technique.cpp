@@ -117,8 +117,8 @@ class VsmTechnique final : public shadow::ShadowTechnique {
     [[nodiscard]] VsmPush framePush(const shadow::FrameContext& ctx) const;
     [[nodiscard]] Bufs addMarkAndAlloc(shadow::FrameContext& ctx, Bufs in, const VsmPush& pc);
     [[nodiscard]] Bufs addBin(shadow::FrameContext& ctx, Bufs in, VsmPush pc);
-    [[nodiscard]] graph::ImageHandle addDensity(shadow::FrameContext& ctx,
-                                                graph::BufferHandle table, VsmPush pc);
+    [[nodiscard]] graph::ImageHandle addDensity(shadow::FrameContext& ctx, const Bufs& bufs,
+                                                VsmPush pc);
     [[nodiscard]] graph::ImageHandle addApply(shadow::FrameContext& ctx, Bufs bufs,
                                               graph::ImageHandle pool, const VsmPush& pc);
     void bindAlloc(VkCommandBuffer cmd, graph::PassContext& c, const Bufs& d,
@@ -132,6 +132,7 @@ class VsmTechnique final : public shadow::ShadowTechnique {
     uint32_t m_tilesPerRow;
     bool m_cache;
     float m_texelsPerFootprint;  // vsm.density (vsmLevelFor)
+    uint32_t m_fitSteps;         // vsm.fit: half-level steps the pool fit may take
     gpu::Pipeline m_mark, m_alloc, m_bin, m_apply, m_clear, m_render;
     std::optional<gpu::Pipeline> m_density;      // vsm.stats
     std::optional<gpu::Pipeline> m_renderAlpha;  // built for the first scene with alpha tests
@@ -158,7 +159,8 @@ VsmTechnique::VsmTechnique(gpu::Device& device, const shadow::ParamSet& p)
       m_filter(shadowmap::MapFilter::read(p)),
       m_poolPages(uint32_t(p.getInt("pool"))),
       m_cache(p.getBool("cache")),
-      m_texelsPerFootprint(float(p.getFloat("density"))) {
+      m_texelsPerFootprint(float(p.getFloat("density"))),
+      m_fitSteps(uint32_t(p.getInt("fit"))) {
     m_layout.virtualTexels = uint32_t(p.getInt("virtual"));
     m_layout.pageTexels = uint32_t(p.getInt("page"));
     m_layout.levels = uint32_t(p.getInt("levels"));
@@ -368,6 +370,7 @@ VsmPush VsmTechnique::framePush(const shadow::FrameContext& ctx) const {
                   2.0f * std::tan(0.5f * ctx.view.camera.fovY) / float(h) / m_texelsPerFootprint,
                   m_filter.kind == FilterKind::Hard ? 0.0f : std::ceil(reach));
     pc.sceneOffset = glm::vec4(ctx.view.sceneOffset, m_filter.receiverPlane ? 1.0f : 0.0f);
+    pc.fit = glm::uvec4(m_fitSteps, 0u, 0u, 0u);
     return pc;
 }
 
@@ -392,6 +395,8 @@ Bufs VsmTechnique::addMarkAndAlloc(shadow::FrameContext& ctx, Bufs in, const Vsm
             } else {
                 vkCmdFillBuffer(cmd, c.buffer(d.state), VSM_FRAME_COUNTERS_FIRST * 4,
                                 VSM_FRAME_COUNTERS_COUNT * 4, 0u);
+                vkCmdFillBuffer(cmd, c.buffer(d.state), VSM_STEP_PAGES_FIRST * 4, VSM_FIT_STEPS * 4,
+                                0u);
             }
         });
     const render::GBuffer gb = ctx.gbuffer;
@@ -542,8 +547,9 @@ shadow::TechniqueOutput VsmTechnique::addPasses(shadow::FrameContext& ctx) {
             })
             .pool;
     shadow::TechniqueOutput out;
+    // The density pass reads the state before the apply pass's counters write it.
+    if (m_density) out.debugImages.push_back({"texel_density", addDensity(ctx, bufs, pc)});
     out.visibility = addApply(ctx, bufs, pool, pc);
-    if (m_density) out.debugImages.push_back({"texel_density", addDensity(ctx, bufs.table, pc)});
     m_needInit = false;
     m_invalidate = false;
     return out;
@@ -589,8 +595,9 @@ graph::ImageHandle VsmTechnique::addApply(shadow::FrameContext& ctx, Bufs bufs,
 }
 
 // vsm.stats: samples per pool texel counted, then read per pixel (vsm_density.comp).
-graph::ImageHandle VsmTechnique::addDensity(shadow::FrameContext& ctx, graph::BufferHandle table,
+graph::ImageHandle VsmTechnique::addDensity(shadow::FrameContext& ctx, const Bufs& bufs,
                                             VsmPush pc) {
+    const graph::BufferHandle table = bufs.table, state = bufs.state;
     graph::RenderGraph& g = ctx.graph;
     const render::GBuffer gb = ctx.gbuffer;
     const uint32_t w = ctx.view.width, h = ctx.view.height;
@@ -604,13 +611,14 @@ graph::ImageHandle VsmTechnique::addDensity(shadow::FrameContext& ctx, graph::Bu
                    b.read(gb.position, Usage::Sampled);
                    b.read(gb.geoNormal, Usage::Sampled);
                    b.read(table, Usage::Storage);
+                   b.read(state, Usage::Storage);
                    d.counts = b.write(g.createBuffer("vsm.density.counts", {m_poolBytes}),
                                       Usage::Storage, graph::Contents::Discard);
                    d.image =
                        b.write(g.createImage("vsm.texel_density", {w, h, 1, VK_FORMAT_R32_SFLOAT}),
                                Usage::Storage, graph::Contents::Discard);
                },
-               [this, gb, pc, w, h, table](const Data& d, graph::PassContext& c) mutable {
+               [this, gb, pc, w, h, table, state](const Data& d, graph::PassContext& c) mutable {
                    VkCommandBuffer cmd = c.commandBuffer();
                    vkCmdFillBuffer(cmd, c.buffer(d.counts), 0, VK_WHOLE_SIZE, 0u);
                    VkMemoryBarrier m{VK_STRUCTURE_TYPE_MEMORY_BARRIER, nullptr,
@@ -625,6 +633,7 @@ graph::ImageHandle VsmTechnique::addDensity(shadow::FrameContext& ctx, graph::Bu
                    m_density->pushImage(cmd, 2, kTex, c.imageView(gb.geoNormal), kRead, m_sampler);
                    m_density->pushBuffer(cmd, 4, kSsbo, m_light.handle());
                    m_density->pushBuffer(cmd, 5, kSsbo, c.buffer(table));
+                   m_density->pushBuffer(cmd, 6, kSsbo, c.buffer(state));
                    m_density->pushBuffer(cmd, 18, kSsbo, c.buffer(d.counts));
                    m_density->pushImage(cmd, 19, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
                                         c.imageView(d.image), VK_IMAGE_LAYOUT_GENERAL,
@@ -667,6 +676,8 @@ std::map<std::string, double> VsmTechnique::counters() const {
         {"pairs_dropped", double(s.pairs > capacity ? s.pairs - capacity : 0)},
         {"cache_hit_rate", requested > 0 ? double(s.cached) / requested : 0.0},
         {"pool_pages", double(m_poolPages)},
+        {"fit_step", double(s.fitStep)},
+        {"density_used", double(m_texelsPerFootprint) * std::exp2(-0.5 * double(s.fitStep))},
         {"pages_resident", double(m_poolPages - s.freeCount)},
         {"bytes_pool", double(m_poolBytes)},
         {"levels", double(m_levelCount)},
@@ -696,6 +707,10 @@ const shadow::TechniqueInfo kVsm{
                             "|n.l| / |n.v| where that is below 1, down to 1/4)"),
             ParamDecl::integer("pool", 1024, 16, 16384,
                                "physical pages (the pool's memory: pool x page^2 x 4 bytes)"),
+            ParamDecl::integer("fit", VSM_FIT_STEPS - 1, 0, VSM_FIT_STEPS - 1,
+                               "pool fit: half-level steps every sample's level may coarsen by "
+                               "together, the first whose pages the pool holds (0: none; what "
+                               "the pool cannot hold falls back to the coarsest level)"),
             ParamDecl::boolean("stats", false,
                                "the texel_density debug image: eye samples per VSM texel, per "
                                "pixel (the IZB list length's twin, for the duality plot)",
@@ -723,6 +738,10 @@ const shadow::TechniqueInfo kVsm{
                      "every page drawn again, the next)"),
         Out::counter("cache_hit_rate", "fraction", "pages_cached / pages_requested"),
         Out::counter("pool_pages", "pages", "the physical pool's pages"),
+        Out::counter("fit_step", "half levels",
+                     "the pool fit's step: levels coarser than vsm.density asks, in halves"),
+        Out::counter("density_used", "texels per footprint",
+                     "vsm.density after the pool fit: density / 2^(fit_step / 2)"),
         Out::counter("pages_resident", "pages", "pool pages holding a page after the frame"),
         Out::counter("bytes_pool", "bytes", "the pool atlas (D32)"),
         Out::counter("levels", "levels", "virtual maps in use (clipmap levels or spot mips)"),

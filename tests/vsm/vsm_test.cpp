@@ -1,7 +1,7 @@
 // The virtual shadow map on the device: page caching under camera motion (only newly needed
 // pages drawn, the same visibility as without the cache), a light change dropping every page,
 // a moved caster redrawing only its pages, a full pool falling back to coarser levels (counted),
-// and the error against the reference.
+// the pool fit coarsening every level together instead, and the error against the reference.
 
 #include <cstdio>
 #include <string>
@@ -136,8 +136,46 @@ TEST_F(VsmTest, AFullPoolIsCountedAndFallsBackToCoarserLevels) {
         "shadowed pixels kept\n",
         r.counters.at("pages_requested"), r.counters.at("pool_short"),
         r.counters.at("unresolved_samples"), shadowedSmall, shadowedFull);
-    // Measured: 429 of 510 (84 %): the coarser levels' shadows are thinner at their edges.
+    // Measured: the pool fit at its last step (density 8 / 2^1.5) asks for 26 pages, 10 short;
+    // 465 of 510 kept (91 %): the coarser levels' shadows are thinner at their edges.
     EXPECT_GT(shadowedSmall, shadowedFull * 8 / 10);
+}
+
+// The pool fit (vsm.fit): a pool that holds the frame's pages at density 4 but not at 8. At
+// vsm.density=8 every sample's level coarsens together by the first half-level step whose pages
+// fit, so nothing is short, and the error stays near the big pool's; without the fit the pages
+// the pool cannot hold fall back to the coarsest level. Measured at 480x270: 43 pages at
+// density 4; the fit takes step 2 (density 4), 0.0008 % interior wrong; without it 57 pages
+// are short and 0.0124 % is wrong.
+TEST_F(VsmTest, ThePoolFitCoarsensEveryLevelTogetherInsteadOfRunningShort) {
+    Fixture f(device(), 480, 270);
+    const render::FrameView view = f.view(sun({-0.6f, -0.65f, -0.45f}));
+    auto four = makeVsm(device(), {"vsm.filter=hard", "vsm.density=4", "vsm.pool=16384"});
+    const shadow::FrameResult atFour = frame(f.runner, view, four.get());
+    const double pages = atFour.counters.at("pages_requested");
+    const std::string pool = "vsm.pool=" + std::to_string(int(pages));
+    const metrics::ImageF ref =
+        visibilityOf(device(), f.runner, view, "reference", {"reference.cache=false"});
+    auto interiorWrong = [&](const char* fit, shadow::FrameResult& r) {
+        auto t = makeVsm(device(), {"vsm.filter=hard", "vsm.density=8", pool, fit});
+        r = frame(f.runner, view, t.get());
+        return metrics::compareVisibility(r.visibility, ref).interior.wrongFraction;
+    };
+    shadow::FrameResult fitted, unfitted;
+    const double withFit = interiorWrong("vsm.fit=3", fitted);
+    const double withoutFit = interiorWrong("vsm.fit=0", unfitted);
+    std::printf(
+        "[ INFO     ] %g pages at density 4; fit step %g (density %g): %.4f%% interior "
+        "wrong, %g short; without the fit %.4f%%, %g short\n",
+        pages, fitted.counters.at("fit_step"), fitted.counters.at("density_used"), 100 * withFit,
+        fitted.counters.at("pool_short"), 100 * withoutFit, unfitted.counters.at("pool_short"));
+    EXPECT_EQ(fitted.counters.at("pool_short"), 0.0);
+    EXPECT_GE(fitted.counters.at("fit_step"), 1.0);
+    EXPECT_LE(fitted.counters.at("fit_step"), 2.0);  // density 4 fits: step 2 at the latest
+    EXPECT_LE(fitted.counters.at("pages_requested"), pages);
+    EXPECT_EQ(unfitted.counters.at("fit_step"), 0.0);
+    EXPECT_GT(unfitted.counters.at("pool_short"), 0.0);
+    EXPECT_LT(withFit, withoutFit);
 }
 
 // Against the same-samples reference, away from its shadow edges, the VSM's interior error is
