@@ -120,6 +120,20 @@ ParamDecl ParamDecl::resolution(std::string name, int64_t def, int64_t min, int6
     return d;
 }
 
+ParamDecl ParamDecl::when(std::string param, std::vector<std::string> values) const {
+    ParamDecl d = *this;
+    d.appliesWhen = Condition{std::move(param), std::move(values)};
+    return d;
+}
+
+std::string ParamDecl::conditionText() const {
+    if (!appliesWhen) return "";
+    std::string text = "applies when " + appliesWhen->param + "=";
+    for (size_t i = 0; i < appliesWhen->values.size(); ++i)
+        text += (i == 0 ? "" : " or ") + appliesWhen->values[i];
+    return text;
+}
+
 std::string ParamDecl::rangeText() const {
     switch (type) {
         case ParamType::Bool:
@@ -246,6 +260,39 @@ ParamSet::ParamSet(std::string technique, const std::vector<ParamDecl>& decls)
                    m_technique + "." + d.name);  // a bad default is a programming error
         m_values[d.name] = d.defaultValue;
     }
+    for (const ParamDecl& d : m_decls) checkCondition(d);
+}
+
+// A condition names a declared parameter other than its own and values valid for it: a
+// programming error otherwise.
+void ParamSet::checkCondition(const ParamDecl& d) const {
+    if (!d.appliesWhen) return;
+    const std::string where = m_technique + "." + d.name;
+    const ParamDecl::Condition& c = *d.appliesWhen;
+    const auto on = std::find_if(m_decls.begin(), m_decls.end(),
+                                 [&](const ParamDecl& o) { return o.name == c.param; });
+    if (on == m_decls.end() || c.param == d.name || c.values.empty())
+        throw std::logic_error("parameter '" + where + "' applies when '" + c.param +
+                               "' has some value, which is no other parameter of '" + m_technique +
+                               "' (or no value is given)");
+    for (const std::string& v : c.values) {
+        try {
+            (void)on->parse(v, m_technique + "." + c.param);
+        } catch (const ParamError& e) {
+            throw std::logic_error("parameter '" + where + "' applies when: " + e.what());
+        }
+    }
+}
+
+bool ParamSet::applies(const std::string& name) const {
+    const ParamDecl& d = decl(name);
+    if (!d.appliesWhen) return true;
+    const ParamDecl& on = decl(d.appliesWhen->param);
+    const ParamValue& now = m_values.at(on.name);
+    const std::string qualified = m_technique + "." + on.name;
+    // Values compared parsed, so "yes" in a condition means what --set yes means.
+    return std::any_of(d.appliesWhen->values.begin(), d.appliesWhen->values.end(),
+                       [&](const std::string& v) { return on.parse(v, qualified) == now; });
 }
 
 std::string ParamSet::localName(const std::string& name) const {

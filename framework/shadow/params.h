@@ -42,6 +42,15 @@ struct ParamDecl {
     std::vector<std::string> choices;  // Enum
     std::string help;
     bool reallocates = false;  // a change re-creates GPU resources (the viewer shows it)
+    // The parameter applies only while parameter `param` of the same technique holds one of
+    // `values` (as valueText writes them); elsewhere it is kept but read by nobody's code path.
+    // The viewer hides it then, and `shadowlab techniques` says "applies when filter=pcf".
+    // ParamSet's constructor checks that `param` is declared and every value is valid for it.
+    struct Condition {
+        std::string param;
+        std::vector<std::string> values;
+    };
+    std::optional<Condition> appliesWhen;
 
     static ParamDecl boolean(std::string name, bool def, std::string help,
                              bool reallocates = false);
@@ -62,6 +71,12 @@ struct ParamDecl {
                                    std::string help, bool reallocates = false);
     static ParamDecl resolution(std::string name, int64_t def, int64_t min, int64_t max,
                                 std::string help, bool reallocates = true);
+
+    // This declaration with appliesWhen = {param, values}: ParamDecl::real(...).when("filter",
+    // {"pcf"}).
+    [[nodiscard]] ParamDecl when(std::string param, std::vector<std::string> values) const;
+    // "applies when filter=pcf or poisson"; empty without a condition.
+    std::string conditionText() const;
 
     // "64..8192 or auto", "one of: a, b", "true or false": used in every refusal message.
     std::string rangeText() const;
@@ -102,6 +117,9 @@ class ParamSet {
     double getFloat(const std::string& name) const;
     const std::string& getEnum(const std::string& name) const;
     const ParamValue& value(const std::string& name) const;
+    // Whether `name`'s declared condition (ParamDecl::appliesWhen) holds for the current values;
+    // true without one. Reads without marking anything queried (unqueried() stays exact).
+    bool applies(const std::string& name) const;
 
     nlohmann::json toJson() const;  // {"grid": 2048, ...}, local names
     const ParamDecl& decl(const std::string& name) const;
@@ -113,6 +131,7 @@ class ParamSet {
 
   private:
     std::string localName(const std::string& name) const;
+    void checkCondition(const ParamDecl& d) const;
     std::string m_technique;
     std::vector<ParamDecl> m_decls;
     std::map<std::string, ParamValue> m_values;

@@ -74,7 +74,8 @@ std::string describeTechniques() {
         for (const ParamDecl& p : t->params) {
             s << "  --set " << t->name << "." << p.name << "=<" << toString(p.type) << ">  default "
               << p.valueText(p.defaultValue) << ", " << p.rangeText()
-              << (p.reallocates ? ", reallocates" : "") << "\n      " << p.help << "\n";
+              << (p.reallocates ? ", reallocates" : "")
+              << (p.appliesWhen ? ", " + p.conditionText() : "") << "\n      " << p.help << "\n";
         }
         for (const OutputDecl& o : t->outputs) {
             s << "  " << (o.kind == OutputDecl::Kind::Counter ? "counter " : "debug image ")

@@ -317,7 +317,8 @@ const shadow::TechniqueInfo kCascades{
                 "(PSSM: lambda log + (1 - lambda) uniform), or sdsm (practical over the "
                 "visible samples' depth range, on the GPU; needs fit=samples)"),
             ParamDecl::real("lambda", 0.7, 0.0, 1.0,
-                            "practical / sdsm: weight of the logarithmic split"),
+                            "practical / sdsm: weight of the logarithmic split")
+                .when("splits", {"practical", "sdsm"}),
             ParamDecl::enumeration(
                 "fit", CascadeFit::Stable,
                 "per-cascade light frustum: stable (bounding sphere, texel-snapped: no "

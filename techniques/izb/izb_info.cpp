@@ -45,11 +45,13 @@ const shadow::TechniqueInfo kIzb{
             "insert", Insertion::Exact,
             "32 spp insertion: exact (every texel a sample falls in) or approx (the "
             "paper's 1-8 points along the footprint, traversal dilated by a texel; "
-            "directional lights, exact where a footprint is too wide)"),
+            "directional lights, exact where a footprint is too wide)")
+            .when("spp", {"32"}),
         ParamDecl::enumeration(
             "coverage", Coverage::Exact,
             "32 spp coverage: exact (every sample tested against the triangle) or "
-            "lut (the paper's 32x32 table of line masks: approximate; no faster on lavapipe)"),
+            "lut (the paper's 32x32 table of line masks: approximate; no faster on lavapipe)")
+            .when("spp", {"32"}),
         ParamDecl::enumeration(
             "layout", Layout::Linked,
             "list layout: linked (the paper: atomic head exchange, node index = pixel) or "
@@ -63,19 +65,23 @@ const shadow::TechniqueInfo kIzb{
             "each fitted to its partition (directional lights; spot lights use their cone; "
             "linked layout)",
             true),
-        ParamDecl::integer("cascades", 4, 1, 8, "fit=cascades: number of grids (layers)", true),
+        ParamDecl::integer("cascades", 4, 1, 8, "fit=cascades: number of grids (layers)", true)
+            .when("fit", {"cascades"}),
         ParamDecl::real("hotspot", 0.0, 0.0, 1024.0,
                         "hot-spot reprojection: a tile of the fitted grid (1/64 of its side) "
                         "holding a list this long is hot, and the hot tiles' samples get a second "
                         "grid cropped to them (the threshold doubles until they fit half the "
                         "grid); 0 = off (fit=scene or samples, linked layout)",
-                        true),
+                        true)
+            .when("fit", {"scene", "samples"}),
         ParamDecl::enumerationOf("splits", render::SplitScheme::Practical,
                                  {render::SplitScheme::Uniform, render::SplitScheme::Logarithmic,
                                   render::SplitScheme::Practical},
-                                 "fit=cascades: view-depth split scheme (as cascades.splits)"),
+                                 "fit=cascades: view-depth split scheme (as cascades.splits)")
+            .when("fit", {"cascades"}),
         ParamDecl::real("lambda", 0.7, 0.0, 1.0,
-                        "fit=cascades, practical splits: weight of the logarithmic split"),
+                        "fit=cascades, practical splits: weight of the logarithmic split")
+            .when("fit", {"cascades"}),
         ParamDecl::boolean("cull", true,
                            "light-space culling prepass (farthest sample depth per texel)"),
         ParamDecl::boolean("nlcull", true, "skip inserting samples that face away from the light"),
@@ -88,7 +94,8 @@ const shadow::TechniqueInfo kIzb{
             "geometry (triangles expanded in a geometry shader), bbox (texel bounding box); all "
             "with an exact texel-overlap test; auto = hardware when the device has it (geometry "
             "with izb.insert=approx)",
-            true),
+            true)
+            .when("traverse", {"auto", "raster"}),
         ParamDecl::enumeration(
             "traverse", Traverse::Auto,
             "traversal: raster (light-space conservative raster, izb.conservative) or compute "

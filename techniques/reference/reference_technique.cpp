@@ -160,8 +160,10 @@ const shadow::TechniqueInfo kReference{
             "with its shadow ray (antialiased ground truth)"),
         ParamDecl::enumeration(
             "spp", shadow::Spp::One,
-            "same-samples: 1 ray per pixel, or the 32 footprint samples the 32-spp IZB tests"),
-        ParamDecl::integer("rays", 32, 1, 256, "truth: primary rays per pixel"),
+            "same-samples: 1 ray per pixel, or the 32 footprint samples the 32-spp IZB tests")
+            .when("mode", {"same-samples"}),
+        ParamDecl::integer("rays", 32, 1, 256, "truth: primary rays per pixel")
+            .when("mode", {"truth"}),
         ParamDecl::boolean("cache", true,
                            "reuse traced results from the disk cache ($SHADOWLAB_CACHE)"),
         ParamDecl::integer("threads", 0, 0, 256, "worker threads, 0 = all cores"),

@@ -26,10 +26,21 @@ std::vector<ParamDecl> mapFilterParams(const std::vector<FilterKind>& kinds) {
             if (value == k) names.emplace_back(name);
         help += (help.empty() ? "" : "; ") + std::string(kHelp.at(k));
     }
+    // A parameter of some filters applies when the filter is one of those on offer.
+    auto onlyFor = [&](ParamDecl d, const std::vector<FilterKind>& some) {
+        std::vector<std::string> values;
+        for (FilterKind k : some)
+            if (std::find(kinds.begin(), kinds.end(), k) != kinds.end())
+                for (const auto& [value, name] : enumNames(FilterKind{}))
+                    if (value == k) values.emplace_back(name);
+        return values.empty() ? d : d.when("filter", values);
+    };
     return {
         ParamDecl::choice("filter", "pcf", names, help, true),
-        ParamDecl::integer("kernel", 3, 2, 9, "pcf: taps per axis (n x n)"),
-        ParamDecl::real("radius", 1.5, 0.5, 8.0, "poisson: disc radius, texels"),
+        onlyFor(ParamDecl::integer("kernel", 3, 2, 9, "pcf: taps per axis (n x n)"),
+                {FilterKind::Pcf}),
+        onlyFor(ParamDecl::real("radius", 1.5, 0.5, 8.0, "poisson: disc radius, texels"),
+                {FilterKind::Poisson}),
         ParamDecl::real("bias_constant", 4.0, 0.0, 1e6,
                         "rasteriser constant depth bias, in the depth format's minimum "
                         "resolvable difference"),
@@ -42,10 +53,11 @@ std::vector<ParamDecl> mapFilterParams(const std::vector<FilterKind>& kinds) {
         // Off by default: measured on Sponza (tests/shadowmap), extending the receiver's plane
         // 1-1.5 texels out to a PCF or Poisson tap crosses concave creases onto the next facet
         // and shadows lit roof tiles (up to 0.9 % of interior pixels at 512^2; 0.01 % without).
-        ParamDecl::boolean("receiver_plane", false,
-                           "receiver-plane depth bias: each tap compares against the receiver "
-                           "plane's depth under it (hard, pcf, poisson); off by default, since "
-                           "the plane extended to a tap crosses creases"),
+        onlyFor(ParamDecl::boolean("receiver_plane", false,
+                                   "receiver-plane depth bias: each tap compares against the "
+                                   "receiver plane's depth under it (hard, pcf, poisson); off by "
+                                   "default, since the plane extended to a tap crosses creases"),
+                {FilterKind::Hard, FilterKind::Pcf, FilterKind::Poisson}),
     };
 }
 

@@ -64,17 +64,24 @@ void checkMapBytes(const gpu::Device& device, const std::string& what, uint64_t 
 std::vector<ParamDecl> momentParams() {
     return {
         ParamDecl::integer("evsm_blur", 2, 0, 8,
-                           "evsm: box blur radius, texels (2 r + 1 taps per axis)", true),
-        ParamDecl::real("evsm_bleed", 0.2, 0.0, 0.9, "evsm: light-bleeding reduction"),
+                           "evsm: box blur radius, texels (2 r + 1 taps per axis)", true)
+            .when("filter", {"evsm"}),
+        ParamDecl::real("evsm_bleed", 0.2, 0.0, 0.9, "evsm: light-bleeding reduction")
+            .when("filter", {"evsm"}),
         ParamDecl::real("evsm_positive", 40.0, 1.0, 42.0,
-                        "evsm: positive exponent (42 is the fp32 limit)"),
-        ParamDecl::real("evsm_negative", 5.0, 1.0, 42.0, "evsm: negative exponent"),
+                        "evsm: positive exponent (42 is the fp32 limit)")
+            .when("filter", {"evsm"}),
+        ParamDecl::real("evsm_negative", 5.0, 1.0, 42.0, "evsm: negative exponent")
+            .when("filter", {"evsm"}),
         ParamDecl::integer("msm_blur", 2, 0, 8,
-                           "msm: box blur radius, texels (2 r + 1 taps per axis)", true),
+                           "msm: box blur radius, texels (2 r + 1 taps per axis)", true)
+            .when("filter", {"msm"}),
         ParamDecl::real("msm_bias", 6e-5, 0.0, 0.01,
                         "msm: moment bias (the moments mixed towards a wide distribution's; "
-                        "keeps the 16-bit moments solvable)"),
-        ParamDecl::real("msm_bleed", 0.0, 0.0, 0.9, "msm: light-bleeding reduction"),
+                        "keeps the 16-bit moments solvable)")
+            .when("filter", {"msm"}),
+        ParamDecl::real("msm_bleed", 0.0, 0.0, 0.9, "msm: light-bleeding reduction")
+            .when("filter", {"msm"}),
     };
 }
 

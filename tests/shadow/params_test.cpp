@@ -112,4 +112,34 @@ TEST(Params, BadDefaultIsAProgrammingError) {
     EXPECT_THROW(ParamSet("t", {ParamDecl::integer("n", 100, 0, 10, "")}), ParamError);
 }
 
+// A declared condition: the parameter applies while another one holds one of the values, read
+// without marking either queried; the text `techniques` prints; conditions on undeclared
+// parameters, on themselves or with invalid values are programming errors.
+TEST(Params, ConditionsSayWhenAParameterApplies) {
+    ParamSet p("t", {ParamDecl::choice("filter", "pcf", {"hard", "pcf", "poisson"}, ""),
+                     ParamDecl::integer("kernel", 3, 2, 9, "").when("filter", {"pcf"}),
+                     ParamDecl::real("radius", 1.5, 0.5, 8, "").when("filter", {"poisson", "pcf"}),
+                     ParamDecl::boolean("stats", false, ""),
+                     ParamDecl::integer("bins", 8, 1, 64, "").when("stats", {"yes"})});
+    EXPECT_TRUE(p.applies("kernel"));
+    EXPECT_TRUE(p.applies("t.radius"));
+    EXPECT_TRUE(p.applies("filter"));  // no condition
+    EXPECT_FALSE(p.applies("bins"));
+    p.assign("filter=hard");
+    p.assign("stats=on");
+    EXPECT_FALSE(p.applies("kernel"));
+    EXPECT_FALSE(p.applies("radius"));
+    EXPECT_TRUE(p.applies("bins"));       // "yes" in the condition, "on" set: both true
+    EXPECT_EQ(p.unqueried().size(), 5u);  // applies() reads nothing on the technique's behalf
+    EXPECT_EQ(p.decl("radius").conditionText(), "applies when filter=poisson or pcf");
+    EXPECT_EQ(p.decl("filter").conditionText(), "");
+    EXPECT_THROW(ParamSet("t", {ParamDecl::integer("n", 1, 0, 9, "").when("m", {"1"})}),
+                 std::logic_error);
+    EXPECT_THROW(ParamSet("t", {ParamDecl::integer("n", 1, 0, 9, "").when("n", {"1"})}),
+                 std::logic_error);
+    EXPECT_THROW(ParamSet("t", {ParamDecl::choice("f", "a", {"a", "b"}, ""),
+                                ParamDecl::integer("n", 1, 0, 9, "").when("f", {"c"})}),
+                 std::logic_error);
+}
+
 }  // namespace shadowlab::shadow
