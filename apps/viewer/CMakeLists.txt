@@ -10,7 +10,8 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/ui.cmake)
 # the panel and camera input (viewer_ui), the script player, the panes and their composition,
 # the presenter and the swapchain.
 add_library(shadowlab_viewer STATIC viewer_app.cpp window.cpp viewer_state.cpp viewer_ui.cpp
-    script_player.cpp pane.cpp composition.cpp layout.cpp presenter.cpp swapchain.cpp
+    script_player.cpp pane.cpp pane_overlay.cpp composition.cpp layout.cpp presenter.cpp
+    swapchain.cpp
     reference_job.cpp)
 target_include_directories(shadowlab_viewer PUBLIC ${PROJECT_SOURCE_DIR} /usr/include/imgui)
 # The error view traces with the reference's library directly (on a worker thread) and draws

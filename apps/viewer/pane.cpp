@@ -14,9 +14,9 @@ namespace shadowlab::viewer {
 namespace {
 constexpr size_t kHistory = 120;  // frames in the timing graph
 
-// Debug images (list lengths, texel density, cascade index) as a heat map: black at 0, then
-// purple, red, orange to pale yellow at the image's maximum, so long lists stand out.
-glm::vec3 heat(float v) {
+}  // namespace
+
+glm::vec3 heatColour(float v) {
     static const glm::vec3 kStops[] = {{0.0f, 0.0f, 0.0f},
                                        {0.23f, 0.05f, 0.45f},
                                        {0.85f, 0.2f, 0.3f},
@@ -27,14 +27,16 @@ glm::vec3 heat(float v) {
     return glm::mix(kStops[i], kStops[i + 1], x - float(i));
 }
 
-// src's first channel times `scale` through heat() into out (RGB, src's size); pixels outside
+namespace {
+
+// src's first channel times `scale` through heatColour() into out (RGB, src's size); pixels outside
 // `mask` (when given) keep out's background. A non-finite value shows as the top.
 void paintHeat(metrics::ImageF& out, const metrics::ImageF& src, float scale,
                const metrics::PixelMask* mask) {
     for (size_t i = 0; i < out.pixelCount(); ++i) {
         if (mask && (i >= mask->size() || !(*mask)[i])) continue;
         const float v = src.data[i * src.channels] * scale;
-        const glm::vec3 rgb = heat(std::isfinite(v) ? v : 1.0f);
+        const glm::vec3 rgb = heatColour(std::isfinite(v) ? v : 1.0f);
         for (uint32_t c = 0; c < 3; ++c) out.data[i * 3 + c] = rgb[c];
     }
 }
@@ -93,6 +95,32 @@ std::vector<std::string> Pane::debugNames() const {
     std::vector<std::string> names;
     for (const auto& [name, image] : m_last.debugImages) names.push_back(name);
     return names;
+}
+
+const metrics::ImageF* Pane::reference() const {
+    const bool fits = m_refVisibility.width == m_last.visibility.width &&
+                      m_refVisibility.height == m_last.visibility.height;
+    return m_refError && fits && !m_refVisibility.empty() ? &m_refVisibility : nullptr;
+}
+
+std::string Pane::missingView() const {
+    if (show.rfind("debug:", 0) != 0 || !m_error.empty() || m_last.visibility.empty()) return "";
+    const std::string name = show.substr(6);
+    for (const auto& [produced, image] : m_last.debugImages) {
+        if (produced != name) continue;
+        if (image.width == m_width && image.height == m_height) return "";
+        return name + " is " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+               " (light-space texels), not per pixel: not shown";
+    }
+    const shadow::TechniqueInfo* info = shadow::Registry::instance().find(m_technique);
+    static const std::vector<shadow::OutputDecl> kNone;
+    for (const shadow::OutputDecl& d : info ? info->outputs : kNone) {
+        if (d.kind != shadow::OutputDecl::Kind::DebugImage || !d.matches(name)) continue;
+        std::string needs;
+        for (const std::string& w : d.when) needs += (needs.empty() ? "" : " and ") + w;
+        return name + (needs.empty() ? " is not drawn in this configuration" : " needs " + needs);
+    }
+    return m_technique + " has no debug image '" + name + "'";
 }
 
 bool Pane::render(const render::FrameView& view, bool interactive) {
@@ -195,7 +223,9 @@ bool Pane::renderFrame(const render::FrameView& view) {
             }
         }
         shadow::FrameOutputs out;
-        out.lit = out.visibility = out.debug = true;
+        // The G-buffer too: its empty pixels keep the background in the heat maps, so that a
+        // value of 0 (cascade 0, an empty list) is not the background's colour.
+        out.lit = out.visibility = out.debug = out.gbuffer = true;
         m_last = m_runner->run(view, m_instance.get(), out);
         m_error.clear();
         m_history.push_back(float(techniqueMs()));
@@ -239,12 +269,20 @@ void Pane::rebuildImage() {
     } else if (show.rfind("debug:", 0) == 0) {
         for (const auto& [name, image] : m_last.debugImages)
             if (name == show.substr(6)) src = &image;
+        m_heatTop = 0.0f;  // no heat map shown (colourBarOf)
         if (!src || !fits(*src)) return;
         // Scaled to the image's maximum: list lengths and densities have no fixed top.
         float top = 0.0f;
         for (float v : src->data)
             if (std::isfinite(v)) top = std::max(top, v);
-        paintHeat(m_image, *src, top > 0.0f ? 1.0f / top : 1.0f, nullptr);
+        m_heatTop = top > 0.0f ? top : 1.0f;
+        metrics::PixelMask covered;
+        if (fits(m_last.gbuffer)) {
+            covered.resize(m_last.gbuffer.pixelCount());
+            for (size_t i = 0; i < covered.size(); ++i)  // view depth, 0 = no geometry
+                covered[i] = m_last.gbuffer.data[i * m_last.gbuffer.channels + 3] > 0.0f;
+        }
+        paintHeat(m_image, *src, 1.0f / m_heatTop, covered.empty() ? nullptr : &covered);
         return;
     }
     if (src && fits(*src)) paintDirect(m_image, *src);

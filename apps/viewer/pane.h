@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/glm.hpp>
+
 #include "apps/viewer/flicker_window.h"
 #include "apps/viewer/reference_job.h"
 #include "framework/metrics/visibility_error.h"
@@ -42,6 +44,10 @@ struct PaneRecord {
     FlickerWindow flicker;
 };
 
+// The debug heat map's colour at v in [0, 1]: black at 0, then purple, red, orange, and pale
+// yellow at 1 (long lists stand out); the colour bars draw the same ramp.
+glm::vec3 heatColour(float v);
+
 class Pane {
   public:
     // technique: a registered name or "none" (no shadows). Throws for an unknown one. `scene`
@@ -51,6 +57,7 @@ class Pane {
 
     const std::string& technique() const { return m_technique; }
     shadow::ParamSet& params() { return m_params; }
+    const shadow::ParamSet& params() const { return m_params; }
     // Switches technique (its parameters start at the defaults).
     void setTechnique(const std::string& technique);
     // After a parameter change. Techniques read their parameters when they are created, so the
@@ -96,6 +103,16 @@ class Pane {
     double techniqueMs() const;
     const std::deque<float>& history() const { return m_history; }  // technique ms, oldest first
     std::vector<std::string> debugNames() const;
+    const std::vector<std::pair<std::string, metrics::ImageF>>& debugImages() const {
+        return m_last.debugImages;
+    }
+    // The same-samples reference of the frame shown, once traced (show == "error"), else null.
+    const metrics::ImageF* reference() const;
+    // The value the debug heat map's top colour stands for (its image's maximum; 1 before).
+    float heatTop() const { return m_heatTop; }
+    // Why the pane shows nothing, in one sentence, when it shows a debug image its technique
+    // does not draw as configured ("list_length needs izb.stats=true"); empty otherwise.
+    std::string missingView() const;
 
   private:
     bool renderFrame(const render::FrameView& view);
@@ -115,6 +132,7 @@ class Pane {
     bool m_dirty = true, m_recreate = true;
     shadow::FrameResult m_last;
     metrics::ImageF m_image;
+    float m_heatTop = 1.0f;
     uint64_t m_imageVersion = 0;
     std::string m_error, m_shown;
     std::deque<float> m_history;

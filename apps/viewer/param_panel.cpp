@@ -158,11 +158,27 @@ std::vector<size_t> panelOrder(const std::vector<ParamDecl>& decls) {
     return order;
 }
 
+std::vector<size_t> shownParams(const shadow::ParamSet& params) {
+    std::vector<size_t> shown;
+    for (size_t i : panelOrder(params.decls()))
+        if (params.applies(params.decls()[i].name)) shown.push_back(i);
+    return shown;
+}
+
+float labelReserve(const shadow::ParamSet& params) {
+    float label = 0.0f;
+    for (size_t i : shownParams(params))
+        label = std::max(label, ImGui::CalcTextSize(params.decls()[i].name.c_str()).x);
+    return label + ImGui::GetStyle().ItemInnerSpacing.x + 2.0f;
+}
+
 std::vector<std::string> drawParamPanel(shadow::ParamSet& params,
                                         std::map<std::string, WidgetRect>* rects) {
     std::vector<std::string> changed;
     const std::vector<ParamDecl>& decls = params.decls();
-    for (size_t i : panelOrder(decls)) {
+    const std::vector<size_t> shown = shownParams(params);
+    ImGui::PushItemWidth(-labelReserve(params));
+    for (size_t i : shown) {
         const ParamDecl& d = decls[i];
         const std::string qualified = params.technique() + "." + d.name;
         const ParamValue& current = params.value(d.name);
@@ -199,6 +215,7 @@ std::vector<std::string> drawParamPanel(shadow::ParamSet& params,
             // edit keeps the panel alive rather than ending the viewer over one value.
         }
     }
+    ImGui::PopItemWidth();
     return changed;
 }
 

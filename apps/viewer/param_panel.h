@@ -27,7 +27,16 @@ namespace shadowlab::viewer {
 // and map resolution are the prominent sliders), then the declaration order.
 std::vector<size_t> panelOrder(const std::vector<shadow::ParamDecl>& decls);
 
-// Draws one widget per parameter into the current window (ImGui must be inside a frame and a
+// The parameters the panel shows, in panelOrder: those whose declared condition holds
+// (ParamSet::applies); "kernel" appears only while filter=pcf.
+std::vector<size_t> shownParams(const shadow::ParamSet& params);
+
+// Pixels the panel keeps right of its widgets: the longest shown label and ImGui's spacing
+// (ImGui's default item width, 65 % of the window, cut "resolution" to "resoluti"). Needs an
+// ImGui frame (the font).
+float labelReserve(const shadow::ParamSet& params);
+
+// Draws one widget per shown parameter into the current window (ImGui must be inside a frame and a
 // Begin/End). Returns the qualified names ("izb.grid") of the parameters the user changed this
 // frame, whose new values are already set in `params`.
 // `rects` (optional) receives each parameter's main widget rectangle, in window pixels, by

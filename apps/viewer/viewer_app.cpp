@@ -11,6 +11,7 @@
 
 #include "apps/viewer/composition.h"
 #include "apps/viewer/layout.h"
+#include "apps/viewer/pane_overlay.h"
 #include "apps/viewer/presenter.h"
 #include "apps/viewer/script_player.h"
 #include "apps/viewer/swapchain.h"
@@ -109,7 +110,7 @@ bool FrameLoop::step() {
     // screenshot is the same on a loaded machine (under load the tests saw other scene states).
     advance(m_state, m_options.frames > 0 ? kFixedFrameStep : ImGui::GetIO().DeltaTime);
     const Composition composed = renderPanes(m_state, w, h);
-    drawPaneLabels(m_state.panes, composed.rects);
+    drawPaneOverlays(m_state.panes, composed.rects, {.overlays = m_state.ui.overlays});
     ImGui::Render();
     upload(composed, w, h);
     const std::filesystem::path shot = dueScreenshot();

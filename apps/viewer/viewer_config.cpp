@@ -135,6 +135,21 @@ bool validShow(const std::string& show) {
                prefix.size()) == std::string::npos;
 }
 
+// The first of `image`'s conditions ("izb.stats=true") the pane's parameters do not meet, or
+// "" when it is drawn with them.
+std::string unmetCondition(const shadow::OutputDecl& image, const PaneConfig& p) {
+    shadow::ParamSet params = shadow::Registry::instance().defaults(p.technique);
+    for (const auto& [name, value] : p.sets) params.set(name, value);
+    for (const std::string& w : image.when) {
+        const size_t eq = w.find('=');
+        if (eq == std::string::npos) continue;
+        const std::string name = w.substr(0, eq);
+        const shadow::ParamDecl& d = params.decl(name);
+        if (!(d.parse(w.substr(eq + 1), name) == params.value(name))) return w;
+    }
+    return "";
+}
+
 PaneConfig Reader::pane(const json& o, const std::string& where, PaneConfig base) const {
     object(o, where, {"technique", "set", "show"});
     PaneConfig p = std::move(base);
@@ -184,18 +199,23 @@ PaneConfig Reader::pane(const json& o, const std::string& where, PaneConfig base
                  "'" + p.show + "' is not one of lit, visibility, error, flicker, debug:<name>");
     }
     // Checked after the technique is known (a pane may inherit either): a debug image the
-    // technique never draws would be a blank pane. One whose `when` is unmet is kept, as the
-    // panel can switch it on (izb.stats).
+    // technique never draws, or does not draw with the pane's parameters, would be a blank pane.
     if (p.show.rfind("debug:", 0) == 0) {
         const std::string image = p.show.substr(6);
         const shadow::TechniqueInfo* info = shadow::Registry::instance().find(p.technique);
         std::string known;
-        bool declared = false;
-        for (const shadow::OutputDecl& d :
-             info ? info->outputs : std::vector<shadow::OutputDecl>{}) {
+        const shadow::OutputDecl* declared = nullptr;
+        static const std::vector<shadow::OutputDecl> kNone;
+        for (const shadow::OutputDecl& d : info ? info->outputs : kNone) {  // a reference, kept
             if (d.kind != shadow::OutputDecl::Kind::DebugImage) continue;
-            declared |= d.matches(image);
+            if (d.matches(image)) declared = &d;
             known += (known.empty() ? "" : ", ") + d.name;
+        }
+        if (declared) {
+            const std::string unmet = unmetCondition(*declared, p);
+            if (!unmet.empty())
+                fail(at(where, "show"), "debug image '" + image + "' needs " + unmet +
+                                            "; add it to the pane's \"set\"");
         }
         if (!declared)
             fail(at(where, "show"), "technique '" + p.technique + "' has no debug image '" + image +
@@ -288,8 +308,8 @@ bool ViewerConfig::operator==(const ViewerConfig& o) const {
     return scene == o.scene && camera.has_value() == o.camera.has_value() &&
            (!camera || sameCamera(*camera, *o.camera)) && lightAzimuthDeg == o.lightAzimuthDeg &&
            lightElevationDeg == o.lightElevationDeg && lightFromScene == o.lightFromScene &&
-           layout == o.layout && split == o.split && panes == o.panes && width == o.width &&
-           height == o.height;
+           layout == o.layout && split == o.split && panes == o.panes && overlays == o.overlays &&
+           width == o.width && height == o.height;
 }
 
 const std::vector<PaneConfig>& defaultPanes() {
@@ -313,8 +333,9 @@ PaneConfig defaultPane(size_t index) {
 
 ViewerConfig parseViewerConfig(const json& j, const std::string& source) {
     const Reader r(source);
-    r.object(j, "", {"scene", "camera", "light", "layout", "split", "panes", "window"});
+    r.object(j, "", {"scene", "camera", "light", "layout", "split", "panes", "window", "overlays"});
     ViewerConfig c;
+    if (j.contains("overlays")) c.overlays = r.boolean(j["overlays"], "overlays");
     if (j.contains("scene")) {
         c.scene = r.string(j["scene"], "scene");
         if (c.scene.empty()) r.fail("scene", "expected a scene file path or \"default\"");
@@ -423,6 +444,7 @@ json toJson(const ViewerConfig& c) {
         j["panes"].push_back({{"technique", p.technique}, {"set", set}, {"show", p.show}});
     }
     j["window"] = {c.width, c.height};
+    j["overlays"] = c.overlays;
     return j;
 }
 

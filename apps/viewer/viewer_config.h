@@ -82,6 +82,7 @@ struct ViewerConfig {
     float split = 0.5f;                   // Two: the split line's x as a fraction of the width
     std::vector<PaneConfig> panes;        // paneCount(layout) after readViewerConfig
     uint32_t width = 1280, height = 720;  // window size
+    bool overlays = true;  // each pane's overlay and colour bar (off: the bare images)
 
     // Field by field; cameras compare every member exactly (view::Camera has no operator==).
     bool operator==(const ViewerConfig& o) const;

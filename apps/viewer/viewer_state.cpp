@@ -63,6 +63,7 @@ void initState(ViewerState& s, gpu::Device& device, const ViewerConfig& config) 
     s.nav.sunElevationDeg = config.lightElevationDeg;
     s.panes.layout = config.layout;
     s.panes.split = config.split;
+    s.ui.overlays = config.overlays;
     makePanes(s.panes, s.scene, config.panes);
 }
 
@@ -191,6 +192,7 @@ ViewerConfig currentConfig(const ViewerState& s) {
     c.layout = s.panes.layout;
     c.split = s.panes.split;
     c.panes = paneConfigs(s.panes);
+    c.overlays = s.ui.overlays;
     c.width = s.width;
     c.height = s.height;
     return c;

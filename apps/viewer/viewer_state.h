@@ -66,6 +66,7 @@ struct Interaction {
     std::filesystem::path exportDir = ".";    // screenshots and EXR exports from the panel
     std::filesystem::path screenshotRequest;  // set by the panel: written after the next frame
     char scenePath[512] = {};                 // the scene picker's text field
+    bool overlays = true;                     // the panes' overlays and colour bars
     // Last frame's widgets, "pane<k>/<qualified name>" (k from 0) and "button/<name>": the
     // script clicks them (viewer_script.h).
     std::map<std::string, WidgetRect> widgetRects;

@@ -93,8 +93,9 @@ void timingTable(const Pane& pane) {
     ImGui::EndTable();
     double frameMs = 0.0;
     for (const shadow::PassStat& p : pane.passes()) frameMs += p.gpuMs;
-    ImGui::Text("technique %.2f ms of a %.2f ms frame, %.1f MiB", pane.techniqueMs(), frameMs,
-                double(pane.memoryBytes()) / 1048576.0);
+    // Two lines: one ran past the panel's edge ("6.5 MiE").
+    ImGui::Text("technique %.2f ms of a %.2f ms frame", pane.techniqueMs(), frameMs);
+    ImGui::Text("memory %.1f MiB", double(pane.memoryBytes()) / 1048576.0);
     historyPlot(pane);
     if (ImGui::TreeNode("counters")) {
         for (const auto& [name, value] : pane.counters())
@@ -103,12 +104,10 @@ void timingTable(const Pane& pane) {
     }
 }
 
-// Pane i's section; its parameter widgets are recorded as "pane<i>/<qualified name>".
-void paneSection(Pane& pane, size_t i, Interaction& ui) {
-    ImGui::PushID(int(i));
-    char title[64];
-    std::snprintf(title, sizeof title, "pane %zu: %s", i + 1, pane.technique().c_str());
-    if (ImGui::CollapsingHeader(title, ImGuiTreeNodeFlags_DefaultOpen)) {
+// Pane i's tab; its parameter widgets are recorded as "pane<i>/<qualified name>". The
+// parameters come before the timing, so that they fit the screen whatever the passes.
+void paneTab(Pane& pane, size_t i, Interaction& ui) {
+    {
         std::string technique = pane.technique();
         if (combo("technique", technique, techniqueNames())) pane.setTechnique(technique);
         std::vector<std::string> shows = {"lit", "visibility", "error", "flicker"};
@@ -135,9 +134,29 @@ void paneSection(Pane& pane, size_t i, Interaction& ui) {
                 ui.widgetRects["pane" + std::to_string(i) + "/" + name] = r;
             if (!changed.empty()) pane.changed();
         }
-        timingTable(pane);
+        if (const std::string missing = pane.missingView(); !missing.empty())
+            ImGui::TextWrapped("%s", missing.c_str());
+        if (ImGui::CollapsingHeader("timing", ImGuiTreeNodeFlags_DefaultOpen)) timingTable(pane);
     }
-    ImGui::PopID();
+}
+
+// One tab per shown pane ("1 izb", "2 shadowmap", ...), recorded as "tab/pane<i>" for scripted
+// clicks: with four panes the sections stacked would not fit the screen.
+void paneTabs(ViewerState& s) {
+    if (!ImGui::BeginTabBar("panes")) return;
+    for (size_t i = 0; i < s.panes.shown(); ++i) {
+        Pane& pane = *s.panes.all[i];
+        char title[64];
+        std::snprintf(title, sizeof title, "%zu %s###pane%zu", i + 1, pane.technique().c_str(), i);
+        const bool open = ImGui::BeginTabItem(title);
+        recordButton(s.ui, "tab/pane" + std::to_string(i));
+        if (!open) continue;
+        ImGui::PushID(int(i));
+        paneTab(pane, i, s.ui);
+        ImGui::PopID();
+        ImGui::EndTabItem();
+    }
+    ImGui::EndTabBar();
 }
 
 // The project's scene files, for the picker (empty when the source tree is not there).
@@ -217,6 +236,7 @@ void viewSection(ViewerState& s) {
 
 // "save layout", "screenshot", "export EXR" and the status line their outcome goes to.
 void buttonRow(const ViewerState& s, Interaction& ui) {
+    ImGui::Checkbox("overlays (labels, colour bars)", &ui.overlays);
     if (ImGui::Button("save layout")) {
         try {
             writeViewerConfig(ui.configPath, currentConfig(s));
@@ -348,24 +368,8 @@ void drawPanel(ViewerState& s, int width, int height) {
     viewSection(s);
     buttonRow(s, s.ui);
     sceneSection(s);
-    for (size_t i = 0; i < s.panes.shown(); ++i) paneSection(*s.panes.all[i], i, s.ui);
+    paneTabs(s);
     ImGui::End();
-}
-
-void drawPaneLabels(const PaneSet& panes, const std::vector<Rect>& rects) {
-    ImDrawList* draw = ImGui::GetForegroundDrawList();
-    for (size_t i = 0; i < rects.size() && i < panes.all.size(); ++i) {
-        const Pane& pane = *panes.all[i];
-        char text[128];
-        std::snprintf(text, sizeof text, "%s (%s) %.1f ms", pane.technique().c_str(),
-                      pane.show.c_str(), pane.techniqueMs());
-        // Clipped to its pane: a long label must not run into the next one.
-        const Rect& r = rects[i];
-        draw->PushClipRect(ImVec2(float(r.x), float(r.y)),
-                           ImVec2(float(r.x + r.width), float(r.y + r.height)), true);
-        draw->AddText(ImVec2(float(r.x + 6), float(r.y + 4)), IM_COL32(255, 255, 0, 255), text);
-        draw->PopClipRect();
-    }
 }
 
 }  // namespace shadowlab::viewer

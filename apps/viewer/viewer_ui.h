@@ -1,7 +1,8 @@
 #pragma once
-// The viewer's ImGui interface: the control panel (layout, light, one section per pane with its
-// technique, what it shows, its parameters and its timing table), the pane labels, and the
-// mouse and keyboard camera. The state it edits is viewer_state.h's.
+// The viewer's ImGui interface: the control panel (layout, light, one tab per pane with its
+// technique, what it shows, its parameters and its timing table) and the mouse and keyboard
+// camera (the overlays over the panes are pane_overlay.h's). The state it edits is
+// viewer_state.h's.
 
 #include <vector>
 
@@ -16,6 +17,5 @@ namespace shadowlab::viewer {
 // the panes when the camera or the sun moves. `width`: the window's, in pixels.
 void handleInput(ViewerState& state, int width);
 void drawPanel(ViewerState& state, int width, int height);
-void drawPaneLabels(const PaneSet& panes, const std::vector<Rect>& rects);
 
 }  // namespace shadowlab::viewer

@@ -23,7 +23,7 @@ shadowlab_gtest(viewer_app_tests LABELS gpu)
 
 # A pane's flicker view on lavapipe: a reference traced per frame over a turning sun and the
 # animated scene (a device, no window).
-add_executable(viewer_pane_gpu_tests pane_flicker_test.cpp)
+add_executable(viewer_pane_gpu_tests pane_flicker_test.cpp pane_overlay_test.cpp)
 target_compile_definitions(viewer_pane_gpu_tests PRIVATE SHADOWLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(viewer_pane_gpu_tests PRIVATE shadowlab_viewer shadowlab_techniques
     shadowlab_gpu_test_env GTest::gtest_main)

@@ -154,6 +154,27 @@ TEST(ParamPanel, DrawsEveryTechniqueWithoutInputAndChangesNothing) {
     EXPECT_EQ(izb.getInt("grid"), 1000);
 }
 
+// Parameters whose declared condition does not hold are not drawn: the EVSM exponents appear
+// with filter=evsm only, the PCF kernel with pcf only.
+TEST(ParamPanel, ParametersThatDoNotApplyAreHidden) {
+    ParamSet map = shadow::Registry::instance().defaults("shadowmap");
+    auto shown = [&] { return localNames(map.decls(), shownParams(map)); };
+    auto has = [](const std::vector<std::string>& names, const char* name) {
+        return std::find(names.begin(), names.end(), name) != names.end();
+    };
+    EXPECT_TRUE(has(shown(), "kernel"));  // pcf, the default
+    EXPECT_FALSE(has(shown(), "evsm_positive"));
+    EXPECT_FALSE(has(shown(), "radius"));
+    map.assign("filter=evsm");
+    EXPECT_FALSE(has(shown(), "kernel"));
+    EXPECT_TRUE(has(shown(), "evsm_positive"));
+    EXPECT_FALSE(has(shown(), "receiver_plane"));
+    EXPECT_TRUE(has(shown(), "bias_slope"));  // no condition: always
+    EXPECT_LT(shownParams(map).size(), map.decls().size());
+    HeadlessImGui ui;
+    EXPECT_TRUE(ui.frame(map).empty());  // drawn with the item width the labels leave
+}
+
 // Press and release the left button over `at`, a frame each, after a frame that only moves there
 // (ImGui decides hovering from the previous position). Returns every change reported.
 std::vector<std::string> click(HeadlessImGui& ui, ParamSet& params, ImVec2 at) {
@@ -207,12 +228,16 @@ TEST(ParamPanel, ClickingASliderEndSetsAPowerOfTwoInRange) {
     ImVec2 min, max;
     ui.frame(params, nullptr, &min, &max);
     // The slider is the last item; its frame starts at the item's left edge and is
-    // CalcItemWidth() wide (the label follows). A click jumps the grab to the click.
+    // CalcItemWidth() wide under the panel's item width (the label follows). A click jumps the
+    // grab to the click.
     ImGui::NewFrame();
     ImGui::SetNextWindowPos(ImVec2(0, 0));
     ImGui::SetNextWindowSize(ImVec2(700, 500));
     ImGui::Begin("params", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize);
+    ImGui::SetCursorScreenPos(min);  // a negative item width counts from the cursor
+    ImGui::PushItemWidth(-labelReserve(params));
     const float width = ImGui::CalcItemWidth();
+    ImGui::PopItemWidth();
     ImGui::End();
     ImGui::Render();
     const float y = (min.y + max.y) * 0.5f;

@@ -35,9 +35,9 @@ struct Result {
 };
 
 // The viewer under its own X server (xvfb-run -a picks a free display number).
-Result runViewer(const std::string& args) {
+Result runViewer(const std::string& args, const std::string& screen = "1280x800") {
     const fs::path err = root() / "stderr.txt";
-    const std::string cmd = "timeout 300 xvfb-run -a -s '-screen 0 1280x800x24' " +
+    const std::string cmd = "timeout 300 xvfb-run -a -s '-screen 0 " + screen + "x24' " +
                             std::string(SHADOWLAB_VIEWER) + " " + args + " >/dev/null 2>" +
                             err.string();
     const int status = std::system(cmd.c_str());
@@ -209,6 +209,7 @@ TEST_F(ViewerTest, FlyKeysMoveTheCameraAndArrowsTurnTheSun) {
 // Debug images as heat maps: the IZB's per-pixel list length (purple to yellow over black).
 TEST_F(ViewerTest, DebugImagesShowAsHeatMaps) {
     const fs::path config = writeConfig("heat.json", R"({"layout": "one", "window": [640, 360],
+        "overlays": false,
         "panes": [{"technique": "izb", "set": {"izb.stats": true},
                    "show": "debug:pixel_list_length"}]})");
     const fs::path shot = root() / "heat.png";
@@ -267,7 +268,7 @@ TEST_F(ViewerTest, AnimationPlaysTheCameraPathLightAndMovingObject) {
 TEST_F(ViewerTest, FlickerViewIsBlackForTheIzbAndColouredForACoarseMap) {
     const std::string animated = std::string(SHADOWLAB_SOURCE_DIR) + "/assets/scenes/animated.json";
     const fs::path config = writeConfig("flicker.json", R"({"scene": ")" + animated + R"(",
-        "layout": "two", "window": [800, 300],
+        "layout": "two", "window": [800, 300], "overlays": false,
         "panes": [{"technique": "izb", "show": "flicker"},
                   {"technique": "shadowmap", "show": "flicker",
                    "set": {"shadowmap.resolution": 256, "shadowmap.filter": "hard"}}]})");
@@ -324,6 +325,80 @@ TEST_F(ViewerTest, ClickingTheResolutionSliderReallocatesTheMap) {
         for (uint32_t x = 0; x < 280; ++x)
             differing += std::fabs(a.at(x, y, 0) - b.at(x, y, 0)) > 0.05f;
     EXPECT_GT(differing, 50u) << "a 256^2 map's shadows differ from a 2048^2 map's";
+}
+
+// Several panes at 1600x900: a pane's tab holds all the parameters that apply to it without
+// scrolling (a real click on the last one, after a click on the tab, changes it); every pane
+// has its overlay, and a heat map its colour bar, where the same run without overlays has
+// the bare image (and a lit pane has no bar).
+void checkPanesFit(const std::string& name, const std::string& layout, const std::string& panes,
+                   int tab, const std::string& lastParam,
+                   const std::vector<std::pair<int, int>>& paneOrigins, int paneHeight,
+                   int heatPane) {
+    SCOPED_TRACE(name);
+    auto config = [&](bool overlays) {
+        return writeConfig(name + (overlays ? "_on.json" : "_off.json"),
+                           R"({"layout": ")" + layout +
+                               R"(", "window": [1600, 900], "overlays": )" +
+                               (overlays ? "true" : "false") + R"(, "panes": )" + panes + "}");
+    };
+    const fs::path saved = root() / (name + "_layout.json");
+    const std::string pane = "pane" + std::to_string(tab);
+    const fs::path script = writeConfig(name + "_script.json", R"([
+        {"frame": 2, "click": "tab/)" + pane + R"("},
+        {"frame": 6, "click": ")" + pane + "/" + lastParam + R"("},
+        {"frame": 10, "save": ")" + saved.string() + R"("}])");
+    const fs::path on = root() / (name + "_on.png"), off = root() / (name + "_off.png");
+    Result r = runViewer("--config " + config(true).string() + " --script " + script.string() +
+                             " --frames 12 --validation --screenshot " + on.string(),
+                         "1600x900");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    std::ifstream in(saved);
+    const nlohmann::json l = nlohmann::json::parse(in);
+    EXPECT_EQ(l["panes"][size_t(tab)]["set"][lastParam], true) << l.dump();
+    // The same clicks without overlays: the panes' images are the same.
+    r = runViewer("--config " + config(false).string() + " --script " + script.string() +
+                      " --frames 12 --screenshot " + off.string(),
+                  "1600x900");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const metrics::ImageF a = metrics::readPng(on), b = metrics::readPng(off);
+    ASSERT_EQ(a.width, 1600u);
+    auto differing = [&](int x0, int y0, int w, int h) {
+        size_t n = 0;
+        for (int y = y0; y < y0 + h; ++y)
+            for (int x = x0; x < x0 + w; ++x)
+                n += std::fabs(a.at(uint32_t(x), uint32_t(y), 0) -
+                               b.at(uint32_t(x), uint32_t(y), 0)) +
+                         std::fabs(a.at(uint32_t(x), uint32_t(y), 2) -
+                                   b.at(uint32_t(x), uint32_t(y), 2)) >
+                     0.1f;
+        return n;
+    };
+    for (size_t i = 0; i < paneOrigins.size(); ++i) {
+        const auto [x, y] = paneOrigins[i];
+        SCOPED_TRACE("pane " + std::to_string(i));
+        EXPECT_GT(differing(x, y, 200, 40), 400u) << "its overlay";
+        // The colour bar sits at the pane's bottom-left: 160 px wide, above two text lines.
+        const size_t bar = differing(x + 6, y + paneHeight - 56, 160, 26);
+        if (int(i) == heatPane)
+            EXPECT_GT(bar, 1000u) << "the heat map's colour bar";
+        else
+            EXPECT_EQ(bar, 0u) << "no colour bar without a heat map";
+    }
+}
+
+TEST_F(ViewerTest, TwoAndFourPanesFitTheirParametersAndShowOverlaysAndColourBars) {
+    checkPanesFit("two_panes", "two",
+                  R"([{"technique": "cascades", "set": {"cascades.count": 2},
+                       "show": "debug:cascade_index"},
+                      {"technique": "shadowmap", "set": {"shadowmap.filter": "evsm"}}])",
+                  1, "shadowmap.stats", {{0, 0}, {621, 0}}, 900, 0);
+    checkPanesFit("four_panes", "grid",
+                  R"([{"technique": "izb"}, {"technique": "shadowmap"},
+                      {"technique": "cascades", "set": {"cascades.count": 2},
+                       "show": "debug:cascade_index"},
+                      {"technique": "vsm"}])",
+                  3, "vsm.receiver_plane", {{0, 0}, {621, 0}, {0, 451}, {621, 451}}, 449, 2);
 }
 
 // The panel's screenshot and EXR export buttons, clicked: a PNG of the window and one

@@ -226,7 +226,10 @@ TEST(ViewerConfig, BuiltInPanesAreValidAndEntriesReplaceTheirKeys) {
 TEST(ViewerConfig, EveryShowModeIsAccepted) {
     for (const std::string show : {"lit", "visibility", "error", "flicker", "debug:list_length"}) {
         const ViewerConfig c = parseViewerConfig(
-            json::parse(R"({"layout": "one", "panes": [{"show": ")" + show + R"("}]})"), "memory");
+            json::parse(R"({"layout": "one", "panes": [{"technique": "izb", "set": {"izb.stats":
+                "yes"}, "show": ")" +
+                        show + R"("}]})"),
+            "memory");
         EXPECT_EQ(c.panes[0].show, show);
     }
     EXPECT_THROW(parseViewerConfig(json::parse(R"({"panes": [{"show": "flickers"}]})"), "memory"),
@@ -351,6 +354,9 @@ TEST(ViewerConfig, RefusesEveryBadValueWithOneSentence) {
          {"panes[0].show", "technique 'izb' has no debug image 'nope'", "list_length"}},
         {R"({"panes": [{"technique": "none", "show": "debug:list_length"}]})",
          {"panes[0].show", "it has none"}},
+        // ... or does not draw as configured
+        {R"({"panes": [{"technique": "izb", "show": "debug:list_length"}]})",
+         {"panes[0].show", "debug image 'list_length' needs izb.stats=true", "\"set\""}},
         {R"({"window": [0, 720]})", {"window", "1..16384"}},
         {R"({"window": [1280]})", {"window", "expected [width, height]"}},
         {R"({"window": [1280.5, 720]})", {"window", "integer"}},
