@@ -20,8 +20,13 @@ void markPages(uint k, vec2 t, uint bits) {
     ivec2 lo, hi;
     vsmTapPages(t, lo, hi);
     ivec2 w = levels[k].window.xy;
-    for (int y = lo.y; y <= hi.y; ++y)
-        for (int x = lo.x; x <= hi.x; ++x) atomicOr(request[vsmSlot(k, w + ivec2(x, y))], bits);
+    for (int y = lo.y; y <= hi.y; ++y) {
+        for (int x = lo.x; x <= hi.x; ++x) {
+            uint slot = vsmSlot(k, w + ivec2(x, y));
+            // Neighbouring samples ask for the same pages: a read skips most of the atomics.
+            if ((request[slot] & bits) != bits) atomicOr(request[slot], bits);
+        }
+    }
 }
 
 // The first level from k on that holds the lookup point of p (inside its window, before the far
