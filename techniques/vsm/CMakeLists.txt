@@ -4,7 +4,7 @@ add_library(shadowlab_vsm_layout STATIC vsm_layout.cpp)
 target_include_directories(shadowlab_vsm_layout PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(shadowlab_vsm_layout PUBLIC shadowlab_view shadowlab_scene)
 
-add_library(shadowlab_technique_vsm STATIC vsm_technique.cpp)
+add_library(shadowlab_technique_vsm STATIC vsm_technique.cpp vsm_passes.cpp)
 shadowlab_add_shaders(shadowlab_technique_vsm vsm_mark.comp vsm_alloc.comp vsm_bin.comp
     vsm_clear.vert vsm_density.comp)
 # The casters' vertex stage without and with the alpha test's UV (light_depth_alpha.frag).
