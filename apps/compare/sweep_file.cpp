@@ -343,6 +343,14 @@ Plan expandSweep(const Sweep& sweep) {
                         r.swept.emplace_back(k, values[at[i]]);
                         r.label += " " + k.substr(k.find('.') + 1) + "=" + values[at[i]];
                     }
+                    // A combination the technique never runs is refused here, before any
+                    // device starts, not as a failed run of the report.
+                    try {
+                        shadow::Registry::instance().check(p);
+                    } catch (const std::invalid_argument& err) {
+                        throw std::invalid_argument(sweep.source + ": configuration '" + r.label +
+                                                    "': " + err.what());
+                    }
                     for (const shadow::ParamDecl& d : p.decls())
                         r.params[e.technique + "." + d.name] = d.valueText(p.value(d.name));
                     std::string key = viewKey + " " + e.name + " " + e.technique;

@@ -54,7 +54,7 @@ fs::path sweepFile() {
         {"name": "csm", "technique": "cascades",
          "set": {"cascades.count": 2, "cascades.resolution": 256, "cascades.fit": "samples",
                  "cascades.stats": true}},
-        {"name": "broken", "technique": "izb", "set": {"izb.spp": "32", "izb.layout": "compact"}}
+        {"name": "broken", "technique": "vsm", "set": {"vsm.pool": 16384, "vsm.page": 512}}
       ]})";
     return path;
 }
@@ -95,7 +95,9 @@ TEST(CompareCommand, MeasuresEveryRunAndReportsTheFailures) {
         SCOPED_TRACE(run["label"].get<std::string>());
         if (run["configuration"] == "broken") {
             EXPECT_TRUE(run["failed"]);
-            EXPECT_NE(run["error"].get<std::string>().find("linked"), std::string::npos);
+            // A size no device holds: refused by the technique on the device, so a failed run.
+            EXPECT_NE(run["error"].get<std::string>().find("beyond the device"), std::string::npos)
+                << run["error"];
             continue;
         }
         ASSERT_FALSE(run["failed"]);
@@ -341,6 +343,17 @@ TEST(CompareCommand, RefusesBadInputAndLosesNothing) {
                    (root() / "full").string()),
             "another sweep");
     EXPECT_EQ(test::readFile(root() / "full" / "results.json"), results);
+    // A combination the technique never runs is refused while planning, before any device
+    // starts (no "device:" line), naming the configuration; nothing is written.
+    std::ofstream(root() / "combination.json") << R"({"scenes": ["default"], "sizes": ["32x16"],
+        "configurations": [{"name": "gpu-splits", "technique": "cascades",
+                            "set": {"cascades.splits": "sdsm"}}]})";
+    const fs::path none = root() / "combination_report";
+    const test::CommandResult c = runCli(
+        "compare --sweep " + (root() / "combination.json").string() + " --out " + none.string());
+    refused(c, "configuration 'gpu-splits': cascades.splits=sdsm needs cascades.fit=samples");
+    EXPECT_EQ(c.out.find("device:"), std::string::npos) << c.out;
+    EXPECT_FALSE(fs::exists(none / "results.json"));
 }
 
 }  // namespace
