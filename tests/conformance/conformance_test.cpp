@@ -74,9 +74,27 @@ void expectRoundTrips(const std::string& technique, const ParamDecl& d, const Pa
         {"sizes", {"64x36"}},
         {"configurations",
          {{{"name", "c"}, {"technique", technique}, {"set", {{name, jsonOf(d, v)}}}}}}};
-    const compare::Plan plan = compare::expandSweep(compare::parseSweep(sweep, "conformance", "."));
-    ASSERT_EQ(plan.runs.size(), 1u);
-    EXPECT_EQ(plan.runs[0].params.at(name), text) << "sweep file";
+    // A value the technique's check refuses (with the defaults) is refused by the sweep's plan,
+    // with the same sentence; any other reads back as written.
+    std::string refused;
+    try {
+        shadow::Registry::instance().check(p);
+    } catch (const std::invalid_argument& e) {
+        refused = e.what();
+    }
+    const compare::Sweep parsed = compare::parseSweep(sweep, "conformance", ".");
+    if (!refused.empty()) {
+        try {
+            (void)compare::expandSweep(parsed);
+            ADD_FAILURE() << "the sweep's plan took what the check refuses: " << refused;
+        } catch (const std::invalid_argument& e) {
+            EXPECT_NE(std::string(e.what()).find(refused), std::string::npos) << e.what();
+        }
+    } else {
+        const compare::Plan plan = compare::expandSweep(parsed);
+        ASSERT_EQ(plan.runs.size(), 1u);
+        EXPECT_EQ(plan.runs[0].params.at(name), text) << "sweep file";
+    }
 
     const nlohmann::json config = {
         {"layout", "one"},
