@@ -57,7 +57,8 @@ std::string clock(double seconds) {
 struct ViewContext {
     ViewContext(gpu::Device& device, const ViewSpec& spec, int truthRays, const Ffmpeg* ffmpeg)
         : ffmpeg(ffmpeg),
-          setup(app::loadSceneSetup(spec.scene, float(spec.width) / float(spec.height))),
+          setup(app::loadSceneSetup(spec.scene, float(spec.width) / float(spec.height),
+                                    {spec.ground})),
           gpuScene(device, setup.scene),
           runner(device, gpuScene, spec.width, spec.height),
           view(render::FrameView::make(setup.camera, setup.light, setup.scene.origin, spec.width,
@@ -288,6 +289,8 @@ CompareSummary runCompare(const CompareOptions& opt) {
             sweep.scenes.push_back({p, {}});
         }
     }
+    if (opt.ground != scene::GroundChoice::SceneDefault)
+        for (Sweep::Scene& s : sweep.scenes) s.ground = opt.ground;
     if (!opt.sizes.empty()) {
         sweep.sizes = opt.sizes;
         for (Sweep::Scene& s : sweep.scenes) s.sizes.clear();

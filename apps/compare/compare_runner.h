@@ -10,6 +10,8 @@
 #include <utility>
 #include <vector>
 
+#include "framework/scene/model_stage.h"
+
 namespace shadowlab::compare {
 
 struct CompareOptions {
@@ -17,6 +19,9 @@ struct CompareOptions {
     // Replace the sweep's scenes / sizes (the configurations stay): a sweep on one's own scenes.
     std::vector<std::filesystem::path> scenes;
     std::vector<std::pair<uint32_t, uint32_t>> sizes;
+    // --ground: forces every scene's ground on or off (SceneDefault: each scene's own; a bare
+    // model has one, see framework/scene/model_stage.h).
+    scene::GroundChoice ground = scene::GroundChoice::SceneDefault;
     bool retryFailed = false;  // measure again the runs a previous call recorded as failed
     std::filesystem::path out = "report";
     std::string shard;  // "K/N"; empty: the whole sweep

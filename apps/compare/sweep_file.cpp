@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "framework/scene/load.h"
 #include "framework/shadow/registry.h"
 #include "generated/default_sweep.h"
 
@@ -171,11 +172,18 @@ Sweep parseSweep(const Json& doc, const std::string& source, const std::filesyst
         Sweep::Scene scene;
         const Json* path = &j;
         if (j.is_object()) {
-            requireKeys(source, j, {"path", "sizes", "sequence"}, "a scene");
+            requireKeys(source, j, {"path", "sizes", "sequence", "ground"}, "a scene");
             if (!j.contains("path")) refuse(source, "a scene object needs a \"path\"");
             path = &j["path"];
             if (j.contains("sizes")) scene.sizes = parseSizes(source, j["sizes"]);
             if (j.contains("sequence")) scene.sequence = parseSequence(source, j["sequence"]);
+            if (j.contains("ground")) {
+                if (!j["ground"].is_boolean())
+                    refuse(source,
+                           "a scene's \"ground\" must be true or false, got " + j["ground"].dump());
+                scene.ground =
+                    j["ground"].get<bool>() ? scene::GroundChoice::On : scene::GroundChoice::Off;
+            }
         }
         if (!path->is_string() || path->get<std::string>().empty())
             refuse(source, "a scene must be a file path or \"default\", got " + path->dump());
@@ -319,10 +327,21 @@ Plan expandSweep(const Sweep& sweep) {
     uint64_t hash = protocol;
     for (const Sweep::Scene& scene : sweep.scenes) {
         for (auto [w, h] : scene.sizes.empty() ? sweep.sizes : scene.sizes) {
-            ViewSpec v{"v" + std::to_string(plan.views.size()), scene.path, w, h, scene.sequence};
-            // A still view's key is what it always was, so its runs keep their ids.
+            ViewSpec v{"v" + std::to_string(plan.views.size()),
+                       scene.path,
+                       w,
+                       h,
+                       scene.sequence,
+                       scene.ground};
+            // A still view's key is what it always was, so its runs keep their ids; a ground
+            // forced on or off is a different view, and so is a bare model on its stage
+            // (model_stage.h), which an earlier report measured without one.
+            const char* ground = scene.ground == scene::GroundChoice::On    ? " ground=on"
+                                 : scene.ground == scene::GroundChoice::Off ? " ground=off"
+                                 : scene::isModelFile(scene.path)           ? " staged"
+                                                                            : "";
             const std::string viewKey = v.scene.string() + " " + std::to_string(w) + "x" +
-                                        std::to_string(h) + scene.sequence.key();
+                                        std::to_string(h) + scene.sequence.key() + ground;
             std::map<std::string, std::vector<size_t>> runsOf;  // this view's, per configuration
             for (const SweepEntry& e : sweep.entries) {
                 if (!e.runsOn(scene.path)) continue;

@@ -10,6 +10,9 @@
 //                { "path": "default", "sizes": ["960x540"] },  "default" is the built-in
 //                                                            scene; an object's sizes replace
 //                                                            the sweep's for that scene
+//                { "path": "bunny.obj", "ground": false },   a bare model without its ground
+//                                                            (true/false; default: the scene's,
+//                                                            model_stage.h)
 //                { "path": "animated.json",                  a view in motion (SequenceSpec):
 //                  "sequence": { "frames": 60, "fps": 30,    frames 2..600, fps (0, 240],
 //                                "sun_degrees_per_second": 6 } }],  sun turn |d| <= 3600
@@ -43,6 +46,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "framework/scene/model_stage.h"
+
 namespace shadowlab::compare {
 
 struct SweepEntry {
@@ -74,6 +79,7 @@ struct Sweep {
         std::filesystem::path path;  // resolved; "default" = the built-in scene
         std::vector<std::pair<uint32_t, uint32_t>> sizes;  // empty: the sweep's
         SequenceSpec sequence;
+        scene::GroundChoice ground = scene::GroundChoice::SceneDefault;
     };
     std::vector<Scene> scenes;
     std::vector<std::pair<uint32_t, uint32_t>> sizes;
@@ -98,6 +104,7 @@ struct ViewSpec {
     std::filesystem::path scene;
     uint32_t width = 0, height = 0;
     SequenceSpec sequence;  // frames > 0: every run also plays the sequence
+    scene::GroundChoice ground = scene::GroundChoice::SceneDefault;
 };
 
 // One technique configuration on one view.

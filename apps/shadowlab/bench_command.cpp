@@ -297,7 +297,7 @@ void runBench(const BenchOptions& options) {
     std::string firstError;
     for (const std::filesystem::path& path : scenes) {
         for (auto [w, h] : sizes) {
-            SceneSetup setup = loadSceneSetup(path, float(w) / float(h));
+            SceneSetup setup = loadSceneSetup(path, float(w) / float(h), {opt.ground});
             render::GpuScene gpuScene(device, setup.scene);
             shadow::FrameRunner runner(device, gpuScene, w, h);
             render::FrameView view =

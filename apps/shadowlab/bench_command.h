@@ -9,11 +9,15 @@
 #include <utility>
 #include <vector>
 
+#include "framework/scene/model_stage.h"
+
 namespace shadowlab::app {
 
 struct BenchOptions {
     std::vector<std::filesystem::path> scenes;         // empty: the default scene
     std::vector<std::pair<uint32_t, uint32_t>> sizes;  // empty: 1280x720
+    // --ground (scene_setup.h): a bare model's ground plane, or one under any scene.
+    scene::GroundChoice ground = scene::GroundChoice::SceneDefault;
     // Empty: the technique the qualified parameters below name (--sweep izb.grid=...).
     std::string technique;
     std::vector<std::string> sets;         // applied to every configuration

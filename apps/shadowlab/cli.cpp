@@ -15,6 +15,7 @@
 #include "apps/shadowlab/cli_parser.h"
 #include "apps/shadowlab/compare_command.h"
 #include "apps/shadowlab/render_command.h"
+#include "apps/shadowlab/scene_setup.h"
 #include "apps/shadowlab/version.h"
 #include "framework/gpu/device.h"
 #include "framework/shadow/registry.h"
@@ -38,6 +39,20 @@ std::function<void(const std::string&)> into(T& target) {
     return [&target](const std::string& v) { target = v; };
 }
 
+// --ground's value; a bad one is the command line's fault.
+std::function<void(const std::string&)> groundInto(scene::GroundChoice& target) {
+    return [&target](const std::string& v) {
+        try {
+            target = parseGroundOption("--ground", v);
+        } catch (const std::invalid_argument& e) {
+            throw UsageError(e.what());
+        }
+    };
+}
+
+constexpr const char* kGroundHelp = "a ground plane under the scene: on or off";
+constexpr const char* kGroundDefault = "on for a bare model, else the scene file's";
+
 constexpr uint32_t kMaxSide = 16384, kMaxFrames = 1000000;
 
 std::function<void(const std::string&)> countInto(int& target, const char* option, uint32_t min) {
@@ -52,13 +67,14 @@ Command renderCommand() {
     CommandSpec spec{
         "render",
         "One scene, one technique: per-pass GPU times, images and stats.json in a folder.",
-        {"render [--scene FILE] [--out DIR] [--width W] [--height H] [--device NAME]",
-         "       [--technique NAME] [--set NAME=VALUE ...] [--frames N] [--warmup N]",
-         "       [--validation]"}};
+        {"render [--scene FILE] [--ground on|off] [--out DIR] [--width W] [--height H]",
+         "       [--device NAME] [--technique NAME] [--set NAME=VALUE ...] [--frames N]",
+         "       [--warmup N] [--validation]"}};
     RenderOptions& o = *opt;
     spec.options = {
         {"--scene", "FILE", "scene file (.json) or model (.gltf, .glb, .obj)", "the built-in scene",
          into(o.scenePath)},
+        {"--ground", "on|off", kGroundHelp, kGroundDefault, groundInto(o.ground)},
         {"--out", "DIR", "output folder", d.outDir.string(), into(o.outDir)},
         {"--width", "W", "image width in pixels, 1..16384", std::to_string(d.width),
          [&o](const std::string& v) { o.width = parseCount("--width", v, 1, kMaxSide); }},
@@ -92,16 +108,17 @@ Command benchCommand() {
     CommandSpec spec{
         "bench",
         "GPU time of one technique over a parameter sweep, with ablations and the floor.",
-        {"bench [--scene FILE ...] [--size WxH ...] [--technique NAME] [--set NAME=VALUE ...]",
-         "      [--sweep NAME=V1,V2,...] [--ablate NAME=VALUE ...] [--ablate-at V] [--floor]",
-         "      [--fit-cost] [--frames N] [--warmup N] [--device NAME] [--validation]",
-         "      [--out FILE.json]"},
+        {"bench [--scene FILE ...] [--ground on|off] [--size WxH ...] [--technique NAME]",
+         "      [--set NAME=VALUE ...] [--sweep NAME=V1,V2,...] [--ablate NAME=VALUE ...]",
+         "      [--ablate-at V] [--floor] [--fit-cost] [--frames N] [--warmup N]",
+         "      [--device NAME] [--validation] [--out FILE.json]"},
         {},
         {"Markdown tables on stdout; every run in the JSON file as it is measured."}};
     BenchOptions& o = *opt;
     spec.options = {
         {"--scene", "FILE", "scene file or model, repeatable", "the built-in scene",
          [&o](const std::string& v) { o.scenes.push_back(v); }},
+        {"--ground", "on|off", kGroundHelp, kGroundDefault, groundInto(o.ground)},
         {"--size", "WxH", "image size, repeatable", "1280x720",
          [&o](const std::string& v) { o.sizes.push_back(parseSize("--size", v)); }},
         {"--technique", "NAME", "the technique timed", "the one the parameters below name",

@@ -7,6 +7,8 @@
 
 #include "apps/compare/compare_runner.h"
 #include "apps/compare/sweep_file.h"
+#include "apps/shadowlab/cli_parser.h"
+#include "apps/shadowlab/scene_setup.h"
 
 namespace shadowlab::app {
 
@@ -39,15 +41,16 @@ struct CompareArgs {
 
 CommandSpec compareSpec(CompareArgs& a) {
     const compare::CompareOptions defaults;
-    CommandSpec spec{"compare",
-                     "Every configuration of a sweep on every view, as an HTML report.",
-                     {"compare [--sweep FILE] [--scene FILE ...] [--size WxH ...] [--out DIR]",
-                      "        [--shard K/N] [--retry-failed] [--device NAME] [--validation]",
-                      "        [--png-plots]", "compare --merge DIR ... --out DIR [--png-plots]"},
-                     {},
-                     {"Error against the Embree references against GPU time (docs/COMPARE.md). "
-                      "The same command again resumes an interrupted report; exit code 1 when a "
-                      "run failed."}};
+    CommandSpec spec{
+        "compare",
+        "Every configuration of a sweep on every view, as an HTML report.",
+        {"compare [--sweep FILE] [--scene FILE ...] [--ground on|off] [--size WxH ...]",
+         "        [--out DIR] [--shard K/N] [--retry-failed] [--device NAME]",
+         "        [--validation] [--png-plots]", "compare --merge DIR ... --out DIR [--png-plots]"},
+        {},
+        {"Error against the Embree references against GPU time (docs/COMPARE.md). "
+         "The same command again resumes an interrupted report; exit code 1 when a "
+         "run failed."}};
     const auto path = [](std::filesystem::path& p) {
         return [&p](const std::string& v) { p = v; };
     };
@@ -56,6 +59,15 @@ CommandSpec compareSpec(CompareArgs& a) {
          path(a.opt.sweepFile)},
         {"--scene", "FILE", "run on this scene instead of the sweep's, repeatable", "",
          [&a](const std::string& v) { a.opt.scenes.push_back(v); }},
+        {"--ground", "on|off", "a ground plane under every scene: on or off",
+         "on for a bare model, else the scene's",
+         [&a](const std::string& v) {
+             try {
+                 a.opt.ground = parseGroundOption("--ground", v);
+             } catch (const std::invalid_argument& e) {
+                 throw UsageError(e.what());
+             }
+         }},
         {"--size", "WxH", "run at this size instead of the sweep's, repeatable", "",
          [&a](const std::string& v) { a.opt.sizes.push_back(parseSize("--size", v)); }},
         {"--out", "DIR", "the report folder", defaults.out.string(),
@@ -86,10 +98,11 @@ void checkCompareArgs(const CompareArgs& a) {
         if (!a.outGiven)
             throw std::invalid_argument("--merge needs --out DIR for the joined report");
         if (!a.opt.sweepFile.empty() || !a.opt.shard.empty() || !a.opt.scenes.empty() ||
-            !a.opt.sizes.empty() || a.opt.retryFailed)
+            !a.opt.sizes.empty() || a.opt.retryFailed ||
+            a.opt.ground != scene::GroundChoice::SceneDefault)
             throw std::invalid_argument(
-                "--merge takes shard directories and --out only, no sweep, scene, size, shard "
-                "or retry options");
+                "--merge takes shard directories and --out only, no sweep, scene, ground, size, "
+                "shard or retry options");
     }
     if (!a.opt.shard.empty()) compare::parseShard(a.opt.shard);
 }

@@ -53,7 +53,7 @@ RenderResult runRender(const RenderOptions& opt) {
     // Before any GPU work: a folder that cannot be written would lose the whole render.
     metrics::requireWritableFolder(opt.outDir, "output folder");
 
-    SceneSetup setup = loadSceneSetup(opt.scenePath, float(opt.width) / float(opt.height));
+    SceneSetup setup = loadSceneSetup(opt.scenePath, float(opt.width) / float(opt.height), {opt.ground});
     const scene::Scene& scene = setup.scene;
 
     gpu::Device device({opt.validation, opt.deviceName});

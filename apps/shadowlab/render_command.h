@@ -7,12 +7,15 @@
 
 #include <vulkan/vulkan.h>
 
+#include "framework/scene/model_stage.h"
 #include "framework/shadow/registry.h"
 
 namespace shadowlab::app {
 
 struct RenderOptions {
     std::filesystem::path scenePath;  // empty: the built-in default scene
+    // --ground (scene_setup.h): a bare model's ground plane, or one under any scene.
+    scene::GroundChoice ground = scene::GroundChoice::SceneDefault;
     std::filesystem::path outDir = "out";
     uint32_t width = 1280;
     uint32_t height = 720;

@@ -1,10 +1,12 @@
 #pragma once
 // What every command renders: a scene (a file, or the built-in default when the path is
 // empty or "default"), its camera (the file's, or one framing the scene) and its first light
-// (or the default sun), validated.
+// (or the default sun), validated. A bare model (.gltf, .glb, .obj) gets the stage of
+// framework/scene/model_stage.h: a ground plane, a tight camera and a side sun.
 
 #include <filesystem>
 
+#include "framework/scene/model_stage.h"
 #include "framework/scene/scene.h"
 #include "framework/view/camera.h"
 #include "framework/view/light.h"
@@ -17,7 +19,18 @@ struct SceneSetup {
     view::Light light;
 };
 
+struct SceneSetupOptions {
+    // --ground: SceneDefault is on for a bare model, a scene file's "ground" key, off for the
+    // built-in scene (which has a ground of its own).
+    scene::GroundChoice ground = scene::GroundChoice::SceneDefault;
+};
+
 // Throws with one sentence naming the file and the problem.
-SceneSetup loadSceneSetup(const std::filesystem::path& path, float aspect);
+SceneSetup loadSceneSetup(const std::filesystem::path& path, float aspect,
+                          const SceneSetupOptions& options = {});
+
+// "--ground VALUE" as the commands take it: on/off (or another boolean spelling); throws
+// std::invalid_argument with one sentence otherwise.
+scene::GroundChoice parseGroundOption(const std::string& option, const std::string& value);
 
 }  // namespace shadowlab::app

@@ -1,11 +1,13 @@
 // shadowlab-viewer: the side-by-side technique viewer (viewer_app.h).
-//   shadowlab-viewer [--config FILE] [--scene FILE] [--frames N --screenshot FILE.png]
+//   shadowlab-viewer [--config FILE] [--scene FILE] [--ground on|off]
+//                    [--frames N --screenshot FILE.png]
 //                    [--script FILE] [--save-layout FILE] [--export-dir DIR] [--device NAME]
 //                    [--validation]
 // Every failure prints one sentence to stderr and exits non-zero.
 
 #include <cstdio>
 #include <exception>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,7 +17,8 @@
 namespace {
 
 const char* kUsage =
-    "usage: shadowlab-viewer [--config FILE] [--scene FILE] [--frames N --screenshot FILE.png]\n"
+    "usage: shadowlab-viewer [--config FILE] [--scene FILE] [--ground on|off]\n"
+    "                        [--frames N --screenshot FILE.png]\n"
     "                        [--script FILE] [--save-layout FILE] [--export-dir DIR]\n"
     "                        [--device NAME] [--validation]\n";
 
@@ -23,6 +26,7 @@ int run(const std::vector<std::string>& args) {
     using namespace shadowlab::viewer;
     ViewerOptions opt;
     std::string scene;
+    std::optional<shadowlab::scene::GroundChoice> ground;
     bool haveConfig = false;
     for (size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
@@ -36,6 +40,10 @@ int run(const std::vector<std::string>& args) {
             haveConfig = true;
         } else if (a == "--scene") {
             scene = value();
+        } else if (a == "--ground") {
+            const std::string v = value();
+            ground = shadowlab::scene::parseGroundChoice(v);
+            if (!ground) throw std::invalid_argument("--ground expects on or off, got '" + v + "'");
         } else if (a == "--frames") {
             const std::string v = value();
             size_t used = 0;
@@ -73,6 +81,7 @@ int run(const std::vector<std::string>& args) {
         opt.config.panes = {defaultPane(0), defaultPane(1)};
     }
     if (!scene.empty()) opt.config.scene = scene;
+    if (ground) opt.config.ground = *ground;
     if (opt.configPath.empty()) opt.configPath = "viewer_layout.json";
     const uint32_t errors = runViewer(opt);
     if (errors > 0) {

@@ -285,7 +285,7 @@ bool ViewerConfig::operator==(const ViewerConfig& o) const {
         return a.position == b.position && a.forward == b.forward && a.up == b.up &&
                a.fovY == b.fovY && a.nearPlane == b.nearPlane && a.farPlane == b.farPlane;
     };
-    return scene == o.scene && camera.has_value() == o.camera.has_value() &&
+    return scene == o.scene && ground == o.ground && camera.has_value() == o.camera.has_value() &&
            (!camera || sameCamera(*camera, *o.camera)) && lightAzimuthDeg == o.lightAzimuthDeg &&
            lightElevationDeg == o.lightElevationDeg && lightFromScene == o.lightFromScene &&
            layout == o.layout && split == o.split && panes == o.panes && width == o.width &&
@@ -313,11 +313,15 @@ PaneConfig defaultPane(size_t index) {
 
 ViewerConfig parseViewerConfig(const json& j, const std::string& source) {
     const Reader r(source);
-    r.object(j, "", {"scene", "camera", "light", "layout", "split", "panes", "window"});
+    r.object(j, "", {"scene", "ground", "camera", "light", "layout", "split", "panes", "window"});
     ViewerConfig c;
     if (j.contains("scene")) {
         c.scene = r.string(j["scene"], "scene");
         if (c.scene.empty()) r.fail("scene", "expected a scene file path or \"default\"");
+    }
+    if (j.contains("ground")) {
+        if (!j["ground"].is_boolean()) r.fail("ground", "expected true or false");
+        c.ground = j["ground"].get<bool>() ? scene::GroundChoice::On : scene::GroundChoice::Off;
     }
     if (j.contains("camera")) c.camera = r.camera(j["camera"], "camera");
     if (j.contains("light")) {
@@ -404,6 +408,8 @@ ViewerConfig readViewerConfig(const std::filesystem::path& file) {
 json toJson(const ViewerConfig& c) {
     json j;
     j["scene"] = c.scene;
+    if (c.ground != scene::GroundChoice::SceneDefault)
+        j["ground"] = c.ground == scene::GroundChoice::On;
     if (c.camera) j["camera"] = cameraJson(*c.camera);
     const ViewerConfig defaults;
     if (c.lightFromScene && c.lightAzimuthDeg == defaults.lightAzimuthDeg &&

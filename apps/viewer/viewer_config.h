@@ -10,6 +10,9 @@
 //   {
 //     "scene": "default",                a scene file path (as on the command line: relative to
 //                                        the working directory) or "default", the built-in one
+//     "ground": true,                    a ground plane under the scene, as --ground on|off
+//                                        (default: on for a bare model, else the scene file's;
+//                                        written only when given)
 //     "camera": CAMERA,                  default: the scene's camera, else its framing
 //     "light": "scene"                   the scene's first light (the default), or a sun:
 //           or { "azimuth": 0,           degrees about +Y from +X, finite
@@ -54,6 +57,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "framework/scene/model_stage.h"
 #include "framework/view/camera.h"
 
 namespace shadowlab::viewer {
@@ -76,6 +80,7 @@ struct PaneConfig {
 struct ViewerConfig {
     std::string scene = "default";       // scene file path or "default"
     std::optional<view::Camera> camera;  // absent: the scene's camera / framing
+    scene::GroundChoice ground = scene::GroundChoice::SceneDefault;  // as app::SceneSetupOptions
     float lightAzimuthDeg = 0, lightElevationDeg = 45;
     bool lightFromScene = true;  // true: the scene's first light; else the azimuth/elevation sun
     Layout layout = Layout::Two;

@@ -48,11 +48,13 @@ std::vector<PaneConfig> paneConfigs(const PaneSet& panes) {
 
 void initState(ViewerState& s, gpu::Device& device, const ViewerConfig& config) {
     s.scene.device = &device;
+    s.scene.ground = config.ground;
     s.width = config.width;
     s.height = config.height;
     placeScene(s,
                std::make_unique<app::SceneSetup>(
-                   app::loadSceneSetup(config.scene, float(config.width) / float(config.height))),
+                   app::loadSceneSetup(config.scene, float(config.width) / float(config.height),
+                                       {config.ground})),
                config.scene);
     if (config.camera) {
         s.nav.lens = *config.camera;
@@ -68,7 +70,8 @@ void initState(ViewerState& s, gpu::Device& device, const ViewerConfig& config) 
 
 void switchScene(ViewerState& s, const std::string& path) {
     auto setup = std::make_unique<app::SceneSetup>(
-        app::loadSceneSetup(path, float(std::max(1u, s.width)) / float(std::max(1u, s.height))));
+        app::loadSceneSetup(path, float(std::max(1u, s.width)) / float(std::max(1u, s.height)),
+                            {s.scene.ground}));
     // Panes first (their runners and reference jobs use the scene), then the scene itself.
     const std::vector<PaneConfig> panes = paneConfigs(s.panes);
     s.panes.all.clear();
@@ -184,6 +187,7 @@ void advance(ViewerState& s, float dt) {
 ViewerConfig currentConfig(const ViewerState& s) {
     ViewerConfig c;
     c.scene = s.scene.path;
+    c.ground = s.scene.ground;
     c.camera = currentCamera(s.nav, s.scene.setup->scene);
     c.lightAzimuthDeg = s.nav.sunAzimuthDeg;
     c.lightElevationDeg = s.nav.sunElevationDeg;

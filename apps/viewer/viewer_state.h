@@ -24,7 +24,8 @@ namespace shadowlab::viewer {
 // The scene every pane renders, on the host and on the device.
 struct SceneState {
     gpu::Device* device = nullptr;
-    std::string path = "default";             // as a layout names it: a file or "default"
+    std::string path = "default";  // as a layout names it: a file or "default"
+    scene::GroundChoice ground = scene::GroundChoice::SceneDefault;  // the layout's "ground"
     std::unique_ptr<app::SceneSetup> setup;   // the scene (at the animation's time), camera, light
     std::unique_ptr<scene::Scene> baseScene;  // the scene at t = 0, when an object moves
     std::unique_ptr<render::GpuScene> gpuScene;  // setup's scene, uploaded

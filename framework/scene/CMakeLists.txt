@@ -4,6 +4,7 @@ add_library(shadowlab_scene STATIC
     alpha_surface.cpp
     animation.cpp
     framing.cpp
+    model_stage.cpp
     gltf_accessor.cpp
     gltf_document.cpp
     gltf_loader.cpp

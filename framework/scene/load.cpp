@@ -24,6 +24,11 @@ std::string lowerExtension(const fs::path& file) {
 
 }  // namespace
 
+bool isModelFile(const fs::path& file) {
+    const std::string ext = lowerExtension(file);
+    return ext == ".gltf" || ext == ".glb" || ext == ".obj";
+}
+
 Scene loadModel(const fs::path& file, const ModelPlacement& placement) {
     const std::string ext = lowerExtension(file);
     Scene scene;
@@ -47,8 +52,7 @@ Scene loadScene(const fs::path& file) {
                          "' is a folder, not a scene file (.json, .gltf, .glb, .obj).");
     if (!fs::exists(file, ec)) refuse(file, "the file does not exist (" + file.string() + ")");
     if (lowerExtension(file) == ".json") return loadSceneFile(file);
-    if (lowerExtension(file) != ".gltf" && lowerExtension(file) != ".glb" &&
-        lowerExtension(file) != ".obj")
+    if (!isModelFile(file))
         refuse(file, "the extension '" + file.extension().string() +
                          "' is not supported (.gltf, .glb, .obj, .json)");
     return loadModel(file);

@@ -22,6 +22,10 @@ struct ModelPlacement {
 // .json (scene description, see scene_file.h). Throws SceneError for anything it refuses.
 Scene loadScene(const std::filesystem::path& file);
 
+// Whether `file` names a model format by its extension (.gltf, .glb, .obj, any case): what a
+// bare model given as the scene is, as opposed to a scene description (.json).
+bool isModelFile(const std::filesystem::path& file);
+
 // A single model file (.gltf/.glb/.obj) with a placement; what scene files use for `models`.
 Scene loadModel(const std::filesystem::path& file, const ModelPlacement& placement = {});
 

@@ -110,6 +110,9 @@ struct Scene {
     std::optional<view::Camera> camera;  // none: frame the scene (see frameCamera)
     std::vector<view::Light> lights;     // empty: a default sun is used
     std::optional<Animation> animation;
+    // A scene description's "ground": true: a ground plane is added when the scene is set up
+    // (apps/shadowlab/scene_setup.h, model_stage.h), unless --ground off.
+    bool ground = false;
     LoadStats stats;
 
     size_t triangleCount() const;

@@ -229,13 +229,18 @@ void makeOpaque(Scene& s, bool every) {
 Scene parseSceneDescription(const json& root, const fs::path& file, const fs::path& baseDir) {
     const Reader r(file);
     r.object(root, "",
-             {"name", "origin", "alpha", "models", "procedural", "camera", "lights", "animation"});
+             {"name", "origin", "alpha", "ground", "models", "procedural", "camera", "lights",
+              "animation"});
     const std::string alpha = r.string(root, "alpha", "", false, "test");
     if (alpha != "test" && alpha != "opaque")
         r.fail("alpha", "is '" + alpha + "'; it must be \"test\" or \"opaque\"");
     Scene scene;
     scene.name = r.string(root, "name", "", false, file.stem().string());
     scene.origin = r.vec3(root, "origin", "", false);
+    if (const json* g = r.find(root, "ground")) {
+        if (!g->is_boolean()) r.fail("ground", "expected true or false");
+        scene.ground = g->get<bool>();
+    }
     scene.materials.assign(1, defaultMaterial());
     std::map<std::string, std::pair<int, int>> objects;  // name -> first mesh, mesh count
     auto addObject = [&](Scene&& part, const std::string& name, const std::string& where) {

@@ -13,6 +13,10 @@
 //     "alpha": "test",                   test: MASK and BLEND materials are alpha-tested (scene.h's
 //                                        AlphaMode); opaque: every material is opaque (what the
 //                                        alpha tests cost, measured on the same scene)
+//     "ground": false,                   true: a ground plane under the bounds of everything
+//                                        below (model_stage.h's groundPlane; what a bare model
+//                                        gets by default), added when the scene is set up, so
+//                                        that --ground off can leave it out
 //     "models": [                        model files, loaded with loadModel()
 //       { "path": "string",              (required) .gltf/.glb/.obj, relative to this file
 //         "name": "string",              for animation.movingObject

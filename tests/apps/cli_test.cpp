@@ -58,7 +58,8 @@ TEST(Cli, HelpListsEveryOptionWithItsDefault) {
     for (const char* line :
          {"--out DIR ", "output folder (default: out)", "(default: 1280)", "(default: 720)",
           "(default: reference)", "(default: 3)", "(default: 1)", "none (no shadows)",
-          "--set NAME=VALUE", "--validation"}) {
+          "--set NAME=VALUE", "--validation", "--ground on|off",
+          "(default: on for a bare model, else the scene file's)"}) {
         EXPECT_NE(render.find(line), std::string::npos) << line << " not in:\n" << render;
     }
     for (const char* option : {"--scene", "--out", "--width", "--height", "--device", "--technique",
@@ -68,10 +69,11 @@ TEST(Cli, HelpListsEveryOptionWithItsDefault) {
     }
     const std::string bench = runCli("help bench").out;
     for (const char* line : {"(default: bench.json)", "(default: 1280x720)", "--sweep NAME=V1,V2",
-                             "--ablate-at V", "--floor", "--fit-cost"})
+                             "--ablate-at V", "--floor", "--fit-cost", "--ground on|off"})
         EXPECT_NE(bench.find(line), std::string::npos) << line << " not in:\n" << bench;
     const std::string compare = runCli("help compare").out;
-    for (const char* line : {"(default: report)", "--merge DIR ...", "--shard K/N", "--png-plots"})
+    for (const char* line :
+         {"(default: report)", "--merge DIR ...", "--shard K/N", "--png-plots", "--ground on|off"})
         EXPECT_NE(compare.find(line), std::string::npos) << line << " not in:\n" << compare;
 }
 
@@ -144,6 +146,10 @@ TEST(Cli, UsageErrorsExitTwoWithOneLineAndAPointerToHelp) {
         {"compare --merge a b", "--merge needs --out DIR", " compare"},
         {"compare --merge a --out b --shard 1/2", "--merge takes shard directories", " compare"},
         {"compare --size 0x5", "--size expects WxH", " compare"},
+        {"render --ground maybe", "--ground expects on or off, got 'maybe'", " render"},
+        {"bench --ground=", "--ground needs a non-empty on|off", " bench"},
+        {"compare --ground 2", "--ground expects on or off, got '2'", " compare"},
+        {"compare --merge a --out b --ground off", "--merge takes shard directories", " compare"},
     };
     for (const Case& c : cases) expectUsageError(c.args, c.fragment, c.helpOf);
 }

@@ -148,6 +148,22 @@ TEST(SweepFile, SequencesParseIntoTheirViewsAndBadOnesAreRefused) {
     }
 }
 
+TEST(SweepFile, AGroundForcedOnOrOffIsAViewOfItsOwn) {
+    const Plan plan = expandSweep(parse(R"({"scenes": ["default",
+        {"path": "default", "ground": true}, {"path": "default", "ground": false}],
+        "configurations": [{"technique": "izb"}]})"));
+    ASSERT_EQ(plan.views.size(), 3u);
+    EXPECT_EQ(plan.views[0].ground, scene::GroundChoice::SceneDefault);
+    EXPECT_EQ(plan.views[1].ground, scene::GroundChoice::On);
+    EXPECT_EQ(plan.views[2].ground, scene::GroundChoice::Off);
+    const std::set<std::string> ids = {plan.runs[0].id.substr(6), plan.runs[1].id.substr(6),
+                                       plan.runs[2].id.substr(6)};
+    EXPECT_EQ(ids.size(), 3u);
+    const std::string why = refusal(
+        R"({"scenes": [{"path": "default", "ground": "no"}], "configurations": [{"technique": "izb"}]})");
+    EXPECT_NE(why.find("\"ground\" must be true or false"), std::string::npos) << why;
+}
+
 TEST(SweepFile, DefaultSweepCoversEveryTechnique) {
     const Plan plan = expandSweep(defaultSweep());
     std::set<std::string> techniques;

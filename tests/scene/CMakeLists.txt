@@ -4,6 +4,7 @@ add_executable(scene_tests
     test_animation.cpp
     test_corpus.cpp
     test_foliage.cpp
+    test_model_stage.cpp
     test_obj_alpha.cpp
     test_procedural.cpp
     test_real_scenes.cpp
