@@ -17,6 +17,7 @@
 #include "apps/shadowlab/scene_setup.h"
 #include "framework/gpu/device.h"
 #include "framework/gpu/vk_check.h"
+#include "framework/metrics/data_picture.h"
 #include "framework/metrics/image_io.h"
 #include "framework/shadow/measure.h"
 #include "framework/shadow/registry.h"
@@ -58,7 +59,7 @@ struct ViewContext {
     ViewContext(gpu::Device& device, const ViewSpec& spec, int truthRays, const Ffmpeg* ffmpeg)
         : ffmpeg(ffmpeg),
           setup(app::loadSceneSetup(spec.scene, float(spec.width) / float(spec.height),
-                                    {spec.ground})),
+                                    {spec.ground, std::max(spec.width, spec.height)})),
           gpuScene(device, setup.scene),
           runner(device, gpuScene, spec.width, spec.height),
           view(render::FrameView::make(setup.camera, setup.light, setup.scene.origin, spec.width,
@@ -228,13 +229,19 @@ json measureRun(gpu::Device& device, ViewContext& v, const RunSpec& spec, const 
     const Window win = worstEdgeWindow(vis, v.truth, v.valid,
                                        std::max(16u, std::min(v.view.width, v.view.height) / 5));
     put("lit", m.last.lit);
-    put("visibility", vis);
+    // Transparent where nothing was drawn (metrics/data_picture.h), apart from every value.
+    const metrics::ImageF visPicture = metrics::visibilityWithAlpha(vis, v.valid);
+    put("visibility", visPicture);
     put("error", error);
     put("inset_lit", enlargedCrop(m.last.lit, win, kInsetScale));
-    put("inset_visibility", enlargedCrop(vis, win, kInsetScale));
+    put("inset_visibility", enlargedCrop(visPicture, win, kInsetScale));
     put("inset_error", enlargedCrop(error, win, kInsetScale));
     for (const auto& [name, image] : m.last.debugImages) {
-        put("debug_" + name, normalised(image));
+        const bool framed = image.pixelCount() == v.valid.size() &&
+                            shadow::debugImagePerPixel(spec.technique, name);
+        put("debug_" + name,
+            metrics::colourMapped(image,
+                                  framed ? v.valid : metrics::PixelMask(image.pixelCount(), 1)));
         if (name == "pixel_list_length" || name == "texel_density") {
             metrics::writeExr(dir / (stem + name + ".exr"), image, {name});
             data[name] = stem + name + ".exr";

@@ -10,6 +10,7 @@
 #include "apps/shadowlab/scene_setup.h"
 #include "framework/gpu/device.h"
 #include "framework/metrics/atomic_file.h"
+#include "framework/metrics/data_picture.h"
 #include "framework/metrics/image_io.h"
 #include "framework/render/frame_view.h"
 #include "framework/render/gpu_scene.h"
@@ -53,7 +54,8 @@ RenderResult runRender(const RenderOptions& opt) {
     // Before any GPU work: a folder that cannot be written would lose the whole render.
     metrics::requireWritableFolder(opt.outDir, "output folder");
 
-    SceneSetup setup = loadSceneSetup(opt.scenePath, float(opt.width) / float(opt.height), {opt.ground});
+    SceneSetup setup = loadSceneSetup(opt.scenePath, float(opt.width) / float(opt.height),
+                                      {opt.ground, std::max(opt.width, opt.height)});
     const scene::Scene& scene = setup.scene;
 
     gpu::Device device({opt.validation, opt.deviceName});
@@ -127,21 +129,28 @@ RenderResult runRender(const RenderOptions& opt) {
                        {"scene_alpha", result.alphaBytes}};
     stats["alpha_textures"] = {{"uploaded", result.alphaTextures},
                                {"unreadable", result.alphaTexturesMissing}};
+    const render::GpuColor* color = gpuScene.color();
+    stats["color_textures"] = {{"uploaded", color ? color->texturesUploaded() : 0},
+                               {"unreadable", scene.stats.colorTexturesMissing},
+                               {"bytes", color ? color->bytes() : 0}};
 
     std::filesystem::create_directories(opt.outDir);
     metrics::writePng8(opt.outDir / "lit.png", last.lit);
-    metrics::writePng16Grey(opt.outDir / "visibility.png", last.visibility);
+    // The background (nothing drawn) is transparent in the PNGs, apart from every value.
+    const metrics::PixelMask covered = metrics::coveredPixels(last.gbuffer);
+    metrics::writePng16Grey(opt.outDir / "visibility.png",
+                            metrics::visibilityWithAlpha(last.visibility, covered));
     metrics::writeExr(opt.outDir / "visibility.exr", last.visibility, {"visibility"});
     metrics::writeExr(opt.outDir / "gbuffer.exr", last.gbuffer,
                       {"P.X", "P.Y", "P.Z", "viewDepth", "N.X", "N.Y", "N.Z", "depth"});
     for (const auto& [name, image] : last.debugImages) {
-        // Raw values in the EXR; the PNG scaled by the image's maximum, for a quick look.
+        // Raw values in the EXR; the PNG colour-mapped by the image's maximum, for a quick look.
         metrics::writeExr(opt.outDir / ("debug_" + name + ".exr"), image, {name});
-        float peak = *std::max_element(image.data.begin(), image.data.end());
-        metrics::ImageF scaled = image;
-        if (peak > 0.0f)
-            for (float& v : scaled.data) v /= peak;
-        metrics::writePng16Grey(opt.outDir / ("debug_" + name + ".png"), scaled);
+        const bool framed =
+            image.pixelCount() == covered.size() && shadow::debugImagePerPixel(opt.technique, name);
+        const metrics::PixelMask all(image.pixelCount(), 1);
+        metrics::writePng8(opt.outDir / ("debug_" + name + ".png"),
+                           metrics::colourMapped(image, framed ? covered : all));
     }
     metrics::writeTextFileAtomic(opt.outDir / "graph.dot", last.dot);
     metrics::writeTextFileAtomic(opt.outDir / "stats.json", stats.dump(2) + "\n");

@@ -13,7 +13,10 @@ SceneSetup loadSceneSetup(const std::filesystem::path& path, float aspect,
                           const SceneSetupOptions& options) {
     SceneSetup s;
     const bool builtIn = path.empty() || path == "default";
-    s.scene = builtIn ? makeDefaultScene() : scene::loadScene(path);
+    scene::LoadOptions load;
+    if (options.imageSide > 0)
+        load.colorTextureSide = scene::colorTextureSideFor(options.imageSide);
+    s.scene = builtIn ? makeDefaultScene() : scene::loadScene(path, load);
     const bool model = !builtIn && scene::isModelFile(path);
     if (model) scene::stageModel(s.scene, aspect, options.ground);
     s.camera = s.scene.camera ? *s.scene.camera : scene::frameCamera(s.scene, aspect);

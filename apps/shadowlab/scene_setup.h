@@ -23,6 +23,9 @@ struct SceneSetupOptions {
     // --ground: SceneDefault is on for a bare model, a scene file's "ground" key, off for the
     // built-in scene (which has a ground of its own).
     scene::GroundChoice ground = scene::GroundChoice::SceneDefault;
+    // The longer side of the images the scene is rendered at, for its base-colour textures
+    // (scene::colorTextureSideFor); 0: they are left out (nothing shows the lit image).
+    uint32_t imageSide = 0;
 };
 
 // Throws with one sentence naming the file and the problem.

@@ -54,7 +54,7 @@ void initState(ViewerState& s, gpu::Device& device, const ViewerConfig& config) 
     placeScene(s,
                std::make_unique<app::SceneSetup>(
                    app::loadSceneSetup(config.scene, float(config.width) / float(config.height),
-                                       {config.ground})),
+                                       {config.ground, std::max(config.width, config.height)})),
                config.scene);
     if (config.camera) {
         s.nav.lens = *config.camera;
@@ -71,7 +71,7 @@ void initState(ViewerState& s, gpu::Device& device, const ViewerConfig& config) 
 void switchScene(ViewerState& s, const std::string& path) {
     auto setup = std::make_unique<app::SceneSetup>(
         app::loadSceneSetup(path, float(std::max(1u, s.width)) / float(std::max(1u, s.height)),
-                            {s.scene.ground}));
+                            {s.scene.ground, std::max(s.width, s.height)}));
     // Panes first (their runners and reference jobs use the scene), then the scene itself.
     const std::vector<PaneConfig> panes = paneConfigs(s.panes);
     s.panes.all.clear();

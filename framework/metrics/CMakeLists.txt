@@ -3,6 +3,7 @@ find_package(PNG REQUIRED)
 
 add_library(shadowlab_metrics STATIC
     atomic_file.cpp
+    data_picture.cpp
     image_io.cpp
     png_raw.cpp
     visibility_error.cpp

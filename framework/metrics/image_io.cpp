@@ -271,9 +271,10 @@ void writePng8(const fs::path& path, const ImageF& image, bool srgbEncode) {
 void writePng16Grey(const fs::path& path, const ImageF& image) {
     constexpr const char* kWhat = "PNG image";
     if (const std::string p = shapeProblem(image); !p.empty()) fail("write", kWhat, path, p);
-    if (image.channels != 1) {
+    if (image.channels != 1 && image.channels != 2) {
         fail("write", kWhat, path,
-             "a 16-bit grey PNG needs 1 channel, the image has " + std::to_string(image.channels));
+             "a 16-bit grey PNG needs 1 channel (or 2, grey and alpha), the image has " +
+                 std::to_string(image.channels));
     }
     std::vector<uint8_t> bytes(image.data.size() * 2);
     for (size_t i = 0; i < image.data.size(); ++i) {
@@ -284,7 +285,7 @@ void writePng16Grey(const fs::path& path, const ImageF& image) {
     detail::PngWriteJob job;
     job.width = image.width;
     job.height = image.height;
-    job.channels = 1;
+    job.channels = image.channels;
     job.bitDepth = 16;
     job.bytes = bytes.data();
     writeFileAtomic(path, kWhat, [&](const fs::path& tmp) { writePngFile(tmp, job); });

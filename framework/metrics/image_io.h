@@ -1,8 +1,8 @@
 #pragma once
 // Image files: OpenEXR (32-bit float, lossless, keeps NaN/Inf) for data and G-buffer dumps, PNG
 // for reports and quick looks. Every write is atomic (see atomic_file.h): it goes to
-// a temporary beside `path` and is renamed over `path` only when complete. Every failure, read or write,
-// throws std::runtime_error with one sentence naming the file and the problem.
+// a temporary beside `path` and is renamed over `path` only when complete. Every failure, read or
+// write, throws std::runtime_error with one sentence naming the file and the problem.
 
 #include <cstdint>
 #include <filesystem>
@@ -45,8 +45,9 @@ ImageF readExr(const std::filesystem::path& path, std::vector<std::string>* chan
 // or plain data), untagged.
 void writePng8(const std::filesystem::path& path, const ImageF& image, bool srgbEncode = false);
 
-// 16-bit greyscale PNG from a 1-channel image holding 0..1 (e.g. visibility, normalised depth):
-// clamp to [0,1], round(v * 65535); NaN and +-Inf are written as 0. No gamma tag: it is data.
+// 16-bit greyscale PNG from a 1-channel image holding 0..1 (e.g. visibility, normalised depth),
+// or a 2-channel one (grey and alpha): clamp to [0,1], round(v * 65535); NaN and +-Inf are
+// written as 0. No gamma tag: it is data.
 void writePng16Grey(const std::filesystem::path& path, const ImageF& image);
 
 // Reads an 8- or 16-bit PNG (palette and low bit depths are expanded) into floats code / max code

@@ -1,5 +1,6 @@
 add_library(shadowlab_render STATIC
     gpu_alpha.cpp
+    gpu_color.cpp
     gpu_scene.cpp
     gbuffer_pass.cpp
     light_depth_pass.cpp
@@ -15,6 +16,8 @@ add_library(shadowlab_render STATIC
 shadowlab_add_shaders(shadowlab_render gbuffer.vert gbuffer.frag shade.comp bounds.comp light_depth.vert prefix_sum_block.comp prefix_sum_add.comp light_fit.comp light_depth_xform.vert
     cascade_splits.comp cascade_partition.comp cascade_setup.comp caster_cull.comp)
 shadowlab_add_shader_variant(shadowlab_render gbuffer.frag alpha ALPHA_TEST=1)
+shadowlab_add_shader_variant(shadowlab_render gbuffer.frag color COLOR_TEXTURE=1)
+shadowlab_add_shader_variant(shadowlab_render gbuffer.frag alpha_color ALPHA_TEST=1 COLOR_TEXTURE=1)
 shadowlab_add_shader_variant(shadowlab_render light_depth.vert alpha ALPHA_TEST=1)
 shadowlab_add_shader_variant(shadowlab_render light_depth_xform.vert alpha ALPHA_TEST=1)
 shadowlab_add_shaders(shadowlab_render light_depth_alpha.frag)

@@ -7,6 +7,8 @@
 #include "framework/graph/typed_pass.h"
 #include "shaders/gbuffer_frag.h"
 #include "shaders/gbuffer_frag_alpha.h"
+#include "shaders/gbuffer_frag_alpha_color.h"
+#include "shaders/gbuffer_frag_color.h"
 #include "shaders/gbuffer_vert.h"
 
 namespace shadowlab::render {
@@ -54,15 +56,32 @@ SceneBuffers importScene(graph::RenderGraph& graph, const GpuScene& scene) {
         b.alphaTexels = import("scene.alphaTexels", a->texels());
         b.alphaVertices = import("scene.alphaVertices", a->vertices());
     }
+    if (const GpuColor* c = scene.color()) {
+        auto import = [&](const char* name, const gpu::Buffer& buffer) {
+            return graph.importBuffer(name, {buffer.size()}, {buffer.handle(), buffer.usage()});
+        };
+        b.colorMaterials = import("scene.colorMaterials", c->materials());
+        b.colorTexels = import("scene.colorTexels", c->texels());
+        b.colorUvs = import("scene.colorUvs", c->uvs());
+    }
     return b;
 }
 
-GBufferPass::GBufferPass(gpu::Device& device)
-    : m_device(device), m_pipeline(buildPipeline(device, kGbufferFragSpv)) {}
+GBufferPass::GBufferPass(gpu::Device& device) : m_device(device) {
+    pipeline(false, false);  // the plain one always: most scenes draw nothing else
+}
 
-const gpu::Pipeline& GBufferPass::alphaPipeline() const {
-    if (!m_alphaPipeline) m_alphaPipeline = buildPipeline(m_device, kGbufferFragAlphaSpv);
-    return *m_alphaPipeline;
+const gpu::Pipeline& GBufferPass::pipeline(bool alphaTest, bool colorTexture) const {
+    std::optional<gpu::Pipeline>& p = m_pipelines[(alphaTest ? 1 : 0) | (colorTexture ? 2 : 0)];
+    if (!p) {
+        const std::span<const uint32_t> spv =
+            alphaTest ? (colorTexture ? std::span<const uint32_t>(kGbufferFragAlphaColorSpv)
+                                      : std::span<const uint32_t>(kGbufferFragAlphaSpv))
+                      : (colorTexture ? std::span<const uint32_t>(kGbufferFragColorSpv)
+                                      : std::span<const uint32_t>(kGbufferFragSpv));
+        p = buildPipeline(m_device, spv);
+    }
+    return *p;
 }
 
 GBuffer GBufferPass::add(graph::RenderGraph& graph, const GpuScene& scene,
@@ -86,6 +105,10 @@ GBuffer GBufferPass::add(graph::RenderGraph& graph, const GpuScene& scene,
                 for (graph::BufferHandle h :
                      {buffers.alphaMaterials, buffers.alphaTexels, buffers.alphaVertices})
                     b.read(h, Usage::Storage);
+            if (buffers.hasColor())
+                for (graph::BufferHandle h :
+                     {buffers.colorMaterials, buffers.colorTexels, buffers.colorUvs})
+                    b.read(h, Usage::Storage);
             out.depth = b.write(g.depth, Usage::DepthAttachment, graph::Contents::Discard);
             out.position = b.write(g.position, Usage::ColorAttachment, graph::Contents::Discard);
             out.normal = b.write(g.normal, Usage::ColorAttachment, graph::Contents::Discard);
@@ -93,7 +116,6 @@ GBuffer GBufferPass::add(graph::RenderGraph& graph, const GpuScene& scene,
             out.albedo = b.write(g.albedo, Usage::ColorAttachment, graph::Contents::Discard);
         },
         [this, &scene, view, buffers](const GBuffer& out, graph::PassContext& ctx) {
-            const gpu::Pipeline* alpha = buffers.hasAlpha() ? &alphaPipeline() : nullptr;
             VkCommandBuffer cmd = ctx.commandBuffer();
             std::array<VkRenderingAttachmentInfo, 4> colors = {
                 colorAttachment(ctx.imageView(out.position)),
@@ -125,10 +147,16 @@ GBuffer GBufferPass::add(graph::RenderGraph& graph, const GpuScene& scene,
                 p.bind(cmd);
                 p.pushBuffer(cmd, 0, kSsbo, ctx.buffer(buffers.vertices));
                 p.pushBuffer(cmd, 1, kSsbo, ctx.buffer(buffers.indices));
-                if (&p != alpha) return;
-                p.pushBuffer(cmd, 2, kSsbo, ctx.buffer(buffers.alphaMaterials));
-                p.pushBuffer(cmd, 3, kSsbo, ctx.buffer(buffers.alphaTexels));
-                p.pushBuffer(cmd, 4, kSsbo, ctx.buffer(buffers.alphaVertices));
+                if (p.declares(2)) {
+                    p.pushBuffer(cmd, 2, kSsbo, ctx.buffer(buffers.alphaMaterials));
+                    p.pushBuffer(cmd, 3, kSsbo, ctx.buffer(buffers.alphaTexels));
+                    p.pushBuffer(cmd, 4, kSsbo, ctx.buffer(buffers.alphaVertices));
+                }
+                if (p.declares(5)) {
+                    p.pushBuffer(cmd, 5, kSsbo, ctx.buffer(buffers.colorMaterials));
+                    p.pushBuffer(cmd, 6, kSsbo, ctx.buffer(buffers.colorTexels));
+                    p.pushBuffer(cmd, 7, kSsbo, ctx.buffer(buffers.colorUvs));
+                }
             };
             VkDeviceSize zero = 0;
             VkBuffer vb = ctx.buffer(buffers.vertices);
@@ -146,7 +174,8 @@ GBuffer GBufferPass::add(graph::RenderGraph& graph, const GpuScene& scene,
                 pc.firstIndex = d.firstIndex;
                 pc.vertexOffset = d.vertexOffset;
                 pc.material = d.material;
-                const gpu::Pipeline& p = d.alphaTested && alpha ? *alpha : m_pipeline;
+                const gpu::Pipeline& p =
+                    pipeline(d.alphaTested && buffers.hasAlpha(), buffers.hasColor());
                 use(p);
                 p.pushConstants(cmd, &pc, sizeof pc);
                 vkCmdDrawIndexed(cmd, d.indexCount, 1, d.firstIndex, d.vertexOffset, 0);

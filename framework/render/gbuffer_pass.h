@@ -33,11 +33,16 @@ struct SceneBuffers {
     // GpuAlpha's buffers; invalid for a scene without alpha-tested meshes.
     graph::BufferHandle alphaMaterials, alphaTexels, alphaVertices;
     bool hasAlpha() const { return alphaMaterials.valid(); }
+    // GpuColor's buffers; invalid for a scene without base-colour textures.
+    graph::BufferHandle colorMaterials, colorTexels, colorUvs;
+    bool hasColor() const { return colorMaterials.valid(); }
 };
 SceneBuffers importScene(graph::RenderGraph& graph, const GpuScene& scene);
 
 // Draws each mesh with its range's push constants; alpha-tested meshes with gbuffer.frag's
-// ALPHA_TEST variant, compiled on the first frame that has one (an opaque scene never builds it).
+// ALPHA_TEST variant, and every mesh of a scene with base-colour textures with a COLOR_TEXTURE
+// variant, each compiled on the first frame that needs it (an opaque, untextured scene never
+// builds them).
 class GBufferPass {
   public:
     explicit GBufferPass(gpu::Device& device);
@@ -45,10 +50,10 @@ class GBufferPass {
                 const FrameView& view) const;
 
   private:
-    const gpu::Pipeline& alphaPipeline() const;
+    // The variant for a draw: alpha-tested or not, textured scene or not (index bit 0, bit 1).
+    const gpu::Pipeline& pipeline(bool alphaTest, bool colorTexture) const;
     gpu::Device& m_device;
-    gpu::Pipeline m_pipeline;
-    mutable std::optional<gpu::Pipeline> m_alphaPipeline;
+    mutable std::optional<gpu::Pipeline> m_pipelines[4];
 };
 
 }  // namespace shadowlab::render

@@ -50,6 +50,7 @@ GpuScene::GpuScene(gpu::Device& device, const scene::Scene& scene) : m_scene(sce
     m_vertices.upload(vertices.data(), m_vertices.size());
     m_indices.upload(indices.data(), m_indices.size());
     if (scene.hasAlphaMasked()) m_alpha.emplace(device, scene, vertexOffsets, vertices.size());
+    if (hasColorTextures(scene)) m_color.emplace(device, scene, vertexOffsets, vertices.size());
 }
 
 }  // namespace shadowlab::render

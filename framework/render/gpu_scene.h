@@ -13,6 +13,7 @@
 
 #include "framework/gpu/resources.h"
 #include "framework/render/gpu_alpha.h"
+#include "framework/render/gpu_color.h"
 #include "framework/scene/scene.h"
 
 namespace shadowlab::gpu {
@@ -45,10 +46,13 @@ class GpuScene {
     const scene::Scene& scene() const { return m_scene; }
     uint32_t triangleCount() const { return m_triangles; }
     VkDeviceSize bytes() const {
-        return m_vertices.size() + m_indices.size() + (m_alpha ? m_alpha->bytes() : 0);
+        return m_vertices.size() + m_indices.size() + (m_alpha ? m_alpha->bytes() : 0) +
+               (m_color ? m_color->bytes() : 0);
     }
     // The alpha-tested materials' data; null for a scene without alpha-tested meshes.
     const GpuAlpha* alpha() const { return m_alpha ? &*m_alpha : nullptr; }
+    // The base-colour textures (G-buffer albedo only); null for a scene that loaded none.
+    const GpuColor* color() const { return m_color ? &*m_color : nullptr; }
 
   private:
     const scene::Scene& m_scene;
@@ -56,6 +60,7 @@ class GpuScene {
     gpu::Buffer m_indices;
     std::vector<DrawRange> m_draws;
     std::optional<GpuAlpha> m_alpha;
+    std::optional<GpuColor> m_color;
     uint32_t m_triangles = 0;
 };
 

@@ -1,7 +1,9 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-// Simple lighting with a visibility image (1 = lit): ambient + Lambert * visibility.
-// Output is display-referred sRGB in an RGBA8 storage image.
+// Simple lighting with a visibility image (1 = lit): hemisphere ambient + Lambert * visibility.
+// The ambient is a sky and a ground colour blended by the shading normal's up component (world
+// +Y), so shadowed regions keep their shape instead of one flat grey. Output is display-referred
+// sRGB in an RGBA8 storage image.
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
@@ -15,6 +17,11 @@ layout(set = 0, binding = 4, rgba8) uniform writeonly image2D lit;
 layout(push_constant) uniform ShadePush {
     SHADE_PUSH_MEMBERS
 } pc;
+
+// Linear radiance of the ambient's two hemispheres (per unit albedo): a blue sky above, a dim
+// warm ground below; a normal facing straight up gets all sky, straight down all ground.
+const vec3 kSkyAmbient = vec3(0.15, 0.18, 0.23);
+const vec3 kGroundAmbient = vec3(0.06, 0.05, 0.04);
 
 float srgb(float c) {
     return c <= 0.0031308 ? 12.92 * c : 1.055 * pow(c, 1.0 / 2.4) - 0.055;
@@ -40,7 +47,8 @@ void main() {
             inCone = dot(-toLight, normalize(pc.spotAxis.xyz)) >= pc.spotAxis.w ? 1.0 : 0.0;
         }
         float lambert = max(dot(n, toLight), 0.0) * inCone;
-        color = albedo * (0.08 + pc.radiance.rgb * lambert * v * (1.0 / 3.14159265));
+        vec3 ambient = mix(kGroundAmbient, kSkyAmbient, 0.5 + 0.5 * clamp(n.y, -1.0, 1.0));
+        color = albedo * (ambient + pc.radiance.rgb * lambert * v * (1.0 / 3.14159265));
         color = color / (1.0 + color);  // Reinhard: keeps bright sun from clipping
     }
     imageStore(lit, px, vec4(srgb(color.r), srgb(color.g), srgb(color.b), 1.0));

@@ -3,6 +3,7 @@
 add_library(shadowlab_scene STATIC
     alpha_surface.cpp
     animation.cpp
+    color_texture.cpp
     framing.cpp
     model_stage.cpp
     gltf_accessor.cpp

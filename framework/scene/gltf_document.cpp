@@ -92,7 +92,7 @@ const json* member(const json& o, const char* key) {
 
 // Checks made on the raw JSON before tinygltf opens any other file. Returns, per image,
 // whether an alpha-tested (MASK or BLEND) material's base-colour texture uses it.
-std::vector<bool> precheck(const fs::path& file, const std::string& text) {
+std::vector<bool> precheck(const fs::path& file, const std::string& text, BaseColorImages which) {
     const json root = json::parse(text, nullptr, /*allow_exceptions=*/false);
     if (root.is_discarded()) refuse(file, "the file is not valid JSON");
     if (!root.is_object()) refuse(file, "the JSON root is not an object");
@@ -127,7 +127,8 @@ std::vector<bool> precheck(const fs::path& file, const std::string& text) {
     if (!materials || !materials->is_array() || !textures || !textures->is_array()) return needed;
     for (const json& m : *materials) {
         const json* mode = member(m, "alphaMode");
-        if (!mode || (*mode != "MASK" && *mode != "BLEND")) continue;
+        const bool alphaTested = mode && (*mode == "MASK" || *mode == "BLEND");
+        if (!alphaTested && which != BaseColorImages::All) continue;
         const json* pbr = member(m, "pbrMetallicRoughness");
         const json* tex = pbr ? member(*pbr, "baseColorTexture") : nullptr;
         const json* index = tex ? member(*tex, "index") : nullptr;
@@ -167,12 +168,12 @@ std::string oneLine(std::string s) {
 
 }  // namespace
 
-GltfDocument readGltfDocument(const fs::path& file) {
+GltfDocument readGltfDocument(const fs::path& file, BaseColorImages images) {
     GltfDocument doc;
     doc.file = file;
     const std::vector<unsigned char> bytes = readFile(file);
     const std::string text = jsonText(file, bytes);
-    doc.maskImageNeeded = precheck(file, text);
+    doc.maskImageNeeded = precheck(file, text, images);
 
     tinygltf::TinyGLTF loader;
     ImageContext ctx{&doc.maskImageNeeded, &doc.maskImageBytes};
@@ -191,7 +192,7 @@ GltfDocument readGltfDocument(const fs::path& file) {
     return doc;
 }
 
-bool decodeAlphaImage(const GltfDocument& doc, int imageIndex, AlphaTexture& out) {
+bool decodeImage(const GltfDocument& doc, int imageIndex, DecodedImage& out) {
     const tinygltf::Model& model = *doc.model;
     if (imageIndex < 0 || size_t(imageIndex) >= model.images.size()) return false;
     const tinygltf::Image& image = model.images[size_t(imageIndex)];
@@ -228,8 +229,7 @@ bool decodeAlphaImage(const GltfDocument& doc, int imageIndex, AlphaTexture& out
     if (!rgba) return false;
     out.width = uint32_t(w);
     out.height = uint32_t(h);
-    out.alpha.resize(size_t(w) * size_t(h));
-    for (size_t i = 0; i < out.alpha.size(); ++i) out.alpha[i] = rgba[4 * i + 3];
+    out.rgba.assign(rgba, rgba + size_t(w) * size_t(h) * 4);
     stbi_image_free(rgba);
     return true;
 }

@@ -7,6 +7,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "framework/scene/color_texture.h"
 #include "framework/scene/gltf_accessor.h"
 #include "framework/scene/gltf_document.h"
 #include "framework/scene/mesh_validation.h"
@@ -57,16 +58,50 @@ AlphaMode alphaMode(const fs::path& file, const tinygltf::Material& m, size_t in
 
 class GltfFlattener {
   public:
-    GltfFlattener(const GltfDocument& doc, const ModelPlacement& placement, Scene& scene)
+    GltfFlattener(const GltfDocument& doc, const ModelPlacement& placement,
+                  const LoadOptions& options, Scene& scene)
         : m_doc(doc),
           m_model(*doc.model),
           m_file(doc.file),
           m_placement(placement),
+          m_options(options),
           m_scene(scene) {}
 
+    // Each base-colour image is decoded once, for whatever its materials need of it: the
+    // alpha of alpha-tested ones, the colour (resized to LoadOptions) of all when asked for.
     void loadMaterials() {
         m_scene.materials.assign(1, defaultMaterial());
-        std::vector<int> textureOfImage(m_model.images.size(), -2);  // -2: not tried yet
+        const size_t images = m_model.images.size();
+        std::vector<uint8_t> needAlpha(images, 0), needColor(images, 0);
+        for (const tinygltf::Material& g : m_model.materials) {
+            const int image = baseColorImage(g);
+            if (image < 0) continue;
+            needAlpha[size_t(image)] |= g.alphaMode == "MASK" || g.alphaMode == "BLEND";
+            needColor[size_t(image)] |= m_options.colorTextureSide > 0;
+        }
+        std::vector<int> alphaOf(images, -1), colorOf(images, -1);
+        for (size_t i = 0; i < images; ++i) {
+            if (!needAlpha[i] && !needColor[i]) continue;
+            DecodedImage decoded;
+            if (!decodeImage(m_doc, int(i), decoded)) {
+                m_scene.stats.texturesMissing += needAlpha[i];
+                m_scene.stats.colorTexturesMissing += needColor[i];
+                continue;
+            }
+            if (needAlpha[i]) {
+                AlphaTexture t{decoded.width, decoded.height, {}};
+                t.alpha.resize(size_t(t.width) * t.height);
+                for (size_t k = 0; k < t.alpha.size(); ++k) t.alpha[k] = decoded.rgba[4 * k + 3];
+                alphaOf[i] = int(m_scene.alphaTextures.size());
+                m_scene.alphaTextures.push_back(std::move(t));
+            }
+            if (needColor[i]) {
+                colorOf[i] = int(m_scene.colorTextures.size());
+                m_scene.colorTextures.push_back(resizedColorTexture(decoded.rgba.data(),
+                                                                    decoded.width, decoded.height,
+                                                                    m_options.colorTextureSide));
+            }
+        }
         for (size_t i = 0; i < m_model.materials.size(); ++i) {
             const tinygltf::Material& g = m_model.materials[i];
             Material m;
@@ -78,26 +113,14 @@ class GltfFlattener {
                 m.baseColor = glm::vec3(float(f[0]), float(f[1]), float(f[2]));
                 m.baseAlpha = float(f[3]);
             }
-            const int tex = g.pbrMetallicRoughness.baseColorTexture.index;
-            if (alphaTested(m) && tex >= 0 && size_t(tex) < m_model.textures.size()) {
-                const int sampler = m_model.textures[size_t(tex)].sampler;
+            if (const int image = baseColorImage(g); image >= 0) {
+                if (alphaTested(m)) m.alphaTexture = alphaOf[size_t(image)];
+                m.colorTexture = colorOf[size_t(image)];
+                const int sampler =
+                    m_model.textures[size_t(g.pbrMetallicRoughness.baseColorTexture.index)].sampler;
                 if (sampler >= 0 && size_t(sampler) < m_model.samplers.size()) {
                     m.wrapU = alphaWrap(m_model.samplers[size_t(sampler)].wrapS);
                     m.wrapV = alphaWrap(m_model.samplers[size_t(sampler)].wrapT);
-                }
-                const int image = m_model.textures[size_t(tex)].source;
-                if (image >= 0 && size_t(image) < m_model.images.size()) {
-                    if (textureOfImage[size_t(image)] == -2) {
-                        AlphaTexture t;
-                        if (decodeAlphaImage(m_doc, image, t)) {
-                            textureOfImage[size_t(image)] = int(m_scene.alphaTextures.size());
-                            m_scene.alphaTextures.push_back(std::move(t));
-                        } else {
-                            textureOfImage[size_t(image)] = -1;
-                            ++m_scene.stats.texturesMissing;
-                        }
-                    }
-                    m.alphaTexture = textureOfImage[size_t(image)];
                 }
             }
             m_scene.materials.push_back(std::move(m));
@@ -134,6 +157,14 @@ class GltfFlattener {
     }
 
   private:
+    // The glTF image of a material's base-colour texture; -1 without one (or out of range).
+    int baseColorImage(const tinygltf::Material& g) const {
+        const int tex = g.pbrMetallicRoughness.baseColorTexture.index;
+        if (tex < 0 || size_t(tex) >= m_model.textures.size()) return -1;
+        const int image = m_model.textures[size_t(tex)].source;
+        return image >= 0 && size_t(image) < m_model.images.size() ? image : -1;
+    }
+
     // Iterative depth-first traversal (deep chains must not overflow the stack). A node that
     // is its own ancestor is a cycle and refused; shared subtrees (instancing) are allowed.
     void visit(int root) {
@@ -221,7 +252,7 @@ class GltfFlattener {
                                    std::to_string(n));
         }
         const Material& material = m_scene.materials[mesh.material];
-        if (material.alphaTexture >= 0) {
+        if (material.alphaTexture >= 0 || material.colorTexture >= 0) {
             const int set = m_model.materials[size_t(prim.material)]
                                 .pbrMetallicRoughness.baseColorTexture.texCoord;
             const std::string semantic = "TEXCOORD_" + std::to_string(set);
@@ -283,18 +314,21 @@ class GltfFlattener {
     const tinygltf::Model& m_model;
     const fs::path& m_file;
     const ModelPlacement& m_placement;
+    const LoadOptions& m_options;
     Scene& m_scene;
     size_t m_instances = 0;
 };
 
 }  // namespace
 
-Scene loadGltf(const fs::path& file, const ModelPlacement& placement) {
-    const GltfDocument doc = readGltfDocument(file);
+Scene loadGltf(const fs::path& file, const ModelPlacement& placement, const LoadOptions& options) {
+    const GltfDocument doc =
+        readGltfDocument(file, options.colorTextureSide > 0 ? BaseColorImages::All
+                                                            : BaseColorImages::AlphaTestedOnly);
     Scene scene;
     scene.name = file.stem().string();
     scene.origin = placement.origin;
-    GltfFlattener flattener(doc, placement, scene);
+    GltfFlattener flattener(doc, placement, options, scene);
     flattener.loadMaterials();
     flattener.flatten();
     scene.stats.meshesLoaded = scene.meshes.size();

@@ -11,6 +11,7 @@ namespace shadowlab::scene {
 // root nodes if the file has no scenes) to world-space triangle lists, one Mesh per
 // (node, primitive). Triangle strips and fans become lists; points and lines are skipped and
 // counted. Bad triangles are dropped (not yet spatially sorted: loadModel does that).
-Scene loadGltf(const std::filesystem::path& file, const ModelPlacement& placement = {});
+Scene loadGltf(const std::filesystem::path& file, const ModelPlacement& placement = {},
+               const LoadOptions& options = {});
 
 }  // namespace shadowlab::scene

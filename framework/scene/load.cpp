@@ -29,11 +29,17 @@ bool isModelFile(const fs::path& file) {
     return ext == ".gltf" || ext == ".glb" || ext == ".obj";
 }
 
-Scene loadModel(const fs::path& file, const ModelPlacement& placement) {
+uint32_t colorTextureSideFor(uint32_t imageSide) {
+    uint32_t side = 64;
+    while (side < imageSide && side < 2048) side *= 2;
+    return side;
+}
+
+Scene loadModel(const fs::path& file, const ModelPlacement& placement, const LoadOptions& options) {
     const std::string ext = lowerExtension(file);
     Scene scene;
     if (ext == ".gltf" || ext == ".glb") {
-        scene = loadGltf(file, placement);
+        scene = loadGltf(file, placement, options);
     } else if (ext == ".obj") {
         scene = loadObj(file, placement);
     } else {
@@ -43,7 +49,7 @@ Scene loadModel(const fs::path& file, const ModelPlacement& placement) {
     return scene;
 }
 
-Scene loadScene(const fs::path& file) {
+Scene loadScene(const fs::path& file, const LoadOptions& options) {
     // Before the extension: a folder or a typo is not "an unsupported extension". The whole
     // path is named, as the file name of a folder ("/tmp/") can be empty.
     std::error_code ec;
@@ -51,22 +57,31 @@ Scene loadScene(const fs::path& file) {
         throw SceneError("'" + file.string() +
                          "' is a folder, not a scene file (.json, .gltf, .glb, .obj).");
     if (!fs::exists(file, ec)) refuse(file, "the file does not exist (" + file.string() + ")");
-    if (lowerExtension(file) == ".json") return loadSceneFile(file);
+    if (lowerExtension(file) == ".json") {
+        Scene s = loadSceneFile(file, options);
+        fitColorTextures(s);
+        return s;
+    }
     if (!isModelFile(file))
         refuse(file, "the extension '" + file.extension().string() +
                          "' is not supported (.gltf, .glb, .obj, .json)");
-    return loadModel(file);
+    Scene s = loadModel(file, {}, options);
+    fitColorTextures(s);
+    return s;
 }
 
 void appendScene(Scene& scene, Scene&& part) {
     if (scene.materials.empty()) scene.materials.assign(1, defaultMaterial());
     const uint32_t materialBase = uint32_t(scene.materials.size());
     const int textureBase = int(scene.alphaTextures.size());
+    const int colorBase = int(scene.colorTextures.size());
     for (Material& m : part.materials) {
         if (m.alphaTexture >= 0) m.alphaTexture += textureBase;
+        if (m.colorTexture >= 0) m.colorTexture += colorBase;
         scene.materials.push_back(std::move(m));
     }
     for (AlphaTexture& t : part.alphaTextures) scene.alphaTextures.push_back(std::move(t));
+    for (ColorTexture& t : part.colorTextures) scene.colorTextures.push_back(std::move(t));
     for (Mesh& m : part.meshes) {
         // An empty part material list means every mesh uses the default (index 0).
         m.material = part.materials.empty() ? 0 : m.material + materialBase;
@@ -78,6 +93,7 @@ void appendScene(Scene& scene, Scene&& part) {
     scene.stats.materialsLoaded += part.stats.materialsLoaded;
     scene.stats.primitivesSkipped += part.stats.primitivesSkipped;
     scene.stats.texturesMissing += part.stats.texturesMissing;
+    scene.stats.colorTexturesMissing += part.stats.colorTexturesMissing;
 }
 
 }  // namespace shadowlab::scene

@@ -29,6 +29,15 @@ struct AlphaTexture {  // base-colour alpha only (level 0), for alpha-tested mat
     std::vector<uint8_t> alpha;  // width * height, row-major, row 0 at v = 0
 };
 
+// A base-colour texture for the lit image, display-encoded (sRGB) as the file holds it, resized
+// on load to what a render needs (LoadOptions::colorTextureSide) and only loaded when asked
+// for: the shadow techniques never read it (their alpha tests use AlphaTexture).
+struct ColorTexture {
+    uint32_t width = 0;
+    uint32_t height = 0;
+    std::vector<uint8_t> rgba;  // width * height * 4, row-major, row 0 at v = 0
+};
+
 struct Material {
     std::string name;
     AlphaMode alphaMode = AlphaMode::Opaque;
@@ -36,7 +45,8 @@ struct Material {
     float baseAlpha = 1.0f;  // base-colour factor alpha
     int alphaTexture = -1;   // index into Scene::alphaTextures, alpha-tested only
     AlphaWrap wrapU = AlphaWrap::Repeat, wrapV = AlphaWrap::Repeat;  // the texture's sampler
-    glm::vec3 baseColor{0.8f};                                       // for the simple shading pass
+    glm::vec3 baseColor{0.8f};  // linear base-colour factor, for the simple shading pass
+    int colorTexture = -1;      // index into Scene::colorTextures (the same texture's RGB)
 };
 
 // MASK or BLEND: the material cuts holes in its shadows (at alphaCutoff, 0.5 for BLEND).
@@ -60,8 +70,9 @@ struct Mesh {
     std::string name;
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;  // per vertex, same size as positions (generated if absent)
-    std::vector<glm::vec2> uvs;      // per vertex, only for alpha-tested materials with a texture
-    std::vector<uint32_t> indices;   // triangle list, every index < positions.size()
+    // Per vertex, only for a material with a texture (alpha-tested, or a loaded base colour).
+    std::vector<glm::vec2> uvs;
+    std::vector<uint32_t> indices;  // triangle list, every index < positions.size()
     uint32_t material = 0;
 };
 
@@ -99,6 +110,7 @@ struct LoadStats {
     size_t materialsLoaded = 0;
     size_t primitivesSkipped = 0;  // glTF points/lines primitives, or primitives without POSITION
     size_t texturesMissing = 0;    // MASK alpha textures that could not be read or decoded
+    size_t colorTexturesMissing = 0;  // base-colour textures asked for that could not be read
 };
 
 struct Scene {
@@ -107,8 +119,9 @@ struct Scene {
     std::vector<Mesh> meshes;
     std::vector<Material> materials;  // never empty once loaded: index 0 is a default
     std::vector<AlphaTexture> alphaTextures;
-    std::optional<view::Camera> camera;  // none: frame the scene (see frameCamera)
-    std::vector<view::Light> lights;     // empty: a default sun is used
+    std::vector<ColorTexture> colorTextures;  // empty unless LoadOptions asked for them
+    std::optional<view::Camera> camera;       // none: frame the scene (see frameCamera)
+    std::vector<view::Light> lights;          // empty: a default sun is used
     std::optional<Animation> animation;
     // A scene description's "ground": true: a ground plane is added when the scene is set up
     // (apps/shadowlab/scene_setup.h, model_stage.h), unless --ground off.

@@ -220,13 +220,15 @@ void makeOpaque(Scene& s, bool every) {
         }
     }
     for (Mesh& mesh : s.meshes)
-        if (mesh.material < s.materials.size() && !alphaTested(s.materials[mesh.material]))
+        if (mesh.material < s.materials.size() && !alphaTested(s.materials[mesh.material]) &&
+            s.materials[mesh.material].colorTexture < 0)
             mesh.uvs.clear();
 }
 
 }  // namespace
 
-Scene parseSceneDescription(const json& root, const fs::path& file, const fs::path& baseDir) {
+Scene parseSceneDescription(const json& root, const fs::path& file, const fs::path& baseDir,
+                            const LoadOptions& options) {
     const Reader r(file);
     r.object(root, "",
              {"name", "origin", "alpha", "ground", "models", "procedural", "camera", "lights",
@@ -263,7 +265,7 @@ Scene parseSceneDescription(const json& root, const fs::path& file, const fs::pa
                 placement.transform = r.transform(*t, where + ".transform");
             Scene part;
             try {
-                part = loadModel(path.is_absolute() ? path : baseDir / path, placement);
+                part = loadModel(path.is_absolute() ? path : baseDir / path, placement, options);
             } catch (const SceneError& e) {
                 // Keep one sentence naming both files: "scene.json: models[0]: x.glb: ...".
                 throw SceneError(file.filename().string() + ": " + where + ": " + e.what());
@@ -339,7 +341,7 @@ Scene parseSceneDescription(const json& root, const fs::path& file, const fs::pa
     return scene;
 }
 
-Scene loadSceneFile(const fs::path& file) {
+Scene loadSceneFile(const fs::path& file, const LoadOptions& options) {
     std::error_code ec;
     if (!fs::is_regular_file(file, ec))
         refuse(file, "the file does not exist (" + file.string() + ")");
@@ -351,7 +353,7 @@ Scene loadSceneFile(const fs::path& file) {
     } catch (const json::exception& e) {
         refuse(file, std::string("the file is not valid JSON (") + e.what() + ")");
     }
-    return parseSceneDescription(root, file, file.parent_path());
+    return parseSceneDescription(root, file, file.parent_path(), options);
 }
 
 }  // namespace shadowlab::scene

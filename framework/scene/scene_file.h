@@ -73,17 +73,18 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "framework/scene/load.h"
 #include "framework/scene/scene.h"
 
 namespace shadowlab::scene {
 
 // Loads a scene description file. Throws SceneError naming the file for malformed JSON, unknown
 // keys, wrong types or values, and for any refusal of the models it references.
-Scene loadSceneFile(const std::filesystem::path& file);
+Scene loadSceneFile(const std::filesystem::path& file, const LoadOptions& options = {});
 
 // The same from already-parsed JSON; relative model paths are resolved against `baseDir` and
 // errors name `file`.
 Scene parseSceneDescription(const nlohmann::json& root, const std::filesystem::path& file,
-                            const std::filesystem::path& baseDir);
+                            const std::filesystem::path& baseDir, const LoadOptions& options = {});
 
 }  // namespace shadowlab::scene

@@ -67,6 +67,13 @@ bool OutputDecl::matches(const std::string& produced) const {
     return produced == name;
 }
 
+bool debugImagePerPixel(const std::string& technique, const std::string& image) {
+    for (const OutputDecl& d : Registry::instance().get(technique).outputs)
+        if (d.kind == OutputDecl::Kind::DebugImage && d.matches(image))
+            return d.space == OutputDecl::Space::Pixels;
+    return true;
+}
+
 std::string describeTechniques() {
     std::ostringstream s;
     for (const TechniqueInfo* t : Registry::instance().all()) {

@@ -24,9 +24,13 @@ namespace shadowlab::shadow {
 // the comparison report marks the run incomplete.
 struct OutputDecl {
     enum class Kind { Counter, DebugImage };
+    // A debug image's pixels: one per image pixel (its background is the frame's), or one per
+    // texel of a light-space grid (no background).
+    enum class Space { Pixels, LightTexels };
     Kind kind = Kind::Counter;
     std::string name, unit, help;
     std::vector<std::string> when;
+    Space space = Space::Pixels;
 
     static OutputDecl counter(std::string name, std::string unit, std::string help,
                               std::vector<std::string> when = {}) {
@@ -36,6 +40,11 @@ struct OutputDecl {
                             std::vector<std::string> when = {}) {
         return {Kind::DebugImage, std::move(name), std::move(unit), std::move(help),
                 std::move(when)};
+    }
+    static OutputDecl lightImage(std::string name, std::string unit, std::string help,
+                                 std::vector<std::string> when = {}) {
+        return {Kind::DebugImage, std::move(name), std::move(unit),
+                std::move(help),  std::move(when), Space::LightTexels};
     }
     // Does `produced` (a counter's or an image's name) fall under this declaration?
     bool matches(const std::string& produced) const;
@@ -85,6 +94,10 @@ inline constexpr const char* kUnshadowed = "none";
 
 // Human-readable listing of every technique with its parameters, defaults and ranges.
 std::string describeTechniques();
+
+// Whether debug image `image` of registered technique `technique` has a pixel per image pixel
+// (OutputDecl::Space::Pixels, so the frame's background applies to it); true when undeclared.
+bool debugImagePerPixel(const std::string& technique, const std::string& image);
 
 }  // namespace shadowlab::shadow
 

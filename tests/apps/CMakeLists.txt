@@ -13,8 +13,8 @@ target_compile_definitions(cli_tests PRIVATE SHADOWLAB_BINARY="$<TARGET_FILE:sha
 add_dependencies(cli_tests shadowlab)
 shadowlab_gtest(cli_tests)
 
-# Bare models on their stage (ground, framing, side sun) show their shadows. The external
-# models are skipped without ../shared.
+# Bare models on their stage (ground, framing, side sun) show their shadows; base-colour
+# textures reach the lit image. The external models are skipped without ../shared.
 add_executable(stage_tests bare_model_test.cpp)
 target_link_libraries(stage_tests PRIVATE shadowlab_app shadowlab_gpu_test_env GTest::gtest_main)
 target_compile_definitions(stage_tests PRIVATE SHADOWLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -5,6 +5,7 @@ add_executable(metrics_tests
     visibility_error_test.cpp
     difference_image_test.cpp
     temporal_test.cpp
+    data_picture_test.cpp
 )
 target_link_libraries(metrics_tests PRIVATE shadowlab_metrics GTest::gtest_main)
 shadowlab_gtest(metrics_tests)

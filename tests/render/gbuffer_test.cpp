@@ -56,10 +56,15 @@ std::optional<Hit> castRay(const scene::Scene& s, const glm::dvec3& origin, cons
     return best;
 }
 
-// shade.comp's model in double: ambient 0.08 plus Lambert towards the light (inside a spot's
-// cone) times visibility and radiance / pi, Reinhard, sRGB, as the 8-bit value stored.
-int expectedLit(double albedo, double lambert, double visibility, double radiance) {
-    double c = albedo * (0.08 + radiance * lambert * visibility / glm::pi<double>());
+// shade.comp's model in double: the hemisphere ambient (its sky and ground radiance of channel
+// `channel`, blended by the normal's up component) plus Lambert towards the light (inside a
+// spot's cone) times visibility and radiance / pi, Reinhard, sRGB, as the 8-bit value stored.
+int expectedLit(double albedo, double normalY, int channel, double lambert, double visibility,
+                double radiance) {
+    constexpr double kSky[3] = {0.15, 0.18, 0.23}, kGround[3] = {0.06, 0.05, 0.04};
+    const double up = 0.5 + 0.5 * std::clamp(normalY, -1.0, 1.0);
+    const double ambient = kGround[channel] + (kSky[channel] - kGround[channel]) * up;
+    double c = albedo * (ambient + radiance * lambert * visibility / glm::pi<double>());
     c = c / (1.0 + c);
     c = c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
     return int(std::lround(std::clamp(c, 0.0, 1.0) * 255.0));
@@ -236,7 +241,8 @@ TEST_F(GBufferTest, ShadingIsLambertTowardsTheLight) {
             if (lambert > 0.1) ++litPixels;
             if (lambert == 0.0) ++darkPixels;
             for (int c = 0; c < 3; ++c) {
-                const int want = expectedLit(A[i * 4 + c] / 255.0, lambert, visibility, radiance);
+                const int want =
+                    expectedLit(A[i * 4 + c] / 255.0, n.y, c, lambert, visibility, radiance);
                 const size_t off = size_t(std::abs(int(L[i * 4 + c]) - want));
                 worst = std::max(worst, off);
                 if (off > 1 && wrong++ == 0)

@@ -2,6 +2,7 @@
 # procedural generators, spatial sort. Folders of external data are skipped when absent.
 add_executable(scene_tests
     test_animation.cpp
+    test_color_texture.cpp
     test_corpus.cpp
     test_foliage.cpp
     test_model_stage.cpp
