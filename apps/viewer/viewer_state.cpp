@@ -105,12 +105,13 @@ void exportVisibility(const PaneSet& panes, const std::filesystem::path& dir) {
 view::OrbitController orbitFor(const view::Camera& camera, const scene::Scene& scene) {
     const scene::Bounds b = scene.bounds();
     const glm::dvec3 centre = glm::dvec3(b.min + b.max) * 0.5 + scene.origin;
-    const glm::dvec3 offset = camera.position - centre;
-    const double distance = std::max(1e-3, glm::length(offset));
-    const glm::dvec3 dir = -offset / distance;  // from the camera to the centre
+    // The pivot is the point of the camera's own view axis at the centre's depth: the camera
+    // keeps its direction (a framed model stays where its framing put it, model_stage.h).
+    const glm::dvec3 dir = glm::normalize(glm::dvec3(camera.forward));
+    const double distance = std::max(1e-3, glm::dot(centre - camera.position, dir));
     const float yaw = float(std::atan2(dir.x, -dir.z));
     const float pitch = float(std::asin(std::clamp(dir.y, -1.0, 1.0)));
-    view::OrbitController orbit(centre, distance, yaw, pitch);
+    view::OrbitController orbit(camera.position + dir * distance, distance, yaw, pitch);
     orbit.maxDistance = std::max(orbit.maxDistance, distance * 100.0);
     return orbit;
 }

@@ -98,7 +98,8 @@ bool hasMovingObject(const scene::Scene& scene);
 // "visibility").
 void exportVisibility(const PaneSet& panes, const std::filesystem::path& dir);
 
-// An orbit around the scene's centre, placed where `camera` is.
+// An orbit placed where `camera` is, looking where it looks, about the point of its view axis
+// at the depth of the scene's centre.
 view::OrbitController orbitFor(const view::Camera& camera, const scene::Scene& scene);
 
 // This frame's camera and light: orbit or fly, the sun or the (edited) scene light, the
