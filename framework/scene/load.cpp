@@ -41,7 +41,7 @@ Scene loadModel(const fs::path& file, const ModelPlacement& placement, const Loa
     if (ext == ".gltf" || ext == ".glb") {
         scene = loadGltf(file, placement, options);
     } else if (ext == ".obj") {
-        scene = loadObj(file, placement);
+        scene = loadObj(file, placement, options);
     } else {
         refuse(file, "the extension '" + ext + "' is not a model format (.gltf, .glb, .obj)");
     }

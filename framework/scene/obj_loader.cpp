@@ -9,6 +9,7 @@
 #include <stb_image.h>  // compiled once, in gltf_document.cpp
 #include <tiny_obj_loader.h>
 
+#include "framework/scene/color_texture.h"
 #include "framework/scene/mesh_validation.h"
 #include "framework/scene/path_safety.h"
 #include "framework/scene/scene_error.h"
@@ -26,17 +27,54 @@ std::string oneLine(std::string s) {
     return s.empty() ? "unknown error" : s.substr(0, 300);
 }
 
+// The encoded bytes of an image file; empty if it cannot be read (or is too large for stb).
+std::vector<unsigned char> readImageFile(const fs::path& path) {
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) return {};
+    std::ifstream in(path, std::ios::binary);
+    std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)),
+                                     std::istreambuf_iterator<char>());
+    if (in.bad() || bytes.size() > size_t(INT32_MAX)) return {};
+    return bytes;
+}
+
+// The image at `path` (a map_Kd) as RGBA8, resized to at most `side` texels a side.
+bool readMapKd(const fs::path& path, uint32_t side, ColorTexture& out) {
+    const std::vector<unsigned char> bytes = readImageFile(path);
+    if (bytes.empty()) return false;
+    int w = 0, h = 0, channels = 0;
+    unsigned char* rgba =
+        stbi_load_from_memory(bytes.data(), int(bytes.size()), &w, &h, &channels, 4);
+    if (!rgba) return false;
+    out = resizedColorTexture(rgba, uint32_t(w), uint32_t(h), side);
+    stbi_image_free(rgba);
+    return true;
+}
+
+// The index in scene.colorTextures of map_Kd `name`, read once per name, as mapDTexture below;
+// -1 (counted in stats.colorTexturesMissing) if it cannot be read or would leave the folder.
+int mapKdTexture(const fs::path& file, std::string name, uint32_t side,
+                 std::map<std::string, int>& cache, Scene& scene) {
+    std::replace(name.begin(), name.end(), '\\', '/');  // MTL files written on Windows
+    if (auto it = cache.find(name); it != cache.end()) return it->second;
+    ColorTexture t;
+    int& index = cache[name];
+    if (!uriEscapeReason(name) && readMapKd(file.parent_path() / name, side, t)) {
+        index = int(scene.colorTextures.size());
+        scene.colorTextures.push_back(std::move(t));
+    } else {
+        index = -1;
+        ++scene.stats.colorTexturesMissing;
+    }
+    return index;
+}
+
 // The first channel of the image at `path`, at 8 bits: the grey of the greyscale masks that
 // map_d names (the MTL spec reads a scalar texture's first channel), and of a colour image its
 // red, not its alpha channel (`-imfchan` is not read). False if it cannot be read or decoded.
 bool readMapD(const fs::path& path, AlphaTexture& out) {
-    std::error_code ec;
-    if (!fs::is_regular_file(path, ec)) return false;
-    std::ifstream in(path, std::ios::binary);
-    const std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)),
-                                           std::istreambuf_iterator<char>());
-    if (in.bad()) return false;
-    if (bytes.empty() || bytes.size() > size_t(INT32_MAX)) return false;
+    const std::vector<unsigned char> bytes = readImageFile(path);
+    if (bytes.empty()) return false;
     int w = 0, h = 0, channels = 0;
     unsigned char* pixels =
         stbi_load_from_memory(bytes.data(), int(bytes.size()), &w, &h, &channels, 0);
@@ -72,15 +110,22 @@ int mapDTexture(const fs::path& file, std::string name, std::map<std::string, in
 // .mtl materials: dissolve d < 1 is BLEND with baseAlpha d; a readable map_d makes the material
 // MASK at 0.5 (the cut-outs of leaves and fences that map_d is used for) with baseAlpha d,
 // wrapping Repeat unless the map says `-clamp on`. An unreadable map_d leaves the d material.
+// With LoadOptions::colorTextureSide, map_Kd is the base-colour texture (its wrap mode where
+// there is no map_d).
 void addMaterials(const fs::path& file, const std::vector<tinyobj::material_t>& mtls,
-                  Scene& scene) {
-    std::map<std::string, int> textureOfName;
+                  const LoadOptions& options, Scene& scene) {
+    std::map<std::string, int> textureOfName, colorOfName;
     for (const tinyobj::material_t& m : mtls) {
         Material mat;
         mat.name = m.name;
         mat.baseColor = glm::vec3(m.diffuse[0], m.diffuse[1], m.diffuse[2]);
         mat.baseAlpha = m.dissolve;
         mat.alphaMode = m.dissolve < 1.0f ? AlphaMode::Blend : AlphaMode::Opaque;
+        if (options.colorTextureSide > 0 && !m.diffuse_texname.empty()) {
+            mat.colorTexture =
+                mapKdTexture(file, m.diffuse_texname, options.colorTextureSide, colorOfName, scene);
+            mat.wrapU = mat.wrapV = m.diffuse_texopt.clamp ? AlphaWrap::Clamp : AlphaWrap::Repeat;
+        }
         if (!m.alpha_texname.empty()) {
             const int texture = mapDTexture(file, m.alpha_texname, textureOfName, scene);
             if (texture >= 0) {
@@ -175,7 +220,7 @@ Mesh groupMesh(const fs::path& file, const tinyobj::ObjReader& reader,
 
 }  // namespace
 
-Scene loadObj(const fs::path& file, const ModelPlacement& placement) {
+Scene loadObj(const fs::path& file, const ModelPlacement& placement, const LoadOptions& options) {
     std::error_code ec;
     if (!fs::exists(file, ec)) refuse(file, "the file does not exist (" + file.string() + ")");
     if (!fs::is_regular_file(file, ec)) refuse(file, "the path is not a regular file");
@@ -190,7 +235,7 @@ Scene loadObj(const fs::path& file, const ModelPlacement& placement) {
     scene.name = file.stem().string();
     scene.origin = placement.origin;
     scene.materials.assign(1, defaultMaterial());
-    addMaterials(file, reader.GetMaterials(), scene);
+    addMaterials(file, reader.GetMaterials(), options, scene);
 
     for (const tinyobj::shape_t& shape : reader.GetShapes()) {
         const tinyobj::mesh_t& m = shape.mesh;
@@ -206,7 +251,8 @@ Scene loadObj(const fs::path& file, const ModelPlacement& placement) {
         }
         for (const auto& [mat, faces] : facesByMaterial) {
             const uint32_t material = uint32_t(mat + 1);
-            const bool textured = scene.materials[material].alphaTexture >= 0;
+            const bool textured = scene.materials[material].alphaTexture >= 0 ||
+                                  scene.materials[material].colorTexture >= 0;
             Mesh mesh = groupMesh(file, reader, shape, faces, material, textured, placement);
             dropBadTriangles(mesh, scene.stats);
             if (mesh.indices.empty()) continue;

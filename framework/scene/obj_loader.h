@@ -19,6 +19,7 @@ namespace shadowlab::scene {
 // folder and may not leave it (path_safety.h); one that does, or that cannot be read or
 // decoded, is not used: the material keeps its d alpha and stats.texturesMissing counts it,
 // once per path.
-Scene loadObj(const std::filesystem::path& file, const ModelPlacement& placement = {});
+Scene loadObj(const std::filesystem::path& file, const ModelPlacement& placement = {},
+              const LoadOptions& options = {});
 
 }  // namespace shadowlab::scene

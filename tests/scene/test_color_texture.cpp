@@ -110,5 +110,30 @@ TEST(ColorTexture, GltfBaseColourTexturesLoadOnlyWhenAskedFor) {
     EXPECT_EQ(loadScene(file, options).stats.colorTexturesMissing, 1u);
 }
 
+TEST(ColorTexture, ObjMapKdIsTheBaseColourTexture) {
+    test::TempDir dir;
+    metrics::ImageF green(32, 16, 3);
+    for (size_t i = 0; i < green.pixelCount(); ++i) green.data[i * 3 + 1] = 1.0f;
+    metrics::writePng8(dir.path() / "green.png", green);
+    dir.write("quad.mtl", "newmtl painted\nKd 1 0.5 1\nmap_Kd -clamp on green.png\n");
+    const std::filesystem::path file =
+        dir.write("quad.obj",
+                  "mtllib quad.mtl\nv 0 0 0\nv 0 0 1\nv 1 0 1\nv 1 0 0\nvt 0 0\nvt 0 1\n"
+                  "vt 1 1\nvt 1 0\nusemtl painted\nf 1/1 2/2 3/3 4/4\n");
+    EXPECT_TRUE(loadScene(file).colorTextures.empty());
+    LoadOptions options;
+    options.colorTextureSide = 64;
+    const Scene s = loadScene(file, options);
+    ASSERT_EQ(s.colorTextures.size(), 1u);
+    EXPECT_EQ(s.colorTextures[0].width, 32u);
+    EXPECT_EQ(s.colorTextures[0].rgba[1], 255);
+    const Material& m = s.materials[s.meshes[0].material];
+    EXPECT_EQ(m.colorTexture, 0);
+    EXPECT_EQ(m.baseColor, glm::vec3(1.0f, 0.5f, 1.0f));
+    EXPECT_EQ(m.wrapU, AlphaWrap::Clamp);
+    EXPECT_FALSE(alphaTested(m));
+    EXPECT_EQ(s.meshes[0].uvs.size(), s.meshes[0].positions.size());
+}
+
 }  // namespace
 }  // namespace shadowlab::scene
