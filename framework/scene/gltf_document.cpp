@@ -2,8 +2,8 @@
 #define TINYGLTF_IMPLEMENTATION
 #define STB_IMAGE_IMPLEMENTATION
 #define TINYGLTF_NO_STB_IMAGE_WRITE  // we never write glTF
-#define TINYGLTF_NO_EXTERNAL_IMAGE   // external images are read only when an alpha-tested material
-                                     // needs one
+#define TINYGLTF_NO_EXTERNAL_IMAGE   // external images are read only when a load needs one
+                                     // (decodeImage: an alpha test, or a base colour asked for)
 #include "framework/scene/gltf_document.h"
 
 #include <algorithm>
@@ -91,7 +91,8 @@ const json* member(const json& o, const char* key) {
 }
 
 // Checks made on the raw JSON before tinygltf opens any other file. Returns, per image,
-// whether an alpha-tested (MASK or BLEND) material's base-colour texture uses it.
+// whether an alpha-tested (MASK or BLEND) material's base-colour texture uses it (with
+// BaseColorImages::All, any material's).
 std::vector<bool> precheck(const fs::path& file, const std::string& text, BaseColorImages which) {
     const json root = json::parse(text, nullptr, /*allow_exceptions=*/false);
     if (root.is_discarded()) refuse(file, "the file is not valid JSON");
@@ -145,8 +146,8 @@ struct ImageContext {
     std::map<int, std::vector<unsigned char>>* bytes;
 };
 
-// tinygltf image callback: never decodes. Keeps the encoded bytes of data: URI images that a
-// MASK material needs; bufferView images are read later from validated ranges (tinygltf hands
+// tinygltf image callback: never decodes. Keeps the encoded bytes of the data: URI images that
+// are needed (precheck); bufferView images are read later from validated ranges (tinygltf hands
 // us a pointer computed from an unchecked bufferView, which we must not dereference).
 bool keepImageBytes(tinygltf::Image* image, const int index, std::string*, std::string*, int, int,
                     const unsigned char* data, int size, void* user) {
