@@ -48,11 +48,13 @@ std::vector<PaneConfig> paneConfigs(const PaneSet& panes) {
 
 void initState(ViewerState& s, gpu::Device& device, const ViewerConfig& config) {
     s.scene.device = &device;
+    s.scene.ground = config.ground;
     s.width = config.width;
     s.height = config.height;
     placeScene(s,
                std::make_unique<app::SceneSetup>(
-                   app::loadSceneSetup(config.scene, float(config.width) / float(config.height))),
+                   app::loadSceneSetup(config.scene, float(config.width) / float(config.height),
+                                       {config.ground, std::max(config.width, config.height)})),
                config.scene);
     if (config.camera) {
         s.nav.lens = *config.camera;
@@ -69,7 +71,8 @@ void initState(ViewerState& s, gpu::Device& device, const ViewerConfig& config) 
 
 void switchScene(ViewerState& s, const std::string& path) {
     auto setup = std::make_unique<app::SceneSetup>(
-        app::loadSceneSetup(path, float(std::max(1u, s.width)) / float(std::max(1u, s.height))));
+        app::loadSceneSetup(path, float(std::max(1u, s.width)) / float(std::max(1u, s.height)),
+                            {s.scene.ground, std::max(s.width, s.height)}));
     // Panes first (their runners and reference jobs use the scene), then the scene itself.
     const std::vector<PaneConfig> panes = paneConfigs(s.panes);
     s.panes.all.clear();
@@ -103,12 +106,13 @@ void exportVisibility(const PaneSet& panes, const std::filesystem::path& dir) {
 view::OrbitController orbitFor(const view::Camera& camera, const scene::Scene& scene) {
     const scene::Bounds b = scene.bounds();
     const glm::dvec3 centre = glm::dvec3(b.min + b.max) * 0.5 + scene.origin;
-    const glm::dvec3 offset = camera.position - centre;
-    const double distance = std::max(1e-3, glm::length(offset));
-    const glm::dvec3 dir = -offset / distance;  // from the camera to the centre
+    // The pivot is the point of the camera's own view axis at the centre's depth: the camera
+    // keeps its direction (a framed model stays where its framing put it, model_stage.h).
+    const glm::dvec3 dir = glm::normalize(glm::dvec3(camera.forward));
+    const double distance = std::max(1e-3, glm::dot(centre - camera.position, dir));
     const float yaw = float(std::atan2(dir.x, -dir.z));
     const float pitch = float(std::asin(std::clamp(dir.y, -1.0, 1.0)));
-    view::OrbitController orbit(centre, distance, yaw, pitch);
+    view::OrbitController orbit(camera.position + dir * distance, distance, yaw, pitch);
     orbit.maxDistance = std::max(orbit.maxDistance, distance * 100.0);
     return orbit;
 }
@@ -185,6 +189,7 @@ void advance(ViewerState& s, float dt) {
 ViewerConfig currentConfig(const ViewerState& s) {
     ViewerConfig c;
     c.scene = s.scene.path;
+    c.ground = s.scene.ground;
     c.camera = currentCamera(s.nav, s.scene.setup->scene);
     c.lightAzimuthDeg = s.nav.sunAzimuthDeg;
     c.lightElevationDeg = s.nav.sunElevationDeg;

@@ -24,7 +24,8 @@ namespace shadowlab::viewer {
 // The scene every pane renders, on the host and on the device.
 struct SceneState {
     gpu::Device* device = nullptr;
-    std::string path = "default";             // as a layout names it: a file or "default"
+    std::string path = "default";  // as a layout names it: a file or "default"
+    scene::GroundChoice ground = scene::GroundChoice::SceneDefault;  // the layout's "ground"
     std::unique_ptr<app::SceneSetup> setup;   // the scene (at the animation's time), camera, light
     std::unique_ptr<scene::Scene> baseScene;  // the scene at t = 0, when an object moves
     std::unique_ptr<render::GpuScene> gpuScene;  // setup's scene, uploaded
@@ -98,7 +99,8 @@ bool hasMovingObject(const scene::Scene& scene);
 // "visibility").
 void exportVisibility(const PaneSet& panes, const std::filesystem::path& dir);
 
-// An orbit around the scene's centre, placed where `camera` is.
+// An orbit placed where `camera` is, looking where it looks, about the point of its view axis
+// at the depth of the scene's centre.
 view::OrbitController orbitFor(const view::Camera& camera, const scene::Scene& scene);
 
 // This frame's camera and light: orbit or fly, the sun or the (edited) scene light, the

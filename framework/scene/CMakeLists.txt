@@ -3,7 +3,9 @@
 add_library(shadowlab_scene STATIC
     alpha_surface.cpp
     animation.cpp
+    color_texture.cpp
     framing.cpp
+    model_stage.cpp
     gltf_accessor.cpp
     gltf_document.cpp
     gltf_loader.cpp
