@@ -10,6 +10,9 @@
 //   {
 //     "scene": "default",                a scene file path (as on the command line: relative to
 //                                        the working directory) or "default", the built-in one
+//     "ground": true,                    a ground plane under the scene, as --ground on|off
+//                                        (default: on for a bare model, else the scene file's;
+//                                        written only when given)
 //     "camera": CAMERA,                  default: the scene's camera, else its framing
 //     "light": "scene"                   the scene's first light (the default), or a sun:
 //           or { "azimuth": 0,           degrees about +Y from +X, finite
@@ -28,9 +31,11 @@
 //                                        (true/1/yes/on, "izb.spp": 32)
 //         "show": "lit" }                lit | visibility | error (against the reference) |
 //     ],                                 flicker (against a reference of every frame) |
-//                                        debug:<name> (a debug image the technique declares)
-//     "window": [1280, 720]              window size in pixels, each in 1..16384
-//   }
+//                                        debug:<name> (a debug image the technique declares
+//                                        and draws with the pane's "set")
+//     "window": [1280, 720],             window size in pixels, each in 1..16384
+//     "overlays": true                   each pane's overlay and colour bar (false: the bare
+//   }                                    images, for figures)
 //
 //   CAMERA: as in scene files (framework/scene/scene_file.h):
 //     { "position": [x, y, z],           (required)
@@ -54,6 +59,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "framework/scene/model_stage.h"
 #include "framework/view/camera.h"
 
 namespace shadowlab::viewer {
@@ -76,12 +82,14 @@ struct PaneConfig {
 struct ViewerConfig {
     std::string scene = "default";       // scene file path or "default"
     std::optional<view::Camera> camera;  // absent: the scene's camera / framing
+    scene::GroundChoice ground = scene::GroundChoice::SceneDefault;  // as app::SceneSetupOptions
     float lightAzimuthDeg = 0, lightElevationDeg = 45;
     bool lightFromScene = true;  // true: the scene's first light; else the azimuth/elevation sun
     Layout layout = Layout::Two;
     float split = 0.5f;                   // Two: the split line's x as a fraction of the width
     std::vector<PaneConfig> panes;        // paneCount(layout) after readViewerConfig
     uint32_t width = 1280, height = 720;  // window size
+    bool overlays = true;  // each pane's overlay and colour bar (off: the bare images)
 
     // Field by field; cameras compare every member exactly (view::Camera has no operator==).
     bool operator==(const ViewerConfig& o) const;

@@ -24,7 +24,8 @@ namespace shadowlab::viewer {
 // The scene every pane renders, on the host and on the device.
 struct SceneState {
     gpu::Device* device = nullptr;
-    std::string path = "default";             // as a layout names it: a file or "default"
+    std::string path = "default";  // as a layout names it: a file or "default"
+    scene::GroundChoice ground = scene::GroundChoice::SceneDefault;  // the layout's "ground"
     std::unique_ptr<app::SceneSetup> setup;   // the scene (at the animation's time), camera, light
     std::unique_ptr<scene::Scene> baseScene;  // the scene at t = 0, when an object moves
     std::unique_ptr<render::GpuScene> gpuScene;  // setup's scene, uploaded
@@ -66,6 +67,7 @@ struct Interaction {
     std::filesystem::path exportDir = ".";    // screenshots and EXR exports from the panel
     std::filesystem::path screenshotRequest;  // set by the panel: written after the next frame
     char scenePath[512] = {};                 // the scene picker's text field
+    bool overlays = true;                     // the panes' overlays and colour bars
     // Last frame's widgets, "pane<k>/<qualified name>" (k from 0) and "button/<name>": the
     // script clicks them (viewer_script.h).
     std::map<std::string, WidgetRect> widgetRects;
@@ -97,7 +99,8 @@ bool hasMovingObject(const scene::Scene& scene);
 // "visibility").
 void exportVisibility(const PaneSet& panes, const std::filesystem::path& dir);
 
-// An orbit around the scene's centre, placed where `camera` is.
+// An orbit placed where `camera` is, looking where it looks, about the point of its view axis
+// at the depth of the scene's centre.
 view::OrbitController orbitFor(const view::Camera& camera, const scene::Scene& scene);
 
 // This frame's camera and light: orbit or fly, the sun or the (edited) scene light, the

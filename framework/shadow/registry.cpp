@@ -67,6 +67,13 @@ bool OutputDecl::matches(const std::string& produced) const {
     return produced == name;
 }
 
+bool debugImagePerPixel(const std::string& technique, const std::string& image) {
+    for (const OutputDecl& d : Registry::instance().get(technique).outputs)
+        if (d.kind == OutputDecl::Kind::DebugImage && d.matches(image))
+            return d.space == OutputDecl::Space::Pixels;
+    return true;
+}
+
 std::string describeTechniques() {
     std::ostringstream s;
     for (const TechniqueInfo* t : Registry::instance().all()) {
@@ -74,7 +81,8 @@ std::string describeTechniques() {
         for (const ParamDecl& p : t->params) {
             s << "  --set " << t->name << "." << p.name << "=<" << toString(p.type) << ">  default "
               << p.valueText(p.defaultValue) << ", " << p.rangeText()
-              << (p.reallocates ? ", reallocates" : "") << "\n      " << p.help << "\n";
+              << (p.reallocates ? ", reallocates" : "")
+              << (p.appliesWhen ? ", " + p.conditionText() : "") << "\n      " << p.help << "\n";
         }
         for (const OutputDecl& o : t->outputs) {
             s << "  " << (o.kind == OutputDecl::Kind::Counter ? "counter " : "debug image ")

@@ -2,26 +2,45 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 namespace shadowlab::shadowmap {
 
 using shadow::ParamDecl;
 
 std::vector<ParamDecl> mapFilterParams(const std::vector<FilterKind>& kinds) {
+    // One line per filter, so that a technique offering some of them describes only those.
+    static const std::map<FilterKind, const char*> kHelp = {
+        {FilterKind::Hard, "hard: one compare"},
+        {FilterKind::Pcf2x2, "pcf2x2: hardware bilinear comparison"},
+        {FilterKind::Pcf, "pcf: n x n texels (kernel)"},
+        {FilterKind::Poisson, "poisson: 16-tap disc rotated per pixel (radius)"},
+        {FilterKind::Evsm, "evsm: exponential variance shadow map, 4 moments, separable blur"},
+        {FilterKind::Msm,
+         "msm: moment shadow map (Hamburger 4MSM, 64-bit quantised moments), separable blur"},
+    };
     std::vector<std::string> names;
-    for (FilterKind k : kinds)
+    std::string help;
+    for (FilterKind k : kinds) {
         for (const auto& [value, name] : enumNames(FilterKind{}))
             if (value == k) names.emplace_back(name);
+        help += (help.empty() ? "" : "; ") + std::string(kHelp.at(k));
+    }
+    // A parameter of some filters applies when the filter is one of those on offer.
+    auto onlyFor = [&](ParamDecl d, const std::vector<FilterKind>& some) {
+        std::vector<std::string> values;
+        for (FilterKind k : some)
+            if (std::find(kinds.begin(), kinds.end(), k) != kinds.end())
+                for (const auto& [value, name] : enumNames(FilterKind{}))
+                    if (value == k) values.emplace_back(name);
+        return values.empty() ? d : d.when("filter", values);
+    };
     return {
-        ParamDecl::choice("filter", "pcf", names,
-                          "hard compare; pcf2x2: hardware bilinear comparison; pcf: n x n "
-                          "texels (kernel); poisson: 16-tap disc rotated per pixel (radius); "
-                          "evsm: exponential variance shadow map, 4 moments, separable blur; "
-                          "msm: moment shadow map (Hamburger 4MSM, 64-bit quantised moments), "
-                          "separable blur",
-                          true),
-        ParamDecl::integer("kernel", 3, 2, 9, "pcf: taps per axis (n x n)"),
-        ParamDecl::real("radius", 1.5, 0.5, 8.0, "poisson: disc radius, texels"),
+        ParamDecl::choice("filter", "pcf", names, help, true),
+        onlyFor(ParamDecl::integer("kernel", 3, 2, 9, "pcf: taps per axis (n x n)"),
+                {FilterKind::Pcf}),
+        onlyFor(ParamDecl::real("radius", 1.5, 0.5, 8.0, "poisson: disc radius, texels"),
+                {FilterKind::Poisson}),
         ParamDecl::real("bias_constant", 4.0, 0.0, 1e6,
                         "rasteriser constant depth bias, in the depth format's minimum "
                         "resolvable difference"),
@@ -34,10 +53,11 @@ std::vector<ParamDecl> mapFilterParams(const std::vector<FilterKind>& kinds) {
         // Off by default: measured on Sponza (tests/shadowmap), extending the receiver's plane
         // 1-1.5 texels out to a PCF or Poisson tap crosses concave creases onto the next facet
         // and shadows lit roof tiles (up to 0.9 % of interior pixels at 512^2; 0.01 % without).
-        ParamDecl::boolean("receiver_plane", false,
-                           "receiver-plane depth bias: each tap compares against the receiver "
-                           "plane's depth under it (hard, pcf, poisson); off by default, since "
-                           "the plane extended to a tap crosses creases"),
+        onlyFor(ParamDecl::boolean("receiver_plane", false,
+                                   "receiver-plane depth bias: each tap compares against the "
+                                   "receiver plane's depth under it (hard, pcf, poisson); off by "
+                                   "default, since the plane extended to a tap crosses creases"),
+                {FilterKind::Hard, FilterKind::Pcf, FilterKind::Poisson}),
     };
 }
 

@@ -2,8 +2,10 @@
 # procedural generators, spatial sort. Folders of external data are skipped when absent.
 add_executable(scene_tests
     test_animation.cpp
+    test_color_texture.cpp
     test_corpus.cpp
     test_foliage.cpp
+    test_model_stage.cpp
     test_obj_alpha.cpp
     test_procedural.cpp
     test_real_scenes.cpp
