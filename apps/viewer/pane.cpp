@@ -7,6 +7,7 @@
 #include <glm/glm.hpp>
 
 #include "apps/compare/run_images.h"
+#include "framework/metrics/data_picture.h"
 #include "framework/shadow/registry.h"
 
 namespace shadowlab::viewer {
@@ -276,12 +277,8 @@ void Pane::rebuildImage() {
         for (float v : src->data)
             if (std::isfinite(v)) top = std::max(top, v);
         m_heatTop = top > 0.0f ? top : 1.0f;
-        metrics::PixelMask covered;
-        if (fits(m_last.gbuffer)) {
-            covered.resize(m_last.gbuffer.pixelCount());
-            for (size_t i = 0; i < covered.size(); ++i)  // view depth, 0 = no geometry
-                covered[i] = m_last.gbuffer.data[i * m_last.gbuffer.channels + 3] > 0.0f;
-        }
+        const metrics::PixelMask covered =
+            fits(m_last.gbuffer) ? metrics::coveredPixels(m_last.gbuffer) : metrics::PixelMask{};
         paintHeat(m_image, *src, 1.0f / m_heatTop, covered.empty() ? nullptr : &covered);
         return;
     }
